@@ -1,0 +1,31 @@
+# Two entry points, each creating .venv/ at the repository root when it is missing:
+#   make reproduce   run the study on config/config.yaml (snakemake --cores 2)
+#   make test        run the test suite
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.jns-installed
+CORES  ?= 2
+
+.PHONY: reproduce test bench lint clean-results
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || python3 -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+reproduce: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES)
+
+test: $(STAMP)
+	$(BIN)/pytest
+
+bench: $(STAMP)
+	$(BIN)/python bench/bench_packings.py
+
+lint: $(STAMP)
+	$(BIN)/snakemake --lint
+
+clean-results:
+	rm -rf results logs benchmarks

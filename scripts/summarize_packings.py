@@ -1,0 +1,29 @@
+"""Snakemake script: table of the packings' measured descriptors (results/packings/summary.csv)."""
+
+import csv
+import sys
+
+from jns.io import atomic_output, read_packing
+from jns.packing import summary
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821  (snakemake injects the object)
+
+COLUMNS = ["file", "N", "P_hat_target", "seed", "P_hat", "phi", "phi_paper_fit", "phi_minus_fit",
+           "phi_without_rattlers", "z_mean", "rms_overlap", "n_rattlers_removed", "max_force"]
+
+with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as out:  # noqa: F821
+    writer = csv.DictWriter(out, fieldnames=COLUMNS)
+    writer.writeheader()
+    for path in snakemake.input:  # noqa: F821
+        packing = read_packing(path)
+        measured = summary(packing)  # recomputed from positions, not read from attributes
+        phi = packing.attrs.get("phi", measured["phi_without_rattlers"])
+        fit = 0.84 + 0.86 * measured["P_hat"]  # the paper's phi(P_hat), as a reference only
+        writer.writerow({
+            "file": path, "N": packing.n, "P_hat_target": packing.attrs.get("P_hat_target", ""),
+            "seed": packing.attrs.get("seed", ""), "P_hat": f"{measured['P_hat']:.6g}", "phi": f"{phi:.5f}",
+            "phi_paper_fit": f"{fit:.5f}", "phi_minus_fit": f"{phi - fit:+.5f}",
+            "phi_without_rattlers": f"{measured['phi_without_rattlers']:.5f}", "z_mean": f"{measured['z_mean']:.4f}",
+            "rms_overlap": f"{measured['rms_overlap']:.6g}",
+            "n_rattlers_removed": packing.attrs.get("n_rattlers_removed", ""), "max_force": f"{measured['max_force']:.3g}",
+        })

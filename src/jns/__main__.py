@@ -1,0 +1,5 @@
+import sys
+
+from jns.cli import main
+
+sys.exit(main())

@@ -1,0 +1,155 @@
+"""NetCDF file contracts, atomic writes and provenance.
+
+Packing file (NetCDF4, one packing): dims ``particle`` and ``xy`` (size 2);
+``position(particle, xy)`` wrapped into [0, box), ``diameter(particle)``, ``box(xy)``, all
+float64 in units of d; attributes describe the packing but are never required by a reader.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import platform
+import subprocess
+import tempfile
+from functools import cache
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import jns
+from jns.errors import JnsError
+from jns.packing import Packing, wrap_positions
+
+PROVENANCE_PACKAGES = ("lammps", "numpy", "scipy", "xarray", "netCDF4", "mpich")
+
+
+@cache
+def _git_commit() -> str:
+    root = Path(__file__).resolve().parents[2]
+    try:
+        out = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, check=True, timeout=10
+        )
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True, text=True, check=True, timeout=10,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+def provenance(config: dict) -> dict:
+    """Attributes recording what made a file: config, jns version and commit, package versions.
+
+    Deliberately free of timestamps and host names, so equal inputs give byte-identical files.
+    """
+    versions = {"python": platform.python_version()}
+    for name in PROVENANCE_PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return {
+        "jns_version": jns.__version__,
+        "jns_git_commit": _git_commit(),
+        "jns_config": json.dumps(config, sort_keys=True),
+        "package_versions": json.dumps(versions, sort_keys=True),
+    }
+
+
+def check_output_path(path: str | os.PathLike) -> Path:
+    """The output path, refused early if its folder is missing (before any work is done)."""
+    path = Path(path)
+    if not path.parent.is_dir():
+        raise JnsError(f"output folder does not exist: {path.parent}")
+    if path.is_dir():
+        raise JnsError(f"output path is a folder: {path}")
+    return path
+
+
+@contextlib.contextmanager
+def atomic_output(path: str | os.PathLike):
+    """Yield a temporary path beside ``path``; rename it onto ``path`` only if the block succeeds."""
+    path = check_output_path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would otherwise survive the rename
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def _netcdf_attr(value):
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if isinstance(value, (dict, list, tuple)):
+        return json.dumps(value, sort_keys=True)
+    return value
+
+
+def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
+    """Write ``dataset`` as NetCDF4 atomically, without fill values on the data variables."""
+    dataset = dataset.copy()
+    dataset.attrs = {k: _netcdf_attr(v) for k, v in dataset.attrs.items()}
+    encoding = {name: {"_FillValue": None} for name in dataset.variables if dataset[name].dtype.kind == "f"}
+    with atomic_output(path) as tmp:
+        dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
+
+
+def packing_dataset(packing: Packing, config: dict) -> xr.Dataset:
+    attrs = {**packing.attrs, **provenance(config)}
+    return xr.Dataset(
+        {
+            "position": (("particle", "xy"), packing.position, {"long_name": "disk centre position", "units": "d"}),
+            "diameter": (("particle",), packing.diameter, {"long_name": "disk diameter", "units": "d"}),
+            "box": (("xy",), packing.box, {"long_name": "periodic box side lengths", "units": "d"}),
+        },
+        attrs=attrs,
+    )
+
+
+def write_packing(packing: Packing, path: str | os.PathLike, config: dict) -> None:
+    write_dataset(packing_dataset(packing, config), path)
+
+
+def read_packing(path: str | os.PathLike) -> Packing:
+    """Read any file of the packing contract (attributes optional), checking its shape and values."""
+    path = Path(path)
+    if not path.is_file():
+        raise JnsError(f"packing file not found: {path}")
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            ds = ds.load()
+    except (OSError, ValueError) as err:
+        raise JnsError(f"cannot read packing file {path}: not a NetCDF file ({err})") from None
+    for name, dims in (("position", ("particle", "xy")), ("diameter", ("particle",)), ("box", ("xy",))):
+        if name not in ds.variables:
+            raise JnsError(f"packing file {path} lacks the variable '{name}'")
+        if ds[name].dims != dims:
+            raise JnsError(f"packing file {path}: '{name}' has dims {ds[name].dims}, expected {dims}")
+    if ds.sizes["xy"] != 2:
+        raise JnsError(f"packing file {path}: dimension 'xy' has size {ds.sizes['xy']}, expected 2")
+    position = np.asarray(ds["position"].values, dtype=float)
+    diameter = np.asarray(ds["diameter"].values, dtype=float)
+    box = np.asarray(ds["box"].values, dtype=float)
+    if len(diameter) == 0:
+        raise JnsError(f"packing file {path} has no particles")
+    if not (np.all(np.isfinite(box)) and np.all(box > 0)):
+        raise JnsError(f"packing file {path}: box sides must be positive and finite, got {box.tolist()}")
+    if not (np.all(np.isfinite(diameter)) and np.all(diameter > 0)):
+        raise JnsError(f"packing file {path}: diameters must be positive and finite")
+    if not np.all(np.isfinite(position)):
+        raise JnsError(f"packing file {path}: positions must be finite")
+    attrs = {k: v.item() if isinstance(v, np.generic) else v for k, v in ds.attrs.items()}
+    return Packing(position=wrap_positions(position, box), diameter=diameter, box=box, attrs=attrs)

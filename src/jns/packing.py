@@ -1,0 +1,107 @@
+"""Pure physics of a static disk packing: pressure, packing fraction, rattlers, forces.
+
+Conventions (d = m = kappa = 1):
+
+* Contact energy (kappa/2) delta^2 per contact, delta = (D_i + D_j)/2 - r_ij > 0.
+* ``P_hat = sqrt(2 U_bar / (kappa d^2))`` with ``U_bar = (1/N) sum_i sum_{j in c(i)} (kappa/2) delta_ij^2``:
+  each contact counted once for each of its two particles, so ``P_hat = sqrt(z) * rms(delta)``.
+* A rattler has fewer than ``MIN_CONTACTS = 3`` contacts (d + 1 in 2D).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from jns.contacts import Contacts, find_contacts
+
+SMALL_DIAMETER = 1.0
+LARGE_DIAMETER = 1.4
+MIN_CONTACTS = 3
+
+
+@dataclass
+class Packing:
+    """Disks in a periodic box: the content of a packing file.
+
+    ``position`` (N, 2) wrapped into [0, box), ``diameter`` (N,), ``box`` (2,); ``attrs`` informs only.
+    """
+
+    position: np.ndarray
+    diameter: np.ndarray
+    box: np.ndarray
+    attrs: dict = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return len(self.diameter)
+
+    def contacts(self) -> Contacts:
+        return find_contacts(self.position, self.diameter, self.box)
+
+
+def bidisperse_diameters(n: int) -> np.ndarray:
+    """n/2 small (d = 1) then n/2 large (1.4 d) disks."""
+    return np.where(np.arange(n) < n // 2, SMALL_DIAMETER, LARGE_DIAMETER)
+
+
+def disk_area(diameter: np.ndarray) -> float:
+    return float(np.pi / 4 * np.sum(np.asarray(diameter) ** 2))
+
+
+def packing_fraction(diameter: np.ndarray, box: np.ndarray) -> float:
+    return disk_area(diameter) / float(np.prod(box))
+
+
+def pressure_hat(overlap: np.ndarray, n_particles: int) -> float:
+    """P_hat = sqrt(2 U_bar) = sqrt(2 sum_c delta_c^2 / N) (module docstring); 0 for no particles."""
+    if n_particles == 0:
+        return 0.0
+    return float(np.sqrt(2.0 * np.sum(np.asarray(overlap) ** 2) / n_particles))
+
+
+def rms_overlap(overlap: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(np.asarray(overlap) ** 2))) if len(overlap) else 0.0
+
+
+def rattler_mask(contacts: Contacts, n_particles: int, min_contacts: int = MIN_CONTACTS) -> np.ndarray:
+    """Particles left with fewer than ``min_contacts`` after iteratively removing such particles."""
+    rattler = np.zeros(n_particles, dtype=bool)
+    i, j = contacts.i, contacts.j
+    while True:
+        live = ~(rattler[i] | rattler[j])
+        degree = np.bincount(np.concatenate([i[live], j[live]]), minlength=n_particles)
+        new = (degree < min_contacts) & ~rattler
+        if not new.any():
+            return rattler
+        rattler |= new
+
+
+def net_forces(contacts: Contacts, n_particles: int) -> np.ndarray:
+    """Net harmonic contact force on every particle, (N, 2): F_i = -sum_j kappa delta_ij n_ij."""
+    pair_force = contacts.overlap[:, None] * contacts.normal  # force on j from i
+    force = np.zeros((n_particles, 2))
+    np.add.at(force, contacts.j, pair_force)
+    np.add.at(force, contacts.i, -pair_force)
+    return force
+
+
+def wrap_positions(position: np.ndarray, box: np.ndarray) -> np.ndarray:
+    """Positions wrapped into [0, box) (np.mod can return ``box`` itself for tiny negatives)."""
+    wrapped = np.mod(position, box)
+    return np.where(wrapped >= box, wrapped - box, wrapped)
+
+
+def summary(packing: Packing) -> dict:
+    """The measured descriptors of a packing (recomputed from positions, never trusted from attrs)."""
+    contacts = packing.contacts()
+    n = packing.n
+    return {
+        "P_hat": pressure_hat(contacts.overlap, n),
+        "rms_overlap": rms_overlap(contacts.overlap),
+        "z_mean": 2.0 * len(contacts) / n,
+        "phi_without_rattlers": packing_fraction(packing.diameter, packing.box),
+        "max_force": float(np.abs(np.hypot(*net_forces(contacts, n).T)).max()),
+        "n_rattlers": int(rattler_mask(contacts, n).sum()),
+    }

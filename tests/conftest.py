@@ -1,0 +1,29 @@
+"""Shared fixtures: packings are generated once per session (about a second in all)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from jns.packing import Packing
+from jns.packing_generator import generate_packing
+
+PRESSURES = (0.1, 0.02, 0.005)
+SEEDS = (1, 2, 3)
+
+
+@pytest.fixture(scope="session")
+def packings() -> dict[tuple[float, int], Packing]:
+    """N = 400 packings at the paper's reference pressures, three seeds each."""
+    return {(p, s): generate_packing(400, p, s) for p in PRESSURES for s in SEEDS}
+
+
+def triangular_crystal(rows: int, cols: int, spacing: float = 1.0, diameter: float = 1.0) -> Packing:
+    """A hand-made triangular crystal in a commensurate periodic box (rows must be even)."""
+    a = spacing
+    box = np.array([cols * a, rows * a * np.sqrt(3) / 2])
+    r, c = np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij")
+    x = (c + 0.5 * (r % 2)) * a
+    y = r * a * np.sqrt(3) / 2
+    position = np.column_stack([x.ravel(), y.ravel()]) + 0.1
+    return Packing(position=np.mod(position, box), diameter=np.full(rows * cols, diameter), box=box)

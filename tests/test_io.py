@@ -1,0 +1,72 @@
+"""The packing file contract: any file of its shape is accepted; a broken one is refused clearly."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from conftest import triangular_crystal
+from jns.errors import JnsError
+from jns.io import read_packing, write_packing
+
+
+def test_round_trip_keeps_arrays_exactly_and_labels_units(tmp_path, packings):
+    packing = packings[(0.02, 1)]
+    path = tmp_path / "p.nc"
+    write_packing(packing, path, {"command": "test"})
+    again = read_packing(path)
+    np.testing.assert_array_equal(again.position, packing.position)
+    np.testing.assert_array_equal(again.diameter, packing.diameter)
+    np.testing.assert_array_equal(again.box, packing.box)
+    with xr.open_dataset(path) as ds:
+        for name in ("position", "diameter", "box"):
+            assert ds[name].attrs["units"] == "d" and ds[name].attrs["long_name"]
+            assert ds[name].dtype == np.float64
+        assert "package_versions" in ds.attrs and "jns_git_commit" in ds.attrs
+
+
+def test_hand_made_non_square_crystal_without_attributes_is_valid(tmp_path):
+    crystal = triangular_crystal(rows=4, cols=7, spacing=0.99)
+    path = tmp_path / "crystal.nc"
+    xr.Dataset(
+        {"position": (("particle", "xy"), crystal.position + crystal.box),  # unwrapped on purpose
+         "diameter": (("particle",), crystal.diameter),
+         "box": (("xy",), crystal.box)}
+    ).to_netcdf(path)
+    packing = read_packing(path)
+    assert packing.attrs == {}
+    assert np.all((packing.position >= 0) & (packing.position < packing.box))
+    assert np.all(packing.contacts().degree(packing.n) == 6)
+
+
+def _write(path, **variables):
+    xr.Dataset(variables).to_netcdf(path)
+
+
+@pytest.mark.parametrize(
+    "variables, message",
+    [
+        ({"diameter": (("particle",), [1.0]), "box": (("xy",), [2.0, 2.0])}, "lacks the variable 'position'"),
+        ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [-1.0]),
+          "box": (("xy",), [2.0, 2.0])}, "diameters must be positive"),
+        ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [1.0]),
+          "box": (("xy",), [0.0, 2.0])}, "box sides must be positive"),
+        ({"position": (("particle", "xyz"), [[0.5, 0.5, 0.5]]), "diameter": (("particle",), [1.0]),
+          "box": (("xy",), [2.0, 2.0])}, "'position' has dims"),
+        ({"position": (("particle", "xy"), [[np.nan, 0.5]]), "diameter": (("particle",), [1.0]),
+          "box": (("xy",), [2.0, 2.0])}, "positions must be finite"),
+    ],
+)
+def test_contract_violations_are_named(tmp_path, variables, message):
+    path = tmp_path / "bad.nc"
+    _write(path, **variables)
+    with pytest.raises(JnsError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        read_packing(path)
+
+
+def test_missing_and_non_netcdf_files(tmp_path):
+    with pytest.raises(JnsError, match="packing file not found"):
+        read_packing(tmp_path / "nothing.nc")
+    junk = tmp_path / "junk.nc"
+    junk.write_text("not netcdf")
+    with pytest.raises(JnsError, match="not a NetCDF file"):
+        read_packing(junk)

@@ -1,0 +1,75 @@
+"""Jammed packings made by LAMMPS: force balance, pressure target, no rattlers, phi, determinism."""
+
+import numpy as np
+import pytest
+
+from conftest import PRESSURES, SEEDS
+from jns.contacts import find_contacts
+from jns.packing import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
+from jns.packing_generator import _Relaxer, generate_packing
+
+
+def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
+    """pair harmonic/cut with K = kappa/2 and explicit cutoffs reproduces F = kappa delta n."""
+    rng = np.random.default_rng(5)
+    n = 60
+    diameter = bidisperse_diameters(n)
+    side = float(np.sqrt(disk_area(diameter) / 0.9))
+    position = rng.uniform(0, side, (n, 2))
+    system = _Relaxer(position, diameter, side)
+    try:
+        lammps_force = system.forces()
+    finally:
+        system.close()
+    contacts = find_contacts(position, diameter, np.array([side, side]))
+    assert {(1.0, 1.4), (1.0, 1.0), (1.4, 1.4)} <= set(zip(diameter[contacts.i], diameter[contacts.j])) | set(
+        zip(diameter[contacts.j], diameter[contacts.i])
+    )
+    np.testing.assert_allclose(lammps_force, net_forces(contacts, n), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("p_hat", PRESSURES)
+def test_packings_are_jammed_at_the_target(packings, p_hat):
+    for seed in SEEDS:
+        packing = packings[(p_hat, seed)]
+        measured = summary(packing)  # from positions alone, independent of LAMMPS
+        assert measured["max_force"] <= 1e-12
+        assert abs(measured["P_hat"] - p_hat) <= 0.01 * p_hat
+        assert measured["n_rattlers"] == 0
+        assert packing.contacts().degree(packing.n).min() >= MIN_CONTACTS
+        assert np.isclose(packing.attrs["P_hat"], measured["P_hat"], rtol=1e-9)
+        assert np.all((packing.position >= 0) & (packing.position < packing.box))
+        assert packing.n + packing.attrs["n_rattlers_removed"] == 400
+
+
+@pytest.mark.parametrize("p_hat", PRESSURES)
+def test_packing_fraction_follows_the_papers_line(packings, p_hat):
+    """phi (removed rattlers included) within 0.01 of 0.84 + 0.86 P_hat, seed by seed."""
+    for seed in SEEDS:
+        packing = packings[(p_hat, seed)]
+        assert abs(packing.attrs["phi"] - (0.84 + 0.86 * packing.attrs["P_hat"])) <= 0.01
+
+
+def test_phi_counts_removed_rattlers(packings):
+    packing = packings[(0.005, 1)]
+    assert packing.attrs["n_rattlers_removed"] > 0
+    box_area = np.prod(packing.box)
+    assert np.isclose(packing.attrs["phi_without_rattlers"], disk_area(packing.diameter) / box_area)
+    assert np.isclose(packing.attrs["phi"], disk_area(bidisperse_diameters(400)) / box_area)
+
+
+def test_same_seed_same_packing_other_seed_other_packing(packings):
+    again = generate_packing(400, 0.02, 1)
+    np.testing.assert_array_equal(again.position, packings[(0.02, 1)].position)
+    np.testing.assert_array_equal(again.box, packings[(0.02, 1)].box)
+    other = packings[(0.02, 2)]
+    assert other.n != again.n or not np.allclose(other.position, again.position)
+
+
+def test_high_pressure_and_tiny_systems():
+    for n, p_hat in [(10, 0.5), (12, 0.001), (1600, 0.001)]:
+        packing = generate_packing(n, p_hat, 7)
+        measured = summary(packing)
+        assert measured["max_force"] <= 1e-12
+        assert abs(measured["P_hat"] - p_hat) <= 0.01 * p_hat
+        assert measured["n_rattlers"] == 0

@@ -1,0 +1,68 @@
+"""The Snakemake workflow: lint clean, config validated in one line, a tiny study end to end."""
+
+import csv
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def snakemake(workdir, *args, timeout=600):
+    env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ['PATH']}"}
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout
+    )
+
+
+@pytest.fixture
+def workflow_copy(tmp_path):
+    """The workflow files in a scratch folder, so a test can rewrite config/config.yaml."""
+    for name in ("Snakefile", "workflow", "config", "scripts"):
+        source = ROOT / name
+        (shutil.copytree if source.is_dir() else shutil.copy)(source, tmp_path / name)
+    return tmp_path
+
+
+def test_lint_is_clean():
+    result = snakemake(ROOT, "--lint")
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+@pytest.mark.parametrize(
+    "config, message",
+    [
+        ("packings: {N: [400], P_hat: [0.7], seeds: [1]}", "packings.P_hat.0: 0.7 is greater than the maximum of 0.5"),
+        ("packings: {N: [401], P_hat: [0.1], seeds: [1]}", "packings.N.0: 401 is not a multiple of 2"),
+        ("packings: {N: [400], seeds: [1]}", "packings: 'P_hat' is a required property"),
+        ("packings: {N: 400, P_hat: [0.1], seeds: [1]}", "packings.N: 400 is not of type 'array'"),
+        ("other: 1", "config: 'packings' is a required property"),
+    ],
+)
+def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
+    (workflow_copy / "config" / "config.yaml").write_text(config + "\n")
+    result = snakemake(workflow_copy, "--cores", "1")
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"jns config error: {message}"
+    assert not (workflow_copy / "results").exists()
+
+
+def test_tiny_study_end_to_end(workflow_copy):
+    (workflow_copy / "config" / "config.yaml").write_text("packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}\n")
+    result = snakemake(workflow_copy, "--cores", "2")
+    assert result.returncode == 0, result.stderr
+    with open(workflow_copy / "results" / "packings" / "summary.csv") as table:
+        rows = list(csv.DictReader(table))
+    assert len(rows) == 4
+    for row in rows:
+        assert abs(float(row["P_hat"]) - float(row["P_hat_target"])) <= 0.01 * float(row["P_hat_target"])
+        assert float(row["max_force"]) <= 1e-12
+    for stage in ("logs", "benchmarks"):
+        assert len(list((workflow_copy / stage / "packings").iterdir())) == 5
+    again = snakemake(workflow_copy, "--cores", "2", "-n")
+    assert "Nothing to be done" in again.stdout + again.stderr
