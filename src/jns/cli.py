@@ -35,6 +35,37 @@ def _cmd_packing(args) -> None:
     )
 
 
+def _cmd_modes(args) -> None:
+    import math
+
+    from jns.io import check_output_path, read_packing, write_modes
+    from jns.modes import solve_modes, validate_mode_request
+    from jns.packing import pressure_hat
+
+    validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
+    check_output_path(args.out)
+    packing = read_packing(args.packing)
+    start = time.perf_counter()
+    modes, method = solve_modes(packing, args.gamma_hat, method=args.method, omega_max=args.omega_max,
+                                springs=args.springs, keep_vectors=args.vectors, log=_progress)
+    contacts = packing.contacts()
+    attrs = {
+        "gamma_hat": args.gamma_hat,
+        "P_hat": pressure_hat(contacts.overlap, packing.n),
+        "N": packing.n,
+        "method": method,
+        "springs": args.springs,
+        "omega_max": args.omega_max if method == "contour" else math.inf,
+        "packing_file": str(args.packing),
+        "packing_seed": packing.attrs.get("seed", -1),
+    }
+    config = {"command": "modes", "packing": str(args.packing), "gamma_hat": args.gamma_hat, "method": args.method,
+              "omega_max": args.omega_max, "springs": args.springs, "vectors": args.vectors}
+    write_modes(modes, args.out, attrs, config, packing.n)
+    _progress(f"wrote {args.out}: {len(modes.eigenvalue)} modes ({method}), worst backward error "
+              f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -45,6 +76,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, required=True, help="random seed of the initial positions")
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=_cmd_packing)
+
+    m = sub.add_parser("modes", help="damped modes of a packing (quadratic eigenvalue problem)")
+    m.add_argument("packing", help="packing NetCDF file (position, diameter, box)")
+    m.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
+    m.add_argument("--method", default="auto", help="dense | contour | auto (dense up to N = 500); default auto")
+    m.add_argument("--omega-max", type=float, default=0.1, help="contour: modes with omega_hat below this (0.1)")
+    m.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
+    m.add_argument("--vectors", action="store_true", help="also store every mode's eigenvector")
+    m.add_argument("--out", required=True, help="output NetCDF file")
+    m.set_defaults(func=_cmd_modes)
     return parser
 
 

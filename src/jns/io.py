@@ -153,3 +153,27 @@ def read_packing(path: str | os.PathLike) -> Packing:
         raise JnsError(f"packing file {path}: positions must be finite")
     attrs = {k: v.item() if isinstance(v, np.generic) else v for k, v in ds.attrs.items()}
     return Packing(position=wrap_positions(position, box), diameter=diameter, box=box, attrs=attrs)
+
+
+def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Dataset:
+    """The modes file: dim ``mode``; eigenvectors (optional) as real and imaginary parts."""
+    data = {
+        "omega_hat": (("mode",), modes.omega_hat, {"long_name": "mode angular frequency omega_i sqrt(m/kappa)", "units": "1"}),
+        "beta_hat": (("mode",), modes.beta_hat, {"long_name": "mode decay rate beta_i sqrt(m/kappa)", "units": "1"}),
+        "backward_error": (("mode",), modes.backward_error,
+                           {"long_name": "QEP backward error ||Q(lambda)v|| / ((|lambda|^2 + |lambda| gamma ||Gamma'|| + ||K'||) ||v||)",
+                            "units": "1"}),
+    }
+    if modes.participation_ratio is not None:
+        data["participation_ratio"] = (("mode",), modes.participation_ratio,
+                                       {"long_name": "participation ratio (sum |v_i|^2)^2 / (N sum |v_i|^4)", "units": "1"})
+    if modes.vectors is not None:
+        shaped = modes.vectors.T.reshape(len(modes.eigenvalue), n_particles, 2)
+        for part, values in (("real", shaped.real), ("imag", shaped.imag)):
+            data[f"vector_{part}"] = (("mode", "particle", "xy"), values,
+                                      {"long_name": f"{part} part of the unit-norm mode displacement v_i", "units": "1"})
+    return xr.Dataset(data, attrs={**attrs, **provenance(config)})
+
+
+def write_modes(modes, path, attrs: dict, config: dict, n_particles: int) -> None:
+    write_dataset(modes_dataset(modes, attrs, config, n_particles), path)

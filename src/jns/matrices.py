@@ -1,0 +1,90 @@
+"""The linear dynamics of a contact network: stiffness K' and damping Gamma' (kappa = gamma = 1).
+
+Degrees of freedom are ordered particle by particle, (x_0, y_0, x_1, y_1, ...). Every contact
+c = (i, j) with unit normal n (from i to j) adds a 2x2 block B_c as
+
+    K'[ii] += B, K'[jj] += B, K'[ij] -= B, K'[ji] -= B,
+
+so that -K' u is the linearised force. Spring models:
+
+* ``unstressed`` (the paper's): springs anchored to the initial separations, B = n n^T.
+* ``stressed``: the harmonic contact potential itself, rest length (D_i + D_j)/2, which adds the
+  pre-stress term: B = n n^T - (f / r)(I - n n^T), f = delta the contact force.
+
+Damping: dashpots on the full relative velocity, B = I, so Gamma' = L (x) I_2 with L the graph
+Laplacian of the contact network (a contact with a disk's own image adds nothing).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from jns.contacts import Contacts
+from jns.errors import JnsError
+
+SPRING_MODELS = ("unstressed", "stressed")
+
+
+def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr_matrix:
+    """The symmetric 2N x 2N matrix with contact blocks ``blocks`` (n_contacts, 2, 2)."""
+    i, j = contacts.i, contacts.j
+    a, b = np.meshgrid(np.arange(2), np.arange(2), indexing="ij")
+    rows, cols, vals = [], [], []
+    for p, q, sign in ((i, i, 1.0), (j, j, 1.0), (i, j, -1.0), (j, i, -1.0)):
+        rows.append((2 * p[:, None, None] + a).ravel())
+        cols.append((2 * q[:, None, None] + b).ravel())
+        vals.append((sign * blocks).ravel())
+    n_dof = 2 * n_particles
+    matrix = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_dof, n_dof))
+    return matrix.tocsr()
+
+
+def stiffness_blocks(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
+    if springs not in SPRING_MODELS:
+        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    n = contacts.normal
+    nn = n[:, :, None] * n[:, None, :]
+    if springs == "unstressed":
+        return nn
+    tension = (contacts.overlap / contacts.distance)[:, None, None]
+    return nn - tension * (np.eye(2) - nn)
+
+
+def stiffness_matrix(contacts: Contacts, n_particles: int, springs: str = "unstressed") -> sp.csr_matrix:
+    """K' (units of kappa): -K' u is the force of a small displacement field u."""
+    return assemble(contacts, stiffness_blocks(contacts, springs), n_particles)
+
+
+def damping_matrix(contacts: Contacts, n_particles: int) -> sp.csr_matrix:
+    """Gamma' = L (x) I_2 (units of gamma): -Gamma' v is the dashpot force of velocities v."""
+    return assemble(contacts, np.broadcast_to(np.eye(2), (len(contacts), 2, 2)), n_particles)
+
+
+def rest_lengths(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
+    """Spring rest lengths: the initial separations, or the contact diameters (D_i + D_j)/2."""
+    if springs == "unstressed":
+        return contacts.distance.copy()
+    return contacts.distance + contacts.overlap
+
+
+def spring_forces(position: np.ndarray, contacts: Contacts, rest_length: np.ndarray) -> np.ndarray:
+    """Forces (N, 2) of linear springs on the contacts (fixed list and image shifts) at ``position``.
+
+    F_i = sum_j kappa (r_ij - r0_ij) n_ij: the nonlinear forces whose Jacobian is -K'.
+    """
+    separation = position[contacts.j] + contacts.shift - position[contacts.i]
+    distance = np.hypot(separation[:, 0], separation[:, 1])
+    pair = ((distance - rest_length) / distance)[:, None] * separation  # force on i, toward j if stretched
+    force = np.zeros_like(position, dtype=float)
+    np.add.at(force, contacts.i, pair)
+    np.add.at(force, contacts.j, -pair)
+    return force
+
+
+def translations(n_particles: int) -> np.ndarray:
+    """Orthonormal rigid translations of N particles, (2N, 2)."""
+    t = np.zeros((2 * n_particles, 2))
+    t[0::2, 0] = 1.0
+    t[1::2, 1] = 1.0
+    return t / np.sqrt(n_particles)

@@ -1,0 +1,121 @@
+"""Damped modes: analytic crystal spectrum, dense vs contour, perturbation theory, bad input."""
+
+import numpy as np
+import pytest
+
+from conftest import triangular_crystal
+from jns.errors import JnsError
+from jns.matrices import damping_matrix, stiffness_matrix
+from jns.modes import backward_errors, contour_modes, dense_modes, solve_modes
+from jns.packing import Packing
+
+
+def matrices(packing, springs="unstressed"):
+    contacts = packing.contacts()
+    return stiffness_matrix(contacts, packing.n, springs), damping_matrix(contacts, packing.n)
+
+
+def crystal_eigenvalues(rows, cols, spacing, gamma_hat):
+    """Bloch theory of the unstressed triangular crystal: for each wavevector k the QEP reduces to
+    lambda^2 + lambda gamma g(k) + mu(k) = 0, mu the eigenvalues of D(k) = sum_d (1 - cos k.d) n n^T,
+    g(k) = sum_d (1 - cos k.d) over the six neighbours d."""
+    a = spacing
+    neighbours = [a * np.array([np.cos(t), np.sin(t)]) for t in np.arange(6) * np.pi / 3]
+    out = []
+    for m in range(cols):
+        for n in range(rows):
+            if m == n == 0:
+                continue  # the rigid translations, deflated by the solvers
+            k = np.array([2 * np.pi * m / (cols * a), 4 * np.pi * n / (rows * a * np.sqrt(3))])
+            weight = [1 - np.cos(k @ d) for d in neighbours]
+            dyn = sum(w * np.outer(d, d) / a**2 for w, d in zip(weight, neighbours))
+            g = sum(weight)
+            for mu in np.linalg.eigvalsh(dyn):
+                out.extend(np.roots([1.0, gamma_hat * g, mu]))
+    out = np.array(out, dtype=complex)
+    return out[(out.imag > 0) | (out.imag == 0)]
+
+
+@pytest.mark.parametrize("gamma_hat", [0.0, 0.05, 1.5])
+def test_dense_modes_of_a_crystal_match_bloch_theory(gamma_hat):
+    crystal = triangular_crystal(rows=6, cols=5, spacing=0.97)
+    modes = dense_modes(*matrices(crystal), gamma_hat)
+    expected = crystal_eigenvalues(6, 5, 0.97, gamma_hat)
+    assert len(modes.eigenvalue) == len(expected)
+    got = np.sort_complex(np.round(modes.eigenvalue, 9))
+    np.testing.assert_allclose(got, np.sort_complex(np.round(expected, 9)), atol=1e-8)
+    assert modes.backward_error.max() < 1e-12
+
+
+def test_undamped_frequencies_are_square_roots_of_stiffness_eigenvalues(packings):
+    stiffness, damping = matrices(packings[(0.02, 1)])
+    modes = dense_modes(stiffness, damping, 0.0)
+    mu = np.linalg.eigvalsh(stiffness.toarray())[2:]
+    np.testing.assert_allclose(np.sort(modes.omega_hat), np.sqrt(mu), rtol=1e-9, atol=1e-12)
+    assert np.abs(modes.beta_hat).max() < 1e-10
+
+
+def test_one_entry_per_pair_and_every_overdamped_mode(packings):
+    packing = packings[(0.005, 2)]
+    modes = dense_modes(*matrices(packing), 0.25)
+    real = modes.omega_hat == 0
+    assert real.sum() > 0  # strong damping makes overdamped modes
+    assert 2 * (~real).sum() + real.sum() == 2 * (2 * packing.n - 2)
+    assert np.all(modes.omega_hat >= 0) and np.all(modes.beta_hat > 0)
+
+
+@pytest.mark.parametrize("p_hat, gamma_hat, omega_max", [(0.005, 0.001, 0.1), (0.1, 0.001, 0.3), (0.005, 0.25, 0.3)])
+def test_contour_returns_exactly_the_dense_eigenvalues_inside(packings, p_hat, gamma_hat, omega_max):
+    stiffness, damping = matrices(packings[(p_hat, 1)])
+    dense = dense_modes(stiffness, damping, gamma_hat, keep_vectors=False)
+    contour = contour_modes(stiffness, damping, gamma_hat, omega_max)
+    inside = dense.eigenvalue[dense.omega_hat < omega_max]
+    assert len(inside) >= 10
+    assert len(contour.eigenvalue) == len(inside)
+    for lam in inside:
+        assert np.min(np.abs(contour.eigenvalue - lam)) <= 1e-9 * abs(lam)
+    assert contour.backward_error.max() <= 1e-8
+
+
+def test_low_damping_matches_first_order_perturbation_theory(packings):
+    stiffness, damping = matrices(packings[(0.02, 3)])
+    gamma_hat = 0.001
+    modes = dense_modes(stiffness, damping, gamma_hat)
+    mu, v = np.linalg.eigh(stiffness.toarray())
+    mu, v = mu[2:], v[:, 2:]
+    predicted = 0.5 * gamma_hat * np.einsum("ij,ij->j", v, damping @ v)
+    order = np.argsort(modes.omega_hat)
+    relative = np.abs(modes.beta_hat[order] - predicted) / predicted
+    assert np.median(relative) < 1e-3
+    assert 0.1 < np.median(modes.beta_hat / gamma_hat) < 10  # beta / gamma is O(1): not a trivial match
+
+
+def test_backward_error_detects_a_wrong_eigenvalue(packings):
+    stiffness, damping = matrices(packings[(0.1, 2)])
+    modes = dense_modes(stiffness, damping, 0.01)
+    exact = backward_errors(stiffness, damping, 0.01, modes.eigenvalue[:5], modes.vectors[:, :5])
+    wrong = backward_errors(stiffness, damping, 0.01, modes.eigenvalue[:5] + 1e-4, modes.vectors[:, :5])
+    assert exact.max() < 1e-12 and wrong.min() > 1e-7
+
+
+def test_floppy_networks_and_rattlers_are_refused():
+    square = Packing(position=np.array([[x + 0.5, y + 0.5] for x in range(4) for y in range(4)], float) * 0.98,
+                     diameter=np.ones(16), box=np.array([3.92, 3.92]))
+    assert np.all(square.contacts().degree(16) == 4)  # a square lattice: 4 contacts, but floppy shear
+    with pytest.raises(JnsError, match="zero mode"):
+        solve_modes(square, 0.01, method="dense")
+    crystal = triangular_crystal(rows=4, cols=4, spacing=0.98)
+    with_rattler = Packing(np.vstack([crystal.position, [[0.5 * crystal.box[0], 0.5 * crystal.box[1] + 0.3]]]),
+                           np.append(crystal.diameter, 0.1), crystal.box)
+    with pytest.raises(JnsError, match="fewer than 3 contacts"):
+        solve_modes(with_rattler, 0.01)
+
+
+@pytest.mark.parametrize("kwargs, message", [({"gamma_hat": -0.1}, "gamma_hat must be"),
+                                             ({"gamma_hat": 0.1, "omega_max": 0.0}, "omega_max must be"),
+                                             ({"gamma_hat": 0.1, "method": "qr"}, "unknown method"),
+                                             ({"gamma_hat": 0.1, "springs": "soft"}, "unknown spring model")])
+def test_bad_parameters_are_named(packings, kwargs, message):
+    gamma_hat = kwargs.pop("gamma_hat")
+    with pytest.raises(JnsError, match=message):
+        solve_modes(packings[(0.1, 1)], gamma_hat, **kwargs)
