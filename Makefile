@@ -23,6 +23,7 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/bench_packings.py
+	$(BIN)/python bench/bench_modes.py
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

@@ -22,6 +22,9 @@ except WorkflowError as err:
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packings.smk"
+include: "workflow/rules/modes.smk"
+include: "workflow/rules/cubes.smk"
+include: "workflow/rules/figures.smk"
 
 wildcard_constraints:
     N=r"\d+",
@@ -32,4 +35,6 @@ wildcard_constraints:
 rule all:
     input:
         rules.packing_summary.output,
+        rules.modes_cube.output,
+        rules.figures.input,
     default_target: True

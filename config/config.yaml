@@ -6,3 +6,13 @@ packings:
   P_hat: [0.1, 0.02, 0.005]
   # random seeds of the initial positions; one packing per (N, P_hat, seed)
   seeds: [1, 2, 3]
+modes:
+  # damped modes of the packings with these N (of every packings.P_hat) and seeds
+  N: [400, 1600]
+  seeds: [1]
+  # dimensionless contact damping gamma_hat = gamma / sqrt(kappa m), >= 0
+  gamma_hat: [0.001, 0.01, 0.1, 0.25]
+  # contour method (N above 500): modes with omega_hat below this
+  omega_max: 0.1
+  # unstressed (the paper's: springs anchored to the initial separations) or stressed
+  springs: unstressed

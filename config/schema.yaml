@@ -23,5 +23,28 @@ properties:
         items: {type: integer, minimum: 0}
     required: [N, P_hat, seeds]
     additionalProperties: false
-required: [packings]
+  modes:
+    type: object
+    description: damped modes of the packings (QEP), one run per (N, P_hat, seed, gamma_hat)
+    properties:
+      N:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 10, multipleOf: 2}
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      gamma_hat:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0}
+      omega_max: {type: number, exclusiveMinimum: 0}
+      springs: {enum: [unstressed, stressed]}
+    required: [N, seeds, gamma_hat, omega_max, springs]
+    additionalProperties: false
+required: [packings, modes]
 additionalProperties: false

@@ -62,3 +62,61 @@ def test_interrupted_write_leaves_nothing(tmp_path):
         tmp.write_text("half a file")
         raise KeyboardInterrupt
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.fixture(scope="module")
+def packing_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("packing") / "p.nc"
+    assert run("packing", "--n", "60", "--p-hat", "0.05", "--seed", "2", "--out", str(path)).returncode == 0
+    return path
+
+
+def test_modes_command_writes_the_modes_file(tmp_path, packing_file):
+    import numpy as np
+    import xarray as xr
+
+    out = tmp_path / "m.nc"
+    result = run("modes", str(packing_file), "--gamma-hat", "0.05", "--vectors", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    with xr.open_dataset(out) as ds:
+        n = ds.attrs["N"]
+        assert ds.attrs["method"] == "dense" and ds.attrs["springs"] == "unstressed" and ds.attrs["gamma_hat"] == 0.05
+        assert 2 * int((ds.omega_hat > 0).sum()) + int((ds.omega_hat == 0).sum()) == 2 * (2 * n - 2)
+        assert float(ds.backward_error.max()) < 1e-8
+        for name in ("omega_hat", "beta_hat", "backward_error", "participation_ratio", "vector_real"):
+            assert ds[name].attrs["long_name"] and "units" in ds[name].attrs
+        norms = np.sqrt((ds.vector_real**2 + ds.vector_imag**2).sum(("particle", "xy")))
+        np.testing.assert_allclose(norms, 1.0, rtol=1e-10)
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--gamma-hat", "-0.1"], "gamma_hat must be a finite number >= 0"),
+        (["--gamma-hat", "0.1", "--omega-max", "0"], "omega_max must be a finite number > 0"),
+        (["--gamma-hat", "0.1", "--method", "qz"], "unknown method 'qz'"),
+        (["--gamma-hat", "0.1", "--springs", "loose"], "unknown spring model 'loose'"),
+    ],
+)
+def test_modes_bad_parameters(tmp_path, packing_file, args, message):
+    out = tmp_path / "m.nc"
+    result = run("modes", str(packing_file), *args, "--out", str(out))
+    assert result.returncode == 2 and message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_modes_refuses_a_broken_packing_file_and_a_rattler(tmp_path):
+    import numpy as np
+    import xarray as xr
+
+    broken = tmp_path / "broken.nc"
+    xr.Dataset({"diameter": (("particle",), [1.0])}).to_netcdf(broken)
+    result = run("modes", str(broken), "--gamma-hat", "0.1", "--out", str(tmp_path / "m.nc"))
+    assert result.returncode == 2 and "lacks the variable 'position'" in result.stderr
+    lone = tmp_path / "lone.nc"
+    xr.Dataset({"position": (("particle", "xy"), np.array([[1.0, 1.0], [3.0, 3.0]])),
+                "diameter": (("particle",), [1.0, 1.0]), "box": (("xy",), [5.0, 5.0])}).to_netcdf(lone)
+    result = run("modes", str(lone), "--gamma-hat", "0.1", "--out", str(tmp_path / "m.nc"))
+    assert result.returncode == 2 and "fewer than 3 contacts" in result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["broken.nc", "lone.nc"]

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import xarray as xr
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -52,8 +53,14 @@ def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
     assert not (workflow_copy / "results").exists()
 
 
+TINY = """
+packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
+modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
+"""
+
+
 def test_tiny_study_end_to_end(workflow_copy):
-    (workflow_copy / "config" / "config.yaml").write_text("packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}\n")
+    (workflow_copy / "config" / "config.yaml").write_text(TINY)
     result = snakemake(workflow_copy, "--cores", "2")
     assert result.returncode == 0, result.stderr
     with open(workflow_copy / "results" / "packings" / "summary.csv") as table:
@@ -63,6 +70,13 @@ def test_tiny_study_end_to_end(workflow_copy):
         assert abs(float(row["P_hat"]) - float(row["P_hat_target"])) <= 0.01 * float(row["P_hat_target"])
         assert float(row["max_force"]) <= 1e-12
     for stage in ("logs", "benchmarks"):
-        assert len(list((workflow_copy / stage / "packings").iterdir())) == 5
+        assert len(list((workflow_copy / stage / "packings").iterdir())) == 7  # 6 packings + summary
+    cube = xr.load_dataset(workflow_copy / "results" / "cubes" / "modes.nc")
+    one_run = cube.isel(mode=(cube.P_hat == 0.01) & (cube.gamma_hat == 0.2) & (cube.N == 40))
+    assert one_run.sizes["mode"] > 0 and set(cube.method.values) == {"dense"}
+    assert sorted(set(cube.N.values)) == [40, 60] and len(set(cube.gamma_hat.values)) == 2
+    for name in ("fig3a_mode_spectrum", "fig4_modes_over_gamma", "fig3be_mode_pictures"):
+        for suffix in (".png", ".pdf"):
+            assert (workflow_copy / "results" / "figures" / f"{name}{suffix}").stat().st_size > 1000
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr

@@ -52,6 +52,7 @@ def _cmd_modes(args) -> None:
     attrs = {
         "gamma_hat": args.gamma_hat,
         "P_hat": pressure_hat(contacts.overlap, packing.n),
+        "P_hat_target": packing.attrs.get("P_hat_target", pressure_hat(contacts.overlap, packing.n)),
         "N": packing.n,
         "method": method,
         "springs": args.springs,

@@ -134,14 +134,19 @@ class Rectangle:
     def contains(self, z: np.ndarray) -> np.ndarray:
         return (z.real > self.left) & (z.real < self.right) & (np.abs(z.imag) < self.half_height)
 
-    def upper_quadrature(self, nodes_per_side: int):
+    def upper_quadrature(self, nodes_per_side: int, max_spacing: float = np.inf):
         """Gauss-Legendre nodes and weights of (1/2 pi i) oint f dz on the upper half of the
-        contour; for f(conj z) = conj f(z) the full integral is 2 Re of the sum."""
-        t, w = np.polynomial.legendre.leggauss(nodes_per_side)
+        contour; for f(conj z) = conj f(z) the full integral is 2 Re of the sum.
+
+        Each side gets at least ``nodes_per_side`` nodes (an even number, so none falls on the
+        real axis), more where needed to keep the mean node spacing below ``max_spacing``.
+        """
         h = self.half_height
         corners = [complex(self.right, -h), complex(self.right, h), complex(self.left, h), complex(self.left, -h)]
         nodes, weights = [], []
         for start, end in zip(corners[:3], corners[1:]):  # right side, top, left side
+            count = max(nodes_per_side, 2 * math.ceil(0.5 * abs(end - start) / max_spacing))
+            t, w = np.polynomial.legendre.leggauss(count)
             z = 0.5 * (start + end) + 0.5 * (end - start) * t
             dz = 0.5 * (end - start) * w
             upper = z.imag > 0
@@ -227,7 +232,9 @@ def contour_modes(
     norms = (spectral_norm(stiffness), spectral_norm(damping))
     target = contour_rectangle(stiffness, damping, gamma_hat, omega_max)
     contour = Rectangle(target.left, target.right, (1 + buffer) * omega_max)
-    nodes, weights = contour.upper_quadrature(nodes_per_side)
+    # eigenvalues just outside the contour are suppressed only if the quadrature resolves the
+    # buffer between the target and the contour: node spacing at most twice the buffer
+    nodes, weights = contour.upper_quadrature(nodes_per_side, max_spacing=2 * buffer * omega_max)
     center = 0.5 * (contour.left + contour.right)
     radius = math.hypot(0.5 * (contour.right - contour.left), contour.half_height)
     identity = sp.identity(n_dof, format="csc")

@@ -21,3 +21,24 @@ PACKINGS = [
 
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
 ENV = "../envs/jns.yaml"
+
+
+def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
+    return f"{folder}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}.nc"
+
+
+MODES = [
+    modes_path(N, P_hat, seed, gamma_hat)
+    for N in config["modes"]["N"]
+    for P_hat in config["packings"]["P_hat"]
+    for seed in config["modes"]["seeds"]
+    for gamma_hat in config["modes"]["gamma_hat"]
+]
+
+# Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
+PICTURE_RUN = {
+    "N": min(config["modes"]["N"]),
+    "seed": config["modes"]["seeds"][0],
+    "gamma_hat": min(config["modes"]["gamma_hat"]),
+}
+PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}

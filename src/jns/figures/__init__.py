@@ -1,0 +1,25 @@
+"""Figures of the paper, one module per figure family; they read cubes (and, for particle-level
+pictures, the per-run files that carry particle data), never run a simulation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from jns.io import atomic_output  # noqa: E402
+
+
+def save(figure, paths) -> None:
+    """Write ``figure`` to every path (format from the suffix), atomically, then close it."""
+    for path in map(Path, paths):
+        with atomic_output(path) as tmp:
+            figure.savefig(tmp, format=path.suffix.lstrip("."), dpi=150, bbox_inches="tight",
+                           metadata={"CreationDate": None} if path.suffix == ".pdf" else None)
+    plt.close(figure)
+
+
+__all__ = ["plt", "save"]

@@ -1,0 +1,46 @@
+rule figure_modes:
+    """Fig. 3(a) (beta/gamma against omega at the smallest gamma_hat, highest and lowest P_hat)
+    and Fig. 4 (one column per gamma_hat, against omega and omega / omega_c)."""
+    input:
+        cube="results/cubes/modes.nc",
+    output:
+        spectrum=multiext("results/figures/fig3a_mode_spectrum", ".png", ".pdf"),
+        gamma_panels=multiext("results/figures/fig4_modes_over_gamma", ".png", ".pdf"),
+    log:
+        "logs/figures/modes.log",
+    benchmark:
+        "benchmarks/figures/modes.tsv"
+    params:
+        gamma_hat=PICTURE_RUN["gamma_hat"],
+        pressures=[PICTURE_PRESSURES["high"], PICTURE_PRESSURES["low"]],
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_modes.py"
+
+
+rule figure_mode_pictures:
+    """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
+    scattering mode and a plane-wave-like one."""
+    input:
+        high_packing=packing_path(PICTURE_RUN["N"], PICTURE_PRESSURES["high"], PICTURE_RUN["seed"]),
+        low_packing=packing_path(PICTURE_RUN["N"], PICTURE_PRESSURES["low"], PICTURE_RUN["seed"]),
+        high_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["high"], folder="results/modes/vectors"),
+        low_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["low"], folder="results/modes/vectors"),
+    output:
+        multiext("results/figures/fig3be_mode_pictures", ".png", ".pdf"),
+    log:
+        "logs/figures/mode_pictures.log",
+    benchmark:
+        "benchmarks/figures/mode_pictures.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_mode_pictures.py"
+
+
+rule figures:
+    """Every figure, from the cubes (and per-run particle data) only."""
+    input:
+        rules.figure_modes.output,
+        rules.figure_mode_pictures.output,
