@@ -118,6 +118,7 @@ def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True)
     # degenerate real eigenvalues can come back as pairs with imaginary parts ~ 1e-16
     eigenvalue, z = _one_per_pair(eigenvalue, z, real_tolerance=1e-10 * math.sqrt(norm_k))
     vectors = basis @ z[:m]
+    vectors /= np.linalg.norm(vectors, axis=0)
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, (norm_k, norm_g))
     info = {"n_eigenvalues": 2 * m}
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
@@ -288,6 +289,7 @@ def contour_modes(
     if zero.any():
         check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0)
     eigenvalue, vectors = _one_per_pair(theta, vectors, real_tolerance=1e-10 * math.sqrt(norms[0]))
+    vectors /= np.linalg.norm(vectors, axis=0)
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
     info = {"n_eigenvalues_inside": found, "count_estimate": float(estimate), "n_probes": n_probes,
             "n_moments": n_moments, "subspace": r}
