@@ -79,7 +79,7 @@ def test_modes_command_writes_the_modes_file(tmp_path, packing_file):
     result = run("modes", str(packing_file), "--gamma-hat", "0.05", "--vectors", "--out", str(out))
     assert result.returncode == 0, result.stderr
     with xr.open_dataset(out) as ds:
-        n = ds.attrs["N"]
+        n = ds.attrs["N_particles"]
         assert ds.attrs["method"] == "dense" and ds.attrs["springs"] == "unstressed" and ds.attrs["gamma_hat"] == 0.05
         assert 2 * int((ds.omega_hat > 0).sum()) + int((ds.omega_hat == 0).sum()) == 2 * (2 * n - 2)
         assert float(ds.backward_error.max()) < 1e-8

@@ -53,7 +53,8 @@ def _cmd_modes(args) -> None:
         "gamma_hat": args.gamma_hat,
         "P_hat": pressure_hat(contacts.overlap, packing.n),
         "P_hat_target": packing.attrs.get("P_hat_target", pressure_hat(contacts.overlap, packing.n)),
-        "N": packing.n,
+        "N": packing.attrs.get("n_generated", packing.n),  # nominal N: the packing's size before rattler removal
+        "N_particles": packing.n,
         "method": method,
         "springs": args.springs,
         "omega_max": args.omega_max if method == "contour" else math.inf,

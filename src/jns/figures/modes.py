@@ -53,7 +53,8 @@ def gamma_panels_figure(cube: xr.Dataset):
     pressures = sorted(set(float(p) for p in cube.P_hat.values))
     sizes = sorted(set(int(n) for n in cube.N.values))
     norm = LogNorm(min(pressures), max(pressures)) if len(pressures) > 1 else None
-    fig, axes = plt.subplots(2, len(gammas), figsize=(3.2 * len(gammas), 6), squeeze=False, sharey="row")
+    fig, axes = plt.subplots(2, len(gammas), figsize=(3.2 * len(gammas), 6.4), squeeze=False, sharey="row",
+                             layout="constrained")
     for column, gamma_hat in enumerate(gammas):
         for p_hat in pressures:
             colour = plt.cm.coolwarm(norm(p_hat)) if norm else "C3"
@@ -107,6 +108,6 @@ def mode_pictures_figure(panels: list[tuple[str, xr.Dataset, xr.Dataset, int]]):
         ax.set_xticks([])
         ax.set_yticks([])
         omega = float(modes.omega_hat[index])
-        ax.set_title(f"{label}\nP = {modes.attrs['P_hat_target']:.3g}, N = {modes.attrs['N']}, "
+        ax.set_title(f"{label}\nP = {modes.attrs['P_hat_target']:.3g}, N = {modes.attrs['N_particles']}, "
                      rf"$\hat\omega$ = {omega:.3g}, PR = {float(modes.participation_ratio[index]):.2f}", fontsize=8)
     return fig
