@@ -1,0 +1,70 @@
+"""Attenuation and wavenumber from per-particle amplitudes and phases (the paper's Appendix B).
+
+For a coherent wave u = A0 exp(-alpha x0) cos(omega t - k x0 + phi0), the DFT phases
+(``jns.dft``: u = A cos(omega t + phi)) fall as phi = phi0 - k x0, so alpha and k are minus
+the slopes of least-squares lines through ln A and the unwrapped phase against x0; both
+slopes are positive for a wave travelling and decaying towards +x. c = omega / k.
+
+Quality filters, in the paper's order: (1) particles below the amplitude floor are dropped;
+(2) only the first ``fit_fraction`` of the remaining x0 range is kept; (3) the phases are
+re-sorted by x0, re-wrapped to [0, 2 pi) and unwrapped before the phase fit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def linear_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
+    """Least-squares slope, intercept and coefficient of determination R^2 of y against x."""
+    slope, intercept = np.polyfit(x, y, 1)
+    residual = y - (slope * x + intercept)
+    total = np.sum((y - y.mean()) ** 2)
+    r2 = 1.0 - np.sum(residual**2) / total if total > 0 else 1.0
+    return float(slope), float(intercept), float(r2)
+
+
+def unwrapped_phase(x0: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Phases sorted by x0, wrapped to [0, 2 pi) and unwrapped along x0."""
+    order = np.argsort(x0, kind="stable")
+    return x0[order], np.unwrap(np.mod(phase[order], 2 * np.pi))
+
+
+def fit_region(x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float = 0.5) -> np.ndarray:
+    """Mask of the particles kept by filters (1) and (2) (finite amplitudes above the floor,
+    in the first ``fit_fraction`` of the surviving x0 range)."""
+    keep = np.isfinite(amplitude) & (amplitude >= amplitude_floor)
+    if keep.sum() < 2:
+        return keep
+    x_min, x_max = x0[keep].min(), x0[keep].max()
+    return keep & (x0 <= x_min + fit_fraction * (x_max - x_min))
+
+
+def fit_wave(x0, amplitude, phase, omega: float, amplitude_floor: float, fit_fraction: float = 0.5) -> dict:
+    """alpha_hat, k_hat, c_hat, r2_amplitude, r2_phase and the particle count of the fit.
+
+    NaN results (with ``n_fit`` < 3) when too few particles survive the filters.
+    """
+    keep = fit_region(x0, amplitude, amplitude_floor, fit_fraction)
+    nan = {"alpha_hat": np.nan, "k_hat": np.nan, "c_hat": np.nan, "r2_amplitude": np.nan, "r2_phase": np.nan}
+    if keep.sum() < 3:
+        return {**nan, "n_fit": int(keep.sum())}
+    slope_a, _, r2_a = linear_fit(x0[keep], np.log(amplitude[keep]))
+    x_sorted, phi = unwrapped_phase(x0[keep], phase[keep])
+    slope_p, _, r2_p = linear_fit(x_sorted, phi)
+    k_hat = -slope_p
+    return {
+        "alpha_hat": -slope_a,
+        "k_hat": k_hat,
+        "c_hat": omega / k_hat if k_hat != 0 else np.nan,
+        "r2_amplitude": r2_a,
+        "r2_phase": r2_p,
+        "n_fit": int(keep.sum()),
+    }
+
+
+def transverse_ratio(polarized: np.ndarray, other: np.ndarray, keep: np.ndarray) -> float:
+    """rms amplitude of the component across the drive over that along it, in the fit region."""
+    if not keep.any():
+        return np.nan
+    return float(np.sqrt(np.mean(other[keep] ** 2) / np.mean(polarized[keep] ** 2)))

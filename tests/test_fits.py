@@ -1,0 +1,54 @@
+"""Fits of attenuation and wavenumber, with the quality filters of Appendix B."""
+
+import numpy as np
+
+from jns.fits import fit_region, fit_wave, transverse_ratio, unwrapped_phase
+
+
+def synthetic(alpha=0.02, k=0.7, n=600, length=200.0, noise=0.0, seed=0):
+    rng = np.random.default_rng(seed)
+    x0 = rng.uniform(0, length, n)  # unsorted on purpose
+    amplitude = 1e-3 * np.exp(-alpha * x0) * np.exp(noise * rng.standard_normal(n))
+    phase = np.angle(np.exp(1j * (0.3 - k * x0 + noise * rng.standard_normal(n))))  # wrapped to (-pi, pi]
+    return x0, amplitude, phase
+
+
+def test_exact_plane_wave_is_recovered():
+    x0, amplitude, phase = synthetic()
+    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0)
+    assert np.isclose(fit["alpha_hat"], 0.02, rtol=1e-10)
+    assert np.isclose(fit["k_hat"], 0.7, rtol=1e-10)
+    assert np.isclose(fit["c_hat"], 0.5, rtol=1e-10)
+    assert fit["r2_amplitude"] > 1 - 1e-12 and fit["r2_phase"] > 1 - 1e-12
+
+
+def test_noisy_wave_gives_lower_r2_but_close_values():
+    x0, amplitude, phase = synthetic(noise=0.05)
+    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0)
+    assert abs(fit["alpha_hat"] - 0.02) < 0.002 and abs(fit["k_hat"] - 0.7) < 0.005
+    assert 0.5 < fit["r2_amplitude"] < 0.999
+
+
+def test_floor_then_first_half_of_the_surviving_range():
+    x0, amplitude, phase = synthetic(alpha=0.05)
+    floor = 1e-3 * np.exp(-0.05 * 100.0)  # survivors reach x0 = 100, so the fit keeps x0 <= ~50
+    keep = fit_region(x0, amplitude, floor)
+    assert x0[keep].max() <= 0.5 * 100.0 + 1e-9 and x0[keep].max() > 45
+    assert fit_wave(x0, amplitude, phase, 0.35, floor)["n_fit"] == keep.sum()
+
+
+def test_unwrapping_sorts_and_removes_jumps():
+    x0, _, phase = synthetic(k=2.0, n=2000)
+    x_sorted, phi = unwrapped_phase(x0, phase)
+    assert np.all(np.diff(x_sorted) >= 0)
+    assert np.abs(np.diff(phi)).max() < np.pi
+
+
+def test_too_few_particles_give_nan():
+    fit = fit_wave(np.array([1.0, 2.0]), np.array([1e-3, 1e-3]), np.zeros(2), 0.3, 0.0)
+    assert np.isnan(fit["alpha_hat"]) and fit["n_fit"] < 3
+
+
+def test_transverse_ratio():
+    keep = np.array([True, True, False])
+    assert np.isclose(transverse_ratio(np.array([2.0, 2.0, 1.0]), np.array([1.0, 1.0, 9.0]), keep), 0.5)
