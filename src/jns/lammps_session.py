@@ -9,13 +9,19 @@ Physics modules never import LAMMPS; orchestration modules call :func:`new_lammp
 from __future__ import annotations
 
 import ctypes
+import hashlib
+import os
+import shutil
+import subprocess
 import sys
+import tempfile
 from functools import cache
 from pathlib import Path
 
 from jns.errors import JnsError
 
 LAMMPS_TEMPLATES = Path(__file__).resolve().parents[2] / "lammps_inputs"
+PLUGIN_SOURCES = Path(__file__).resolve().parent / "plugins"
 
 
 @cache
@@ -27,15 +33,6 @@ def _lammps_module():
     import lammps  # noqa: PLC0415  (must follow the preload)
 
     return lammps
-
-
-def lammps_version() -> str:
-    """Version of the LAMMPS library, as an integer date string (e.g. '20250722')."""
-    lmp = new_lammps()
-    try:
-        return str(lmp.version())
-    finally:
-        lmp.close()
 
 
 def new_lammps(threads: int = 1):
@@ -54,3 +51,48 @@ def template(name: str, **parameters) -> str:
     """The LAMMPS input ``lammps_inputs/<name>.in`` with ``{placeholders}`` filled."""
     path = LAMMPS_TEMPLATES / f"{name}.in"
     return path.read_text().format(**parameters)
+
+
+@cache
+def plugin_library(name: str) -> Path:
+    """The LAMMPS plugin ``src/jns/plugins/<name>.cpp``, compiled against the wheel's own headers.
+
+    Built once per source and LAMMPS version into ``<prefix>/share/jns/plugins`` (so a fresh
+    virtual environment rebuilds it), with ``$CXX`` or ``g++``; about a second.
+    """
+    source = PLUGIN_SOURCES / f"{name}.cpp"
+    package = Path(_lammps_module().__file__).parent
+    version = lammps_date()
+    digest = hashlib.sha256(source.read_bytes() + version.encode()).hexdigest()[:12]
+    target = Path(sys.prefix) / "share" / "jns" / "plugins" / f"{name}-{digest}.so"
+    if target.exists():
+        return target
+    compiler = os.environ.get("CXX") or shutil.which("g++")
+    if not compiler:
+        raise JnsError(f"the LAMMPS plugin '{name}' needs a C++ compiler: install g++ or set CXX")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=target.parent) as folder:
+        built = Path(folder) / target.name
+        command = [compiler, "-O2", "-std=c++17", "-shared", "-fPIC", f'-DJNS_LAMMPS_VERSION="{version}"',
+                   f"-I{package / 'include' / 'lammps'}", f"-I{Path(sys.prefix) / 'include'}", str(source), "-o", str(built)]
+        result = subprocess.run(command, capture_output=True, text=True)
+        if result.returncode:
+            raise RuntimeError(f"building the LAMMPS plugin {name} failed:\n{result.stderr}")
+        os.replace(built, target)
+    return target
+
+
+def lammps_date() -> str:
+    """The LAMMPS release date string (e.g. '22 Jul 2025') that plugins must declare."""
+    lmp = new_lammps()
+    try:
+        number = str(lmp.version())  # e.g. 20250722
+    finally:
+        lmp.close()
+    months = "Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec".split()
+    return f"{int(number[6:])} {months[int(number[4:6]) - 1]} {number[:4]}"
+
+
+def load_plugin(lmp, name: str) -> None:
+    """Load a jns LAMMPS plugin into ``lmp``."""
+    lmp.command(f"plugin load {plugin_library(name)}")
