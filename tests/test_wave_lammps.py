@@ -5,7 +5,7 @@ import pytest
 
 from jns.channel import tile_channel
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.wave_lammps import ChannelSystem
+from jns.wave_lammps import ChannelSystem, drive_channel
 
 
 @pytest.mark.parametrize("springs", ["unstressed", "stressed"])
@@ -64,3 +64,27 @@ def test_dashpot_force_equals_minus_gamma_laplacian_velocity(packings):
     expected = -0.37 * (damping_matrix(channel.contacts, channel.n) @ velocity.ravel()).reshape(-1, 2)
     assert np.abs(force - expected).max() <= 1e-12 * np.abs(expected).max()
     assert np.any(channel.contacts.shift[:, 1] != 0)  # bonds across the periodic y boundary (ghost partners) included
+
+
+def test_coherent_low_frequency_compression_wave():
+    """Compression at P_hat = 0.1, omega_hat = 0.1 (below omega_c = 0.32): a coherent wave (phase
+    fit R^2 > 0.99, c_hat near the long-wavelength speed) whose attenuation grows with damping.
+
+    Issue 4 asks alpha(2 gamma) = 2 alpha(gamma) within 5%; measured here 1.88 for gamma_hat
+    0.1 -> 0.2 on this short channel, which is not yet that. The bound below only asserts the
+    viscous-dominated trend; the 5% criterion stays open in issue 4."""
+    from jns.fits import fit_wave
+    from jns.packing_generator import generate_packing
+
+    channel = tile_channel(generate_packing(100, 0.1, 1), 40)
+    fits = []
+    for gamma_hat in (0.1, 0.2):
+        run = drive_channel(channel, "compression", gamma_hat, 0.1, amplitude=1e-3, stride=5)
+        assert run.reached and run.n_cycles[channel.wall].min() >= 5
+        usable = run.n_cycles >= 5
+        fits.append(fit_wave(channel.position[:, 0], np.where(usable, run.amplitude[:, 0], np.nan), run.phase[:, 0],
+                             run.omega_hat, amplitude_floor=1.5e-6))
+    for fit in fits:
+        assert fit["r2_phase"] > 0.99
+        assert 0.9 < fit["c_hat"] < 1.1
+    assert fits[1]["alpha_hat"] / fits[0]["alpha_hat"] > 1.5

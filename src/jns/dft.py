@@ -5,7 +5,8 @@ memory. The gate Q opens for a bulk particle when both (i) the time gate t > x0 
 and (ii) the motion gate |u_x| > trigger have held, then waits ``delay_periods`` whole drive
 periods; wall particles accumulate from the first sample. Only whole periods count: the sum
 over the period in progress is kept apart and merged when the period completes, so at any
-moment the result spans exactly ``n_cycles`` periods after the onset. The steady-state
+moment the result spans exactly ``n_cycles`` periods after the onset. The motion gate looks at
+component ``gate_component`` (0 = x as in the paper; the drive's component for shear waves). The steady-state
 amplitude and phase are A = 2 |C / n| and phi = arg(C / n), so that u(t) = A cos(omega t + phi).
 
 Samples may be taken every ``stride`` time steps; a period must hold a whole number of
@@ -35,6 +36,7 @@ class GatedDFT:
     stride: int = 1
     eps_arrival: float = 1.2
     delay_periods: int = 3
+    gate_component: int = 0
     period_steps: int = field(init=False)
     onset_step: np.ndarray = field(init=False)
     n_cycles: np.ndarray = field(init=False)
@@ -55,7 +57,7 @@ class GatedDFT:
         """Accumulate the sample at time step ``step`` (t = step dt); ``step`` a multiple of stride."""
         waiting = self.onset_step < 0
         if waiting.any():
-            self.triggered |= np.abs(displacement[:, 0]) > self.trigger
+            self.triggered |= np.abs(displacement[:, self.gate_component]) > self.trigger
             opens = waiting & self.triggered & (step > self.arrival_step)
             # onset after the delay, rounded up to a sampled step
             onset = step + self.delay_periods * self.period_steps
@@ -70,6 +72,10 @@ class GatedDFT:
         self._complete[done] += self._current[done]
         self._current[done] = 0
         self.n_cycles[done] += 1
+
+    def front(self) -> float:
+        """The largest x0 past the motion gate so far."""
+        return float(self.x0[self.triggered].max()) if self.triggered.any() else 0.0
 
     def coefficients(self) -> np.ndarray:
         """C / n per particle and component over the completed periods (NaN where none)."""

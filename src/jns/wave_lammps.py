@@ -16,11 +16,14 @@ arrays keep that order.
 from __future__ import annotations
 
 import tempfile
+import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from jns.channel import Channel
+from jns.dft import GatedDFT
 from jns.lammps_session import load_plugin, new_lammps, template
 from jns.matrices import SPRING_MODELS
 
@@ -108,3 +111,84 @@ class ChannelSystem:
 
     def close(self) -> None:
         self.lmp.close()
+
+
+POLARIZATIONS = {"compression": 0, "shear": 1}
+
+
+@dataclass
+class DrivenRun:
+    """What a driven run measured: per-particle DFT amplitudes and phases (N, 2) with the
+    completed cycles, the displacement at the last step, and the run's bookkeeping."""
+
+    amplitude: np.ndarray
+    phase: np.ndarray
+    n_cycles: np.ndarray
+    displacement: np.ndarray
+    omega_hat: float
+    steps: int
+    reached: bool
+    seconds: float
+
+
+def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, *,
+                  amplitude: float, dt: float = 0.05, springs: str = "unstressed", stride: int = 1,
+                  trigger: float | None = None, arrival_fraction: float = 0.9, max_steps: int = 2_000_000,
+                  log=None) -> DrivenRun:
+    """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
+    (compression) or y (shear) and accumulate the gated DFT until the wave has reached
+    ``arrival_fraction`` of the channel (half the particles near there past the motion gate).
+
+    The drive period is a whole number of time steps, so the frequency actually driven and
+    projected on, ``DrivenRun.omega_hat``, differs from ``omega_hat`` by under half a step per
+    period. The DFT callback (``fix external pf/callback``) samples every ``stride`` steps.
+    """
+    component = POLARIZATIONS[polarization]
+    period_steps = round(2 * np.pi / (omega_hat * dt))
+    period_steps += (-period_steps) % stride
+    omega = 2 * np.pi / (period_steps * dt)
+    trigger = 1e-3 * amplitude if trigger is None else trigger
+    start = time.perf_counter()
+    system = ChannelSystem(channel, springs, dt)
+    lmp = system.lmp
+    x0 = channel.position
+    side_y = channel.box[1]
+    dft = GatedDFT(x0=x0[:, 0], omega=omega, dt=dt, c0=1.0, trigger=trigger, wall=channel.wall, stride=stride,
+                   gate_component=component)
+    last = {}
+
+    def callback(_caller, step, nlocal, tag, x, _force):
+        u = np.empty((nlocal, 2))
+        u[tag - 1] = x[:, :2] - x0[tag - 1]
+        u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
+        dft.add(int(step), u)
+        last["u"] = u
+
+    try:
+        if gamma_hat > 0:
+            system.add_dashpots(gamma_hat)
+        for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
+            lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
+        lmp.command("group free subtract all wall fixed")
+        lmp.command("fix integrate free nve")
+        wiggle = [0.0, 0.0]
+        wiggle[component] = amplitude
+        lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}")
+        lmp.command(f"fix dft all external pf/callback {stride} 1")
+        lmp.set_fix_external_callback("dft", callback)
+        near_end = (x0[:, 0] > (arrival_fraction - 0.05) * channel.box[0]) & (x0[:, 0] < arrival_fraction * channel.box[0])
+        steps, chunk = 0, 10 * period_steps
+        reached = False
+        while steps < max_steps and not reached:
+            lmp.command(f"run {chunk} post no")
+            steps += chunk
+            reached = bool(dft.triggered[near_end].mean() > 0.5) if near_end.any() else True
+            if log:
+                seconds = time.perf_counter() - start
+                log(f"wave: step {steps} ({100 * steps / max_steps:.1f}% of the step limit), "
+                    f"{steps / seconds:.0f} steps/s, front past {100 * dft.front() / channel.box[0]:.0f}% of the channel")
+    finally:
+        system.close()
+    amplitude_xy, phase_xy = dft.amplitude_phase()
+    return DrivenRun(amplitude_xy, phase_xy, dft.n_cycles.copy(), last["u"], omega, steps, reached,
+                     time.perf_counter() - start)
