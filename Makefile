@@ -6,6 +6,9 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.jns-installed
 CORES  ?= 2
 
+# the workflow's rules call the `jns` command: the venv's bin/ comes first on PATH
+export PATH := $(CURDIR)/$(BIN):$(PATH)
+
 .PHONY: reproduce test bench lint clean-results
 
 $(STAMP): requirements.lock pyproject.toml

@@ -1,7 +1,6 @@
 """The Snakemake workflow: lint clean, config validated in one line, a tiny study end to end."""
 
 import csv
-import os
 import shutil
 import subprocess
 import sys
@@ -11,13 +10,13 @@ import pytest
 import xarray as xr
 
 ROOT = Path(__file__).resolve().parents[1]
-BIN = Path(sys.executable).parent
 
 
 def snakemake(workdir, *args, timeout=600):
-    env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ['PATH']}"}
+    """Snakemake as `make reproduce` runs it: the rules find `jns` on the ambient PATH
+    (the Makefile puts .venv/bin first; activate the venv when running pytest by hand)."""
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args], cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout
+        [sys.executable, "-m", "snakemake", *args], cwd=workdir, capture_output=True, text=True, timeout=timeout
     )
 
 

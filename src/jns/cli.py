@@ -36,8 +36,6 @@ def _cmd_packing(args) -> None:
 
 
 def _cmd_modes(args) -> None:
-    import math
-
     from jns.io import check_output_path, read_packing, write_modes
     from jns.modes import solve_modes, validate_mode_request
     from jns.packing import pressure_hat
@@ -48,16 +46,16 @@ def _cmd_modes(args) -> None:
     start = time.perf_counter()
     modes, method = solve_modes(packing, args.gamma_hat, method=args.method, omega_max=args.omega_max,
                                 springs=args.springs, keep_vectors=args.vectors, log=_progress)
-    contacts = packing.contacts()
+    p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     attrs = {
         "gamma_hat": args.gamma_hat,
-        "P_hat": pressure_hat(contacts.overlap, packing.n),
-        "P_hat_target": packing.attrs.get("P_hat_target", pressure_hat(contacts.overlap, packing.n)),
+        "P_hat": p_hat,
+        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
         "N": packing.attrs.get("n_generated", packing.n),  # nominal N: the packing's size before rattler removal
         "N_particles": packing.n,
         "method": method,
         "springs": args.springs,
-        "omega_max": args.omega_max if method == "contour" else math.inf,
+        "omega_max": args.omega_max if method == "contour" else float("inf"),
         "packing_file": str(args.packing),
         "packing_seed": packing.attrs.get("seed", -1),
     }

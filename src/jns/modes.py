@@ -28,7 +28,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
-from jns.matrices import translations
+from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix, translations
+from jns.packing import MIN_CONTACTS
 
 BACKWARD_ERROR_LIMIT = 1e-8
 
@@ -302,8 +303,6 @@ DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
 
 
 def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
-    from jns.matrices import SPRING_MODELS
-
     if not gamma_hat >= 0 or not math.isfinite(gamma_hat):
         raise JnsError(f"gamma_hat must be a finite number >= 0, got {gamma_hat!r}")
     if not omega_max > 0 or not math.isfinite(omega_max):
@@ -321,9 +320,6 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
     Refuses (JnsError) a packing with rattlers or extra zero modes, and fails loudly
     (RuntimeError) if any returned mode has backward error above :data:`BACKWARD_ERROR_LIMIT`.
     """
-    from jns.matrices import damping_matrix, stiffness_matrix
-    from jns.packing import MIN_CONTACTS
-
     validate_mode_request(gamma_hat, omega_max, method, springs)
     contacts = packing.contacts()
     degree = contacts.degree(packing.n)
