@@ -291,6 +291,7 @@ def contour_modes(
         check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0)
     eigenvalue, vectors = _one_per_pair(theta, vectors, real_tolerance=1e-10 * math.sqrt(norms[0]))
     vectors /= np.linalg.norm(vectors, axis=0)
+    # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
     info = {"n_eigenvalues_inside": found, "count_estimate": float(estimate), "n_probes": n_probes,
             "n_moments": n_moments, "subspace": r}
