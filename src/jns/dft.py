@@ -2,12 +2,12 @@
 
 Each particle accumulates C = sum_n Q[n] u[n] exp(-i omega t_n) for both components with O(1)
 memory. The gate Q opens for a bulk particle when both (i) the time gate t > x0 / (c0 eps_arr)
-and (ii) the motion gate |u_x| > trigger have held, then waits ``delay_periods`` whole drive
-periods; wall particles accumulate from the first sample. Only whole periods count: the sum
-over the period in progress is kept apart and merged when the period completes, so at any
-moment the result spans exactly ``n_cycles`` periods after the onset. The motion gate looks at
-component ``gate_component`` (0 = x as in the paper; the drive's component for shear waves). The steady-state
-amplitude and phase are A = 2 |C / n| and phi = arg(C / n), so that u(t) = A cos(omega t + phi).
+and (ii) the motion gate |u| > trigger, on component ``gate_component`` (0 = x as in the
+paper; the drive's component for shear waves), have held; it then waits ``delay_periods``
+whole drive periods. Wall particles accumulate from the first sample. Only whole periods
+count: the sum over the period in progress is kept apart and merged when the period
+completes, so at any moment the result spans exactly ``n_cycles`` periods after the onset.
+The steady-state amplitude and phase are A = 2 |C / n| and phi = arg(C / n), so that u(t) = A cos(omega t + phi).
 
 Samples may be taken every ``stride`` time steps; a period must hold a whole number of
 samples (``period_steps`` divisible by ``stride``).
