@@ -27,6 +27,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/bench_packings.py
 	$(BIN)/python bench/bench_modes.py
+	$(BIN)/python bench/bench_waves.py
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

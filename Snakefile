@@ -23,6 +23,7 @@ except WorkflowError as err:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packings.smk"
 include: "workflow/rules/modes.smk"
+include: "workflow/rules/waves.smk"
 include: "workflow/rules/cubes.smk"
 include: "workflow/rules/figures.smk"
 
@@ -30,11 +31,14 @@ wildcard_constraints:
     N=r"\d+",
     P_hat=r"[0-9.e+-]+",
     seed=r"\d+",
+    polarization="compression|shear",
+    ratio=r"[0-9.e+-]+",
 
 
 rule all:
     input:
         rules.packing_summary.output,
         rules.modes_cube.output,
+        rules.waves.input,
         rules.figures.input,
     default_target: True

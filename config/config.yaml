@@ -16,3 +16,17 @@ modes:
   omega_max: 0.1
   # unstressed (the paper's: springs anchored to the initial separations) or stressed
   springs: unstressed
+waves:
+  # driven channels tiled from the packings with these N, P_hat (of packings.P_hat) and seeds
+  N: [100]
+  P_hat: [0.1, 0.02]
+  seeds: [1]
+  polarizations: [compression, shear]
+  gamma_hat: [0.05, 0.1]
+  # drive frequencies omega_hat = ratio * omega_c, omega_c = P_hat^(1/2)
+  omega_over_omega_c: [0.5, 2.0]
+  # tiles along x: an integer >= 2, or auto (about 20 wavelengths, or the decay to the floor)
+  tiles: auto
+  springs: unstressed
+  # largest time step; the drive period is made a whole number of steps below it
+  dt: 0.05

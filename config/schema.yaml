@@ -46,5 +46,47 @@ properties:
       springs: {enum: [unstressed, stressed]}
     required: [N, seeds, gamma_hat, omega_max, springs]
     additionalProperties: false
-required: [packings, modes]
+  waves:
+    type: object
+    description: wave runs, one per (polarization, N, P_hat, seed, gamma_hat, omega_over_omega_c)
+    properties:
+      N:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 10, multipleOf: 2}
+      P_hat:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      polarizations:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [compression, shear]}
+      gamma_hat:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0}
+      omega_over_omega_c:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      tiles:
+        oneOf:
+          - {type: integer, minimum: 2}
+          - {const: auto}
+      springs: {enum: [unstressed, stressed]}
+      dt: {type: number, exclusiveMinimum: 0}
+    required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt]
+    additionalProperties: false
+required: [packings, modes, waves]
 additionalProperties: false

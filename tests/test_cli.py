@@ -120,3 +120,52 @@ def test_modes_refuses_a_broken_packing_file_and_a_rattler(tmp_path):
     result = run("modes", str(lone), "--gamma-hat", "0.1", "--out", str(tmp_path / "m.nc"))
     assert result.returncode == 2 and "fewer than 3 contacts" in result.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["broken.nc", "lone.nc"]
+
+
+WAVE_ATTRS = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase", "transverse_ratio", "polarization", "gamma_hat",
+              "omega_hat", "P_hat", "tiles", "dt", "steps", "jns_config", "package_versions")
+
+
+def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packing_file):
+    import numpy as np
+    import xarray as xr
+
+    outputs = [tmp_path / "w1.nc", tmp_path / "w2.nc"]
+    for out in outputs:
+        result = run("wave", str(packing_file), "--polarization", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.2",
+                     "--out", str(out))
+        assert result.returncode == 0, result.stderr
+    assert outputs[0].read_bytes() == outputs[1].read_bytes()
+    assert "wrote" in result.stderr and "alpha_hat" in result.stderr
+    with xr.open_dataset(outputs[0]) as ds:
+        for name in WAVE_ATTRS:
+            assert name in ds.attrs, name
+        assert ds.attrs["solver"] == "lammps" and ds.attrs["arrival"] in ("front", "extrapolated")
+        for name in ("x0", "y0", "amplitude", "phase", "n_cycles", "snapshot", "in_fit"):
+            assert ds[name].attrs["long_name"] and "units" in ds[name].attrs
+        assert list(ds.component.values) == ["x", "y"]
+        fitted = ds.in_fit.values.astype(bool)
+        assert fitted.sum() == ds.attrs["n_fit"] and (ds.n_cycles.values[fitted] >= 5).all()
+        assert np.isfinite(ds.attrs["alpha_hat"]) and ds.attrs["k_hat"] > 0
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--polarization", "shear", "--gamma-hat", "-0.1", "--omega-hat", "0.3"], "gamma_hat must be >= 0"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0"], "omega_hat must be > 0"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "9"], "above the network's highest frequency"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "1"], "tiles must be an integer >= 2"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "many"], "tiles must be an integer >= 2"),
+        (["--polarization", "bend", "--gamma-hat", "0.1", "--omega-hat", "0.3"], "unknown polarization 'bend'"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dt", "2"], "time step 2.0 is unstable"),
+        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--solver", "fem"], "unknown solver 'fem'"),
+    ],
+)
+def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file, args, message):
+    out = tmp_path / "w.nc"
+    tiles = [] if "--tiles" in args else ["--tiles", "4"]
+    result = run("wave", str(packing_file), *args, *tiles, "--out", str(out))
+    assert result.returncode == 2 and message in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not out.exists()

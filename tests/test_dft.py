@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.dft import GatedDFT
+from jns.dft import GatedDFT, drive_timing
 from jns.errors import JnsError
 
 
@@ -41,8 +41,12 @@ def test_time_motion_and_delay_gates():
     # it moves (above the trigger) from t = 10, before its time gate opens
     run(dft, 4000, lambda t: tone(x0, t, 1e-2 * (t > 10), 0.0, omega))
     assert dft.onset_step[0] == 0
-    expected_onset = int(np.floor(arrival / dt)) + 1 + 3 * dft.period_steps
-    assert abs(dft.onset_step[1] - expected_onset) <= 1
+    # the gates open together: the first step past the time gate where |u| exceeds the trigger
+    steps = np.arange(int(np.floor(arrival / dt)) + 1, 4000)
+    first_open = steps[np.abs(1e-2 * np.cos(omega * steps * dt)) > 1e-3][0]
+    assert dft.open_step[1] == first_open
+    expected_onset = first_open + 3 * dft.period_steps
+    assert dft.onset_step[1] == expected_onset
     assert dft.n_cycles[1] == (4000 - dft.onset_step[1]) // dft.period_steps
 
 
@@ -68,3 +72,33 @@ def test_strided_sampling_equals_every_step_on_a_pure_tone():
 def test_stride_must_divide_the_period():
     with pytest.raises(JnsError, match="not a multiple of the sampling stride"):
         GatedDFT(x0=np.zeros(1), omega=2 * np.pi / (100 * 0.01), dt=0.01, c0=1, trigger=1, wall=np.ones(1, bool), stride=7)
+
+
+@pytest.mark.parametrize("omega, dt_max", [(0.1, 0.05), (0.3, 0.05), (3.0, 0.05), (0.0123, 0.02)])
+def test_drive_timing_makes_the_period_whole_steps_and_samples(omega, dt_max):
+    dt, stride, period_steps = drive_timing(omega, dt_max)
+    assert dt <= dt_max and period_steps % stride == 0
+    assert period_steps * dt == pytest.approx(2 * np.pi / omega, rel=1e-14)
+    assert period_steps // stride >= min(32, period_steps)
+
+
+def test_a_repeated_step_is_accumulated_once():
+    x0 = np.array([0.0])
+    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]))
+    once = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]))
+    for step in range(0, 10 * dft.period_steps):
+        u = tone(x0, step * dft.dt, 1e-3, 0.0, 1.0)
+        dft.add(step, u)
+        if step % 100 == 0:
+            dft.add(step, u)  # as LAMMPS calls back again at the start of each run
+        once.add(step, u)
+    np.testing.assert_array_equal(dft.coefficients(), once.coefficients())
+
+
+def test_front_is_the_run_of_half_opened_bins_from_the_wall():
+    x0 = np.repeat(np.arange(0.0, 20.0, 1.0), 4)  # 4 particles at each x
+    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1.0, wall=x0 == 0)
+    dft.onset_step[(x0 < 8) | (x0 == 15)] = 0  # opened up to x = 8, plus an isolated bin ahead
+    assert dft.front(bin_width=2.0) == 8.0
+    dft.onset_step[(x0 >= 8) & (x0 < 10) & (np.arange(x0.size) % 2 == 0)] = 0  # half of the next bin
+    assert dft.front(bin_width=2.0) == 10.0

@@ -5,7 +5,10 @@ import pytest
 
 from jns.channel import tile_channel
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.wave_lammps import ChannelSystem, drive_channel
+from jns.errors import JnsError
+from jns.wave_lammps import ChannelSystem
+from jns.wave_run import estimate_wave, plan_tiles, run_wave
+from jns.waves import DEFAULT_DT
 
 
 @pytest.mark.parametrize("springs", ["unstressed", "stressed"])
@@ -52,9 +55,8 @@ def test_energy_is_conserved_without_damping_or_drive(packings):
 
 def test_dashpot_force_equals_minus_gamma_laplacian_velocity(packings):
     channel = tile_channel(packings[(0.005, 2)], 3)
-    system = ChannelSystem(channel, "unstressed")
+    system = ChannelSystem(channel, "unstressed", gamma_hat=0.37)
     try:
-        system.add_dashpots(0.37)
         velocity = np.random.default_rng(8).standard_normal((channel.n, 2))
         system.set_velocities(velocity)
         system.lmp.command("run 0 post no")
@@ -66,25 +68,66 @@ def test_dashpot_force_equals_minus_gamma_laplacian_velocity(packings):
     assert np.any(channel.contacts.shift[:, 1] != 0)  # bonds across the periodic y boundary (ghost partners) included
 
 
-def test_coherent_low_frequency_compression_wave():
-    """Compression at P_hat = 0.1, omega_hat = 0.1 (below omega_c = 0.32): a coherent wave (phase
-    fit R^2 > 0.99, c_hat near the long-wavelength speed) whose attenuation grows with damping.
-
-    Issue 4 asks alpha(2 gamma) = 2 alpha(gamma) within 5%; measured here 1.88 for gamma_hat
-    0.1 -> 0.2 on this short channel, which is not yet that. The bound below only asserts the
-    viscous-dominated trend; the 5% criterion stays open in issue 4."""
-    from jns.fits import fit_wave
+@pytest.fixture(scope="module")
+def tile_100():
     from jns.packing_generator import generate_packing
 
-    channel = tile_channel(generate_packing(100, 0.1, 1), 40)
-    fits = []
-    for gamma_hat in (0.1, 0.2):
-        run = drive_channel(channel, "compression", gamma_hat, 0.1, amplitude=1e-3, stride=5)
-        assert run.reached and run.n_cycles[channel.wall].min() >= 5
-        usable = run.n_cycles >= 5
-        fits.append(fit_wave(channel.position[:, 0], np.where(usable, run.amplitude[:, 0], np.nan), run.phase[:, 0],
-                             run.omega_hat, amplitude_floor=1.5e-6))
-    for fit in fits:
-        assert fit["r2_phase"] > 0.99
-        assert 0.9 < fit["c_hat"] < 1.1
-    assert fits[1]["alpha_hat"] / fits[0]["alpha_hat"] > 1.5
+    return generate_packing(100, 0.1, 1)
+
+
+def test_coherent_low_frequency_compression_wave(tile_100):
+    """Compression at P_hat = 0.1, omega_hat = 0.07 (0.22 omega_c): both fits near R^2 = 1, and
+    doubling gamma_hat doubles alpha_hat within 5% (closer to omega_c a gamma-independent part
+    appears: the ratio is 1.93 at omega_hat = 0.1, in both solvers)."""
+    runs = [run_wave(tile_100, "compression", gamma_hat, 0.07).attrs for gamma_hat in (0.1, 0.2)]
+    for attrs in runs:
+        assert attrs["arrival"] == "front"
+        assert attrs["r2_phase"] > 0.999 and attrs["r2_amplitude"] > 0.95
+        assert 0.95 < attrs["c_hat"] < 1.1
+    assert runs[1]["alpha_hat"] / runs[0]["alpha_hat"] == pytest.approx(2, rel=0.05)
+
+
+@pytest.fixture(scope="module")
+def time_step_pair(tile_100):
+    """A representative run near omega_c (compression, P_hat = 0.1, omega_hat = 0.3, gamma_hat
+    = 0.1) at the default time step and at half of it, on a channel twice the --tiles auto
+    length (so that the particles near the wall accumulate 20 periods and more), and its
+    frequency-domain steady state."""
+    tiles = 2 * plan_tiles(tile_100, estimate_wave(tile_100, "compression", 0.1, 0.3, "unstressed"))
+    runs = {dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, dt=dt) for dt in (DEFAULT_DT, DEFAULT_DT / 2)}
+    steady = run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, solver="frequency")
+    return runs, steady
+
+
+def test_halving_the_default_time_step_changes_alpha_and_c_by_under_one_percent(time_step_pair):
+    runs, _ = time_step_pair
+    coarse, fine = (runs[dt].attrs for dt in (DEFAULT_DT, DEFAULT_DT / 2))
+    assert coarse["dt"] <= DEFAULT_DT and fine["dt"] <= DEFAULT_DT / 2
+    assert coarse["alpha_hat"] == pytest.approx(fine["alpha_hat"], rel=0.01)
+    assert coarse["c_hat"] == pytest.approx(fine["c_hat"], rel=0.01)
+
+
+def test_lammps_steady_state_equals_the_frequency_domain_solution(time_step_pair):
+    """In the fit region, where the DFT windows span at least 20 periods, the LAMMPS amplitudes
+    and phases equal the frequency-domain steady state to 1% (relative L2), and closer at half
+    the time step. (With the 5 to 12 periods of an auto-length run the difference is about 1%,
+    from the start-up transient left in the short windows.)"""
+    runs, steady = time_step_pair
+    along = 0
+    exact = steady.amplitude[:, along] * np.exp(1j * steady.phase[:, along])
+    errors = []
+    for dt in (DEFAULT_DT, DEFAULT_DT / 2):
+        run = runs[dt]
+        region = run.in_fit & (run.n_cycles >= 20)
+        assert region.sum() > 500
+        measured = run.amplitude[region, along] * np.exp(1j * run.phase[region, along])
+        errors.append(np.linalg.norm(measured - exact[region]) / np.linalg.norm(exact[region]))
+    assert errors[0] < 0.01
+    assert errors[1] < errors[0]
+
+
+def test_unstable_time_step_and_drive_above_the_band_are_refused(tile_100):
+    with pytest.raises(JnsError, match="time step 1.5 is unstable"):
+        run_wave(tile_100, "compression", 0.1, 0.3, tiles=4, dt=1.5)
+    with pytest.raises(JnsError, match="above the network's highest frequency"):
+        run_wave(tile_100, "shear", 0.1, 4.0, tiles=4, solver="frequency")

@@ -55,6 +55,8 @@ def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
 TINY = """
 packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
 modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
+waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
+        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05}
 """
 
 
@@ -77,5 +79,9 @@ def test_tiny_study_end_to_end(workflow_copy):
     for name in ("fig3a_mode_spectrum", "fig4_modes_over_gamma", "fig3be_mode_pictures"):
         for suffix in (".png", ".pdf"):
             assert (workflow_copy / "results" / "figures" / f"{name}{suffix}").stat().st_size > 1000
+    for polarization in ("compression", "shear"):
+        with xr.open_dataset(workflow_copy / "results" / "waves" / polarization / "N40_P0.1_seed1_gamma0.1_w1.0.nc") as run:
+            assert run.attrs["polarization"] == polarization and run.attrs["solver"] == "lammps"
+            assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr

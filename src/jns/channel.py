@@ -16,6 +16,9 @@ from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.packing import Packing
 
+# the displacement component the wall drives
+POLARIZATIONS = {"compression": 0, "shear": 1}
+
 
 @dataclass
 class Channel:

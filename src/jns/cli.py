@@ -7,6 +7,7 @@ import sys
 import time
 
 from jns.errors import JnsError
+from jns.waves import DEFAULT_DT
 
 
 class _Parser(argparse.ArgumentParser):
@@ -66,6 +67,38 @@ def _cmd_modes(args) -> None:
               f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s")
 
 
+def _tiles(value: str):
+    if value == "auto":
+        return value
+    try:
+        return int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"tiles must be an integer >= 2 or 'auto', got {value!r}") from None
+
+
+def _cmd_wave(args) -> None:
+    from jns.io import check_output_path, read_packing, write_wave
+    from jns.wave_run import run_wave
+    from jns.waves import validate_wave_request
+
+    validate_wave_request(args.polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt, args.solver)
+    check_output_path(args.out)
+    packing = read_packing(args.packing)
+    result = run_wave(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles, springs=args.springs,
+                      dt=args.dt, solver=args.solver, progress=_progress)
+    config = {"command": "wave", "packing": str(args.packing), "polarization": args.polarization,
+              "gamma_hat": args.gamma_hat, "omega_hat": args.omega_hat, "tiles": args.tiles, "springs": args.springs,
+              "dt": args.dt, "solver": args.solver}
+    attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
+    attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
+    position = result.channel.position
+    write_wave(args.out, position[:, 0], position[:, 1], result.amplitude, result.phase, result.n_cycles,
+               result.snapshot, result.in_fit, attrs, config)
+    a = result.attrs
+    _progress(f"wrote {args.out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
+              f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, {a['wall_seconds']:.1f} s")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -86,6 +119,18 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--vectors", action="store_true", help="also store every mode's eigenvector")
     m.add_argument("--out", required=True, help="output NetCDF file")
     m.set_defaults(func=_cmd_modes)
+
+    w = sub.add_parser("wave", help="drive a wave into a channel tiled from a packing; fit alpha, k and c")
+    w.add_argument("packing", help="packing NetCDF file (the tile)")
+    w.add_argument("--polarization", required=True, help="compression | shear")
+    w.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
+    w.add_argument("--omega-hat", type=float, required=True, help="drive frequency omega sqrt(m/kappa), > 0")
+    w.add_argument("--tiles", type=_tiles, default="auto", help="tiles along x (>= 2) or auto (default: about 20 wavelengths)")
+    w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
+    w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
+    w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")
+    w.add_argument("--out", required=True, help="output NetCDF file")
+    w.set_defaults(func=_cmd_wave)
     return parser
 
 

@@ -177,3 +177,23 @@ def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Data
 
 def write_modes(modes, path, attrs: dict, config: dict, n_particles: int) -> None:
     write_dataset(modes_dataset(modes, attrs, config, n_particles), path)
+
+
+def wave_dataset(x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict) -> xr.Dataset:
+    """The per-run wave file: dims ``particle`` and ``component`` (x, y). ``n_cycles`` is -1
+    for the frequency-domain solver (no time window)."""
+    pc = ("particle", "component")
+    data = {
+        "x0": (("particle",), x0, {"long_name": "initial x position (distance from the driven end)", "units": "d"}),
+        "y0": (("particle",), y0, {"long_name": "initial y position", "units": "d"}),
+        "amplitude": (pc, amplitude, {"long_name": "steady-state displacement amplitude A_i (u = A cos(omega t + phi))", "units": "d"}),
+        "phase": (pc, phase, {"long_name": "steady-state phase phi_i (u = A cos(omega t + phi))", "units": "rad"}),
+        "n_cycles": (("particle",), n_cycles, {"long_name": "whole drive periods in the DFT window (-1: not applicable)", "units": "1"}),
+        "snapshot": (pc, snapshot, {"long_name": "displacement from x0 at the last step (real part of U for the frequency solver)", "units": "d"}),
+        "in_fit": (("particle",), in_fit.astype(np.int8), {"long_name": "1 if the particle is in the fit region of Appendix B", "units": "1"}),
+    }
+    return xr.Dataset(data, coords={"component": ["x", "y"]}, attrs={**attrs, **provenance(config)})
+
+
+def write_wave(path, *args, **kwargs) -> None:
+    write_dataset(wave_dataset(*args, **kwargs), path)

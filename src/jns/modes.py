@@ -62,10 +62,13 @@ def participation_ratio(vectors: np.ndarray) -> np.ndarray:
 
 
 def spectral_norm(matrix: sp.spmatrix) -> float:
-    """2-norm of a real symmetric matrix (its largest |eigenvalue|)."""
+    """2-norm of a real symmetric matrix (its largest |eigenvalue|); above 400 rows by Lanczos,
+    to about 1e-5 relative and from below (a loose tolerance: tiled channels have nearly
+    degenerate top eigenvalues, on which a tight one converges slowly)."""
     if matrix.shape[0] <= 400:
         return float(np.abs(la.eigvalsh(matrix.toarray())).max())
-    return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-6)[0]))
+    start = np.random.default_rng(0).standard_normal(matrix.shape[0])  # seeded: the same norm every run
+    return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))
 
 
 def backward_errors(stiffness, damping, gamma_hat: float, eigenvalue: np.ndarray, vectors: np.ndarray, norms=None):

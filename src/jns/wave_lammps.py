@@ -1,33 +1,36 @@
-"""LAMMPS orchestration of the wave channel: atoms, permanent springs, integration.
+"""LAMMPS orchestration of the wave channel: atoms, springs and dashpots, the driven run.
 
-Springs (kappa = 1, LAMMPS harmonic energies K (r - r0)^2 so K = kappa/2):
+The contact network is ``bond_style jns/network`` (``src/jns/plugins/network.cpp``): on every
+bond a linear spring K (r - r0)^2 with K = kappa / 2 and a dashpot on the full relative
+velocity, -gamma_hat (v_i - v_j), in one loop. Rest lengths (``jns.matrices.rest_lengths``):
 
-* ``unstressed``: ``bond_style harmonic/restrain``, whose rest lengths are the separations at
-  the first run, i.e. the initial separations.
-* ``stressed``: ``bond_style harmonic`` with rest length (D_i + D_j)/2, one bond type per
-  distinct contact diameter.
+* ``unstressed``: the initial separations, so the network is at rest in its initial state;
+* ``stressed``: the contact diameters (D_i + D_j) / 2.
 
-Dashpots on the full relative velocity of every bonded pair come from the compiled ``fix
-jns/dashpot`` (``src/jns/plugins/dashpot.cpp``), which applies -gamma_hat (L (x) I_2) v over
-LAMMPS' own bond list. Atom i of the channel is LAMMPS atom i + 1; atom sorting is off so
-arrays keep that order.
+Bonds share a type when their rest lengths are equal to the last bit (copies of one contact
+in different tiles mostly are), so the rest length is exact for every bond. Atom i of the
+channel is LAMMPS atom i + 1; atom sorting is off so arrays keep that order.
 """
 
 from __future__ import annotations
 
+import math
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from jns.channel import Channel
-from jns.dft import GatedDFT
+from jns.channel import POLARIZATIONS, Channel
+from jns.dft import GatedDFT, drive_timing
+from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, template
-from jns.matrices import SPRING_MODELS
+from jns.matrices import SPRING_MODELS, rest_lengths
 
 BOND_K = 0.5  # = kappa / 2
+BOND_STYLES = ("jns/network", "harmonic")  # harmonic: the same springs without dashpots (benchmark baseline)
 
 
 def _num(value) -> str:
@@ -35,54 +38,51 @@ def _num(value) -> str:
     return repr(float(value))
 
 
-def _data_file(channel: Channel, bond_types: np.ndarray, n_bond_types: int) -> str:
+def bond_types(channel: Channel, springs: str) -> tuple[np.ndarray, np.ndarray]:
+    """(type per contact, 1-based; rest length per type)."""
+    rest, types = np.unique(rest_lengths(channel.contacts, springs), return_inverse=True)
+    return types + 1, rest
+
+
+def _data_file(channel: Channel, types: np.ndarray, n_types: int) -> str:
     margin = 2.0
     lines = [
         "jns wave channel", "",
-        f"{channel.n} atoms", "1 atom types", f"{len(channel.contacts)} bonds", f"{n_bond_types} bond types", "",
+        f"{channel.n} atoms", "1 atom types", f"{len(channel.contacts)} bonds", f"{n_types} bond types", "",
         f"{_num(-margin)} {_num(channel.box[0] + margin)} xlo xhi", f"0.0 {_num(channel.box[1])} ylo yhi",
         "-0.5 0.5 zlo zhi",
         "", "Atoms # bond", "",
     ]
     lines += [f"{k + 1} 1 1 {_num(x)} {_num(y)} 0.0" for k, (x, y) in enumerate(channel.position)]
     lines += ["", "Bonds", ""]
-    lines += [f"{b + 1} {t} {i + 1} {j + 1}" for b, (t, i, j) in enumerate(zip(bond_types, channel.contacts.i, channel.contacts.j))]
+    lines += [f"{b + 1} {t} {i + 1} {j + 1}" for b, (t, i, j) in enumerate(zip(types, channel.contacts.i, channel.contacts.j))]
     return "\n".join(lines) + "\n"
 
 
 class ChannelSystem:
-    """A LAMMPS instance holding ``channel`` with springs on all its contacts."""
+    """A LAMMPS instance holding ``channel`` with springs and dashpots (gamma_hat) on all its contacts."""
 
-    def __init__(self, channel: Channel, springs: str = "unstressed", dt: float = 0.05, threads: int = 1):
+    def __init__(self, channel: Channel, springs: str = "unstressed", dt: float = 0.05, gamma_hat: float = 0.0,
+                 bond_style: str = "jns/network", threads: int = 1):
         if springs not in SPRING_MODELS:
-            raise ValueError(f"unknown spring model {springs!r}")
+            raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+        if bond_style not in BOND_STYLES or (bond_style == "harmonic" and gamma_hat != 0):
+            raise ValueError(f"bond style {bond_style!r} with gamma_hat {gamma_hat}")
         self.channel = channel
-        contacts = channel.contacts
-        if springs == "unstressed":
-            bond_types = np.ones(len(contacts), dtype=int)
-            rest = [None]
-            bond_setup = f"bond_style harmonic/restrain\nbond_coeff 1 {BOND_K}"
-        else:
-            contact_diameter = np.round(contacts.distance + contacts.overlap, 12)
-            rest, bond_types = np.unique(contact_diameter, return_inverse=True)
-            bond_types = bond_types + 1
-            bond_setup = "bond_style harmonic\n" + "\n".join(
-                f"bond_coeff {t + 1} {BOND_K} {_num(r0)}" for t, r0 in enumerate(rest)
-            )
+        types, rest = bond_types(channel, springs)
         self.lmp = new_lammps(threads)
+        if bond_style == "jns/network":
+            load_plugin(self.lmp, "network")
+            bond_style = f"jns/network {_num(gamma_hat)}"
         with tempfile.TemporaryDirectory() as folder:
-            data = Path(folder) / "channel.data"
-            data.write_text(_data_file(channel, bond_types, len(rest)))
+            data, coeffs = Path(folder) / "channel.data", Path(folder) / "bond_coeffs.in"
+            data.write_text(_data_file(channel, types, len(rest)))
+            coeffs.write_text("".join(f"bond_coeff {t + 1} {BOND_K} {_num(r0)}\n" for t, r0 in enumerate(rest)))
             self.lmp.commands_string(
-                template("channel", data_file=str(data), pair_cutoff=_num(channel.diameter.max() + 0.5),
-                         bond_setup=bond_setup, dt=_num(dt))
+                template("channel", data_file=str(data), coeff_file=str(coeffs), bond_style=bond_style,
+                         pair_cutoff=_num(channel.diameter.max() + 0.5), dt=_num(dt))
             )
-        self.lmp.command("run 0 post no")  # harmonic/restrain records its rest lengths here
-
-    def add_dashpots(self, gamma_hat: float, group: str = "all") -> None:
-        """Dashpots -gamma_hat (v_i - v_j) on every bond, applied to the atoms of ``group``."""
-        load_plugin(self.lmp, "dashpot")
-        self.lmp.command(f"fix dashpots {group} jns/dashpot {_num(gamma_hat)}")
+        self.lmp.command("run 0 post no")
 
     def _atoms(self, name: str) -> np.ndarray:
         nlocal = self.lmp.extract_global("nlocal")
@@ -113,60 +113,93 @@ class ChannelSystem:
         self.lmp.close()
 
 
-POLARIZATIONS = {"compression": 0, "shear": 1}
-
-
 @dataclass
 class DrivenRun:
     """What a driven run measured: per-particle DFT amplitudes and phases (N, 2) with the
-    completed cycles, the displacement at the last step, and the run's bookkeeping."""
+    completed cycles, the displacement at the last step, and the run's bookkeeping.
+
+    ``arrival`` says how the run ended: ``front`` (the gated front reached the target),
+    ``extrapolated`` (the front stalled where the wave fell below the motion gate; the run went
+    on until a front at its average speed would have reached the target) or ``step limit``.
+    """
 
     amplitude: np.ndarray
     phase: np.ndarray
     n_cycles: np.ndarray
     displacement: np.ndarray
     omega_hat: float
+    dt: float
+    stride: int
     steps: int
-    reached: bool
+    arrival: str
+    front: float
+    front_speed: float
     seconds: float
 
 
-def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, *,
-                  amplitude: float, dt: float = 0.05, springs: str = "unstressed", stride: int = 1,
-                  trigger: float | None = None, arrival_fraction: float = 0.9, max_steps: int = 2_000_000,
-                  log=None) -> DrivenRun:
-    """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
-    (compression) or y (shear) and accumulate the gated DFT until the wave has reached
-    ``arrival_fraction`` of the channel (half the particles near there past the motion gate).
+FRONT_BIN = 2.0  # d: bins of the arrival front
 
-    The drive period is a whole number of time steps, so the frequency actually driven and
-    projected on, ``DrivenRun.omega_hat``, differs from ``omega_hat`` by under half a step per
-    period. The DFT callback (``fix external pf/callback``) samples every ``stride`` steps.
+
+def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, *, amplitude: float,
+                  dt_max: float = 0.05, springs: str = "unstressed", samples_per_period: int = 32,
+                  trigger: float | None = None, arrival_fraction: float = 0.9, expected_speed: float | None = None,
+                  max_steps: int | None = None, progress: Callable[[str], None] | None = None, progress_seconds: float = 10.0) -> DrivenRun:
+    """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
+    (compression) or y (shear) and accumulate the gated DFT (``jns.dft``) until the wave has
+    reached ``arrival_fraction`` of the channel.
+
+    The time step is the largest at most ``dt_max`` that makes the drive period a whole
+    number of steps (:func:`jns.dft.drive_timing`), so the DFT projects onto omega_hat exactly;
+    the DFT callback (``fix external pf/callback``) samples ``samples_per_period`` times a
+    period. The motion gate is ``trigger`` (default 1e-3 ``amplitude``).
+
+    The run ends when the gated front (:meth:`jns.dft.GatedDFT.front`) reaches the target, or,
+    if it stalls first (the wave decays below the motion gate), when a front at its average
+    speed would have; but never before a wave at ``expected_speed`` (an estimate of the group
+    velocity) would have arrived: coupling to faster waves can open the gates ahead of a slow
+    shear wave. ``max_steps`` defaults to the time a front at speed 0.02 would need.
     """
     component = POLARIZATIONS[polarization]
-    period_steps = round(2 * np.pi / (omega_hat * dt))
-    period_steps += (-period_steps) % stride
-    omega = 2 * np.pi / (period_steps * dt)
+    dt, stride, period_steps = drive_timing(omega_hat, dt_max, samples_per_period)
     trigger = 1e-3 * amplitude if trigger is None else trigger
+    target = arrival_fraction * channel.box[0]
+    max_steps = math.ceil(target / (0.02 * dt)) if max_steps is None else max_steps
     start = time.perf_counter()
-    system = ChannelSystem(channel, springs, dt)
-    lmp = system.lmp
     x0 = channel.position
     side_y = channel.box[1]
-    dft = GatedDFT(x0=x0[:, 0], omega=omega, dt=dt, c0=1.0, trigger=trigger, wall=channel.wall, stride=stride,
+    dft = GatedDFT(x0=x0[:, 0], omega=omega_hat, dt=dt, c0=1.0, trigger=trigger, wall=channel.wall, stride=stride,
                    gate_component=component)
     last = {}
+    in_order = np.arange(1, len(x0) + 1)
 
     def callback(_caller, step, nlocal, tag, x, _force):
-        u = np.empty((nlocal, 2))
-        u[tag - 1] = x[:, :2] - x0[tag - 1]
+        if nlocal == len(x0) and np.array_equal(tag, in_order):  # atoms in tag order (sorting is off)
+            u = x[:, :2] - x0
+        else:
+            u = np.empty((nlocal, 2))
+            u[tag - 1] = x[:, :2] - x0[tag - 1]
         u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
         dft.add(int(step), u)
         last["u"] = u
 
+    system = ChannelSystem(channel, springs, dt, gamma_hat)
+    lmp = system.lmp
+    steps, arrival = 0, "step limit"
+    reported = start
+    earliest = target / expected_speed if expected_speed else 0.0
+
+    def advance(n: int) -> None:
+        nonlocal steps, reported
+        lmp.command(f"run {n} post no")
+        steps += n
+        now = time.perf_counter()
+        if progress and now - reported >= progress_seconds:
+            reported = now
+            expected = f" (expected arrival t = {earliest:.0f})" if earliest else ""
+            progress(f"wave: step {steps}, t = {steps * dt:.0f}{expected}, gated front at "
+                     f"{100 * dft.front(FRONT_BIN) / target:.0f}% of the target, {steps / (now - start):.0f} steps/s")
+
     try:
-        if gamma_hat > 0:
-            system.add_dashpots(gamma_hat)
         for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
             lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
         lmp.command("group free subtract all wall fixed")
@@ -174,21 +207,27 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
         wiggle = [0.0, 0.0]
         wiggle[component] = amplitude
         lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}")
-        lmp.command(f"fix dft all external pf/callback {stride} 1")
+        lmp.command(f"fix dft all external pf/callback {stride} {stride}")  # applies no force: add (zeros) rarely
         lmp.set_fix_external_callback("dft", callback)
-        near_end = (x0[:, 0] > (arrival_fraction - 0.05) * channel.box[0]) & (x0[:, 0] < arrival_fraction * channel.box[0])
-        steps, chunk = 0, 10 * period_steps
-        reached = False
-        while steps < max_steps and not reached:
-            lmp.command(f"run {chunk} post no")
-            steps += chunk
-            reached = bool(dft.triggered[near_end].mean() > 0.5) if near_end.any() else True
-            if log:
-                seconds = time.perf_counter() - start
-                log(f"wave: step {steps} ({100 * steps / max_steps:.1f}% of the step limit), "
-                    f"{steps / seconds:.0f} steps/s, front past {100 * dft.front() / channel.box[0]:.0f}% of the channel")
+        chunk = max(period_steps, stride * math.ceil(500 / stride))
+        front = dft.front(FRONT_BIN)
+        advanced_front, advanced_time = front, 0.0
+        while steps < max_steps:
+            advance(min(chunk, max_steps - steps))
+            now = steps * dt
+            front = dft.front(FRONT_BIN)
+            if front > advanced_front:
+                advanced_front, advanced_time = front, now
+            speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
+            stalled = speed > 0 and now - advanced_time > max(5 * period_steps * dt, 4 * FRONT_BIN / speed)
+            # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
+            extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
+            if (front >= target or extrapolated) and now >= earliest:
+                arrival = "front" if front >= target else "extrapolated"
+                break
     finally:
         system.close()
     amplitude_xy, phase_xy = dft.amplitude_phase()
-    return DrivenRun(amplitude_xy, phase_xy, dft.n_cycles.copy(), last["u"], omega, steps, reached,
-                     time.perf_counter() - start)
+    speed = advanced_front / advanced_time if advanced_time > 0 else float("nan")
+    return DrivenRun(amplitude_xy, phase_xy, dft.n_cycles.copy(), last["u"], omega_hat, dt, stride, steps, arrival,
+                     dft.front(FRONT_BIN), speed, time.perf_counter() - start)

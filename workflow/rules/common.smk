@@ -42,3 +42,18 @@ PICTURE_RUN = {
     "gamma_hat": min(config["modes"]["gamma_hat"]),
 }
 PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}
+
+
+def wave_path(polarization, N, P_hat, seed, gamma_hat, ratio):
+    return f"results/waves/{polarization}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
+
+
+WAVES = [
+    wave_path(polarization, N, P_hat, seed, gamma_hat, ratio)
+    for polarization in config["waves"]["polarizations"]
+    for N in config["waves"]["N"]
+    for P_hat in config["waves"]["P_hat"]
+    for seed in config["waves"]["seeds"]
+    for gamma_hat in config["waves"]["gamma_hat"]
+    for ratio in config["waves"]["omega_over_omega_c"]
+]

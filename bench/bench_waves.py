@@ -1,0 +1,69 @@
+"""Benchmark: LAMMPS throughput of a full jns wave run against the springs alone (issue 4),
+and the frequency-domain solve against the LAMMPS run (issue 5).
+
+One 16000-particle channel (40 tiles of an N = 400 packing at P_hat = 0.02), compression at
+gamma_hat = 0.1, omega_hat = 0.1 (0.7 omega_c). Side by side in one process, on one core:
+
+1. the full run (bond_style jns/network with dashpots, fix move drive, DFT callback) until
+   the wave arrives, and the same step count with bond_style harmonic alone (same springs,
+   fix nve on every atom, no drive, no callback). Target: throughput ratio >= 0.8.
+2. the frequency-domain steady state of the same channel, and of 2x and 4x its length.
+   Targets: at least 100 times faster than the LAMMPS run; time linear in the length.
+
+Usage: python bench/bench_waves.py
+"""
+
+import os
+import time
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+from jns.channel import tile_channel  # noqa: E402
+from jns.packing_generator import generate_packing  # noqa: E402
+from jns.wave_frequency import steady_state  # noqa: E402
+from jns.wave_lammps import ChannelSystem, drive_channel  # noqa: E402
+
+P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
+
+
+def bonds_only(channel, steps: int, dt: float) -> float:
+    start = time.perf_counter()
+    system = ChannelSystem(channel, dt=dt, bond_style="harmonic")
+    system.set_velocities(1e-5 * np.random.default_rng(0).standard_normal((channel.n, 2)))
+    system.lmp.command("fix integrate all nve")
+    system.lmp.command(f"run {steps} post no")
+    system.close()
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    packing = generate_packing(400, P_HAT, 1)
+    channel = tile_channel(packing, TILES)
+    amplitude = P_HAT / 100
+    print(f"channel: {channel.n} particles, {len(channel.contacts)} bonds, length {channel.box[0]:.0f}")
+
+    run = drive_channel(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
+    alone = bonds_only(channel, run.steps, run.dt)
+    full_rate, alone_rate = channel.n * run.steps / run.seconds, channel.n * run.steps / alone
+    print(f"LAMMPS, {run.steps} steps (dt {run.dt:.4f}, DFT every {run.stride} steps, arrival: {run.arrival}):")
+    print(f"  full jns run  {run.seconds:8.2f} s  {full_rate:.3g} atom-steps/s")
+    print(f"  bonds alone   {alone:8.2f} s  {alone_rate:.3g} atom-steps/s")
+    print(f"  throughput ratio full / bonds alone: {full_rate / alone_rate:.3f} (target >= 0.8)")
+
+    print("frequency domain (one sparse LU solve):")
+    seconds = {}
+    for factor in (1, 2, 4):
+        longer = channel if factor == 1 else tile_channel(packing, factor * TILES)
+        start = time.perf_counter()
+        steady_state(longer, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
+        seconds[factor] = time.perf_counter() - start
+        print(f"  {factor}x length ({longer.n:6d} particles): {seconds[factor]:7.3f} s"
+              f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)")
+    print(f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} (target >= 100)")
+
+
+if __name__ == "__main__":
+    main()

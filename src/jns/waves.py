@@ -1,0 +1,100 @@
+"""A wave run from request to result: validation, stability, channel length, measurement.
+
+Conventions (d = m = kappa = 1): the wall's displacement amplitude is A = P_hat / 100 (the
+paper's); the motion gate and the amplitude floor are relative to A, ``TRIGGER`` A and
+``FLOOR`` A (the paper's absolute 1e-6 and 3e-7 at P_hat = 0.1, where A = 1e-3); particles
+with fewer than ``N_MIN`` whole periods in their DFT window are left out of the fits.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from jns.channel import POLARIZATIONS, Channel
+from jns.errors import JnsError
+from jns.fits import fit_region, fit_wave, transverse_ratio
+from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix
+from jns.modes import spectral_norm
+
+DEFAULT_DT = 0.05  # from the time-step convergence test (README, tests/test_wave_lammps.py)
+TRIGGER = 1e-3
+FLOOR = 3e-4
+N_MIN = 5
+N_DELAY = 3
+ARRIVAL_FRACTION = 0.9
+FIT_FRACTION = 0.5
+FIT_WAVELENGTHS = 5  # --tiles auto: the fit region spans this many wavelengths ...
+SOLVERS = ("lammps", "frequency")
+
+
+def drive_amplitude(p_hat: float) -> float:
+    return p_hat / 100
+
+
+def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float, tiles, springs: str,
+                          dt: float, solver: str = "lammps") -> None:
+    """One-line errors for requests that cannot make a wave run."""
+    if polarization not in POLARIZATIONS:
+        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    if not math.isfinite(gamma_hat) or gamma_hat < 0:
+        raise JnsError(f"gamma_hat must be >= 0, got {gamma_hat}")
+    if not math.isfinite(omega_hat) or omega_hat <= 0:
+        raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
+    if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 2):
+        raise JnsError(f"tiles must be an integer >= 2 or 'auto', got {tiles!r}")
+    if springs not in SPRING_MODELS:
+        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    if not math.isfinite(dt) or dt <= 0:
+        raise JnsError(f"the time step must be > 0, got {dt}")
+    if solver not in SOLVERS:
+        raise JnsError(f"unknown solver {solver!r}: choose lammps or frequency")
+
+
+def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[float, float]:
+    """(omega_max, dt_stable): the network's highest frequency sqrt(lambda_max(K')) and the
+    velocity-Verlet stability limit (2 / omega_max)(sqrt(1 + xi^2) - xi) of a damped oscillator,
+    xi = gamma_hat lambda_max(Gamma') / (2 omega_max) (the central-difference bound)."""
+    omega_max = math.sqrt(spectral_norm(stiffness_matrix(channel.contacts, channel.n, springs)))
+    damping_rate = gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
+    xi = damping_rate / (2 * omega_max)
+    return omega_max, 2 / omega_max * (math.sqrt(1 + xi**2) - xi)
+
+
+def check_stability(channel: Channel, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
+    """Refuse a drive above the network's highest frequency or an unstable time step (``dt``
+    None: no time stepping); the stable limit of dt."""
+    omega_max, dt_stable = network_limits(channel, gamma_hat, springs)
+    if omega_hat >= omega_max:
+        raise JnsError(f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates")
+    if dt is not None and dt >= dt_stable:
+        raise JnsError(f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
+                       f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})")
+    return dt_stable
+
+
+def channel_length(wavelength: float, alpha_hat: float, amplitude: float) -> float:
+    """The channel length --tiles auto asks for: the shorter of
+
+    * N_MIN + N_DELAY periods of accumulation behind a front at 90% plus a fit region of
+      FIT_WAVELENGTHS wavelengths (the first half of the usable range): about 20 wavelengths;
+    * the same accumulation plus the whole decay of the amplitude to the floor.
+    """
+    accumulate = (N_MIN + N_DELAY) * wavelength
+    by_wavelengths = accumulate + FIT_WAVELENGTHS * wavelength / FIT_FRACTION
+    by_decay = accumulate + (math.log(1 / FLOOR) / alpha_hat if alpha_hat > 0 else math.inf)
+    return min(by_wavelengths, by_decay) / ARRIVAL_FRACTION
+
+
+def measure(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, polarization: str, omega_hat: float,
+            drive: float, usable: np.ndarray | None = None) -> tuple[dict, np.ndarray]:
+    """The fits of Appendix B on the drive's component, and the transverse ratio; (results,
+    fit-region mask). ``usable`` (e.g. n_cycles >= N_MIN) preselects the particles."""
+    along = POLARIZATIONS[polarization]
+    usable = np.ones(len(x0), bool) if usable is None else usable
+    polarized = np.where(usable, amplitude[:, along], np.nan)
+    fit = fit_wave(x0, polarized, phase[:, along], omega_hat, amplitude_floor=FLOOR * drive, fit_fraction=FIT_FRACTION)
+    keep = fit_region(x0, polarized, FLOOR * drive, FIT_FRACTION)
+    fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
+    return fit, keep
