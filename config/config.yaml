@@ -30,3 +30,5 @@ waves:
   springs: unstressed
   # largest time step; the drive period is made a whole number of steps below it
   dt: 0.05
+  # phase unwrapping before the k fit: slabs (mean phasor of 1 d slabs) or particles (literal)
+  unwrap: slabs

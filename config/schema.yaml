@@ -86,7 +86,8 @@ properties:
           - {const: auto}
       springs: {enum: [unstressed, stressed]}
       dt: {type: number, exclusiveMinimum: 0}
-    required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt]
+      unwrap: {enum: [slabs, particles]}
+    required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt, unwrap]
     additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

@@ -1,6 +1,7 @@
 """Fits of attenuation and wavenumber, with the quality filters of Appendix B."""
 
 import numpy as np
+import pytest
 
 from jns.fits import fit_region, fit_wave, transverse_ratio, unwrapped_phase
 
@@ -52,3 +53,15 @@ def test_too_few_particles_give_nan():
 def test_transverse_ratio():
     keep = np.array([True, True, False])
     assert np.isclose(transverse_ratio(np.array([2.0, 2.0, 1.0]), np.array([1.0, 1.0, 9.0]), keep), 0.5)
+
+
+def test_slab_unwrapping_survives_a_phase_scatter_that_breaks_particle_unwrapping():
+    rng = np.random.default_rng(3)
+    x0 = rng.uniform(0, 200, 4000)  # 20 particles per unit length, as across a channel
+    k = 0.3
+    phase = -k * x0 + rng.normal(0, 1.0, x0.size)  # a scatter of 1 rad between neighbours
+    amplitude = np.full(x0.size, 1e-3)
+    slabs = fit_wave(x0, amplitude, phase, 0.15, 0.0, fit_fraction=1.0, unwrap="slabs")
+    particles = fit_wave(x0, amplitude, phase, 0.15, 0.0, fit_fraction=1.0, unwrap="particles")
+    assert slabs["k_hat"] == pytest.approx(k, rel=0.01)
+    assert abs(particles["k_hat"] - k) > 0.1 * k

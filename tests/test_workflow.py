@@ -56,7 +56,7 @@ TINY = """
 packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
 modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
 waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
-        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05}
+        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs}
 """
 
 

@@ -81,14 +81,15 @@ def _cmd_wave(args) -> None:
     from jns.wave_run import run_wave
     from jns.waves import validate_wave_request
 
-    validate_wave_request(args.polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt, args.solver)
+    validate_wave_request(args.polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt, args.solver,
+                          args.unwrap)
     check_output_path(args.out)
     packing = read_packing(args.packing)
     result = run_wave(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles, springs=args.springs,
-                      dt=args.dt, solver=args.solver, progress=_progress)
+                      dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress)
     config = {"command": "wave", "packing": str(args.packing), "polarization": args.polarization,
               "gamma_hat": args.gamma_hat, "omega_hat": args.omega_hat, "tiles": args.tiles, "springs": args.springs,
-              "dt": args.dt, "solver": args.solver}
+              "dt": args.dt, "solver": args.solver, "unwrap": args.unwrap}
     attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
     attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
     position = result.channel.position
@@ -129,6 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
     w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")
+    w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
     w.add_argument("--out", required=True, help="output NetCDF file")
     w.set_defaults(func=_cmd_wave)
     return parser

@@ -7,7 +7,8 @@ slopes are positive for a wave travelling and decaying towards +x. c = omega / k
 
 Quality filters, in the paper's order: (1) particles below the amplitude floor are dropped;
 (2) only the first ``fit_fraction`` of the remaining x0 range is kept; (3) the phases are
-re-sorted by x0, re-wrapped to [0, 2 pi) and unwrapped before the phase fit.
+re-sorted by x0, re-wrapped to [0, 2 pi) and unwrapped before the phase fit (slab by slab by
+default, see :func:`unwrapped_phase`).
 """
 
 from __future__ import annotations
@@ -24,10 +25,32 @@ def linear_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
     return float(slope), float(intercept), float(r2)
 
 
-def unwrapped_phase(x0: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Phases sorted by x0, wrapped to [0, 2 pi) and unwrapped along x0."""
+UNWRAP_MODES = ("slabs", "particles")
+SLAB_WIDTH = 1.0  # d
+
+
+def unwrapped_phase(x0: np.ndarray, phase: np.ndarray, amplitude: np.ndarray | None = None,
+                    mode: str = "slabs") -> tuple[np.ndarray, np.ndarray]:
+    """Phases sorted by x0, wrapped to [0, 2 pi) and unwrapped along x0.
+
+    ``particles``: ``np.unwrap`` from particle to particle, as Appendix B reads literally; a
+    phase scatter between neighbours near pi (shear waves, the scattering regime) then adds
+    spurious 2 pi jumps. ``slabs`` (default): the mean phasor A exp(i phi) of each slab of
+    width SLAB_WIDTH in x0 is unwrapped from slab to slab, and each particle keeps its phase
+    relative to its slab's, wrapped to (-pi, pi]: the same result where the scatter is small.
+    """
     order = np.argsort(x0, kind="stable")
-    return x0[order], np.unwrap(np.mod(phase[order], 2 * np.pi))
+    x_sorted, phi = x0[order], np.mod(phase[order], 2 * np.pi)
+    if mode == "particles":
+        return x_sorted, np.unwrap(phi)
+    weight = np.ones_like(phi) if amplitude is None else amplitude[order]
+    slab = np.floor((x_sorted - x_sorted[0]) / SLAB_WIDTH).astype(np.int64)
+    phasor = weight * np.exp(1j * phi)
+    mean = np.bincount(slab, phasor.real) + 1j * np.bincount(slab, phasor.imag)
+    occupied = np.bincount(slab) > 0
+    slab_phase = np.zeros(mean.size)
+    slab_phase[occupied] = np.unwrap(np.angle(mean[occupied]))
+    return x_sorted, slab_phase[slab] + np.angle(phasor / mean[slab])
 
 
 def fit_region(x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float = 0.5) -> np.ndarray:
@@ -40,7 +63,8 @@ def fit_region(x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fi
     return keep & (x0 <= x_min + fit_fraction * (x_max - x_min))
 
 
-def fit_wave(x0, amplitude, phase, omega: float, amplitude_floor: float, fit_fraction: float = 0.5) -> dict:
+def fit_wave(x0, amplitude, phase, omega: float, amplitude_floor: float, fit_fraction: float = 0.5,
+             unwrap: str = "slabs") -> dict:
     """alpha_hat, k_hat, c_hat, r2_amplitude, r2_phase and the particle count of the fit.
 
     NaN results (with ``n_fit`` < 3) when too few particles survive the filters.
@@ -50,7 +74,7 @@ def fit_wave(x0, amplitude, phase, omega: float, amplitude_floor: float, fit_fra
     if keep.sum() < 3:
         return {**nan, "n_fit": int(keep.sum())}
     slope_a, _, r2_a = linear_fit(x0[keep], np.log(amplitude[keep]))
-    x_sorted, phi = unwrapped_phase(x0[keep], phase[keep])
+    x_sorted, phi = unwrapped_phase(x0[keep], phase[keep], amplitude[keep], unwrap)
     slope_p, _, r2_p = linear_fit(x_sorted, phi)
     k_hat = -slope_p
     return {

@@ -167,7 +167,9 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
     start = time.perf_counter()
     x0 = channel.position
     side_y = channel.box[1]
-    dft = GatedDFT(x0=x0[:, 0], omega=omega_hat, dt=dt, c0=1.0, trigger=trigger, wall=channel.wall, stride=stride,
+    # the time gate moves with the expected wave (the paper: c0 = 1), so that faster coupled
+    # motion ahead of a slow shear wave does not open the windows during its transient
+    dft = GatedDFT(x0=x0[:, 0], omega=omega_hat, dt=dt, c0=expected_speed or 1.0, trigger=trigger, wall=channel.wall, stride=stride,
                    gate_component=component)
     last = {}
     in_order = np.arange(1, len(x0) + 1)

@@ -85,7 +85,7 @@ class WaveResult:
 
 
 def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, *, tiles="auto",
-             springs: str = "unstressed", dt: float = 0.05, solver: str = "lammps",
+             springs: str = "unstressed", dt: float = 0.05, solver: str = "lammps", unwrap: str = "slabs",
              progress: Callable[[str], None] | None = None) -> WaveResult:
     """Drive a channel tiled from ``packing`` and fit its wave (request already validated)."""
     start = time.perf_counter()
@@ -102,7 +102,7 @@ def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: f
     attrs = {"polarization": polarization, "gamma_hat": gamma_hat, "omega_hat": omega_hat, "P_hat": p_hat,
              "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "drive_amplitude": drive, "tiles": n_tiles,
              "tiles_requested": str(tiles), "tile_length": channel.tile_length, "N_tile": packing.n,
-             "N_particles": channel.n, "springs": springs, "solver": solver, "dt_stable": dt_stable,
+             "N_particles": channel.n, "springs": springs, "solver": solver, "unwrap": unwrap, "dt_stable": dt_stable,
              "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
              "estimated_group_velocity": estimate.group_velocity}
     if solver == "lammps":
@@ -120,7 +120,7 @@ def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: f
         n_cycles = np.full(channel.n, -1)
         usable = x0 < state.absorber_start
         attrs["absorber_start"] = state.absorber_start
-    fit, in_fit = measure(x0, amplitude, phase, polarization, omega_hat, drive, usable)
+    fit, in_fit = measure(x0, amplitude, phase, polarization, omega_hat, drive, usable, unwrap)
     attrs.update(fit)
     attrs["wall_seconds"] = time.perf_counter() - start
     return WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, attrs)

@@ -14,7 +14,7 @@ import numpy as np
 
 from jns.channel import POLARIZATIONS, Channel
 from jns.errors import JnsError
-from jns.fits import fit_region, fit_wave, transverse_ratio
+from jns.fits import UNWRAP_MODES, fit_region, fit_wave, transverse_ratio
 from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix
 from jns.modes import spectral_norm
 
@@ -34,7 +34,7 @@ def drive_amplitude(p_hat: float) -> float:
 
 
 def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float, tiles, springs: str,
-                          dt: float, solver: str = "lammps") -> None:
+                          dt: float, solver: str = "lammps", unwrap: str = "slabs") -> None:
     """One-line errors for requests that cannot make a wave run."""
     if polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
@@ -48,6 +48,8 @@ def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float,
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
     if not math.isfinite(dt) or dt <= 0:
         raise JnsError(f"the time step must be > 0, got {dt}")
+    if unwrap not in UNWRAP_MODES:
+        raise JnsError(f"unknown unwrap mode {unwrap!r}: choose slabs or particles")
     if solver not in SOLVERS:
         raise JnsError(f"unknown solver {solver!r}: choose lammps or frequency")
 
@@ -88,13 +90,14 @@ def channel_length(wavelength: float, alpha_hat: float, amplitude: float) -> flo
 
 
 def measure(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, polarization: str, omega_hat: float,
-            drive: float, usable: np.ndarray | None = None) -> tuple[dict, np.ndarray]:
+            drive: float, usable: np.ndarray | None = None, unwrap: str = "slabs") -> tuple[dict, np.ndarray]:
     """The fits of Appendix B on the drive's component, and the transverse ratio; (results,
     fit-region mask). ``usable`` (e.g. n_cycles >= N_MIN) preselects the particles."""
     along = POLARIZATIONS[polarization]
     usable = np.ones(len(x0), bool) if usable is None else usable
     polarized = np.where(usable, amplitude[:, along], np.nan)
-    fit = fit_wave(x0, polarized, phase[:, along], omega_hat, amplitude_floor=FLOOR * drive, fit_fraction=FIT_FRACTION)
+    fit = fit_wave(x0, polarized, phase[:, along], omega_hat, amplitude_floor=FLOOR * drive, fit_fraction=FIT_FRACTION,
+                   unwrap=unwrap)
     keep = fit_region(x0, polarized, FLOOR * drive, FIT_FRACTION)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
     return fit, keep

@@ -14,6 +14,7 @@ rule wave:
         tiles=config["waves"]["tiles"],
         springs=config["waves"]["springs"],
         dt=config["waves"]["dt"],
+        unwrap=config["waves"]["unwrap"],
     threads: 1
     resources:
         mem_mb=2000,
@@ -23,6 +24,7 @@ rule wave:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
         "jns wave {input} --polarization {wildcards.polarization} --gamma-hat {wildcards.gamma_hat} "
         "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
+        "--unwrap {params.unwrap} "
         "--out {output} 2> {log}"
 
 
