@@ -197,9 +197,10 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
         now = time.perf_counter()
         if progress and now - reported >= progress_seconds:
             reported = now
-            expected = f" (expected arrival t = {earliest:.0f})" if earliest else ""
-            progress(f"wave: step {steps}, t = {steps * dt:.0f}{expected}, gated front at "
-                     f"{100 * dft.front(FRONT_BIN) / target:.0f}% of the target, {steps / (now - start):.0f} steps/s")
+            front_done = dft.front(FRONT_BIN) / target
+            done = min(front_done, steps * dt / earliest) if earliest else front_done  # both must be reached
+            progress(f"wave: {100 * min(done, 1):.0f}% done, step {steps}, t = {steps * dt:.0f}, gated front at "
+                     f"{100 * front_done:.0f}% of the target, {steps / (now - start):.0f} steps/s")
 
     try:
         for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
