@@ -39,6 +39,6 @@ rule all:
     input:
         rules.packing_summary.output,
         rules.modes_cube.output,
-        rules.waves.input,
+        rules.waves_cube.output,
         rules.figures.input,
     default_target: True

@@ -7,8 +7,9 @@ gamma_hat = 0.1, omega_hat = 0.1 (0.7 omega_c). Side by side in one process, on 
 1. the full run (bond_style jns/network with dashpots, fix move drive, DFT callback) until
    the wave arrives, and the same step count with bond_style harmonic alone (same springs,
    fix nve on every atom, no drive, no callback). Target: throughput ratio >= 0.8.
-2. the frequency-domain steady state of the same channel, and of 2x and 4x its length.
-   Targets: at least 100 times faster than the LAMMPS run; time linear in the length.
+2. the frequency-domain steady state of the same channel, and of 2x and 4x its length, and
+   both polarizations from one factorisation. Targets: at least 100 times faster than the
+   LAMMPS run; time linear in the length.
 
 Usage: python bench/bench_waves.py
 """
@@ -23,7 +24,7 @@ import numpy as np  # noqa: E402
 
 from jns.channel import tile_channel  # noqa: E402
 from jns.packing_generator import generate_packing  # noqa: E402
-from jns.wave_frequency import steady_state  # noqa: E402
+from jns.wave_frequency import steady_state, steady_states  # noqa: E402
 from jns.wave_lammps import ChannelSystem, drive_channel  # noqa: E402
 
 P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
@@ -62,7 +63,12 @@ def main() -> None:
         seconds[factor] = time.perf_counter() - start
         print(f"  {factor}x length ({longer.n:6d} particles): {seconds[factor]:7.3f} s"
               f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)")
-    print(f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} (target >= 100)")
+    start = time.perf_counter()
+    steady_states(channel, ("compression", "shear"), GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
+    both = time.perf_counter() - start
+    print(f"  both polarizations, one factorisation: {both:.3f} s ({both / 2:.3f} s per polarization)")
+    print(f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} for one polarization,"
+          f" {2 * run.seconds / both:.0f} per polarization when both share the factorisation (target >= 100)")
 
 
 if __name__ == "__main__":

@@ -32,3 +32,6 @@ waves:
   dt: 0.05
   # phase unwrapping before the k fit: slabs (mean phasor of 1 d slabs) or particles (literal)
   unwrap: slabs
+  # lammps (time domain, the paper's) and/or frequency (steady state, one sparse solve for
+  # both polarizations); with both, the workflow tabulates their differences
+  solvers: [lammps, frequency]

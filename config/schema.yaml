@@ -87,7 +87,12 @@ properties:
       springs: {enum: [unstressed, stressed]}
       dt: {type: number, exclusiveMinimum: 0}
       unwrap: {enum: [slabs, particles]}
-    required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt, unwrap]
+      solvers:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [lammps, frequency]}
+    required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt, unwrap, solvers]
     additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

@@ -160,6 +160,7 @@ def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packin
         (["--polarization", "bend", "--gamma-hat", "0.1", "--omega-hat", "0.3"], "unknown polarization 'bend'"),
         (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dt", "2"], "time step 2.0 is unstable"),
         (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--solver", "fem"], "unknown solver 'fem'"),
+        (["--polarization", "shear", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.3"], "give one --out per polarization"),
     ],
 )
 def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file, args, message):
@@ -169,3 +170,17 @@ def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file,
     assert result.returncode == 2 and message in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_wave_command_solves_both_polarizations_in_one_call(tmp_path, packing_file):
+    import xarray as xr
+
+    outputs = [tmp_path / "c.nc", tmp_path / "s.nc"]
+    result = run("wave", str(packing_file), "--solver", "frequency", "--polarization", "compression", "shear",
+                 "--gamma-hat", "0.1", "--omega-hat", "0.2", "--tiles", "12", "--out", *map(str, outputs))
+    assert result.returncode == 0, result.stderr
+    assert "compression and shear, channel of 12 tiles" in result.stderr
+    for polarization, out in zip(("compression", "shear"), outputs):
+        with xr.open_dataset(out) as ds:
+            assert ds.attrs["polarization"] == polarization and ds.attrs["solver"] == "frequency"
+            assert ds.attrs["tiles"] == 12 and (ds.n_cycles.values == -1).all()

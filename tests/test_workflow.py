@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 
@@ -56,7 +57,8 @@ TINY = """
 packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
 modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
 waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
-        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs}
+        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
+        solvers: [lammps, frequency]}
 """
 
 
@@ -79,9 +81,18 @@ def test_tiny_study_end_to_end(workflow_copy):
     for name in ("fig3a_mode_spectrum", "fig4_modes_over_gamma", "fig3be_mode_pictures"):
         for suffix in (".png", ".pdf"):
             assert (workflow_copy / "results" / "figures" / f"{name}{suffix}").stat().st_size > 1000
-    for polarization in ("compression", "shear"):
-        with xr.open_dataset(workflow_copy / "results" / "waves" / polarization / "N40_P0.1_seed1_gamma0.1_w1.0.nc") as run:
-            assert run.attrs["polarization"] == polarization and run.attrs["solver"] == "lammps"
-            assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
+    for solver in ("lammps", "frequency"):
+        for polarization in ("compression", "shear"):
+            path = workflow_copy / "results" / "waves" / solver / polarization / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
+            with xr.open_dataset(path) as run:
+                assert run.attrs["polarization"] == polarization and run.attrs["solver"] == solver
+                assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
+    waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
+    assert dict(waves.sizes) == {"polarization": 2, "solver": 2, "N": 1, "seed": 1, "P_hat": 1, "gamma_hat": 1,
+                                 "omega_hat": 1}
+    assert np.isfinite(waves.r2_phase).all() and waves.alpha_hat.attrs["units"] == "1"
+    with open(workflow_copy / "results" / "tables" / "wave_solvers.csv") as table:
+        assert len(list(csv.DictReader(table))) == 2
+    assert (workflow_copy / "results" / "figures" / "wave_solvers.png").stat().st_size > 1000
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr

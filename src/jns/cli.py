@@ -78,26 +78,35 @@ def _tiles(value: str):
 
 def _cmd_wave(args) -> None:
     from jns.io import check_output_path, read_packing, write_wave
-    from jns.wave_run import run_wave
+    from jns.wave_run import run_waves
     from jns.waves import validate_wave_request
 
-    validate_wave_request(args.polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt, args.solver,
-                          args.unwrap)
-    check_output_path(args.out)
+    if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
+        raise JnsError(f"give one --out per polarization: {len(args.polarization)} polarization(s) "
+                       f"({' '.join(args.polarization)}), {len(args.out)} output(s)")
+    for polarization in args.polarization:
+        validate_wave_request(polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt,
+                              args.solver, args.unwrap)
+    for out in args.out:
+        check_output_path(out)
     packing = read_packing(args.packing)
-    result = run_wave(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles, springs=args.springs,
-                      dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress)
-    config = {"command": "wave", "packing": str(args.packing), "polarization": args.polarization,
-              "gamma_hat": args.gamma_hat, "omega_hat": args.omega_hat, "tiles": args.tiles, "springs": args.springs,
-              "dt": args.dt, "solver": args.solver, "unwrap": args.unwrap}
-    attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
-    attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
-    position = result.channel.position
-    write_wave(args.out, position[:, 0], position[:, 1], result.amplitude, result.phase, result.n_cycles,
-               result.snapshot, result.in_fit, attrs, config)
-    a = result.attrs
-    _progress(f"wrote {args.out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
-              f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, {a['wall_seconds']:.1f} s")
+    results = run_waves(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles,
+                        springs=args.springs, dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress)
+    for polarization, out in zip(args.polarization, args.out):
+        result = results[polarization]
+        config = {"command": "wave", "packing": str(args.packing), "polarization": polarization,
+                  "polarizations": " ".join(args.polarization), "gamma_hat": args.gamma_hat,
+                  "omega_hat": args.omega_hat, "tiles": args.tiles, "springs": args.springs, "dt": args.dt,
+                  "solver": args.solver, "unwrap": args.unwrap}
+        attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
+        attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
+        position = result.channel.position
+        write_wave(out, position[:, 0], position[:, 1], result.amplitude, result.phase, result.n_cycles,
+                   result.snapshot, result.in_fit, attrs, config)
+        a = result.attrs
+        _progress(f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
+                  f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "
+                  f"{a['wall_seconds']:.1f} s")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -123,7 +132,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     w = sub.add_parser("wave", help="drive a wave into a channel tiled from a packing; fit alpha, k and c")
     w.add_argument("packing", help="packing NetCDF file (the tile)")
-    w.add_argument("--polarization", required=True, help="compression | shear")
+    w.add_argument("--polarization", required=True, nargs="+",
+                   help="compression | shear, or both (the frequency solver then shares one channel and factorisation)")
     w.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
     w.add_argument("--omega-hat", type=float, required=True, help="drive frequency omega sqrt(m/kappa), > 0")
     w.add_argument("--tiles", type=_tiles, default="auto", help="tiles along x (>= 2) or auto (default: about 20 wavelengths)")
@@ -131,7 +141,7 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
     w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")
     w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
-    w.add_argument("--out", required=True, help="output NetCDF file")
+    w.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per polarization")
     w.set_defaults(func=_cmd_wave)
     return parser
 

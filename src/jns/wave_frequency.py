@@ -27,7 +27,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.channel import POLARIZATIONS, Channel
-from jns.matrices import damping_matrix, stiffness_matrix
+from jns.matrices import assemble, stiffness_blocks
 
 @dataclass
 class SteadyState:
@@ -52,9 +52,11 @@ def absorber_drag(x0: np.ndarray, length: float, layer: float, eta_max: float) -
     return eta_max * s**3
 
 
-def steady_state(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, *, amplitude: float,
-                 springs: str = "unstressed", layer: float | None = None, eta_max: float | None = None) -> SteadyState:
-    """Steady-state response of ``channel`` to its wall driven at ``omega_hat``.
+def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: float, *, amplitude: float,
+                  springs: str = "unstressed", layer: float | None = None,
+                  eta_max: float | None = None) -> dict[str, SteadyState]:
+    """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
+    ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
     ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
     length of about one wavelength at the layer's end) set the absorber; ``layer = 0`` gives
@@ -64,19 +66,23 @@ def steady_state(channel: Channel, polarization: str, gamma_hat: float, omega_ha
     length = float(channel.box[0])
     layer = length / 3 if layer is None else layer
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    stiffness = stiffness_matrix(channel.contacts, n, springs)
-    damping = damping_matrix(channel.contacts, n)
+    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * np.eye(2)
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
-    dynamic = (stiffness + 1j * omega_hat * gamma_hat * damping
-               + sp.diags(1j * omega_hat * drag - omega_hat**2)).tocsr()
+    dynamic = assemble(channel.contacts, blocks, n) + sp.diags(1j * omega_hat * drag - omega_hat**2)
     wall_dof = np.repeat(channel.wall, 2)
     free_dof = np.repeat(channel.free, 2)
-    prescribed = np.zeros(2 * n, dtype=complex)
-    prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization]::2]] = -1j * amplitude
-    rhs = -(dynamic[free_dof][:, wall_dof] @ prescribed[wall_dof])
     # the channel is long and thin: a symmetric minimum-degree ordering keeps the fill near banded
     solver = spla.splu(dynamic[free_dof][:, free_dof].tocsc(), permc_spec="MMD_AT_PLUS_A",
-                       options={"SymmetricMode": True}, diag_pivot_thresh=0.01)
-    displacement = prescribed.copy()
-    displacement[free_dof] = solver.solve(rhs)
-    return SteadyState(displacement.reshape(n, 2), float(omega_hat), length - layer)
+                       options={"SymmetricMode": True}, diag_pivot_thresh=0.01, panel_size=4)
+    states = {}
+    for polarization in polarizations:
+        displacement = np.zeros(2 * n, dtype=complex)
+        displacement[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization]::2]] = -1j * amplitude
+        displacement[free_dof] = solver.solve(-(dynamic @ displacement)[free_dof])
+        states[polarization] = SteadyState(displacement.reshape(n, 2), float(omega_hat), length - layer)
+    return states
+
+
+def steady_state(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, **options) -> SteadyState:
+    """:func:`steady_states` for one polarization."""
+    return steady_states(channel, (polarization,), gamma_hat, omega_hat, **options)[polarization]

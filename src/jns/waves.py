@@ -27,6 +27,9 @@ ARRIVAL_FRACTION = 0.9
 FIT_FRACTION = 0.5
 FIT_WAVELENGTHS = 5  # --tiles auto: the fit region spans this many wavelengths ...
 SOLVERS = ("lammps", "frequency")
+# cross-validation of the solvers (issue 5): the coherent regime and the agreement asked there
+COHERENT_R2 = 0.95
+SOLVER_AGREEMENT = 0.02
 
 
 def drive_amplitude(p_hat: float) -> float:
@@ -101,3 +104,16 @@ def measure(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, polarizati
     keep = fit_region(x0, polarized, FLOOR * drive, FIT_FRACTION)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
     return fit, keep
+
+
+def run_filter(attrs: dict) -> str:
+    """Why a run's alpha_hat, k_hat and c_hat are unusable ('' if they are usable): the fit
+    failed (fewer than 3 particles survived the filters), the wavenumber is not positive (no
+    wave travels away from the wall), or the run ended at its step limit before the wave arrived."""
+    if attrs.get("n_fit", 0) < 3 or not (np.isfinite(attrs["alpha_hat"]) and np.isfinite(attrs["k_hat"])):
+        return "fit failed"
+    if attrs["k_hat"] <= 0:
+        return "k_hat <= 0"
+    if attrs.get("arrival") == "step limit":
+        return "step limit"
+    return ""

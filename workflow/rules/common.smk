@@ -44,12 +44,16 @@ PICTURE_RUN = {
 PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}
 
 
-def wave_path(polarization, N, P_hat, seed, gamma_hat, ratio):
-    return f"results/waves/{polarization}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
+def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio):
+    return (
+        f"results/waves/{solver}/{polarization}/"
+        f"N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
+    )
 
 
 WAVES = [
-    wave_path(polarization, N, P_hat, seed, gamma_hat, ratio)
+    wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio)
+    for solver in config["waves"]["solvers"]
     for polarization in config["waves"]["polarizations"]
     for N in config["waves"]["N"]
     for P_hat in config["waves"]["P_hat"]
@@ -57,3 +61,8 @@ WAVES = [
     for gamma_hat in config["waves"]["gamma_hat"]
     for ratio in config["waves"]["omega_over_omega_c"]
 ]
+
+
+def wave_omega_hat(wildcards):
+    """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
+    return float(wildcards.ratio) * float(wildcards.P_hat) ** 0.5

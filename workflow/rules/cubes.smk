@@ -12,3 +12,19 @@ rule modes_cube:
         ENV
     script:
         "../../scripts/build_modes_cube.py"
+
+
+rule waves_cube:
+    """The fits of every wave run (both solvers) in one NetCDF cube."""
+    input:
+        WAVES,
+    output:
+        "results/cubes/waves.nc",
+    log:
+        "logs/cubes/waves.log",
+    benchmark:
+        "benchmarks/cubes/waves.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/build_waves_cube.py"

@@ -39,8 +39,30 @@ rule figure_mode_pictures:
         "../../scripts/figure_mode_pictures.py"
 
 
+rule wave_solvers:
+    """The LAMMPS / frequency-domain cross-validation: a table and a side-by-side figure."""
+    input:
+        cube="results/cubes/waves.nc",
+    output:
+        markdown="results/tables/wave_solvers.md",
+        csv="results/tables/wave_solvers.csv",
+        figure=multiext("results/figures/wave_solvers", ".png", ".pdf"),
+    log:
+        "logs/figures/wave_solvers.log",
+    benchmark:
+        "benchmarks/figures/wave_solvers.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/compare_wave_solvers.py"
+
+
+SOLVER_COMPARISON = rules.wave_solvers.output if set(config["waves"]["solvers"]) == {"lammps", "frequency"} else []
+
+
 rule figures:
     """Every figure, from the cubes (and per-run particle data) only."""
     input:
         rules.figure_modes.output,
         rules.figure_mode_pictures.output,
+        SOLVER_COMPARISON,

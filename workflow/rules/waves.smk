@@ -1,16 +1,16 @@
-rule wave:
-    """One driven channel (LAMMPS): tiles of the packing N{N}_P{P_hat}_seed{seed}, driven at
-    omega_hat = {ratio} omega_c, omega_c = P_hat^(1/2) (the packing's target P_hat)."""
+rule wave_lammps:
+    """One driven channel in LAMMPS: tiles of the packing N{N}_P{P_hat}_seed{seed}, driven at
+    omega_hat = {ratio} omega_c."""
     input:
         "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
     output:
-        "results/waves/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.nc",
+        "results/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.nc",
     log:
-        "logs/waves/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
+        "logs/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
     benchmark:
-        "benchmarks/waves/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+        "benchmarks/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
     params:
-        omega_hat=lambda wc: float(wc.ratio) * float(wc.P_hat) ** 0.5,
+        omega_hat=wave_omega_hat,
         tiles=config["waves"]["tiles"],
         springs=config["waves"]["springs"],
         dt=config["waves"]["dt"],
@@ -24,8 +24,40 @@ rule wave:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
         "jns wave {input} --polarization {wildcards.polarization} --gamma-hat {wildcards.gamma_hat} "
         "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
-        "--unwrap {params.unwrap} "
-        "--out {output} 2> {log}"
+        "--unwrap {params.unwrap} --out {output} 2> {log}"
+
+
+rule wave_frequency:
+    """The same channels' steady states: every polarization of the config in one job, one
+    channel and one sparse factorisation."""
+    input:
+        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+    output:
+        expand(
+            "results/waves/frequency/{polarization}/N{{N}}_P{{P_hat}}_seed{{seed}}_gamma{{gamma_hat}}_w{{ratio}}.nc",
+            polarization=config["waves"]["polarizations"],
+        ),
+    log:
+        "logs/waves/frequency/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
+    benchmark:
+        "benchmarks/waves/frequency/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+    params:
+        omega_hat=wave_omega_hat,
+        polarizations=" ".join(config["waves"]["polarizations"]),
+        tiles=config["waves"]["tiles"],
+        springs=config["waves"]["springs"],
+        dt=config["waves"]["dt"],
+        unwrap=config["waves"]["unwrap"],
+    threads: 1
+    resources:
+        mem_mb=2000,
+    conda:
+        ENV
+    shell:
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
+        "jns wave {input} --solver frequency --polarization {params.polarizations} --gamma-hat {wildcards.gamma_hat} "
+        "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
+        "--unwrap {params.unwrap} --out {output} 2> {log}"
 
 
 rule waves:

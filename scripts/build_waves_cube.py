@@ -1,0 +1,24 @@
+"""Snakemake script: the attributes of every wave file into results/cubes/waves.nc."""
+
+import sys
+
+import xarray as xr
+
+from jns.cubes import waves_cube
+from jns.io import provenance, write_dataset
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+
+
+def attributes(path):
+    with xr.open_dataset(path) as run:
+        return dict(run.attrs)
+
+
+runs = [attributes(path) for path in snakemake.input]  # noqa: F821
+cube = waves_cube(runs)
+cube.attrs = provenance(dict(snakemake.config))  # noqa: F821
+cube.attrs["title"] = "jns wave runs: fitted attenuation, wavenumber and speed of every run"
+write_dataset(cube, snakemake.output[0])  # noqa: F821
+kept = int((cube["filtered"] == "").sum()) if runs else 0
+print(f"{len(runs)} runs, {kept} kept by the quality filters", file=sys.stderr)

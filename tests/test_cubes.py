@@ -1,0 +1,54 @@
+"""Reduction of wave runs into the waves cube, its quality filters and the solver comparison."""
+
+import numpy as np
+import pytest
+
+from jns.cubes import waves_cube
+from jns.solver_comparison import compare_solvers
+
+
+def run(solver="lammps", polarization="compression", P_hat=0.1, omega_hat=0.1, alpha_hat=0.01, k_hat=0.1, **extra):
+    attrs = {"polarization": polarization, "solver": solver, "N": 100, "N_tile": 96, "packing_seed": 1,
+             "P_hat_target": P_hat, "P_hat": P_hat * 1.001, "gamma_hat": 0.1, "omega_hat": omega_hat,
+             "alpha_hat": alpha_hat, "k_hat": k_hat, "c_hat": omega_hat / k_hat, "r2_amplitude": 0.99,
+             "r2_phase": 0.999, "transverse_ratio": 0.05, "n_fit": 500, "tiles": 40}
+    return {**attrs, **extra}
+
+
+def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
+    runs = [run(), run(omega_hat=0.2, k_hat=-0.1), run(P_hat=0.02, omega_hat=0.05, n_fit=2),
+            run(polarization="shear", arrival="step limit")]
+    cube = waves_cube(runs)
+    assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "N": 1, "seed": 1, "P_hat": 2, "gamma_hat": 1,
+                                "omega_hat": 3}
+    cell = dict(solver="lammps", N=100, seed=1, gamma_hat=0.1)
+    kept = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **cell)
+    assert kept.alpha_hat == 0.01 and kept.filtered == "" and kept.P_hat_measured == pytest.approx(0.1001)
+    negative = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.2, **cell)
+    assert np.isnan(negative.k_hat) and negative.filtered == "k_hat <= 0" and negative.r2_phase == 0.999
+    assert cube.sel(polarization="compression", P_hat=0.02, omega_hat=0.05, **cell).filtered == "fit failed"
+    assert cube.sel(polarization="shear", P_hat=0.1, omega_hat=0.1, **cell).filtered == "step limit"
+    missing = cube.sel(polarization="shear", P_hat=0.02, omega_hat=0.05, **cell)
+    assert missing.filtered == "not run" and np.isnan(missing.r2_phase)
+    for name, variable in cube.variables.items():
+        assert {"long_name", "units"} <= set(variable.attrs), name
+
+
+def test_two_runs_in_one_cell_are_refused():
+    with pytest.raises(ValueError, match="share the cube cell"):
+        waves_cube([run(), run(alpha_hat=0.02)])
+
+
+def test_solver_comparison_judges_only_the_coherent_regime():
+    omega_c = 0.1**0.5
+    runs = [run("lammps"), run("frequency", alpha_hat=0.0101),  # coherent, 1% apart: agree
+            run("lammps", omega_hat=0.2), run("frequency", omega_hat=0.2, k_hat=0.104),  # coherent, 4%: DISAGREE
+            run("lammps", omega_hat=2 * omega_c), run("frequency", omega_hat=2 * omega_c, alpha_hat=0.02),  # above omega_c
+            run("lammps", omega_hat=0.05, r2_amplitude=0.5), run("frequency", omega_hat=0.05),  # poor fit
+            run("lammps", omega_hat=0.07)]  # one solver only: no row
+    table = compare_solvers(waves_cube(runs)).set_index("omega_hat")
+    assert list(table.index) == [0.05, 0.1, 0.2, 2 * omega_c]
+    assert table.verdict.to_dict() == {0.05: "reported", 0.1: "agree", 0.2: "DISAGREE", 2 * omega_c: "reported"}
+    assert table.loc[0.1, "alpha_hat_rel_diff"] == pytest.approx(0.01)
+    assert table.loc[0.2, "c_hat_rel_diff"] == pytest.approx(1 / 1.04 - 1)
+    assert table.loc[2 * omega_c, "regime"] == "scattering or poor fit"

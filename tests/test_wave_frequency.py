@@ -1,0 +1,57 @@
+"""The frequency-domain steady state: its absorbing layer and its shared factorisation."""
+
+import numpy as np
+import pytest
+
+from jns.channel import POLARIZATIONS, tile_channel
+from jns.fits import fit_wave
+from jns.wave_frequency import steady_state, steady_states
+from jns.wave_run import estimate_waves, plan_tiles
+from jns.waves import measure
+
+
+@pytest.fixture(scope="module")
+def tile_100():
+    from jns.packing_generator import generate_packing
+
+    return generate_packing(100, 0.1, 1)
+
+
+@pytest.mark.parametrize("polarization", ["compression", "shear"])
+def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_100, polarization):
+    """Weak damping (gamma_hat = 0.01, omega_hat = 0.1 = 0.32 omega_c): the wave reaches the far
+    end. On the --tiles auto channel and on one twice as long, alpha_hat and k_hat fitted over
+    the same x0 range (the short channel's fit region) agree to 0.5% with the absorber; without
+    it the reflection from the fixed end changes alpha_hat by more than 5%."""
+    gamma_hat, omega_hat, drive = 0.01, 0.1, 1e-3
+    tiles = plan_tiles(tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization])
+    along = POLARIZATIONS[polarization]
+    changes = {}
+    for layer in (None, 0.0):
+        fits = []
+        for n_tiles in (tiles, 2 * tiles):
+            channel = tile_channel(tile_100, n_tiles)
+            x0 = channel.position[:, 0]
+            state = steady_state(channel, polarization, gamma_hat, omega_hat, amplitude=drive, layer=layer)
+            if n_tiles == tiles:
+                _, region = measure(x0, state.amplitude, state.phase, polarization, omega_hat, drive,
+                                    usable=x0 < 2 * channel.box[0] / 3)
+                window = (x0[region].min(), x0[region].max())
+            keep = (x0 >= window[0]) & (x0 <= window[1])
+            fits.append(fit_wave(x0[keep], state.amplitude[keep, along], state.phase[keep, along], omega_hat,
+                                 amplitude_floor=0.0, fit_fraction=1.0))
+        assert fits[0]["r2_phase"] > 0.99
+        changes[layer] = {name: fits[1][name] / fits[0][name] - 1 for name in ("alpha_hat", "k_hat")}
+    assert abs(changes[None]["alpha_hat"]) < 0.005 and abs(changes[None]["k_hat"]) < 0.005
+    assert abs(changes[0.0]["alpha_hat"]) > 0.05
+
+
+def test_one_factorisation_serves_both_polarizations(tile_100):
+    channel = tile_channel(tile_100, 6)
+    both = steady_states(channel, ("compression", "shear"), 0.1, 0.2, amplitude=1e-3)
+    for polarization in ("compression", "shear"):
+        alone = steady_state(channel, polarization, 0.1, 0.2, amplitude=1e-3)
+        assert np.array_equal(both[polarization].displacement, alone.displacement)
+        wall = both[polarization].displacement[channel.wall]
+        assert np.allclose(wall[:, POLARIZATIONS[polarization]], -1e-3j) and np.all(wall[:, 1 - POLARIZATIONS[polarization]] == 0)
+    assert np.all(both["compression"].displacement[channel.fixed] == 0)
