@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import NullFormatter
 
 from jns.figures import plt
 from jns.solver_comparison import QUANTITIES
@@ -36,6 +37,8 @@ def solver_comparison_figure(table: pd.DataFrame):
         if values.size:
             span = np.array([values.min() / 1.5, values.max() * 1.5])
             top.loglog(span, span, "k-", lw=0.7)
+        for axis in (top.xaxis, top.yaxis):
+            axis.set_minor_formatter(NullFormatter())  # decade labels only: minor ones collide on short spans
         top.set_xlabel(f"{LABELS[name]}, LAMMPS")
         top.set_ylabel(f"{LABELS[name]}, frequency domain")
         bottom.axhspan(-100 * SOLVER_AGREEMENT, 100 * SOLVER_AGREEMENT, color="0.9")
