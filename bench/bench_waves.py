@@ -54,7 +54,7 @@ def main() -> None:
     print(f"  bonds alone   {alone:8.2f} s  {alone_rate:.3g} atom-steps/s")
     print(f"  throughput ratio full / bonds alone: {full_rate / alone_rate:.3f} (target >= 0.8)")
 
-    print("frequency domain (one sparse LU solve):")
+    print("frequency domain (jns.wave_frequency.steady_states: tile-by-tile elimination, one LU for the tail):")
     seconds = {}
     for factor in (1, 2, 4):
         longer = channel if factor == 1 else tile_channel(packing, factor * TILES)

@@ -5,6 +5,7 @@ import pytest
 
 from jns.channel import POLARIZATIONS, tile_channel
 from jns.fits import fit_wave
+from jns import wave_frequency
 from jns.wave_frequency import steady_state, steady_states
 from jns.wave_run import estimate_waves, plan_tiles
 from jns.waves import measure
@@ -51,7 +52,29 @@ def test_one_factorisation_serves_both_polarizations(tile_100):
     both = steady_states(channel, ("compression", "shear"), 0.1, 0.2, amplitude=1e-3)
     for polarization in ("compression", "shear"):
         alone = steady_state(channel, polarization, 0.1, 0.2, amplitude=1e-3)
-        assert np.array_equal(both[polarization].displacement, alone.displacement)
+        exact = alone.displacement
+        assert np.linalg.norm(both[polarization].displacement - exact) <= 1e-12 * np.linalg.norm(exact)
         wall = both[polarization].displacement[channel.wall]
         assert np.allclose(wall[:, POLARIZATIONS[polarization]], -1e-3j) and np.all(wall[:, 1 - POLARIZATIONS[polarization]] == 0)
     assert np.all(both["compression"].displacement[channel.fixed] == 0)
+
+
+@pytest.mark.parametrize("springs, layer", [("unstressed", None), ("stressed", None), ("unstressed", 0.0)])
+def test_tile_by_tile_solve_equals_the_whole_channel_lu(tile_100, monkeypatch, springs, layer):
+    channel = tile_channel(tile_100, 12)
+    options = dict(amplitude=1e-3, springs=springs, layer=layer)
+    tiled = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
+    monkeypatch.setattr(wave_frequency, "_bulk_tiles", lambda channel, diagonal: 0)
+    whole = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
+    for polarization in ("compression", "shear"):
+        exact = whole[polarization].displacement
+        assert np.linalg.norm(tiled[polarization].displacement - exact) <= 1e-10 * np.linalg.norm(exact)
+
+
+def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
+    """Tiles before the absorber (the last third) are bulk; tile 0 holds the wall."""
+    length = lambda channel: float(channel.box[0])  # noqa: E731
+    for tiles, expected in ((3, 0), (12, 8), (40, 26)):
+        channel = tile_channel(tile_100, tiles)
+        drag = np.repeat(wave_frequency.absorber_drag(channel.position[:, 0], length(channel), length(channel) / 3, 1.0), 2)
+        assert wave_frequency._bulk_tiles(channel, 1j * drag - 0.01) == expected
