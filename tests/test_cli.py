@@ -184,3 +184,10 @@ def test_wave_command_solves_both_polarizations_in_one_call(tmp_path, packing_fi
         with xr.open_dataset(out) as ds:
             assert ds.attrs["polarization"] == polarization and ds.attrs["solver"] == "frequency"
             assert ds.attrs["tiles"] == 12 and (ds.n_cycles.values == -1).all()
+
+
+def test_fc_command_prints_the_crossover_frequency_and_refuses_bad_input():
+    result = run("fc")
+    assert result.returncode == 0 and "f_c = 2028 Hz" in result.stdout, result.stdout + result.stderr
+    bad = run("fc", "--depth", "-1")
+    assert bad.returncode == 2 and bad.stderr.strip() == "jns fc: error: depth must be > 0, got -1.0"

@@ -93,6 +93,11 @@ def test_tiny_study_end_to_end(workflow_copy):
     assert np.isfinite(waves.r2_phase).all() and waves.alpha_hat.attrs["units"] == "1"
     with open(workflow_copy / "results" / "tables" / "wave_solvers.csv") as table:
         assert len(list(csv.DictReader(table))) == 2
-    assert (workflow_copy / "results" / "figures" / "wave_solvers.png").stat().st_size > 1000
+    for name in ("wave_solvers", "fig5_wave_speed", "fig6_attenuation_vs_damping", "fig7_compression_particles",
+                 "fig8_shear_particles", "fig9_shear_attenuation", "fig10_compression_attenuation",
+                 "sediment_attenuation"):
+        assert (workflow_copy / "results" / "figures" / f"{name}.png").stat().st_size > 1000, name
+    claims = (workflow_copy / "results" / "claims.md").read_text()
+    assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr

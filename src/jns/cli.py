@@ -109,6 +109,19 @@ def _cmd_wave(args) -> None:
                   f"{a['wall_seconds']:.1f} s")
 
 
+def _cmd_fc(args) -> None:
+    from jns.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
+
+    sediment = Sediment(args.diameter, args.wave_speed, args.young_modulus, args.poisson_ratio, args.buoyant_density,
+                        args.depth)
+    f_c = crossover_frequency(sediment, args.prefactor)
+    print(f"P_hat = {pressure_hat(sediment, args.prefactor):.4g} (prefactor {args.prefactor}, "
+          f"C = {PREFACTORS[args.prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}")
+    print(f"f_c = {f_c:.4g} Hz (omega_hat = 1 is {frequency_unit(sediment):.4g} Hz)")
+    other = "hertz" if args.prefactor == "paper" else "paper"
+    print(f"with prefactor {other} (C = {PREFACTORS[other]:.4g}): f_c = {crossover_frequency(sediment, other):.4g} Hz")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -143,6 +156,18 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
     w.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per polarization")
     w.set_defaults(func=_cmd_wave)
+
+    f = sub.add_parser("fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)")
+    f.add_argument("--diameter", type=float, default=200e-6, help="grain diameter d in m (200e-6)")
+    f.add_argument("--wave-speed", type=float, default=1700.0, help="measured wave speed c in m/s (1700)")
+    f.add_argument("--young-modulus", type=float, default=70e9, help="grain Young's modulus E in Pa (70e9)")
+    f.add_argument("--poisson-ratio", type=float, default=0.17, help="grain Poisson ratio nu (0.17)")
+    f.add_argument("--buoyant-density", type=float, default=1650.0,
+                   help="rho_grain - rho_water in kg/m^3 (1650)")
+    f.add_argument("--depth", type=float, default=0.02, help="depth h in m (0.02)")
+    f.add_argument("--prefactor", default="paper",
+                   help="paper (C = 3/4, the paper's Eq. for f_c) | hertz (C = 3/sqrt(2), from its stated Hertz law)")
+    f.set_defaults(func=_cmd_fc)
     return parser
 
 

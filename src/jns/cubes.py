@@ -70,6 +70,8 @@ WAVE_LABELS = {
     "n_fit": ("particles in the fit region (NaN: not run)", "1"),
     "tiles": ("tiles along the channel (NaN: not run)", "1"),
     "P_hat_measured": ("measured P_hat of the tile", "1"),
+    "phi": ("packing fraction of the tile (rattlers removed)", "1"),
+    "number_density": ("disks per unit area N / L^2 of the tile: rho_bulk in units of m / d^2", "d^-2"),
     "filtered": ("why alpha_hat, k_hat and c_hat are NaN: '' kept, 'not run', or jns.waves.run_filter's reason", "1"),
 }
 FILTERED_VARIABLES = ("alpha_hat", "k_hat", "c_hat")
@@ -91,6 +93,7 @@ def waves_cube(runs: list[dict]) -> xr.Dataset:
             "gamma_hat": float(a["gamma_hat"]), "omega_hat": float(a["omega_hat"]),
             "r2_amplitude": a["r2_amplitude"], "r2_phase": a["r2_phase"], "transverse_ratio": a["transverse_ratio"],
             "n_fit": float(a["n_fit"]), "tiles": float(a["tiles"]), "P_hat_measured": float(a["P_hat"]),
+            "phi": float(a.get("phi", np.nan)), "number_density": float(a.get("number_density", np.nan)),
             "filtered": reason,
         }
         for name in FILTERED_VARIABLES:

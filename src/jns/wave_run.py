@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from jns.channel import Channel, tile_channel
-from jns.packing import Packing, pressure_hat
+from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
     N_MIN,
@@ -110,7 +110,8 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     base = {"gamma_hat": gamma_hat, "omega_hat": omega_hat, "P_hat": p_hat,
             "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "drive_amplitude": drive,
             "tiles_requested": str(tiles), "tile_length": float(packing.box[0]), "N_tile": packing.n,
-            "N": packing.attrs.get("n_generated", packing.n),
+            "N": packing.attrs.get("n_generated", packing.n), "phi": packing_fraction(packing.diameter, packing.box),
+            "number_density": packing.n / float(packing.box[0] * packing.box[1]),
             "springs": springs, "solver": solver, "unwrap": unwrap, "dt_stable": dt_stable}
     fields = {}  # polarization -> (amplitude, phase, n_cycles, snapshot, usable, solver attrs)
     if solver == "lammps":

@@ -1,4 +1,6 @@
 # Helpers shared by all the workflow files: output paths built from the config.
+import math
+
 
 
 def fmt(value):
@@ -66,3 +68,25 @@ WAVES = [
 def wave_omega_hat(wildcards):
     """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
     return float(wildcards.ratio) * float(wildcards.P_hat) ** 0.5
+
+
+def nearest(values, target):
+    """The config value nearest ``target`` on a log scale."""
+    return min(values, key=lambda value: abs(math.log(value / target)))
+
+
+# the figures' solver: LAMMPS (the paper's) when it runs
+FIGURE_SOLVER = "lammps" if "lammps" in config["waves"]["solvers"] else "frequency"
+# Figs. 6-8 at P_hat near 0.02 and (7, 8) gamma_hat near 0.1, as in the paper; Figs. 7 and 8 at
+# the highest ratio below omega_c and the lowest above, in the first N and seed
+FIGURE_P_HAT = nearest(config["waves"]["P_hat"], 0.02)
+RATIOS_BELOW = [r for r in config["waves"]["omega_over_omega_c"] if r < 1]
+RATIOS_ABOVE = [r for r in config["waves"]["omega_over_omega_c"] if r > 1]
+PARTICLE_RUNS = {
+    polarization: [
+        wave_path(FIGURE_SOLVER, polarization, config["waves"]["N"][0], FIGURE_P_HAT, config["waves"]["seeds"][0],
+                  nearest(config["waves"]["gamma_hat"], 0.1), ratio)
+        for ratio in ([max(RATIOS_BELOW)] if RATIOS_BELOW else []) + ([min(RATIOS_ABOVE)] if RATIOS_ABOVE else [])
+    ]
+    for polarization in config["waves"]["polarizations"]
+}

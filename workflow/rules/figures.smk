@@ -39,6 +39,50 @@ rule figure_mode_pictures:
         "../../scripts/figure_mode_pictures.py"
 
 
+rule figure_waves:
+    """Figs. 5 (wave speeds and moduli), 6 (alpha against gamma at P_hat near 0.02), 9 and 10
+    (attenuation collapses, shear and compression) and the sediment's attenuation in physical
+    units, from the waves cube."""
+    input:
+        cube="results/cubes/waves.nc",
+    output:
+        speed=multiext("results/figures/fig5_wave_speed", ".png", ".pdf"),
+        damping=multiext("results/figures/fig6_attenuation_vs_damping", ".png", ".pdf"),
+        shear=multiext("results/figures/fig9_shear_attenuation", ".png", ".pdf"),
+        compression=multiext("results/figures/fig10_compression_attenuation", ".png", ".pdf"),
+        sediment=multiext("results/figures/sediment_attenuation", ".png", ".pdf"),
+    log:
+        "logs/figures/waves.log",
+    benchmark:
+        "benchmarks/figures/waves.tsv"
+    params:
+        solver=FIGURE_SOLVER,
+        p_hat=FIGURE_P_HAT,
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_waves.py"
+
+
+rule figure_wave_particles:
+    """Figs. 7 (compression) and 8 (shear): particle amplitudes and phases below and above
+    omega_c, at P_hat near 0.02 and gamma_hat near 0.1."""
+    input:
+        compression=PARTICLE_RUNS.get("compression", []),
+        shear=PARTICLE_RUNS.get("shear", []),
+    output:
+        compression=multiext("results/figures/fig7_compression_particles", ".png", ".pdf"),
+        shear=multiext("results/figures/fig8_shear_particles", ".png", ".pdf"),
+    log:
+        "logs/figures/wave_particles.log",
+    benchmark:
+        "benchmarks/figures/wave_particles.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_wave_particles.py"
+
+
 rule wave_solvers:
     """The LAMMPS / frequency-domain cross-validation: a table and a side-by-side figure."""
     input:
@@ -60,9 +104,33 @@ rule wave_solvers:
 SOLVER_COMPARISON = rules.wave_solvers.output if set(config["waves"]["solvers"]) == {"lammps", "frequency"} else []
 
 
+rule claims:
+    """The claims table: every quantitative claim of the paper beside what jns measured."""
+    input:
+        waves="results/cubes/waves.nc",
+        modes="results/cubes/modes.nc",
+        packings="results/packings/summary.csv",
+    output:
+        markdown="results/claims.md",
+        csv="results/claims.csv",
+    log:
+        "logs/figures/claims.log",
+    benchmark:
+        "benchmarks/figures/claims.tsv"
+    params:
+        solver=FIGURE_SOLVER,
+    conda:
+        ENV
+    script:
+        "../../scripts/build_claims.py"
+
+
 rule figures:
     """Every figure, from the cubes (and per-run particle data) only."""
     input:
         rules.figure_modes.output,
         rules.figure_mode_pictures.output,
         SOLVER_COMPARISON,
+        rules.figure_waves.output,
+        rules.figure_wave_particles.output,
+        rules.claims.output,

@@ -15,6 +15,8 @@ from jns.io import atomic_output  # noqa: E402
 
 def save(figure, paths) -> None:
     """Write ``figure`` to every path (format from the suffix), atomically, then close it."""
+    for ax in figure.axes:
+        ax.tick_params(which="minor", labelsize=6)  # log axes spanning under a decade label minor ticks
     for path in map(Path, paths):
         with atomic_output(path) as tmp:
             figure.savefig(tmp, format=path.suffix.lstrip("."), dpi=150, bbox_inches="tight",

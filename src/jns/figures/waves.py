@@ -1,13 +1,17 @@
-"""The wave figures (from the waves cube): the solver cross-validation (issue 5)."""
+"""The wave figures: Figs. 5, 6, 9 and 10 and the physical-units picture from the waves cube
+(through :mod:`jns.wave_analysis`), Figs. 7 and 8 from per-run files, and the solver
+cross-validation."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib.colors import LogNorm
 from matplotlib.ticker import NullFormatter
 
 from jns.figures import plt
 from jns.solver_comparison import QUANTITIES
+from jns.wave_analysis import B0_ELLENBROEK, gamma_exponent, low_limit_speeds, moduli, regime
 from jns.waves import SOLVER_AGREEMENT
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
@@ -49,4 +53,161 @@ def solver_comparison_figure(table: pd.DataFrame):
         bottom.set_ylabel(f"{LABELS[name]}: frequency / LAMMPS - 1 (%)")
     axes[0, 0].legend(fontsize=7, frameon=False)
     fig.suptitle("wave solvers side by side (grey band: the 2% asked in the coherent regime)", fontsize=10)
+    return fig
+
+
+POLARIZATION_STYLE = {"compression": "-", "shear": ":"}
+
+
+def _pressure_colours(pressures):
+    """Red (high P_hat) to blue (low), as in the paper."""
+    pressures = sorted(pressures)
+    if len(pressures) == 1:
+        return {pressures[0]: "C3"}
+    norm = LogNorm(min(pressures), max(pressures))
+    return {p: plt.cm.coolwarm(norm(p)) for p in pressures}
+
+
+def wave_speed_figure(runs: pd.DataFrame):
+    """Fig. 5: (a) c_hat against gamma_hat below omega_c (solid compression, dotted shear);
+    (b) shear and (c) compression c^2 rho_bulk (the paper's c^2 phi F) against P_hat in the
+    low-frequency, low-damping limit, with the fitted G_0 and B_1 + G_0 (B_0 = 0.34 fixed)."""
+    fig = plt.figure(figsize=(7.5, 7), layout="constrained")
+    grid = fig.add_gridspec(2, 2)
+    speeds, shear_ax, compression_ax = fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
+    colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}
+    for (polarization, p_hat, omega_hat), curve in regime(runs, "below").groupby(["polarization", "P_hat", "omega_hat"]):
+        curve = curve.groupby("gamma_hat").c_hat.mean()
+        speeds.plot(curve.index, curve.values, POLARIZATION_STYLE[polarization], marker="o", ms=3,
+                    color=colours[p_hat], label=f"{polarization}, P = {p_hat:g}, w = {omega_hat:.3g}")
+    speeds.set_xscale("log")
+    speeds.set_xlabel(r"$\hat\gamma$")
+    speeds.set_ylabel(r"$\hat c$")
+    speeds.set_title(r"(a) wave speed below $\hat\omega_c$", fontsize=9, loc="left")
+    speeds.legend(fontsize=6, ncol=2, frameon=False)
+    fit = moduli(runs)
+    p_line = np.geomspace(runs.P_hat.min(), runs.P_hat.max(), 50) if not runs.empty else np.array([])
+    for ax, polarization in ((shear_ax, "shear"), (compression_ax, "compression")):
+        limit = low_limit_speeds(runs, polarization)
+        ax.loglog(limit.P_hat, limit.modulus, "o", color="k")
+        ax.set_xlabel(r"$\hat P$")
+        ax.set_ylabel(r"$\hat c^2 \phi F$ ($= \hat c^2 N d^2 / L^2$)")
+    if np.isfinite(fit["G0"]):
+        shear_ax.loglog(p_line, fit["G0"] * p_line**0.5, "k-", lw=0.8)
+    shear_ax.set_title(f"(b) shear: $G_0$ = {fit['G0']:.3g} $\\pm$ {fit['G0_err']:.2g}\n"
+                       f"free exponent {fit['shear_exponent']} (paper: $G_0$ = 0.723)", fontsize=8, loc="left")
+    if np.isfinite(fit["B1_plus_G0"]):
+        compression_ax.loglog(p_line, B0_ELLENBROEK + fit["B1_plus_G0"] * p_line**0.5, "k-", lw=0.8)
+    compression_ax.set_title(f"(c) compression, $B_0$ = 0.34 fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} $\\pm$ "
+                             f"{fit['B1_plus_G0_err']:.2g} (paper: 1.55)", fontsize=8, loc="left")
+    return fig
+
+
+def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float):
+    """Fig. 6: alpha_hat against gamma_hat at the P_hat nearest ``p_hat``, one curve per
+    omega_hat (larger markers: larger omega_hat; filled below omega_c, open above), for
+    compression (a) and shear (b); the dashed line has slope 1."""
+    fig, axes = plt.subplots(2, 1, figsize=(5, 7), layout="constrained")
+    chosen = runs.P_hat.iloc[np.argmin(np.abs(np.log(runs.P_hat / p_hat)))] if not runs.empty else p_hat
+    for ax, polarization, label in zip(axes, ("compression", "shear"), "ab"):
+        sel = runs[(runs.polarization == polarization) & (runs.P_hat == chosen)]
+        omegas = sorted(set(sel.omega_hat))
+        for rank, omega_hat in enumerate(omegas):
+            curve = sel[sel.omega_hat == omega_hat].groupby("gamma_hat").alpha_hat.mean()
+            below = omega_hat < np.sqrt(chosen)
+            ax.loglog(curve.index, curve.values, "-o", ms=3 + 2 * rank, color=f"C{rank}", mfc=None if below else "none",
+                      label=rf"$\hat\omega$ = {omega_hat:.3g} ({omega_hat / np.sqrt(chosen):.2g} $\hat\omega_c$)")
+        if not sel.empty:
+            gammas = np.array(sorted(set(sel.gamma_hat)))
+            ax.loglog(gammas, sel.alpha_hat.max() * gammas / gammas.max(), "k--", lw=0.7, label="slope 1")
+        ax.set_xlabel(r"$\hat\gamma$")
+        ax.set_ylabel(r"$\hat\alpha$")
+        ax.set_title(f"({label}) {polarization}, $\\hat P$ = {chosen:g}", fontsize=9, loc="left")
+        ax.legend(fontsize=7, frameon=False)
+    return fig
+
+
+def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0):
+    """Figs. 9 (shear) and 10 (compression): top alpha_hat / gamma_hat against omega / omega_c;
+    bottom alpha_hat / (gamma_hat^e P_hat^``pressure_power``) with e the gamma_hat exponent
+    fitted above omega_c (printed with its standard error). Colour: P_hat; marker: gamma_hat."""
+    sel = runs[runs.polarization == polarization]
+    fit = gamma_exponent(runs, polarization, "above")
+    exponent = fit.exponent if np.isfinite(fit.exponent) else 1.0
+    fig, axes = plt.subplots(2, 1, figsize=(5.5, 7.5), sharex=True, layout="constrained")
+    colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
+    markers = dict(zip(sorted(set(sel.gamma_hat)), "os^vD*"))
+    for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
+        curve = curve.groupby("omega_over_omega_c").alpha_hat.mean()
+        style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=4, lw=0.8)
+        axes[0].loglog(curve.index, curve.values / gamma_hat, **style, label=rf"P = {p_hat:g}, $\gamma$ = {gamma_hat:g}")
+        axes[1].loglog(curve.index, curve.values / (gamma_hat**exponent * p_hat**pressure_power), **style)
+    for ax in axes:
+        ax.axvline(1, color="k", ls="--", lw=0.7)
+        if not sel.empty:
+            _slope_guides(ax, sel.omega_over_omega_c.min(), sel.omega_over_omega_c.max())
+    name = "a" if polarization == "shear" else "b"
+    pressure = rf" \hat P^{{{pressure_power:g}}}" if pressure_power else ""
+    axes[0].set_ylabel(r"$\hat\alpha / \hat\gamma$")
+    axes[1].set_ylabel(rf"$\hat\alpha / (\hat\gamma^{{{name}}}{pressure})$")
+    axes[1].set_xlabel(r"$\hat\omega / \hat\omega_c$")
+    axes[0].set_title(f"{polarization}", fontsize=9, loc="left")
+    axes[1].set_title(f"{name} = {fit} (gamma_hat exponent above omega_c, {fit.n_groups} groups)", fontsize=8, loc="left")
+    axes[0].legend(fontsize=6, frameon=False, ncol=2)
+    return fig
+
+
+def _slope_guides(ax, low: float, high: float) -> None:
+    """Reference slopes 2 (below omega_c) and 1 (above)."""
+    y0 = np.nanmedian([line.get_ydata()[0] for line in ax.get_lines() if len(line.get_ydata())] or [1.0])
+    if low < 1:
+        x = np.array([low, 1.0])
+        ax.loglog(x, y0 * (x / low) ** 2, color="0.5", lw=0.7, label="slope 2")
+    if high > 1:
+        x = np.array([1.0, high])
+        ax.loglog(x, y0 * (1 / low) ** 2 * x, color="0.5", ls="-.", lw=0.7, label="slope 1")
+
+
+def particle_figure(runs: list, labels: list[str], polarization: str):
+    """Figs. 7 (compression) and 8 (shear): one column per run (below and above omega_c);
+    rows: the last-step snapshot, the DFT amplitudes (log) and the wrapped phases against x0,
+    x components blue, y orange."""
+    fig, axes = plt.subplots(3, len(runs), figsize=(4 * len(runs), 8), squeeze=False, layout="constrained")
+    for column, (run, label) in enumerate(zip(runs, labels)):
+        x0 = run.x0.values
+        for component, colour in (("x", "C0"), ("y", "C1")):
+            kw = dict(s=1, color=colour, label=component, rasterized=True)
+            axes[0, column].scatter(x0, run.snapshot.sel(component=component).values, **kw)
+            axes[1, column].scatter(x0, run.amplitude.sel(component=component).values, **kw)
+            axes[2, column].scatter(x0, np.mod(run.phase.sel(component=component).values, 2 * np.pi), **kw)
+        axes[1, column].set_yscale("log")
+        axes[0, column].set_title(label, fontsize=8, loc="left")
+        for row, name in enumerate((r"$\Delta u$ (last step)", r"amplitude $A$", r"phase $\phi$ mod $2\pi$")):
+            axes[row, column].set_ylabel(name)
+        axes[2, column].set_xlabel(r"$x_0$")
+    axes[0, 0].legend(fontsize=7, markerscale=5, frameon=False)
+    fig.suptitle(f"{polarization} waves: particle amplitudes and phases", fontsize=10)
+    return fig
+
+
+def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "paper"):
+    """Simulated compression alpha_hat(omega_hat) as attenuation (dB/m) against frequency for
+    ``sediment``: omega_hat / omega_c placed on its f_c, alpha = alpha_hat / d."""
+    from jns.physical import crossover_frequency, to_physical
+
+    fig, ax = plt.subplots(figsize=(5.5, 4.2), layout="constrained")
+    sel = runs[runs.polarization == "compression"]
+    colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
+    for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
+        curve = curve.groupby("omega_over_omega_c").alpha_hat.mean()
+        frequency, alpha = to_physical(curve.index.to_numpy(), curve.to_numpy(), sediment, prefactor)
+        ax.loglog(frequency, 20 / np.log(10) * alpha, "-o", ms=3, color=colours[p_hat],
+                  label=rf"$\hat P$ = {p_hat:g}, $\hat\gamma$ = {gamma_hat:g}")
+    f_c = crossover_frequency(sediment, prefactor)
+    ax.axvline(f_c, color="k", ls="--", lw=0.7)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("attenuation (dB/m)")
+    ax.set_title(f"compression, for d = {sediment.diameter * 1e6:g} um, c = {sediment.wave_speed:g} m/s, "
+                 f"h = {sediment.depth:g} m: f_c = {f_c / 1e3:.3g} kHz", fontsize=8)
+    ax.legend(fontsize=6, frameon=False)
     return fig

@@ -1,0 +1,229 @@
+"""The claims table: each quantitative claim of the paper beside what jns measured (pure).
+
+Verdicts, one rule per kind of claim:
+
+* a value (an exponent, a modulus): *reproduced* if the measurement is within 2 standard errors
+  or 10% of the paper's value, *partly* if within 25%, else *not reproduced*;
+* a bound or an interval (e.g. 1/3 < a < 1): *reproduced* if it holds by more than 2 standard
+  errors, *partly* if it holds within them, else *not reproduced*;
+* a measurement that could not be made (too few runs or modes): *not measured*.
+
+The paper's statements are the only typed-in numbers; every measured value is computed here
+from the cubes, the packing summary and :mod:`jns.physical`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from jns import wave_analysis as wa
+from jns.physical import Sediment, crossover_frequency
+from jns.scaling import ExponentFit, pooled_exponent
+
+VALUE_TOLERANCES = (0.10, 0.25)
+
+
+def value_verdict(measured: float, stderr: float, paper: float) -> str:
+    if not np.isfinite(measured):
+        return "not measured"
+    off = abs(measured - paper)
+    if (np.isfinite(stderr) and off <= 2 * stderr) or off <= VALUE_TOLERANCES[0] * abs(paper):
+        return "reproduced"
+    return "partly" if off <= VALUE_TOLERANCES[1] * abs(paper) else "not reproduced"
+
+
+def bound_verdict(measured: float, stderr: float, below: float) -> str:
+    """For a claim measured < ``below``."""
+    if not np.isfinite(measured):
+        return "not measured"
+    margin = 2 * stderr if np.isfinite(stderr) else 0.0
+    if measured + margin < below:
+        return "reproduced"
+    return "partly" if measured < below else "not reproduced"
+
+
+def interval_verdict(measured: float, stderr: float, low: float, high: float) -> str:
+    """For a claim low < measured < high."""
+    if not np.isfinite(measured):
+        return "not measured"
+    margin = 2 * stderr if np.isfinite(stderr) else 0.0
+    if low < measured - margin and measured + margin < high:
+        return "reproduced"
+    return "partly" if low < measured < high else "not reproduced"
+
+
+def _row(claim: str, paper: str, measured: float, stderr: float, verdict: str, basis: str) -> dict:
+    return {"claim": claim, "paper": paper, "measured": measured, "uncertainty": stderr, "verdict": verdict,
+            "basis": basis}
+
+
+def _fit_row(claim: str, paper: str, fit: ExponentFit, paper_value: float | None = None, below: float | None = None,
+             basis: str = "", interval: tuple[float, float] | None = None) -> dict:
+    if interval is not None:
+        verdict = interval_verdict(fit.exponent, fit.stderr, *interval)
+    elif paper_value is not None:
+        verdict = value_verdict(fit.exponent, fit.stderr, paper_value)
+    else:
+        verdict = bound_verdict(fit.exponent, fit.stderr, below)
+    return _row(claim, paper, fit.exponent, fit.stderr, verdict, f"{basis}; {fit.n_points} points, {fit.n_groups} groups")
+
+
+# --- modes ---
+
+def _underdamped(modes: xr.Dataset, gamma_hat: float) -> pd.DataFrame:
+    sel = modes.isel(mode=np.isclose(modes.gamma_hat.values, gamma_hat) & (modes.omega_hat.values > 1e-6))
+    table = pd.DataFrame({name: sel[name].values for name in ("omega_hat", "beta_hat", "P_hat", "N", "seed")})
+    table["beta_over_gamma"] = table.beta_hat / gamma_hat
+    table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
+    return table
+
+
+def mode_exponent(modes: xr.Dataset, band: str) -> ExponentFit:
+    """The exponent of beta_hat / gamma_hat in omega_hat at the smallest gamma_hat, pooled over
+    (P_hat, N, seed): ``band`` below omega_c, between omega_c and 1, or above 1."""
+    table = _underdamped(modes, float(modes.gamma_hat.min()))
+    masks = {"below": table.omega_over_omega_c < 1,
+             "between": (table.omega_over_omega_c > 1) & (table.omega_hat < 1), "above": table.omega_hat > 1}
+    sel = table[masks[band]]
+    return pooled_exponent(sel.omega_hat, sel.beta_over_gamma, sel.groupby(["P_hat", "N", "seed"]).ngroup())
+
+
+def mode_crossovers(modes: xr.Dataset, departure: float = 2.0) -> pd.DataFrame:
+    """Per P_hat (all N, seeds pooled, smallest gamma_hat): the crossover omega_x where
+    beta / gamma falls a factor ``departure`` below the low-frequency law C omega^2 (C: the
+    median of beta / (gamma omega^2) over the lowest tenth of the modes), found on the medians
+    of 0.1-decade bins; and omega_x / P_hat^(1/2)."""
+    table = _underdamped(modes, float(modes.gamma_hat.min()))
+    rows = []
+    for p_hat, sel in table.groupby("P_hat"):
+        sel = sel.sort_values("omega_hat")
+        ratio = sel.beta_over_gamma / sel.omega_hat**2
+        lowest = max(5, len(sel) // 10)
+        ratio = ratio / ratio.iloc[:lowest].median()
+        bins = np.floor(np.log10(sel.omega_hat) / 0.1)
+        medians = ratio.groupby(bins.to_numpy()).median()
+        below = medians.index[medians < 1 / departure]
+        crossover = 10 ** ((below.min() + 0.5) * 0.1) if len(below) else np.nan
+        rows.append({"P_hat": p_hat, "omega_x": crossover, "ratio": crossover / math.sqrt(p_hat)})
+    return pd.DataFrame(rows, columns=["P_hat", "omega_x", "ratio"])
+
+
+def mode_damping_independence(modes: xr.Dataset) -> float:
+    """The median relative difference of beta / gamma between the two smallest gamma_hat, modes
+    matched by rank in omega_hat within each (P_hat, N, seed)."""
+    gammas = sorted(set(modes.gamma_hat.values.tolist()))
+    if len(gammas) < 2:
+        return np.nan
+    low, high = (_underdamped(modes, g) for g in gammas[:2])
+    differences = []
+    for key, a in low.groupby(["P_hat", "N", "seed"]):
+        b = high[(high.P_hat == key[0]) & (high.N == key[1]) & (high.seed == key[2])]
+        n = min(len(a), len(b))
+        if n:
+            x, y = a.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n], b.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n]
+            differences.append(np.abs(y / x - 1))
+    return float(np.median(np.concatenate(differences))) if differences else np.nan
+
+
+# --- the table ---
+
+def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solver: str = "lammps") -> pd.DataFrame:
+    runs = wa.kept_runs(waves, solver)
+    rows = []
+    # packings
+    phi_slope, phi_slope_err = np.nan, np.nan
+    if len(packings) >= 2:
+        coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1, cov=len(packings) > 3)
+        phi_slope = coefficients[0]
+        phi_slope_err = float(np.sqrt(covariance[0, 0])) if len(packings) > 3 else np.nan
+        phi_intercept = coefficients[1]
+        rows.append(_row("phi at P_hat -> 0 (linear fit of phi against P_hat)", "0.84", phi_intercept,
+                         float(np.sqrt(covariance[1, 1])) if len(packings) > 3 else np.nan,
+                         value_verdict(phi_intercept, np.sqrt(covariance[1, 1]) if len(packings) > 3 else np.nan, 0.84),
+                         f"{len(packings)} packings"))
+    rows.append(_row("d phi / d P_hat", "0.86", phi_slope, phi_slope_err, value_verdict(phi_slope, phi_slope_err, 0.86),
+                     f"{len(packings)} packings"))
+    # modes
+    basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()) if modes.sizes.get('mode') else np.nan:g}"
+    rows.append(_fit_row("modes: exponent of beta/gamma in omega below omega_c", "2", mode_exponent(modes, "below"), 2.0,
+                         basis=basis))
+    rows.append(_fit_row("modes: exponent of beta/gamma in omega between omega_c and 1", "a < 1",
+                         mode_exponent(modes, "between"), below=1.0, basis=basis))
+    rows.append(_fit_row("modes: exponent of beta/gamma in omega above 1", "1", mode_exponent(modes, "above"), 1.0,
+                         basis=basis))
+    crossovers = mode_crossovers(modes)
+    for _, c in crossovers.iterrows():
+        rows.append(_row(f"modes: crossover omega_x / P_hat^(1/2) at P_hat = {c.P_hat:g}", "1 (omega_x = P_hat^(1/2))",
+                         c.ratio, np.nan, _factor_verdict(c.ratio), "beta/gamma falls 2x below its omega^2 law"))
+    measured = crossovers[np.isfinite(crossovers.omega_x)]
+    rows.append(_fit_row("modes: exponent of the crossover frequency omega_x in P_hat", "1/2",
+                         pooled_exponent(measured.P_hat, measured.omega_x), 0.5, basis="omega_x of each P_hat"))
+    independence = mode_damping_independence(modes)
+    rows.append(_row("modes: beta/gamma independent of gamma_hat at low damping (median relative change, two smallest gamma_hat)",
+                     "indistinguishable at gamma_hat = 0.001 and 0.01", independence, np.nan,
+                     "not measured" if not np.isfinite(independence) else "reproduced" if independence < 0.05
+                     else "partly" if independence < 0.2 else "not reproduced", "modes matched by rank in omega"))
+    # wave speeds
+    for polarization in ("compression", "shear"):
+        change = wa.speed_damping_sensitivity(runs, polarization)
+        rows.append(_row(f"{polarization}: c_hat insensitive to gamma_hat below omega_c (largest relative change)",
+                         "largely insensitive", change, np.nan,
+                         "not measured" if not np.isfinite(change) else "reproduced" if change < 0.05
+                         else "partly" if change < 0.15 else "not reproduced", f"{solver} runs"))
+    fit = wa.moduli(runs)
+    rows.append(_row("shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))", "0.723", fit["G0"], fit["G0_err"],
+                     value_verdict(fit["G0"], fit["G0_err"], 0.723), f"{fit['n_shear']} pressures"))
+    rows.append(_row("shear: exponent of c^2 phi F in P_hat", "1/2", fit["shear_exponent"].exponent,
+                     fit["shear_exponent"].stderr, value_verdict(fit["shear_exponent"].exponent, fit["shear_exponent"].stderr, 0.5),
+                     f"{fit['n_shear']} pressures"))
+    rows.append(_row("(B_1 + G_0) / kappa with B_0 = 0.34 fixed", "1.55", fit["B1_plus_G0"], fit["B1_plus_G0_err"],
+                     value_verdict(fit["B1_plus_G0"], fit["B1_plus_G0_err"], 1.55), f"{fit['n_compression']} pressures"))
+    # attenuation exponents
+    # gamma exponent: a value below omega_c; an interval above (shear: bounded by 1/3 and 1,
+    # compression: nearly independent of gamma, b <~ a)
+    statements = {
+        ("compression", "below"): ("1", "2", dict(paper_value=1.0)),
+        ("shear", "below"): ("1", "2", dict(paper_value=1.0)),
+        ("compression", "above"): ("0 <= b <~ a < 1 (nearly independent of gamma)", "1", dict(interval=(-0.1, 1.0))),
+        ("shear", "above"): ("1/3 < a < 1", "1 (Discussion; 4/3 in Fig. 9)", dict(interval=(1 / 3, 1.0))),
+    }
+    for (polarization, which), (gamma_claim, omega_claim, rule) in statements.items():
+        where = f"{which} omega_c"
+        g = wa.gamma_exponent(runs, polarization, which)
+        w = wa.omega_exponent(runs, polarization, which)
+        rows.append(_fit_row(f"{polarization}: exponent of alpha in gamma_hat {where}", gamma_claim, g, basis=solver,
+                             **rule))
+        rows.append(_fit_row(f"{polarization}: exponent of alpha in omega_hat {where}", omega_claim, w,
+                             2.0 if which == "below" else 1.0, basis=solver))
+    rows.append(_fit_row("compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c", "1/4",
+                         wa.pressure_residual(runs), 0.25, basis=solver))
+    shear_a, compression_b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
+    difference = compression_b.exponent - shear_a.exponent
+    difference_err = math.hypot(compression_b.stderr, shear_a.stderr)
+    rows.append(_row("b - a (compression minus shear gamma_hat exponent above omega_c)", "b <~ a (<= 0)", difference,
+                     difference_err, bound_verdict(difference, difference_err, 1e-12) if np.isfinite(difference)
+                     else "not measured", solver))
+    for polarization in ("compression", "shear"):
+        below, above = wa.transverse_ratios(runs, polarization)
+        verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
+                   else "reproduced" if below < 0.3 and above > 0.5 else "partly" if above > below else "not reproduced")
+        rows.append(_row(f"{polarization}: transverse ratio A_perp / A_par below -> above omega_c (median; measured: above)",
+                         "A_perp << A_par below, A_perp ~ A_par above", above, np.nan, verdict,
+                         f"median below {below:.3g}"))
+    f_c = crossover_frequency(Sediment())
+    rows.append(_row("crossover frequency f_c of water-saturated silica sand (Hz)", "2030 (about 2.03 kHz)", f_c, np.nan,
+                     value_verdict(f_c, np.nan, 2030.0), "jns fc, the paper's formula and parameters"))
+    f_c_hertz = crossover_frequency(Sediment(), "hertz")
+    rows.append(_row("f_c from the paper's stated Hertz law (prefactor 3/sqrt(2), not 3/4)", "2030", f_c_hertz, np.nan,
+                     value_verdict(f_c_hertz, np.nan, 2030.0), "jns fc --prefactor hertz"))
+    return pd.DataFrame(rows)
+
+
+def _factor_verdict(ratio: float) -> str:
+    if not np.isfinite(ratio):
+        return "not measured"
+    return "reproduced" if 0.5 <= ratio <= 2 else "partly" if 0.25 <= ratio <= 4 else "not reproduced"

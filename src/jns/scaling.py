@@ -1,0 +1,71 @@
+"""Power-law fits of the scaling claims (pure): exponents with their standard errors.
+
+``pooled_exponent`` fits log y = e log x + c_g with one free intercept per group g (e.g. the
+exponent of alpha_hat in gamma_hat, pooled over every (P_hat, omega_hat) with two or more
+gamma_hat values). Its standard error is the least-squares one, from the residual scatter
+about the pooled line (NaN when no degree of freedom is left).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ExponentFit:
+    exponent: float
+    stderr: float
+    n_points: int
+    n_groups: int
+
+    def __str__(self) -> str:
+        if not np.isfinite(self.exponent):
+            return "n/a"
+        spread = f" +- {self.stderr:.2g}" if np.isfinite(self.stderr) else ""
+        return f"{self.exponent:.3g}{spread}"
+
+
+NO_FIT = ExponentFit(np.nan, np.nan, 0, 0)
+
+
+def pooled_exponent(x, y, group=None) -> ExponentFit:
+    """The exponent e of y ~ x^e shared by every group, each group with its own prefactor.
+
+    Non-finite or non-positive points are dropped, then groups with fewer than two distinct x.
+    """
+    x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
+    group = np.zeros(x.size, int) if group is None else np.unique(np.asarray(group).ravel(), return_inverse=True)[1]
+    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
+    log_x, log_y, group = np.log(x[ok]), np.log(y[ok]), group[ok]
+    keep = np.zeros(log_x.size, bool)
+    for g in np.unique(group):
+        members = group == g
+        keep |= members & (np.unique(log_x[members]).size >= 2)
+    log_x, log_y, group = log_x[keep], log_y[keep], group[keep]
+    if log_x.size < 2:
+        return NO_FIT
+    labels, group = np.unique(group, return_inverse=True)
+    counts = np.bincount(group)
+    centred_x = log_x - (np.bincount(group, log_x) / counts)[group]
+    centred_y = log_y - (np.bincount(group, log_y) / counts)[group]
+    exponent = float(centred_x @ centred_y / (centred_x @ centred_x))
+    dof = log_x.size - labels.size - 1
+    residual = centred_y - exponent * centred_x
+    stderr = float(np.sqrt(residual @ residual / dof / (centred_x @ centred_x))) if dof > 0 else np.nan
+    return ExponentFit(exponent, stderr, int(log_x.size), int(labels.size))
+
+
+def prefactor_fit(x, y, exponent: float, offset: float = 0.0) -> tuple[float, float]:
+    """The coefficient C of y = offset + C x^exponent by least squares, and its standard error."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    basis, target = x[ok] ** exponent, y[ok] - offset
+    if basis.size == 0:
+        return np.nan, np.nan
+    coefficient = float(basis @ target / (basis @ basis))
+    dof = basis.size - 1
+    residual = target - coefficient * basis
+    stderr = float(np.sqrt(residual @ residual / dof / (basis @ basis))) if dof > 0 else np.nan
+    return coefficient, stderr

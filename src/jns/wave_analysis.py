@@ -1,0 +1,108 @@
+"""The paper's wave-speed and attenuation claims, measured from the waves cube (pure).
+
+Every function takes the tidy table of kept runs (:func:`kept_runs`) and returns numbers; the
+figures draw them and the claims table reports them. Regimes: below omega_c (omega_hat /
+omega_c < 1) and above (> 1), omega_c = P_hat^(1/2) of the target P_hat.
+
+Wave speeds and the moduli (the paper's Eq. for c^2 phi F): in 2D c^2 rho_bulk = B + G with
+rho_bulk = m N / L^2 (the tile's disks, rattlers removed). The paper writes rho_bulk =
+m phi F / d^2, which is the same for an exact 50:50 mixture; jns uses N / L^2 directly, so
+its "c^2 phi F" is c_hat^2 N d^2 / L^2.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
+
+B0_ELLENBROEK = 0.34  # zero-pressure bulk modulus B_0 / kappa, held fixed as the paper does
+
+
+def kept_runs(cube: xr.Dataset, solver: str = "lammps") -> pd.DataFrame:
+    """One row per run kept by the quality filters, with ``omega_over_omega_c`` and ``modulus``
+    (c_hat^2 rho_bulk, the paper's c^2 phi F)."""
+    if "solver" not in cube.dims or solver not in cube.solver.values:
+        return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat"])
+    table = cube.sel(solver=solver).to_dataframe().reset_index()
+    table = table[table.filtered == ""].drop(columns=["solver", "filtered"], errors="ignore")
+    table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
+    table["modulus"] = table.c_hat**2 * table.number_density
+    return table.reset_index(drop=True)
+
+
+def regime(runs: pd.DataFrame, which: str) -> pd.DataFrame:
+    """The runs below (``which`` = 'below') or above ('above') omega_c."""
+    return runs[runs.omega_over_omega_c < 1] if which == "below" else runs[runs.omega_over_omega_c > 1]
+
+
+def low_limit_speeds(runs: pd.DataFrame, polarization: str) -> pd.DataFrame:
+    """Per P_hat, c_hat and c^2 rho_bulk in the low-frequency, low-damping limit: the runs at
+    the smallest gamma_hat and the smallest omega_hat below omega_c (mean over seeds and N)."""
+    below = regime(runs[runs.polarization == polarization], "below")
+    rows = []
+    for p_hat, at_p in below.groupby("P_hat"):
+        at_gamma = at_p[at_p.gamma_hat == at_p.gamma_hat.min()]
+        chosen = at_gamma[at_gamma.omega_hat == at_gamma.omega_hat.min()]
+        rows.append({"P_hat": p_hat, "gamma_hat": chosen.gamma_hat.iloc[0], "omega_hat": chosen.omega_hat.iloc[0],
+                     "c_hat": chosen.c_hat.mean(), "modulus": chosen.modulus.mean(), "phi": chosen.phi.mean()})
+    return pd.DataFrame(rows, columns=["P_hat", "gamma_hat", "omega_hat", "c_hat", "modulus", "phi"])
+
+
+def moduli(runs: pd.DataFrame) -> dict:
+    """G_0 (shear: c^2 rho = G_0 P^(1/2)), the free shear exponent, and B_1 + G_0 (compression:
+    c^2 rho = B_0 + (B_1 + G_0) P^(1/2), B_0 = 0.34 fixed), each with its standard error."""
+    shear, compression = low_limit_speeds(runs, "shear"), low_limit_speeds(runs, "compression")
+    g0, g0_err = prefactor_fit(shear.P_hat, shear.modulus, 0.5)
+    b1_g0, b1_g0_err = prefactor_fit(compression.P_hat, compression.modulus, 0.5, offset=B0_ELLENBROEK)
+    return {"G0": g0, "G0_err": g0_err, "shear_exponent": pooled_exponent(shear.P_hat, shear.modulus),
+            "B1_plus_G0": b1_g0, "B1_plus_G0_err": b1_g0_err, "B1": b1_g0 - g0,
+            "n_shear": len(shear), "n_compression": len(compression)}
+
+
+def gamma_exponent(runs: pd.DataFrame, polarization: str, which: str) -> ExponentFit:
+    """The exponent of alpha_hat in gamma_hat, pooled over every (N, seed, P_hat, omega_hat)."""
+    sel = regime(runs[runs.polarization == polarization], which)
+    if sel.empty:
+        return NO_FIT
+    return pooled_exponent(sel.gamma_hat, sel.alpha_hat, _groups(sel, ["N", "seed", "P_hat", "omega_hat"]))
+
+
+def omega_exponent(runs: pd.DataFrame, polarization: str, which: str) -> ExponentFit:
+    """The exponent of alpha_hat in omega_hat, pooled over every (N, seed, P_hat, gamma_hat)."""
+    sel = regime(runs[runs.polarization == polarization], which)
+    if sel.empty:
+        return NO_FIT
+    return pooled_exponent(sel.omega_hat, sel.alpha_hat, _groups(sel, ["N", "seed", "P_hat", "gamma_hat"]))
+
+
+def pressure_residual(runs: pd.DataFrame, polarization: str = "compression") -> ExponentFit:
+    """The exponent of P_hat left in alpha_hat / (gamma_hat omega_hat^2) below omega_c (the
+    paper: 1/4 for compression), pooled over every (N, seed, gamma_hat, omega_over_omega_c)."""
+    sel = regime(runs[runs.polarization == polarization], "below")
+    if sel.empty:
+        return NO_FIT
+    scaled = sel.alpha_hat / (sel.gamma_hat * sel.omega_hat**2)
+    return pooled_exponent(sel.P_hat, scaled, _groups(sel, ["N", "seed", "gamma_hat", "omega_over_omega_c"]))
+
+
+def speed_damping_sensitivity(runs: pd.DataFrame, polarization: str) -> float:
+    """The largest relative change of c_hat over the gamma_hat values at one (N, seed, P_hat,
+    omega_hat) below omega_c: (max - min) / mean."""
+    sel = regime(runs[runs.polarization == polarization], "below")
+    changes = [(g.c_hat.max() - g.c_hat.min()) / g.c_hat.mean()
+               for _, g in sel.groupby(["N", "seed", "P_hat", "omega_hat"]) if len(g) > 1]
+    return float(max(changes)) if changes else np.nan
+
+
+def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, float]:
+    """The median transverse ratio below and above omega_c."""
+    sel = runs[runs.polarization == polarization]
+    return tuple(float(regime(sel, which).transverse_ratio.median()) if not regime(sel, which).empty else np.nan
+                 for which in ("below", "above"))
+
+
+def _groups(table: pd.DataFrame, columns: list[str]) -> np.ndarray:
+    return table.groupby(columns, sort=False).ngroup().to_numpy()

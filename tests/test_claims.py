@@ -1,0 +1,87 @@
+"""The scaling measurements behind the figures and the claims table, on synthetic cubes with
+known laws (so each measurement can be checked against the exponent that made the data)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+
+from jns import wave_analysis as wa
+from jns.claims import claims_table, interval_verdict, value_verdict
+from jns.cubes import waves_cube
+
+PRESSURES, GAMMAS, RATIOS = (0.1, 0.02, 0.005), (0.01, 0.03, 0.1), (0.3, 0.6, 2.0, 4.0)
+
+
+def synthetic_runs(a=0.5, b=0.1, g0=0.7, b1_g0=1.5):
+    """alpha = gamma omega^2 P^(1/4) (compression) or gamma omega^2 (shear) below omega_c and
+    gamma^(a or b) omega above; c^2 rho = G_0 P^(1/2) (shear), 0.34 + (B_1 + G_0) P^(1/2)."""
+    rng = np.random.default_rng(0)
+    runs = []
+    for polarization in ("compression", "shear"):
+        for p_hat in PRESSURES:
+            modulus = 0.34 + b1_g0 * p_hat**0.5 if polarization == "compression" else g0 * p_hat**0.5
+            density = 0.9
+            c_hat = np.sqrt(modulus / density)
+            for gamma_hat in GAMMAS:
+                for ratio in RATIOS:
+                    omega_hat = ratio * p_hat**0.5
+                    pressure = p_hat**0.25 if polarization == "compression" else 1.0
+                    if ratio < 1:
+                        alpha = gamma_hat * omega_hat**2 * pressure
+                    else:
+                        alpha = gamma_hat ** (b if polarization == "compression" else a) * omega_hat * pressure
+                    alpha *= np.exp(0.01 * rng.standard_normal())
+                    runs.append({"polarization": polarization, "solver": "lammps", "N": 100, "N_tile": 100,
+                                 "packing_seed": 1, "P_hat_target": p_hat, "P_hat": p_hat, "gamma_hat": gamma_hat,
+                                 "omega_hat": omega_hat, "alpha_hat": alpha, "k_hat": omega_hat / c_hat, "c_hat": c_hat,
+                                 "r2_amplitude": 0.99, "r2_phase": 0.99, "n_fit": 100, "tiles": 10,
+                                 "transverse_ratio": 0.1 if ratio < 1 else 0.8, "phi": 0.85, "number_density": density})
+    return wa.kept_runs(waves_cube(runs))
+
+
+def test_exponents_and_moduli_of_known_laws_are_recovered():
+    runs = synthetic_runs()
+    for polarization in ("compression", "shear"):
+        assert wa.gamma_exponent(runs, polarization, "below").exponent == pytest.approx(1, abs=0.03)
+        assert wa.omega_exponent(runs, polarization, "below").exponent == pytest.approx(2, abs=0.05)
+        assert wa.omega_exponent(runs, polarization, "above").exponent == pytest.approx(1, abs=0.05)
+    assert wa.gamma_exponent(runs, "shear", "above").exponent == pytest.approx(0.5, abs=0.03)
+    assert wa.gamma_exponent(runs, "compression", "above").exponent == pytest.approx(0.1, abs=0.03)
+    assert wa.pressure_residual(runs).exponent == pytest.approx(0.25, abs=0.03)
+    fit = wa.moduli(runs)
+    assert fit["G0"] == pytest.approx(0.7) and fit["B1_plus_G0"] == pytest.approx(1.5)
+    assert fit["shear_exponent"].exponent == pytest.approx(0.5)
+    assert wa.transverse_ratios(runs, "shear") == (pytest.approx(0.1), pytest.approx(0.8))
+
+
+def test_claims_table_verdicts_follow_the_measurements():
+    runs = synthetic_runs(a=0.5, b=0.1, g0=0.5)
+    omega = np.geomspace(0.01, 3, 400)
+    modes = xr.Dataset({"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * np.minimum(omega**2, omega / 3))},
+                       coords={"P_hat": ("mode", np.full(400, 0.1)), "gamma_hat": ("mode", np.full(400, 0.001)),
+                               "N": ("mode", np.full(400, 400)), "seed": ("mode", np.full(400, 1))})
+    packings = pd.DataFrame({"P_hat": [0.1, 0.02, 0.005, 0.1], "phi": [0.926, 0.857, 0.844, 0.926]})
+    table = claims_table(runs_to_cube(runs), modes, packings).set_index("claim")
+    verdict = table.verdict
+    assert verdict["shear: exponent of alpha in gamma_hat above omega_c"] == "reproduced"  # a = 0.5 in (1/3, 1)
+    assert verdict["shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))"] == "not reproduced"  # 0.5 against 0.723
+    assert verdict["(B_1 + G_0) / kappa with B_0 = 0.34 fixed"] == "reproduced"  # 1.5 against 1.55
+    assert verdict["compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c"] == "reproduced"
+    assert table.loc["modes: exponent of beta/gamma in omega below omega_c", "measured"] == pytest.approx(2, abs=0.01)
+    assert (table.verdict != "").all() and len(table) > 25
+
+
+def runs_to_cube(runs: pd.DataFrame) -> xr.Dataset:
+    records = runs.assign(solver="lammps", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N)
+    return waves_cube(records.to_dict("records"))
+
+
+def test_verdict_rules():
+    assert value_verdict(1.05, np.nan, 1.0) == "reproduced"
+    assert value_verdict(1.2, 0.01, 1.0) == "partly"
+    assert value_verdict(1.2, 0.15, 1.0) == "reproduced"
+    assert value_verdict(2.0, 0.1, 1.0) == "not reproduced"
+    assert interval_verdict(0.5, 0.05, 1 / 3, 1) == "reproduced"
+    assert interval_verdict(0.95, 0.05, 1 / 3, 1) == "partly"
+    assert interval_verdict(-0.2, 0.05, 1 / 3, 1) == "not reproduced"
