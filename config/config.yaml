@@ -7,8 +7,9 @@ packings:
   # random seeds of the initial positions; one packing per (N, P_hat, seed)
   seeds: [1, 2, 3]
 modes:
-  # damped modes of the packings with these N (of every packings.P_hat) and seeds
-  N: [400, 1600]
+  # damped modes of the packings with these N (of every packings.P_hat) and seeds; N = 100
+  # are the wave tiles' packings
+  N: [100, 400, 1600]
   seeds: [1]
   # dimensionless contact damping gamma_hat = gamma / sqrt(kappa m), >= 0
   gamma_hat: [0.001, 0.01, 0.1, 0.25]
@@ -19,12 +20,12 @@ modes:
 waves:
   # driven channels tiled from the packings with these N, P_hat (of packings.P_hat) and seeds
   N: [100]
-  P_hat: [0.1, 0.02]
+  P_hat: [0.1, 0.02, 0.005]
   seeds: [1]
   polarizations: [compression, shear]
-  gamma_hat: [0.05, 0.1]
+  gamma_hat: [0.01, 0.05]
   # drive frequencies omega_hat = ratio * omega_c, omega_c = P_hat^(1/2)
-  omega_over_omega_c: [0.5, 2.0]
+  omega_over_omega_c: [0.5, 0.8, 1.5, 3.0]
   # tiles along x: an integer >= 2, or auto (about 20 wavelengths, or the decay to the floor)
   tiles: auto
   springs: unstressed

@@ -87,6 +87,10 @@ properties:
       springs: {enum: [unstressed, stressed]}
       dt: {type: number, exclusiveMinimum: 0}
       unwrap: {enum: [slabs, particles]}
+      omega_hat_max:
+        type: number
+        exclusiveMinimum: 0
+        description: drive frequencies omega_hat above this are not run (optional; e.g. the band edge)
       solvers:
         type: array
         minItems: 1

@@ -5,7 +5,7 @@ import sys
 
 import xarray as xr
 
-from jns.figures import save
+from jns.figures import outputs, save
 from jns.figures.waves import solver_comparison_figure
 from jns.solver_comparison import compare_solvers
 from jns.tables import write_table
@@ -18,6 +18,6 @@ notes = (f"rel_diff = frequency / lammps - 1. Coherent: omega_hat < omega_c = P_
          "Elsewhere the differences are reported (see the README, 'Two wave solvers').")
 write_table(table, snakemake.output.markdown, snakemake.output.csv,  # noqa: F821
             title="Wave solvers: LAMMPS against the frequency domain", notes=notes)
-save(solver_comparison_figure(table), snakemake.output.figure)  # noqa: F821
+save(solver_comparison_figure(table), outputs(snakemake.output, "figure"))  # noqa: F821
 counts = table.verdict.value_counts().to_dict()
 print(f"{len(table)} runs compared: {counts}", file=sys.stderr)

@@ -4,7 +4,7 @@ import sys
 
 import xarray as xr
 
-from jns.figures import plt, save
+from jns.figures import outputs, plt, save
 from jns.figures.waves import particle_figure
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
@@ -15,4 +15,4 @@ for polarization in ("compression", "shear"):
               f"omega = {r.attrs['omega_hat']:.3g} ({r.attrs['omega_hat'] / r.attrs['P_hat_target'] ** 0.5:.2g} omega_c)"
               for r in runs]
     figure = particle_figure(runs, labels, polarization) if runs else plt.figure()
-    save(figure, snakemake.output[polarization])  # noqa: F821
+    save(figure, outputs(snakemake.output, polarization))  # noqa: F821

@@ -4,7 +4,7 @@ import sys
 
 import xarray as xr
 
-from jns.figures import save
+from jns.figures import outputs, save
 from jns.figures.waves import (
     attenuation_collapse_figure,
     attenuation_vs_damping_figure,
@@ -17,9 +17,9 @@ from jns.wave_analysis import kept_runs
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 out, params = snakemake.output, snakemake.params  # noqa: F821
 runs = kept_runs(xr.load_dataset(snakemake.input.cube), params.solver)  # noqa: F821
-save(wave_speed_figure(runs), out.speed)
-save(attenuation_vs_damping_figure(runs, params.p_hat), out.damping)
-save(attenuation_collapse_figure(runs, "shear"), out.shear)
-save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25), out.compression)
-save(physical_attenuation_figure(runs, Sediment()), out.sediment)
+save(wave_speed_figure(runs), outputs(out, "speed"))
+save(attenuation_vs_damping_figure(runs, params.p_hat), outputs(out, "damping"))
+save(attenuation_collapse_figure(runs, "shear"), outputs(out, "shear"))
+save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25), outputs(out, "compression"))
+save(physical_attenuation_figure(runs, Sediment()), outputs(out, "sediment"))
 print(f"{len(runs)} kept {params.solver} runs", file=sys.stderr)

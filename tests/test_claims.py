@@ -80,8 +80,10 @@ def runs_to_cube(runs: pd.DataFrame) -> xr.Dataset:
 def test_verdict_rules():
     assert value_verdict(1.05, np.nan, 1.0) == "reproduced"
     assert value_verdict(1.2, 0.01, 1.0) == "partly"
-    assert value_verdict(1.2, 0.15, 1.0) == "reproduced"
+    assert value_verdict(1.2, 0.15, 1.0) == "inconclusive"
+    assert value_verdict(1.1, 0.06, 1.0) == "reproduced"  # 2 sigma = 12%
     assert value_verdict(2.0, 0.1, 1.0) == "not reproduced"
     assert interval_verdict(0.5, 0.05, 1 / 3, 1) == "reproduced"
     assert interval_verdict(0.95, 0.05, 1 / 3, 1) == "partly"
     assert interval_verdict(-0.2, 0.05, 1 / 3, 1) == "not reproduced"
+    assert interval_verdict(0.0, 0.3, 1 / 3, 1) == "inconclusive"

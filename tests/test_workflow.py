@@ -101,3 +101,10 @@ def test_tiny_study_end_to_end(workflow_copy):
     assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr
+    report = snakemake(workflow_copy, "--report", "report.html")
+    assert report.returncode == 0 and (workflow_copy / "report.html").stat().st_size > 10000, report.stderr
+    # a figure script edited: the figures rebuild, no simulation reruns
+    script = workflow_copy / "scripts" / "figure_waves.py"
+    script.write_text(script.read_text() + "\n# edited\n")
+    figures = snakemake(workflow_copy, "--cores", "2", "figures", "-n")
+    assert "wave_lammps" not in figures.stdout and "packing " not in figures.stdout, figures.stdout

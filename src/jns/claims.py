@@ -2,10 +2,13 @@
 
 Verdicts, one rule per kind of claim:
 
-* a value (an exponent, a modulus): *reproduced* if the measurement is within 2 standard errors
-  or 10% of the paper's value, *partly* if within 25%, else *not reproduced*;
+* a value (an exponent, a modulus): *reproduced* if the measurement is within 10% of the
+  paper's value, or within 2 standard errors when those are under 12.5% of it; *inconclusive*
+  if the standard error is larger and the value is within 2 standard errors + 25%; *partly*
+  if within 25%; else *not reproduced*;
 * a bound or an interval (e.g. 1/3 < a < 1): *reproduced* if it holds by more than 2 standard
-  errors, *partly* if it holds within them, else *not reproduced*;
+  errors, *inconclusive* if 2 standard errors exceed half the interval and the value is within
+  them of it, *partly* if it holds within them, else *not reproduced*;
 * a measurement that could not be made (too few runs or modes): *not measured*.
 
 The paper's statements are the only typed-in numbers; every measured value is computed here
@@ -30,10 +33,15 @@ VALUE_TOLERANCES = (0.10, 0.25)
 def value_verdict(measured: float, stderr: float, paper: float) -> str:
     if not np.isfinite(measured):
         return "not measured"
-    off = abs(measured - paper)
-    if (np.isfinite(stderr) and off <= 2 * stderr) or off <= VALUE_TOLERANCES[0] * abs(paper):
+    off, scale = abs(measured - paper), abs(paper)
+    if off <= VALUE_TOLERANCES[0] * scale:
         return "reproduced"
-    return "partly" if off <= VALUE_TOLERANCES[1] * abs(paper) else "not reproduced"
+    imprecise = np.isfinite(stderr) and 2 * stderr > VALUE_TOLERANCES[1] * scale
+    if imprecise and off <= 2 * stderr + VALUE_TOLERANCES[1] * scale:
+        return "inconclusive"  # too uncertain to tell the paper's value from 25% away from it
+    if np.isfinite(stderr) and off <= 2 * stderr:
+        return "reproduced"
+    return "partly" if off <= VALUE_TOLERANCES[1] * scale else "not reproduced"
 
 
 def bound_verdict(measured: float, stderr: float, below: float) -> str:
@@ -53,6 +61,8 @@ def interval_verdict(measured: float, stderr: float, low: float, high: float) ->
     margin = 2 * stderr if np.isfinite(stderr) else 0.0
     if low < measured - margin and measured + margin < high:
         return "reproduced"
+    if margin > (high - low) / 2 and low - margin < measured < high + margin:
+        return "inconclusive"  # the 2-sigma band is wider than the interval
     return "partly" if low < measured < high else "not reproduced"
 
 

@@ -122,6 +122,37 @@ def _cmd_fc(args) -> None:
     print(f"with prefactor {other} (C = {PREFACTORS[other]:.4g}): f_c = {crossover_frequency(sediment, other):.4g} Hz")
 
 
+def _cmd_plan(args) -> None:
+    from pathlib import Path
+
+    import yaml
+
+    from jns.plan import plan
+
+    path = Path(args.config)
+    if not path.is_file():
+        raise JnsError(f"config file not found: {path}")
+    try:
+        config = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise JnsError(f"cannot read {path}: not YAML ({str(err).splitlines()[0]})") from None
+    schema = path.parent / "schema.yaml"
+    if schema.is_file():
+        import jsonschema
+
+        try:
+            jsonschema.validate(config, yaml.safe_load(schema.read_text()))
+        except jsonschema.ValidationError as err:
+            where = ".".join(map(str, err.absolute_path)) or "config"
+            raise JnsError(f"{path}: {where}: {err.message}") from None
+    rows = plan(config)
+    jobs, hours = sum(r["jobs"] for r in rows), sum(r["core_hours"] for r in rows)
+    print(f"{path}: {jobs} simulation jobs, about {hours:.3g} core-hours (estimates; jns.plan)")
+    print(f"{'stage':<18} {'jobs':>6} {'core-hours':>11} {'longest job (h)':>16}")
+    for r in rows:
+        print(f"{r['stage']:<18} {r['jobs']:>6} {r['core_hours']:>11.3g} {r['longest_hours']:>16.3g}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -168,6 +199,10 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--prefactor", default="paper",
                    help="paper (C = 3/4, the paper's Eq. for f_c) | hertz (C = 3/sqrt(2), from its stated Hertz law)")
     f.set_defaults(func=_cmd_fc)
+
+    pl = sub.add_parser("plan", help="count the simulation jobs of a config and estimate their core-hours")
+    pl.add_argument("config", help="a workflow config (YAML), e.g. config/paper.yaml")
+    pl.set_defaults(func=_cmd_plan)
     return parser
 
 

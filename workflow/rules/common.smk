@@ -1,5 +1,8 @@
-# Helpers shared by all the workflow files: output paths built from the config.
+# Helpers shared by all the workflow files: output paths built from the config's runs (one
+# definition of the runs, jns.plan, shared with `jns plan`).
 import math
+
+from jns.plan import mode_runs, packing_runs, wave_omega_hat as omega_of, wave_runs
 
 
 
@@ -12,12 +15,7 @@ def packing_path(N, P_hat, seed):
     return f"results/packings/N{N}_P{fmt(P_hat)}_seed{seed}.nc"
 
 
-PACKINGS = [
-    packing_path(N, P_hat, seed)
-    for N in config["packings"]["N"]
-    for P_hat in config["packings"]["P_hat"]
-    for seed in config["packings"]["seeds"]
-]
+PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
 
 
@@ -29,13 +27,7 @@ def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
     return f"{folder}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}.nc"
 
 
-MODES = [
-    modes_path(N, P_hat, seed, gamma_hat)
-    for N in config["modes"]["N"]
-    for P_hat in config["packings"]["P_hat"]
-    for seed in config["modes"]["seeds"]
-    for gamma_hat in config["modes"]["gamma_hat"]
-]
+MODES = [modes_path(**modes) for modes in mode_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
 PICTURE_RUN = {
@@ -53,21 +45,13 @@ def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio):
     )
 
 
-WAVES = [
-    wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio)
-    for solver in config["waves"]["solvers"]
-    for polarization in config["waves"]["polarizations"]
-    for N in config["waves"]["N"]
-    for P_hat in config["waves"]["P_hat"]
-    for seed in config["waves"]["seeds"]
-    for gamma_hat in config["waves"]["gamma_hat"]
-    for ratio in config["waves"]["omega_over_omega_c"]
-]
+WAVE_RUNS = wave_runs(config)
+WAVES = [wave_path(**wave) for wave in WAVE_RUNS]
+
 
 
 def wave_omega_hat(wildcards):
-    """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
-    return float(wildcards.ratio) * float(wildcards.P_hat) ** 0.5
+    return omega_of(wildcards.P_hat, wildcards.ratio)
 
 
 def nearest(values, target):
@@ -80,13 +64,17 @@ FIGURE_SOLVER = "lammps" if "lammps" in config["waves"]["solvers"] else "frequen
 # Figs. 6-8 at P_hat near 0.02 and (7, 8) gamma_hat near 0.1, as in the paper; Figs. 7 and 8 at
 # the highest ratio below omega_c and the lowest above, in the first N and seed
 FIGURE_P_HAT = nearest(config["waves"]["P_hat"], 0.02)
-RATIOS_BELOW = [r for r in config["waves"]["omega_over_omega_c"] if r < 1]
-RATIOS_ABOVE = [r for r in config["waves"]["omega_over_omega_c"] if r > 1]
-PARTICLE_RUNS = {
-    polarization: [
-        wave_path(FIGURE_SOLVER, polarization, config["waves"]["N"][0], FIGURE_P_HAT, config["waves"]["seeds"][0],
-                  nearest(config["waves"]["gamma_hat"], 0.1), ratio)
-        for ratio in ([max(RATIOS_BELOW)] if RATIOS_BELOW else []) + ([min(RATIOS_ABOVE)] if RATIOS_ABOVE else [])
-    ]
-    for polarization in config["waves"]["polarizations"]
-}
+FIGURE_N, FIGURE_SEED = config["waves"]["N"][0], config["waves"]["seeds"][0]
+FIGURE_GAMMA = nearest(config["waves"]["gamma_hat"], 0.1)
+
+
+def particle_runs(polarization):
+    """The figure runs below and above omega_c nearest to it, among those the config makes."""
+    wanted = (FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA)
+    keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat")
+    ratios = sorted(wave["ratio"] for wave in WAVE_RUNS if tuple(wave[key] for key in keys) == wanted)
+    chosen = [r for r in ratios if r < 1][-1:] + [r for r in ratios if r > 1][:1]
+    return [wave_path(FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, r) for r in chosen]
+
+
+PARTICLE_RUNS = {polarization: particle_runs(polarization) for polarization in config["waves"]["polarizations"]}

@@ -4,8 +4,10 @@ rule figure_modes:
     input:
         cube="results/cubes/modes.nc",
     output:
-        spectrum=multiext("results/figures/fig3a_mode_spectrum", ".png", ".pdf"),
-        gamma_panels=multiext("results/figures/fig4_modes_over_gamma", ".png", ".pdf"),
+        spectrum_png=report("results/figures/fig3a_mode_spectrum.png", caption="../report/fig3a_mode_spectrum.rst", category="Damped modes"),
+        spectrum_pdf="results/figures/fig3a_mode_spectrum.pdf",
+        gamma_panels_png=report("results/figures/fig4_modes_over_gamma.png", caption="../report/fig4_modes_over_gamma.rst", category="Damped modes"),
+        gamma_panels_pdf="results/figures/fig4_modes_over_gamma.pdf",
     log:
         "logs/figures/modes.log",
     benchmark:
@@ -28,7 +30,8 @@ rule figure_mode_pictures:
         high_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["high"], folder="results/modes/vectors"),
         low_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["low"], folder="results/modes/vectors"),
     output:
-        multiext("results/figures/fig3be_mode_pictures", ".png", ".pdf"),
+        png=report("results/figures/fig3be_mode_pictures.png", caption="../report/fig3be_mode_pictures.rst", category="Damped modes"),
+        pdf="results/figures/fig3be_mode_pictures.pdf",
     log:
         "logs/figures/mode_pictures.log",
     benchmark:
@@ -46,11 +49,16 @@ rule figure_waves:
     input:
         cube="results/cubes/waves.nc",
     output:
-        speed=multiext("results/figures/fig5_wave_speed", ".png", ".pdf"),
-        damping=multiext("results/figures/fig6_attenuation_vs_damping", ".png", ".pdf"),
-        shear=multiext("results/figures/fig9_shear_attenuation", ".png", ".pdf"),
-        compression=multiext("results/figures/fig10_compression_attenuation", ".png", ".pdf"),
-        sediment=multiext("results/figures/sediment_attenuation", ".png", ".pdf"),
+        speed_png=report("results/figures/fig5_wave_speed.png", caption="../report/fig5_wave_speed.rst", category="Waves"),
+        speed_pdf="results/figures/fig5_wave_speed.pdf",
+        damping_png=report("results/figures/fig6_attenuation_vs_damping.png", caption="../report/fig6_attenuation_vs_damping.rst", category="Waves"),
+        damping_pdf="results/figures/fig6_attenuation_vs_damping.pdf",
+        shear_png=report("results/figures/fig9_shear_attenuation.png", caption="../report/fig9_shear_attenuation.rst", category="Waves"),
+        shear_pdf="results/figures/fig9_shear_attenuation.pdf",
+        compression_png=report("results/figures/fig10_compression_attenuation.png", caption="../report/fig10_compression_attenuation.rst", category="Waves"),
+        compression_pdf="results/figures/fig10_compression_attenuation.pdf",
+        sediment_png=report("results/figures/sediment_attenuation.png", caption="../report/sediment_attenuation.rst", category="Physical units"),
+        sediment_pdf="results/figures/sediment_attenuation.pdf",
     log:
         "logs/figures/waves.log",
     benchmark:
@@ -71,8 +79,10 @@ rule figure_wave_particles:
         compression=PARTICLE_RUNS.get("compression", []),
         shear=PARTICLE_RUNS.get("shear", []),
     output:
-        compression=multiext("results/figures/fig7_compression_particles", ".png", ".pdf"),
-        shear=multiext("results/figures/fig8_shear_particles", ".png", ".pdf"),
+        compression_png=report("results/figures/fig7_compression_particles.png", caption="../report/fig7_compression_particles.rst", category="Waves"),
+        compression_pdf="results/figures/fig7_compression_particles.pdf",
+        shear_png=report("results/figures/fig8_shear_particles.png", caption="../report/fig8_shear_particles.rst", category="Waves"),
+        shear_pdf="results/figures/fig8_shear_particles.pdf",
     log:
         "logs/figures/wave_particles.log",
     benchmark:
@@ -90,7 +100,8 @@ rule wave_solvers:
     output:
         markdown="results/tables/wave_solvers.md",
         csv="results/tables/wave_solvers.csv",
-        figure=multiext("results/figures/wave_solvers", ".png", ".pdf"),
+        figure_png=report("results/figures/wave_solvers.png", caption="../report/wave_solvers.rst", category="Solver cross-validation"),
+        figure_pdf="results/figures/wave_solvers.pdf",
     log:
         "logs/figures/wave_solvers.log",
     benchmark:
@@ -112,7 +123,7 @@ rule claims:
         packings="results/packings/summary.csv",
     output:
         markdown="results/claims.md",
-        csv="results/claims.csv",
+        csv=report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
     log:
         "logs/figures/claims.log",
     benchmark:

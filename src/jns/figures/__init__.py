@@ -24,4 +24,11 @@ def save(figure, paths) -> None:
     plt.close(figure)
 
 
-__all__ = ["plt", "save"]
+def outputs(output, name: str | None = None) -> list:
+    """The PNG and PDF paths of figure ``name`` among a Snakemake rule's outputs
+    (``{name}_png``, ``{name}_pdf``; ``png``, ``pdf`` for a rule's only figure)."""
+    prefix = f"{name}_" if name else ""
+    return [output[f"{prefix}png"], output[f"{prefix}pdf"]]
+
+
+__all__ = ["outputs", "plt", "save"]

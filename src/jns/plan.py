@@ -1,0 +1,94 @@
+"""The runs a config asks for, and what they cost: one definition for the Snakefile and ``jns plan``.
+
+``packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's runs as dicts of
+wildcards (the workflow builds its file names from them). ``estimate_seconds`` is a rough
+cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
+on the default study's measured run times (the ``benchmarks/`` files; README, "Planning"):
+
+* packing: 2e-4 N^1.5 s (FIRE minimisation, roughly N^1.5 steps x N);
+* modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
+* a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
+  the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
+  for the wave speed (c^2 rho = 0.34 + 1.55 P^(1/2) for compression, 0.723 P^(1/2) for shear);
+* a frequency-domain job: 2e-6 s per particle per polarization, plus 3 s of start-up.
+
+Estimates are for planning (core-hours to within a factor of about two), never results.
+"""
+
+from __future__ import annotations
+
+import math
+
+from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
+
+NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
+ATOM_STEPS_PER_SECOND = 2.3e7
+START_UP_SECONDS = 3.0
+
+
+def packing_runs(config: dict) -> list[dict]:
+    c = config["packings"]
+    return [{"N": n, "P_hat": p, "seed": s} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]]
+
+
+def mode_runs(config: dict) -> list[dict]:
+    c = config["modes"]
+    return [{"N": n, "P_hat": p, "seed": s, "gamma_hat": g}
+            for n in c["N"] for p in config["packings"]["P_hat"] for s in c["seeds"] for g in c["gamma_hat"]]
+
+
+def wave_omega_hat(P_hat: float, ratio: float) -> float:
+    """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
+    return float(ratio) * float(P_hat) ** 0.5
+
+
+def wave_runs(config: dict) -> list[dict]:
+    """Every (solver, polarization, N, P_hat, seed, gamma_hat, ratio) of the config, without
+    drive frequencies above ``waves.omega_hat_max`` (when set)."""
+    c = config["waves"]
+    limit = c.get("omega_hat_max", math.inf)
+    return [{"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r}
+            for solver in c["solvers"] for pol in c["polarizations"] for n in c["N"] for p in c["P_hat"]
+            for s in c["seeds"] for g in c["gamma_hat"] for r in c["omega_over_omega_c"]
+            if wave_omega_hat(p, r) <= limit]
+
+
+def wave_speed_guess(polarization: str, P_hat: float) -> float:
+    modulus = 0.34 + 1.55 * P_hat**0.5 if polarization == "compression" else 0.723 * P_hat**0.5
+    return math.sqrt(modulus / NUMBER_DENSITY)
+
+
+def estimate_seconds(stage: str, run: dict, config: dict) -> float:
+    """One run's estimated seconds on one core (module docstring)."""
+    n = run["N"]
+    if stage == "packing":
+        return 2e-4 * n**1.5
+    if stage == "modes":
+        return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
+    speed = wave_speed_guess(run["polarization"], run["P_hat"])
+    omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
+    wavelength = 2 * math.pi * speed / omega_hat
+    length = channel_length(wavelength, 0.0, 1.0)  # no decay known beforehand: the wavelength cap
+    particles = length * math.sqrt(n / NUMBER_DENSITY) * NUMBER_DENSITY
+    if run["solver"] == "frequency":
+        return START_UP_SECONDS + 2e-6 * particles
+    duration = ARRIVAL_FRACTION * length / speed + (N_MIN + N_DELAY) * 2 * math.pi / omega_hat
+    return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
+
+
+def plan(config: dict) -> list[dict]:
+    """Per stage: jobs and estimated core-hours (frequency jobs solve every polarization at once)."""
+    waves = wave_runs(config)
+    # every packing a job reads: the config's own, the modes' and the wave tiles'
+    needed = {(r["N"], r["P_hat"], r["seed"]) for r in packing_runs(config) + mode_runs(config) + waves}
+    stages = {"packing": [{"N": n, "P_hat": p, "seed": s} for n, p, s in sorted(needed)], "modes": mode_runs(config)}
+    stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
+    first_polarization = config["waves"]["polarizations"][0]
+    stages["wave (frequency)"] = [w for w in waves if w["solver"] == "frequency" and w["polarization"] == first_polarization]
+    rows = []
+    for stage, runs in stages.items():
+        kind = stage.split()[0]
+        seconds = sum(estimate_seconds(kind, run, config) for run in runs)
+        rows.append({"stage": stage, "jobs": len(runs), "core_hours": seconds / 3600,
+                     "longest_hours": max((estimate_seconds(kind, r, config) for r in runs), default=0) / 3600})
+    return rows

@@ -1,0 +1,40 @@
+"""jns plan: the runs of a config (the same the Snakefile makes) and their estimated cost."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from jns.plan import plan, wave_runs
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_wave_runs_skip_drives_above_the_limit():
+    config = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    runs = wave_runs(config)
+    assert runs and all(run["ratio"] * run["P_hat"] ** 0.5 <= 2.0 for run in runs)
+    assert any(run["P_hat"] == 0.1 and run["ratio"] == 5.0 for run in runs)  # 1.58 < 2
+    assert not any(run["P_hat"] == 0.1 and run["ratio"] == 7.0 for run in runs)  # 2.21 > 2
+
+
+def test_paper_grid_is_far_larger_than_the_default():
+    rows = {name: plan(yaml.safe_load((ROOT / "config" / f"{name}.yaml").read_text())) for name in ("config", "paper")}
+    hours = {name: sum(r["core_hours"] for r in table) for name, table in rows.items()}
+    assert hours["paper"] > 100 * hours["config"] > 0
+    default = {r["stage"]: r["jobs"] for r in rows["config"]}
+    assert default["wave (lammps)"] == 2 * default["wave (frequency)"]  # one frequency job for both polarizations
+
+
+def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):
+    def jns(*args):
+        return subprocess.run([sys.executable, "-m", "jns", *args], capture_output=True, text=True)
+
+    result = jns("plan", str(ROOT / "config" / "paper.yaml"))
+    assert result.returncode == 0 and "core-hours" in result.stdout and "wave (lammps)" in result.stdout
+    bad = tmp_path / "config.yaml"
+    bad.write_text((ROOT / "config" / "config.yaml").read_text().replace("P_hat: [0.1, 0.02, 0.005]", "P_hat: [0.7]", 1))
+    (tmp_path / "schema.yaml").write_text((ROOT / "config" / "schema.yaml").read_text())
+    result = jns("plan", str(bad))
+    assert result.returncode == 2 and result.stderr.strip().endswith("packings.P_hat.0: 0.7 is greater than the maximum of 0.5")
