@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -27,3 +30,28 @@ def triangular_crystal(rows: int, cols: int, spacing: float = 1.0, diameter: flo
     y = r * a * np.sqrt(3) / 2
     position = np.column_stack([x.ravel(), y.ravel()]) + 0.1
     return Packing(position=np.mod(position, box), diameter=np.full(rows * cols, diameter), box=box)
+
+
+ROOT = Path(__file__).resolve().parents[1]
+# a whole study in about 30 s on 2 cores: the workflow tests run it locally and through SLURM
+TINY_CONFIG = """
+packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
+modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
+waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
+        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
+        solvers: [lammps, frequency]}
+"""
+
+
+@pytest.fixture
+def tiny_config() -> str:
+    return TINY_CONFIG
+
+
+@pytest.fixture
+def workflow_copy(tmp_path):
+    """The workflow files in a scratch folder, so a test can rewrite config/config.yaml."""
+    for name in ("Snakefile", "workflow", "config", "scripts", "profiles"):
+        source = ROOT / name
+        (shutil.copytree if source.is_dir() else shutil.copy)(source, tmp_path / name)
+    return tmp_path

@@ -1,7 +1,6 @@
 """The Snakemake workflow: lint clean, config validated in one line, a tiny study end to end."""
 
 import csv
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -19,15 +18,6 @@ def snakemake(workdir, *args, timeout=600):
     return subprocess.run(
         [sys.executable, "-m", "snakemake", *args], cwd=workdir, capture_output=True, text=True, timeout=timeout
     )
-
-
-@pytest.fixture
-def workflow_copy(tmp_path):
-    """The workflow files in a scratch folder, so a test can rewrite config/config.yaml."""
-    for name in ("Snakefile", "workflow", "config", "scripts"):
-        source = ROOT / name
-        (shutil.copytree if source.is_dir() else shutil.copy)(source, tmp_path / name)
-    return tmp_path
 
 
 def test_lint_is_clean():
@@ -53,17 +43,10 @@ def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
     assert not (workflow_copy / "results").exists()
 
 
-TINY = """
-packings: {N: [40], P_hat: [0.1, 0.01], seeds: [1, 2]}
-modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs: unstressed}
-waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
-        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
-        solvers: [lammps, frequency]}
-"""
 
 
-def test_tiny_study_end_to_end(workflow_copy):
-    (workflow_copy / "config" / "config.yaml").write_text(TINY)
+def test_tiny_study_end_to_end(workflow_copy, tiny_config):
+    (workflow_copy / "config" / "config.yaml").write_text(tiny_config)
     result = snakemake(workflow_copy, "--cores", "2")
     assert result.returncode == 0, result.stderr
     with open(workflow_copy / "results" / "packings" / "summary.csv") as table:

@@ -58,6 +58,28 @@ def wave_speed_guess(polarization: str, P_hat: float) -> float:
     return math.sqrt(modulus / NUMBER_DENSITY)
 
 
+def wave_channel(run: dict) -> tuple[float, float, float]:
+    """(length, particles, wave speed) of a wave run's channel at the 20-wavelength cap."""
+    speed = wave_speed_guess(run["polarization"], run["P_hat"])
+    wavelength = 2 * math.pi * speed / wave_omega_hat(run["P_hat"], run["ratio"])
+    length = channel_length(wavelength, 0.0, 1.0)  # no decay known beforehand: the wavelength cap
+    return length, length * math.sqrt(run["N"] / NUMBER_DENSITY) * NUMBER_DENSITY, speed
+
+
+def memory_mb(stage: str, run: dict) -> int:
+    """A job's memory request: the measured peaks of the default study, scaled with size."""
+    if stage == "packing":
+        return 500 + run["N"] // 10
+    if stage == "modes":
+        return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
+    return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
+
+
+def runtime_minutes(stage: str, run: dict, config: dict, safety: float = 3.0) -> int:
+    """A job's time limit: ``safety`` times its estimate, at least 10 minutes."""
+    return max(10, math.ceil(safety * estimate_seconds(stage, run, config) / 60))
+
+
 def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     """One run's estimated seconds on one core (module docstring)."""
     n = run["N"]
@@ -65,11 +87,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return 2e-4 * n**1.5
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
-    speed = wave_speed_guess(run["polarization"], run["P_hat"])
+    length, particles, speed = wave_channel(run)
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
-    wavelength = 2 * math.pi * speed / omega_hat
-    length = channel_length(wavelength, 0.0, 1.0)  # no decay known beforehand: the wavelength cap
-    particles = length * math.sqrt(n / NUMBER_DENSITY) * NUMBER_DENSITY
     if run["solver"] == "frequency":
         return START_UP_SECONDS + 2e-6 * particles
     duration = ARRIVAL_FRACTION * length / speed + (N_MIN + N_DELAY) * 2 * math.pi / omega_hat

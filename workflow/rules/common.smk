@@ -2,7 +2,7 @@
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
 
-from jns.plan import mode_runs, packing_runs, wave_omega_hat as omega_of, wave_runs
+from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
 
 
 
@@ -78,3 +78,23 @@ def particle_runs(polarization):
 
 
 PARTICLE_RUNS = {polarization: particle_runs(polarization) for polarization in config["waves"]["polarizations"]}
+
+
+def job_run(stage, wildcards):
+    """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
+    run = {"N": int(wildcards.N), "P_hat": float(wildcards.P_hat)}
+    if stage.startswith("wave"):
+        run.update(polarization=wildcards.get("polarization", config["waves"]["polarizations"][0]),
+                   ratio=float(wildcards.ratio), solver="frequency" if stage == "wave_frequency" else "lammps")
+    return run
+
+
+def job_memory(stage):
+    """The rule's memory request (MB), from jns.plan's measured scalings."""
+    return lambda wildcards: memory_mb("wave" if stage.startswith("wave") else stage, job_run(stage, wildcards))
+
+
+def job_runtime(stage):
+    """The rule's time limit (minutes): three times jns.plan's estimate, at least 10."""
+    kind = "wave" if stage.startswith("wave") else stage
+    return lambda wildcards: runtime_minutes(kind, job_run(stage, wildcards), config)

@@ -14,7 +14,8 @@ rule modes:
     # dense LAPACK runs are best one per core; the contour solver uses both
     threads: lambda wildcards: 1 if int(wildcards.N) <= 500 else 2
     resources:
-        mem_mb=lambda wildcards: 1000 if int(wildcards.N) <= 500 else 1000 + int(wildcards.N) // 4,
+        mem_mb=job_memory("modes"),
+        runtime=job_runtime("modes"),
     conda:
         ENV
     shell:
@@ -36,6 +37,9 @@ rule mode_vectors:
     params:
         springs=config["modes"]["springs"],
     threads: 1
+    resources:
+        mem_mb=job_memory("modes"),
+        runtime=job_runtime("modes"),
     conda:
         ENV
     shell:

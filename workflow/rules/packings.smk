@@ -10,7 +10,8 @@ rule packing:
     conda:
         ENV
     resources:
-        mem_mb=lambda wc: 500 + int(wc.N) // 10,
+        mem_mb=job_memory("packing"),
+        runtime=job_runtime("packing"),
     shell:
         "jns packing --n {wildcards.N} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
         "--out {output} 2> {log}"

@@ -17,7 +17,8 @@ rule wave_lammps:
         unwrap=config["waves"]["unwrap"],
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=job_memory("wave_lammps"),
+        runtime=job_runtime("wave_lammps"),
     conda:
         ENV
     shell:
@@ -50,7 +51,8 @@ rule wave_frequency:
         unwrap=config["waves"]["unwrap"],
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=job_memory("wave_frequency"),
+        runtime=job_runtime("wave_frequency"),
     conda:
         ENV
     shell:

@@ -1,0 +1,78 @@
+"""The workflow on a real SLURM cluster: a one-node cluster on loopback (tests/cluster/), the
+tiny study through the SLURM executor and the profile of profiles/slurm, and the same study
+run locally: both routes give identical cubes.
+
+Needs root (the script installs Debian's slurm-wlm and munge when missing, and the cluster's
+config must be /etc/slurm/slurm.conf); skipped otherwise, or with JNS_SKIP_SLURM=1.
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import xarray as xr
+
+ROOT = Path(__file__).resolve().parents[1]
+CLUSTER = ROOT / "tests" / "cluster"
+
+pytestmark = pytest.mark.skipif(
+    os.geteuid() != 0 or os.environ.get("JNS_SKIP_SLURM") == "1" or not (shutil.which("slurmctld") or shutil.which("apt-get")),
+    reason="the SLURM test needs root and Debian's packages (or JNS_SKIP_SLURM=1)",
+)
+
+
+@pytest.fixture
+def slurm_cluster(tmp_path):
+    """A running one-node cluster; every daemon it started is stopped afterwards, by PID."""
+    state = tmp_path / "slurm-state"
+    env = {**os.environ, "JNS_SLURM_STATE": str(state)}
+    up = subprocess.run(["bash", str(CLUSTER / "slurm-up.sh")], env=env, capture_output=True, text=True, timeout=300)
+    pids = [int((state / f"{name}.pid").read_text()) for name in ("munged", "slurmctld", "slurmd")
+            if (state / f"{name}.pid").exists()]
+    try:
+        assert up.returncode == 0 and "slurm up" in up.stdout, up.stderr
+        yield state
+    finally:
+        subprocess.run(["bash", str(CLUSTER / "slurm-down.sh")], env=env, capture_output=True, timeout=60)
+        for pid in pids:
+            assert not Path(f"/proc/{pid}").exists(), f"daemon {pid} still running"
+        assert not Path("/etc/slurm/slurm.conf").exists()
+
+
+def completed_jobs(state: Path) -> int:
+    log = state / "slurmctld.log"
+    return sum(1 for line in log.read_text().splitlines() if "_job_complete" in line and line.endswith("done"))
+
+
+def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, tiny_config):
+    routes = {}
+    for route in ("slurm", "local"):
+        folder = tmp_path / route
+        folder.mkdir()
+        for name in ("Snakefile", "workflow", "config", "scripts", "profiles"):
+            source = ROOT / name
+            (shutil.copytree if source.is_dir() else shutil.copy)(source, folder / name)
+        (folder / "config" / "config.yaml").write_text(tiny_config)
+        routes[route] = folder
+    before = completed_jobs(slurm_cluster)
+    start = time.monotonic()
+    args = ["--profile", "profiles/slurm", "--slurm-status-command", "squeue",
+            "--slurm-init-seconds-before-status-checks", "2"]
+    slurm = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=routes["slurm"], capture_output=True,
+                           text=True, timeout=1200)
+    seconds = time.monotonic() - start
+    assert slurm.returncode == 0, slurm.stdout[-3000:] + slurm.stderr[-3000:]
+    jobs = completed_jobs(slurm_cluster) - before
+    local = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2"], cwd=routes["local"],
+                           capture_output=True, text=True, timeout=600)
+    assert local.returncode == 0, local.stderr[-3000:]
+    assert jobs >= 25, f"only {jobs} jobs ran through SLURM"  # every job but the local target rule
+    for cube in ("modes", "waves"):
+        through_slurm = xr.load_dataset(routes["slurm"] / "results" / "cubes" / f"{cube}.nc")
+        xr.testing.assert_identical(through_slurm, xr.load_dataset(routes["local"] / "results" / "cubes" / f"{cube}.nc"))
+    assert (routes["slurm"] / "results" / "claims.md").read_text() == (routes["local"] / "results" / "claims.md").read_text()
+    print(f"SLURM route: {jobs} jobs in {seconds:.0f} s")
