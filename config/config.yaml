@@ -36,3 +36,9 @@ waves:
   # lammps (time domain, the paper's) and/or frequency (steady state, one sparse solve for
   # both polarizations); with both, the workflow tabulates their differences
   solvers: [lammps, frequency]
+tile_sizes:
+  # the paper's three tile sizes at one P_hat and gamma_hat (the Bragg reflections of the tiling)
+  N: [100, 400, 1600]
+  P_hat: 0.02
+  gamma_hat: 0.05
+  seed: 1

@@ -98,5 +98,19 @@ properties:
         items: {enum: [lammps, frequency]}
     required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt, unwrap, solvers]
     additionalProperties: false
+  tile_sizes:
+    type: object
+    description: the tile-size study (optional) - the waves' polarizations, ratios and solvers at one P_hat, gamma_hat and seed, for each tile size N
+    properties:
+      N:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 10, multipleOf: 2}
+      P_hat: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      gamma_hat: {type: number, minimum: 0}
+      seed: {type: integer, minimum: 0}
+    required: [N, P_hat, gamma_hat, seed]
+    additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

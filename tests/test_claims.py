@@ -62,7 +62,8 @@ def test_claims_table_verdicts_follow_the_measurements():
                        coords={"P_hat": ("mode", np.full(400, 0.1)), "gamma_hat": ("mode", np.full(400, 0.001)),
                                "N": ("mode", np.full(400, 400)), "seed": ("mode", np.full(400, 1))})
     packings = pd.DataFrame({"P_hat": [0.1, 0.02, 0.005, 0.1], "phi": [0.926, 0.857, 0.844, 0.926]})
-    table = claims_table(runs_to_cube(runs), modes, packings).set_index("claim")
+    table = claims_table(runs_to_cube(runs), modes, packings,
+                         tile_sizes={"N": [100], "P_hat": 0.02, "gamma_hat": 0.01, "seed": 1}).set_index("claim")
     verdict = table.verdict
     assert verdict["shear: exponent of alpha in gamma_hat above omega_c"] == "reproduced"  # a = 0.5 in (1/3, 1)
     assert verdict["shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))"] == "not reproduced"  # 0.5 against 0.723
@@ -70,6 +71,11 @@ def test_claims_table_verdicts_follow_the_measurements():
     assert verdict["compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c"] == "reproduced"
     assert table.loc["modes: exponent of beta/gamma in omega below omega_c", "measured"] == pytest.approx(2, abs=0.01)
     assert (table.verdict != "").all() and len(table) > 25
+    # the attenuation exponents twice (no run is near a Bragg condition here: the same values)
+    doubled = table.loc["shear: exponent of alpha in gamma_hat above omega_c [Bragg-flagged runs excluded]"]
+    assert doubled.measured == table.loc["shear: exponent of alpha in gamma_hat above omega_c", "measured"]
+    # one tile size only: nothing to compare
+    assert table.loc["tile sizes N = 100 agree (median relative spread of alpha_hat across N)", "verdict"] == "not measured"
 
 
 def runs_to_cube(runs: pd.DataFrame) -> xr.Dataset:
@@ -87,3 +93,11 @@ def test_verdict_rules():
     assert interval_verdict(0.95, 0.05, 1 / 3, 1) == "partly"
     assert interval_verdict(-0.2, 0.05, 1 / 3, 1) == "not reproduced"
     assert interval_verdict(0.0, 0.3, 1 / 3, 1) == "inconclusive"
+
+
+def test_tile_size_spread_compares_alpha_across_tile_sizes():
+    runs = synthetic_runs()
+    other = runs.assign(N=400, alpha_hat=1.2 * runs.alpha_hat)
+    spread = wa.tile_size_spread(pd.concat([runs, other]), 0.02, 0.03)
+    assert len(spread) == 2 * len(RATIOS) and (spread.sizes == 2).all()
+    assert spread.spread.to_numpy() == pytest.approx(0.2 / 1.1)

@@ -52,3 +52,15 @@ def test_solver_comparison_judges_only_the_coherent_regime():
     assert table.loc[0.1, "alpha_hat_rel_diff"] == pytest.approx(0.01)
     assert table.loc[0.2, "c_hat_rel_diff"] == pytest.approx(1 / 1.04 - 1)
     assert table.loc[2 * omega_c, "regime"] == "scattering or poor fit"
+
+
+def test_bragg_index_and_flag_from_the_fitted_wavenumber():
+    import math
+
+    tile = 23.0
+    runs = [run(omega_hat=0.1, k_hat=math.pi / tile * 1.05, tile_length=tile),  # near m = 1
+            run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
+            run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile)]  # far below the first
+    cube = waves_cube(runs).sel(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1)
+    assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
+    assert cube.near_bragg.values.tolist() == [1, 0, 0]

@@ -141,7 +141,11 @@ def mode_damping_independence(modes: xr.Dataset) -> float:
 
 # --- the table ---
 
-def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solver: str = "lammps") -> pd.DataFrame:
+def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solver: str = "lammps",
+                 tile_sizes: dict | None = None) -> pd.DataFrame:
+    """Every claim as a row: claim, paper, measured, uncertainty, verdict, basis. The attenuation
+    exponents appear twice, with all runs and without the runs flagged near a Bragg condition;
+    ``tile_sizes`` (the config's tile-size study) adds the tile-size agreement rows."""
     runs = wa.kept_runs(waves, solver)
     rows = []
     # packings
@@ -192,31 +196,19 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
                      f"{fit['n_shear']} pressures"))
     rows.append(_row("(B_1 + G_0) / kappa with B_0 = 0.34 fixed", "1.55", fit["B1_plus_G0"], fit["B1_plus_G0_err"],
                      value_verdict(fit["B1_plus_G0"], fit["B1_plus_G0_err"], 1.55), f"{fit['n_compression']} pressures"))
-    # attenuation exponents
-    # gamma exponent: a value below omega_c; an interval above (shear: bounded by 1/3 and 1,
-    # compression: nearly independent of gamma, b <~ a)
-    statements = {
-        ("compression", "below"): ("1", "2", dict(paper_value=1.0)),
-        ("shear", "below"): ("1", "2", dict(paper_value=1.0)),
-        ("compression", "above"): ("0 <= b <~ a < 1 (nearly independent of gamma)", "1", dict(interval=(-0.1, 1.0))),
-        ("shear", "above"): ("1/3 < a < 1", "1 (Discussion; 4/3 in Fig. 9)", dict(interval=(1 / 3, 1.0))),
-    }
-    for (polarization, which), (gamma_claim, omega_claim, rule) in statements.items():
-        where = f"{which} omega_c"
-        g = wa.gamma_exponent(runs, polarization, which)
-        w = wa.omega_exponent(runs, polarization, which)
-        rows.append(_fit_row(f"{polarization}: exponent of alpha in gamma_hat {where}", gamma_claim, g, basis=solver,
-                             **rule))
-        rows.append(_fit_row(f"{polarization}: exponent of alpha in omega_hat {where}", omega_claim, w,
-                             2.0 if which == "below" else 1.0, basis=solver))
-    rows.append(_fit_row("compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c", "1/4",
-                         wa.pressure_residual(runs), 0.25, basis=solver))
-    shear_a, compression_b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
-    difference = compression_b.exponent - shear_a.exponent
-    difference_err = math.hypot(compression_b.stderr, shear_a.stderr)
-    rows.append(_row("b - a (compression minus shear gamma_hat exponent above omega_c)", "b <~ a (<= 0)", difference,
-                     difference_err, bound_verdict(difference, difference_err, 1e-12) if np.isfinite(difference)
-                     else "not measured", solver))
+    rows += _attenuation_rows(runs, solver, "")
+    rows += _attenuation_rows(wa.without_bragg(runs), solver, " [Bragg-flagged runs excluded]")
+    if tile_sizes:
+        for label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
+            spread = wa.tile_size_spread(subset, tile_sizes["P_hat"], tile_sizes["gamma_hat"])
+            median = float(spread.spread.median()) if len(spread) else np.nan
+            verdict = ("not measured" if not np.isfinite(median) else "reproduced" if median < 0.1
+                       else "partly" if median < 0.25 else "not reproduced")
+            worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
+            rows.append(_row(f"tile sizes N = {', '.join(map(str, tile_sizes['N']))} agree (median relative spread of "
+                             f"alpha_hat across N){label}", "gave consistent results", median, np.nan, verdict,
+                             f"{worst}{len(spread)} (polarization, omega) at P_hat = {tile_sizes['P_hat']:g}, "
+                             f"gamma_hat = {tile_sizes['gamma_hat']:g}"))
     for polarization in ("compression", "shear"):
         below, above = wa.transverse_ratios(runs, polarization)
         verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
@@ -232,6 +224,38 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
                      value_verdict(f_c_hertz, np.nan, 2030.0), "jns fc --prefactor hertz"))
     return pd.DataFrame(rows)
 
+
+
+def _attenuation_rows(runs: pd.DataFrame, solver: str, suffix: str) -> list[dict]:
+    """The exponents of alpha_hat (in gamma_hat and omega_hat, each regime and polarization),
+    the P_hat^(1/4) residual and b - a, from ``runs``; ``suffix`` names the subset."""
+    rows = []
+    # attenuation exponents
+    # gamma exponent: a value below omega_c; an interval above (shear: bounded by 1/3 and 1,
+    # compression: nearly independent of gamma, b <~ a)
+    statements = {
+        ("compression", "below"): ("1", "2", dict(paper_value=1.0)),
+        ("shear", "below"): ("1", "2", dict(paper_value=1.0)),
+        ("compression", "above"): ("0 <= b <~ a < 1 (nearly independent of gamma)", "1", dict(interval=(-0.1, 1.0))),
+        ("shear", "above"): ("1/3 < a < 1", "1 (Discussion; 4/3 in Fig. 9)", dict(interval=(1 / 3, 1.0))),
+    }
+    for (polarization, which), (gamma_claim, omega_claim, rule) in statements.items():
+        where = f"{which} omega_c"
+        g = wa.gamma_exponent(runs, polarization, which)
+        w = wa.omega_exponent(runs, polarization, which)
+        rows.append(_fit_row(f"{polarization}: exponent of alpha in gamma_hat {where}{suffix}", gamma_claim, g, basis=solver,
+                             **rule))
+        rows.append(_fit_row(f"{polarization}: exponent of alpha in omega_hat {where}{suffix}", omega_claim, w,
+                             2.0 if which == "below" else 1.0, basis=solver))
+    rows.append(_fit_row(f"compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c{suffix}", "1/4",
+                         wa.pressure_residual(runs), 0.25, basis=solver))
+    shear_a, compression_b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
+    difference = compression_b.exponent - shear_a.exponent
+    difference_err = math.hypot(compression_b.stderr, shear_a.stderr)
+    rows.append(_row(f"b - a (compression minus shear gamma_hat exponent above omega_c){suffix}", "b <~ a (<= 0)", difference,
+                     difference_err, bound_verdict(difference, difference_err, 1e-12) if np.isfinite(difference)
+                     else "not measured", solver))
+    return rows
 
 def _factor_verdict(ratio: float) -> str:
     if not np.isfinite(ratio):

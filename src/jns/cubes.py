@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.waves import run_filter
+from jns.waves import bragg_index, near_bragg, run_filter
 
 MODE_VARIABLES = ("omega_hat", "beta_hat", "backward_error", "participation_ratio")
 
@@ -72,6 +72,9 @@ WAVE_LABELS = {
     "P_hat_measured": ("measured P_hat of the tile", "1"),
     "phi": ("packing fraction of the tile (rattlers removed)", "1"),
     "number_density": ("disks per unit area N / L^2 of the tile: rho_bulk in units of m / d^2", "d^-2"),
+    "tile_length": ("length L_tile of the channel's periodic tile", "d"),
+    "bragg_index": ("k_hat L_tile / pi: a whole number m >= 1 is a Bragg condition of the tiling", "1"),
+    "near_bragg": ("1 if k_hat L_tile / pi is within jns.waves.BRAGG_BAND of a whole number >= 1, 0 if not", "1"),
     "filtered": ("why alpha_hat, k_hat and c_hat are NaN: '' kept, 'not run', or jns.waves.run_filter's reason", "1"),
 }
 FILTERED_VARIABLES = ("alpha_hat", "k_hat", "c_hat")
@@ -94,10 +97,13 @@ def waves_cube(runs: list[dict]) -> xr.Dataset:
             "r2_amplitude": a["r2_amplitude"], "r2_phase": a["r2_phase"], "transverse_ratio": a["transverse_ratio"],
             "n_fit": float(a["n_fit"]), "tiles": float(a["tiles"]), "P_hat_measured": float(a["P_hat"]),
             "phi": float(a.get("phi", np.nan)), "number_density": float(a.get("number_density", np.nan)),
+            "tile_length": float(a.get("tile_length", np.nan)),
+            "bragg_index": bragg_index(float(a["k_hat"]), float(a.get("tile_length", np.nan))),
             "filtered": reason,
         }
         for name in FILTERED_VARIABLES:
             record[name] = np.nan if reason else float(a[name])
+        record["near_bragg"] = float(near_bragg(record["bragg_index"])) if np.isfinite(record["bragg_index"]) else np.nan
         records.append(record)
     if not records:
         return xr.Dataset()

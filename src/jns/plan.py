@@ -18,6 +18,7 @@ Estimates are for planning (core-hours to within a factor of about two), never r
 from __future__ import annotations
 
 import math
+from itertools import product
 
 from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
 
@@ -43,14 +44,24 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
 
 
 def wave_runs(config: dict) -> list[dict]:
-    """Every (solver, polarization, N, P_hat, seed, gamma_hat, ratio) of the config, without
-    drive frequencies above ``waves.omega_hat_max`` (when set)."""
+    """Every (solver, polarization, N, P_hat, seed, gamma_hat, ratio) of the config's wave grid
+    and of its tile-size study (``tile_sizes``: the same polarizations, ratios and solvers at
+    one P_hat, gamma_hat and seed, for each tile size N), without drive frequencies above
+    ``waves.omega_hat_max`` (when set)."""
     c = config["waves"]
     limit = c.get("omega_hat_max", math.inf)
-    return [{"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r}
-            for solver in c["solvers"] for pol in c["polarizations"] for n in c["N"] for p in c["P_hat"]
-            for s in c["seeds"] for g in c["gamma_hat"] for r in c["omega_over_omega_c"]
-            if wave_omega_hat(p, r) <= limit]
+    grids = [(c["N"], c["P_hat"], c["seeds"], c["gamma_hat"])]
+    if "tile_sizes" in config:
+        t = config["tile_sizes"]
+        grids.append((t["N"], [t["P_hat"]], [t["seed"]], [t["gamma_hat"]]))
+    runs = []
+    for sizes, pressures, seeds, dampings in grids:
+        for solver, pol, n, p, s, g, r in product(c["solvers"], c["polarizations"], sizes, pressures, seeds, dampings,
+                                                  c["omega_over_omega_c"]):
+            run = {"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r}
+            if wave_omega_hat(p, r) <= limit and run not in runs:
+                runs.append(run)
+    return runs
 
 
 def wave_speed_guess(polarization: str, P_hat: float) -> float:

@@ -106,3 +106,21 @@ def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, flo
 
 def _groups(table: pd.DataFrame, columns: list[str]) -> np.ndarray:
     return table.groupby(columns, sort=False).ngroup().to_numpy()
+
+
+def without_bragg(runs: pd.DataFrame) -> pd.DataFrame:
+    """The runs not flagged near a Bragg condition of their tiling (jns.waves.near_bragg)."""
+    return runs[runs.near_bragg != 1] if "near_bragg" in runs else runs
+
+
+def tile_size_spread(runs: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.DataFrame:
+    """Per (polarization, omega_hat) at ``p_hat`` and ``gamma_hat`` run with two or more tile
+    sizes N: the relative spread (max - min) / mean of alpha_hat across N."""
+    sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+    rows = []
+    for (polarization, omega_hat), group in sel.groupby(["polarization", "omega_hat"]):
+        alpha = group.groupby("N").alpha_hat.mean()
+        if len(alpha) >= 2:
+            rows.append({"polarization": polarization, "omega_hat": omega_hat, "sizes": len(alpha),
+                         "spread": (alpha.max() - alpha.min()) / alpha.mean()})
+    return pd.DataFrame(rows, columns=["polarization", "omega_hat", "sizes", "spread"])

@@ -18,6 +18,8 @@ from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
     N_MIN,
+    bragg_index,
+    near_bragg,
     channel_length,
     check_stability,
     drive_amplitude,
@@ -140,6 +142,8 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     for pol, (amplitude, phase, n_cycles, snapshot, usable, solver_attrs) in fields.items():
         channel, estimate = channels[plans[pol]], estimates[pol]
         fit, in_fit = measure(channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap)
+        fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length)
+        fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
         attrs = {"polarization": pol, **base, "tiles": channel.tiles, "N_particles": channel.n,
                  "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
                  "estimated_group_velocity": estimate.group_velocity, **solver_attrs, **fit,

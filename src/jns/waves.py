@@ -27,6 +27,11 @@ ARRIVAL_FRACTION = 0.9
 FIT_FRACTION = 0.5
 FIT_WAVELENGTHS = 5  # --tiles auto: the fit region spans this many wavelengths ...
 SOLVERS = ("lammps", "frequency")
+# Bragg reflection by the tiling (issue 8): k L_tile / pi within this of a whole number m >= 1.
+# From a frequency-domain scan (compression, N = 400 tiles, P_hat = 0.02, gamma_hat = 0.05,
+# omega 0.2 to 3 omega_c): the amplitude R^2 falls to its minimum (0.80, against 0.95 away
+# from it) and alpha_hat stalls over k L / pi = 0.87 to 1.17, and dips again near 2.
+BRAGG_BAND = 0.1
 # cross-validation of the solvers (issue 5): the coherent regime and the agreement asked there
 COHERENT_R2 = 0.95
 SOLVER_AGREEMENT = 0.02
@@ -117,3 +122,13 @@ def run_filter(attrs: dict) -> str:
     if attrs.get("arrival") == "step limit":
         return "step limit"
     return ""
+
+
+def bragg_index(k_hat: float, tile_length: float) -> float:
+    """k_hat L_tile / pi: a whole number m >= 1 is the m-th Bragg condition of the tiling."""
+    return float(k_hat * tile_length / math.pi) if np.isfinite(k_hat) else np.nan
+
+
+def near_bragg(index: float, band: float = BRAGG_BAND) -> bool:
+    """Whether k L_tile / pi lies within ``band`` of a Bragg condition m >= 1."""
+    return bool(np.isfinite(index) and index > 1 - band and abs(index - round(index)) < band)

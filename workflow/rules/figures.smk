@@ -72,6 +72,28 @@ rule figure_waves:
         "../../scripts/figure_waves.py"
 
 
+rule figure_tile_sizes:
+    """Attenuation against omega / omega_c for the tile sizes of the tile-size study, with the
+    Bragg frequencies of each tiling marked (issue 8)."""
+    input:
+        cube="results/cubes/waves.nc",
+    output:
+        png=report("results/figures/tile_sizes.png", caption="../report/tile_sizes.rst", category="Waves"),
+        pdf="results/figures/tile_sizes.pdf",
+    log:
+        "logs/figures/tile_sizes.log",
+    benchmark:
+        "benchmarks/figures/tile_sizes.tsv"
+    params:
+        solver=FIGURE_SOLVER,
+        p_hat=config.get("tile_sizes", {}).get("P_hat", FIGURE_P_HAT),
+        gamma_hat=config.get("tile_sizes", {}).get("gamma_hat", FIGURE_GAMMA),
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_tile_sizes.py"
+
+
 rule figure_wave_particles:
     """Figs. 7 (compression) and 8 (shear): particle amplitudes and phases below and above
     omega_c, at P_hat near 0.02 and gamma_hat near 0.1."""
@@ -130,6 +152,7 @@ rule claims:
         "benchmarks/figures/claims.tsv"
     params:
         solver=FIGURE_SOLVER,
+        tile_sizes=config.get("tile_sizes", {}),
     conda:
         ENV
     script:
@@ -144,4 +167,5 @@ rule figures:
         SOLVER_COMPARISON,
         rules.figure_waves.output,
         rules.figure_wave_particles.output,
+        rules.figure_tile_sizes.output,
         rules.claims.output,

@@ -211,3 +211,36 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
                  f"h = {sediment.depth:g} m: f_c = {f_c / 1e3:.3g} kHz", fontsize=8)
     ax.legend(fontsize=6, frameon=False)
     return fig
+
+
+def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float):
+    """alpha_hat against omega / omega_c at ``p_hat`` and ``gamma_hat`` for each tile size N,
+    one panel per polarization. Dotted lines: the Bragg frequencies m pi c / L_tile (m = 1, 2,
+    3; c the median phase speed of that N) in the colour of N; open markers: runs flagged near
+    a Bragg condition."""
+    sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+    polarizations = sorted(set(sel.polarization)) or ["compression"]
+    fig, axes = plt.subplots(len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False,
+                             layout="constrained")
+    omega_c = np.sqrt(p_hat)
+    for ax, polarization in zip(axes[:, 0], polarizations):
+        at = sel[sel.polarization == polarization]
+        for colour, (n, curve) in zip((f"C{i}" for i in range(10)), at.groupby("N")):
+            curve = curve.sort_values("omega_over_omega_c")
+            ax.loglog(curve.omega_over_omega_c, curve.alpha_hat, "-", color=colour, lw=0.8)
+            flagged = curve.near_bragg == 1
+            ax.loglog(curve.omega_over_omega_c[~flagged], curve.alpha_hat[~flagged], "o", color=colour, label=f"N = {n}")
+            ax.loglog(curve.omega_over_omega_c[flagged], curve.alpha_hat[flagged], "o", color=colour, mfc="none")
+            speed, length = np.nanmedian(curve.c_hat), np.nanmedian(curve.tile_length)
+            low, high = at.omega_over_omega_c.min(), at.omega_over_omega_c.max()
+            for m in (1, 2, 3):
+                ratio = m * np.pi * speed / length / omega_c
+                if low / 1.5 <= ratio <= high * 1.5:
+                    ax.axvline(ratio, color=colour, ls=":", lw=0.8)
+        ax.axvline(1, color="k", ls="--", lw=0.7)
+        ax.set_xlabel(r"$\hat\omega / \hat\omega_c$")
+        ax.set_ylabel(r"$\hat\alpha$")
+        ax.set_title(f"{polarization}, $\\hat P$ = {p_hat:g}, $\\hat\\gamma$ = {gamma_hat:g} "
+                     "(dotted: Bragg, k L_tile = m pi; open: flagged)", fontsize=8, loc="left")
+        ax.legend(fontsize=7, frameon=False)
+    return fig
