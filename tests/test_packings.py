@@ -10,18 +10,20 @@ from jns.packing_generator import _Relaxer, generate_packing
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
-    """pair harmonic/cut with K = kappa/2 and explicit cutoffs reproduces F = kappa delta n."""
+    """pair harmonic/cut with K = kappa/2 and explicit cutoffs reproduces F = kappa delta n,
+    in a rectangular periodic box."""
     rng = np.random.default_rng(5)
     n = 60
     diameter = bidisperse_diameters(n)
     side = float(np.sqrt(disk_area(diameter) / 0.9))
-    position = rng.uniform(0, side, (n, 2))
-    system = _Relaxer(position, diameter, side)
+    box = np.array([1.5 * side, side / 1.5])  # a rectangular box: the long-tile path too
+    position = rng.uniform(0, box, (n, 2))
+    system = _Relaxer(position, diameter, box)
     try:
         lammps_force = system.forces()
     finally:
         system.close()
-    contacts = find_contacts(position, diameter, np.array([side, side]))
+    contacts = find_contacts(position, diameter, box)
     assert {(1.0, 1.4), (1.0, 1.0), (1.4, 1.4)} <= set(zip(diameter[contacts.i], diameter[contacts.j])) | set(
         zip(diameter[contacts.j], diameter[contacts.i])
     )
@@ -73,3 +75,15 @@ def test_high_pressure_and_tiny_systems():
         assert measured["max_force"] <= 1e-12
         assert abs(measured["P_hat"] - p_hat) <= 0.01 * p_hat
         assert measured["n_rattlers"] == 0
+
+
+def test_long_box_packing_is_jammed_and_deterministic():
+    from jns.errors import JnsError
+
+    first, again = (generate_packing(200, 0.02, 4, aspect=4.0) for _ in range(2))
+    assert first.box[0] == pytest.approx(4 * first.box[1])
+    assert np.array_equal(first.position, again.position)
+    assert first.attrs["P_hat"] == pytest.approx(0.02, rel=0.0025) and first.attrs["max_force"] <= 1e-12
+    assert (first.position < first.box).all() and (first.position >= 0).all()
+    with pytest.raises(JnsError, match="aspect ratio"):
+        generate_packing(200, 0.02, 4, aspect=0.5)

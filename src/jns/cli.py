@@ -23,11 +23,11 @@ def _cmd_packing(args) -> None:
     from jns.io import check_output_path, write_packing
     from jns.packing_generator import generate_packing, validate_request
 
-    validate_request(args.n, args.p_hat)
+    validate_request(args.n, args.p_hat, args.aspect)
     check_output_path(args.out)
     start = time.perf_counter()
-    packing = generate_packing(args.n, args.p_hat, args.seed, log=_progress)
-    config = {"command": "packing", "N": args.n, "P_hat": args.p_hat, "seed": args.seed}
+    packing = generate_packing(args.n, args.p_hat, args.seed, aspect=args.aspect, log=_progress)
+    config = {"command": "packing", "N": args.n, "P_hat": args.p_hat, "seed": args.seed, "aspect": args.aspect}
     write_packing(packing, args.out, config)
     a = packing.attrs
     _progress(
@@ -161,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--n", type=int, required=True, help="number of disks before rattler removal (even, >= 10)")
     p.add_argument("--p-hat", type=float, required=True, help="target dimensionless pressure P_hat, in (0, 0.5]")
     p.add_argument("--seed", type=int, required=True, help="random seed of the initial positions")
+    p.add_argument("--aspect", type=float, default=1.0, help="box aspect ratio L_x / L_y, >= 1 (default 1: square)")
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=_cmd_packing)
 

@@ -48,25 +48,34 @@ def phi_guess(p_hat: float) -> float:
     return 0.84 + PHI_SLOPE_GUESS * p_hat
 
 
-def validate_request(n: int, p_hat: float) -> None:
+def validate_request(n: int, p_hat: float, aspect: float = 1.0) -> None:
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 10 or n % 2:
         raise JnsError(f"N must be an even integer >= 10, got {n!r}")
     if not (0.0 < p_hat <= 0.5):
         raise JnsError(f"P_hat must lie in (0, 0.5], got {p_hat!r}")
+    if not (np.isfinite(aspect) and aspect >= 1.0):
+        raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
+
+
+def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
+    """The periodic box (L_x, L_y), L_x = aspect L_y, holding ``total_area`` of disks at ``phi``."""
+    side_y = float(np.sqrt(total_area / (phi * aspect)))
+    return np.array([aspect * side_y, side_y])
 
 
 class _Relaxer:
     """A LAMMPS system of disks that can be rescaled, relaxed and thinned."""
 
-    def __init__(self, position: np.ndarray, diameter: np.ndarray, side: float):
+    def __init__(self, position: np.ndarray, diameter: np.ndarray, box: np.ndarray):
         self.lmp = new_lammps()
         self.diameter = diameter
         self.alive = np.ones(len(diameter), dtype=bool)
-        self.side = side
+        self.box = box
         self.lmp.commands_string(
             template(
                 "packing",
-                side=repr(float(side)),
+                side_x=repr(float(box[0])),
+                side_y=repr(float(box[1])),
                 cut_small=repr(SMALL_DIAMETER),
                 cut_large=repr(LARGE_DIAMETER),
                 cut_mixed=repr(0.5 * (SMALL_DIAMETER + LARGE_DIAMETER)),
@@ -91,9 +100,9 @@ class _Relaxer:
             raise RuntimeError(f"FIRE did not reach max|F| <= {force_tolerance:g} in {MAX_FIRE_STEPS} steps")
         return steps < max_steps
 
-    def rescale(self, side: float) -> None:
-        self.lmp.command(f"change_box all x final 0 {side!r} y final 0 {side!r} remap units box")
-        self.side = side
+    def rescale(self, box: np.ndarray) -> None:
+        self.lmp.command(f"change_box all x final 0 {float(box[0])!r} y final 0 {float(box[1])!r} remap units box")
+        self.box = box
 
     def _per_atom(self, name: str) -> np.ndarray:
         """A per-atom (x, y) array of the living particles, in their original order."""
@@ -105,7 +114,7 @@ class _Relaxer:
 
     def positions(self) -> np.ndarray:
         """Positions of the living particles, wrapped into the box."""
-        return wrap_positions(self._per_atom("x"), np.array([self.side, self.side]))
+        return wrap_positions(self._per_atom("x"), self.box)
 
     def forces(self) -> np.ndarray:
         """LAMMPS forces on the living particles at the current positions."""
@@ -148,24 +157,26 @@ def generate_packing(
     p_hat: float,
     seed: int,
     *,
+    aspect: float = 1.0,
     search_tolerance: float = 0.0025,
     force_tolerance: float = 1e-12,
     log: Callable[[str], None] | None = None,
 ) -> Packing:
     """A jammed, force-balanced, rattler-free bidisperse packing with P_hat within
-    ``search_tolerance`` (relative) of ``p_hat``.
+    ``search_tolerance`` (relative) of ``p_hat``, in a periodic box with L_x = ``aspect`` L_y
+    (1: square; a long box is a long tile: a channel of few tiles has few Bragg conditions).
 
-    Deterministic for a given (n, p_hat, seed). ``log`` receives one line per search step.
+    Deterministic for a given (n, p_hat, seed, aspect). ``log`` receives one line per search step.
     """
-    validate_request(n, p_hat)
+    validate_request(n, p_hat, aspect)
     log = log or (lambda line: None)
     start = time.perf_counter()
     rng = np.random.default_rng(seed)
     diameter = bidisperse_diameters(n)
     total_area = disk_area(diameter)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
-    side = float(np.sqrt(total_area / phi))
-    system = _Relaxer(rng.uniform(0.0, side, size=(n, 2)), diameter, side)
+    box = box_for(total_area, phi, aspect)
+    system = _Relaxer(rng.uniform(0.0, box, size=(n, 2)), diameter, box)
     loose_tolerance = max(force_tolerance, 1e-7 * p_hat)
     states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
     n_removed = 0
@@ -178,7 +189,6 @@ def generate_packing(
                 converged = system.relax(0.5 * tolerance, RELAX_CHUNK)
                 position = system.positions()
                 live_diameter = diameter[system.alive]
-                box = np.array([side, side])
                 contacts = find_contacts(position, live_diameter, box)
                 rattler = rattler_mask(contacts, len(live_diameter))
                 backbone = contacts.subset(~(rattler[contacts.i] | rattler[contacts.j]))
@@ -204,8 +214,8 @@ def generate_packing(
                 states.pop()  # same box, newer state (after a rattler deletion)
             states.append((phi, p_now))
             phi = _next_phi(states, p_hat)
-            side = float(np.sqrt(total_area / phi))
-            system.rescale(side)
+            box = box_for(total_area, phi, aspect)
+            system.rescale(box)
         else:
             raise RuntimeError(f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} steps")
     finally:
@@ -219,11 +229,12 @@ def generate_packing(
         "P_hat": p_now,
         "P_hat_target": float(p_hat),
         "rms_overlap": rms_overlap(contacts.overlap),
-        "phi": total_area / side**2,
+        "phi": total_area / float(box[0] * box[1]),
         "phi_without_rattlers": packing_fraction(live_diameter, box),
         "z_mean": z_mean,
         "seed": int(seed),
         "n_generated": int(n),
+        "aspect": float(aspect),
         "n_rattlers_removed": n_removed,
         "max_force": max_force,
         "fire_steps": system.fire_steps,
