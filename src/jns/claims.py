@@ -9,6 +9,8 @@ Verdicts, one rule per kind of claim:
 * a bound or an interval (e.g. 1/3 < a < 1): *reproduced* if it holds by more than 2 standard
   errors, *inconclusive* if 2 standard errors exceed half the interval and the value is within
   them of it, *partly* if it holds within them, else *not reproduced*;
+* a change or spread claimed small: *reproduced* under a threshold given with the claim,
+  *partly* under a second one;
 * a measurement that could not be made (too few runs or modes): *not measured*.
 
 The paper's statements are the only typed-in numbers; every measured value is computed here
@@ -52,6 +54,13 @@ def bound_verdict(measured: float, stderr: float, below: float) -> str:
     if measured + margin < below:
         return "reproduced"
     return "partly" if measured < below else "not reproduced"
+
+
+def smallness_verdict(measured: float, reproduced_below: float, partly_below: float) -> str:
+    """For a claim that a change or spread is small: under ``reproduced_below`` reproduces it."""
+    if not np.isfinite(measured):
+        return "not measured"
+    return "reproduced" if measured < reproduced_below else "partly" if measured < partly_below else "not reproduced"
 
 
 def interval_verdict(measured: float, stderr: float, low: float, high: float) -> str:
@@ -179,15 +188,13 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
     independence = mode_damping_independence(modes)
     rows.append(_row("modes: beta/gamma independent of gamma_hat at low damping (median relative change, two smallest gamma_hat)",
                      "indistinguishable at gamma_hat = 0.001 and 0.01", independence, np.nan,
-                     "not measured" if not np.isfinite(independence) else "reproduced" if independence < 0.05
-                     else "partly" if independence < 0.2 else "not reproduced", "modes matched by rank in omega"))
+                     smallness_verdict(independence, 0.05, 0.2), "modes matched by rank in omega"))
     # wave speeds
     for polarization in ("compression", "shear"):
         change = wa.speed_damping_sensitivity(runs, polarization)
         rows.append(_row(f"{polarization}: c_hat insensitive to gamma_hat below omega_c (largest relative change)",
                          "largely insensitive", change, np.nan,
-                         "not measured" if not np.isfinite(change) else "reproduced" if change < 0.05
-                         else "partly" if change < 0.15 else "not reproduced", f"{solver} runs"))
+                         smallness_verdict(change, 0.05, 0.15), f"{solver} runs"))
     fit = wa.moduli(runs)
     rows.append(_row("shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))", "0.723", fit["G0"], fit["G0_err"],
                      value_verdict(fit["G0"], fit["G0_err"], 0.723), f"{fit['n_shear']} pressures"))
@@ -202,8 +209,7 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
         for label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
             spread = wa.tile_size_spread(subset, tile_sizes["P_hat"], tile_sizes["gamma_hat"])
             median = float(spread.spread.median()) if len(spread) else np.nan
-            verdict = ("not measured" if not np.isfinite(median) else "reproduced" if median < 0.1
-                       else "partly" if median < 0.25 else "not reproduced")
+            verdict = smallness_verdict(median, 0.1, 0.25)
             worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
             rows.append(_row(f"tile sizes N = {', '.join(map(str, tile_sizes['N']))} agree (median relative spread of "
                              f"alpha_hat across N){label}", "gave consistent results", median, np.nan, verdict,
