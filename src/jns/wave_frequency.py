@@ -166,7 +166,8 @@ def solve_tiled(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, pres
     # tiles 0, 1 and 2 with every contact touching them: A_0, the bulk A = A_1, C = A_12
     near = assembled((tile_i <= 2) | (tile_j <= 2))
     coupling = near[m:2 * m][:, 2 * m:3 * m]
-    right, left = np.unique(coupling.tocoo().row), np.unique(coupling.tocoo().col)
+    pattern = coupling.tocoo()
+    right, left = np.unique(pattern.row), np.unique(pattern.col)
     coupling_rl = coupling[right][:, left].toarray()
     first = _factorise(diagonal_block(near, 0, 1))
     bulk_lu = _factorise(diagonal_block(near, 1, 2))
