@@ -136,6 +136,8 @@ def _cmd_plan(args) -> None:
         config = yaml.safe_load(path.read_text())
     except yaml.YAMLError as err:
         raise JnsError(f"cannot read {path}: not YAML ({str(err).splitlines()[0]})") from None
+    if not isinstance(config, dict):
+        raise JnsError(f"{path}: a config must be a mapping of sections (packings, modes, waves)")
     schema = path.parent / "schema.yaml"
     if schema.is_file():
         import jsonschema
@@ -145,7 +147,10 @@ def _cmd_plan(args) -> None:
         except jsonschema.ValidationError as err:
             where = ".".join(map(str, err.absolute_path)) or "config"
             raise JnsError(f"{path}: {where}: {err.message}") from None
-    rows = plan(config)
+    try:
+        rows = plan(config)
+    except KeyError as err:
+        raise JnsError(f"{path}: missing config key {err}") from None
     jobs, hours = sum(r["jobs"] for r in rows), sum(r["core_hours"] for r in rows)
     print(f"{path}: {jobs} simulation jobs, about {hours:.3g} core-hours (estimates; jns.plan)")
     print(f"{'stage':<18} {'jobs':>6} {'core-hours':>11} {'longest job (h)':>16}")
