@@ -38,3 +38,17 @@ def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):
     (tmp_path / "schema.yaml").write_text((ROOT / "config" / "schema.yaml").read_text())
     result = jns("plan", str(bad))
     assert result.returncode == 2 and result.stderr.strip().endswith("packings.P_hat.0: 0.7 is greater than the maximum of 0.5")
+
+
+def test_plan_refuses_a_config_that_is_not_a_mapping_or_lacks_a_section(tmp_path):
+    def jns(*args):
+        return subprocess.run([sys.executable, "-m", "jns", *args], capture_output=True, text=True)
+
+    listed = tmp_path / "list.yaml"
+    listed.write_text("- 1\n- 2\n")
+    result = jns("plan", str(listed))
+    assert result.returncode == 2 and result.stderr.strip().endswith("a config must be a mapping of sections (packings, modes, waves)")
+    partial = tmp_path / "partial.yaml"
+    partial.write_text("packings: {N: [40], P_hat: [0.1], seeds: [1]}\n")
+    result = jns("plan", str(partial))
+    assert result.returncode == 2 and result.stderr.strip().endswith("missing config key 'waves'")
