@@ -32,6 +32,7 @@ include: "workflow/rules/figures.smk"
 
 wildcard_constraints:
     N=r"\d+",
+    tile=r"N\d+(_A\d+)?",
     P_hat=r"[0-9.e+-]+",
     seed=r"\d+",
     polarization="compression|shear",

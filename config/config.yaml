@@ -42,3 +42,12 @@ tile_sizes:
   P_hat: 0.02
   gamma_hat: 0.05
   seed: 1
+long_channels:
+  # the same, on channels cut from one packing in a long periodic box as wide as the square
+  # tile of N disks (N x aspect disks, aspect = length / width): no tiling, so no Bragg
+  # reflections of a tile period; length (d) at least the longest channel of the study
+  N: [100, 400]
+  length: 1700
+  P_hat: 0.02
+  gamma_hat: 0.05
+  seed: 1

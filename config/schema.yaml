@@ -112,5 +112,20 @@ properties:
       seed: {type: integer, minimum: 0}
     required: [N, P_hat, gamma_hat, seed]
     additionalProperties: false
+  long_channels:
+    type: object
+    description: the long-channel study (optional) - the same as the tile-size study, on channels cut from one packing in a long periodic box as wide as the square tile of N disks, instead of tiled
+    properties:
+      N:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 10, multipleOf: 2}
+      length: {type: number, exclusiveMinimum: 0, description: "length of the long packings (d): at least the longest channel --tiles auto asks for, else the packing is tiled"}
+      P_hat: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      gamma_hat: {type: number, minimum: 0}
+      seed: {type: integer, minimum: 0}
+    required: [N, length, P_hat, gamma_hat, seed]
+    additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

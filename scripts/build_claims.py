@@ -11,7 +11,8 @@ from jns.tables import write_table
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 inputs = snakemake.input  # noqa: F821
 table = claims_table(xr.load_dataset(inputs.waves), xr.load_dataset(inputs.modes), pd.read_csv(inputs.packings),
-                     snakemake.params.solver, dict(snakemake.params.tile_sizes))  # noqa: F821
+                     snakemake.params.solver, dict(snakemake.params.tile_sizes),  # noqa: F821
+                     dict(snakemake.params.long_channels))  # noqa: F821
 notes = ("Measured from results/cubes/waves.nc (solver: " + snakemake.params.solver + "), results/cubes/modes.nc and "  # noqa: F821
          "results/packings/summary.csv; uncertainty: one standard error where a fit gives one. Verdicts (jns.claims): "
          "a value is reproduced within 10%, or within 2 standard errors when those are under 12.5% of it; inconclusive "

@@ -21,6 +21,12 @@ def packings() -> dict[tuple[float, int], Packing]:
     return {(p, s): generate_packing(400, p, s) for p in PRESSURES for s in SEEDS}
 
 
+@pytest.fixture(scope="session")
+def long_packing() -> Packing:
+    """800 disks at P_hat = 0.1 in a periodic box 32 times as long as it is wide (180 x 5.6)."""
+    return generate_packing(800, 0.1, 1, aspect=32.0)
+
+
 def triangular_crystal(rows: int, cols: int, spacing: float = 1.0, diameter: float = 1.0) -> Packing:
     """A hand-made triangular crystal in a commensurate periodic box (rows must be even)."""
     a = spacing
@@ -40,6 +46,7 @@ modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs
 waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
         omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
         solvers: [lammps, frequency]}
+long_channels: {N: [40], length: 60, P_hat: 0.1, gamma_hat: 0.1, seed: 1}
 """
 
 

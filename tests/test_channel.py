@@ -1,10 +1,11 @@
-"""Tiled channels: the periodic packing's contacts, less those across the two ends."""
+"""Channels: the periodic packing's contacts, less those across the two ends; long packings cut."""
 
 import numpy as np
 import pytest
 
-from jns.channel import tile_channel
+from jns.channel import channel_plan, tile_channel
 from jns.errors import JnsError
+from jns.waves import bragg_index, near_bragg
 
 
 def test_tiling_keeps_every_contact_but_those_across_the_ends(packings):
@@ -32,7 +33,36 @@ def test_wall_and_fixed_particles_overlap_the_ends(packings):
     assert channel.free.sum() == channel.n - channel.wall.sum() - channel.fixed.sum()
 
 
-@pytest.mark.parametrize("tiles", [1, 0, 2.5, True])
-def test_fewer_than_two_tiles_is_refused(packings, tiles):
-    with pytest.raises(JnsError, match="tiles must be an integer >= 2"):
+@pytest.mark.parametrize("tiles", [0, 2.5, True])
+def test_fewer_than_one_tile_is_refused(packings, tiles):
+    with pytest.raises(JnsError, match="tiles must be an integer >= 1"):
         tile_channel(packings[(0.1, 1)], tiles)
+
+
+def test_a_long_packing_is_cut_to_length_not_tiled(long_packing):
+    length = 0.6 * long_packing.box[0]
+    assert channel_plan(long_packing, length) == (1, length)
+    channel = tile_channel(long_packing, *channel_plan(long_packing, length))
+    kept = long_packing.position[:, 0] < length
+    assert channel.tiles == 1 and channel.n == kept.sum() and channel.box[0] == length
+    # the periodic packing's contacts among the kept particles, less those through x = 0 and x = L_x
+    contacts = long_packing.contacts()
+    inside = kept[contacts.i] & kept[contacts.j] & (contacts.shift[:, 0] == 0)
+    assert len(channel.contacts) == inside.sum()
+    np.testing.assert_allclose(np.sort(channel.contacts.overlap), np.sort(contacts.overlap[inside]), atol=1e-12)
+    x, r = channel.position[:, 0], 0.5 * channel.diameter
+    np.testing.assert_array_equal(channel.fixed, x > length - r)
+    assert channel.fixed.any() and channel.wall.any()
+    # no period along the channel: no Bragg condition, whatever k
+    assert np.isnan(bragg_index(0.5, channel.tile_length, channel.tiles)) and not near_bragg(np.nan)
+
+
+def test_channels_longer_than_the_packing_are_whole_tiles(packings, long_packing):
+    square = packings[(0.1, 1)]
+    side = square.box[0]
+    assert channel_plan(square, 5.5 * side) == (6, None)
+    assert channel_plan(square, 1.5 * side) == (2, None)
+    assert channel_plan(square, 10 * side, min_tiles=12) == (12, None)
+    assert channel_plan(long_packing, 1.2 * long_packing.box[0]) == (2, None)
+    with pytest.raises(JnsError, match="cannot be cut"):
+        tile_channel(long_packing, 1, 1.2 * long_packing.box[0])

@@ -101,3 +101,39 @@ def test_tile_size_spread_compares_alpha_across_tile_sizes():
     spread = wa.tile_size_spread(pd.concat([runs, other]), 0.02, 0.03)
     assert len(spread) == 2 * len(RATIOS) and (spread.sizes == 2).all()
     assert spread.spread.to_numpy() == pytest.approx(0.2 / 1.1)
+
+
+def test_crossover_is_where_the_two_laws_meet():
+    """alpha = gamma omega^2 P^(1/4) below omega_c and gamma^b omega P^(1/4) above (compression)
+    meet at omega_x = gamma^(b - 1), within the 1% noise of the synthetic runs."""
+    b = 0.1
+    crossovers = wa.wave_crossovers(synthetic_runs(b=b))
+    compression = crossovers[crossovers.polarization == "compression"]
+    assert len(compression) == len(PRESSURES) * len(GAMMAS)
+    np.testing.assert_allclose(compression.omega_x, compression.gamma_hat ** (b - 1), rtol=0.02)
+    np.testing.assert_allclose(compression.ratio, compression.omega_x / np.sqrt(compression.P_hat))
+
+
+def test_long_channels_are_compared_with_the_tiles_of_their_width():
+    runs = synthetic_runs()
+    cube = runs_to_cube(pd.concat([runs, runs.assign(N=400, alpha_hat=1.1 * runs.alpha_hat)]))
+    long = runs_to_cube(pd.concat([runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=146.0, N=100 * 146),
+                                   runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=73.0, N=400 * 73)]))
+    both = xr.concat([cube, long], dim="channel")
+    assert wa.kept_runs(both, channel="long").N.unique().tolist() == [100, 400]
+    modes = xr.Dataset({"omega_hat": ("mode", [0.1]), "beta_hat": ("mode", [1e-5])},
+                       coords={"P_hat": ("mode", [0.1]), "gamma_hat": ("mode", [0.001]), "N": ("mode", [400]),
+                               "seed": ("mode", [1])})
+    study = {"N": [100, 400], "P_hat": 0.02, "gamma_hat": 0.03, "seed": 1}
+    table = claims_table(both, modes, pd.DataFrame({"P_hat": [0.1], "phi": [0.9]}), tile_sizes=study,
+                         long_channels={**study, "length": 1700}).set_index("claim")
+    tiled_vs_long = table.loc["tiles of N = 100 against one long packing of the same width (median |alpha_tiled / "
+                              "alpha_long - 1|)"]
+    assert tiled_vs_long.measured == pytest.approx(1 / 0.85 - 1) and tiled_vs_long.verdict == "partly"
+    widths = table.loc["long channels as wide as tiles of N = 100, 400 agree (median relative spread of alpha_hat "
+                       "across N) [one long packing each: no tiling]"]
+    assert widths.measured == pytest.approx(0.0, abs=1e-12) and widths.verdict == "reproduced"
+    # the same laws at every width: the same crossover; tiles of N = 400 attenuate 10% more on both sides
+    crossover = table.loc["compression: crossover omega_x / omega_c the same for tile sizes N = 100, 400 (relative "
+                          "spread across N)"]
+    assert crossover.measured == pytest.approx(0.0, abs=1e-9)

@@ -19,9 +19,9 @@ def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
     runs = [run(), run(omega_hat=0.2, k_hat=-0.1), run(P_hat=0.02, omega_hat=0.05, n_fit=2),
             run(polarization="shear", arrival="step limit")]
     cube = waves_cube(runs)
-    assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "N": 1, "seed": 1, "P_hat": 2, "gamma_hat": 1,
-                                "omega_hat": 3}
-    cell = dict(solver="lammps", N=100, seed=1, gamma_hat=0.1)
+    assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "channel": 1, "N": 1, "seed": 1, "P_hat": 2,
+                                "gamma_hat": 1, "omega_hat": 3}
+    cell = dict(solver="lammps", channel="tiled", N=100, seed=1, gamma_hat=0.1)
     kept = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **cell)
     assert kept.alpha_hat == 0.01 and kept.filtered == "" and kept.P_hat_measured == pytest.approx(0.1001)
     negative = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.2, **cell)
@@ -61,6 +61,20 @@ def test_bragg_index_and_flag_from_the_fitted_wavenumber():
     runs = [run(omega_hat=0.1, k_hat=math.pi / tile * 1.05, tile_length=tile),  # near m = 1
             run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
             run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile)]  # far below the first
-    cube = waves_cube(runs).sel(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1)
+    cube = waves_cube(runs).sel(polarization="compression", solver="lammps", channel="tiled", N=100, seed=1, P_hat=0.1,
+                                gamma_hat=0.1)
     assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
     assert cube.near_bragg.values.tolist() == [1, 0, 0]
+
+
+def test_long_channels_get_their_own_layout_and_no_bragg_index():
+    """A run on one long packing (aspect 146, N = 14600 disks generated) sits in channel 'long'
+    at the N of its width's square tile, beside the tiled run of that N; one tile has no period."""
+    runs = [run(tile_length=11.6), run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0)]
+    cube = waves_cube(runs)
+    assert cube.channel.values.tolist() == ["long", "tiled"] and cube.N.values.tolist() == [100]
+    cell = dict(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1, omega_hat=0.1)
+    long, tiled = cube.sel(channel="long", **cell), cube.sel(channel="tiled", **cell)
+    assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
+    assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)
+    assert tiled.bragg_index == pytest.approx(0.1 * 11.6 / np.pi) and tiled.near_bragg == 0

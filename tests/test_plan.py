@@ -52,3 +52,22 @@ def test_plan_refuses_a_config_that_is_not_a_mapping_or_lacks_a_section(tmp_path
     partial.write_text("packings: {N: [40], P_hat: [0.1], seeds: [1]}\n")
     result = jns("plan", str(partial))
     assert result.returncode == 2 and result.stderr.strip().endswith("missing config key 'waves'")
+
+
+def test_long_channels_run_on_packings_as_wide_as_their_tiles():
+    from jns.plan import long_packing_runs
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config["long_channels"] = {"N": [100, 400], "length": 1700, "P_hat": 0.02, "gamma_hat": 0.05, "seed": 1}
+    # a square of 100 disks at P_hat = 0.02 is about 11.6 d wide (the N = 100 packing of the default study: 11.66)
+    assert long_packing_runs(config) == [{"N": 100, "P_hat": 0.02, "seed": 1, "aspect": 146},
+                                         {"N": 400, "P_hat": 0.02, "seed": 1, "aspect": 73}]
+    long = [run for run in wave_runs(config) if run["aspect"] > 1]
+    ratios, solvers, polarizations = (len(config["waves"][key]) for key in ("omega_over_omega_c", "solvers", "polarizations"))
+    assert len(long) == 2 * ratios * solvers * polarizations
+    assert {(run["N"], run["aspect"], run["gamma_hat"]) for run in long} == {(100, 146, 0.05), (400, 73, 0.05)}
+    without = {row["stage"]: row for row in plan({key: value for key, value in config.items() if key != "long_channels"})}
+    stages = {row["stage"]: row for row in plan(config)}
+    assert stages["packing"]["jobs"] == without["packing"]["jobs"] + 2
+    # the long packings (14600 and 29200 disks) cost more than all the others together
+    assert stages["packing"]["core_hours"] > 2 * without["packing"]["core_hours"]

@@ -7,7 +7,7 @@ from jns.channel import POLARIZATIONS, tile_channel
 from jns.fits import fit_wave
 from jns import wave_frequency
 from jns.wave_frequency import steady_state, steady_states
-from jns.wave_run import estimate_waves, plan_tiles
+from jns.wave_run import estimate_waves, plan_channel
 from jns.waves import measure
 
 
@@ -25,7 +25,7 @@ def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_10
     the same x0 range (the short channel's fit region) agree to 0.5% with the absorber; without
     it the reflection from the fixed end changes alpha_hat by more than 5%."""
     gamma_hat, omega_hat, drive = 0.01, 0.1, 1e-3
-    tiles = plan_tiles(tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization])
+    tiles, _ = plan_channel(tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization])
     along = POLARIZATIONS[polarization]
     changes = {}
     for layer in (None, 0.0):
@@ -78,3 +78,29 @@ def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
         channel = tile_channel(tile_100, tiles)
         drag = np.repeat(wave_frequency.absorber_drag(channel.position[:, 0], length(channel), length(channel) / 3, 1.0), 2)
         assert wave_frequency._bulk_tiles(channel, 1j * drag - 0.01) == expected
+
+
+def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
+    """--tiles auto on a packing longer than the channel it needs: one copy, cut, no Bragg index."""
+    from jns.wave_run import run_waves
+
+    results = run_waves(long_packing, ("compression", "shear"), 0.1, 1.0, solver="frequency")
+    for polarization, result in results.items():
+        attrs = result.attrs
+        assert attrs["tiles"] == 1 and attrs["aspect"] == 32
+        assert attrs["channel_length"] < long_packing.box[0] and result.channel.n < long_packing.n
+        assert np.isnan(attrs["bragg_index"]) and attrs["near_bragg"] == 0
+        assert attrs["k_hat"] > 0 and attrs["r2_phase"] > 0.9, polarization
+
+
+def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monkeypatch):
+    """A trial fit with c_hat = omega / k far above any speed of the network (a shear fit mixed
+    with compression) would ask for a channel hundreds of wavelengths long: k_hat = omega_hat."""
+    from jns import wave_run
+
+    omega_hat = 0.2
+    monkeypatch.setattr(wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 30, "alpha_hat": 0.05}, None))
+    estimate = wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"]
+    assert estimate.k_hat == omega_hat and estimate.alpha_hat == 0.05 and estimate.group_velocity == 1.0
+    monkeypatch.setattr(wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 0.5, "alpha_hat": 0.05}, None))
+    assert wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"].k_hat == omega_hat / 0.5

@@ -7,7 +7,7 @@ from jns.channel import tile_channel
 from jns.matrices import damping_matrix, stiffness_matrix
 from jns.errors import JnsError
 from jns.wave_lammps import ChannelSystem
-from jns.wave_run import estimate_waves, plan_tiles, run_wave
+from jns.wave_run import estimate_waves, plan_channel, run_wave
 from jns.waves import DEFAULT_DT
 
 
@@ -93,7 +93,7 @@ def time_step_pair(tile_100):
     = 0.1) at the default time step and at half of it, on a channel twice the --tiles auto
     length (so that the particles near the wall accumulate 20 periods and more), and its
     frequency-domain steady state."""
-    tiles = 2 * plan_tiles(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3, "unstressed")["compression"])
+    tiles = 2 * plan_channel(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3, "unstressed")["compression"])[0]
     runs = {dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, dt=dt) for dt in (DEFAULT_DT, DEFAULT_DT / 2)}
     steady = run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, solver="frequency")
     return runs, steady

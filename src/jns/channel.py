@@ -4,10 +4,15 @@ Tiling a packing T times along x keeps every contact inside and between tiles; t
 that would wrap across the channel's two ends (x = 0 and x = T L_x) are dropped, since the
 channel is not periodic in x. Particles whose disk overlaps x = 0 (centre within its radius of
 the end) form the driven wall; those overlapping the far end are held fixed.
+
+A packing in a long periodic box (``jns packing --aspect``) longer than the channel needs is
+not tiled but cut: one copy, the particles with x < length. Such a channel has no period along
+x, so no Bragg reflection of a tiling (:func:`channel_plan` chooses between the two).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,20 +47,34 @@ class Channel:
         return ~(self.wall | self.fixed)
 
 
-def tile_channel(packing: Packing, tiles: int) -> Channel:
-    """The channel of ``tiles`` copies of ``packing`` along x (tiles >= 2)."""
-    if isinstance(tiles, bool) or not isinstance(tiles, (int, np.integer)) or tiles < 2:
-        raise JnsError(f"tiles must be an integer >= 2, got {tiles!r}")
-    length = float(packing.box[0])
-    shifts = np.repeat(np.arange(tiles) * length, packing.n)
+def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> Channel:
+    """The channel of ``tiles`` copies of ``packing`` along x (tiles >= 1), cut at x = ``length``
+    when given (0 < length <= tiles L_x)."""
+    if isinstance(tiles, bool) or not isinstance(tiles, (int, np.integer)) or tiles < 1:
+        raise JnsError(f"tiles must be an integer >= 1, got {tiles!r}")
+    tile_length = float(packing.box[0])
+    length = tiles * tile_length if length is None else float(length)
+    if not 0 < length <= tiles * tile_length:
+        raise JnsError(f"a channel of {tiles} tiles of length {tile_length:.4g} cannot be cut at x = {length:.4g}")
+    shifts = np.repeat(np.arange(tiles) * tile_length, packing.n)
     position = np.tile(packing.position, (tiles, 1))
     position[:, 0] += shifts
     diameter = np.tile(packing.diameter, tiles)
-    box = np.array([tiles * length, packing.box[1]])
+    inside = position[:, 0] < length
+    position, diameter = position[inside], diameter[inside]
+    box = np.array([length, packing.box[1]])
     contacts = find_contacts(position, diameter, box, periodic=(False, True))
     radius = 0.5 * diameter
     wall = position[:, 0] < radius
     fixed = position[:, 0] > box[0] - radius
     if (wall & fixed).any():
         raise JnsError("the channel is too short: a particle touches both ends")
-    return Channel(position, diameter, box, int(tiles), length, contacts, wall, fixed)
+    return Channel(position, diameter, box, int(tiles), tile_length, contacts, wall, fixed)
+
+
+def channel_plan(packing: Packing, length: float, min_tiles: int = 2) -> tuple[int, float | None]:
+    """The :func:`tile_channel` arguments (tiles, length) of a channel at least ``length`` long:
+    one copy of ``packing`` cut at ``length`` when it is long enough (a long packing), else
+    whole tiles, at least ``min_tiles`` of them (length None)."""
+    tiles = math.ceil(length / float(packing.box[0]))
+    return (1, float(length)) if tiles <= 1 else (max(min_tiles, tiles), None)

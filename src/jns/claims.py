@@ -151,10 +151,12 @@ def mode_damping_independence(modes: xr.Dataset) -> float:
 # --- the table ---
 
 def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solver: str = "lammps",
-                 tile_sizes: dict | None = None) -> pd.DataFrame:
+                 tile_sizes: dict | None = None, long_channels: dict | None = None) -> pd.DataFrame:
     """Every claim as a row: claim, paper, measured, uncertainty, verdict, basis. The attenuation
-    exponents appear twice, with all runs and without the runs flagged near a Bragg condition;
-    ``tile_sizes`` (the config's tile-size study) adds the tile-size agreement rows."""
+    exponents and crossovers (tiled channels, the paper's) appear twice, with all runs and
+    without the runs flagged near a Bragg condition; ``tile_sizes`` (the config's tile-size
+    study) adds the tile-size agreement rows, ``long_channels`` (its long-channel study) the
+    same rows for channels cut from one long packing and their comparison with the tiles."""
     runs = wa.kept_runs(waves, solver)
     rows = []
     # packings
@@ -207,14 +209,19 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
     rows += _attenuation_rows(wa.without_bragg(runs), solver, " [Bragg-flagged runs excluded]")
     if tile_sizes:
         for label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
-            spread = wa.tile_size_spread(subset, tile_sizes["P_hat"], tile_sizes["gamma_hat"])
-            median = float(spread.spread.median()) if len(spread) else np.nan
-            verdict = smallness_verdict(median, 0.1, 0.25)
-            worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
-            rows.append(_row(f"tile sizes N = {', '.join(map(str, tile_sizes['N']))} agree (median relative spread of "
-                             f"alpha_hat across N){label}", "gave consistent results", median, np.nan, verdict,
-                             f"{worst}{len(spread)} (polarization, omega) at P_hat = {tile_sizes['P_hat']:g}, "
-                             f"gamma_hat = {tile_sizes['gamma_hat']:g}"))
+            rows += _size_rows(subset, tile_sizes, f"tile sizes N = {', '.join(map(str, tile_sizes['N']))}", label)
+    if long_channels:
+        long_runs = wa.kept_runs(waves, solver, "long")
+        widths = f"long channels as wide as tiles of N = {', '.join(map(str, long_channels['N']))}"
+        rows += _size_rows(long_runs, long_channels, widths, " [one long packing each: no tiling]")
+        for n in long_channels["N"]:
+            ratio = wa.layout_ratio(runs, long_runs, n, long_channels["P_hat"], long_channels["gamma_hat"])
+            median = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
+            rows.append(_row(f"tiles of N = {n} against one long packing of the same width (median |alpha_tiled / "
+                             "alpha_long - 1|)", "tiling assumed harmless", median, np.nan,
+                             smallness_verdict(median, 0.1, 0.25),
+                             f"{solver}; {len(ratio)} (polarization, omega) at P_hat = {long_channels['P_hat']:g}, "
+                             f"gamma_hat = {long_channels['gamma_hat']:g}"))
     for polarization in ("compression", "shear"):
         below, above = wa.transverse_ratios(runs, polarization)
         verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
@@ -230,6 +237,28 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
                      value_verdict(f_c_hertz, np.nan, 2030.0), "jns fc --prefactor hertz"))
     return pd.DataFrame(rows)
 
+
+
+def _size_rows(runs: pd.DataFrame, study: dict, sizes: str, label: str) -> list[dict]:
+    """The agreement of alpha_hat and of the crossover across the sizes N of ``study`` (a
+    tile-size or long-channel config section: N, P_hat, gamma_hat)."""
+    at = runs[np.isclose(runs.P_hat, study["P_hat"]) & np.isclose(runs.gamma_hat, study["gamma_hat"])]
+    where = f"at P_hat = {study['P_hat']:g}, gamma_hat = {study['gamma_hat']:g}"
+    spread = wa.tile_size_spread(at, study["P_hat"], study["gamma_hat"])
+    median = float(spread.spread.median()) if len(spread) else np.nan
+    worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
+    rows = [_row(f"{sizes} agree (median relative spread of alpha_hat across N){label}", "gave consistent results",
+                 median, np.nan, smallness_verdict(median, 0.1, 0.25),
+                 f"{worst}{len(spread)} (polarization, omega) {where}")]
+    crossovers = wa.wave_crossovers(at)
+    for polarization in ("compression", "shear"):
+        by_n = crossovers[crossovers.polarization == polarization].groupby("N").ratio.mean()
+        relative = (by_n.max() - by_n.min()) / by_n.mean() if len(by_n) >= 2 else np.nan
+        values = ", ".join(f"N = {n}: {ratio:.3g}" for n, ratio in by_n.items()) or "none"
+        rows.append(_row(f"{polarization}: crossover omega_x / omega_c the same for {sizes} (relative spread across "
+                         f"N){label}", "gave consistent results", relative, np.nan,
+                         smallness_verdict(relative, 0.1, 0.25), f"{values} {where}"))
+    return rows
 
 
 def _attenuation_rows(runs: pd.DataFrame, solver: str, suffix: str) -> list[dict]:
@@ -253,6 +282,14 @@ def _attenuation_rows(runs: pd.DataFrame, solver: str, suffix: str) -> list[dict
                              **rule))
         rows.append(_fit_row(f"{polarization}: exponent of alpha in omega_hat {where}{suffix}", omega_claim, w,
                              2.0 if which == "below" else 1.0, basis=solver))
+    crossovers = wa.wave_crossovers(runs)
+    for polarization in ("compression", "shear"):
+        ratios = crossovers[crossovers.polarization == polarization].ratio
+        median = float(ratios.median()) if len(ratios) else np.nan
+        spread = f"range {ratios.min():.3g} to {ratios.max():.3g}; " if len(ratios) else ""
+        rows.append(_row(f"{polarization}: crossover omega_x / omega_c of alpha (the omega^2 law below meets the omega "
+                         f"law above; median){suffix}", "1 (omega_x = P_hat^(1/2))", median, np.nan,
+                         _factor_verdict(median), f"{solver}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)"))
     rows.append(_fit_row(f"compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c{suffix}", "1/4",
                          wa.pressure_residual(runs), 0.25, basis=solver))
     shear_a, compression_b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")

@@ -73,7 +73,7 @@ def _tiles(value: str):
     try:
         return int(value)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"tiles must be an integer >= 2 or 'auto', got {value!r}") from None
+        raise argparse.ArgumentTypeError(f"tiles must be an integer >= 1 or 'auto', got {value!r}") from None
 
 
 def _cmd_wave(args) -> None:
@@ -186,7 +186,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="compression | shear, or both (the frequency solver then shares one channel and factorisation)")
     w.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
     w.add_argument("--omega-hat", type=float, required=True, help="drive frequency omega sqrt(m/kappa), > 0")
-    w.add_argument("--tiles", type=_tiles, default="auto", help="tiles along x (>= 2) or auto (default: about 20 wavelengths)")
+    w.add_argument("--tiles", type=_tiles, default="auto",
+                   help="tiles along x (>= 1) or auto (default: about 20 wavelengths; a long packing is cut to that length)")
     w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
     w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")

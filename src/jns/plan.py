@@ -20,6 +20,8 @@ from __future__ import annotations
 import math
 from itertools import product
 
+from jns.packing import bidisperse_diameters, disk_area
+from jns.packing_generator import phi_guess
 from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
 
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
@@ -29,7 +31,7 @@ START_UP_SECONDS = 3.0
 
 def packing_runs(config: dict) -> list[dict]:
     c = config["packings"]
-    return [{"N": n, "P_hat": p, "seed": s} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]]
+    return [{"N": n, "P_hat": p, "seed": s, "aspect": 1} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]]
 
 
 def mode_runs(config: dict) -> list[dict]:
@@ -43,22 +45,45 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
     return float(ratio) * float(P_hat) ** 0.5
 
 
+def long_aspect(N: int, P_hat: float, length: float) -> int:
+    """The aspect ratio L_x / L_y of a long packing as wide as a square tile of N disks at
+    P_hat and at least ``length`` long (the width from jns.packing_generator's guess of phi)."""
+    width = math.sqrt(N * disk_area(bidisperse_diameters(2)) / 2 / phi_guess(P_hat))
+    return math.ceil(length / width)
+
+
+def long_packing_runs(config: dict) -> list[dict]:
+    """The packings of the long-channel study (``long_channels``): for each width N, N x aspect
+    disks in a periodic box ``aspect`` squares of N disks long."""
+    c = config.get("long_channels")
+    if not c:
+        return []
+    return [{"N": n, "P_hat": c["P_hat"], "seed": c["seed"], "aspect": long_aspect(n, c["P_hat"], c["length"])}
+            for n in c["N"]]
+
+
 def wave_runs(config: dict) -> list[dict]:
-    """Every (solver, polarization, N, P_hat, seed, gamma_hat, ratio) of the config's wave grid
-    and of its tile-size study (``tile_sizes``: the same polarizations, ratios and solvers at
-    one P_hat, gamma_hat and seed, for each tile size N), without drive frequencies above
+    """Every (solver, polarization, N, P_hat, seed, gamma_hat, ratio, aspect) of the config's
+    wave grid (tiled channels: aspect 1), of its tile-size study (``tile_sizes``: the same
+    polarizations, ratios and solvers at one P_hat, gamma_hat and seed, for each tile size N)
+    and of its long-channel study (``long_channels``: the same at one P_hat, gamma_hat and seed,
+    on long packings as wide as the N-disk tiles), without drive frequencies above
     ``waves.omega_hat_max`` (when set)."""
     c = config["waves"]
     limit = c.get("omega_hat_max", math.inf)
-    grids = [(c["N"], c["P_hat"], c["seeds"], c["gamma_hat"])]
+    grids = [(c["N"], c["P_hat"], c["seeds"], c["gamma_hat"], 1)]
     if "tile_sizes" in config:
         t = config["tile_sizes"]
-        grids.append((t["N"], [t["P_hat"]], [t["seed"]], [t["gamma_hat"]]))
+        grids.append((t["N"], [t["P_hat"]], [t["seed"]], [t["gamma_hat"]], 1))
+    for packing in long_packing_runs(config):
+        grids.append(([packing["N"]], [packing["P_hat"]], [packing["seed"]], [config["long_channels"]["gamma_hat"]],
+                      packing["aspect"]))
     runs = []
-    for sizes, pressures, seeds, dampings in grids:
+    for sizes, pressures, seeds, dampings, aspect in grids:
         for solver, pol, n, p, s, g, r in product(c["solvers"], c["polarizations"], sizes, pressures, seeds, dampings,
                                                   c["omega_over_omega_c"]):
-            run = {"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r}
+            run = {"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r,
+                   "aspect": aspect}
             if wave_omega_hat(p, r) <= limit and run not in runs:
                 runs.append(run)
     return runs
@@ -80,7 +105,7 @@ def wave_channel(run: dict) -> tuple[float, float, float]:
 def memory_mb(stage: str, run: dict) -> int:
     """A job's memory request: the measured peaks of the default study, scaled with size."""
     if stage == "packing":
-        return 500 + run["N"] // 10
+        return 500 + run["N"] * run.get("aspect", 1) // 10
     if stage == "modes":
         return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
     return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
@@ -95,6 +120,7 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     """One run's estimated seconds on one core (module docstring)."""
     n = run["N"]
     if stage == "packing":
+        n *= run.get("aspect", 1)
         return 2e-4 * n**1.5
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
@@ -110,8 +136,9 @@ def plan(config: dict) -> list[dict]:
     """Per stage: jobs and estimated core-hours (frequency jobs solve every polarization at once)."""
     waves = wave_runs(config)
     # every packing a job reads: the config's own, the modes' and the wave tiles'
-    needed = {(r["N"], r["P_hat"], r["seed"]) for r in packing_runs(config) + mode_runs(config) + waves}
-    stages = {"packing": [{"N": n, "P_hat": p, "seed": s} for n, p, s in sorted(needed)], "modes": mode_runs(config)}
+    needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1)) for r in packing_runs(config) + mode_runs(config) + waves}
+    stages = {"packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
+              "modes": mode_runs(config)}
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
     first_polarization = config["waves"]["polarizations"][0]
     stages["wave (frequency)"] = [w for w in waves if w["solver"] == "frequency" and w["polarization"] == first_polarization]

@@ -14,7 +14,7 @@ import xarray as xr
 from jns.waves import COHERENT_R2, SOLVER_AGREEMENT
 
 QUANTITIES = ("alpha_hat", "k_hat", "c_hat")
-CELL = ["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat"]
+CELL = ["polarization", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_hat"]
 
 
 def compare_solvers(cube: xr.Dataset) -> pd.DataFrame:

@@ -21,13 +21,14 @@ from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 B0_ELLENBROEK = 0.34  # zero-pressure bulk modulus B_0 / kappa, held fixed as the paper does
 
 
-def kept_runs(cube: xr.Dataset, solver: str = "lammps") -> pd.DataFrame:
-    """One row per run kept by the quality filters, with ``omega_over_omega_c`` and ``modulus``
-    (c_hat^2 rho_bulk, the paper's c^2 phi F)."""
-    if "solver" not in cube.dims or solver not in cube.solver.values:
-        return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat"])
-    table = cube.sel(solver=solver).to_dataframe().reset_index()
-    table = table[table.filtered == ""].drop(columns=["solver", "filtered"], errors="ignore")
+def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled") -> pd.DataFrame:
+    """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
+    by the quality filters, with ``omega_over_omega_c`` and ``modulus`` (c_hat^2 rho_bulk, the
+    paper's c^2 phi F)."""
+    if not all(dim in cube.dims and value in cube[dim].values for dim, value in (("solver", solver), ("channel", channel))):
+        return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "alpha_hat"])
+    table = cube.sel(solver=solver, channel=channel).to_dataframe().reset_index()
+    table = table[table.filtered == ""].drop(columns=["solver", "channel", "filtered"], errors="ignore")
     table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
     table["modulus"] = table.c_hat**2 * table.number_density
     return table.reset_index(drop=True)
@@ -104,6 +105,23 @@ def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, flo
                  for which in ("below", "above"))
 
 
+def wave_crossovers(runs: pd.DataFrame, by: tuple[str, ...] = ("polarization", "N", "seed", "P_hat", "gamma_hat")) -> pd.DataFrame:
+    """Per group of ``by`` with runs on both sides of omega_c: the crossover omega_x where the
+    paper's two laws meet, A omega^2 fitted below omega_c and B omega above (A, B the geometric
+    means of alpha_hat / omega_hat^2 and alpha_hat / omega_hat), so omega_x = B / A; and
+    omega_x / omega_c."""
+    rows = []
+    for key, group in runs[runs.alpha_hat > 0].groupby(list(by)):
+        below, above = regime(group, "below"), regime(group, "above")
+        if below.empty or above.empty:
+            continue
+        a = np.exp(np.mean(np.log(below.alpha_hat / below.omega_hat**2)))
+        b = np.exp(np.mean(np.log(above.alpha_hat / above.omega_hat)))
+        p_hat = float(group.P_hat.iloc[0])
+        rows.append({**dict(zip(by, key)), "omega_x": b / a, "ratio": b / a / np.sqrt(p_hat)})
+    return pd.DataFrame(rows, columns=[*by, "omega_x", "ratio"])
+
+
 def _groups(table: pd.DataFrame, columns: list[str]) -> np.ndarray:
     return table.groupby(columns, sort=False).ngroup().to_numpy()
 
@@ -124,3 +142,32 @@ def tile_size_spread(runs: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.D
             rows.append({"polarization": polarization, "omega_hat": omega_hat, "sizes": len(alpha),
                          "spread": (alpha.max() - alpha.min()) / alpha.mean()})
     return pd.DataFrame(rows, columns=["polarization", "omega_hat", "sizes", "spread"])
+
+
+def layout_ratio(tiled: pd.DataFrame, long: pd.DataFrame, n: int, p_hat: float, gamma_hat: float) -> pd.DataFrame:
+    """Per (polarization, omega_hat) run both ways at ``p_hat`` and ``gamma_hat``: alpha_hat of
+    tiles of ``n`` disks over alpha_hat of one long packing as wide (seeds averaged)."""
+    def at(runs):
+        sel = runs[(runs.N == n) & np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+        return sel.groupby(["polarization", "omega_hat"]).alpha_hat.mean()
+
+    columns = ["polarization", "omega_hat", "tiled", "long", "ratio"]
+    alpha_tiled, alpha_long = at(tiled), at(long)
+    if alpha_tiled.empty or alpha_long.empty:
+        return pd.DataFrame(columns=columns)
+    both = pd.concat({"tiled": alpha_tiled, "long": alpha_long}, axis=1).dropna().reset_index()
+    both["ratio"] = both.tiled / both.long
+    return both[columns]
+
+
+def layout_table(tiled: pd.DataFrame, long: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.DataFrame:
+    """alpha_hat per (polarization, omega / omega_c) at ``p_hat`` and ``gamma_hat``: one column
+    per tile size ('tiles N = n') and per long-packing width ('long N = n'), seeds averaged."""
+    columns = {}
+    for layout, runs in (("tiles", tiled), ("long", long)):
+        sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+        for n, at in sel.groupby("N"):
+            columns[f"{layout} N = {n}"] = at.groupby(["polarization", "omega_over_omega_c"]).alpha_hat.mean()
+    if not columns:
+        return pd.DataFrame(columns=["polarization", "omega_over_omega_c"])
+    return pd.concat(columns, axis=1).sort_index().reset_index()

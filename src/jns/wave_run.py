@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jns.channel import Channel, tile_channel
+from jns.channel import Channel, channel_plan, tile_channel
 from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
@@ -25,6 +25,12 @@ from jns.waves import (
     drive_amplitude,
     measure,
 )
+
+
+# no wave of these networks is this fast (compression: c_hat of about 1 and below); a faster
+# fitted phase speed is a failed fit (shear phases mixed with compression), whose wavelength
+# would ask for a needlessly long channel
+MAX_PHASE_SPEED = 2.0
 
 
 @dataclass
@@ -46,12 +52,12 @@ def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat:
     (jns.wave_frequency), and the group velocity d omega / d k from two more at omega (1 +- step),
     for each of ``polarizations`` (one factorisation per frequency serves them all).
 
-    Where a fit fails, k_hat falls back to omega_hat (c = 1), alpha_hat to 0, and a group
-    velocity outside [c/2, 2c] (c the phase speed: dispersion is noisy in the scattering regime)
-    to c.
+    Where the k fit fails or gives a phase speed above ``MAX_PHASE_SPEED``, k_hat falls back
+    to omega_hat (c = 1); where the alpha fit fails, alpha_hat falls back to 0; and a group
+    velocity outside [c/2, 2c] (c the phase speed: dispersion is noisy in the scattering
+    regime) to c.
     """
-    tile = float(packing.box[0])
-    trial = tile_channel(packing, max(4, math.ceil(10 * 2 * math.pi / omega_hat / tile)))
+    trial = tile_channel(packing, *channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4))
     x0 = trial.position[:, 0]
 
     def fits_at(omega):
@@ -63,7 +69,8 @@ def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat:
     estimates = {}
     for pol in polarizations:
         fit = at[pol]
-        k_hat = fit["k_hat"] if np.isfinite(fit["k_hat"]) and fit["k_hat"] > 0 else omega_hat
+        plausible = np.isfinite(fit["k_hat"]) and fit["k_hat"] * MAX_PHASE_SPEED > omega_hat
+        k_hat = fit["k_hat"] if plausible else omega_hat
         alpha_hat = fit["alpha_hat"] if np.isfinite(fit["alpha_hat"]) and fit["alpha_hat"] > 0 else 0.0
         phase_speed = omega_hat / k_hat
         k_up, k_down = up[pol]["k_hat"], down[pol]["k_hat"]
@@ -74,9 +81,10 @@ def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat:
     return estimates
 
 
-def plan_tiles(packing: Packing, estimate: WaveEstimate) -> int:
-    """``--tiles auto``: enough tiles for :func:`jns.waves.channel_length`."""
-    return max(2, math.ceil(channel_length(estimate.wavelength, estimate.alpha_hat, 1.0) / float(packing.box[0])))
+def plan_channel(packing: Packing, estimate: WaveEstimate) -> tuple[int, float | None]:
+    """``--tiles auto``: a channel of :func:`jns.waves.channel_length` (whole tiles, or a long
+    packing cut to it), as (tiles, length) for :func:`jns.channel.tile_channel`."""
+    return channel_plan(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0))
 
 
 @dataclass
@@ -107,11 +115,13 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     # the network's limits from two tiles: the same bulk network as any longer channel (to ~1e-5)
     dt_stable = check_stability(tile_channel(packing, 2), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
     estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, springs)
-    plans = {pol: plan_tiles(packing, estimate) if tiles == "auto" else tiles for pol, estimate in estimates.items()}
-    channels = {n_tiles: tile_channel(packing, n_tiles) for n_tiles in sorted(set(plans.values()))}
+    plans = {pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
+             for pol, estimate in estimates.items()}
+    channels = {plan: tile_channel(packing, *plan) for plan in dict.fromkeys(plans.values())}
     base = {"gamma_hat": gamma_hat, "omega_hat": omega_hat, "P_hat": p_hat,
             "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "drive_amplitude": drive,
             "tiles_requested": str(tiles), "tile_length": float(packing.box[0]), "N_tile": packing.n,
+            "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
             "N": packing.attrs.get("n_generated", packing.n), "phi": packing_fraction(packing.diameter, packing.box),
             "number_density": packing.n / float(packing.box[0] * packing.box[1]),
             "springs": springs, "solver": solver, "unwrap": unwrap, "dt_stable": dt_stable}
@@ -122,18 +132,17 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
         for pol in polarizations:
             channel = channels[plans[pol]]
             if progress:
-                progress(f"wave: {pol}, channel of {plans[pol]} tiles, {channel.n} particles, length {channel.box[0]:.0f}")
+                progress(f"wave: {pol}, {_describe(channel)}")
             run = drive_channel(channel, pol, gamma_hat, omega_hat, amplitude=drive, dt_max=dt, springs=springs,
                                 expected_speed=estimates[pol].group_velocity, progress=progress)
             fields[pol] = (run.amplitude, run.phase, run.n_cycles, run.displacement, run.n_cycles >= N_MIN,
                            {"dt": run.dt, "stride": run.stride, "steps": run.steps, "arrival": run.arrival,
                             "front": run.front, "front_speed": run.front_speed})
     else:
-        for n_tiles, channel in channels.items():
-            sharing = [pol for pol in polarizations if plans[pol] == n_tiles]
+        for plan, channel in channels.items():
+            sharing = [pol for pol in polarizations if plans[pol] == plan]
             if progress:
-                progress(f"wave: {' and '.join(sharing)}, channel of {n_tiles} tiles, {channel.n} particles, "
-                         f"length {channel.box[0]:.0f}")
+                progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
             states = steady_states(channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs)
             for pol, state in states.items():
                 fields[pol] = (state.amplitude, state.phase, np.full(channel.n, -1), state.displacement.real,
@@ -142,14 +151,19 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     for pol, (amplitude, phase, n_cycles, snapshot, usable, solver_attrs) in fields.items():
         channel, estimate = channels[plans[pol]], estimates[pol]
         fit, in_fit = measure(channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap)
-        fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length)
+        fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
-        attrs = {"polarization": pol, **base, "tiles": channel.tiles, "N_particles": channel.n,
-                 "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
+        attrs = {"polarization": pol, **base, "tiles": channel.tiles, "channel_length": float(channel.box[0]),
+                 "N_particles": channel.n, "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
                  "estimated_group_velocity": estimate.group_velocity, **solver_attrs, **fit,
                  "wall_seconds": time.perf_counter() - start}
         results[pol] = WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, attrs)
     return results
+
+
+def _describe(channel: Channel) -> str:
+    layout = f"{channel.tiles} tiles" if channel.tiles > 1 else "one packing"
+    return f"channel of {layout}, {channel.n} particles, length {channel.box[0]:.0f}"
 
 
 def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, **options) -> WaveResult:

@@ -50,8 +50,8 @@ def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float,
         raise JnsError(f"gamma_hat must be >= 0, got {gamma_hat}")
     if not math.isfinite(omega_hat) or omega_hat <= 0:
         raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
-    if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 2):
-        raise JnsError(f"tiles must be an integer >= 2 or 'auto', got {tiles!r}")
+    if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 1):
+        raise JnsError(f"tiles must be an integer >= 1 or 'auto', got {tiles!r}")
     if springs not in SPRING_MODELS:
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
     if not math.isfinite(dt) or dt <= 0:
@@ -124,9 +124,10 @@ def run_filter(attrs: dict) -> str:
     return ""
 
 
-def bragg_index(k_hat: float, tile_length: float) -> float:
-    """k_hat L_tile / pi: a whole number m >= 1 is the m-th Bragg condition of the tiling."""
-    return float(k_hat * tile_length / math.pi) if np.isfinite(k_hat) else np.nan
+def bragg_index(k_hat: float, tile_length: float, tiles: int) -> float:
+    """k_hat L_tile / pi: a whole number m >= 1 is the m-th Bragg condition of the tiling; NaN
+    for a channel of one tile (a cut long packing), which has no period along x."""
+    return float(k_hat * tile_length / math.pi) if np.isfinite(k_hat) and tiles > 1 else np.nan
 
 
 def near_bragg(index: float, band: float = BRAGG_BAND) -> bool:

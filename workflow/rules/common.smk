@@ -11,8 +11,20 @@ def fmt(value):
     return repr(float(value)) if isinstance(value, float) else str(value)
 
 
-def packing_path(N, P_hat, seed):
-    return f"results/packings/N{N}_P{fmt(P_hat)}_seed{seed}.nc"
+def tile_name(N, aspect=1):
+    """The packing's shape in file names: N{N}, a square of N disks, or N{N}_A{aspect}, a long
+    periodic box ``aspect`` squares of N disks long (N x aspect disks)."""
+    return f"N{N}" if aspect == 1 else f"N{N}_A{aspect}"
+
+
+def parse_tile(tile):
+    """(N, aspect) of a tile name."""
+    n, _, aspect = tile[1:].partition("_A")
+    return int(n), int(aspect or 1)
+
+
+def packing_path(N, P_hat, seed, aspect=1):
+    return f"results/packings/{tile_name(N, aspect)}_P{fmt(P_hat)}_seed{seed}.nc"
 
 
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
@@ -38,10 +50,10 @@ PICTURE_RUN = {
 PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}
 
 
-def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio):
+def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio, aspect=1):
     return (
         f"results/waves/{solver}/{polarization}/"
-        f"N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
+        f"{tile_name(N, aspect)}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
     )
 
 
@@ -70,8 +82,8 @@ FIGURE_GAMMA = nearest(config["waves"]["gamma_hat"], 0.1)
 
 def particle_runs(polarization):
     """The figure runs below and above omega_c nearest to it, among those the config makes."""
-    wanted = (FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA)
-    keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat")
+    wanted = (FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, 1)
+    keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat", "aspect")
     ratios = sorted(wave["ratio"] for wave in WAVE_RUNS if tuple(wave[key] for key in keys) == wanted)
     chosen = [r for r in ratios if r < 1][-1:] + [r for r in ratios if r > 1][:1]
     return [wave_path(FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, r) for r in chosen]
@@ -82,7 +94,8 @@ PARTICLE_RUNS = {polarization: particle_runs(polarization) for polarization in c
 
 def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
-    run = {"N": int(wildcards.N), "P_hat": float(wildcards.P_hat)}
+    n, aspect = parse_tile(wildcards.tile) if "tile" in wildcards.keys() else (int(wildcards.N), 1)
+    run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
     if stage.startswith("wave"):
         run.update(polarization=wildcards.get("polarization", config["waves"]["polarizations"][0]),
                    ratio=float(wildcards.ratio), solver="frequency" if stage == "wave_frequency" else "lammps")
@@ -98,3 +111,9 @@ def job_runtime(stage):
     """The rule's time limit (minutes): three times jns.plan's estimate, at least 10."""
     kind = "wave" if stage.startswith("wave") else stage
     return lambda wildcards: runtime_minutes(kind, job_run(stage, wildcards), config)
+
+
+def packing_shape(tile):
+    """(disks, aspect) that `jns packing` makes for a tile name."""
+    n, aspect = parse_tile(tile)
+    return n * aspect, aspect

@@ -73,13 +73,16 @@ rule figure_waves:
 
 
 rule figure_tile_sizes:
-    """Attenuation against omega / omega_c for the tile sizes of the tile-size study, with the
-    Bragg frequencies of each tiling marked (issue 8)."""
+    """Attenuation against omega / omega_c for the tile sizes of the tile-size study and the
+    widths of the long-channel study, with the Bragg frequencies of each tiling marked, and the
+    same numbers as a table (issue 8)."""
     input:
         cube="results/cubes/waves.nc",
     output:
-        png=report("results/figures/tile_sizes.png", caption="../report/tile_sizes.rst", category="Waves"),
-        pdf="results/figures/tile_sizes.pdf",
+        figure_png=report("results/figures/tile_sizes.png", caption="../report/tile_sizes.rst", category="Waves"),
+        figure_pdf="results/figures/tile_sizes.pdf",
+        markdown="results/tables/tile_sizes.md",
+        csv="results/tables/tile_sizes.csv",
     log:
         "logs/figures/tile_sizes.log",
     benchmark:
@@ -153,6 +156,7 @@ rule claims:
     params:
         solver=FIGURE_SOLVER,
         tile_sizes=config.get("tile_sizes", {}),
+        long_channels=config.get("long_channels", {}),
     conda:
         ENV
     script:

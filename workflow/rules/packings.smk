@@ -1,19 +1,24 @@
 rule packing:
-    """A jammed packing of N disks at P_hat (LAMMPS, one core)."""
+    """A jammed packing at P_hat (LAMMPS, one core): {tile} = N{N}, N disks in a square box, or
+    N{N}_A{aspect}, N x aspect disks in a box aspect times as long as it is wide."""
     output:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
     log:
-        "logs/packings/N{N}_P{P_hat}_seed{seed}.log",
+        "logs/packings/{tile}_P{P_hat}_seed{seed}.log",
     benchmark:
-        "benchmarks/packings/N{N}_P{P_hat}_seed{seed}.tsv"
+        "benchmarks/packings/{tile}_P{P_hat}_seed{seed}.tsv"
+    params:
+        shape=lambda wildcards: "--n {} --aspect {}".format(*packing_shape(wildcards.tile)),
     threads: 1
+    # every later job waits on a packing, and the long ones take longest: start them first
+    priority: 10
     conda:
         ENV
     resources:
         mem_mb=job_memory("packing"),
         runtime=job_runtime("packing"),
     shell:
-        "jns packing --n {wildcards.N} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
+        "jns packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
         "--out {output} 2> {log}"
 
 

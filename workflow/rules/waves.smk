@@ -1,14 +1,14 @@
 rule wave_lammps:
-    """One driven channel in LAMMPS: tiles of the packing N{N}_P{P_hat}_seed{seed}, driven at
-    omega_hat = {ratio} omega_c."""
+    """One driven channel in LAMMPS: tiles of the packing {tile}_P{P_hat}_seed{seed} (a long
+    packing, N{N}_A{aspect}: one copy, cut to length), driven at omega_hat = {ratio} omega_c."""
     input:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
     output:
-        "results/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.nc",
+        "results/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.nc",
     log:
-        "logs/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
+        "logs/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
     benchmark:
-        "benchmarks/waves/lammps/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+        "benchmarks/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
     params:
         omega_hat=wave_omega_hat,
         tiles=config["waves"]["tiles"],
@@ -32,16 +32,16 @@ rule wave_frequency:
     """The same channels' steady states: every polarization of the config in one job, one
     channel and one sparse factorisation."""
     input:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
     output:
         expand(
-            "results/waves/frequency/{polarization}/N{{N}}_P{{P_hat}}_seed{{seed}}_gamma{{gamma_hat}}_w{{ratio}}.nc",
+            "results/waves/frequency/{polarization}/{{tile}}_P{{P_hat}}_seed{{seed}}_gamma{{gamma_hat}}_w{{ratio}}.nc",
             polarization=config["waves"]["polarizations"],
         ),
     log:
-        "logs/waves/frequency/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
+        "logs/waves/frequency/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
     benchmark:
-        "benchmarks/waves/frequency/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+        "benchmarks/waves/frequency/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
     params:
         omega_hat=wave_omega_hat,
         polarizations=" ".join(config["waves"]["polarizations"]),

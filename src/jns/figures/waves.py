@@ -213,23 +213,29 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
     return fig
 
 
-def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float):
+def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_runs: pd.DataFrame | None = None):
     """alpha_hat against omega / omega_c at ``p_hat`` and ``gamma_hat`` for each tile size N,
     one panel per polarization. Dotted lines: the Bragg frequencies m pi c / L_tile (m = 1, 2,
     3; c the median phase speed of that N) in the colour of N; open markers: runs flagged near
-    a Bragg condition."""
+    a Bragg condition. ``long_runs`` (channels cut from one long packing, as wide as the N-disk
+    tile): dashed lines with squares, in the colour of their width's N."""
     sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
-    polarizations = sorted(set(sel.polarization)) or ["compression"]
+    long_runs = sel.iloc[:0] if long_runs is None else long_runs
+    long_sel = long_runs[np.isclose(long_runs.P_hat, p_hat) & np.isclose(long_runs.gamma_hat, gamma_hat)]
+    polarizations = sorted(set(sel.polarization) | set(long_sel.polarization)) or ["compression"]
+    colours = {n: f"C{i % 10}" for i, n in enumerate(sorted(set(sel.N) | set(long_sel.N)))}
     fig, axes = plt.subplots(len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False,
                              layout="constrained")
     omega_c = np.sqrt(p_hat)
     for ax, polarization in zip(axes[:, 0], polarizations):
         at = sel[sel.polarization == polarization]
-        for colour, (n, curve) in zip((f"C{i}" for i in range(10)), at.groupby("N")):
+        for n, curve in at.groupby("N"):
+            colour = colours[n]
             curve = curve.sort_values("omega_over_omega_c")
             ax.loglog(curve.omega_over_omega_c, curve.alpha_hat, "-", color=colour, lw=0.8)
             flagged = curve.near_bragg == 1
-            ax.loglog(curve.omega_over_omega_c[~flagged], curve.alpha_hat[~flagged], "o", color=colour, label=f"N = {n}")
+            ax.loglog(curve.omega_over_omega_c[~flagged], curve.alpha_hat[~flagged], "o", color=colour,
+                      label=f"tiles of N = {n}")
             ax.loglog(curve.omega_over_omega_c[flagged], curve.alpha_hat[flagged], "o", color=colour, mfc="none")
             speed, length = np.nanmedian(curve.c_hat), np.nanmedian(curve.tile_length)
             low, high = at.omega_over_omega_c.min(), at.omega_over_omega_c.max()
@@ -237,6 +243,10 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float):
                 ratio = m * np.pi * speed / length / omega_c
                 if low / 1.5 <= ratio <= high * 1.5:
                     ax.axvline(ratio, color=colour, ls=":", lw=0.8)
+        for n, curve in long_sel[long_sel.polarization == polarization].groupby("N"):
+            curve = curve.sort_values("omega_over_omega_c")
+            ax.loglog(curve.omega_over_omega_c, curve.alpha_hat, "s--", color=colours[n], lw=0.8, mfc="none",
+                      label=f"one long packing, width of N = {n}")
         ax.axvline(1, color="k", ls="--", lw=0.7)
         ax.set_xlabel(r"$\hat\omega / \hat\omega_c$")
         ax.set_ylabel(r"$\hat\alpha$")
