@@ -1,11 +1,12 @@
 """The runs a config asks for, and what they cost: one definition for the Snakefile and ``jns plan``.
 
-``packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's runs as dicts of
-wildcards (the workflow builds its file names from them). ``estimate_seconds`` is a rough
+``packing_runs``, ``long_packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's
+runs as dicts of wildcards (the workflow builds its file names from them). ``estimate_seconds`` is a rough
 cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
 on the default study's measured run times (the ``benchmarks/`` files; README, "Planning"):
 
-* packing: 2e-4 N^1.5 s (FIRE minimisation, roughly N^1.5 steps x N);
+* packing: 2e-4 n^1.5 s, n = N x aspect disks (FIRE minimisation, roughly n^1.5 steps x n;
+  measured about 190 s and 590 s for the long packings of 14600 and 29200 disks);
 * modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
