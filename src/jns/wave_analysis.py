@@ -25,9 +25,10 @@ def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled") 
     """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
     by the quality filters, with ``omega_over_omega_c`` and ``modulus`` (c_hat^2 rho_bulk, the
     paper's c^2 phi F)."""
-    if not all(dim in cube.dims and value in cube[dim].values for dim, value in (("solver", solver), ("channel", channel))):
+    wanted = {"solver": solver, "channel": channel}
+    if not all(dim in cube.dims and value in cube[dim].values for dim, value in wanted.items()):
         return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "alpha_hat"])
-    table = cube.sel(solver=solver, channel=channel).to_dataframe().reset_index()
+    table = cube.sel(wanted).to_dataframe().reset_index()
     table = table[table.filtered == ""].drop(columns=["solver", "channel", "filtered"], errors="ignore")
     table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
     table["modulus"] = table.c_hat**2 * table.number_density
@@ -105,11 +106,14 @@ def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, flo
                  for which in ("below", "above"))
 
 
-def wave_crossovers(runs: pd.DataFrame, by: tuple[str, ...] = ("polarization", "N", "seed", "P_hat", "gamma_hat")) -> pd.DataFrame:
-    """Per group of ``by`` with runs on both sides of omega_c: the crossover omega_x where the
-    paper's two laws meet, A omega^2 fitted below omega_c and B omega above (A, B the geometric
-    means of alpha_hat / omega_hat^2 and alpha_hat / omega_hat), so omega_x = B / A; and
-    omega_x / omega_c."""
+CROSSOVER_GROUPS = ("polarization", "N", "seed", "P_hat", "gamma_hat")
+
+
+def wave_crossovers(runs: pd.DataFrame, by: tuple[str, ...] = CROSSOVER_GROUPS) -> pd.DataFrame:
+    """Per group of ``by`` (P_hat among them) with runs on both sides of omega_c: the crossover
+    omega_x where the paper's two laws meet, A omega^2 fitted below omega_c and B omega above
+    (A, B the geometric means of alpha_hat / omega_hat^2 and alpha_hat / omega_hat), so
+    omega_x = B / A; and omega_x / omega_c."""
     rows = []
     for key, group in runs[runs.alpha_hat > 0].groupby(list(by)):
         below, above = regime(group, "below"), regime(group, "above")
