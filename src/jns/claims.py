@@ -242,15 +242,14 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
 def _size_rows(runs: pd.DataFrame, study: dict, sizes: str, label: str) -> list[dict]:
     """The agreement of alpha_hat and of the crossover across the sizes N of ``study`` (a
     tile-size or long-channel config section: N, P_hat, gamma_hat)."""
-    at = runs[np.isclose(runs.P_hat, study["P_hat"]) & np.isclose(runs.gamma_hat, study["gamma_hat"])]
     where = f"at P_hat = {study['P_hat']:g}, gamma_hat = {study['gamma_hat']:g}"
-    spread = wa.tile_size_spread(at, study["P_hat"], study["gamma_hat"])
+    spread = wa.tile_size_spread(runs, study["P_hat"], study["gamma_hat"])
     median = float(spread.spread.median()) if len(spread) else np.nan
     worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
     rows = [_row(f"{sizes} agree (median relative spread of alpha_hat across N){label}", "gave consistent results",
                  median, np.nan, smallness_verdict(median, 0.1, 0.25),
                  f"{worst}{len(spread)} (polarization, omega) {where}")]
-    crossovers = wa.wave_crossovers(at)
+    crossovers = wa.wave_crossovers(wa.runs_at(runs, study["P_hat"], study["gamma_hat"]))
     for polarization in ("compression", "shear"):
         by_n = crossovers[crossovers.polarization == polarization].groupby("N").ratio.mean()
         relative = (by_n.max() - by_n.min()) / by_n.mean() if len(by_n) >= 2 else np.nan

@@ -164,7 +164,7 @@ def generate_packing(
 ) -> Packing:
     """A jammed, force-balanced, rattler-free bidisperse packing with P_hat within
     ``search_tolerance`` (relative) of ``p_hat``, in a periodic box with L_x = ``aspect`` L_y
-    (1: square; a long box is a long tile: a channel of few tiles has few Bragg conditions).
+    (1: square; a long box gives channels cut from one packing, without a tiling's period).
 
     Deterministic for a given (n, p_hat, seed, aspect). ``log`` receives one line per search step.
     """

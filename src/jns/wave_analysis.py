@@ -135,10 +135,15 @@ def without_bragg(runs: pd.DataFrame) -> pd.DataFrame:
     return runs[runs.near_bragg != 1] if "near_bragg" in runs else runs
 
 
+def runs_at(runs: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.DataFrame:
+    """The runs at one (P_hat, gamma_hat), as a study of the config names them."""
+    return runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+
+
 def tile_size_spread(runs: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.DataFrame:
     """Per (polarization, omega_hat) at ``p_hat`` and ``gamma_hat`` run with two or more tile
     sizes N: the relative spread (max - min) / mean of alpha_hat across N."""
-    sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+    sel = runs_at(runs, p_hat, gamma_hat)
     rows = []
     for (polarization, omega_hat), group in sel.groupby(["polarization", "omega_hat"]):
         alpha = group.groupby("N").alpha_hat.mean()
@@ -152,7 +157,7 @@ def layout_ratio(tiled: pd.DataFrame, long: pd.DataFrame, n: int, p_hat: float, 
     """Per (polarization, omega_hat) run both ways at ``p_hat`` and ``gamma_hat``: alpha_hat of
     tiles of ``n`` disks over alpha_hat of one long packing as wide (seeds averaged)."""
     def at(runs):
-        sel = runs[(runs.N == n) & np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
+        sel = runs_at(runs[runs.N == n], p_hat, gamma_hat)
         return sel.groupby(["polarization", "omega_hat"]).alpha_hat.mean()
 
     columns = ["polarization", "omega_hat", "tiled", "long", "ratio"]
@@ -169,8 +174,7 @@ def layout_table(tiled: pd.DataFrame, long: pd.DataFrame, p_hat: float, gamma_ha
     per tile size ('tiles N = n') and per long-packing width ('long N = n'), seeds averaged."""
     columns = {}
     for layout, runs in (("tiles", tiled), ("long", long)):
-        sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
-        for n, at in sel.groupby("N"):
+        for n, at in runs_at(runs, p_hat, gamma_hat).groupby("N"):
             columns[f"{layout} N = {n}"] = at.groupby(["polarization", "omega_over_omega_c"]).alpha_hat.mean()
     if not columns:
         return pd.DataFrame(columns=["polarization", "omega_over_omega_c"])

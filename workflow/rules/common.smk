@@ -23,6 +23,12 @@ def parse_tile(tile):
     return int(n), int(aspect or 1)
 
 
+def packing_shape(tile):
+    """(disks, aspect) that `jns packing` makes for a tile name."""
+    n, aspect = parse_tile(tile)
+    return n * aspect, aspect
+
+
 def packing_path(N, P_hat, seed, aspect=1):
     return f"results/packings/{tile_name(N, aspect)}_P{fmt(P_hat)}_seed{seed}.nc"
 
@@ -112,8 +118,3 @@ def job_runtime(stage):
     kind = "wave" if stage.startswith("wave") else stage
     return lambda wildcards: runtime_minutes(kind, job_run(stage, wildcards), config)
 
-
-def packing_shape(tile):
-    """(disks, aspect) that `jns packing` makes for a tile name."""
-    n, aspect = parse_tile(tile)
-    return n * aspect, aspect

@@ -11,7 +11,7 @@ from matplotlib.ticker import NullFormatter
 
 from jns.figures import plt
 from jns.solver_comparison import QUANTITIES
-from jns.wave_analysis import B0_ELLENBROEK, gamma_exponent, low_limit_speeds, moduli, regime
+from jns.wave_analysis import B0_ELLENBROEK, gamma_exponent, low_limit_speeds, moduli, regime, runs_at
 from jns.waves import SOLVER_AGREEMENT
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
@@ -219,9 +219,8 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_ru
     3; c the median phase speed of that N) in the colour of N; open markers: runs flagged near
     a Bragg condition. ``long_runs`` (channels cut from one long packing, as wide as the N-disk
     tile): dashed lines with squares, in the colour of their width's N."""
-    sel = runs[np.isclose(runs.P_hat, p_hat) & np.isclose(runs.gamma_hat, gamma_hat)]
-    long_runs = sel.iloc[:0] if long_runs is None else long_runs
-    long_sel = long_runs[np.isclose(long_runs.P_hat, p_hat) & np.isclose(long_runs.gamma_hat, gamma_hat)]
+    sel = runs_at(runs, p_hat, gamma_hat)
+    long_sel = sel.iloc[:0] if long_runs is None else runs_at(long_runs, p_hat, gamma_hat)
     polarizations = sorted(set(sel.polarization) | set(long_sel.polarization)) or ["compression"]
     colours = {n: f"C{i % 10}" for i, n in enumerate(sorted(set(sel.N) | set(long_sel.N)))}
     fig, axes = plt.subplots(len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False,
