@@ -20,8 +20,8 @@ def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
             run(polarization="shear", arrival="step limit")]
     cube = waves_cube(runs)
     assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "channel": 1, "N": 1, "seed": 1, "P_hat": 2,
-                                "gamma_hat": 1, "omega_hat": 3}
-    cell = dict(solver="lammps", channel="tiled", N=100, seed=1, gamma_hat=0.1)
+                                "gamma_hat": 1, "omega_hat": 3, "fit": 3}
+    cell = dict(solver="lammps", channel="tiled", N=100, seed=1, gamma_hat=0.1, fit="paper")
     kept = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **cell)
     assert kept.alpha_hat == 0.01 and kept.filtered == "" and kept.P_hat_measured == pytest.approx(0.1001)
     negative = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.2, **cell)
@@ -30,6 +30,9 @@ def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
     assert cube.sel(polarization="shear", P_hat=0.1, omega_hat=0.1, **cell).filtered == "step limit"
     missing = cube.sel(polarization="shear", P_hat=0.02, omega_hat=0.05, **cell)
     assert missing.filtered == "not run" and np.isnan(missing.r2_phase)
+    # runs without slab fields (older files) have no coherent or diffuse measurement
+    assert (cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **{**cell, "fit": "coherent"}).filtered
+            == "not measured")
     for name, variable in cube.variables.items():
         assert {"long_name", "units"} <= set(variable.attrs), name
 
@@ -62,7 +65,7 @@ def test_bragg_index_and_flag_from_the_fitted_wavenumber():
             run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
             run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile)]  # far below the first
     cube = waves_cube(runs).sel(polarization="compression", solver="lammps", channel="tiled", N=100, seed=1, P_hat=0.1,
-                                gamma_hat=0.1)
+                                gamma_hat=0.1, fit="paper")
     assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
     assert cube.near_bragg.values.tolist() == [1, 0, 0]
 

@@ -102,7 +102,7 @@ def _cmd_wave(args) -> None:
         attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
         position = result.channel.position
         write_wave(out, position[:, 0], position[:, 1], result.amplitude, result.phase, result.n_cycles,
-                   result.snapshot, result.in_fit, attrs, config)
+                   result.snapshot, result.in_fit, attrs, config, slabs=result.slabs)
         a = result.attrs
         _progress(f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
                   f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "

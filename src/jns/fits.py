@@ -16,12 +16,18 @@ from __future__ import annotations
 import numpy as np
 
 
-def linear_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
-    """Least-squares slope, intercept and coefficient of determination R^2 of y against x."""
-    slope, intercept = np.polyfit(x, y, 1)
+def linear_fit(x: np.ndarray, y: np.ndarray, weight: np.ndarray | None = None) -> tuple[float, float, float]:
+    """Least-squares slope, intercept and coefficient of determination R^2 of y against x,
+    each point weighted by ``weight`` (inverse variances; default: all equal)."""
+    if weight is None:
+        slope, intercept = np.polyfit(x, y, 1)
+        weight = np.ones_like(y)
+    else:
+        slope, intercept = np.polyfit(x, y, 1, w=np.sqrt(weight))  # polyfit weights multiply residuals
     residual = y - (slope * x + intercept)
-    total = np.sum((y - y.mean()) ** 2)
-    r2 = 1.0 - np.sum(residual**2) / total if total > 0 else 1.0
+    mean = np.sum(weight * y) / np.sum(weight)
+    total = np.sum(weight * (y - mean) ** 2)
+    r2 = 1.0 - np.sum(weight * residual**2) / total if total > 0 else 1.0
     return float(slope), float(intercept), float(r2)
 
 

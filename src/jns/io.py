@@ -179,8 +179,10 @@ def write_modes(modes, path, attrs: dict, config: dict, n_particles: int) -> Non
     write_dataset(modes_dataset(modes, attrs, config, n_particles), path)
 
 
-def wave_dataset(x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict) -> xr.Dataset:
-    """The per-run wave file: dims ``particle`` and ``component`` (x, y). ``n_cycles`` is -1
+def wave_dataset(x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict,
+                 slabs=None) -> xr.Dataset:
+    """The per-run wave file: dims ``particle`` and ``component`` (x, y), and ``slab`` for the
+    coherent and diffuse fields (``slabs``, a :class:`jns.coherent.Slabs`). ``n_cycles`` is -1
     for the frequency-domain solver (no time window)."""
     pc = ("particle", "component")
     data = {
@@ -192,7 +194,39 @@ def wave_dataset(x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: di
         "snapshot": (pc, snapshot, {"long_name": "displacement from x0 at the last step (real part of U for the frequency solver)", "units": "d"}),
         "in_fit": (("particle",), in_fit.astype(np.int8), {"long_name": "1 if the particle is in the fit region of Appendix B", "units": "1"}),
     }
+    if slabs is not None:
+        data.update(slab_variables(slabs))
     return xr.Dataset(data, coords={"component": ["x", "y"]}, attrs={**attrs, **provenance(config)})
+
+
+SLAB_VARIABLES = ("slab_x", "slab_count", "coherent_amplitude", "coherent_phase", "diffuse_rms")
+
+
+def slab_variables(slabs) -> dict:
+    """The slab fields as NetCDF variables (dims ``slab``, ``component``)."""
+    sc = ("slab", "component")
+    width = f"slabs of {slabs.width:g} d along x0"
+    return {
+        "slab_x": (("slab",), slabs.x, {"long_name": f"mean x0 of the particles of each slab ({width}; NaN: empty)", "units": "d"}),
+        "slab_count": (("slab",), slabs.count, {"long_name": "particles in the slab (usable ones only)", "units": "1"}),
+        "coherent_amplitude": (sc, np.abs(slabs.coherent),
+                               {"long_name": "|slab mean of U|: amplitude of the coherent (k_y = 0) field", "units": "d"}),
+        "coherent_phase": (sc, np.angle(slabs.coherent),
+                           {"long_name": "arg(slab mean of U), u = Re(U exp(i omega t))", "units": "rad"}),
+        "diffuse_rms": (sc, slabs.diffuse_rms,
+                        {"long_name": "rms of U minus its slab mean: amplitude of the diffuse field", "units": "d"}),
+    }
+
+
+def read_slabs(dataset: xr.Dataset):
+    """The :class:`jns.coherent.Slabs` of a per-run wave file (None if it has none)."""
+    from jns.coherent import Slabs
+
+    if not all(name in dataset for name in SLAB_VARIABLES):
+        return None
+    coherent = dataset["coherent_amplitude"].values * np.exp(1j * dataset["coherent_phase"].values)
+    return Slabs(float(dataset.attrs["slab_width"]), dataset["slab_x"].values, dataset["slab_count"].values.astype(np.int64),
+                 coherent, dataset["diffuse_rms"].values)
 
 
 def write_wave(path, *args, **kwargs) -> None:

@@ -17,13 +17,14 @@ QUANTITIES = ("alpha_hat", "k_hat", "c_hat")
 CELL = ["polarization", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_hat"]
 
 
-def compare_solvers(cube: xr.Dataset) -> pd.DataFrame:
-    """One row per cell run by both solvers: each solver's alpha_hat, k_hat and c_hat, their
-    relative differences (frequency - lammps) / lammps, the regime and the verdict."""
+def compare_solvers(cube: xr.Dataset, method: str = "paper") -> pd.DataFrame:
+    """One row per cell run by both solvers: each solver's alpha_hat, k_hat and c_hat by
+    ``method`` (jns.waves.METHODS), their relative differences (frequency - lammps) / lammps,
+    the regime and the verdict."""
     if "solver" not in cube.dims or not {"lammps", "frequency"} <= set(cube.solver.values.tolist()):
         return pd.DataFrame(columns=CELL)
     names = list(QUANTITIES) + ["r2_amplitude", "r2_phase", "filtered"]
-    both = [cube.sel(solver=solver)[names].to_dataframe().drop(columns="solver", errors="ignore")
+    both = [cube.sel(solver=solver, fit=method)[names].to_dataframe().drop(columns=["solver", "fit"], errors="ignore")
             for solver in ("lammps", "frequency")]
     table = both[0].merge(both[1], left_index=True, right_index=True, suffixes=("_lammps", "_frequency")).reset_index()
     table = table[(table.filtered_lammps != "not run") & (table.filtered_frequency != "not run")]

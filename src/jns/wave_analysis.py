@@ -21,15 +21,16 @@ from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 B0_ELLENBROEK = 0.34  # zero-pressure bulk modulus B_0 / kappa, held fixed as the paper does
 
 
-def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled") -> pd.DataFrame:
+def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", method: str = "paper") -> pd.DataFrame:
     """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
-    by the quality filters, with ``omega_over_omega_c`` and ``modulus`` (c_hat^2 rho_bulk, the
-    paper's c^2 phi F)."""
-    wanted = {"solver": solver, "channel": channel}
+    by the quality filters of ``method`` (jns.waves.METHODS: its alpha_hat, k_hat and c_hat),
+    with ``omega_over_omega_c`` and ``modulus`` (c_hat^2 rho_bulk, the paper's c^2 phi F)."""
+    wanted = {"solver": solver, "channel": channel, "fit": method}
     if not all(dim in cube.dims and value in cube[dim].values for dim, value in wanted.items()):
         return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "alpha_hat"])
-    table = cube.sel(wanted).to_dataframe().reset_index()
-    table = table[table.filtered == ""].drop(columns=["solver", "channel", "filtered"], errors="ignore")
+    per_run = [name for name, variable in cube.data_vars.items() if "seed" in variable.dims]
+    table = cube[per_run].sel(wanted).to_dataframe().reset_index()
+    table = table[table.filtered == ""].drop(columns=["solver", "channel", "fit", "filtered"], errors="ignore")
     table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
     table["modulus"] = table.c_hat**2 * table.number_density
     return table.reset_index(drop=True)

@@ -13,10 +13,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jns.channel import Channel, channel_plan, tile_channel
+from jns.channel import POLARIZATIONS, Channel, channel_plan, tile_channel
+from jns.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
+    FIT_FRACTION,
+    FLOOR,
     N_MIN,
     bragg_index,
     near_bragg,
@@ -95,6 +98,7 @@ class WaveResult:
     n_cycles: np.ndarray
     snapshot: np.ndarray
     in_fit: np.ndarray
+    slabs: Slabs
     attrs: dict
 
 
@@ -153,12 +157,24 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
         fit, in_fit = measure(channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap)
         fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
+        slabs = coherent_slabs(channel.position[:, 0], amplitude, phase, usable, (estimate.k_hat, fit["k_hat"]))
+        fit.update(slab_width=slabs.width,
+                   **measure_fields(slabs, POLARIZATIONS[pol], omega_hat, FLOOR * drive, FIT_FRACTION))
         attrs = {"polarization": pol, **base, "tiles": channel.tiles, "channel_length": float(channel.box[0]),
                  "N_particles": channel.n, "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
                  "estimated_group_velocity": estimate.group_velocity, **solver_attrs, **fit,
                  "wall_seconds": time.perf_counter() - start}
-        results[pol] = WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, attrs)
+        results[pol] = WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, slabs, attrs)
     return results
+
+
+def coherent_slabs(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, usable: np.ndarray,
+                   wavenumbers) -> Slabs:
+    """The slab fields (:func:`jns.coherent.slab_fields`) of a run's per-particle amplitudes and
+    phases, in slabs fine enough for the largest finite positive of ``wavenumbers`` (the
+    estimate and the per-particle fit: the shorter wavelength is the safer one)."""
+    k_hat = max((k for k in wavenumbers if np.isfinite(k) and k > 0), default=np.nan)
+    return slab_fields(x0, amplitude * np.exp(1j * phase), slab_width(k_hat), usable)
 
 
 def _describe(channel: Channel) -> str:

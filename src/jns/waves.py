@@ -111,13 +111,25 @@ def measure(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, polarizati
     return fit, keep
 
 
-def run_filter(attrs: dict) -> str:
-    """Why a run's alpha_hat, k_hat and c_hat are unusable ('' if they are usable): the fit
-    failed (fewer than 3 particles survived the filters), the wavenumber is not positive (no
-    wave travels away from the wall), or the run ended at its step limit before the wave arrived."""
-    if attrs.get("n_fit", 0) < 3 or not (np.isfinite(attrs["alpha_hat"]) and np.isfinite(attrs["k_hat"])):
+METHODS = ("paper", "coherent", "diffuse")
+# per method: the attribute suffix of alpha_hat, k_hat, c_hat, r2_amplitude, r2_phase, and the
+# count of what was fitted (particles, or slabs: jns.coherent)
+METHOD_SUFFIX = {"paper": "", "coherent": "_coherent", "diffuse": "_diffuse"}
+METHOD_COUNT = {"paper": "n_fit", "coherent": "n_slabs_coherent", "diffuse": "n_slabs_diffuse"}
+
+
+def run_filter(attrs: dict, method: str = "paper") -> str:
+    """Why a run's alpha_hat, k_hat and c_hat by ``method`` are unusable ('' if usable): the
+    fit failed (fewer than 3 particles or slabs in its region), the wavenumber is not positive
+    (no wave travels away from the wall; the diffuse field has none), the run ended at its step
+    limit before the wave arrived, or the run has no such measurement (an older file)."""
+    suffix, count = METHOD_SUFFIX[method], METHOD_COUNT[method]
+    if count not in attrs:
+        return "not measured"
+    alpha, k = attrs.get(f"alpha_hat{suffix}", np.nan), attrs.get(f"k_hat{suffix}", np.nan)
+    if attrs[count] < 3 or not (np.isfinite(alpha) and (method == "diffuse" or np.isfinite(k))):
         return "fit failed"
-    if attrs["k_hat"] <= 0:
+    if method != "diffuse" and k <= 0:
         return "k_hat <= 0"
     if attrs.get("arrival") == "step limit":
         return "step limit"
