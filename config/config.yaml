@@ -33,6 +33,10 @@ waves:
   dt: 0.05
   # phase unwrapping before the k fit: slabs (mean phasor of 1 d slabs) or particles (literal)
   unwrap: slabs
+  # the figures' measurement of alpha, k and c: coherent (slab means where the driven wave
+  # dominates: the wave itself), paper (per-particle fits) or diffuse (rms of the remainder);
+  # the claims table reports all three (docs: jns.coherent)
+  fit: coherent
   # lammps (time domain, the paper's) and/or frequency (steady state, one sparse solve for
   # both polarizations); with both, the workflow tabulates their differences
   solvers: [lammps, frequency]

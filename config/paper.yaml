@@ -25,4 +25,5 @@ waves:
   springs: unstressed
   dt: 0.05
   unwrap: slabs
+  fit: coherent
   solvers: [lammps, frequency]

@@ -5,18 +5,18 @@ import sys
 import xarray as xr
 
 from jns.cubes import waves_cube
-from jns.io import provenance, write_dataset
+from jns.io import provenance, read_slabs, write_dataset
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 
-def attributes(path):
+def attributes_and_slabs(path):
     with xr.open_dataset(path) as run:
-        return dict(run.attrs)
+        return dict(run.attrs), read_slabs(run.load())
 
 
-runs = [attributes(path) for path in snakemake.input]  # noqa: F821
-cube = waves_cube(runs)
+runs, slabs = zip(*[attributes_and_slabs(path) for path in snakemake.input]) if snakemake.input else ((), ())  # noqa: F821
+cube = waves_cube(list(runs), list(slabs))
 cube.attrs = provenance(dict(snakemake.config))  # noqa: F821
 cube.attrs["title"] = "jns wave runs: fitted attenuation, wavenumber and speed of every run"
 write_dataset(cube, snakemake.output[0])  # noqa: F821

@@ -1,4 +1,5 @@
-"""Snakemake script: Figs. 5, 6, 9, 10 and the sediment picture from the waves cube."""
+"""Snakemake script: Figs. 5, 6, 9, 10, the sediment picture (by the config's fit) and the
+coherent field's conversion and Ioffe-Regel ratios, from the waves cube."""
 
 import sys
 
@@ -7,6 +8,7 @@ import xarray as xr
 from jns.figures import outputs, save
 from jns.figures.waves import (
     attenuation_collapse_figure,
+    coherent_field_figure,
     attenuation_vs_damping_figure,
     physical_attenuation_figure,
     wave_speed_figure,
@@ -16,10 +18,12 @@ from jns.wave_analysis import kept_runs
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 out, params = snakemake.output, snakemake.params  # noqa: F821
-runs = kept_runs(xr.load_dataset(snakemake.input.cube), params.solver)  # noqa: F821
+cube = xr.load_dataset(snakemake.input.cube)  # noqa: F821
+runs = kept_runs(cube, params.solver, method=params.fit)
 save(wave_speed_figure(runs), outputs(out, "speed"))
 save(attenuation_vs_damping_figure(runs, params.p_hat), outputs(out, "damping"))
 save(attenuation_collapse_figure(runs, "shear"), outputs(out, "shear"))
 save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25), outputs(out, "compression"))
 save(physical_attenuation_figure(runs, Sediment()), outputs(out, "sediment"))
-print(f"{len(runs)} kept {params.solver} runs", file=sys.stderr)
+save(coherent_field_figure(kept_runs(cube, params.solver, method="coherent")), outputs(out, "coherent"))
+print(f"{len(runs)} kept {params.solver} runs by the {params.fit} fit", file=sys.stderr)

@@ -137,3 +137,34 @@ def test_long_channels_are_compared_with_the_tiles_of_their_width():
     crossover = table.loc["compression: crossover omega_x / omega_c the same for tile sizes N = 100, 400 (relative "
                           "spread across N)"]
     assert crossover.measured == pytest.approx(0.0, abs=1e-9)
+
+
+def test_ioffe_regel_frequency_is_interpolated_where_k_over_alpha_falls_to_pi():
+    """k / alpha = 10 (omega / omega_c)^-1 crosses pi at omega = (10 / pi) omega_c; a group that
+    stays above it reports only the highest frequency still above."""
+    p_hat, ratios = 0.01, np.array([0.5, 1.0, 2.0, 4.0])
+    rows = [{"polarization": "shear", "N": 400, "seed": 1, "P_hat": p_hat, "gamma_hat": g, "omega_hat": r * 0.1,
+             "ioffe_regel": scale / r} for g, scale in ((0.01, 10.0), (0.1, 100.0)) for r in ratios]
+    found = wa.ioffe_regel_frequencies(pd.DataFrame(rows)).set_index("gamma_hat")
+    assert found.loc[0.01, "ratio"] == pytest.approx(10 / np.pi, rel=1e-9)  # log-log exact for a power law
+    assert np.isnan(found.loc[0.1, "ratio"]) and found.loc[0.1, "highest_above"] == 4.0
+
+
+def test_claims_table_reports_the_wave_claims_by_every_fit():
+    runs = synthetic_runs()
+    records = runs.assign(solver="lammps", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N,
+                          n_slabs_coherent=10, n_slabs_diffuse=10, alpha_hat_coherent=2 * runs.alpha_hat,
+                          k_hat_coherent=runs.k_hat, c_hat_coherent=runs.c_hat, alpha_hat_diffuse=runs.alpha_hat,
+                          ioffe_regel=runs.k_hat / (2 * runs.alpha_hat))
+    omega = np.geomspace(0.01, 3, 100)
+    modes = xr.Dataset({"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * omega**2)},
+                       coords={"P_hat": ("mode", np.full(100, 0.1)), "gamma_hat": ("mode", np.full(100, 0.001)),
+                               "N": ("mode", np.full(100, 400)), "seed": ("mode", np.full(100, 1))})
+    table = claims_table(waves_cube(records.to_dict("records")), modes,
+                         pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]})).set_index("claim")
+    claim = "shear: exponent of alpha in gamma_hat above omega_c"
+    for suffix in ("", " [coherent fit]", " [diffuse fit]"):
+        assert table.loc[claim + suffix, "measured"] == pytest.approx(0.5, abs=0.03)  # a factor 2 keeps exponents
+    assert "shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2)) [diffuse fit]" not in table.index  # no phase
+    assert table.loc["shear: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha falls to 3.14; median over "
+                     "P_hat)", "verdict"] != ""

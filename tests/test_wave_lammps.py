@@ -131,3 +131,16 @@ def test_unstable_time_step_and_drive_above_the_band_are_refused(tile_100):
         run_wave(tile_100, "compression", 0.1, 0.3, tiles=4, dt=1.5)
     with pytest.raises(JnsError, match="above the network's highest frequency"):
         run_wave(tile_100, "shear", 0.1, 4.0, tiles=4, solver="frequency")
+
+
+def test_both_solvers_give_the_same_coherent_shear_wave(packings):
+    """Shear at 0.8 omega_c (N = 400 tile, P_hat = 0.02, gamma_hat = 0.05): the coherent
+    (slab-mean) alpha_hat and k_hat of LAMMPS and of the frequency-domain steady state agree
+    within 3%, on the same channel."""
+    tile = packings[(0.02, 1)]
+    omega_hat = 0.8 * 0.02**0.5
+    steady = run_wave(tile, "shear", 0.05, omega_hat, solver="frequency")
+    lammps = run_wave(tile, "shear", 0.05, omega_hat, tiles=steady.attrs["tiles"])
+    for name in ("alpha_hat_coherent", "k_hat_coherent"):
+        assert lammps.attrs[name] == pytest.approx(steady.attrs[name], rel=0.03), name
+    assert lammps.attrs["n_slabs_coherent"] >= 3

@@ -70,20 +70,22 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
             with xr.open_dataset(path) as run:
                 assert run.attrs["polarization"] == polarization and run.attrs["solver"] == solver
                 assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
+                assert run.coherent_amplitude.dims == ("slab", "component") and run.slab_count.sum() > 10
     waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
     assert dict(waves.sizes) == {"polarization": 2, "solver": 2, "channel": 2, "N": 1, "seed": 1, "P_hat": 1,
-                                 "gamma_hat": 1, "omega_hat": 1}
+                                 "gamma_hat": 1, "omega_hat": 1, "fit": 3}
     # the long channel: 40 x 9 disks in a box 9 squares of 40 disks long (60 d / 7.1 d, rounded up)
     long = waves.sel(channel="long", N=40, seed=1, P_hat=0.1, gamma_hat=0.1)
     assert (long.aspect == 9).all() and (long.filtered != "not run").all()
     with open(workflow_copy / "results" / "tables" / "tile_sizes.csv") as table:
         assert {"tiles N = 40", "long N = 40"} <= set(next(csv.reader(table)))
-    assert np.isfinite(waves.r2_phase).all() and waves.alpha_hat.attrs["units"] == "1"
+    assert np.isfinite(waves.r2_phase.sel(fit=["paper", "coherent"])).all() and waves.alpha_hat.attrs["units"] == "1"
+    assert waves.filtered_ensemble.values.ravel().tolist().count("one seed") == 8  # one seed: no ensemble
     with open(workflow_copy / "results" / "tables" / "wave_solvers.csv") as table:
         assert len(list(csv.DictReader(table))) == 4  # both polarizations, tiled and long
     for name in ("wave_solvers", "fig5_wave_speed", "fig6_attenuation_vs_damping", "fig7_compression_particles",
                  "fig8_shear_particles", "fig9_shear_attenuation", "fig10_compression_attenuation",
-                 "sediment_attenuation"):
+                 "sediment_attenuation", "coherent_field"):
         assert (workflow_copy / "results" / "figures" / f"{name}.png").stat().st_size > 1000, name
     claims = (workflow_copy / "results" / "claims.md").read_text()
     assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat

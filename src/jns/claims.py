@@ -27,7 +27,9 @@ import xarray as xr
 
 from jns import wave_analysis as wa
 from jns.physical import Sediment, crossover_frequency
+from jns.coherent import IOFFE_REGEL_THRESHOLD
 from jns.scaling import ExponentFit, pooled_exponent
+from jns.waves import METHODS
 
 VALUE_TOLERANCES = (0.10, 0.25)
 
@@ -157,12 +159,14 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
     without the runs flagged near a Bragg condition; ``tile_sizes`` (the config's tile-size
     study) adds the tile-size agreement rows, ``long_channels`` (its long-channel study) the
     same rows for channels cut from one long packing and their comparison with the tiles."""
-    runs = wa.kept_runs(waves, solver)
     rows = []
     # packings
     phi_slope, phi_slope_err = np.nan, np.nan
     if len(packings) >= 2:
-        coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1, cov=len(packings) > 3)
+        if len(packings) > 3:  # a covariance needs more points than parameters + 1
+            coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1, cov=True)
+        else:
+            coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1), np.full((2, 2), np.nan)
         phi_slope = coefficients[0]
         phi_slope_err = float(np.sqrt(covariance[0, 0])) if len(packings) > 3 else np.nan
         phi_intercept = coefficients[1]
@@ -191,44 +195,9 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
     rows.append(_row("modes: beta/gamma independent of gamma_hat at low damping (median relative change, two smallest gamma_hat)",
                      "indistinguishable at gamma_hat = 0.001 and 0.01", independence, np.nan,
                      smallness_verdict(independence, 0.05, 0.2), "modes matched by rank in omega"))
-    # wave speeds
-    for polarization in ("compression", "shear"):
-        change = wa.speed_damping_sensitivity(runs, polarization)
-        rows.append(_row(f"{polarization}: c_hat insensitive to gamma_hat below omega_c (largest relative change)",
-                         "largely insensitive", change, np.nan,
-                         smallness_verdict(change, 0.05, 0.15), f"{solver} runs"))
-    fit = wa.moduli(runs)
-    rows.append(_row("shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))", "0.723", fit["G0"], fit["G0_err"],
-                     value_verdict(fit["G0"], fit["G0_err"], 0.723), f"{fit['n_shear']} pressures"))
-    rows.append(_row("shear: exponent of c^2 phi F in P_hat", "1/2", fit["shear_exponent"].exponent,
-                     fit["shear_exponent"].stderr, value_verdict(fit["shear_exponent"].exponent, fit["shear_exponent"].stderr, 0.5),
-                     f"{fit['n_shear']} pressures"))
-    rows.append(_row("(B_1 + G_0) / kappa with B_0 = 0.34 fixed", "1.55", fit["B1_plus_G0"], fit["B1_plus_G0_err"],
-                     value_verdict(fit["B1_plus_G0"], fit["B1_plus_G0_err"], 1.55), f"{fit['n_compression']} pressures"))
-    rows += _attenuation_rows(runs, solver, "")
-    rows += _attenuation_rows(wa.without_bragg(runs), solver, " [Bragg-flagged runs excluded]")
-    if tile_sizes:
-        for label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
-            rows += _size_rows(subset, tile_sizes, f"tile sizes N = {', '.join(map(str, tile_sizes['N']))}", label)
-    if long_channels:
-        long_runs = wa.kept_runs(waves, solver, "long")
-        widths = f"long channels as wide as tiles of N = {', '.join(map(str, long_channels['N']))}"
-        rows += _size_rows(long_runs, long_channels, widths, " [one long packing each: no tiling]")
-        for n in long_channels["N"]:
-            ratio = wa.layout_ratio(runs, long_runs, n, long_channels["P_hat"], long_channels["gamma_hat"])
-            median = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
-            rows.append(_row(f"tiles of N = {n} against one long packing of the same width (median |alpha_tiled / "
-                             "alpha_long - 1|)", "tiling assumed harmless", median, np.nan,
-                             smallness_verdict(median, 0.1, 0.25),
-                             f"{solver}; {len(ratio)} (polarization, omega) at P_hat = {long_channels['P_hat']:g}, "
-                             f"gamma_hat = {long_channels['gamma_hat']:g}"))
-    for polarization in ("compression", "shear"):
-        below, above = wa.transverse_ratios(runs, polarization)
-        verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
-                   else "reproduced" if below < 0.3 and above > 0.5 else "partly" if above > below else "not reproduced")
-        rows.append(_row(f"{polarization}: transverse ratio A_perp / A_par below -> above omega_c (median; measured: above)",
-                         "A_perp << A_par below, A_perp ~ A_par above", above, np.nan, verdict,
-                         f"median below {below:.3g}"))
+    for method in METHODS:
+        rows += _wave_rows(waves, solver, method, tile_sizes, long_channels)
+    rows += _field_rows(waves, solver)
     f_c = crossover_frequency(Sediment())
     rows.append(_row("crossover frequency f_c of water-saturated silica sand (Hz)", "2030 (about 2.03 kHz)", f_c, np.nan,
                      value_verdict(f_c, np.nan, 2030.0), "jns fc, the paper's formula and parameters"))
@@ -237,6 +206,81 @@ def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, s
                      value_verdict(f_c_hertz, np.nan, 2030.0), "jns fc --prefactor hertz"))
     return pd.DataFrame(rows)
 
+
+
+def _wave_rows(waves: xr.Dataset, solver: str, method: str, tile_sizes: dict | None,
+               long_channels: dict | None) -> list[dict]:
+    """The wave claims measured by ``method`` (jns.waves.METHODS; the diffuse field has no
+    phase, so no speeds), each claim's text suffixed with the method unless it is the paper's."""
+    runs = wa.kept_runs(waves, solver, method=method)
+    label = "" if method == "paper" else f" [{method} fit]"
+    rows = []
+    if method != "diffuse":  # the diffuse field has no phase, so no speeds
+        for polarization in ("compression", "shear"):
+            change = wa.speed_damping_sensitivity(runs, polarization)
+            rows.append(_row(f"{polarization}: c_hat insensitive to gamma_hat below omega_c (largest relative change){label}",
+                             "largely insensitive", change, np.nan,
+                             smallness_verdict(change, 0.05, 0.15), f"{solver} runs"))
+        fit = wa.moduli(runs)
+        rows.append(_row(f"shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2)){label}", "0.723", fit["G0"], fit["G0_err"],
+                         value_verdict(fit["G0"], fit["G0_err"], 0.723), f"{fit['n_shear']} pressures"))
+        rows.append(_row(f"shear: exponent of c^2 phi F in P_hat{label}", "1/2", fit["shear_exponent"].exponent,
+                         fit["shear_exponent"].stderr, value_verdict(fit["shear_exponent"].exponent, fit["shear_exponent"].stderr, 0.5),
+                         f"{fit['n_shear']} pressures"))
+        rows.append(_row(f"(B_1 + G_0) / kappa with B_0 = 0.34 fixed{label}", "1.55", fit["B1_plus_G0"], fit["B1_plus_G0_err"],
+                         value_verdict(fit["B1_plus_G0"], fit["B1_plus_G0_err"], 1.55), f"{fit['n_compression']} pressures"))
+    rows += _attenuation_rows(runs, solver, label)
+    rows += _attenuation_rows(wa.without_bragg(runs), solver, f"{label} [Bragg-flagged runs excluded]")
+    if tile_sizes:
+        for subset_label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
+            rows += _size_rows(subset, tile_sizes, f"tile sizes N = {', '.join(map(str, tile_sizes['N']))}",
+                               label + subset_label)
+    if long_channels:
+        long_runs = wa.kept_runs(waves, solver, "long", method)
+        widths = f"long channels as wide as tiles of N = {', '.join(map(str, long_channels['N']))}"
+        rows += _size_rows(long_runs, long_channels, widths, f"{label} [one long packing each: no tiling]")
+        for n in long_channels["N"]:
+            ratio = wa.layout_ratio(runs, long_runs, n, long_channels["P_hat"], long_channels["gamma_hat"])
+            median = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
+            rows.append(_row(f"tiles of N = {n} against one long packing of the same width (median |alpha_tiled / "
+                             f"alpha_long - 1|){label}", "tiling assumed harmless", median, np.nan,
+                             smallness_verdict(median, 0.1, 0.25),
+                             f"{solver}; {len(ratio)} (polarization, omega) at P_hat = {long_channels['P_hat']:g}, "
+                             f"gamma_hat = {long_channels['gamma_hat']:g}"))
+    for polarization in ("compression", "shear") if method == "paper" else ():  # per-particle amplitudes
+        below, above = wa.transverse_ratios(runs, polarization)
+        verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
+                   else "reproduced" if below < 0.3 and above > 0.5 else "partly" if above > below else "not reproduced")
+        rows.append(_row(f"{polarization}: transverse ratio A_perp / A_par below -> above omega_c (median; measured: above){label}",
+                         "A_perp << A_par below, A_perp ~ A_par above", above, np.nan, verdict,
+                         f"median below {below:.3g}"))
+    return rows
+
+
+def _field_rows(waves: xr.Dataset, solver: str) -> list[dict]:
+    """What only the coherent and diffuse fields measure: the Ioffe-Regel frequency against
+    omega_c, and the diffuse decay's gamma exponent against diffusion theory's 1/2."""
+    rows = []
+    coherent = wa.kept_runs(waves, solver, method="coherent")
+    frequencies = wa.ioffe_regel_frequencies(coherent)
+    for polarization in ("compression", "shear"):
+        sel = frequencies[frequencies.polarization == polarization]
+        smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
+        found = smallest.ratio.dropna()
+        median = float(found.median()) if len(found) else np.nan
+        values = ", ".join(f"P_hat = {r.P_hat:g}: " + (f"{r.ratio:.3g}" if np.isfinite(r.ratio) else
+                                                        f"> {r.highest_above:.3g}" if np.isfinite(r.highest_above) else "none")
+                           for r in smallest.itertuples())
+        rows.append(_row(f"{polarization}: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha falls to "
+                         f"{IOFFE_REGEL_THRESHOLD:.3g}; median over P_hat)", "1 (the crossover at omega_c = P_hat^(1/2))",
+                         median, np.nan, _factor_verdict(median),
+                         f"{solver}; smallest gamma_hat; {values or 'no runs'}"))
+    diffuse = wa.kept_runs(waves, solver, method="diffuse")
+    for polarization in ("compression", "shear"):
+        rows.append(_fit_row(f"{polarization}: exponent of the diffuse field's alpha in gamma_hat above omega_c",
+                             "1/2 (diffusion theory, not the paper: absorption length sqrt(D tau_a), tau_a ~ 1/gamma)",
+                             wa.gamma_exponent(diffuse, polarization, "above"), 0.5, basis=solver))
+    return rows
 
 
 def _size_rows(runs: pd.DataFrame, study: dict, sizes: str, label: str) -> list[dict]:

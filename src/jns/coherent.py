@@ -73,9 +73,10 @@ class Slabs:
 
     @property
     def noise(self) -> np.ndarray:
-        """The statistical noise of each slab mean, diffuse_rms / sqrt(count)."""
+        """The statistical noise of each slab mean, diffuse_rms / sqrt(count) (NaN for slabs of
+        fewer than 2 particles, which cannot estimate it)."""
         with np.errstate(invalid="ignore", divide="ignore"):
-            return self.diffuse_rms / np.sqrt(self.count)[:, None]
+            return np.where(self.count[:, None] >= 2, self.diffuse_rms / np.sqrt(self.count)[:, None], np.nan)
 
     @property
     def lower_edge(self) -> np.ndarray:
@@ -201,7 +202,7 @@ def fit_complex(x: np.ndarray, field: np.ndarray, omega: float, noise: np.ndarra
                 "amplitude_0": np.nan}
     amplitude = np.abs(field)
     weight = None
-    if noise is not None:
+    if noise is not None and np.all(noise > 0):  # (an exact plane wave has no noise: equal weights)
         amplitude = np.sqrt(np.maximum(amplitude**2 - noise**2, 0.25 * amplitude**2))
         weight = 2 * amplitude**2 / noise**2
     slope_a, intercept_a, r2_a = linear_fit(x, np.log(amplitude), weight)

@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from jns.coherent import IOFFE_REGEL_THRESHOLD
 from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 
 B0_ELLENBROEK = 0.34  # zero-pressure bulk modulus B_0 / kappa, held fixed as the paper does
@@ -125,6 +126,32 @@ def wave_crossovers(runs: pd.DataFrame, by: tuple[str, ...] = CROSSOVER_GROUPS) 
         p_hat = float(group.P_hat.iloc[0])
         rows.append({**dict(zip(by, key)), "omega_x": b / a, "ratio": b / a / np.sqrt(p_hat)})
     return pd.DataFrame(rows, columns=[*by, "omega_x", "ratio"])
+
+
+def ioffe_regel_frequencies(runs: pd.DataFrame, threshold: float = IOFFE_REGEL_THRESHOLD,
+                            by: tuple[str, ...] = CROSSOVER_GROUPS) -> pd.DataFrame:
+    """Per group of ``by`` (coherent-method runs, with ``ioffe_regel`` = k_hat / alpha_hat):
+    the frequency omega_IR where k / alpha falls to ``threshold``, interpolated log-log between
+    the last run above it and the first below (NaN where it never falls below it), with
+    ``omega_IR / omega_c``, and ``highest_above``: the largest omega / omega_c still above."""
+    rows = []
+    columns = [*by, "omega_ir", "ratio", "highest_above"]
+    valid = runs[np.isfinite(runs.ioffe_regel) & (runs.ioffe_regel > 0)] if "ioffe_regel" in runs else runs.iloc[:0]
+    for key, group in valid.groupby(list(by)):
+        group = group.sort_values("omega_hat")
+        above = group.ioffe_regel.to_numpy() > threshold
+        omega = group.omega_hat.to_numpy()
+        omega_c = float(np.sqrt(group.P_hat.iloc[0]))
+        crossing = np.flatnonzero(above[:-1] & ~above[1:])
+        omega_ir = np.nan
+        if crossing.size:
+            i = crossing[0]
+            ratio = group.ioffe_regel.to_numpy()
+            t = np.log(ratio[i] / threshold) / np.log(ratio[i] / ratio[i + 1])
+            omega_ir = float(np.exp(np.log(omega[i]) + t * np.log(omega[i + 1] / omega[i])))
+        highest = float(omega[above].max() / omega_c) if above.any() else np.nan
+        rows.append({**dict(zip(by, key)), "omega_ir": omega_ir, "ratio": omega_ir / omega_c, "highest_above": highest})
+    return pd.DataFrame(rows, columns=columns)
 
 
 def _groups(table: pd.DataFrame, columns: list[str]) -> np.ndarray:

@@ -45,7 +45,8 @@ rule figure_mode_pictures:
 rule figure_waves:
     """Figs. 5 (wave speeds and moduli), 6 (alpha against gamma at P_hat near 0.02), 9 and 10
     (attenuation collapses, shear and compression) and the sediment's attenuation in physical
-    units, from the waves cube."""
+    units, by the fit of waves.fit, and the coherent field's conversion and Ioffe-Regel ratios,
+    from the waves cube."""
     input:
         cube="results/cubes/waves.nc",
     output:
@@ -59,6 +60,8 @@ rule figure_waves:
         compression_pdf="results/figures/fig10_compression_attenuation.pdf",
         sediment_png=report("results/figures/sediment_attenuation.png", caption="../report/sediment_attenuation.rst", category="Physical units"),
         sediment_pdf="results/figures/sediment_attenuation.pdf",
+        coherent_png=report("results/figures/coherent_field.png", caption="../report/coherent_field.rst", category="Waves"),
+        coherent_pdf="results/figures/coherent_field.pdf",
     log:
         "logs/figures/waves.log",
     benchmark:
@@ -66,6 +69,7 @@ rule figure_waves:
     params:
         solver=FIGURE_SOLVER,
         p_hat=FIGURE_P_HAT,
+        fit=FIGURE_FIT,
     conda:
         ENV
     script:

@@ -253,3 +253,33 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_ru
                      "(dotted: Bragg, k L_tile = m pi; open: flagged)", fontsize=8, loc="left")
         ax.legend(fontsize=7, frameon=False)
     return fig
+
+
+def coherent_field_figure(runs: pd.DataFrame):
+    """The coherent field's own observables against omega / omega_c (colour: P_hat; marker:
+    gamma_hat), per drive: (top) the conversion ratio, the amplitude at the wall of the coherent
+    wave of the other polarization over the driven one's; (bottom) the Ioffe-Regel ratio
+    k / alpha of the driven coherent wave, with the threshold of jns.coherent."""
+    from jns.coherent import IOFFE_REGEL_THRESHOLD
+
+    fig, axes = plt.subplots(2, 2, figsize=(8, 6.5), sharex=True, layout="constrained", squeeze=False)
+    colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}
+    markers = dict(zip(sorted(set(runs.gamma_hat)), "os^vD*"))
+    for column, polarization in enumerate(("compression", "shear")):
+        sel = runs[runs.polarization == polarization]
+        for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
+            curve = curve.groupby("omega_over_omega_c")[["conversion_ratio", "ioffe_regel"]].mean()
+            style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=4, lw=0.8)
+            label = rf"P = {p_hat:g}, $\gamma$ = {gamma_hat:g}"
+            axes[0, column].loglog(curve.index, curve.conversion_ratio, **style, label=label)
+            axes[1, column].loglog(curve.index, curve.ioffe_regel, **style)
+        axes[0, column].set_title(f"{polarization} drive", fontsize=9, loc="left")
+        axes[0, column].set_ylabel("converted / driven coherent amplitude at the wall")
+        axes[1, column].axhline(IOFFE_REGEL_THRESHOLD, color="k", ls=":", lw=0.8)
+        axes[1, column].set_ylabel(r"Ioffe-Regel ratio $k / \alpha$ (coherent)")
+        axes[1, column].set_xlabel(r"$\hat\omega / \hat\omega_c$")
+        for ax in axes[:, column]:
+            ax.axvline(1, color="k", ls="--", lw=0.7)
+    if not runs.empty:
+        axes[0, 0].legend(fontsize=6, frameon=False)
+    return fig
