@@ -134,13 +134,19 @@ def test_unstable_time_step_and_drive_above_the_band_are_refused(tile_100):
 
 
 def test_both_solvers_give_the_same_coherent_shear_wave(packings):
-    """Shear at 0.8 omega_c (N = 400 tile, P_hat = 0.02, gamma_hat = 0.05): the coherent
-    (slab-mean) alpha_hat and k_hat of LAMMPS and of the frequency-domain steady state agree
-    within 3%, on the same channel."""
+    """Shear at 0.8 omega_c (N = 400 tile, P_hat = 0.02, gamma_hat = 0.05), on the same
+    channel: over the coherent fit region the LAMMPS coherent field equals the frequency-domain
+    steady state within 1% (relative L2; measured 0.2%, and 0.4% at 1.5 omega_c: the gates open
+    N_DELAY periods after the front at the group velocity, so the start-up transient has left
+    the windows there), and their coherent alpha_hat and k_hat agree within 3%."""
     tile = packings[(0.02, 1)]
     omega_hat = 0.8 * 0.02**0.5
     steady = run_wave(tile, "shear", 0.05, omega_hat, solver="frequency")
     lammps = run_wave(tile, "shear", 0.05, omega_hat, tiles=steady.attrs["tiles"])
+    assert lammps.slabs.width == steady.slabs.width and lammps.attrs["n_slabs_coherent"] >= 3
+    start, end = steady.attrs["coherent_fit_start"], steady.attrs["coherent_fit_end"]
+    region = (steady.slabs.lower_edge >= start) & (steady.slabs.lower_edge < end)
+    exact, measured = steady.slabs.coherent[region, 1], lammps.slabs.coherent[region, 1]
+    assert np.linalg.norm(measured - exact) < 0.01 * np.linalg.norm(exact)
     for name in ("alpha_hat_coherent", "k_hat_coherent"):
         assert lammps.attrs[name] == pytest.approx(steady.attrs[name], rel=0.03), name
-    assert lammps.attrs["n_slabs_coherent"] >= 3
