@@ -7,7 +7,8 @@ import pytest
 import xarray as xr
 
 from jns import wave_analysis as wa
-from jns.claims import claims_table, interval_verdict, value_verdict
+from jns.claims import claims_long, glance_table, interval_verdict, summary_line, value_verdict
+from jns.paper_claims import CLAIMS
 from jns.cubes import waves_cube
 
 PRESSURES, GAMMAS, RATIOS = (0.1, 0.02, 0.005), (0.01, 0.03, 0.1), (0.3, 0.6, 2.0, 4.0)
@@ -40,6 +41,19 @@ def synthetic_runs(a=0.5, b=0.1, g0=0.7, b1_g0=1.5):
     return wa.kept_runs(waves_cube(runs))
 
 
+def all_fits(records: pd.DataFrame, coherent_scale: float = 1.0) -> pd.DataFrame:
+    """Runs whose coherent and diffuse fits measure what the per-particle one does (alpha scaled
+    by ``coherent_scale`` for the coherent fit)."""
+    return records.assign(n_slabs_coherent=10, n_slabs_diffuse=10, alpha_hat_coherent=coherent_scale * records.alpha_hat,
+                          k_hat_coherent=records.k_hat, c_hat_coherent=records.c_hat, r2_amplitude_coherent=0.99,
+                          r2_phase_coherent=0.99, alpha_hat_diffuse=records.alpha_hat,
+                          ioffe_regel=records.k_hat / (coherent_scale * records.alpha_hat))
+
+
+def by_route(long: pd.DataFrame, route: str = "headline") -> pd.DataFrame:
+    return long[long.route == route].set_index("id")
+
+
 def test_exponents_and_moduli_of_known_laws_are_recovered():
     runs = synthetic_runs()
     for polarization in ("compression", "shear"):
@@ -62,25 +76,33 @@ def test_claims_table_verdicts_follow_the_measurements():
                        coords={"P_hat": ("mode", np.full(400, 0.1)), "gamma_hat": ("mode", np.full(400, 0.001)),
                                "N": ("mode", np.full(400, 400)), "seed": ("mode", np.full(400, 1))})
     packings = pd.DataFrame({"P_hat": [0.1, 0.02, 0.005, 0.1], "phi": [0.926, 0.857, 0.844, 0.926]})
-    table = claims_table(runs_to_cube(runs), modes, packings,
-                         tile_sizes={"N": [100], "P_hat": 0.02, "gamma_hat": 0.01, "seed": 1}).set_index("claim")
+    long = claims_long(runs_to_cube(runs), modes, packings, solvers=["lammps"],
+                       tile_sizes={"N": [100], "P_hat": 0.02, "gamma_hat": 0.01, "seed": 1})
+    table = by_route(long)
     verdict = table.verdict
-    assert verdict["shear: exponent of alpha in gamma_hat above omega_c"] == "reproduced"  # a = 0.5 in (1/3, 1)
-    assert verdict["shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2))"] == "not reproduced"  # 0.5 against 0.723
-    assert verdict["(B_1 + G_0) / kappa with B_0 = 0.34 fixed"] == "reproduced"  # 1.5 against 1.55
-    assert verdict["compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c"] == "reproduced"
-    assert table.loc["modes: exponent of beta/gamma in omega below omega_c", "measured"] == pytest.approx(2, abs=0.01)
-    assert (table.verdict != "").all() and len(table) > 25
-    # the attenuation exponents twice (no run is near a Bragg condition here: the same values)
-    doubled = table.loc["shear: exponent of alpha in gamma_hat above omega_c [Bragg-flagged runs excluded]"]
-    assert doubled.measured == table.loc["shear: exponent of alpha in gamma_hat above omega_c", "measured"]
+    assert verdict["shear.alpha_gamma.above"] == "reproduced"  # a = 0.5 in (1/3, 1)
+    assert verdict["shear.G0"] == "not reproduced"  # 0.5 against 0.723
+    assert verdict["compression.B1_plus_G0"] == "reproduced"  # 1.5 against 1.55
+    assert verdict["compression.pressure_residual"] == "reproduced"
+    assert table.loc["modes.beta_exponent.below", "value"] == pytest.approx(2, abs=0.01)
+    assert (long.verdict != "").all()
+    # every claim has a headline measurement, and one row in the table at a glance
+    glance = glance_table(long)
+    assert len(glance) == len(glance.id.unique()) == len({c.id for c in CLAIMS} - {"tiling.vs_long"})
+    assert summary_line(long).startswith(f"{len(glance)} claims by the headline measurement: ")
+    # the attenuation exponents also without the Bragg-flagged runs (none here: the same values)
+    clean = by_route(long, "headline without Bragg-flagged runs")
+    assert clean.loc["shear.alpha_gamma.above", "value"] == table.loc["shear.alpha_gamma.above", "value"]
+    # the paper's method: the per-particle fits in LAMMPS
+    paper = by_route(long, "LAMMPS, paper fit (the paper's method)")
+    assert paper.loc["shear.alpha_gamma.above", "value"] == pytest.approx(0.5, abs=0.03)
     # one tile size only: nothing to compare
-    assert table.loc["tile sizes N = 100 agree (median relative spread of alpha_hat across N)", "verdict"] == "not measured"
+    assert table.loc["tiling.alpha_spread", "verdict"] == "not measured"
 
 
 def runs_to_cube(runs: pd.DataFrame) -> xr.Dataset:
     records = runs.assign(solver="lammps", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N)
-    return waves_cube(records.to_dict("records"))
+    return waves_cube(all_fits(records).to_dict("records"))
 
 
 def test_verdict_rules():
@@ -125,18 +147,15 @@ def test_long_channels_are_compared_with_the_tiles_of_their_width():
                        coords={"P_hat": ("mode", [0.1]), "gamma_hat": ("mode", [0.001]), "N": ("mode", [400]),
                                "seed": ("mode", [1])})
     study = {"N": [100, 400], "P_hat": 0.02, "gamma_hat": 0.03, "seed": 1}
-    table = claims_table(both, modes, pd.DataFrame({"P_hat": [0.1], "phi": [0.9]}), tile_sizes=study,
-                         long_channels={**study, "length": 1700}).set_index("claim")
-    tiled_vs_long = table.loc["tiles of N = 100 against one long packing of the same width (median |alpha_tiled / "
-                              "alpha_long - 1|)"]
-    assert tiled_vs_long.measured == pytest.approx(1 / 0.85 - 1) and tiled_vs_long.verdict == "partly"
-    widths = table.loc["long channels as wide as tiles of N = 100, 400 agree (median relative spread of alpha_hat "
-                       "across N) [one long packing each: no tiling]"]
-    assert widths.measured == pytest.approx(0.0, abs=1e-12) and widths.verdict == "reproduced"
-    # the same laws at every width: the same crossover; tiles of N = 400 attenuate 10% more on both sides
-    crossover = table.loc["compression: crossover omega_x / omega_c the same for tile sizes N = 100, 400 (relative "
-                          "spread across N)"]
-    assert crossover.measured == pytest.approx(0.0, abs=1e-9)
+    long_table = claims_long(both, modes, pd.DataFrame({"P_hat": [0.1], "phi": [0.9]}), solvers=["lammps"],
+                             tile_sizes=study, long_channels={**study, "length": 1700})
+    table = by_route(long_table)
+    # tiles of N = 100 against their long packing: 1 / 0.85 - 1; N = 400: 1.1 / 0.85 - 1, the worst
+    assert table.loc["tiling.vs_long", "value"] == pytest.approx(1.1 / 0.85 - 1)
+    assert table.loc["tiling.vs_long", "verdict"] == "not reproduced"
+    assert f"N = 100: {1 / 0.85 - 1:.3g}" in table.loc["tiling.vs_long", "basis"]
+    # the same laws at every tile size: the same crossover; tiles of N = 400 attenuate 10% more on both sides
+    assert table.loc["tiling.compression_crossover_spread", "value"] == pytest.approx(0.0, abs=1e-9)
 
 
 def test_ioffe_regel_frequency_is_interpolated_where_k_over_alpha_falls_to_pi():
@@ -151,20 +170,26 @@ def test_ioffe_regel_frequency_is_interpolated_where_k_over_alpha_falls_to_pi():
 
 
 def test_claims_table_reports_the_wave_claims_by_every_fit():
+    """The coherent fit attenuates twice as much as the per-particle one here: a factor keeps
+    exponents, so every route finds a = 0.5; the diffuse route measures no speed (no phase)."""
     runs = synthetic_runs()
-    records = runs.assign(solver="lammps", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N,
-                          n_slabs_coherent=10, n_slabs_diffuse=10, alpha_hat_coherent=2 * runs.alpha_hat,
-                          k_hat_coherent=runs.k_hat, c_hat_coherent=runs.c_hat, alpha_hat_diffuse=runs.alpha_hat,
-                          ioffe_regel=runs.k_hat / (2 * runs.alpha_hat))
+    records = all_fits(runs.assign(solver="frequency", packing_seed=runs.seed, P_hat_target=runs.P_hat,
+                                   N_tile=runs.N), coherent_scale=2.0)
+    records = pd.concat([records, records.assign(solver="lammps")])
     omega = np.geomspace(0.01, 3, 100)
     modes = xr.Dataset({"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * omega**2)},
                        coords={"P_hat": ("mode", np.full(100, 0.1)), "gamma_hat": ("mode", np.full(100, 0.001)),
                                "N": ("mode", np.full(100, 400)), "seed": ("mode", np.full(100, 1))})
-    table = claims_table(waves_cube(records.to_dict("records")), modes,
-                         pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]})).set_index("claim")
-    claim = "shear: exponent of alpha in gamma_hat above omega_c"
-    for suffix in ("", " [coherent fit]", " [diffuse fit]"):
-        assert table.loc[claim + suffix, "measured"] == pytest.approx(0.5, abs=0.03)  # a factor 2 keeps exponents
-    assert "shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2)) [diffuse fit]" not in table.index  # no phase
-    assert table.loc["shear: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha falls to 3.14; median over "
-                     "P_hat)", "verdict"] != ""
+    long = claims_long(waves_cube(records.to_dict("records")), modes,
+                       pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]}))
+    shear_a = long[long.id == "shear.alpha_gamma.above"]
+    assert set(shear_a.route) == {"headline", "LAMMPS, paper fit (the paper's method)", "frequency, paper fit",
+                                  "LAMMPS, coherent fit", "frequency, diffuse fit", "headline without Bragg-flagged runs"}
+    assert shear_a.value.to_numpy() == pytest.approx(0.5, abs=0.03)
+    assert not ((long.id == "shear.G0") & (long.fit == "diffuse")).any()
+    headline = by_route(long)
+    assert headline.loc["shear.ioffe_regel", "fit"] == "coherent" and headline.loc["shear.ioffe_regel", "verdict"]
+    diffuse = long[long.id == "shear.diffuse_gamma"]
+    assert diffuse.fit.unique().tolist() == ["diffuse"]
+    glance = glance_table(long).set_index("id")
+    assert glance.loc["shear.diffuse_gamma", "headline route"] == "frequency, diffuse fit"

@@ -3,7 +3,7 @@ pooling over seeds."""
 
 import numpy as np
 import pytest
-from scipy.optimize import fsolve
+from scipy.optimize import newton
 
 from conftest import triangular_crystal
 from jns.channel import POLARIZATIONS, tile_channel
@@ -111,16 +111,15 @@ def _crystal_branch(polarization: str, omega: float, gamma_hat: float, spacing: 
     """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
     of a triangular lattice (rows along x, unit springs along the bonds, dashpots on the full
     relative velocity), for a wave along x: D(q) - omega^2 + i omega gamma_hat G(q) = 0."""
-    def residual(parts):
-        q = parts[0] + 1j * parts[1]
+    def dispersion(q):
         near, far = 1 - np.cos(q * spacing), 1 - np.cos(q * spacing / 2)
         stiffness = 2 * near + far if polarization == "compression" else 3 * far
-        value = stiffness - omega**2 + 1j * omega * gamma_hat * (2 * near + 4 * far)
-        return [value.real, value.imag]
+        return stiffness - omega**2 + 1j * omega * gamma_hat * (2 * near + 4 * far)
 
     speed = spacing * (np.sqrt(9 / 8) if polarization == "compression" else np.sqrt(3 / 8))
-    k, minus_alpha = fsolve(residual, [omega / speed, 0.0], xtol=1e-14)
-    return k + 1j * minus_alpha
+    q = newton(dispersion, complex(omega / speed), tol=1e-14, maxiter=100)  # complex secant iteration
+    assert abs(dispersion(q)) < 1e-12
+    return q
 
 
 @pytest.mark.parametrize("polarization", ["compression", "shear"])
@@ -148,3 +147,32 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
     assert fields["k_hat_coherent"] == pytest.approx(k, rel=0.005)
     # no conversion: the lattice's polarizations decouple along x
     assert not fields["conversion_ratio"] > 1e-6
+
+
+def test_cube_pools_the_coherent_field_over_seeds():
+    """Two seeds in one cell: the cube's ensemble entry is the fit of their pooled slab
+    fields, and kept_runs reads it as one run (seed 0); one seed alone has none."""
+    from jns.cubes import waves_cube
+    from jns.wave_analysis import ENSEMBLE, ENSEMBLE_SEED, kept_runs
+
+    runs, fields = [], []
+    for seed in (1, 2, 3):
+        x0, u, exact = mixture(seed)
+        slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
+        attrs = measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+        p_hat = 0.1 if seed < 3 else 0.02  # seed 3 alone at another pressure
+        runs.append({**attrs, "polarization": "shear", "solver": "frequency", "N": 1600, "N_tile": 1600,
+                     "packing_seed": seed, "P_hat_target": p_hat, "P_hat": p_hat, "gamma_hat": 0.05,
+                     "omega_hat": OMEGA, "alpha_hat": 0.1, "k_hat": 0.8, "c_hat": OMEGA / 0.8, "r2_amplitude": 0.9,
+                     "r2_phase": 0.9, "transverse_ratio": 0.5, "n_fit": 100, "tiles": 10, "drive_amplitude": 1.0,
+                     "number_density": 0.9})
+        fields.append(slabs)
+    cube = waves_cube(runs, fields)
+    pooled = measure_fields(pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+    ensemble = kept_runs(cube, "frequency", method=ENSEMBLE)
+    assert len(ensemble) == 1 and ensemble.seed.tolist() == [ENSEMBLE_SEED] and ensemble.P_hat.tolist() == [0.1]
+    assert ensemble.alpha_hat.iloc[0] == pooled["alpha_hat_coherent"]
+    assert ensemble.alpha_hat.iloc[0] == pytest.approx(exact["alpha_1"], rel=0.05)
+    cells = cube[["filtered_ensemble", "n_seeds_ensemble"]].to_dataframe().reset_index()
+    assert cells[cells.filtered_ensemble == "one seed"].P_hat.tolist() == [0.02]
+    assert cells.n_seeds_ensemble.max() == 2

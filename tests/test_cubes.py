@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.cubes import waves_cube
+from jns.cubes import frequency_ratio, waves_cube
 from jns.solver_comparison import compare_solvers
 
 
@@ -15,24 +15,29 @@ def run(solver="lammps", polarization="compression", P_hat=0.1, omega_hat=0.1, a
     return {**attrs, **extra}
 
 
+def ratio(omega_hat, p_hat):
+    return frequency_ratio({"omega_hat": omega_hat, "P_hat": p_hat})
+
+
 def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
     runs = [run(), run(omega_hat=0.2, k_hat=-0.1), run(P_hat=0.02, omega_hat=0.05, n_fit=2),
             run(polarization="shear", arrival="step limit")]
     cube = waves_cube(runs)
     assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "channel": 1, "N": 1, "seed": 1, "P_hat": 2,
-                                "gamma_hat": 1, "omega_hat": 3, "fit": 3}
+                                "gamma_hat": 1, "omega_over_omega_c": 3, "fit": 3}
     cell = dict(solver="lammps", channel="tiled", N=100, seed=1, gamma_hat=0.1, fit="paper")
-    kept = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **cell)
+    kept = cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **cell)
     assert kept.alpha_hat == 0.01 and kept.filtered == "" and kept.P_hat_measured == pytest.approx(0.1001)
-    negative = cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.2, **cell)
+    negative = cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.2, 0.1), **cell)
     assert np.isnan(negative.k_hat) and negative.filtered == "k_hat <= 0" and negative.r2_phase == 0.999
-    assert cube.sel(polarization="compression", P_hat=0.02, omega_hat=0.05, **cell).filtered == "fit failed"
-    assert cube.sel(polarization="shear", P_hat=0.1, omega_hat=0.1, **cell).filtered == "step limit"
-    missing = cube.sel(polarization="shear", P_hat=0.02, omega_hat=0.05, **cell)
+    assert cube.sel(polarization="compression", P_hat=0.02, omega_over_omega_c=ratio(0.05, 0.02), **cell).filtered == "fit failed"
+    assert cube.sel(polarization="shear", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **cell).filtered == "step limit"
+    missing = cube.sel(polarization="shear", P_hat=0.02, omega_over_omega_c=ratio(0.05, 0.02), **cell)
     assert missing.filtered == "not run" and np.isnan(missing.r2_phase)
     # runs without slab fields (older files) have no coherent or diffuse measurement
-    assert (cube.sel(polarization="compression", P_hat=0.1, omega_hat=0.1, **{**cell, "fit": "coherent"}).filtered
+    assert (cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **{**cell, "fit": "coherent"}).filtered
             == "not measured")
+    assert float(kept.omega_hat) == pytest.approx(0.1, rel=1e-9)  # a coordinate on (P_hat, omega_over_omega_c)
     for name, variable in cube.variables.items():
         assert {"long_name", "units"} <= set(variable.attrs), name
 
@@ -49,12 +54,13 @@ def test_solver_comparison_judges_only_the_coherent_regime():
             run("lammps", omega_hat=2 * omega_c), run("frequency", omega_hat=2 * omega_c, alpha_hat=0.02),  # above omega_c
             run("lammps", omega_hat=0.05, r2_amplitude=0.5), run("frequency", omega_hat=0.05),  # poor fit
             run("lammps", omega_hat=0.07)]  # one solver only: no row
-    table = compare_solvers(waves_cube(runs)).set_index("omega_hat")
-    assert list(table.index) == [0.05, 0.1, 0.2, 2 * omega_c]
-    assert table.verdict.to_dict() == {0.05: "reported", 0.1: "agree", 0.2: "DISAGREE", 2 * omega_c: "reported"}
+    table = compare_solvers(waves_cube(runs))
+    assert table.omega_hat.to_numpy() == pytest.approx([0.05, 0.1, 0.2, 2 * omega_c], rel=1e-9)
+    table = table.set_index(np.round(table.omega_hat, 9))
+    assert table.verdict.to_dict() == {0.05: "reported", 0.1: "agree", 0.2: "DISAGREE", round(2 * omega_c, 9): "reported"}
     assert table.loc[0.1, "alpha_hat_rel_diff"] == pytest.approx(0.01)
     assert table.loc[0.2, "c_hat_rel_diff"] == pytest.approx(1 / 1.04 - 1)
-    assert table.loc[2 * omega_c, "regime"] == "scattering or poor fit"
+    assert table.loc[round(2 * omega_c, 9), "regime"] == "scattering or poor fit"
 
 
 def test_bragg_index_and_flag_from_the_fitted_wavenumber():
@@ -76,7 +82,8 @@ def test_long_channels_get_their_own_layout_and_no_bragg_index():
     runs = [run(tile_length=11.6), run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0)]
     cube = waves_cube(runs)
     assert cube.channel.values.tolist() == ["long", "tiled"] and cube.N.values.tolist() == [100]
-    cell = dict(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1, omega_hat=0.1)
+    cell = dict(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1,
+                omega_over_omega_c=ratio(0.1, 0.1), fit="paper")
     long, tiled = cube.sel(channel="long", **cell), cube.sel(channel="tiled", **cell)
     assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
     assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)

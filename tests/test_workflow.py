@@ -73,7 +73,7 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
                 assert run.coherent_amplitude.dims == ("slab", "component") and run.slab_count.sum() > 10
     waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
     assert dict(waves.sizes) == {"polarization": 2, "solver": 2, "channel": 2, "N": 1, "seed": 1, "P_hat": 1,
-                                 "gamma_hat": 1, "omega_hat": 1, "fit": 3}
+                                 "gamma_hat": 1, "omega_over_omega_c": 1, "fit": 3}
     # the long channel: 40 x 9 disks in a box 9 squares of 40 disks long (60 d / 7.1 d, rounded up)
     long = waves.sel(channel="long", N=40, seed=1, P_hat=0.1, gamma_hat=0.1)
     assert (long.aspect == 9).all() and (long.filtered != "not run").all()
@@ -89,7 +89,7 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
         assert (workflow_copy / "results" / "figures" / f"{name}.png").stat().st_size > 1000, name
     claims = (workflow_copy / "results" / "claims.md").read_text()
     assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat
-    assert "tiles of N = 40 against one long packing of the same width" in claims
+    assert "tiles against one long packing of the same width" in claims and "claims by the headline measurement" in claims
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr
     report = snakemake(workflow_copy, "--report", "report.html")

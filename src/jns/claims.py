@@ -1,6 +1,18 @@
-"""The claims table: each quantitative claim of the paper beside what jns measured (pure).
+"""The claims table: each claim of the paper (:mod:`jns.paper_claims`) measured by jns (pure).
 
-Verdicts, one rule per kind of claim:
+A claim is measured by one or more *routes*: a wave solver, a fit (``jns.waves.METHODS``) and
+a subset of the runs. The *headline* route is the most trustworthy measurement jns has: the
+frequency-domain steady state (no start-up transient, no time step; LAMMPS where it is the
+only solver) with the coherent fit (the slab-mean field where the driven wave dominates, so
+the driven wave itself and not its mixture with the converted wave and the diffuse field).
+The other routes are the paper's own method (LAMMPS, per-particle fits), the other solver and
+fits, the headline without the runs flagged near a Bragg condition of their tiling, and, with
+several seeds, the coherent field pooled over the seeds. That pooled field is not the headline:
+tiles of different seeds are different periodic crystals whose waves have slightly different
+speeds, so their pooled coherent wave dephases with distance and decays faster than any of
+them; the headline takes each seed's coherent wave as a replicate instead.
+
+Verdicts (:func:`verdict`), one rule per kind of claim:
 
 * a value (an exponent, a modulus): *reproduced* if the measurement is within 10% of the
   paper's value, or within 2 standard errors when those are under 12.5% of it; *inconclusive*
@@ -11,27 +23,30 @@ Verdicts, one rule per kind of claim:
   them of it, *partly* if it holds within them, else *not reproduced*;
 * a change or spread claimed small: *reproduced* under a threshold given with the claim,
   *partly* under a second one;
+* a ratio claimed 1 (a crossover at omega_c): *reproduced* within a factor 2, *partly* within 4;
 * a measurement that could not be made (too few runs or modes): *not measured*.
 
-The paper's statements are the only typed-in numbers; every measured value is computed here
-from the cubes, the packing summary and :mod:`jns.physical`.
+Every measured value is computed here from the cubes, the packing summary and
+:mod:`jns.physical`; the paper's values come from :mod:`jns.paper_claims` only.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
+from jns import mode_analysis as ma
 from jns import wave_analysis as wa
+from jns.paper_claims import CLAIMS, Claim
 from jns.physical import Sediment, crossover_frequency
-from jns.coherent import IOFFE_REGEL_THRESHOLD
 from jns.scaling import ExponentFit, pooled_exponent
-from jns.waves import METHODS
 
 VALUE_TOLERANCES = (0.10, 0.25)
+VERDICTS = ("reproduced", "partly", "not reproduced", "inconclusive", "not measured")
 
 
 def value_verdict(measured: float, stderr: float, paper: float) -> str:
@@ -77,273 +92,285 @@ def interval_verdict(measured: float, stderr: float, low: float, high: float) ->
     return "partly" if low < measured < high else "not reproduced"
 
 
-def _row(claim: str, paper: str, measured: float, stderr: float, verdict: str, basis: str) -> dict:
-    return {"claim": claim, "paper": paper, "measured": measured, "uncertainty": stderr, "verdict": verdict,
-            "basis": basis}
-
-
-def _fit_row(claim: str, paper: str, fit: ExponentFit, paper_value: float | None = None, below: float | None = None,
-             basis: str = "", interval: tuple[float, float] | None = None) -> dict:
-    if interval is not None:
-        verdict = interval_verdict(fit.exponent, fit.stderr, *interval)
-    elif paper_value is not None:
-        verdict = value_verdict(fit.exponent, fit.stderr, paper_value)
-    else:
-        verdict = bound_verdict(fit.exponent, fit.stderr, below)
-    return _row(claim, paper, fit.exponent, fit.stderr, verdict, f"{basis}; {fit.n_points} points, {fit.n_groups} groups")
-
-
-# --- modes ---
-
-def _underdamped(modes: xr.Dataset, gamma_hat: float) -> pd.DataFrame:
-    sel = modes.isel(mode=np.isclose(modes.gamma_hat.values, gamma_hat) & (modes.omega_hat.values > 1e-6))
-    table = pd.DataFrame({name: sel[name].values for name in ("omega_hat", "beta_hat", "P_hat", "N", "seed")})
-    table["beta_over_gamma"] = table.beta_hat / gamma_hat
-    table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
-    return table
-
-
-def mode_exponent(modes: xr.Dataset, band: str) -> ExponentFit:
-    """The exponent of beta_hat / gamma_hat in omega_hat at the smallest gamma_hat, pooled over
-    (P_hat, N, seed): ``band`` below omega_c, between omega_c and 1, or above 1."""
-    table = _underdamped(modes, float(modes.gamma_hat.min()))
-    masks = {"below": table.omega_over_omega_c < 1,
-             "between": (table.omega_over_omega_c > 1) & (table.omega_hat < 1), "above": table.omega_hat > 1}
-    sel = table[masks[band]]
-    return pooled_exponent(sel.omega_hat, sel.beta_over_gamma, sel.groupby(["P_hat", "N", "seed"]).ngroup())
-
-
-def mode_crossovers(modes: xr.Dataset, departure: float = 2.0) -> pd.DataFrame:
-    """Per P_hat (all N, seeds pooled, smallest gamma_hat): the crossover omega_x where
-    beta / gamma falls a factor ``departure`` below the low-frequency law C omega^2 (C: the
-    median of beta / (gamma omega^2) over the lowest tenth of the modes), found on the medians
-    of 0.1-decade bins; and omega_x / P_hat^(1/2)."""
-    table = _underdamped(modes, float(modes.gamma_hat.min()))
-    rows = []
-    for p_hat, sel in table.groupby("P_hat"):
-        sel = sel.sort_values("omega_hat")
-        ratio = sel.beta_over_gamma / sel.omega_hat**2
-        lowest = max(5, len(sel) // 10)
-        ratio = ratio / ratio.iloc[:lowest].median()
-        bins = np.floor(np.log10(sel.omega_hat) / 0.1)
-        medians = ratio.groupby(bins.to_numpy()).median()
-        below = medians.index[medians < 1 / departure]
-        crossover = 10 ** ((below.min() + 0.5) * 0.1) if len(below) else np.nan
-        rows.append({"P_hat": p_hat, "omega_x": crossover, "ratio": crossover / math.sqrt(p_hat)})
-    return pd.DataFrame(rows, columns=["P_hat", "omega_x", "ratio"])
-
-
-def mode_damping_independence(modes: xr.Dataset) -> float:
-    """The median relative difference of beta / gamma between the two smallest gamma_hat, modes
-    matched by rank in omega_hat within each (P_hat, N, seed)."""
-    gammas = sorted(set(modes.gamma_hat.values.tolist()))
-    if len(gammas) < 2:
-        return np.nan
-    low, high = (_underdamped(modes, g) for g in gammas[:2])
-    differences = []
-    for key, a in low.groupby(["P_hat", "N", "seed"]):
-        b = high[(high.P_hat == key[0]) & (high.N == key[1]) & (high.seed == key[2])]
-        n = min(len(a), len(b))
-        if n:
-            x, y = a.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n], b.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n]
-            differences.append(np.abs(y / x - 1))
-    return float(np.median(np.concatenate(differences))) if differences else np.nan
-
-
-# --- the table ---
-
-def claims_table(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solver: str = "lammps",
-                 tile_sizes: dict | None = None, long_channels: dict | None = None) -> pd.DataFrame:
-    """Every claim as a row: claim, paper, measured, uncertainty, verdict, basis. The attenuation
-    exponents and crossovers (tiled channels, the paper's) appear twice, with all runs and
-    without the runs flagged near a Bragg condition; ``tile_sizes`` (the config's tile-size
-    study) adds the tile-size agreement rows, ``long_channels`` (its long-channel study) the
-    same rows for channels cut from one long packing and their comparison with the tiles."""
-    rows = []
-    # packings
-    phi_slope, phi_slope_err = np.nan, np.nan
-    if len(packings) >= 2:
-        if len(packings) > 3:  # a covariance needs more points than parameters + 1
-            coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1, cov=True)
-        else:
-            coefficients, covariance = np.polyfit(packings.P_hat, packings.phi, 1), np.full((2, 2), np.nan)
-        phi_slope = coefficients[0]
-        phi_slope_err = float(np.sqrt(covariance[0, 0])) if len(packings) > 3 else np.nan
-        phi_intercept = coefficients[1]
-        rows.append(_row("phi at P_hat -> 0 (linear fit of phi against P_hat)", "0.84", phi_intercept,
-                         float(np.sqrt(covariance[1, 1])) if len(packings) > 3 else np.nan,
-                         value_verdict(phi_intercept, np.sqrt(covariance[1, 1]) if len(packings) > 3 else np.nan, 0.84),
-                         f"{len(packings)} packings"))
-    rows.append(_row("d phi / d P_hat", "0.86", phi_slope, phi_slope_err, value_verdict(phi_slope, phi_slope_err, 0.86),
-                     f"{len(packings)} packings"))
-    # modes
-    basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()) if modes.sizes.get('mode') else np.nan:g}"
-    rows.append(_fit_row("modes: exponent of beta/gamma in omega below omega_c", "2", mode_exponent(modes, "below"), 2.0,
-                         basis=basis))
-    rows.append(_fit_row("modes: exponent of beta/gamma in omega between omega_c and 1", "a < 1",
-                         mode_exponent(modes, "between"), below=1.0, basis=basis))
-    rows.append(_fit_row("modes: exponent of beta/gamma in omega above 1", "1", mode_exponent(modes, "above"), 1.0,
-                         basis=basis))
-    crossovers = mode_crossovers(modes)
-    for _, c in crossovers.iterrows():
-        rows.append(_row(f"modes: crossover omega_x / P_hat^(1/2) at P_hat = {c.P_hat:g}", "1 (omega_x = P_hat^(1/2))",
-                         c.ratio, np.nan, _factor_verdict(c.ratio), "beta/gamma falls 2x below its omega^2 law"))
-    measured = crossovers[np.isfinite(crossovers.omega_x)]
-    rows.append(_fit_row("modes: exponent of the crossover frequency omega_x in P_hat", "1/2",
-                         pooled_exponent(measured.P_hat, measured.omega_x), 0.5, basis="omega_x of each P_hat"))
-    independence = mode_damping_independence(modes)
-    rows.append(_row("modes: beta/gamma independent of gamma_hat at low damping (median relative change, two smallest gamma_hat)",
-                     "indistinguishable at gamma_hat = 0.001 and 0.01", independence, np.nan,
-                     smallness_verdict(independence, 0.05, 0.2), "modes matched by rank in omega"))
-    for method in METHODS:
-        rows += _wave_rows(waves, solver, method, tile_sizes, long_channels)
-    rows += _field_rows(waves, solver)
-    f_c = crossover_frequency(Sediment())
-    rows.append(_row("crossover frequency f_c of water-saturated silica sand (Hz)", "2030 (about 2.03 kHz)", f_c, np.nan,
-                     value_verdict(f_c, np.nan, 2030.0), "jns fc, the paper's formula and parameters"))
-    f_c_hertz = crossover_frequency(Sediment(), "hertz")
-    rows.append(_row("f_c from the paper's stated Hertz law (prefactor 3/sqrt(2), not 3/4)", "2030", f_c_hertz, np.nan,
-                     value_verdict(f_c_hertz, np.nan, 2030.0), "jns fc --prefactor hertz"))
-    return pd.DataFrame(rows)
-
-
-
-def _wave_rows(waves: xr.Dataset, solver: str, method: str, tile_sizes: dict | None,
-               long_channels: dict | None) -> list[dict]:
-    """The wave claims measured by ``method`` (jns.waves.METHODS; the diffuse field has no
-    phase, so no speeds), each claim's text suffixed with the method unless it is the paper's."""
-    runs = wa.kept_runs(waves, solver, method=method)
-    label = "" if method == "paper" else f" [{method} fit]"
-    rows = []
-    if method != "diffuse":  # the diffuse field has no phase, so no speeds
-        for polarization in ("compression", "shear"):
-            change = wa.speed_damping_sensitivity(runs, polarization)
-            rows.append(_row(f"{polarization}: c_hat insensitive to gamma_hat below omega_c (largest relative change){label}",
-                             "largely insensitive", change, np.nan,
-                             smallness_verdict(change, 0.05, 0.15), f"{solver} runs"))
-        fit = wa.moduli(runs)
-        rows.append(_row(f"shear modulus G_0 / kappa (c^2 phi F = G_0 P^(1/2)){label}", "0.723", fit["G0"], fit["G0_err"],
-                         value_verdict(fit["G0"], fit["G0_err"], 0.723), f"{fit['n_shear']} pressures"))
-        rows.append(_row(f"shear: exponent of c^2 phi F in P_hat{label}", "1/2", fit["shear_exponent"].exponent,
-                         fit["shear_exponent"].stderr, value_verdict(fit["shear_exponent"].exponent, fit["shear_exponent"].stderr, 0.5),
-                         f"{fit['n_shear']} pressures"))
-        rows.append(_row(f"(B_1 + G_0) / kappa with B_0 = 0.34 fixed{label}", "1.55", fit["B1_plus_G0"], fit["B1_plus_G0_err"],
-                         value_verdict(fit["B1_plus_G0"], fit["B1_plus_G0_err"], 1.55), f"{fit['n_compression']} pressures"))
-    rows += _attenuation_rows(runs, solver, label)
-    rows += _attenuation_rows(wa.without_bragg(runs), solver, f"{label} [Bragg-flagged runs excluded]")
-    if tile_sizes:
-        for subset_label, subset in (("", runs), (" [Bragg-flagged runs excluded]", wa.without_bragg(runs))):
-            rows += _size_rows(subset, tile_sizes, f"tile sizes N = {', '.join(map(str, tile_sizes['N']))}",
-                               label + subset_label)
-    if long_channels:
-        long_runs = wa.kept_runs(waves, solver, "long", method)
-        widths = f"long channels as wide as tiles of N = {', '.join(map(str, long_channels['N']))}"
-        rows += _size_rows(long_runs, long_channels, widths, f"{label} [one long packing each: no tiling]")
-        for n in long_channels["N"]:
-            ratio = wa.layout_ratio(runs, long_runs, n, long_channels["P_hat"], long_channels["gamma_hat"])
-            median = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
-            rows.append(_row(f"tiles of N = {n} against one long packing of the same width (median |alpha_tiled / "
-                             f"alpha_long - 1|){label}", "tiling assumed harmless", median, np.nan,
-                             smallness_verdict(median, 0.1, 0.25),
-                             f"{solver}; {len(ratio)} (polarization, omega) at P_hat = {long_channels['P_hat']:g}, "
-                             f"gamma_hat = {long_channels['gamma_hat']:g}"))
-    for polarization in ("compression", "shear") if method == "paper" else ():  # per-particle amplitudes
-        below, above = wa.transverse_ratios(runs, polarization)
-        verdict = ("not measured" if not (np.isfinite(below) and np.isfinite(above))
-                   else "reproduced" if below < 0.3 and above > 0.5 else "partly" if above > below else "not reproduced")
-        rows.append(_row(f"{polarization}: transverse ratio A_perp / A_par below -> above omega_c (median; measured: above){label}",
-                         "A_perp << A_par below, A_perp ~ A_par above", above, np.nan, verdict,
-                         f"median below {below:.3g}"))
-    return rows
-
-
-def _field_rows(waves: xr.Dataset, solver: str) -> list[dict]:
-    """What only the coherent and diffuse fields measure: the Ioffe-Regel frequency against
-    omega_c, and the diffuse decay's gamma exponent against diffusion theory's 1/2."""
-    rows = []
-    coherent = wa.kept_runs(waves, solver, method="coherent")
-    frequencies = wa.ioffe_regel_frequencies(coherent)
-    for polarization in ("compression", "shear"):
-        sel = frequencies[frequencies.polarization == polarization]
-        smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
-        found = smallest.ratio.dropna()
-        median = float(found.median()) if len(found) else np.nan
-        values = ", ".join(f"P_hat = {r.P_hat:g}: " + (f"{r.ratio:.3g}" if np.isfinite(r.ratio) else
-                                                        f"> {r.highest_above:.3g}" if np.isfinite(r.highest_above) else "none")
-                           for r in smallest.itertuples())
-        rows.append(_row(f"{polarization}: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha falls to "
-                         f"{IOFFE_REGEL_THRESHOLD:.3g}; median over P_hat)", "1 (the crossover at omega_c = P_hat^(1/2))",
-                         median, np.nan, _factor_verdict(median),
-                         f"{solver}; smallest gamma_hat; {values or 'no runs'}"))
-    diffuse = wa.kept_runs(waves, solver, method="diffuse")
-    for polarization in ("compression", "shear"):
-        rows.append(_fit_row(f"{polarization}: exponent of the diffuse field's alpha in gamma_hat above omega_c",
-                             "1/2 (diffusion theory, not the paper: absorption length sqrt(D tau_a), tau_a ~ 1/gamma)",
-                             wa.gamma_exponent(diffuse, polarization, "above"), 0.5, basis=solver))
-    return rows
-
-
-def _size_rows(runs: pd.DataFrame, study: dict, sizes: str, label: str) -> list[dict]:
-    """The agreement of alpha_hat and of the crossover across the sizes N of ``study`` (a
-    tile-size or long-channel config section: N, P_hat, gamma_hat)."""
-    where = f"at P_hat = {study['P_hat']:g}, gamma_hat = {study['gamma_hat']:g}"
-    spread = wa.tile_size_spread(runs, study["P_hat"], study["gamma_hat"])
-    median = float(spread.spread.median()) if len(spread) else np.nan
-    worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
-    rows = [_row(f"{sizes} agree (median relative spread of alpha_hat across N){label}", "gave consistent results",
-                 median, np.nan, smallness_verdict(median, 0.1, 0.25),
-                 f"{worst}{len(spread)} (polarization, omega) {where}")]
-    crossovers = wa.wave_crossovers(wa.runs_at(runs, study["P_hat"], study["gamma_hat"]))
-    for polarization in ("compression", "shear"):
-        by_n = crossovers[crossovers.polarization == polarization].groupby("N").ratio.mean()
-        relative = (by_n.max() - by_n.min()) / by_n.mean() if len(by_n) >= 2 else np.nan
-        values = ", ".join(f"N = {n}: {ratio:.3g}" for n, ratio in by_n.items()) or "none"
-        rows.append(_row(f"{polarization}: crossover omega_x / omega_c the same for {sizes} (relative spread across "
-                         f"N){label}", "gave consistent results", relative, np.nan,
-                         smallness_verdict(relative, 0.1, 0.25), f"{values} {where}"))
-    return rows
-
-
-def _attenuation_rows(runs: pd.DataFrame, solver: str, suffix: str) -> list[dict]:
-    """The exponents of alpha_hat (in gamma_hat and omega_hat, each regime and polarization),
-    the P_hat^(1/4) residual and b - a, from ``runs``; ``suffix`` names the subset."""
-    rows = []
-    # attenuation exponents
-    # gamma exponent: a value below omega_c; an interval above (shear: bounded by 1/3 and 1,
-    # compression: nearly independent of gamma, b <~ a)
-    statements = {
-        ("compression", "below"): ("1", "2", dict(paper_value=1.0)),
-        ("shear", "below"): ("1", "2", dict(paper_value=1.0)),
-        ("compression", "above"): ("0 <= b <~ a < 1 (nearly independent of gamma)", "1", dict(interval=(-0.1, 1.0))),
-        ("shear", "above"): ("1/3 < a < 1", "1 (Discussion; 4/3 in Fig. 9)", dict(interval=(1 / 3, 1.0))),
-    }
-    for (polarization, which), (gamma_claim, omega_claim, rule) in statements.items():
-        where = f"{which} omega_c"
-        g = wa.gamma_exponent(runs, polarization, which)
-        w = wa.omega_exponent(runs, polarization, which)
-        rows.append(_fit_row(f"{polarization}: exponent of alpha in gamma_hat {where}{suffix}", gamma_claim, g, basis=solver,
-                             **rule))
-        rows.append(_fit_row(f"{polarization}: exponent of alpha in omega_hat {where}{suffix}", omega_claim, w,
-                             2.0 if which == "below" else 1.0, basis=solver))
-    crossovers = wa.wave_crossovers(runs)
-    for polarization in ("compression", "shear"):
-        ratios = crossovers[crossovers.polarization == polarization].ratio
-        median = float(ratios.median()) if len(ratios) else np.nan
-        spread = f"range {ratios.min():.3g} to {ratios.max():.3g}; " if len(ratios) else ""
-        rows.append(_row(f"{polarization}: crossover omega_x / omega_c of alpha (the omega^2 law below meets the omega "
-                         f"law above; median){suffix}", "1 (omega_x = P_hat^(1/2))", median, np.nan,
-                         _factor_verdict(median), f"{solver}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)"))
-    rows.append(_fit_row(f"compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c{suffix}", "1/4",
-                         wa.pressure_residual(runs), 0.25, basis=solver))
-    shear_a, compression_b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
-    difference = compression_b.exponent - shear_a.exponent
-    difference_err = math.hypot(compression_b.stderr, shear_a.stderr)
-    rows.append(_row(f"b - a (compression minus shear gamma_hat exponent above omega_c){suffix}", "b <~ a (<= 0)", difference,
-                     difference_err, bound_verdict(difference, difference_err, 1e-12) if np.isfinite(difference)
-                     else "not measured", solver))
-    return rows
-
-def _factor_verdict(ratio: float) -> str:
+def factor_verdict(ratio: float) -> str:
+    """For a ratio claimed to be 1: within a factor 2 reproduces it, within 4 partly."""
     if not np.isfinite(ratio):
         return "not measured"
     return "reproduced" if 0.5 <= ratio <= 2 else "partly" if 0.25 <= ratio <= 4 else "not reproduced"
+
+
+def verdict(rule: tuple, measured: float, stderr: float, extra: float = np.nan) -> str:
+    """The verdict of ``rule`` (:mod:`jns.paper_claims`) on a measurement; ``extra`` is the
+    transverse ratio below omega_c for the ``transverse`` rule (A_perp << A_par below, ~ above)."""
+    kind = rule[0]
+    if kind == "value":
+        return value_verdict(measured, stderr, rule[1])
+    if kind == "interval":
+        return interval_verdict(measured, stderr, rule[1], rule[2])
+    if kind == "bound":
+        return bound_verdict(measured, stderr, rule[1])
+    if kind == "small":
+        return smallness_verdict(measured, rule[1], rule[2])
+    if kind == "factor":
+        return factor_verdict(measured)
+    if kind == "transverse":
+        if not (np.isfinite(measured) and np.isfinite(extra)):
+            return "not measured"
+        return "reproduced" if extra < 0.3 and measured > 0.5 else "partly" if measured > extra else "not reproduced"
+    raise ValueError(f"unknown verdict rule {rule!r}")
+
+
+@dataclass(frozen=True)
+class Measurement:
+    value: float
+    stderr: float = np.nan
+    basis: str = ""
+    extra: float = np.nan
+
+
+NOT_MEASURED = Measurement(np.nan, np.nan, "not measured")
+
+
+def _fit(fit: ExponentFit, basis: str = "") -> Measurement:
+    counts = f"{fit.n_points} points, {fit.n_groups} groups"
+    return Measurement(fit.exponent, fit.stderr, f"{basis}; {counts}" if basis else counts)
+
+
+@dataclass(frozen=True)
+class Route:
+    """A way of measuring the wave claims: ``solver``, ``fit`` and ``subset`` of the runs
+    (``all``, or ``no_bragg``: without the runs flagged near a Bragg condition)."""
+
+    name: str
+    solver: str
+    fit: str
+    subset: str = "all"
+
+
+def routes(solvers, seeds: int = 1) -> list[Route]:
+    """The headline route first, then every other the config's ``solvers`` (and, with two
+    ``seeds`` or more, the seed-pooled coherent field) allow."""
+    solvers = list(solvers)
+    main = "frequency" if "frequency" in solvers else "lammps"
+    found = [Route("headline", main, "coherent")]
+    if seeds > 1:
+        found.append(Route("seed-pooled coherent field", main, wa.ENSEMBLE))
+    if "lammps" in solvers:
+        found.append(Route("LAMMPS, paper fit (the paper's method)", "lammps", "paper"))
+    if main != "lammps":
+        found.append(Route(f"{main}, paper fit", main, "paper"))
+        if "lammps" in solvers:
+            found.append(Route("LAMMPS, coherent fit", "lammps", "coherent"))
+    found.append(Route(f"{main}, diffuse fit", main, "diffuse"))
+    found.append(Route("headline without Bragg-flagged runs", main, "coherent", "no_bragg"))
+    return found
+
+
+# --- what each claim measures ---
+
+def _packing_claims(packings: pd.DataFrame) -> dict[str, Measurement]:
+    if len(packings) < 2:
+        return {}
+    basis = f"{len(packings)} packings"
+    if len(packings) > 3:  # a covariance needs more points than parameters + 1
+        (slope, intercept), covariance = np.polyfit(packings.P_hat, packings.phi, 1, cov=True)
+        errors = np.sqrt(np.diag(covariance))
+    else:
+        (slope, intercept), errors = np.polyfit(packings.P_hat, packings.phi, 1), (np.nan, np.nan)
+    return {"packings.phi_J": Measurement(intercept, errors[1], basis),
+            "packings.phi_slope": Measurement(slope, errors[0], basis)}
+
+
+def _mode_claims(modes: xr.Dataset) -> dict[str, Measurement]:
+    if not modes.sizes.get("mode"):
+        return {}
+    basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()):g}"
+    found = {f"modes.beta_exponent.{band}": _fit(ma.mode_exponent(modes, band), basis)
+             for band in ("below", "between", "above")}
+    crossovers = ma.mode_crossovers(modes)
+    ratios = crossovers.ratio.dropna()
+    values = ", ".join(f"P_hat = {c.P_hat:g}: {c.ratio:.3g}" for c in crossovers.itertuples())
+    found["modes.crossover"] = Measurement(float(ratios.median()) if len(ratios) else np.nan, np.nan,
+                                           f"beta/gamma falls 2x below its omega^2 law; {values}")
+    measured = crossovers[np.isfinite(crossovers.omega_x)]
+    found["modes.crossover_exponent"] = _fit(pooled_exponent(measured.P_hat, measured.omega_x), "omega_x of each P_hat")
+    found["modes.gamma_independence"] = Measurement(ma.mode_damping_independence(modes), np.nan,
+                                                    "modes matched by rank in omega")
+    return found
+
+
+def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
+    """The ``waves`` claims measured on ``runs`` (kept by the route's fit)."""
+    basis = f"{route.solver}, {route.fit} fit"
+    found = {}
+    if route.fit != "diffuse":  # the diffuse field has no phase, so no speed
+        for polarization in ("compression", "shear"):
+            found[f"{polarization}.speed_vs_gamma"] = Measurement(wa.speed_damping_sensitivity(runs, polarization),
+                                                                  np.nan, basis)
+        fit = wa.moduli(runs)
+        found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")
+        found["shear.modulus_exponent"] = _fit(fit["shear_exponent"], basis)
+        found["compression.B1_plus_G0"] = Measurement(fit["B1_plus_G0"], fit["B1_plus_G0_err"],
+                                                      f"{basis}; {fit['n_compression']} pressures")
+    for polarization in ("compression", "shear"):
+        for which in ("below", "above"):
+            found[f"{polarization}.alpha_gamma.{which}"] = _fit(wa.gamma_exponent(runs, polarization, which), basis)
+            found[f"{polarization}.alpha_omega.{which}"] = _fit(wa.omega_exponent(runs, polarization, which), basis)
+    crossovers = wa.wave_crossovers(runs)
+    for polarization in ("compression", "shear"):
+        ratios = crossovers[crossovers.polarization == polarization].ratio
+        spread = f"range {ratios.min():.3g} to {ratios.max():.3g}; " if len(ratios) else ""
+        found[f"{polarization}.crossover"] = Measurement(float(ratios.median()) if len(ratios) else np.nan, np.nan,
+                                                         f"{basis}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)")
+    found["compression.pressure_residual"] = _fit(wa.pressure_residual(runs), basis)
+    a, b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
+    found["b_minus_a"] = Measurement(b.exponent - a.exponent, math.hypot(b.stderr, a.stderr), basis)
+    if route.fit == "paper":  # per-particle amplitudes
+        for polarization in ("compression", "shear"):
+            below, above = wa.transverse_ratios(runs, polarization)
+            found[f"{polarization}.transverse_ratio"] = Measurement(above, np.nan, f"{basis}; median below {below:.3g}",
+                                                                    extra=below)
+    if route.fit in ("coherent", wa.ENSEMBLE):
+        frequencies = wa.ioffe_regel_frequencies(runs)
+        for polarization in ("compression", "shear"):
+            sel = frequencies[frequencies.polarization == polarization]
+            smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
+            found_ratios = smallest.ratio.dropna()
+            values = ", ".join(f"P_hat = {r.P_hat:g}: " + (f"{r.ratio:.3g}" if np.isfinite(r.ratio) else
+                                                            f"> {r.highest_above:.3g}" if np.isfinite(r.highest_above)
+                                                            else "none") for r in smallest.itertuples())
+            found[f"{polarization}.ioffe_regel"] = Measurement(
+                float(found_ratios.median()) if len(found_ratios) else np.nan, np.nan,
+                f"{basis}; smallest gamma_hat; {values or 'no runs'}")
+    if route.fit == "diffuse":
+        for polarization in ("compression", "shear"):
+            found[f"{polarization}.diffuse_gamma"] = _fit(wa.gamma_exponent(runs, polarization, "above"), basis)
+    return found
+
+
+def _tiling_claims(tiled: pd.DataFrame, long: pd.DataFrame, tile_sizes: dict | None,
+                   long_channels: dict | None) -> dict[str, Measurement]:
+    """The tile-size study's agreement across N, and each width's tiles against its long packing."""
+    found = {}
+    if tile_sizes:
+        where = f"at P_hat = {tile_sizes['P_hat']:g}, gamma_hat = {tile_sizes['gamma_hat']:g}"
+        spread = wa.tile_size_spread(tiled, tile_sizes["P_hat"], tile_sizes["gamma_hat"])
+        worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
+        found["tiling.alpha_spread"] = Measurement(float(spread.spread.median()) if len(spread) else np.nan, np.nan,
+                                                   f"N = {', '.join(map(str, tile_sizes['N']))}; {worst}"
+                                                   f"{len(spread)} (polarization, omega) {where}")
+        crossovers = wa.wave_crossovers(wa.runs_at(tiled, tile_sizes["P_hat"], tile_sizes["gamma_hat"]))
+        for polarization in ("compression", "shear"):
+            by_n = crossovers[crossovers.polarization == polarization].groupby("N").ratio.mean()
+            relative = (by_n.max() - by_n.min()) / by_n.mean() if len(by_n) >= 2 else np.nan
+            values = ", ".join(f"N = {n}: {ratio:.3g}" for n, ratio in by_n.items()) or "none"
+            found[f"tiling.{polarization}_crossover_spread"] = Measurement(relative, np.nan, f"{values} {where}")
+    if long_channels:
+        medians = {}
+        for n in long_channels["N"]:
+            ratio = wa.layout_ratio(tiled, long, n, long_channels["P_hat"], long_channels["gamma_hat"])
+            medians[n] = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
+        finite = {n: m for n, m in medians.items() if np.isfinite(m)}
+        found["tiling.vs_long"] = Measurement(max(finite.values()) if finite else np.nan, np.nan,
+                                              ", ".join(f"N = {n}: {m:.3g}" for n, m in medians.items())
+                                              + f" at P_hat = {long_channels['P_hat']:g}, gamma_hat = "
+                                              f"{long_channels['gamma_hat']:g}")
+    return found
+
+
+def _physical_claims() -> dict[str, Measurement]:
+    return {"physical.f_c": Measurement(crossover_frequency(Sediment()), np.nan, "jns fc, the paper's formula and parameters"),
+            "physical.f_c_hertz": Measurement(crossover_frequency(Sediment(), "hertz"), np.nan, "jns fc --prefactor hertz")}
+
+
+# --- the tables ---
+
+LONG_COLUMNS = ["id", "route", "solver", "fit", "value", "uncertainty", "verdict", "basis"]
+
+
+def claims_long(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solvers=("lammps", "frequency"),
+                tile_sizes: dict | None = None, long_channels: dict | None = None) -> pd.DataFrame:
+    """Every (claim, route) measurement: id, route, solver, fit, value, uncertainty, verdict,
+    basis. Claims of the packings, modes and sediment have the headline route only; the
+    coherent-only and diffuse-only claims, the routes of their fit."""
+    rows = []
+
+    def add(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> None:
+        rows.append({"id": claim.id, "route": route, "solver": solver, "fit": fit, "value": found.value,
+                     "uncertainty": found.stderr, "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
+                     "basis": found.basis})
+
+    fixed = {**_packing_claims(packings), **_mode_claims(modes), **_physical_claims()}
+    measured: dict[str, dict[Route, Measurement]] = {}
+    seeds = waves.sizes.get("seed", 1) if waves.sizes else 1
+    for route in routes(solvers, seeds):
+        runs = wa.kept_runs(waves, route.solver, method=route.fit)
+        if route.subset == "no_bragg":
+            runs = wa.without_bragg(runs)
+        found = _wave_claims(runs, route)
+        if route.subset == "all":
+            long = wa.kept_runs(waves, route.solver, "long", route.fit)
+            found.update(_tiling_claims(runs, long, tile_sizes, long_channels))
+        for claim_id, value in found.items():
+            measured.setdefault(claim_id, {})[route] = value
+    for claim in CLAIMS:
+        if claim.stage in ("packings", "modes", "physical"):
+            add(claim, "headline", "", "", fixed.get(claim.id, NOT_MEASURED))
+            continue
+        if claim.stage == "tiling" and not (tile_sizes if claim.id != "tiling.vs_long" else long_channels):
+            continue  # the config has no such study
+        by_route = measured.get(claim.id, {})
+        for route, found in by_route.items():
+            add(claim, route.name, route.solver, route.fit, found)
+        if not by_route:
+            add(claim, "headline", "", "", NOT_MEASURED)
+    return pd.DataFrame(rows, columns=LONG_COLUMNS)
+
+
+def headline(long: pd.DataFrame) -> pd.DataFrame:
+    """Each claim's headline measurement: its headline route, else its first (the diffuse-only
+    claims have only the diffuse fit's routes)."""
+    first = long.drop_duplicates("id")
+    chosen = long[long.route == "headline"].set_index("id")
+    return pd.concat([chosen, first.set_index("id").drop(index=chosen.index, errors="ignore")]).loc[first.id]
+
+
+def _cell(row) -> str:
+    if not np.isfinite(row.value):
+        return f"({row.verdict})"
+    error = f" +- {row.uncertainty:.2g}" if np.isfinite(row.uncertainty) else ""
+    return f"{row.value:.4g}{error} ({row.verdict})"
+
+
+def glance_table(long: pd.DataFrame) -> pd.DataFrame:
+    """One row per claim: id, claim, paper, where, headline (value +- err (verdict)), its route,
+    then one column per other route."""
+    from jns.paper_claims import BY_ID
+
+    top = headline(long)
+    table = pd.DataFrame({"id": top.index, "claim": [BY_ID[i].statement for i in top.index],
+                          "paper": [BY_ID[i].paper for i in top.index],
+                          "headline": [_cell(r) for r in top.itertuples()],
+                          "headline route": [f"{r.solver}, {r.fit} fit" if r.solver else "" for r in top.itertuples()]})
+    others = long.merge(top[["route"]].rename(columns={"route": "top"}), left_on="id", right_index=True)
+    others = others[others.route != others.top]
+    for route in dict.fromkeys(others.route):
+        cells = {r.id: _cell(r) for r in others[others.route == route].itertuples()}
+        table[route] = [cells.get(i, "") for i in table.id]
+    table["where"] = [BY_ID[i].where for i in table.id]
+    return table
+
+
+def summary_line(long: pd.DataFrame) -> str:
+    """How many claims hold, partly hold, fail or are inconclusive by the headline measurement."""
+    counts = headline(long).verdict.value_counts()
+    parts = [f"{counts.get(v, 0)} {v}" for v in VERDICTS]
+    return f"{len(headline(long))} claims by the headline measurement: " + ", ".join(parts) + "."
+
+
+def claims_table(*args, **kwargs) -> pd.DataFrame:
+    """:func:`glance_table` of :func:`claims_long` (same arguments)."""
+    return glance_table(claims_long(*args, **kwargs))
+
+
+__all__ = ["claims_long", "claims_table", "glance_table", "headline", "routes", "summary_line", "verdict"]

@@ -24,11 +24,12 @@ def compare_solvers(cube: xr.Dataset, method: str = "paper") -> pd.DataFrame:
     if "solver" not in cube.dims or not {"lammps", "frequency"} <= set(cube.solver.values.tolist()):
         return pd.DataFrame(columns=CELL)
     names = list(QUANTITIES) + ["r2_amplitude", "r2_phase", "filtered"]
-    both = [cube.sel(solver=solver, fit=method)[names].to_dataframe().drop(columns=["solver", "fit"], errors="ignore")
+    both = [cube.sel(solver=solver, fit=method)[names].to_dataframe()
+            .drop(columns=["solver", "fit", "omega_hat"], errors="ignore")
             for solver in ("lammps", "frequency")]
     table = both[0].merge(both[1], left_index=True, right_index=True, suffixes=("_lammps", "_frequency")).reset_index()
     table = table[(table.filtered_lammps != "not run") & (table.filtered_frequency != "not run")]
-    table.insert(CELL.index("omega_hat") + 1, "omega_over_omega_c", table.omega_hat / np.sqrt(table.P_hat))
+    table.insert(CELL.index("omega_hat"), "omega_hat", table.omega_over_omega_c * np.sqrt(table.P_hat))
     r2 = table[[f"r2_{fit}_{solver}" for fit in ("amplitude", "phase") for solver in ("lammps", "frequency")]]
     table["r2_min"] = r2.min(axis=1)
     coherent = (table.omega_over_omega_c < 1) & (table.r2_min > COHERENT_R2)

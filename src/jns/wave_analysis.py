@@ -17,22 +17,41 @@ import pandas as pd
 import xarray as xr
 
 from jns.coherent import IOFFE_REGEL_THRESHOLD
+from jns.paper_claims import B0_ELLENBROEK
 from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 
-B0_ELLENBROEK = 0.34  # zero-pressure bulk modulus B_0 / kappa, held fixed as the paper does
+
+
+ENSEMBLE = "ensemble"  # kept_runs' method for the coherent field pooled over seeds
+ENSEMBLE_SEED = 0  # the seed label of its rows
+EMPTY_RUNS = ["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "omega_over_omega_c", "alpha_hat"]
 
 
 def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", method: str = "paper") -> pd.DataFrame:
     """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
     by the quality filters of ``method`` (jns.waves.METHODS: its alpha_hat, k_hat and c_hat),
-    with ``omega_over_omega_c`` and ``modulus`` (c_hat^2 rho_bulk, the paper's c^2 phi F)."""
-    wanted = {"solver": solver, "channel": channel, "fit": method}
+    with ``omega_over_omega_c``, ``omega_hat`` and ``modulus`` (c_hat^2 rho_bulk, the paper's
+    c^2 phi F). ``method`` = ENSEMBLE: one row per cell with two seeds or more, the fits of
+    their pooled coherent field (``seed`` = ENSEMBLE_SEED; the runs' other variables averaged
+    over the seeds)."""
+    fit = "coherent" if method == ENSEMBLE else method
+    wanted = {"solver": solver, "channel": channel, "fit": fit}
     if not all(dim in cube.dims and value in cube[dim].values for dim, value in wanted.items()):
-        return pd.DataFrame(columns=["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "alpha_hat"])
+        return pd.DataFrame(columns=EMPTY_RUNS)
     per_run = [name for name, variable in cube.data_vars.items() if "seed" in variable.dims]
-    table = cube[per_run].sel(wanted).to_dataframe().reset_index()
+    if method == ENSEMBLE:
+        if "alpha_hat_ensemble" not in cube:
+            return pd.DataFrame(columns=EMPTY_RUNS)
+        names = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase", "filtered")
+        cell = {"solver": solver, "channel": channel}
+        others = [n for n in per_run if "fit" not in cube[n].dims and cube[n].dtype.kind == "f"]
+        averaged = cube[others].sel(cell).mean("seed")
+        pooled = cube[[f"{n}_ensemble" for n in names]].sel(cell)
+        table = xr.merge([averaged, pooled.rename({f"{n}_ensemble": n for n in names})], compat="no_conflicts", join="outer").to_dataframe().reset_index()
+        table["seed"] = ENSEMBLE_SEED
+    else:
+        table = cube[per_run].sel(wanted).to_dataframe().reset_index()
     table = table[table.filtered == ""].drop(columns=["solver", "channel", "fit", "filtered"], errors="ignore")
-    table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
     table["modulus"] = table.c_hat**2 * table.number_density
     return table.reset_index(drop=True)
 

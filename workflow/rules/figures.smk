@@ -145,7 +145,8 @@ SOLVER_COMPARISON = rules.wave_solvers.output if set(config["waves"]["solvers"])
 
 
 rule claims:
-    """The claims table: every quantitative claim of the paper beside what jns measured."""
+    """The claims table: every quantitative claim of the paper beside what jns measured, one row
+    per claim (results/claims.md) and one per claim and route (results/claims.csv)."""
     input:
         waves="results/cubes/waves.nc",
         modes="results/cubes/modes.nc",
@@ -158,7 +159,7 @@ rule claims:
     benchmark:
         "benchmarks/figures/claims.tsv"
     params:
-        solver=FIGURE_SOLVER,
+        solvers=config["waves"]["solvers"],
         tile_sizes=config.get("tile_sizes", {}),
         long_channels=config.get("long_channels", {}),
     conda:

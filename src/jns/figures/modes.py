@@ -8,6 +8,7 @@ from matplotlib.collections import EllipseCollection
 from matplotlib.colors import LogNorm
 
 from jns.figures import plt
+from jns.mode_analysis import UNDERDAMPED_OMEGA
 
 MARKERS = ["s", "o", ".", "*", "^", "v"]
 
@@ -81,7 +82,7 @@ def choose_mode(modes: xr.Dataset, kind: str, p_hat: float) -> int:
     """Index of a representative mode: ``lowest`` (plane-wave-like), ``transition`` (omega
     nearest omega_c) or ``scattering`` (omega nearest the geometric mean of omega_c and 1)."""
     omega = modes.omega_hat.values
-    candidates = np.flatnonzero(omega > 0)
+    candidates = np.flatnonzero(omega > UNDERDAMPED_OMEGA)  # no zero or overdamped modes
     target = {"lowest": 0.0, "transition": np.sqrt(p_hat), "scattering": p_hat**0.25}[kind]
     return int(candidates[np.argmin(np.abs(omega[candidates] - target))])
 

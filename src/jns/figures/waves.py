@@ -11,7 +11,8 @@ from matplotlib.ticker import NullFormatter
 
 from jns.figures import plt
 from jns.solver_comparison import QUANTITIES
-from jns.wave_analysis import B0_ELLENBROEK, gamma_exponent, low_limit_speeds, moduli, regime, runs_at
+from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
+from jns.wave_analysis import gamma_exponent, low_limit_speeds, moduli, regime, runs_at
 from jns.waves import SOLVER_AGREEMENT
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
@@ -95,11 +96,11 @@ def wave_speed_figure(runs: pd.DataFrame):
     if np.isfinite(fit["G0"]):
         shear_ax.loglog(p_line, fit["G0"] * p_line**0.5, "k-", lw=0.8)
     shear_ax.set_title(f"(b) shear: $G_0$ = {fit['G0']:.3g} $\\pm$ {fit['G0_err']:.2g}\n"
-                       f"free exponent {fit['shear_exponent']} (paper: $G_0$ = 0.723)", fontsize=8, loc="left")
+                       f"free exponent {fit['shear_exponent']} (paper: $G_0$ = {G0})", fontsize=8, loc="left")
     if np.isfinite(fit["B1_plus_G0"]):
         compression_ax.loglog(p_line, B0_ELLENBROEK + fit["B1_plus_G0"] * p_line**0.5, "k-", lw=0.8)
-    compression_ax.set_title(f"(c) compression, $B_0$ = 0.34 fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} $\\pm$ "
-                             f"{fit['B1_plus_G0_err']:.2g} (paper: 1.55)", fontsize=8, loc="left")
+    compression_ax.set_title(f"(c) compression, $B_0$ = {B0_ELLENBROEK} fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} "
+                             f"$\\pm$ {fit['B1_plus_G0_err']:.2g} (paper: {B1_PLUS_G0})", fontsize=8, loc="left")
     return fig
 
 

@@ -1,0 +1,72 @@
+"""The damped modes' scaling measurements behind the claims and figures (pure): the exponent of
+beta / gamma in omega per band, the crossover omega_x per P_hat, and the independence of
+beta / gamma from gamma_hat at low damping. Modes with omega_hat at or below
+``UNDERDAMPED_OMEGA`` (overdamped, or the zero modes of translation) are left out.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from jns.scaling import ExponentFit, pooled_exponent
+
+UNDERDAMPED_OMEGA = 1e-6
+
+
+def _underdamped(modes: xr.Dataset, gamma_hat: float) -> pd.DataFrame:
+    sel = modes.isel(mode=np.isclose(modes.gamma_hat.values, gamma_hat) & (modes.omega_hat.values > UNDERDAMPED_OMEGA))
+    table = pd.DataFrame({name: sel[name].values for name in ("omega_hat", "beta_hat", "P_hat", "N", "seed")})
+    table["beta_over_gamma"] = table.beta_hat / gamma_hat
+    table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
+    return table
+
+
+def mode_exponent(modes: xr.Dataset, band: str) -> ExponentFit:
+    """The exponent of beta_hat / gamma_hat in omega_hat at the smallest gamma_hat, pooled over
+    (P_hat, N, seed): ``band`` below omega_c, between omega_c and 1, or above 1."""
+    table = _underdamped(modes, float(modes.gamma_hat.min()))
+    masks = {"below": table.omega_over_omega_c < 1,
+             "between": (table.omega_over_omega_c > 1) & (table.omega_hat < 1), "above": table.omega_hat > 1}
+    sel = table[masks[band]]
+    return pooled_exponent(sel.omega_hat, sel.beta_over_gamma, sel.groupby(["P_hat", "N", "seed"]).ngroup())
+
+
+def mode_crossovers(modes: xr.Dataset, departure: float = 2.0) -> pd.DataFrame:
+    """Per P_hat (all N, seeds pooled, smallest gamma_hat): the crossover omega_x where
+    beta / gamma falls a factor ``departure`` below the low-frequency law C omega^2 (C: the
+    median of beta / (gamma omega^2) over the lowest tenth of the modes), found on the medians
+    of 0.1-decade bins; and omega_x / P_hat^(1/2)."""
+    table = _underdamped(modes, float(modes.gamma_hat.min()))
+    rows = []
+    for p_hat, sel in table.groupby("P_hat"):
+        sel = sel.sort_values("omega_hat")
+        ratio = sel.beta_over_gamma / sel.omega_hat**2
+        lowest = max(5, len(sel) // 10)
+        ratio = ratio / ratio.iloc[:lowest].median()
+        bins = np.floor(np.log10(sel.omega_hat) / 0.1)
+        medians = ratio.groupby(bins.to_numpy()).median()
+        below = medians.index[medians < 1 / departure]
+        crossover = 10 ** ((below.min() + 0.5) * 0.1) if len(below) else np.nan
+        rows.append({"P_hat": p_hat, "omega_x": crossover, "ratio": crossover / math.sqrt(p_hat)})
+    return pd.DataFrame(rows, columns=["P_hat", "omega_x", "ratio"])
+
+
+def mode_damping_independence(modes: xr.Dataset) -> float:
+    """The median relative difference of beta / gamma between the two smallest gamma_hat, modes
+    matched by rank in omega_hat within each (P_hat, N, seed)."""
+    gammas = sorted(set(modes.gamma_hat.values.tolist()))
+    if len(gammas) < 2:
+        return np.nan
+    low, high = (_underdamped(modes, g) for g in gammas[:2])
+    differences = []
+    for key, a in low.groupby(["P_hat", "N", "seed"]):
+        b = high[(high.P_hat == key[0]) & (high.N == key[1]) & (high.seed == key[2])]
+        n = min(len(a), len(b))
+        if n:
+            x, y = a.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n], b.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n]
+            differences.append(np.abs(y / x - 1))
+    return float(np.median(np.concatenate(differences))) if differences else np.nan
