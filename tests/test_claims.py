@@ -193,3 +193,14 @@ def test_claims_table_reports_the_wave_claims_by_every_fit():
     assert diffuse.fit.unique().tolist() == ["diffuse"]
     glance = glance_table(long).set_index("id")
     assert glance.loc["shear.diffuse_gamma", "headline route"] == "frequency, diffuse fit"
+
+
+def test_seed_to_seed_scatter_sets_the_uncertainty_of_an_exponent():
+    """Two seeds whose gamma exponents above omega_c differ (0.4 and 0.6): the pooled fit
+    gives their mean, and its uncertainty is at least the seed-to-seed standard error (0.1)."""
+    from jns.claims import Route, _wave_claims
+
+    runs = pd.concat([synthetic_runs(a=0.4).assign(seed=1), synthetic_runs(a=0.6).assign(seed=2)])
+    found = _wave_claims(runs, Route("headline", "lammps", "paper"))["shear.alpha_gamma.above"]
+    assert found.value == pytest.approx(0.5, abs=0.02)
+    assert found.stderr >= 0.1 - 1e-9 and "2 seeds" in found.basis

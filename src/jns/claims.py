@@ -33,6 +33,7 @@ Every measured value is computed here from the cubes, the packing summary and
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -136,6 +137,22 @@ def _fit(fit: ExponentFit, basis: str = "") -> Measurement:
     return Measurement(fit.exponent, fit.stderr, f"{basis}; {counts}" if basis else counts)
 
 
+def _replicated(measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFrame, basis: str) -> Measurement:
+    """An exponent fitted to all ``runs`` (pooled over seeds), with seeds as replicates: its
+    uncertainty is the larger of the pooled fit's standard error and the standard error of the
+    mean of the per-seed exponents (their scatter / sqrt(seeds))."""
+    pooled = measure(runs)
+    seeds = sorted(set(runs.seed)) if "seed" in runs and len(runs) else []
+    per_seed = [measure(runs[runs.seed == seed]).exponent for seed in seeds] if len(seeds) >= 2 else []
+    per_seed = [e for e in per_seed if np.isfinite(e)]
+    if len(per_seed) < 2:
+        return _fit(pooled, basis)
+    scatter = float(np.std(per_seed, ddof=1) / np.sqrt(len(per_seed)))
+    stderr = max(pooled.stderr, scatter) if np.isfinite(pooled.stderr) else scatter
+    return Measurement(pooled.exponent, stderr, f"{basis}; {pooled.n_points} points, {pooled.n_groups} groups; "
+                                                 f"{len(per_seed)} seeds, seed-to-seed standard error {scatter:.2g}")
+
+
 @dataclass(frozen=True)
 class Route:
     """A way of measuring the wave claims: ``solver``, ``fit`` and ``subset`` of the runs
@@ -214,15 +231,17 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
                                                       f"{basis}; {fit['n_compression']} pressures")
     for polarization in ("compression", "shear"):
         for which in ("below", "above"):
-            found[f"{polarization}.alpha_gamma.{which}"] = _fit(wa.gamma_exponent(runs, polarization, which), basis)
-            found[f"{polarization}.alpha_omega.{which}"] = _fit(wa.omega_exponent(runs, polarization, which), basis)
+            found[f"{polarization}.alpha_gamma.{which}"] = _replicated(
+                lambda r, p=polarization, w=which: wa.gamma_exponent(r, p, w), runs, basis)
+            found[f"{polarization}.alpha_omega.{which}"] = _replicated(
+                lambda r, p=polarization, w=which: wa.omega_exponent(r, p, w), runs, basis)
     crossovers = wa.wave_crossovers(runs)
     for polarization in ("compression", "shear"):
         ratios = crossovers[crossovers.polarization == polarization].ratio
         spread = f"range {ratios.min():.3g} to {ratios.max():.3g}; " if len(ratios) else ""
         found[f"{polarization}.crossover"] = Measurement(float(ratios.median()) if len(ratios) else np.nan, np.nan,
                                                          f"{basis}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)")
-    found["compression.pressure_residual"] = _fit(wa.pressure_residual(runs), basis)
+    found["compression.pressure_residual"] = _replicated(wa.pressure_residual, runs, basis)
     a, b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
     found["b_minus_a"] = Measurement(b.exponent - a.exponent, math.hypot(b.stderr, a.stderr), basis)
     if route.fit == "paper":  # per-particle amplitudes
@@ -244,7 +263,8 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
                 f"{basis}; smallest gamma_hat; {values or 'no runs'}")
     if route.fit == "diffuse":
         for polarization in ("compression", "shear"):
-            found[f"{polarization}.diffuse_gamma"] = _fit(wa.gamma_exponent(runs, polarization, "above"), basis)
+            found[f"{polarization}.diffuse_gamma"] = _replicated(
+                lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), runs, basis)
     return found
 
 
