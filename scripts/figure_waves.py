@@ -20,10 +20,12 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 out, params = snakemake.output, snakemake.params  # noqa: F821
 cube = xr.load_dataset(snakemake.input.cube)  # noqa: F821
 runs = kept_runs(cube, params.solver, method=params.fit)
+# the paper's method on top of the headline curves, where LAMMPS ran beside the frequency domain
+overlay = kept_runs(cube, "lammps", method=params.fit) if params.solver != "lammps" else None
 save(wave_speed_figure(runs), outputs(out, "speed"))
-save(attenuation_vs_damping_figure(runs, params.p_hat), outputs(out, "damping"))
-save(attenuation_collapse_figure(runs, "shear"), outputs(out, "shear"))
-save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25), outputs(out, "compression"))
+save(attenuation_vs_damping_figure(runs, params.p_hat, overlay), outputs(out, "damping"))
+save(attenuation_collapse_figure(runs, "shear", overlay=overlay), outputs(out, "shear"))
+save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25, overlay=overlay), outputs(out, "compression"))
 save(physical_attenuation_figure(runs, Sediment()), outputs(out, "sediment"))
 save(coherent_field_figure(kept_runs(cube, params.solver, method="coherent")), outputs(out, "coherent"))
 print(f"{len(runs)} kept {params.solver} runs by the {params.fit} fit", file=sys.stderr)

@@ -77,8 +77,11 @@ def nearest(values, target):
     return min(values, key=lambda value: abs(math.log(value / target)))
 
 
-# the figures' solver: LAMMPS (the paper's) when it runs
-FIGURE_SOLVER = "lammps" if "lammps" in config["waves"]["solvers"] else "frequency"
+# the figures' solver: the frequency domain's steady state when it runs (LAMMPS runs are drawn
+# on top of its curves), else LAMMPS
+FIGURE_SOLVER = "frequency" if "frequency" in config["waves"]["solvers"] else "lammps"
+# Figs. 7 and 8 (particle by particle): LAMMPS, the paper's, when it runs
+PARTICLE_SOLVER = "lammps" if "lammps" in config["waves"]["solvers"] else "frequency"
 # the figures' measurement of alpha, k and c (jns.waves.METHODS)
 FIGURE_FIT = config["waves"].get("fit", "coherent")
 # Figs. 6-8 at P_hat near 0.02 and (7, 8) gamma_hat near 0.1, as in the paper; Figs. 7 and 8 at
@@ -90,11 +93,11 @@ FIGURE_GAMMA = nearest(config["waves"]["gamma_hat"], 0.1)
 
 def particle_runs(polarization):
     """The figure runs below and above omega_c nearest to it, among those the config makes."""
-    wanted = (FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, 1)
+    wanted = (PARTICLE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, 1)
     keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat", "aspect")
     ratios = sorted(wave["ratio"] for wave in WAVE_RUNS if tuple(wave[key] for key in keys) == wanted)
     chosen = [r for r in ratios if r < 1][-1:] + [r for r in ratios if r > 1][:1]
-    return [wave_path(FIGURE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, r) for r in chosen]
+    return [wave_path(PARTICLE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, r) for r in chosen]
 
 
 PARTICLE_RUNS = {polarization: particle_runs(polarization) for polarization in config["waves"]["polarizations"]}

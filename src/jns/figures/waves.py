@@ -61,12 +61,13 @@ POLARIZATION_STYLE = {"compression": "-", "shear": ":"}
 
 
 def _pressure_colours(pressures):
-    """Red (high P_hat) to blue (low), as in the paper."""
+    """Red (high P_hat) to blue (low), as in the paper, through green and yellow rather than
+    white (so that a middle pressure stays visible)."""
     pressures = sorted(pressures)
     if len(pressures) == 1:
         return {pressures[0]: "C3"}
     norm = LogNorm(min(pressures), max(pressures))
-    return {p: plt.cm.coolwarm(norm(p)) for p in pressures}
+    return {p: plt.cm.turbo(0.1 + 0.85 * norm(p)) for p in pressures}
 
 
 def wave_speed_figure(runs: pd.DataFrame):
@@ -104,46 +105,97 @@ def wave_speed_figure(runs: pd.DataFrame):
     return fig
 
 
-def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float):
+def _seed_means(runs: pd.DataFrame, by: list[str], value: str) -> pd.DataFrame:
+    """Per group of ``by``: the mean of ``value`` over seeds (``mean``) and its standard error
+    (``sem``, NaN for a single seed)."""
+    grouped = runs.groupby(by)[value]
+    table = pd.DataFrame({"mean": grouped.mean(), "count": grouped.count(), "std": grouped.std(ddof=1)})
+    table["sem"] = np.where(table["count"] >= 2, table["std"] / np.sqrt(table["count"]), np.nan)
+    return table.reset_index()
+
+
+def _errorbars(ax, x, mean, sem, **style) -> None:
+    """Seed means with their standard errors (bars only where there are two seeds or more)."""
+    errors = np.where(np.isfinite(sem), sem, 0.0)
+    ax.errorbar(x, mean, yerr=np.minimum(errors, 0.95 * mean), capsize=1.5, elinewidth=0.6, **style)
+
+
+def _legends(ax, colours: dict, markers: dict, overlay: bool) -> None:
+    """Two compact legends: colour for P_hat, marker for gamma_hat (and what open markers are)."""
+    from matplotlib.lines import Line2D
+
+    pressure = [Line2D([], [], color=c, lw=2, label=f"$\\hat P$ = {p:g}") for p, c in sorted(colours.items())]
+    damping = [Line2D([], [], color="0.3", marker=m, ls="none", label=f"$\\hat\\gamma$ = {g:g}")
+               for g, m in sorted(markers.items())]
+    if overlay:
+        damping.append(Line2D([], [], color="0.3", marker="o", mfc="none", ls="none", label="LAMMPS (open)"))
+    first = ax.legend(handles=pressure, fontsize=6, frameon=False, loc="upper left")
+    ax.add_artist(first)
+    ax.legend(handles=damping, fontsize=6, frameon=False, loc="lower right")
+
+
+def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.DataFrame | None = None):
     """Fig. 6: alpha_hat against gamma_hat at the P_hat nearest ``p_hat``, one curve per
-    omega_hat (larger markers: larger omega_hat; filled below omega_c, open above), for
-    compression (a) and shear (b); the dashed line has slope 1."""
+    omega / omega_c (colour: omega; filled below omega_c, open above), seed means with their
+    standard errors, for compression (a) and shear (b); ``overlay`` (LAMMPS runs) as crosses;
+    the dashed line has slope 1."""
     fig, axes = plt.subplots(2, 1, figsize=(5, 7), layout="constrained")
     chosen = runs.P_hat.iloc[np.argmin(np.abs(np.log(runs.P_hat / p_hat)))] if not runs.empty else p_hat
     for ax, polarization, label in zip(axes, ("compression", "shear"), "ab"):
         sel = runs[(runs.polarization == polarization) & (runs.P_hat == chosen)]
-        omegas = sorted(set(sel.omega_hat))
-        for rank, omega_hat in enumerate(omegas):
-            curve = sel[sel.omega_hat == omega_hat].groupby("gamma_hat").alpha_hat.mean()
-            below = omega_hat < np.sqrt(chosen)
-            ax.loglog(curve.index, curve.values, "-o", ms=3 + 2 * rank, color=f"C{rank}", mfc=None if below else "none",
-                      label=rf"$\hat\omega$ = {omega_hat:.3g} ({omega_hat / np.sqrt(chosen):.2g} $\hat\omega_c$)")
+        ratios = sorted(set(sel.omega_over_omega_c))
+        colours = dict(zip(ratios, plt.cm.viridis(np.linspace(0, 0.9, max(len(ratios), 1)))))
+        for ratio in ratios:
+            curve = _seed_means(sel[sel.omega_over_omega_c == ratio], ["gamma_hat"], "alpha_hat")
+            _errorbars(ax, curve.gamma_hat, curve["mean"], curve["sem"], fmt="-o", ms=3, color=colours[ratio],
+                       mfc=None if ratio < 1 else "none", label=rf"{ratio:.3g} $\hat\omega_c$")
+            if overlay is not None:
+                on_top = overlay[(overlay.polarization == polarization) & (overlay.P_hat == chosen)
+                                 & np.isclose(overlay.omega_over_omega_c, ratio)]
+                on_top = on_top.groupby("gamma_hat").alpha_hat.mean()
+                ax.plot(on_top.index, on_top.values, "x", ms=6, color=colours[ratio])
         if not sel.empty:
             gammas = np.array(sorted(set(sel.gamma_hat)))
             ax.loglog(gammas, sel.alpha_hat.max() * gammas / gammas.max(), "k--", lw=0.7, label="slope 1")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
         ax.set_xlabel(r"$\hat\gamma$")
         ax.set_ylabel(r"$\hat\alpha$")
-        ax.set_title(f"({label}) {polarization}, $\\hat P$ = {chosen:g}", fontsize=9, loc="left")
-        ax.legend(fontsize=7, frameon=False)
+        lammps = "; crosses: LAMMPS" if overlay is not None and not overlay.empty else ""
+        ax.set_title(f"({label}) {polarization}, $\\hat P$ = {chosen:g}{lammps}", fontsize=9, loc="left")
+        ax.legend(fontsize=6, frameon=False, ncol=2)
     return fig
 
 
-def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0):
+def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0,
+                                overlay: pd.DataFrame | None = None):
     """Figs. 9 (shear) and 10 (compression): top alpha_hat / gamma_hat against omega / omega_c;
     bottom alpha_hat / (gamma_hat^e P_hat^``pressure_power``) with e the gamma_hat exponent
-    fitted above omega_c (printed with its standard error). Colour: P_hat; marker: gamma_hat."""
+    fitted above omega_c (printed with its standard error). Colour: P_hat; marker: gamma_hat;
+    lines: seed means of ``runs`` with their standard errors; open markers: ``overlay`` (the
+    LAMMPS runs), on top."""
     sel = runs[runs.polarization == polarization]
     fit = gamma_exponent(runs, polarization, "above")
     exponent = fit.exponent if np.isfinite(fit.exponent) else 1.0
     fig, axes = plt.subplots(2, 1, figsize=(5.5, 7.5), sharex=True, layout="constrained")
     colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
-    markers = dict(zip(sorted(set(sel.gamma_hat)), "os^vD*"))
-    for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
-        curve = curve.groupby("omega_over_omega_c").alpha_hat.mean()
-        style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=4, lw=0.8)
-        axes[0].loglog(curve.index, curve.values / gamma_hat, **style, label=rf"P = {p_hat:g}, $\gamma$ = {gamma_hat:g}")
-        axes[1].loglog(curve.index, curve.values / (gamma_hat**exponent * p_hat**pressure_power), **style)
+    markers = dict(zip(sorted(set(sel.gamma_hat)), "os^vD*phX"))
+    scale = [lambda c, g, p: 1 / g, lambda c, g, p: 1 / (g**exponent * p**pressure_power)]
+    for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
+        curve = _seed_means(group, ["omega_over_omega_c"], "alpha_hat")
+        style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=3.5, lw=0.8)
+        for ax, factor in zip(axes, scale):
+            f = factor(None, gamma_hat, p_hat)
+            _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
+        if overlay is not None:
+            on_top = overlay[(overlay.polarization == polarization) & (overlay.P_hat == p_hat)
+                             & (overlay.gamma_hat == gamma_hat)].groupby("omega_over_omega_c").alpha_hat.mean()
+            for ax, factor in zip(axes, scale):
+                ax.plot(on_top.index, factor(None, gamma_hat, p_hat) * on_top.values, ls="none",
+                        marker=markers[gamma_hat], mfc="none", ms=7, mew=0.9, color=colours[p_hat])
     for ax in axes:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
         ax.axvline(1, color="k", ls="--", lw=0.7)
         if not sel.empty:
             _slope_guides(ax, sel.omega_over_omega_c.min(), sel.omega_over_omega_c.max())
@@ -154,7 +206,8 @@ def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_
     axes[1].set_xlabel(r"$\hat\omega / \hat\omega_c$")
     axes[0].set_title(f"{polarization}", fontsize=9, loc="left")
     axes[1].set_title(f"{name} = {fit} (gamma_hat exponent above omega_c, {fit.n_groups} groups)", fontsize=8, loc="left")
-    axes[0].legend(fontsize=6, frameon=False, ncol=2)
+    if colours:
+        _legends(axes[0], colours, markers, overlay is not None and not overlay.empty)
     return fig
 
 
