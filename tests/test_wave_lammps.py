@@ -145,8 +145,10 @@ def test_both_solvers_give_the_same_coherent_shear_wave(packings):
     lammps = run_wave(tile, "shear", 0.05, omega_hat, tiles=steady.attrs["tiles"])
     assert lammps.slabs.width == steady.slabs.width and lammps.attrs["n_slabs_coherent"] >= 3
     start, end = steady.attrs["coherent_fit_start"], steady.attrs["coherent_fit_end"]
-    region = (steady.slabs.lower_edge >= start) & (steady.slabs.lower_edge < end)
-    exact, measured = steady.slabs.coherent[region, 1], lammps.slabs.coherent[region, 1]
+    n = min(len(steady.slabs.count), len(lammps.slabs.count))  # LAMMPS: only as far as the wave got
+    region = (steady.slabs.lower_edge[:n] >= start) & (steady.slabs.lower_edge[:n] < end)
+    assert region.sum() >= 3
+    exact, measured = steady.slabs.coherent[:n][region, 1], lammps.slabs.coherent[:n][region, 1]
     assert np.linalg.norm(measured - exact) < 0.01 * np.linalg.norm(exact)
     for name in ("alpha_hat_coherent", "k_hat_coherent"):
         assert lammps.attrs[name] == pytest.approx(steady.attrs[name], rel=0.03), name
