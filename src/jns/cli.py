@@ -6,6 +6,8 @@ import argparse
 import sys
 import time
 
+import numpy as np
+
 from jns.errors import JnsError
 from jns.waves import DEFAULT_DT
 
@@ -109,6 +111,46 @@ def _cmd_wave(args) -> None:
                   f"{a['wall_seconds']:.1f} s")
 
 
+def _cmd_spectrum(args) -> None:
+    import math
+
+    from jns.io import check_output_path, read_packing, write_spectrum
+    from jns.matrices import DASHPOT_MODELS, SPRING_MODELS, damping_matrix, stiffness_matrix
+    from jns.modes import spectral_norm
+    from jns.packing import pressure_hat
+    from jns.spectrum import POLARIZATIONS, measure_spectrum
+
+    if not (math.isfinite(args.gamma_hat) and args.gamma_hat > 0):
+        raise JnsError(f"gamma_hat must be > 0 (at 0 the spectrum is a sum of delta peaks), got {args.gamma_hat}")
+    if args.polarization not in POLARIZATIONS:
+        raise JnsError(f"unknown polarization {args.polarization!r}: choose compression or shear")
+    if not (math.isfinite(args.k_max) and args.k_max > 0):
+        raise JnsError(f"k_max must be > 0, got {args.k_max}")
+    if args.omega is not None and not all(math.isfinite(w) and w > 0 for w in args.omega):
+        raise JnsError("every --omega must be > 0")
+    if args.springs not in SPRING_MODELS or args.dashpots not in DASHPOT_MODELS:
+        raise JnsError(f"choose --springs from {', '.join(SPRING_MODELS)} and --dashpots from {', '.join(DASHPOT_MODELS)}")
+    check_output_path(args.out)
+    packing = read_packing(args.packing)
+    start = time.perf_counter()
+    contacts = packing.contacts()
+    stiffness = stiffness_matrix(contacts, packing.n, args.springs)
+    damping = damping_matrix(contacts, packing.n, args.dashpots)
+    result = measure_spectrum(stiffness, damping, packing.position, packing.box, args.gamma_hat, args.polarization,
+                              args.k_max, args.omega, omega_top=math.sqrt(spectral_norm(stiffness)), progress=_progress)
+    p_hat = pressure_hat(contacts.overlap, packing.n)
+    attrs = {"gamma_hat": args.gamma_hat, "polarization": args.polarization, "P_hat": p_hat,
+             "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "N": packing.attrs.get("n_generated", packing.n),
+             "N_particles": packing.n, "packing_seed": packing.attrs.get("seed", -1), "springs": args.springs,
+             "dashpots": args.dashpots, "k_max": args.k_max, "packing_file": str(args.packing)}
+    config = {"command": "spectrum", "packing": str(args.packing), "gamma_hat": args.gamma_hat,
+              "polarization": args.polarization, "k_max": args.k_max, "omega": args.omega, "springs": args.springs,
+              "dashpots": args.dashpots}
+    write_spectrum(result, args.out, attrs, config)
+    _progress(f"wrote {args.out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
+              f"{time.perf_counter() - start:.1f} s")
+
+
 def _cmd_fc(args) -> None:
     from jns.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
 
@@ -194,6 +236,18 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
     w.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per polarization")
     w.set_defaults(func=_cmd_wave)
+
+    s = sub.add_parser("spectrum", help="line widths of a periodic packing's response to plane-wave forces")
+    s.add_argument("packing", help="packing NetCDF file (periodic)")
+    s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, > 0")
+    s.add_argument("--polarization", required=True, help="compression (along k) | shear (across k)")
+    s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
+    s.add_argument("--omega", type=float, nargs="+", default=None,
+                   help="frequencies (default: 300 from 0.05 k_min to 1.5 k_max, log-spaced)")
+    s.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
+    s.add_argument("--dashpots", default="full", help="full (relative velocity, the paper's) | normal (control)")
+    s.add_argument("--out", required=True, help="output NetCDF file")
+    s.set_defaults(func=_cmd_spectrum)
 
     f = sub.add_parser("fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)")
     f.add_argument("--diameter", type=float, default=200e-6, help="grain diameter d in m (200e-6)")

@@ -231,3 +231,33 @@ def read_slabs(dataset: xr.Dataset):
 
 def write_wave(path, *args, **kwargs) -> None:
     write_dataset(wave_dataset(*args, **kwargs), path)
+
+
+def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
+    """The spectrum file: dims ``direction`` (x, y, and average for a square box), ``n`` (the
+    harmonic, k = 2 pi n / L) and ``omega_hat``; the fitted lines per (direction, n)."""
+    dn = ("direction", "n")
+    lines = {
+        "omega_spectral": (result.table("omega"), "line centre Omega of the damped-oscillator fit", "1"),
+        "beta_spectral": (result.table("beta"), "line half width beta (amplitude decay rate in time)", "1"),
+        "amplitude_spectral": (result.table("amplitude"), "line amplitude a of the fit", "1"),
+        "r2_spectral": (result.table("r2"), "R^2 of the line fit in its window", "1"),
+        "resolved_spectral": (result.table("resolved"), "1 if the half width spans a step of the frequency grid", "1"),
+        "c_spectral": (result.table("omega") / result.k, "phase speed Omega / k", "1"),
+        "group_velocity": (result.group_velocity, "group velocity d Omega / d k", "1"),
+        "alpha_spectral": (result.alpha, "spatial attenuation beta / v_g", "1"),
+    }
+    data = {name: (dn, values, {"long_name": long_name, "units": units}) for name, (values, long_name, units) in lines.items()}
+    data["S"] = (("direction", "n", "omega_hat"), result.spectrum,
+                 {"long_name": "Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^-1 e_k]", "units": "1"})
+    coords = {"direction": result.directions, "n": np.arange(1, result.k.shape[1] + 1), "omega_hat": result.omegas,
+              "k_hat": (dn, result.k, {"long_name": "wavenumber k d = 2 pi n / L", "units": "1"})}
+    dataset = xr.Dataset(data, coords=coords, attrs={**attrs, **provenance(config)})
+    dataset["n"].attrs.update(long_name="harmonic of the box: k = 2 pi n / L", units="1")
+    dataset["omega_hat"].attrs.update(long_name="drive angular frequency omega sqrt(m / kappa)", units="1")
+    dataset["direction"].attrs.update(long_name="direction of k: x, y, or their average (square boxes)", units="1")
+    return dataset
+
+
+def write_spectrum(result, path, attrs: dict, config: dict) -> None:
+    write_dataset(spectrum_dataset(result, attrs, config), path)

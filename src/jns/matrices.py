@@ -11,8 +11,13 @@ so that -K' u is the linearised force. Spring models:
 * ``stressed``: the harmonic contact potential itself, rest length (D_i + D_j)/2, which adds the
   pre-stress term: B = n n^T - (f / r)(I - n n^T), f = delta the contact force.
 
-Damping: dashpots on the full relative velocity, B = I, so Gamma' = L (x) I_2 with L the graph
-Laplacian of the contact network (a contact with a disk's own image adds nothing).
+Damping models (``dashpots``):
+
+* ``full`` (the paper's): dashpots on the full relative velocity, B = I, so Gamma' = L (x) I_2
+  with L the graph Laplacian of the contact network (a contact with a disk's own image adds
+  nothing).
+* ``normal``: dashpots on the normal relative velocity only, B = n n^T: then Gamma' equals the
+  unstressed K', and every mode has beta = gamma_hat omega_0^2 / 2 exactly (a control).
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ from jns.contacts import Contacts
 from jns.errors import JnsError
 
 SPRING_MODELS = ("unstressed", "stressed")
+DASHPOT_MODELS = ("full", "normal")
 
 
 def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr_matrix:
@@ -56,9 +62,19 @@ def stiffness_matrix(contacts: Contacts, n_particles: int, springs: str = "unstr
     return assemble(contacts, stiffness_blocks(contacts, springs), n_particles)
 
 
-def damping_matrix(contacts: Contacts, n_particles: int) -> sp.csr_matrix:
-    """Gamma' = L (x) I_2 (units of gamma): -Gamma' v is the dashpot force of velocities v."""
-    return assemble(contacts, np.broadcast_to(np.eye(2), (len(contacts), 2, 2)), n_particles)
+def damping_blocks(contacts: Contacts, dashpots: str = "full") -> np.ndarray:
+    """The dashpot block of each contact: I (``full``) or n n^T (``normal``)."""
+    if dashpots not in DASHPOT_MODELS:
+        raise JnsError(f"unknown dashpot model {dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+    if dashpots == "normal":
+        n = contacts.normal
+        return n[:, :, None] * n[:, None, :]
+    return np.broadcast_to(np.eye(2), (len(contacts), 2, 2))
+
+
+def damping_matrix(contacts: Contacts, n_particles: int, dashpots: str = "full") -> sp.csr_matrix:
+    """Gamma' (units of gamma): -Gamma' v is the dashpot force of velocities v (``full``: L (x) I_2)."""
+    return assemble(contacts, damping_blocks(contacts, dashpots), n_particles)
 
 
 def rest_lengths(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:

@@ -89,7 +89,8 @@ def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: 
             for column, polarization in enumerate(polarizations)}
 
 
-def _factorise(matrix: sp.spmatrix):
+def factorise(matrix: sp.spmatrix):
+    """The sparse LU of a complex symmetric dynamic matrix (SuperLU)."""
     # long thin channels: a symmetric minimum-degree ordering keeps the fill near banded
     return spla.splu(matrix.tocsc(), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True},
                      diag_pivot_thresh=0.01, panel_size=4)
@@ -100,7 +101,7 @@ def solve_global(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, pre
     U = ``prescribed`` (2N, k) on the wall and the fixed end: one sparse LU of the channel."""
     dynamic = assemble(channel.contacts, blocks, channel.n) + sp.diags(diagonal)
     free = np.repeat(channel.free, 2)
-    solver = _factorise(dynamic[free][:, free])
+    solver = factorise(dynamic[free][:, free])
     displacement = prescribed.copy()
     displacement[free] = solver.solve(np.ascontiguousarray(-(dynamic @ prescribed)[free]))
     return displacement
@@ -169,8 +170,8 @@ def solve_tiled(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, pres
     pattern = coupling.tocoo()
     right, left = np.unique(pattern.row), np.unique(pattern.col)
     coupling_rl = coupling[right][:, left].toarray()
-    first = _factorise(diagonal_block(near, 0, 1))
-    bulk_lu = _factorise(diagonal_block(near, 1, 2))
+    first = factorise(diagonal_block(near, 0, 1))
+    bulk_lu = factorise(diagonal_block(near, 1, 2))
     edges = np.zeros((m, len(left) + len(right)), dtype=complex)
     edges[left, np.arange(len(left))] = 1
     edges[right, len(left) + np.arange(len(right))] = 1
@@ -198,7 +199,7 @@ def solve_tiled(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, pres
     tail_matrix = tail_matrix - sp.coo_matrix((update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size))
     tail_rhs = np.zeros((size, k), dtype=complex)
     tail_rhs[left] = reduced
-    tail_solution = _factorise(tail_matrix).solve(tail_rhs)
+    tail_solution = factorise(tail_matrix).solve(tail_rhs)
     # back substitution towards the wall
     solution = np.empty((2 * channel.n, k), dtype=complex)
     solution[m * bulk:] = tail_solution

@@ -1,0 +1,211 @@
+"""Spectral line widths: the damped network's response to plane-wave forces (pure).
+
+A periodic packing driven by the force F exp(-i omega t) e_k, e_k the plane wave
+p exp(i k . r_j) / sqrt(N) of polarization p (along k: longitudinal, ``compression``; across
+k: transverse, ``shear``), responds with u = (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k.
+Its spectrum
+
+    S(k, omega) = Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k] >= 0
+
+is the imaginary part of the dynamic susceptibility, the (current correlation) line shape of
+glass physics: for a crystal, where e_k is an exact eigenvector of K' and Gamma', it is exactly
+the damped-oscillator line
+
+    S = a Im[1 / (Omega^2 - omega^2 - 2 i beta omega)] = a 2 beta omega / ((Omega^2 - omega^2)^2 + 4 beta^2 omega^2),
+
+with Omega^2 the branch's K'(k) and 2 beta = gamma_hat Gamma'(k). For a disordered packing
+:func:`fit_line` fits that form to the main peak of each k, giving ``omega_spectral`` (Omega)
+and ``beta_spectral`` (beta, the peak's half width: the amplitude decay rate in time). With
+the group velocity v_g = d Omega / d k, ``alpha_spectral`` = beta / v_g is the spatial
+attenuation rate of a wave packet, the spectral counterpart of the driven channel's alpha.
+
+Wavevectors are the allowed ones, k = 2 pi n / L, n = 1, 2, ..., along x and along y
+separately (a crystal or a long box is not isotropic); one sparse factorisation per omega
+serves every k and direction as right-hand sides.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.optimize import least_squares
+
+from jns.errors import JnsError
+
+POLARIZATIONS = ("compression", "shear")
+DIRECTIONS = ("x", "y")
+WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half width at half maximum
+
+
+def wavevectors(box: np.ndarray, k_max: float) -> dict[str, np.ndarray]:
+    """The allowed k = 2 pi n / L_d (n >= 1) up to ``k_max``, for each direction d."""
+    return {d: 2 * np.pi * np.arange(1, int(math.floor(k_max * box[a] / (2 * np.pi) + 1e-12)) + 1) / box[a]
+            for a, d in enumerate(DIRECTIONS)}
+
+
+def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarization: str) -> np.ndarray:
+    """Unit plane waves e_k (2N, len(k)) along ``direction``, polarized along k (``compression``)
+    or across it (``shear``), in the (x_0, y_0, x_1, ...) order of :mod:`jns.matrices`."""
+    axis = DIRECTIONS.index(direction)
+    along = axis if polarization == "compression" else 1 - axis
+    phase = np.exp(1j * np.outer(position[:, axis], k)) / math.sqrt(len(position))
+    waves = np.zeros((2 * len(position), len(k)), complex)
+    waves[along::2] = phase
+    return waves
+
+
+def response(stiffness: sp.spmatrix, damping: sp.spmatrix, gamma_hat: float, omegas: np.ndarray,
+             forces: np.ndarray, progress: Callable[[str], None] | None = None) -> np.ndarray:
+    """S (len(omegas), columns of ``forces``): Im[f^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) f]
+    for every force column f, one factorisation per omega."""
+    from jns.wave_frequency import factorise
+
+    identity = sp.identity(stiffness.shape[0], format="csr")
+    spectrum = np.empty((len(omegas), forces.shape[1]))
+    for row, omega in enumerate(omegas):
+        dynamic = stiffness - omega**2 * identity - 1j * omega * gamma_hat * damping
+        solved = factorise(dynamic).solve(np.ascontiguousarray(forces))
+        spectrum[row] = np.einsum("ij,ij->j", forces.conj(), solved).imag
+        if progress and (row + 1) % max(1, len(omegas) // 10) == 0:
+            progress(f"spectrum: {100 * (row + 1) / len(omegas):.0f}% of {len(omegas)} frequencies")
+    return spectrum
+
+
+def oscillator_line(omega: np.ndarray, amplitude: float, omega_0: float, beta: float) -> np.ndarray:
+    """a Im[1 / (Omega^2 - omega^2 - 2 i beta omega)]."""
+    return amplitude * 2 * beta * omega / ((omega_0**2 - omega**2) ** 2 + 4 * beta**2 * omega**2)
+
+
+@dataclass(frozen=True)
+class Line:
+    omega: float  # Omega
+    beta: float  # the half width
+    amplitude: float
+    r2: float  # of the fit, in its window
+    resolved: bool  # the half width spans at least one step of the frequency grid
+
+
+NO_LINE = Line(np.nan, np.nan, np.nan, np.nan, False)
+
+
+def fit_line(omegas: np.ndarray, spectrum: np.ndarray) -> Line:
+    """The damped-oscillator line fitted to the main peak of ``spectrum`` (sampled at
+    increasing ``omegas``), over WINDOW_HALF_WIDTHS half widths on either side of it."""
+    finite = np.isfinite(spectrum)
+    if finite.sum() < 4 or np.nanmax(spectrum) <= 0:
+        return NO_LINE
+    peak = int(np.nanargmax(spectrum))
+    half = spectrum > spectrum[peak] / 2
+    low, high = peak, peak
+    while low > 0 and half[low - 1]:
+        low -= 1
+    while high < len(spectrum) - 1 and half[high + 1]:
+        high += 1
+    step = np.diff(omegas)
+    resolution = float(step[min(peak, len(step) - 1)])
+    half_width = max(0.5 * (omegas[high] - omegas[low]), 0.5 * resolution)
+    window = np.abs(omegas - omegas[peak]) <= WINDOW_HALF_WIDTHS * max(half_width, resolution)
+    window &= finite
+    if window.sum() < 4:
+        window = finite & (np.abs(np.arange(len(omegas)) - peak) <= 3)
+    x, y = omegas[window], spectrum[window]
+    start = np.log([spectrum[peak] * 2 * half_width * omegas[peak], omegas[peak], half_width])
+    scale = spectrum[peak]
+
+    def residual(log_params):
+        return (oscillator_line(x, *np.exp(log_params)) - y) / scale
+
+    try:
+        fitted = least_squares(residual, start, method="lm", xtol=1e-14, ftol=1e-14, max_nfev=2000)
+    except (ValueError, FloatingPointError):
+        return NO_LINE
+    amplitude, omega_0, beta = np.exp(fitted.x)
+    total = np.sum((y - y.mean()) ** 2)
+    r2 = float(1 - np.sum((fitted.fun * scale) ** 2) / total) if total > 0 else np.nan
+    return Line(float(omega_0), float(beta), float(amplitude), r2, bool(beta >= 0.5 * resolution))
+
+
+def group_velocity(k: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """d Omega / d k by finite differences over the allowed k (NaN with fewer than two)."""
+    if len(k) < 2:
+        return np.full(len(k), np.nan)
+    return np.gradient(omega, k)
+
+
+def default_omegas(k: np.ndarray, omega_top: float, count: int = 300) -> np.ndarray:
+    """``count`` frequencies, evenly spaced in log, from 0.05 k_min (below the slowest shear
+    waves of these networks, c ~ 0.1 at P_hat = 0.001) to 1.5 k_max, capped below the network's
+    highest frequency ``omega_top``."""
+    if len(k) == 0:
+        raise JnsError("no wavevector fits in the box below --k-max: raise it above 2 pi / L")
+    return np.geomspace(0.05 * k.min(), min(1.5 * k.max(), 0.999 * omega_top), count)
+
+
+@dataclass
+class Spectrum:
+    """S(direction, n, omega) with its fitted lines; direction ``average`` (x and y averaged)
+    where the box is square, since a jammed packing is statistically isotropic."""
+
+    directions: list[str]
+    k: np.ndarray  # (direction, n); NaN where a direction has fewer allowed k
+    omegas: np.ndarray
+    spectrum: np.ndarray  # (direction, n, omega)
+    lines: list[list[Line]]
+
+    def table(self, name: str) -> np.ndarray:
+        """A Line attribute as a (direction, n) array (NaN where there is no k)."""
+        out = np.full(self.k.shape, np.nan)
+        for d, lines in enumerate(self.lines):
+            out[d, : len(lines)] = [float(getattr(line, name)) for line in lines]
+        return out
+
+    @property
+    def group_velocity(self) -> np.ndarray:
+        out = np.full(self.k.shape, np.nan)
+        omega = self.table("omega")
+        for d in range(len(self.directions)):
+            valid = np.isfinite(self.k[d])
+            out[d, valid] = group_velocity(self.k[d, valid], omega[d, valid])
+        return out
+
+    @property
+    def alpha(self) -> np.ndarray:
+        """beta_spectral / v_g (NaN where v_g is not positive)."""
+        v = self.group_velocity
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(v > 0, self.table("beta") / v, np.nan)
+
+
+def measure_spectrum(stiffness: sp.spmatrix, damping: sp.spmatrix, position: np.ndarray, box: np.ndarray,
+                     gamma_hat: float, polarization: str, k_max: float, omegas: np.ndarray | None = None,
+                     omega_top: float = np.inf, progress: Callable[[str], None] | None = None) -> Spectrum:
+    """The spectrum of every allowed k up to ``k_max`` along x and y, and its fitted lines
+    (``omegas`` default: :func:`default_omegas`)."""
+    if polarization not in POLARIZATIONS:
+        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    ks = wavevectors(box, k_max)
+    every = np.concatenate(list(ks.values()))
+    omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))
+    forces = np.concatenate([plane_waves(position, ks[d], d, polarization) for d in DIRECTIONS], axis=1)
+    full = response(stiffness, damping, gamma_hat, omegas, forces, progress)
+    width = max(len(k) for k in ks.values())
+    directions = list(DIRECTIONS)
+    k = np.full((2, width), np.nan)
+    spectrum = np.full((2, width, len(omegas)), np.nan)
+    start = 0
+    for d, name in enumerate(DIRECTIONS):
+        count = len(ks[name])
+        k[d, :count] = ks[name]
+        spectrum[d, :count] = full[:, start : start + count].T
+        start += count
+    if abs(box[0] - box[1]) <= 1e-9 * box.max():  # square: the same k both ways
+        directions.append("average")
+        k = np.vstack([k, k[:1]])
+        spectrum = np.concatenate([spectrum, spectrum.mean(axis=0, keepdims=True)])
+    lines = [[fit_line(omegas, spectrum[d, n]) for n in range(int(np.isfinite(k[d]).sum()))]
+             for d in range(len(directions))]
+    return Spectrum(directions, k, omegas, spectrum, lines)
