@@ -27,6 +27,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/packings.smk"
 include: "workflow/rules/modes.smk"
 include: "workflow/rules/waves.smk"
+include: "workflow/rules/spectra.smk"
 include: "workflow/rules/cubes.smk"
 include: "workflow/rules/figures.smk"
 
@@ -36,6 +37,7 @@ wildcard_constraints:
     P_hat=r"[0-9.e+-]+",
     seed=r"\d+",
     polarization="compression|shear",
+    dashpots="full|normal",
     ratio=r"[0-9.e+-]+",
 
 
@@ -44,5 +46,6 @@ rule all:
         rules.packing_summary.output,
         rules.modes_cube.output,
         rules.waves_cube.output,
+        SPECTRA_CUBE,
         rules.figures.input,
     default_target: True

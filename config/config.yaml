@@ -55,3 +55,14 @@ long_channels:
   P_hat: 0.02
   gamma_hat: 0.05
   seed: 1
+spectra:
+  # line widths of the packings' response to plane-wave forces (jns spectrum), at every
+  # packings.P_hat; k = 2 pi n / L up to k_max along x and y. N = 1600: k_min = 0.13, below
+  # omega_c at the higher pressures
+  N: [1600]
+  seeds: [1]
+  gamma_hat: [0.001, 0.01, 0.05]
+  polarizations: [compression, shear]
+  k_max: 0.6
+  # full (the paper's relative-velocity dashpots) and/or normal (the control: no crossover)
+  dashpots: [full, normal]

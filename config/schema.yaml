@@ -128,5 +128,38 @@ properties:
       seed: {type: integer, minimum: 0}
     required: [N, length, P_hat, gamma_hat, seed]
     additionalProperties: false
+  spectra:
+    type: object
+    description: spectral line widths (optional) - jns spectrum of the packings with these N and seeds, at every packings.P_hat
+    properties:
+      N:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 10, multipleOf: 2}
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      gamma_hat:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      polarizations:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [compression, shear]}
+      k_max: {type: number, exclusiveMinimum: 0, description: "largest wavenumber k d"}
+      dashpots:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [full, normal]}
+        description: "full (the paper's relative-velocity dashpots) and/or normal (the control)"
+    required: [N, seeds, gamma_hat, polarizations, k_max, dashpots]
+    additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

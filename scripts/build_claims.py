@@ -11,8 +11,9 @@ from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output  # noqa: F821
+spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
 long = claims_long(xr.load_dataset(inputs.waves), xr.load_dataset(inputs.modes), pd.read_csv(inputs.packings),
-                   list(params.solvers), dict(params.tile_sizes), dict(params.long_channels))
+                   list(params.solvers), dict(params.tile_sizes), dict(params.long_channels), spectra)
 table = glance_table(long)
 notes = """\
 Measured from results/cubes/waves.nc, results/cubes/modes.nc and results/packings/summary.csv (jns.claims;

@@ -5,13 +5,11 @@ import sys
 import xarray as xr
 
 from jns.cubes import modes_cube
-from jns.io import provenance, write_dataset
+from jns.io import write_cube
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 
 runs = [xr.load_dataset(path) for path in snakemake.input]  # noqa: F821
 cube = modes_cube(runs)
-cube.attrs = provenance(dict(snakemake.config))  # noqa: F821
-cube.attrs["title"] = "jns damped modes: every mode of every (packing, gamma_hat) run"
-write_dataset(cube, snakemake.output[0])  # noqa: F821
+write_cube(cube, snakemake.output[0], dict(snakemake.config), "jns damped modes: every mode of every (packing, gamma_hat) run")  # noqa: F821
 print(f"{cube.sizes.get('mode', 0)} modes from {len(runs)} runs", file=sys.stderr)

@@ -88,7 +88,8 @@ def test_claims_table_verdicts_follow_the_measurements():
     assert (long.verdict != "").all()
     # every claim has a headline measurement, and one row in the table at a glance
     glance = glance_table(long)
-    assert len(glance) == len(glance.id.unique()) == len({c.id for c in CLAIMS} - {"tiling.vs_long"})
+    expected = {c.id for c in CLAIMS if c.stage != "spectral"} - {"tiling.vs_long"}  # no spectra, no long channels
+    assert len(glance) == len(glance.id.unique()) == len(expected)
     assert summary_line(long).startswith(f"{len(glance)} claims by the headline measurement: ")
     # the attenuation exponents also without the Bragg-flagged runs (none here: the same values)
     clean = by_route(long, "headline without Bragg-flagged runs")

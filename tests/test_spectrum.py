@@ -93,3 +93,34 @@ def test_spectrum_refuses_bad_input_in_one_line(tmp_path, packings, capsys, opti
     argv = ["spectrum", str(source), *[item for pair in arguments.items() for item in pair], "--out", str(out)]
     assert main(argv) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1 and not out.exists()
+
+
+def test_damping_split_and_rayleigh_exponent_of_known_lines():
+    """beta = 2 Omega^3 + gamma Omega^2 / 2 (full) and gamma Omega^2 / 2 (normal): the split
+    gives beta_0 = 2 Omega^3, the Rayleigh exponent 3, and beta_1 / (Omega^2 / 2) = 1."""
+    import pandas as pd
+
+    from jns.spectral_analysis import damping_split, link_table, rayleigh_exponent
+
+    rows = []
+    omega = np.array([0.02, 0.04, 0.08, 0.16])  # below omega_c = 0.316 at P_hat = 0.1
+    for dashpots, scattering in (("full", 2.0), ("normal", 0.0)):
+        for gamma_hat in (0.001, 0.01, 0.1):
+            for n, w in enumerate(omega, start=1):
+                beta = scattering * w**3 + gamma_hat * w**2 / 2
+                rows.append({"dashpots": dashpots, "polarization": "compression", "N": 1600, "seed": 1, "P_hat": 0.1,
+                             "gamma_hat": gamma_hat, "direction": "average", "n": n, "k_hat": w / 0.9,
+                             "omega_spectral": w, "beta_spectral": beta, "alpha_spectral": beta / 0.9,
+                             "group_velocity": 0.9, "omega_over_omega_c": w / 0.1**0.5})
+    lines = pd.DataFrame(rows)
+    split = damping_split(lines)
+    full, normal = split[split.dashpots == "full"], split[split.dashpots == "normal"]
+    np.testing.assert_allclose(full.beta_0, 2 * omega**3, rtol=1e-9)
+    np.testing.assert_allclose(normal.damping_ratio, 1.0, rtol=1e-9)
+    assert rayleigh_exponent(split).exponent == pytest.approx(3.0, abs=1e-9)
+    waves = pd.DataFrame({"polarization": "compression", "P_hat": 0.1, "gamma_hat": 0.01,
+                          "omega_over_omega_c": [0.06 / 0.1**0.5], "alpha_hat": [0.001]})
+    link = link_table(waves, lines)
+    expected = np.exp(np.interp(np.log(0.06), np.log(omega), np.log(2 * omega**3 / 0.9 + 0.01 * omega**2 / 1.8)))
+    assert link.alpha_spectral.iloc[0] == pytest.approx(expected, rel=1e-9)
+    assert link.spectral_over_wave.iloc[0] == pytest.approx(expected / 0.001, rel=1e-9)

@@ -85,11 +85,14 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
         assert len(list(csv.DictReader(table))) == 4  # both polarizations, tiled and long
     for name in ("wave_solvers", "fig5_wave_speed", "fig6_attenuation_vs_damping", "fig7_compression_particles",
                  "fig8_shear_particles", "fig9_shear_attenuation", "fig10_compression_attenuation",
-                 "sediment_attenuation", "coherent_field"):
+                 "sediment_attenuation", "coherent_field", "spectrum_map", "spectral_attenuation"):
         assert (workflow_copy / "results" / "figures" / f"{name}.png").stat().st_size > 1000, name
     claims = (workflow_copy / "results" / "claims.md").read_text()
     assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat
     assert "tiles against one long packing of the same width" in claims and "claims by the headline measurement" in claims
+    assert "link.spectral.above" in claims and "control.normal_dashpots" in claims
+    spectra = xr.load_dataset(workflow_copy / "results" / "cubes" / "spectra.nc")
+    assert set(spectra.dashpots.values) == {"full", "normal"} and spectra.gamma_hat.size == 2
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr
     report = snakemake(workflow_copy, "--report", "report.html")

@@ -298,6 +298,40 @@ def _tiling_claims(tiled: pd.DataFrame, long: pd.DataFrame, tile_sizes: dict | N
     return found
 
 
+def _spectral_claims(spectra: xr.Dataset | None, waves: pd.DataFrame, modes: xr.Dataset) -> dict[str, Measurement]:
+    """The mode-to-wave link (headline waves against the spectra and the modes), the scattering
+    width's Rayleigh exponent, its share below omega_c, and the normal-dashpot control."""
+    if spectra is None or not spectra.sizes:
+        return {}
+    from jns import spectral_analysis as sa
+
+    table = sa.lines(spectra)
+    link = sa.link_table(waves, table, modes)
+    found = {}
+    for which, sel in (("below", link[link.omega_over_omega_c < 1]), ("above", link[link.omega_over_omega_c > 1])):
+        for name, column in (("spectral", "spectral_over_wave"), ("modes", "modes_over_wave")):
+            ratios = sel[column].dropna()
+            found[f"link.{name}.{which}"] = Measurement(
+                float(ratios.median()) if len(ratios) else np.nan, np.nan,
+                f"{len(ratios)} (polarization, P_hat, gamma_hat, omega); range "
+                + (f"{ratios.min():.3g} to {ratios.max():.3g}" if len(ratios) else "none"))
+    split = sa.damping_split(table)
+    found["spectral.rayleigh"] = _fit(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")
+    full = table[(table.dashpots == "full") & (table.omega_over_omega_c < 1)]
+    if len(full) and len(split):
+        top = full.gamma_hat.max()
+        merged = full[full.gamma_hat == top].merge(split[split.dashpots == "full"],
+                                                   on=["polarization", "N", "seed", "P_hat", "direction", "n"])
+        share = (merged.beta_0 / merged.beta_spectral).clip(lower=0)
+        found["spectral.damping_share"] = Measurement(float(share.median()) if len(share) else np.nan, np.nan,
+                                                      f"gamma_hat = {top:g}; {len(share)} lines")
+    normal = split[split.dashpots == "normal"]
+    if len(normal):
+        found["control.normal_dashpots"] = Measurement(float(np.median(np.abs(normal.damping_ratio - 1))), np.nan,
+                                                       f"{len(normal)} lines")
+    return found
+
+
 def _physical_claims() -> dict[str, Measurement]:
     return {"physical.f_c": Measurement(crossover_frequency(Sediment()), np.nan, "jns fc, the paper's formula and parameters"),
             "physical.f_c_hertz": Measurement(crossover_frequency(Sediment(), "hertz"), np.nan, "jns fc --prefactor hertz")}
@@ -309,7 +343,8 @@ LONG_COLUMNS = ["id", "route", "solver", "fit", "value", "uncertainty", "verdict
 
 
 def claims_long(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solvers=("lammps", "frequency"),
-                tile_sizes: dict | None = None, long_channels: dict | None = None) -> pd.DataFrame:
+                tile_sizes: dict | None = None, long_channels: dict | None = None,
+                spectra: xr.Dataset | None = None) -> pd.DataFrame:
     """Every (claim, route) measurement: id, route, solver, fit, value, uncertainty, verdict,
     basis. Claims of the packings, modes and sediment have the headline route only; the
     coherent-only and diffuse-only claims, the routes of their fit."""
@@ -331,6 +366,8 @@ def claims_long(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, so
         if route.subset == "all":
             long = wa.kept_runs(waves, route.solver, "long", route.fit)
             found.update(_tiling_claims(runs, long, tile_sizes, long_channels))
+        if route.name == "headline":
+            found.update(_spectral_claims(spectra, runs, modes))
         for claim_id, value in found.items():
             measured.setdefault(claim_id, {})[route] = value
     for claim in CLAIMS:
@@ -339,6 +376,8 @@ def claims_long(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, so
             continue
         if claim.stage == "tiling" and not (tile_sizes if claim.id != "tiling.vs_long" else long_channels):
             continue  # the config has no such study
+        if claim.stage == "spectral" and (spectra is None or not spectra.sizes):
+            continue
         by_route = measured.get(claim.id, {})
         for route, found in by_route.items():
             add(claim, route.name, route.solver, route.fit, found)

@@ -107,6 +107,13 @@ def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
         dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
 
 
+def write_cube(cube: xr.Dataset, path: str | os.PathLike, config: dict, title: str) -> None:
+    """Write a cube with the provenance of the workflow ``config`` that made it and ``title``."""
+    cube = cube.copy()
+    cube.attrs = {**provenance(config), "title": title}
+    write_dataset(cube, path)
+
+
 def packing_dataset(packing: Packing, config: dict) -> xr.Dataset:
     attrs = {**packing.attrs, **provenance(config)}
     return xr.Dataset(

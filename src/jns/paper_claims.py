@@ -12,7 +12,8 @@ Each :class:`Claim` states what the paper says (``paper``, as text), where it sa
 
 ``stage`` says what the claim is measured from: ``packings``, ``modes``, ``waves`` (by every
 route of the claims table), ``coherent`` or ``diffuse`` (only by the wave routes of that fit),
-``tiling`` (the tile-size and long-channel studies) or ``physical``. The paper's values that
+``tiling`` (the tile-size and long-channel studies), ``spectral`` (the spectra, beside the
+headline waves and the modes) or ``physical``. The paper's values that
 other modules use as references or starting guesses are the constants below; nothing else in
 jns types them.
 """
@@ -100,18 +101,14 @@ CLAIMS: tuple[Claim, ...] = (
     Claim("shear.transverse_ratio", "shear: transverse ratio A_perp / A_par above omega_c (median; below in the "
           "basis)", "A_perp << A_par below, A_perp ~ A_par above", ("transverse",), "Results: Figs. 7 and 8",
           "waves"),
-    Claim("compression.ioffe_regel", "compression: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha "
-          "falls to pi; median over P_hat)", "1 (the crossover at omega_c = P_hat^(1/2))", ("factor",),
-          "Abstract (its crossover frequency); not measured by the paper", "coherent"),
-    Claim("shear.ioffe_regel", "shear: Ioffe-Regel frequency omega_IR / omega_c (coherent k / alpha falls to pi; "
-          "median over P_hat)", "1 (the crossover at omega_c = P_hat^(1/2))", ("factor",),
-          "Abstract (its crossover frequency); not measured by the paper", "coherent"),
-    Claim("compression.diffuse_gamma", "compression: exponent of the diffuse field's alpha in gamma_hat above "
-          "omega_c", "1/2 (diffusion theory, not the paper)", ("value", 0.5),
-          "not the paper's: absorption length sqrt(D tau_a), tau_a ~ 1/gamma", "diffuse"),
-    Claim("shear.diffuse_gamma", "shear: exponent of the diffuse field's alpha in gamma_hat above omega_c",
-          "1/2 (diffusion theory, not the paper)", ("value", 0.5),
-          "not the paper's: absorption length sqrt(D tau_a), tau_a ~ 1/gamma", "diffuse"),
+    *(Claim(f"{polarization}.ioffe_regel", f"{polarization}: Ioffe-Regel frequency omega_IR / omega_c (coherent "
+            "k / alpha falls to pi; median over P_hat)", "1 (the crossover at omega_c = P_hat^(1/2))", ("factor",),
+            "Abstract (its crossover frequency); not measured by the paper", "coherent")
+      for polarization in ("compression", "shear")),
+    *(Claim(f"{polarization}.diffuse_gamma", f"{polarization}: exponent of the diffuse field's alpha in gamma_hat "
+            "above omega_c", "1/2 (diffusion theory, not the paper)", ("value", 0.5),
+            "not the paper's: absorption length sqrt(D tau_a), tau_a ~ 1/gamma", "diffuse")
+      for polarization in ("compression", "shear")),
     Claim("tiling.alpha_spread", "tile sizes agree (median relative spread of alpha_hat across N)",
           "gave consistent results", ("small", 0.1, 0.25), "Methods: wave propagation (tiles of N = 100, 400, 1600)",
           "tiling"),
@@ -123,6 +120,21 @@ CLAIMS: tuple[Claim, ...] = (
           "Methods: wave propagation", "tiling"),
     Claim("tiling.vs_long", "tiles against one long packing of the same width (median |alpha_tiled / alpha_long - 1|, "
           "worst width)", "tiling assumed harmless", ("small", 0.1, 0.25), "Methods: wave propagation", "tiling"),
+    *(Claim(f"link.{road}.{which}", f"{what} over alpha of the driven wave {which} omega_c (median)",
+            "1 (the paper's argument: the damped modes set the attenuation; not tested there)", ("factor",),
+            "Discussion (the mode-to-wave link)", "spectral")
+      for road, what in (("spectral", "alpha_spectral = beta / v_g of the spectral lines"),
+                         ("modes", "beta / v_g of the damped modes near omega"))
+      for which in ("below", "above")),
+    Claim("spectral.rayleigh", "exponent of the scattering width beta_0 (beta_spectral at gamma_hat -> 0) in "
+          "Omega below omega_c", "3 (not the paper's: 2D Rayleigh scattering; Kapteijns et al., Gelin et al. with "
+          "a log)", ("value", 3.0), "not the paper's: glass and jamming literature", "spectral"),
+    Claim("spectral.damping_share", "scattering share beta_0 / beta_spectral below omega_c at the largest gamma_hat "
+          "of the spectra (median)", "about 0 (alpha ~ gamma omega^2 below omega_c: damping alone)",
+          ("small", 0.1, 0.25), "Results: attenuation vs damping, Fig. 6", "spectral"),
+    Claim("control.normal_dashpots", "normal-only dashpots: |beta_1 / (Omega^2 / 2) - 1| of the spectral lines "
+          "(median; beta_1 = d beta / d gamma_hat)", "0 (exact for every mode: beta = gamma omega_0^2 / 2)",
+          ("small", 0.05, 0.15), "not the paper's: a control of jns", "spectral"),
     Claim("physical.f_c", "crossover frequency f_c of water-saturated silica sand (Hz)", "2030 (about 2.03 kHz)",
           ("value", F_C_SAND), "Discussion", "physical"),
     Claim("physical.f_c_hertz", "f_c from the paper's stated Hertz law (prefactor 3/sqrt(2), not 3/4)", "2030",

@@ -11,7 +11,8 @@ on the default study's measured run times (the ``benchmarks/`` files; README, "P
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
   for the wave speed (c^2 rho = 0.34 + 1.55 P^(1/2) for compression, 0.723 P^(1/2) for shear);
-* a frequency-domain job: 2e-6 s per particle per polarization, plus 3 s of start-up.
+* a frequency-domain job: 2e-6 s per particle per polarization, plus 3 s of start-up;
+* a spectrum: 300 factorisations of (1e-3 + 1.5e-5 N) s (about 2 s at N = 400), plus start-up.
 
 Estimates are for planning (core-hours to within a factor of about two), never results.
 """
@@ -28,6 +29,7 @@ from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
+SPECTRUM_FREQUENCIES = 300  # jns.spectrum.default_omegas
 
 
 def packing_runs(config: dict) -> list[dict]:
@@ -90,6 +92,17 @@ def wave_runs(config: dict) -> list[dict]:
     return runs
 
 
+def spectrum_runs(config: dict) -> list[dict]:
+    """Every (N, P_hat, seed, gamma_hat, polarization, dashpots) of the optional ``spectra``
+    section (at every packings.P_hat)."""
+    c = config.get("spectra")
+    if not c:
+        return []
+    return [{"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d}
+            for n, p, s, g, pol, d in product(c["N"], config["packings"]["P_hat"], c["seeds"], c["gamma_hat"],
+                                              c["polarizations"], c["dashpots"])]
+
+
 def wave_speed_guess(polarization: str, P_hat: float) -> float:
     modulus = 0.34 + 1.55 * P_hat**0.5 if polarization == "compression" else 0.723 * P_hat**0.5
     return math.sqrt(modulus / NUMBER_DENSITY)
@@ -109,6 +122,8 @@ def memory_mb(stage: str, run: dict) -> int:
         return 500 + run["N"] * run.get("aspect", 1) // 10
     if stage == "modes":
         return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
+    if stage == "spectrum":
+        return 500 + run["N"] // 4
     return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
 
 
@@ -125,6 +140,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return 2e-4 * n**1.5
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
+    if stage == "spectrum":
+        return START_UP_SECONDS + SPECTRUM_FREQUENCIES * (1e-3 + 1.5e-5 * n)
     length, particles, speed = wave_channel(run)
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
     if run["solver"] == "frequency":
@@ -137,9 +154,11 @@ def plan(config: dict) -> list[dict]:
     """Per stage: jobs and estimated core-hours (frequency jobs solve every polarization at once)."""
     waves = wave_runs(config)
     # every packing a job reads: the config's own, the modes' and the wave tiles'
-    needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1)) for r in packing_runs(config) + mode_runs(config) + waves}
+    spectra = spectrum_runs(config)
+    needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1))
+              for r in packing_runs(config) + mode_runs(config) + waves + spectra}
     stages = {"packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
-              "modes": mode_runs(config)}
+              "modes": mode_runs(config), "spectrum": spectra}
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
     first_polarization = config["waves"]["polarizations"][0]
     stages["wave (frequency)"] = [w for w in waves if w["solver"] == "frequency" and w["polarization"] == first_polarization]

@@ -2,7 +2,7 @@
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
 
-from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
+from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, spectrum_runs, wave_omega_hat as omega_of, wave_runs
 
 
 
@@ -46,6 +46,13 @@ def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
 
 
 MODES = [modes_path(**modes) for modes in mode_runs(config)]
+
+
+def spectrum_path(N, P_hat, seed, gamma_hat, polarization, dashpots):
+    return f"results/spectra/{dashpots}/{polarization}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}.nc"
+
+
+SPECTRA = [spectrum_path(**run) for run in spectrum_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
 PICTURE_RUN = {
@@ -107,6 +114,8 @@ def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
     n, aspect = parse_tile(wildcards.tile) if "tile" in wildcards.keys() else (int(wildcards.N), 1)
     run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
+    if stage == "spectrum":
+        return run
     if stage.startswith("wave"):
         run.update(polarization=wildcards.get("polarization", config["waves"]["polarizations"][0]),
                    ratio=float(wildcards.ratio), solver="frequency" if stage == "wave_frequency" else "lammps")

@@ -28,3 +28,22 @@ rule waves_cube:
         ENV
     script:
         "../../scripts/build_waves_cube.py"
+
+
+rule spectra_cube:
+    """The fitted lines of every spectrum in one NetCDF cube."""
+    input:
+        SPECTRA,
+    output:
+        "results/cubes/spectra.nc",
+    log:
+        "logs/cubes/spectra.log",
+    benchmark:
+        "benchmarks/cubes/spectra.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/build_spectra_cube.py"
+
+
+SPECTRA_CUBE = rules.spectra_cube.output if SPECTRA else []

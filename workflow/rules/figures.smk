@@ -151,6 +151,7 @@ rule claims:
         waves="results/cubes/waves.nc",
         modes="results/cubes/modes.nc",
         packings="results/packings/summary.csv",
+        spectra=SPECTRA_CUBE,
     output:
         markdown="results/claims.md",
         csv=report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
@@ -168,6 +169,45 @@ rule claims:
         "../../scripts/build_claims.py"
 
 
+# the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
+SPECTRUM_MAPS = [
+    spectrum_path(config["spectra"]["N"][0], p, config["spectra"]["seeds"][0], min(config["spectra"]["gamma_hat"]),
+                  config["spectra"]["polarizations"][0], config["spectra"]["dashpots"][0])
+    for p in dict.fromkeys([max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])])
+] if SPECTRA else []
+
+
+rule figure_spectra:
+    """S(k, omega) maps; the spectral attenuation beside the driven waves' and the damping share
+    of the line widths; the table of attenuation three ways (waves, spectra, modes)."""
+    input:
+        cube="results/cubes/spectra.nc",
+        waves="results/cubes/waves.nc",
+        modes="results/cubes/modes.nc",
+        maps=SPECTRUM_MAPS,
+    output:
+        map_png=report("results/figures/spectrum_map.png", caption="../report/spectrum_map.rst", category="Spectra"),
+        map_pdf="results/figures/spectrum_map.pdf",
+        attenuation_png=report("results/figures/spectral_attenuation.png", caption="../report/spectral_attenuation.rst", category="Spectra"),
+        attenuation_pdf="results/figures/spectral_attenuation.pdf",
+        markdown="results/tables/attenuation_three_ways.md",
+        csv="results/tables/attenuation_three_ways.csv",
+    log:
+        "logs/figures/spectra.log",
+    benchmark:
+        "benchmarks/figures/spectra.tsv"
+    params:
+        solver=FIGURE_SOLVER,
+        fit=FIGURE_FIT,
+    conda:
+        ENV
+    script:
+        "../../scripts/figure_spectra.py"
+
+
+SPECTRA_FIGURES = rules.figure_spectra.output if SPECTRA else []
+
+
 rule figures:
     """Every figure, from the cubes (and per-run particle data) only."""
     input:
@@ -178,3 +218,4 @@ rule figures:
         rules.figure_wave_particles.output,
         rules.figure_tile_sizes.output,
         rules.claims.output,
+        SPECTRA_FIGURES,

@@ -1,0 +1,79 @@
+"""The spectral figures: S(k, omega) maps, and the spectral attenuation beside the driven waves'."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from jns.figures import plt
+from jns.figures.waves import _pressure_colours
+
+
+def spectrum_map_figure(runs: list[xr.Dataset]):
+    """S(k, omega) of one packing per panel (one panel per file in ``runs``): each k's
+    spectrum normalised to its peak, in colour, with the fitted line centre Omega (white) and
+    Omega +- beta (dashed)."""
+    fig, axes = plt.subplots(1, max(len(runs), 1), figsize=(4.2 * max(len(runs), 1), 3.8), layout="constrained",
+                             squeeze=False)
+    for ax, run in zip(axes[0], runs):
+        direction = "average" if "average" in run.direction.values else "x"
+        sel = run.sel(direction=direction)
+        valid = np.isfinite(sel.k_hat.values)
+        k, spectrum = sel.k_hat.values[valid], sel.S.values[valid]
+        peak = np.nanmax(spectrum, axis=1, keepdims=True)
+        image = ax.pcolormesh(run.omega_hat.values, np.arange(len(k)), spectrum / peak, shading="nearest",
+                              cmap="magma", vmin=0, vmax=1)
+        omega, beta = sel.omega_spectral.values[valid], sel.beta_spectral.values[valid]
+        rows = np.arange(len(k))
+        ax.plot(omega, rows, "w.", ms=4)
+        for sign in (-1, 1):
+            ax.plot(omega + sign * beta, rows, "w--", lw=0.6)
+        ax.set_xscale("log")
+        ax.set_yticks(rows, [f"{value:.3g}" for value in k], fontsize=6)
+        ax.set_xlabel(r"$\hat\omega$")
+        ax.set_ylabel(r"$\hat k$")
+        a = run.attrs
+        ax.set_title(f"{a['polarization']}, P = {a.get('P_hat_target', a['P_hat']):g}, "
+                     f"$\\hat\\gamma$ = {a['gamma_hat']:g} ({direction})", fontsize=8, loc="left")
+        fig.colorbar(image, ax=ax, label="S / max over omega")
+    return fig
+
+
+def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: pd.DataFrame):
+    """Top: alpha_spectral against omega / omega_c (full dashpots; colour P_hat, marker
+    gamma_hat, one panel per polarization) with the driven waves' alpha at the same (P_hat,
+    gamma_hat) as open squares. Bottom: the damping's share of the line width,
+    beta_1 / (Omega^2 / 2) (beta_1 = d beta / d gamma_hat), for the full and the normal-only
+    dashpots: normal dashpots give 1 at every frequency, no crossover."""
+    fig, axes = plt.subplots(2, 2, figsize=(8.5, 7), layout="constrained", squeeze=False)
+    colours = _pressure_colours(set(lines.P_hat)) if not lines.empty else {}
+    markers = dict(zip(sorted(set(lines.gamma_hat)), "os^vD*"))
+    for column, polarization in enumerate(("compression", "shear")):
+        top, bottom = axes[0, column], axes[1, column]
+        sel = lines[(lines.dashpots == "full") & (lines.polarization == polarization)]
+        for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
+            curve = group.groupby("n")[["omega_over_omega_c", "alpha_spectral"]].mean().sort_values("omega_over_omega_c")
+            top.loglog(curve.omega_over_omega_c, curve.alpha_spectral, marker=markers[gamma_hat], ms=4, lw=0.8,
+                       color=colours[p_hat], label=f"P = {p_hat:g}, $\\gamma$ = {gamma_hat:g}")
+            waves = link[(link.polarization == polarization) & np.isclose(link.P_hat, p_hat)
+                         & np.isclose(link.gamma_hat, gamma_hat)]
+            top.plot(waves.omega_over_omega_c, waves.alpha_wave, "s", mfc="none", ms=6, color=colours[p_hat])
+        for dashpots, style in (("full", "-o"), ("normal", ":^")):
+            ratio = split[(split.dashpots == dashpots) & (split.polarization == polarization)]
+            for p_hat, group in ratio.groupby("P_hat"):
+                group = group.sort_values("omega_over_omega_c")
+                bottom.semilogx(group.omega_over_omega_c, group.damping_ratio, style, ms=3, lw=0.8,
+                                color=colours.get(p_hat, "k"), label=f"{dashpots}, P = {p_hat:g}")
+        for ax in (top, bottom):
+            ax.axvline(1, color="k", ls="--", lw=0.7)
+        bottom.axhline(1, color="0.5", lw=0.6)
+        top.set_title(f"{polarization}: spectral (lines), driven waves (open squares)", fontsize=8, loc="left")
+        top.set_ylabel(r"$\hat\alpha$ = $\beta / v_g$ (spectral)")
+        bottom.set_ylabel(r"$\beta_1 / (\Omega^2 / 2)$, $\beta_1 = d\beta / d\hat\gamma$")
+        bottom.set_xlabel(r"$\Omega / \hat\omega_c$")
+        if len(sel):
+            top.legend(fontsize=5.5, frameon=False, ncol=2)
+        if len(split):
+            bottom.legend(fontsize=5.5, frameon=False, ncol=2)
+    return fig
