@@ -1,8 +1,13 @@
-"""Benchmark: wall time of `generate_packing` on one core, against the targets of issue 2.
+"""Benchmark: wall time of `generate_packing` on one core, against its targets.
 
-Targets: N = 400 under 5 s, N = 1600 under 20 s, N = 16000 under 300 s. Prints one row per
+Square boxes: N = 400 under 5 s, N = 1600 under 20 s, N = 16000 under 300 s; one row per
 (N, P_hat) with the time, the ratio to the target (below 1 meets it) and the FIRE step count.
-Usage: python bench/bench_packings.py [--quick]   (--quick skips N = 16000)
+Long boxes (the default study's long_channels packings, N x aspect disks at P_hat = 0.02):
+each beside a square packing of as many disks at the same P_hat, run one after the other,
+with the per-disk time ratio long / square (target at most 2) and the long box's time against
+120 s for the 29200-disk one.
+Usage: python bench/bench_packings.py [--quick] [--long-only]
+(--quick skips N = 16000 and the 29200-disk pair; --long-only runs only the long-box pairs)
 """
 
 import argparse
@@ -16,21 +21,43 @@ from jns.packing_generator import generate_packing  # noqa: E402
 TARGET_SECONDS = {400: 5.0, 1600: 20.0, 16000: 300.0}
 CASES = [(400, p) for p in (0.1, 0.02, 0.005, 0.001)] + [(1600, p) for p in (0.1, 0.02, 0.005, 0.001)]
 BIG = [(16000, 0.1), (16000, 0.005)]
+LONG = [(100, 146), (400, 73)]  # (tile width N, aspect): config/config.yaml's long_channels
+LONG_P_HAT = 0.02
+LONG_TARGET_RATIO = 2.0
+LONG_TARGET_SECONDS = {29200: 120.0}
+
+
+def timed(n: int, p_hat: float, seed: int, aspect: float = 1.0):
+    start = time.perf_counter()
+    packing = generate_packing(n, p_hat, seed, aspect=aspect)
+    return time.perf_counter() - start, packing
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="skip N = 16000")
+    parser.add_argument("--quick", action="store_true", help="skip N = 16000 and the 29200-disk pair")
+    parser.add_argument("--long-only", action="store_true", help="only the long-box pairs")
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
-    print(f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'target':>7} {'ratio':>6} {'FIRE steps':>10} {'N kept':>7}")
-    for n, p_hat in CASES + ([] if args.quick else BIG):
-        start = time.perf_counter()
-        packing = generate_packing(n, p_hat, args.seed)
-        seconds = time.perf_counter() - start
-        target = TARGET_SECONDS[n]
-        print(f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {target:7.0f} {seconds / target:6.3f} "
-              f"{packing.attrs['fire_steps']:10d} {packing.n:7d}", flush=True)
+    if not args.long_only:
+        print(f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'target':>7} {'ratio':>6} {'FIRE steps':>10} {'N kept':>7}")
+        for n, p_hat in CASES + ([] if args.quick else BIG):
+            seconds, packing = timed(n, p_hat, args.seed)
+            target = TARGET_SECONDS[n]
+            print(f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {target:7.0f} {seconds / target:6.3f} "
+                  f"{packing.attrs['fire_steps']:10d} {packing.n:7d}", flush=True)
+    print(f"\nlong boxes at P_hat = {LONG_P_HAT}, each beside a square box of as many disks "
+          f"(per-disk time ratio long / square, target <= {LONG_TARGET_RATIO:g})")
+    print(f"{'box':>10} {'disks':>6} {'long s':>7} {'FIRE':>6} {'square s':>8} {'FIRE':>6} {'ratio':>6} {'long / target s':>16}")
+    for width, aspect in LONG[:1] if args.quick else LONG:
+        n = width * aspect
+        long_seconds, long_packing = timed(n, LONG_P_HAT, args.seed, float(aspect))
+        square_seconds, square_packing = timed(n, LONG_P_HAT, args.seed)
+        target = LONG_TARGET_SECONDS.get(n)
+        against = f"{long_seconds / target:6.3f} of {target:.0f}" if target else "-"
+        print(f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_packing.attrs['fire_steps']:6d} "
+              f"{square_seconds:8.1f} {square_packing.attrs['fire_steps']:6d} {long_seconds / square_seconds:6.2f} "
+              f"{against:>16}", flush=True)
 
 
 if __name__ == "__main__":

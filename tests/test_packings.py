@@ -6,7 +6,7 @@ import pytest
 from conftest import PRESSURES, SEEDS
 from jns.contacts import find_contacts
 from jns.packing import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
-from jns.packing_generator import _Relaxer, generate_packing
+from jns.packing_generator import _Relaxer, generate_packing, initial_positions, newton_balance
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
@@ -87,3 +87,32 @@ def test_long_box_packing_is_jammed_and_deterministic():
     assert (first.position < first.box).all() and (first.position >= 0).all()
     with pytest.raises(JnsError, match="aspect ratio"):
         generate_packing(200, 0.02, 4, aspect=0.5)
+
+
+def test_newton_balance_returns_a_perturbed_packing_to_its_minimum(packings):
+    """Newton's method from a packing displaced by 1e-4 d comes back to the same balanced state."""
+    packing = packings[(0.02, 1)]
+    rng = np.random.default_rng(0)
+    shaken = packing.position + rng.normal(0.0, 1e-4, packing.position.shape)
+    position, converged = newton_balance(shaken, packing.diameter, packing.box, 1e-12)
+    assert converged
+    contacts = find_contacts(position, packing.diameter, packing.box)
+    assert np.hypot(*net_forces(contacts, packing.n).T).max() <= 1e-12
+    drift = position - packing.position
+    drift -= np.round(drift / packing.box) * packing.box  # wrapped across the box
+    drift -= drift.mean(axis=0)  # a rigid translation is free (one disk is pinned, not this one)
+    assert np.abs(drift).max() < 1e-8
+    assert not newton_balance(shaken, packing.diameter, packing.box, 1e-30)[1]  # below rounding: no claim
+
+
+def test_long_box_starts_stratified_square_box_plainly_uniform():
+    diameter = bidisperse_diameters(400)
+    box = np.array([80.0, 10.0])  # eight square cells
+    position = initial_positions(np.random.default_rng(3), diameter, box)
+    cell = (position[:, 0] // 10.0).astype(int)
+    for size in (1.0, 1.4):
+        np.testing.assert_array_equal(np.bincount(cell[diameter == size], minlength=8), np.full(8, 25))
+    assert ((position >= 0) & (position < box)).all()
+    square = np.array([20.0, 20.0])
+    np.testing.assert_array_equal(initial_positions(np.random.default_rng(3), diameter, square),
+                                  np.random.default_rng(3).uniform(0.0, square, size=(400, 2)))

@@ -1,15 +1,24 @@
-"""Jammed packings made in LAMMPS: FIRE minimisation with a secant search on the box size.
+"""Jammed packings: FIRE minimisation in LAMMPS, Newton's method to force balance, and a secant
+search on the box size.
 
 Protocol (one seed gives one packing, bit for bit):
 
-1. N/2 small and N/2 large disks at uniformly random positions in a square box whose
-   packing fraction is the guess phi = 0.84 + 0.86 P_target.
-2. FIRE energy minimisation (``min_modify norm max``) at fixed box.
-3. P_hat is measured over the non-rattler particles; the box is rescaled affinely and
-   minimised again, the packing fraction chosen by a secant step on P_hat(phi), until
-   |P_hat - P_target| is within ``search_tolerance``.
-4. Rattlers are deleted, the rest relaxed to ``max |F| <= force_tolerance``, and steps 3-4
-   repeat until the packing has no rattler and hits the target.
+1. N/2 small and N/2 large disks at uniformly random positions in a box whose packing
+   fraction is the guess phi = 0.84 + 0.86 P_target. A long box is cut into about square
+   cells along x, each with the same share of small and large disks (``initial_positions``):
+   no density variation longer than a cell for FIRE to even out.
+2. FIRE energy minimisation (``min_modify norm max``) at fixed box, down to
+   max |F| <= ``NEWTON_START`` P_target, where the contact network has settled.
+3. Newton's method on the contact energy of the non-rattler particles (rattlers stay put, their
+   contacts ignored) takes them to max |F| <= force_tolerance, computed from the wrapped
+   positions that the packing returns. It needs the stiffness to be positive definite and the
+   energy to fall; where they are not, FIRE goes on to a ten times smaller force first.
+4. P_hat is measured over the non-rattlers; the box is rescaled affinely and steps 2-3 repeat,
+   the packing fraction chosen by a secant step on P_hat(phi), until |P_hat - P_target| is
+   within ``search_tolerance``. The rattlers are then deleted: the rest is already balanced.
+
+FIRE alone relaxes a long box slowly (its soft, long-wavelength modes): the stratified start and
+Newton's sparse solve, which treats every wavelength alike, keep its cost near a square box's.
 """
 
 from __future__ import annotations
@@ -18,10 +27,12 @@ import time
 from collections.abc import Callable
 
 import numpy as np
+import scipy.sparse.linalg as sla
 
-from jns.contacts import find_contacts
+from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.lammps_session import new_lammps, template
+from jns.matrices import stiffness_matrix
 from jns.packing import (
     LARGE_DIAMETER,
     SMALL_DIAMETER,
@@ -41,6 +52,8 @@ FIRE_TMAX = 10.0
 MAX_FIRE_STEPS = 20_000_000  # in all, over the whole search
 RELAX_CHUNK = 5_000
 MAX_SEARCH_STEPS = 60
+NEWTON_START = 1e-4  # FIRE's max |F| / P_target where Newton's method takes over
+NEWTON_ITERATIONS = 15
 PHI_SLOPE_GUESS = 0.86  # d phi / d P_hat, only a starting guess for the secant
 
 
@@ -116,6 +129,14 @@ class _Relaxer:
         """Positions of the living particles, wrapped into the box."""
         return wrap_positions(self._per_atom("x"), self.box)
 
+    def place(self, position: np.ndarray) -> None:
+        """Move the living particles to ``position`` (in their original order)."""
+        nlocal = self.lmp.extract_global("nlocal")
+        tags = self.lmp.numpy.extract_atom("id")[:nlocal]
+        values = np.zeros((len(self.diameter), 2))
+        values[self.alive] = position
+        self.lmp.numpy.extract_atom("x")[:nlocal, :2] = values[tags - 1]
+
     def forces(self) -> np.ndarray:
         """LAMMPS forces on the living particles at the current positions."""
         self.lmp.command("run 0 post no")
@@ -131,6 +152,68 @@ class _Relaxer:
 
     def close(self) -> None:
         self.lmp.close()
+
+
+def initial_positions(rng: np.random.Generator, diameter: np.ndarray, box: np.ndarray) -> np.ndarray:
+    """Uniformly random positions, stratified along a long box: it is cut into about square cells
+    along x, and each cell gets the same share of small and large disks (one cell in a square box).
+    """
+    n_cells = max(1, int(box[0] // box[1]))
+    cell = np.empty(len(diameter), dtype=int)
+    for size in np.unique(diameter):
+        members = np.flatnonzero(diameter == size)
+        cell[members] = np.arange(len(members)) % n_cells
+    unit = rng.uniform(0.0, 1.0, size=(len(diameter), 2))
+    return np.column_stack([(cell + unit[:, 0]) * (box[0] / n_cells), unit[:, 1] * box[1]])
+
+
+def backbone(position: np.ndarray, diameter: np.ndarray, box: np.ndarray) -> tuple[np.ndarray, Contacts]:
+    """The rattler mask and the contacts between non-rattlers."""
+    contacts = find_contacts(position, diameter, box)
+    rattler = rattler_mask(contacts, len(diameter))
+    return rattler, contacts.subset(~(rattler[contacts.i] | rattler[contacts.j]))
+
+
+def newton_balance(
+    position: np.ndarray, diameter: np.ndarray, box: np.ndarray, force_tolerance: float
+) -> tuple[np.ndarray, bool]:
+    """Positions with the non-rattlers in force balance, by Newton's method on their contact energy.
+
+    Each iteration solves K' u = F with K' the stressed stiffness of the non-rattler contacts
+    (one particle pinned against the rigid translations) and halves u until the energy falls.
+    Rattlers do not move. Returns (position, converged); not converged when K' is not positive
+    definite (negative LDL^T pivots), the energy cannot fall, or the iterations run out.
+    """
+    n = len(diameter)
+    for _ in range(NEWTON_ITERATIONS):
+        rattler, contacts = backbone(position, diameter, box)
+        force = net_forces(contacts, n)
+        if np.hypot(*force.T).max() <= force_tolerance:
+            return position, True
+        free = np.repeat(~rattler, 2)
+        free[2 * np.argmin(rattler) + np.arange(2)] = False  # the pin: first non-rattler
+        stiffness = stiffness_matrix(contacts, n, "stressed")[free][:, free].tocsc()
+        try:  # diagonal pivots of a symmetric ordering: an LDL^T, whose signs give the inertia
+            lu = sla.splu(stiffness, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                          options={"SymmetricMode": True})
+        except RuntimeError:  # exactly singular
+            return position, False
+        if (lu.U.diagonal() <= 0).any():
+            return position, False
+        step = np.zeros(2 * n)
+        step[free] = lu.solve(force.ravel()[free])
+        energy = 0.5 * np.sum(contacts.overlap**2)
+        moving = ~rattler
+        for _ in range(10):
+            trial = position + step.reshape(n, 2)
+            # rounding allowance: near the balance, the energy changes by far less than its last digit
+            if 0.5 * np.sum(find_contacts(trial[moving], diameter[moving], box).overlap ** 2) <= energy * (1 + 1e-12):
+                break
+            step *= 0.5
+        else:
+            return position, False
+        position = wrap_positions(trial, box)
+    return position, False
 
 
 def _next_phi(states: list[tuple[float, float]], target: float) -> float:
@@ -176,42 +259,38 @@ def generate_packing(
     total_area = disk_area(diameter)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
     box = box_for(total_area, phi, aspect)
-    system = _Relaxer(rng.uniform(0.0, box, size=(n, 2)), diameter, box)
-    loose_tolerance = max(force_tolerance, 1e-7 * p_hat)
+    system = _Relaxer(initial_positions(rng, diameter, box), diameter, box)
     states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
-    n_removed = 0
-    final = False  # the current state is on target: relax it to the final tolerance
+    newton_runs = 0
     try:
         for step in range(MAX_SEARCH_STEPS):
-            tolerance = force_tolerance if final else loose_tolerance
+            tolerance = max(NEWTON_START * p_hat, force_tolerance)
             while True:  # relax in chunks; a state already below target can only relax further down
-                # half the tolerance: the file's forces are recomputed from rounded, wrapped positions
-                converged = system.relax(0.5 * tolerance, RELAX_CHUNK)
+                converged = system.relax(tolerance, RELAX_CHUNK)
                 position = system.positions()
                 live_diameter = diameter[system.alive]
-                contacts = find_contacts(position, live_diameter, box)
-                rattler = rattler_mask(contacts, len(live_diameter))
-                backbone = contacts.subset(~(rattler[contacts.i] | rattler[contacts.j]))
-                p_now = pressure_hat(backbone.overlap, int((~rattler).sum()))
-                if converged or (not final and p_now < (1 - search_tolerance) * p_hat):
+                balanced = False
+                if converged:
+                    newton_runs += 1
+                    balanced_position, balanced = newton_balance(position, live_diameter, box, force_tolerance)
+                    if balanced:
+                        position = balanced_position
+                rattler, contacts = backbone(position, live_diameter, box)
+                p_now = pressure_hat(contacts.overlap, int((~rattler).sum()))
+                if balanced:
+                    system.place(position)
                     break
+                if p_now < (1 - search_tolerance) * p_hat or (converged and tolerance <= force_tolerance):
+                    break  # below target (only falls further), or no balance here: on to another box
+                if converged:  # outside Newton's reach (a rearrangement under way): FIRE closer
+                    tolerance = max(0.1 * tolerance, force_tolerance)
             log(
-                f"step {step:2d}: phi {phi:.6f}  P_hat {p_now:.6g}{'' if converged else ' (still falling)'}  "
-                f"rattlers {int(rattler.sum())}  FIRE steps {system.fire_steps}  {time.perf_counter() - start:.1f} s"
+                f"step {step:2d}: phi {phi:.6f}  P_hat {p_now:.6g}{'' if balanced else ' (not balanced)'}  "
+                f"rattlers {int(rattler.sum())}  FIRE steps {system.fire_steps}  Newton runs {newton_runs}  "
+                f"{time.perf_counter() - start:.1f} s"
             )
-            if converged and abs(p_now - p_hat) <= search_tolerance * p_hat:
-                if rattler.any():
-                    system.delete(rattler)
-                    n_removed += int(rattler.sum())
-                    final = True
-                    continue
-                if final:
-                    break
-                final = True
-                continue
-            final = False
-            if states and states[-1][0] == phi:
-                states.pop()  # same box, newer state (after a rattler deletion)
+            if balanced and abs(p_now - p_hat) <= search_tolerance * p_hat:
+                break
             states.append((phi, p_now))
             phi = _next_phi(states, p_hat)
             box = box_for(total_area, phi, aspect)
@@ -221,6 +300,10 @@ def generate_packing(
     finally:
         system.close()
 
+    # the non-rattlers are balanced among themselves: deleting the rattlers leaves them so
+    n_removed = int(rattler.sum())
+    position, live_diameter = position[~rattler], live_diameter[~rattler]
+    contacts = find_contacts(position, live_diameter, box)
     max_force = float(np.hypot(*net_forces(contacts, len(live_diameter)).T).max())
     if max_force > force_tolerance:  # recomputed from the rounded, wrapped positions of the file
         raise RuntimeError(f"packing not force-balanced: max |F| = {max_force:.3g} > {force_tolerance:g}")
@@ -238,6 +321,7 @@ def generate_packing(
         "n_rattlers_removed": n_removed,
         "max_force": max_force,
         "fire_steps": system.fire_steps,
+        "newton_runs": newton_runs,
         "search_steps": step + 1,
     }
     return Packing(position=position, diameter=live_diameter, box=box, attrs=attrs)
