@@ -28,6 +28,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_packings.py
 	$(BIN)/python bench/bench_modes.py
 	$(BIN)/python bench/bench_waves.py
+	$(BIN)/python bench/bench_wave_sweep.py
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 
 from jns.channel import tile_channel  # noqa: E402
 from jns.packing_generator import generate_packing  # noqa: E402
-from jns.wave_frequency import solve_global, steady_state, steady_states  # noqa: E402
+from jns.wave_frequency import GlobalSolver, steady_state, steady_states  # noqa: E402
 from jns.wave_lammps import ChannelSystem, drive_channel  # noqa: E402
 
 P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
@@ -72,7 +72,7 @@ def main() -> None:
     steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
     whole = time.perf_counter() - start
     wave_frequency._bulk_tiles = tiled
-    print(f"  one LU of the whole channel ({solve_global.__name__}): {whole:.3f} s, "
+    print(f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
           f"{run.seconds / whole:.0f} times faster than LAMMPS")
     start = time.perf_counter()
     steady_states(channel, ("compression", "shear"), GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)

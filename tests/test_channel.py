@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.channel import channel_plan, tile_channel
+from jns.channel import channel_plan, first_tiles, tile_channel
 from jns.errors import JnsError
 from jns.waves import bragg_index, near_bragg
 
@@ -31,6 +31,21 @@ def test_wall_and_fixed_particles_overlap_the_ends(packings):
     np.testing.assert_array_equal(channel.fixed, x > channel.box[0] - r)
     assert channel.wall.sum() > 5 and channel.fixed.sum() > 5
     assert channel.free.sum() == channel.n - channel.wall.sum() - channel.fixed.sum()
+
+
+def test_the_first_tiles_of_a_longer_channel_are_the_shorter_channel(packings):
+    """A sweep cuts its channels from the longest: exactly tile_channel's, array for array."""
+    packing = packings[(0.02, 1)]
+    longest = tile_channel(packing, 9)
+    for tiles in (1, 2, 5, 9):
+        built, cut = tile_channel(packing, tiles), first_tiles(longest, tiles)
+        assert (cut.tiles, cut.tile_length) == (built.tiles, built.tile_length)
+        for name in ("position", "diameter", "box", "wall", "fixed"):
+            assert np.array_equal(getattr(cut, name), getattr(built, name)), name
+        for name in ("i", "j", "shift", "separation", "distance", "overlap"):
+            assert np.array_equal(getattr(cut.contacts, name), getattr(built.contacts, name)), name
+    with pytest.raises(JnsError, match="cannot take 10 tiles"):
+        first_tiles(longest, 10)
 
 
 @pytest.mark.parametrize("tiles", [0, 2.5, True])

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from jns.plan import plan, wave_runs
+from jns.plan import estimate_seconds, frequency_sweeps, plan, wave_runs
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -24,7 +24,26 @@ def test_paper_grid_is_far_larger_than_the_default():
     hours = {name: sum(r["core_hours"] for r in table) for name, table in rows.items()}
     assert hours["paper"] > 100 * hours["config"] > 0
     default = {r["stage"]: r["jobs"] for r in rows["config"]}
-    assert default["wave (lammps)"] == 2 * default["wave (frequency)"]  # one frequency job for both polarizations
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    tiles = {(w["N"], w["P_hat"], w["seed"], w["aspect"]) for w in wave_runs(config) if w["solver"] == "frequency"}
+    assert default["wave (frequency)"] == len(tiles)  # one frequency job per packing: its whole sweep
+
+
+def test_a_frequency_sweep_holds_every_run_of_its_packing_once():
+    config = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    config["waves"].update(N=[400], seeds=[1, 2, 3], solvers=["frequency"])
+    sweeps = frequency_sweeps(config)
+    assert len(sweeps) == 7 * 3  # P_hat x seeds
+    runs = [run for sweep in sweeps for run in sweep["runs"]]
+    assert sorted(map(str, runs)) == sorted(map(str, wave_runs(config)))
+    for sweep in sweeps:
+        assert all((run["N"], run["P_hat"], run["seed"]) == (sweep["N"], sweep["P_hat"], sweep["seed"]) for run in sweep["runs"])
+        assert len(sweep["runs"]) == 2 * len(sweep["drives"]) == 2 * len(set(sweep["drives"]))
+    # 13 ratios below omega_hat = 2 up to P_hat = 0.02, 12 at 0.05, 11 at 0.1; 6 gamma_hat
+    assert sum(len(sweep["drives"]) for sweep in sweeps) == 3 * 6 * (5 * 13 + 12 + 11)
+    # the low-P_hat sweeps cost most (longest wavelengths): longest first in the workflow
+    cost = {sweep["P_hat"]: estimate_seconds("wave_sweep", sweep, config) for sweep in sweeps}
+    assert cost[0.001] > cost[0.02] > cost[0.1] > 0
 
 
 def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):

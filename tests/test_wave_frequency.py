@@ -104,3 +104,127 @@ def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monk
     assert estimate.k_hat == omega_hat and estimate.alpha_hat == 0.05 and estimate.group_velocity == 1.0
     monkeypatch.setattr(wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 0.5, "alpha_hat": 0.05}, None))
     assert wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"].k_hat == omega_hat / 0.5
+
+
+@pytest.mark.parametrize("tiled", [True, False])
+def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(tile_100, monkeypatch, tiled):
+    """dU / d omega from the one factorisation (absorber moving with omega, as by default)
+    against central differences of two more solves, tile by tile and as one LU."""
+    if not tiled:
+        monkeypatch.setattr(wave_frequency, "_bulk_tiles", lambda channel, diagonal: 0)
+    channel = tile_channel(tile_100, 12)
+    gamma_hat, omega_hat, step = 0.05, 0.3, 1e-6
+    states = steady_states(channel, ("compression", "shear"), gamma_hat, omega_hat, amplitude=1e-3, derivative=True)
+    for polarization, state in states.items():
+        up, down = (steady_state(channel, polarization, gamma_hat, omega_hat + sign * step, amplitude=1e-3).displacement
+                    for sign in (1, -1))
+        difference = (up - down) / (2 * step)
+        assert np.linalg.norm(state.derivative - difference) <= 1e-6 * np.linalg.norm(difference)
+        assert np.all(state.derivative[channel.wall | channel.fixed] == 0)
+
+
+def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one_lu(tile_100):
+    from jns.matrices import stiffness_blocks
+
+    channel = tile_channel(tile_100, 12)
+    omega_hat = 0.3
+    blocks = stiffness_blocks(channel.contacts) + 0.05j * omega_hat * np.eye(2)
+    x0, length = channel.position[:, 0], float(channel.box[0])
+    diagonal = 1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2) - omega_hat**2
+    bulk = wave_frequency._bulk_tiles(channel, diagonal)
+    assert bulk == 8
+    rng = np.random.default_rng(1)
+    source = rng.standard_normal((2 * channel.n, 2)) + 1j * rng.standard_normal((2 * channel.n, 2))
+    prescribed = np.zeros_like(source)
+    prescribed[np.flatnonzero(np.repeat(channel.wall, 2))[::2], 0] = -1e-3j
+    whole = wave_frequency.GlobalSolver(channel, blocks, diagonal).solve(prescribed, source)
+    tiled = wave_frequency.TiledSolver(channel, blocks, diagonal, bulk).solve(prescribed, source)
+    assert np.linalg.norm(tiled - whole) <= 1e-10 * np.linalg.norm(whole)
+
+
+def test_a_sweep_gives_the_runs_of_separate_jobs(tile_100):
+    """One ChannelCache for every drive (channels cut from the longest): the same arrays and
+    attributes as separate runs, wall time apart; the lowest omega_hat first."""
+    from jns.wave_run import run_sweep, run_waves
+
+    drives = [(0.05, 0.6), (0.01, 0.2), (0.05, 0.2)]
+    swept = list(run_sweep(tile_100, ("compression", "shear"), drives, solver="frequency"))
+    assert [index for index, _ in swept] == [1, 2, 0]
+    for index, results in swept:
+        alone = run_waves(tile_100, ("compression", "shear"), *drives[index], solver="frequency")
+        for polarization, result in results.items():
+            other = alone[polarization]
+            for name in ("amplitude", "phase", "n_cycles", "snapshot", "in_fit"):
+                assert np.array_equal(getattr(result, name), getattr(other, name)), name
+            assert np.array_equal(result.channel.position, other.channel.position)
+            drop = lambda attrs: {k: v for k, v in attrs.items() if k != "wall_seconds"}  # noqa: E731
+            assert str(drop(result.attrs)) == str(drop(other.attrs))
+
+
+def test_the_tangent_group_velocity_agrees_with_the_secant_where_dispersion_is_smooth(tile_100):
+    """Compression well below omega_c in a stiff network (P_hat = 0.1, omega_hat = 0.1): the
+    local slope of the fitted k (one factorisation) and the secant over +-5% (two more solves)
+    agree to 1%, and neither falls back to the phase speed."""
+    args = (tile_100, ("compression",), 0.01, 0.1, "unstressed")
+    tangent = estimate_waves(*args, group_velocity="tangent")["compression"]
+    secant = estimate_waves(*args, group_velocity="secant")["compression"]
+    assert (tangent.k_hat, tangent.alpha_hat) == (secant.k_hat, secant.alpha_hat)
+    phase_speed = 0.1 / secant.k_hat
+    assert secant.group_velocity != phase_speed and tangent.group_velocity != phase_speed
+    assert tangent.group_velocity == pytest.approx(secant.group_velocity, rel=0.01)
+
+
+def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
+    """`jns wave` with several (gamma_hat, omega_hat) pairs: the files of separate calls, byte
+    for byte; a pair that fails (above the band edge) leaves no file of the sweep."""
+    import subprocess
+    import sys
+
+    from jns.io import write_packing
+
+    packing = tmp_path / "tile.nc"
+    write_packing(tile_100, packing, {"command": "test"})
+
+    def jns_wave(gammas, omegas, outputs):
+        return subprocess.run([sys.executable, "-m", "jns", "wave", str(packing), "--solver", "frequency",
+                               "--polarization", "compression", "shear", "--gamma-hat", *gammas, "--omega-hat", *omegas,
+                               "--out", *map(str, outputs)], capture_output=True, text=True, timeout=300)
+
+    swept = [tmp_path / f"sweep_{i}.nc" for i in range(4)]
+    result = jns_wave(["0.05", "0.01"], ["0.4", "0.2"], swept)
+    assert result.returncode == 0, result.stderr
+    for pair, (gamma, omega) in enumerate((("0.05", "0.4"), ("0.01", "0.2"))):
+        alone = [tmp_path / f"alone_{pair}_{pol}.nc" for pol in ("c", "s")]
+        assert jns_wave([gamma], [omega], alone).returncode == 0
+        assert [path.read_bytes() for path in alone] == [path.read_bytes() for path in swept[2 * pair:2 * pair + 2]]
+    failed = [tmp_path / "failed" / f"{i}.nc" for i in range(4)]
+    failed[0].parent.mkdir()
+    result = jns_wave(["0.05", "0.05"], ["0.4", "9"], failed)  # refused before the first run
+    assert result.returncode == 2 and "above the network's highest frequency" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert not list(failed[0].parent.iterdir())
+    mismatched = jns_wave(["0.05", "0.01"], ["0.4"], swept[:2])
+    assert mismatched.returncode == 2 and "one --gamma-hat per --omega-hat" in mismatched.stderr
+
+
+def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_100, monkeypatch):
+    from jns import cli, wave_run
+    from jns.errors import JnsError
+    from jns.io import write_packing
+
+    packing = tmp_path / "tile.nc"
+    write_packing(tile_100, packing, {"command": "test"})
+    real = wave_run.run_sweep
+
+    def failing(*args, **kwargs):
+        sweep = real(*args, **kwargs)
+        yield next(sweep)
+        raise JnsError("the second run failed")
+
+    monkeypatch.setattr(wave_run, "run_sweep", failing)
+    folder = tmp_path / "out"
+    folder.mkdir()
+    outputs = [str(folder / f"{i}.nc") for i in range(4)]
+    status = cli.main(["wave", str(packing), "--solver", "frequency", "--polarization", "compression", "shear",
+                       "--gamma-hat", "0.05", "0.05", "--omega-hat", "0.2", "0.4", "--out", *outputs])
+    assert status == 2 and not list(folder.iterdir())  # no output, no temporary file

@@ -70,6 +70,8 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
             with xr.open_dataset(path) as run:
                 assert run.attrs["polarization"] == polarization and run.attrs["solver"] == solver
                 assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
+    # one frequency-domain job per packing: the tile and the long packing
+    assert len(list((workflow_copy / "logs" / "waves" / "frequency").glob("*.log"))) == 2
     waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
     assert dict(waves.sizes) == {"polarization": 2, "solver": 2, "channel": 2, "N": 1, "seed": 1, "P_hat": 1,
                                  "gamma_hat": 1, "omega_hat": 1}
@@ -97,3 +99,4 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     script.write_text(script.read_text() + "\n# edited\n")
     figures = snakemake(workflow_copy, "--cores", "2", "figures", "-n")
     assert "wave_lammps" not in figures.stdout and "packing " not in figures.stdout, figures.stdout
+    assert "wave_frequency" not in figures.stdout, figures.stdout

@@ -23,4 +23,3 @@ default-resources:
 set-threads:
   packing: 1
   wave_lammps: 1
-  wave_frequency: 1

@@ -63,13 +63,30 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     inside = position[:, 0] < length
     position, diameter = position[inside], diameter[inside]
     box = np.array([length, packing.box[1]])
-    contacts = find_contacts(position, diameter, box, periodic=(False, True))
+    return _with_ends(position, diameter, box, int(tiles), tile_length,
+                      find_contacts(position, diameter, box, periodic=(False, True)))
+
+
+def first_tiles(channel: Channel, tiles: int) -> Channel:
+    """The channel of the first ``tiles`` tiles of a tiled (uncut) ``channel``: the same as
+    :func:`tile_channel` of its packing with ``tiles`` (the same particles in the same order,
+    and the contacts that have both ends among them, already sorted), without a contact search."""
+    if not 1 <= tiles <= channel.tiles or channel.tiles * channel.tile_length != channel.box[0]:
+        raise JnsError(f"cannot take {tiles} tiles of a channel of {channel.tiles} tiles of length {channel.box[0]:.4g}")
+    n = channel.n // channel.tiles * tiles
+    contacts = channel.contacts.subset((channel.contacts.i < n) & (channel.contacts.j < n))
+    box = np.array([tiles * channel.tile_length, channel.box[1]])
+    return _with_ends(channel.position[:n], channel.diameter[:n], box, int(tiles), channel.tile_length, contacts)
+
+
+def _with_ends(position, diameter, box, tiles, tile_length, contacts) -> Channel:
+    """The channel with its driven wall (disks overlapping x = 0) and fixed end (overlapping x = L)."""
     radius = 0.5 * diameter
     wall = position[:, 0] < radius
     fixed = position[:, 0] > box[0] - radius
     if (wall & fixed).any():
         raise JnsError("the channel is too short: a particle touches both ends")
-    return Channel(position, diameter, box, int(tiles), tile_length, contacts, wall, fixed)
+    return Channel(position, diameter, box, tiles, tile_length, contacts, wall, fixed)
 
 
 def channel_plan(packing: Packing, length: float, min_tiles: int = 2) -> tuple[int, float | None]:

@@ -77,36 +77,53 @@ def _tiles(value: str):
 
 
 def _cmd_wave(args) -> None:
-    from jns.io import check_output_path, read_packing, write_wave
-    from jns.wave_run import run_waves
+    from jns.io import atomic_outputs, check_output_path, read_packing, write_wave
+    from jns.wave_run import run_sweep
     from jns.waves import validate_wave_request
 
-    if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
-        raise JnsError(f"give one --out per polarization: {len(args.polarization)} polarization(s) "
+    if len(args.gamma_hat) != len(args.omega_hat):
+        raise JnsError(f"give one --gamma-hat per --omega-hat (the runs are their pairs): {len(args.gamma_hat)} "
+                       f"gamma_hat, {len(args.omega_hat)} omega_hat")
+    drives = list(zip(args.gamma_hat, args.omega_hat))
+    runs = [(drive, polarization) for drive in drives for polarization in args.polarization]
+    if len(args.out) != len(runs) or len(set(args.polarization)) != len(args.polarization):
+        raise JnsError(f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
+                       f"{len(drives)} pair(s) x {len(args.polarization)} polarization(s) "
                        f"({' '.join(args.polarization)}), {len(args.out)} output(s)")
-    for polarization in args.polarization:
-        validate_wave_request(polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt,
-                              args.solver, args.unwrap)
+    if len(set(drives)) != len(drives) or len(set(args.out)) != len(args.out):
+        raise JnsError("the (gamma_hat, omega_hat) pairs and the outputs must be distinct")
+    for gamma_hat, omega_hat in drives:
+        for polarization in args.polarization:
+            validate_wave_request(polarization, gamma_hat, omega_hat, args.tiles, args.springs, args.dt, args.solver,
+                                  args.unwrap)
     for out in args.out:
         check_output_path(out)
     packing = read_packing(args.packing)
-    results = run_waves(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles,
-                        springs=args.springs, dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress)
-    for polarization, out in zip(args.polarization, args.out):
-        result = results[polarization]
-        config = {"command": "wave", "packing": str(args.packing), "polarization": polarization,
-                  "polarizations": " ".join(args.polarization), "gamma_hat": args.gamma_hat,
-                  "omega_hat": args.omega_hat, "tiles": args.tiles, "springs": args.springs, "dt": args.dt,
-                  "solver": args.solver, "unwrap": args.unwrap}
-        attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
-        attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
-        position = result.channel.position
-        write_wave(out, position[:, 0], position[:, 1], result.amplitude, result.phase, result.n_cycles,
-                   result.snapshot, result.in_fit, attrs, config)
-        a = result.attrs
-        _progress(f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
-                  f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "
-                  f"{a['wall_seconds']:.1f} s")
+    outputs = dict(zip(runs, args.out))
+    # every output or none: a failed run leaves no file of the sweep
+    done = []
+    with atomic_outputs(args.out) as temporary:
+        written = dict(zip(args.out, temporary))
+        for index, results in run_sweep(packing, args.polarization, drives, tiles=args.tiles, springs=args.springs,
+                                        dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress):
+            gamma_hat, omega_hat = drives[index]
+            for polarization in args.polarization:
+                result, out = results[polarization], outputs[drives[index], polarization]
+                config = {"command": "wave", "packing": str(args.packing), "polarization": polarization,
+                          "polarizations": " ".join(args.polarization), "gamma_hat": gamma_hat,
+                          "omega_hat": omega_hat, "tiles": args.tiles, "springs": args.springs, "dt": args.dt,
+                          "solver": args.solver, "unwrap": args.unwrap}
+                attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
+                attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
+                position = result.channel.position
+                write_wave(written[out], position[:, 0], position[:, 1], result.amplitude, result.phase,
+                           result.n_cycles, result.snapshot, result.in_fit, attrs, config)
+                a = result.attrs
+                done.append(f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
+                            f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "
+                            f"{a['wall_seconds']:.1f} s")
+    for line in done:
+        _progress(line)
 
 
 def _cmd_fc(args) -> None:
@@ -184,15 +201,18 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("packing", help="packing NetCDF file (the tile)")
     w.add_argument("--polarization", required=True, nargs="+",
                    help="compression | shear, or both (the frequency solver then shares one channel and factorisation)")
-    w.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
-    w.add_argument("--omega-hat", type=float, required=True, help="drive frequency omega sqrt(m/kappa), > 0")
+    w.add_argument("--gamma-hat", type=float, required=True, nargs="+",
+                   help="dimensionless contact damping, >= 0; several: one run per (gamma_hat, omega_hat) pair")
+    w.add_argument("--omega-hat", type=float, required=True, nargs="+",
+                   help="drive frequency omega sqrt(m/kappa), > 0; as many as --gamma-hat")
     w.add_argument("--tiles", type=_tiles, default="auto",
                    help="tiles along x (>= 1) or auto (default: about 20 wavelengths; a long packing is cut to that length)")
     w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
     w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")
     w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
-    w.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per polarization")
+    w.add_argument("--out", required=True, nargs="+",
+                   help="output NetCDF files, for each (gamma_hat, omega_hat) pair one per polarization")
     w.set_defaults(func=_cmd_wave)
 
     f = sub.add_parser("fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)")

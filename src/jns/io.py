@@ -48,18 +48,23 @@ def provenance(config: dict) -> dict:
 
     Deliberately free of timestamps and host names, so equal inputs give byte-identical files.
     """
+    return {
+        "jns_version": jns.__version__,
+        "jns_git_commit": _git_commit(),
+        "jns_config": json.dumps(config, sort_keys=True),
+        "package_versions": _package_versions(),
+    }
+
+
+@cache
+def _package_versions() -> str:
     versions = {"python": platform.python_version()}
     for name in PROVENANCE_PACKAGES:
         try:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = "not installed"
-    return {
-        "jns_version": jns.__version__,
-        "jns_git_commit": _git_commit(),
-        "jns_config": json.dumps(config, sort_keys=True),
-        "package_versions": json.dumps(versions, sort_keys=True),
-    }
+    return json.dumps(versions, sort_keys=True)
 
 
 def check_output_path(path: str | os.PathLike) -> Path:
@@ -88,6 +93,14 @@ def atomic_output(path: str | os.PathLike):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+@contextlib.contextmanager
+def atomic_outputs(paths):
+    """:func:`atomic_output` for several files at once: every one is renamed into place only
+    if the whole block succeeds, none otherwise."""
+    with contextlib.ExitStack() as stack:
+        yield [stack.enter_context(atomic_output(path)) for path in paths]
 
 
 def _netcdf_attr(value):

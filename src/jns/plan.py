@@ -1,7 +1,8 @@
 """The runs a config asks for, and what they cost: one definition for the Snakefile and ``jns plan``.
 
 ``packing_runs``, ``long_packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's
-runs as dicts of wildcards (the workflow builds its file names from them). ``estimate_seconds`` is a rough
+runs as dicts of wildcards (the workflow builds its file names from them); ``frequency_sweeps``
+groups the frequency-domain runs into their jobs, one per packing. ``estimate_seconds`` is a rough
 cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
 on the default study's measured run times (the ``benchmarks/`` files; README, "Planning"):
 
@@ -11,7 +12,10 @@ on the default study's measured run times (the ``benchmarks/`` files; README, "P
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
   for the wave speed (c^2 rho = 0.34 + 1.55 P^(1/2) for compression, 0.723 P^(1/2) for shear);
-* a frequency-domain job: 2e-6 s per particle per polarization, plus 3 s of start-up.
+* a frequency-domain sweep (one job per packing, every (gamma_hat, omega_hat) of it, both
+  polarizations): per (gamma_hat, omega_hat), 6e-6 s per particle of each polarization's
+  channel (solve, fits and file) and of the trial channel of the estimates (10 wavelengths at
+  c = 1, at least 4 tiles), plus 3 s of start-up per job (bench/bench_wave_sweep.py).
 
 Estimates are for planning (core-hours to within a factor of about two), never results.
 """
@@ -28,6 +32,7 @@ from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
+SWEEP_SECONDS_PER_PARTICLE = 6e-6
 
 
 def packing_runs(config: dict) -> list[dict]:
@@ -90,6 +95,22 @@ def wave_runs(config: dict) -> list[dict]:
     return runs
 
 
+def frequency_sweeps(config: dict) -> list[dict]:
+    """The frequency-domain jobs: one per packing (N, P_hat, seed, aspect), with ``runs`` its
+    wave runs (of :func:`wave_runs`, every polarization) and ``drives`` their distinct
+    (gamma_hat, ratio) pairs, in the order of :func:`wave_runs`."""
+    sweeps = {}
+    for run in wave_runs(config):
+        if run["solver"] == "frequency":
+            key = (run["N"], run["P_hat"], run["seed"], run["aspect"])
+            sweep = sweeps.setdefault(key, {"N": key[0], "P_hat": key[1], "seed": key[2], "aspect": key[3],
+                                            "runs": [], "drives": []})
+            sweep["runs"].append(run)
+            if (run["gamma_hat"], run["ratio"]) not in sweep["drives"]:
+                sweep["drives"].append((run["gamma_hat"], run["ratio"]))
+    return list(sweeps.values())
+
+
 def wave_speed_guess(polarization: str, P_hat: float) -> float:
     modulus = 0.34 + 1.55 * P_hat**0.5 if polarization == "compression" else 0.723 * P_hat**0.5
     return math.sqrt(modulus / NUMBER_DENSITY)
@@ -103,12 +124,24 @@ def wave_channel(run: dict) -> tuple[float, float, float]:
     return length, length * math.sqrt(run["N"] / NUMBER_DENSITY) * NUMBER_DENSITY, speed
 
 
+def trial_particles(run: dict) -> float:
+    """The particles of a wave run's trial channel (jns.wave_run.estimate_waves: 10
+    wavelengths at c = 1, at least 4 tiles)."""
+    tile_length = math.sqrt(run["N"] / NUMBER_DENSITY)
+    length = max(10 * 2 * math.pi / wave_omega_hat(run["P_hat"], run["ratio"]), 4 * tile_length)
+    return length * tile_length * NUMBER_DENSITY
+
+
 def memory_mb(stage: str, run: dict) -> int:
-    """A job's memory request: the measured peaks of the default study, scaled with size."""
+    """A job's memory request: the measured peaks of the default study, scaled with size (a
+    frequency sweep: its largest run's, plus the longest channel it keeps)."""
     if stage == "packing":
         return 500 + run["N"] * run.get("aspect", 1) // 10
     if stage == "modes":
         return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
+    if stage == "wave_sweep":
+        return max(memory_mb("wave", wave) for wave in run["runs"]) + int(1e-3 * max(
+            max(wave_channel(wave)[1], trial_particles(wave)) for wave in run["runs"]))
     return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
 
 
@@ -125,28 +158,31 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return 2e-4 * n**1.5
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
+    if stage == "wave_sweep":
+        trials = {drive: 0.0 for drive in run["drives"]}
+        for wave in run["runs"]:
+            trials[wave["gamma_hat"], wave["ratio"]] = trial_particles(wave)
+        particles = sum(wave_channel(wave)[1] for wave in run["runs"]) + sum(trials.values())
+        return START_UP_SECONDS + SWEEP_SECONDS_PER_PARTICLE * particles
     length, particles, speed = wave_channel(run)
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
-    if run["solver"] == "frequency":
-        return START_UP_SECONDS + 2e-6 * particles
     duration = ARRIVAL_FRACTION * length / speed + (N_MIN + N_DELAY) * 2 * math.pi / omega_hat
     return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
 
 
 def plan(config: dict) -> list[dict]:
-    """Per stage: jobs and estimated core-hours (frequency jobs solve every polarization at once)."""
+    """Per stage: jobs and estimated core-hours (one frequency job per packing: its whole sweep)."""
     waves = wave_runs(config)
     # every packing a job reads: the config's own, the modes' and the wave tiles'
     needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1)) for r in packing_runs(config) + mode_runs(config) + waves}
     stages = {"packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
               "modes": mode_runs(config)}
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
-    first_polarization = config["waves"]["polarizations"][0]
-    stages["wave (frequency)"] = [w for w in waves if w["solver"] == "frequency" and w["polarization"] == first_polarization]
+    stages["wave (frequency)"] = frequency_sweeps(config)
+    kinds = {"packing": "packing", "modes": "modes", "wave (lammps)": "wave", "wave (frequency)": "wave_sweep"}
     rows = []
     for stage, runs in stages.items():
-        kind = stage.split()[0]
-        seconds = sum(estimate_seconds(kind, run, config) for run in runs)
-        rows.append({"stage": stage, "jobs": len(runs), "core_hours": seconds / 3600,
-                     "longest_hours": max((estimate_seconds(kind, r, config) for r in runs), default=0) / 3600})
+        seconds = [estimate_seconds(kinds[stage], run, config) for run in runs]
+        rows.append({"stage": stage, "jobs": len(runs), "core_hours": sum(seconds) / 3600,
+                     "longest_hours": max(seconds, default=0) / 3600})
     return rows

@@ -18,9 +18,9 @@ little. The far-end wave never returns to the fit region, as in a time-domain ru
 before the reflection.
 
 A tiled channel's bulk tiles (between the wall's tile and the absorber) are all the same, so
-:func:`solve_tiled` eliminates them one by one with a single shared factorisation and small
+:class:`TiledSolver` eliminates them one by one with a single shared factorisation and small
 dense matrices, and factorises only the tail (absorber and fixed end) as a whole; any other
-channel gets one sparse LU (:func:`solve_global`). Both give the same U to round-off (tested).
+channel gets one sparse LU (:class:`GlobalSolver`). Both give the same U to round-off (tested).
 """
 
 from __future__ import annotations
@@ -41,6 +41,7 @@ class SteadyState:
     displacement: np.ndarray
     omega_hat: float
     absorber_start: float
+    derivative: np.ndarray | None = None  # dU / d omega_hat (N, 2), when asked for
 
     @property
     def amplitude(self) -> np.ndarray:
@@ -58,20 +59,24 @@ def absorber_drag(x0: np.ndarray, length: float, layer: float, eta_max: float) -
 
 
 def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: float, *, amplitude: float,
-                  springs: str = "unstressed", layer: float | None = None,
-                  eta_max: float | None = None) -> dict[str, SteadyState]:
+                  springs: str = "unstressed", layer: float | None = None, eta_max: float | None = None,
+                  derivative: bool = False) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
     ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
     length of about one wavelength at the layer's end) set the absorber; ``layer = 0`` gives
     the bare channel, reflections included. Channels with 3 bulk tiles or more are solved tile
-    by tile (:func:`solve_tiled`), others by one sparse LU of the whole channel
-    (:func:`solve_global`).
+    by tile (:class:`TiledSolver`), others by one sparse LU of the whole channel
+    (:class:`GlobalSolver`). With ``derivative``, also dU / d omega_hat (the absorber moving
+    with omega_hat when ``eta_max`` is its default) from the same factorisation: the solution
+    of D(omega) U' = -(dD / d omega) U with U' = 0 on the wall and the fixed end, D the
+    dynamical matrix.
     """
     n = channel.n
     length = float(channel.box[0])
     layer = length / 3 if layer is None else layer
+    scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
     blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * np.eye(2)
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
@@ -81,12 +86,28 @@ def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: 
     for column, polarization in enumerate(polarizations):
         prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization]::2], column] = -1j * amplitude
     bulk = _bulk_tiles(channel, diagonal)
-    if bulk:
-        displacement = solve_tiled(channel, blocks, diagonal, prescribed, bulk)
-    else:
-        displacement = solve_global(channel, blocks, diagonal, prescribed)
-    return {polarization: SteadyState(displacement[:, column].reshape(n, 2), float(omega_hat), length - layer)
+    solver = TiledSolver(channel, blocks, diagonal, bulk) if bulk else GlobalSolver(channel, blocks, diagonal)
+    displacement = solver.solve(prescribed)
+    slope = None
+    if derivative:
+        # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
+        d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
+        change = 1j * gamma_hat * _laplacian_times(channel.contacts, displacement) + d_diagonal[:, None] * displacement
+        slope = solver.solve(np.zeros_like(prescribed), -change)
+    return {polarization: SteadyState(displacement[:, column].reshape(n, 2), float(omega_hat), length - layer,
+                                      None if slope is None else slope[:, column].reshape(n, 2))
             for column, polarization in enumerate(polarizations)}
+
+
+def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
+    """Gamma' u (2N, k) without assembling Gamma' = L (x) I_2: sum over contacts of u_i - u_j."""
+    n = u.shape[0] // 2
+    per_particle = u.reshape(n, -1)
+    difference = per_particle[contacts.i] - per_particle[contacts.j]
+    out = np.zeros_like(per_particle)
+    np.add.at(out, contacts.i, difference)
+    np.add.at(out, contacts.j, -difference)
+    return out.reshape(u.shape)
 
 
 def _factorise(matrix: sp.spmatrix):
@@ -95,15 +116,25 @@ def _factorise(matrix: sp.spmatrix):
                      diag_pivot_thresh=0.01, panel_size=4)
 
 
-def solve_global(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, prescribed: np.ndarray) -> np.ndarray:
-    """U (2N, k) of (assemble(blocks) + diag(diagonal)) U = 0 on the free degrees of freedom,
-    U = ``prescribed`` (2N, k) on the wall and the fixed end: one sparse LU of the channel."""
-    dynamic = assemble(channel.contacts, blocks, channel.n) + sp.diags(diagonal)
-    free = np.repeat(channel.free, 2)
-    solver = _factorise(dynamic[free][:, free])
-    displacement = prescribed.copy()
-    displacement[free] = solver.solve(np.ascontiguousarray(-(dynamic @ prescribed)[free]))
-    return displacement
+class GlobalSolver:
+    """One sparse LU of the channel's dynamical matrix assemble(blocks) + diag(diagonal) on its
+    free degrees of freedom."""
+
+    def __init__(self, channel: Channel, blocks: np.ndarray, diagonal: np.ndarray):
+        self.dynamic = assemble(channel.contacts, blocks, channel.n) + sp.diags(diagonal)
+        self.free = np.repeat(channel.free, 2)
+        self.lu = _factorise(self.dynamic[self.free][:, self.free])
+
+    def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
+        """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
+        ``prescribed`` (2N, k) on the wall and the fixed end."""
+        free = self.free
+        displacement = prescribed.copy()
+        rhs = -(self.dynamic @ prescribed)[free]
+        if source is not None:
+            rhs = rhs + source[free]
+        displacement[free] = self.lu.solve(np.ascontiguousarray(rhs))
+        return displacement
 
 
 def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
@@ -132,9 +163,8 @@ def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     return bulk if bulk >= 3 else 0
 
 
-def solve_tiled(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, prescribed: np.ndarray,
-                bulk_tiles: int) -> np.ndarray:
-    """:func:`solve_global` for a channel whose tiles 1..b-1 are identical bulk tiles
+class TiledSolver:
+    """:class:`GlobalSolver` for a channel whose tiles 1..b-1 are identical bulk tiles
     (b = ``bulk_tiles``, from :func:`_bulk_tiles`), by block elimination from the wall.
 
     The matrix is block tridiagonal: A_0 (the wall's tile), the bulk A (tiles 1..b-1), then the
@@ -144,72 +174,108 @@ def solve_tiled(channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, pres
     onwards gives Schur complements S_t = A_t - P_L E_t P_L^T with E_t = C_RL^T (S_{t-1}^{-1})_RR
     C_RL, a dense update on L only; by the Woodbury identity every bulk tile then needs only
     one sparse factorisation of A, shared by all of them, and small dense matrices. The tail,
-    with its update, is one sparse LU.
+    with its update, is one sparse LU. The elimination depends on the matrix alone: every
+    right-hand side reuses it.
     """
-    tiles, bulk = channel.tiles, bulk_tiles
-    m = 2 * (channel.n // tiles)
-    k = prescribed.shape[1]
-    tile_i, tile_j = channel.contacts.i // (m // 2), channel.contacts.j // (m // 2)
-    free = np.repeat(channel.free, 2)
 
-    def assembled(touching: np.ndarray) -> sp.csr_matrix:
-        return assemble(channel.contacts.subset(touching), blocks[touching], channel.n).tocsr()
+    def __init__(self, channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, bulk_tiles: int):
+        tiles, bulk = channel.tiles, bulk_tiles
+        self.bulk, self.n = bulk, channel.n
+        self.m = m = 2 * (channel.n // tiles)
+        tile_i, tile_j = channel.contacts.i // (m // 2), channel.contacts.j // (m // 2)
+        self.free = free = np.repeat(channel.free, 2)
 
-    def diagonal_block(assembled_matrix: sp.csr_matrix, start: int, stop: int) -> sp.csr_matrix:
-        """The block of tiles start..stop-1, its diagonal shift added, prescribed rows and
-        columns replaced by the identity's."""
-        rows = slice(m * start, m * stop)
-        block = assembled_matrix[rows][:, rows] + sp.diags(diagonal[rows])
-        keep = sp.diags(free[rows].astype(float))
-        return (keep @ block @ keep + sp.diags((~free[rows]).astype(float))).tocsr()
+        def assembled(touching: np.ndarray) -> sp.csr_matrix:
+            return assemble(channel.contacts.subset(touching), blocks[touching], channel.n).tocsr()
 
-    # tiles 0, 1 and 2 with every contact touching them: A_0, the bulk A = A_1, C = A_12
-    near = assembled((tile_i <= 2) | (tile_j <= 2))
-    coupling = near[m:2 * m][:, 2 * m:3 * m]
-    pattern = coupling.tocoo()
-    right, left = np.unique(pattern.row), np.unique(pattern.col)
-    coupling_rl = coupling[right][:, left].toarray()
-    first = _factorise(diagonal_block(near, 0, 1))
-    bulk_lu = _factorise(diagonal_block(near, 1, 2))
-    edges = np.zeros((m, len(left) + len(right)), dtype=complex)
-    edges[left, np.arange(len(left))] = 1
-    edges[right, len(left) + np.arange(len(right))] = 1
-    z = bulk_lu.solve(edges)  # A^{-1} [P_L P_R]
-    z_left, z_right = z[:, :len(left)], z[:, len(left):]
-    g_ll, g_rl, g_lr, g_rr = z_left[left], z_left[right], z_right[left], z_right[right]
+        def diagonal_block(assembled_matrix: sp.csr_matrix, start: int, stop: int) -> sp.csr_matrix:
+            """The block of tiles start..stop-1, its diagonal shift added, prescribed rows and
+            columns replaced by the identity's."""
+            rows = slice(m * start, m * stop)
+            block = assembled_matrix[rows][:, rows] + sp.diags(diagonal[rows])
+            keep = sp.diags(free[rows].astype(float))
+            return (keep @ block @ keep + sp.diags((~free[rows]).astype(float))).tocsr()
 
-    # the wall's displacement moved to the right-hand side (only tile 0 holds prescribed values)
-    rhs = -((near[:m][:, :m] + sp.diags(diagonal[:m])) @ prescribed[:m])
-    rhs[~free[:m]] = prescribed[:m][~free[:m]]
-    q_first = first.solve(np.ascontiguousarray(rhs))
-    # forward: the update E_t and reduced right-hand side P_L^T r_t that tile t receives
-    edge_inverse = first.solve(edges[:, len(left):])[right]  # W_0 = (S_0^{-1})_RR
-    update, reduced = coupling_rl.T @ edge_inverse @ coupling_rl, -coupling_rl.T @ q_first[right]
-    kernels, sigmas = {}, {}
-    for t in range(1, bulk):
-        kernels[t] = np.linalg.solve((np.eye(len(left)) - g_ll @ update).T, update.T).T  # E (I - G_LL E)^{-1}
-        sigmas[t] = reduced + kernels[t] @ (g_ll @ reduced)  # S_t^{-1} P_L rho = Z_L sigma
-        edge_inverse = g_rr + g_rl @ kernels[t] @ g_lr  # W_t = (S_t^{-1})_RR
-        update, reduced = coupling_rl.T @ edge_inverse @ coupling_rl, -coupling_rl.T @ (g_rl @ sigmas[t])
-    # the tail: S = A_tail - P_L E P_L^T, one sparse LU
-    tail_matrix = diagonal_block(assembled((tile_i >= bulk) | (tile_j >= bulk)), bulk, tiles)
-    rows, cols = np.meshgrid(left, left, indexing="ij")
-    size = tail_matrix.shape[0]
-    tail_matrix = tail_matrix - sp.coo_matrix((update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size))
-    tail_rhs = np.zeros((size, k), dtype=complex)
-    tail_rhs[left] = reduced
-    tail_solution = _factorise(tail_matrix).solve(tail_rhs)
-    # back substitution towards the wall
-    solution = np.empty((2 * channel.n, k), dtype=complex)
-    solution[m * bulk:] = tail_solution
-    next_left = tail_solution[left]
-    for t in range(bulk - 1, 0, -1):
-        pushed = coupling_rl @ next_left
-        x = z_left @ (sigmas[t] - kernels[t] @ (g_lr @ pushed)) - z_right @ pushed
-        solution[m * t:m * (t + 1)] = x
-        next_left = x[left]
-    solution[:m] = q_first - first.solve(edges[:, len(left):] @ (coupling_rl @ next_left))
-    return solution
+        # tiles 0, 1 and 2 with every contact touching them: A_0, the bulk A = A_1, C = A_12
+        near = assembled((tile_i <= 2) | (tile_j <= 2))
+        self.wall_block = near[:m][:, :m] + sp.diags(diagonal[:m])
+        coupling = near[m:2 * m][:, 2 * m:3 * m]
+        pattern = coupling.tocoo()
+        self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
+        self.coupling_rl = coupling_rl = coupling[right][:, left].toarray()
+        self.first = first = _factorise(diagonal_block(near, 0, 1))
+        self.bulk_lu = bulk_lu = _factorise(diagonal_block(near, 1, 2))
+        edges = np.zeros((m, len(left) + len(right)), dtype=complex)
+        edges[left, np.arange(len(left))] = 1
+        edges[right, len(left) + np.arange(len(right))] = 1
+        self.right_edges = edges[:, len(left):]
+        z = bulk_lu.solve(edges)  # A^{-1} [P_L P_R]
+        self.z_left, self.z_right = z_left, z_right = z[:, :len(left)], z[:, len(left):]
+        self.g_ll, self.g_rl, self.g_lr = g_ll, g_rl, g_lr = z_left[left], z_left[right], z_right[left]
+        g_rr = z_right[right]
+        # forward: the update E_t that tile t receives, and its kernel E_t (I - G_LL E_t)^{-1}
+        edge_inverse = first.solve(self.right_edges)[right]  # W_0 = (S_0^{-1})_RR
+        update = coupling_rl.T @ edge_inverse @ coupling_rl
+        self.kernels = {}
+        for t in range(1, bulk):
+            self.kernels[t] = np.linalg.solve((np.eye(len(left)) - g_ll @ update).T, update.T).T
+            edge_inverse = g_rr + g_rl @ self.kernels[t] @ g_lr  # W_t = (S_t^{-1})_RR
+            update = coupling_rl.T @ edge_inverse @ coupling_rl
+        # the tail: S = A_tail - P_L E P_L^T, one sparse LU
+        tail_matrix = diagonal_block(assembled((tile_i >= bulk) | (tile_j >= bulk)), bulk, tiles)
+        rows, cols = np.meshgrid(left, left, indexing="ij")
+        size = tail_matrix.shape[0]
+        tail_matrix = tail_matrix - sp.coo_matrix((update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size))
+        self.tail_lu = _factorise(tail_matrix)
+
+    def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
+        """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
+        ``prescribed`` (2N, k) on the wall (tile 0) and 0 on the fixed end."""
+        m, bulk, free, left, right = self.m, self.bulk, self.free, self.left, self.right
+        coupling_rl, g_ll, g_rl, g_lr, kernels = self.coupling_rl, self.g_ll, self.g_rl, self.g_lr, self.kernels
+        k = prescribed.shape[1]
+        if source is not None:
+            source = np.where(free[:, None], source, 0)
+        # the wall's displacement moved to the right-hand side (only tile 0 holds prescribed values)
+        rhs = -(self.wall_block @ prescribed[:m])
+        if source is not None:
+            rhs = rhs + source[:m]
+        rhs[~free[:m]] = prescribed[:m][~free[:m]]
+        q_first = self.first.solve(np.ascontiguousarray(rhs))
+        # forward: the reduced right-hand side P_L^T r_t that tile t receives; with a source,
+        # y_t = A^{-1} s_t adds to each bulk tile's solution
+        reduced = -coupling_rl.T @ q_first[right]
+        sigmas = {}
+        if source is not None:  # every bulk tile's A^{-1} s_t in one solve
+            stacked = source[m:m * bulk].reshape(bulk - 1, m, k).transpose(1, 0, 2).reshape(m, (bulk - 1) * k)
+            own = self.bulk_lu.solve(np.ascontiguousarray(stacked)).reshape(m, bulk - 1, k).transpose(1, 0, 2)
+        for t in range(1, bulk):
+            if source is None:
+                sigmas[t] = reduced + kernels[t] @ (g_ll @ reduced)  # S_t^{-1} P_L rho = Z_L sigma
+                reduced = -coupling_rl.T @ (g_rl @ sigmas[t])
+            else:
+                sigmas[t] = reduced + kernels[t] @ (g_ll @ reduced + own[t - 1][left])
+                reduced = -coupling_rl.T @ (g_rl @ sigmas[t] + own[t - 1][right])
+        tail_rhs = np.zeros((2 * self.n - m * bulk, k), dtype=complex)
+        if source is None:
+            tail_rhs[left] = reduced
+        else:
+            tail_rhs += source[m * bulk:]
+            tail_rhs[left] += reduced
+        tail_solution = self.tail_lu.solve(tail_rhs)
+        # back substitution towards the wall
+        solution = np.empty((2 * self.n, k), dtype=complex)
+        solution[m * bulk:] = tail_solution
+        next_left = tail_solution[left]
+        for t in range(bulk - 1, 0, -1):
+            pushed = coupling_rl @ next_left
+            x = self.z_left @ (sigmas[t] - kernels[t] @ (g_lr @ pushed)) - self.z_right @ pushed
+            if source is not None:
+                x += own[t - 1]
+            solution[m * t:m * (t + 1)] = x
+            next_left = x[left]
+        solution[:m] = q_first - self.first.solve(self.right_edges @ (coupling_rl @ next_left))
+        return solution
 
 
 def steady_state(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, **options) -> SteadyState:

@@ -1,19 +1,20 @@
-"""One wave run of ``jns wave``: size the channel, solve (LAMMPS or frequency domain), measure.
+"""Wave runs of ``jns wave``: size the channel, solve (LAMMPS or frequency domain), measure.
 
 Both solvers share the channel, the springs, the dashpots and the fits; only the source of the
-per-particle amplitudes and phases differs.
+per-particle amplitudes and phases differs. A sweep of one packing (:func:`run_sweep`) builds
+its channels from one contact search (:class:`ChannelCache`).
 """
 
 from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
-from jns.channel import Channel, channel_plan, tile_channel
+from jns.channel import Channel, channel_plan, first_tiles, tile_channel
 from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
@@ -46,26 +47,78 @@ class WaveEstimate:
         return 2 * math.pi / self.k_hat
 
 
+class ChannelCache:
+    """The channels of one packing by plan (tiles, length), for the runs of a sweep.
+
+    A channel of whole tiles is the first tiles of the longest one built so far
+    (:func:`jns.channel.first_tiles`: the same channel, without a contact search); the
+    ``keep`` channels asked for last are kept (a sweep asks for the same trial and run
+    channels at neighbouring drives).
+    """
+
+    def __init__(self, packing: Packing, keep: int = 4):
+        self.packing, self.keep = packing, keep
+        self.longest: Channel | None = None
+        self.recent: dict[tuple, Channel] = {}
+
+    def channel(self, plan: tuple[int, float | None]) -> Channel:
+        tiles, length = plan
+        channel = self.recent.pop(plan, None)
+        if channel is None and length is not None:  # cut from a long packing
+            channel = tile_channel(self.packing, tiles, length)
+        elif channel is None:
+            if self.longest is None or self.longest.tiles < tiles:
+                self.longest = tile_channel(self.packing, tiles)
+            channel = self.longest if tiles == self.longest.tiles else first_tiles(self.longest, tiles)
+        self.recent[plan] = channel
+        while len(self.recent) > self.keep:
+            del self.recent[next(iter(self.recent))]
+        return channel
+
+
 def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: float, springs: str,
-                   relative_step: float = 0.05) -> dict[str, WaveEstimate]:
+                   group_velocity: str = "secant", cache: ChannelCache | None = None) -> dict[str, WaveEstimate]:
     """k_hat and alpha_hat from a frequency-domain solve on a channel of 10 wavelengths at c = 1
-    (jns.wave_frequency), and the group velocity d omega / d k from two more at omega (1 +- step),
-    for each of ``polarizations`` (one factorisation per frequency serves them all).
+    (jns.wave_frequency), and the group velocity d omega / d k, for each of ``polarizations``
+    (one factorisation per frequency serves them all). ``group_velocity``:
+
+    * ``secant``: 2 delta omega / (k(omega + delta omega) - k(omega - delta omega)) from two
+      more solves, delta = 0.05 (smooth over the scattering regime's noisy dispersion: the
+      LAMMPS runs' time gate moves with it);
+    * ``tangent``: the same with delta = 1e-3 from the one factorisation, the phases
+      phi +- delta omega d phi / d omega (d phi / d omega = Im(U' / U), U' = dU / d omega) fitted
+      over the particles of the fit at omega: the local slope of the fitted k (the frequency
+      solver only records it).
 
     Where the k fit fails or gives a phase speed above ``MAX_PHASE_SPEED``, k_hat falls back
     to omega_hat (c = 1); where the alpha fit fails, alpha_hat falls back to 0; and a group
     velocity outside [c/2, 2c] (c the phase speed: dispersion is noisy in the scattering
     regime) to c.
     """
-    trial = tile_channel(packing, *channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4))
+    plan = channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4)
+    trial = (cache or ChannelCache(packing)).channel(plan)
     x0 = trial.position[:, 0]
+    tangent = group_velocity == "tangent"
+    relative_step = 1e-3 if tangent else 0.05
 
-    def fits_at(omega):
-        states = steady_states(trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs)
-        return {pol: measure(x0, state.amplitude, state.phase, pol, omega, 1.0, usable=x0 < state.absorber_start)[0]
-                for pol, state in states.items()}
+    def fits_at(omega, derivative=False):
+        states = steady_states(trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs,
+                               derivative=derivative)
+        return states, {pol: measure(x0, state.amplitude, state.phase, pol, omega, 1.0, usable=x0 < state.absorber_start)[0]
+                        for pol, state in states.items()}
 
-    at, up, down = (fits_at(omega_hat * factor) for factor in (1, 1 + relative_step, 1 - relative_step))
+    states, at = fits_at(omega_hat, derivative=tangent)
+    if tangent:
+        k_shifted = {}
+        for pol, state in states.items():
+            slope = np.imag(np.divide(state.derivative, state.displacement, out=np.zeros_like(state.derivative),
+                                      where=state.displacement != 0))  # d phi / d omega
+            k_shifted[pol] = [measure(x0, state.amplitude, state.phase + sign * relative_step * omega_hat * slope, pol,
+                                      omega_hat * (1 + sign * relative_step), 1.0, usable=x0 < state.absorber_start)[0]["k_hat"]
+                              for sign in (1, -1)]
+    else:
+        up, down = (fits_at(omega_hat * factor)[1] for factor in (1 + relative_step, 1 - relative_step))
+        k_shifted = {pol: [up[pol]["k_hat"], down[pol]["k_hat"]] for pol in polarizations}
     estimates = {}
     for pol in polarizations:
         fit = at[pol]
@@ -73,7 +126,7 @@ def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat:
         k_hat = fit["k_hat"] if plausible else omega_hat
         alpha_hat = fit["alpha_hat"] if np.isfinite(fit["alpha_hat"]) and fit["alpha_hat"] > 0 else 0.0
         phase_speed = omega_hat / k_hat
-        k_up, k_down = up[pol]["k_hat"], down[pol]["k_hat"]
+        k_up, k_down = k_shifted[pol]
         group = 2 * relative_step * omega_hat / (k_up - k_down) if k_up != k_down else np.nan
         if not (np.isfinite(group) and 0.5 * phase_speed <= group <= 2 * phase_speed):
             group = phase_speed
@@ -100,24 +153,26 @@ class WaveResult:
 
 def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: float, *, tiles="auto",
               springs: str = "unstressed", dt: float = 0.05, solver: str = "lammps", unwrap: str = "slabs",
-              progress: Callable[[str], None] | None = None) -> dict[str, WaveResult]:
+              progress: Callable[[str], None] | None = None, cache: ChannelCache | None = None) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
     (request already validated).
 
     Each polarization gets the channel of its own plan (``--tiles auto``: shear waves are
     shorter than compression waves), the same for both solvers. The frequency solver factorises
     each distinct channel once, for all the polarizations that share it (all of them, with a
-    fixed ``tiles``).
+    fixed ``tiles``). ``cache`` (a sweep's) gives the channels; the results do not depend on it.
     """
     start = time.perf_counter()
+    cache = cache or ChannelCache(packing)
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     drive = drive_amplitude(p_hat)
     # the network's limits from two tiles: the same bulk network as any longer channel (to ~1e-5)
-    dt_stable = check_stability(tile_channel(packing, 2), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
-    estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, springs)
+    dt_stable = check_stability(cache.channel((2, None)), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
+    estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, springs,
+                               group_velocity="secant" if solver == "lammps" else "tangent", cache=cache)
     plans = {pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
              for pol, estimate in estimates.items()}
-    channels = {plan: tile_channel(packing, *plan) for plan in dict.fromkeys(plans.values())}
+    channels = {plan: cache.channel(plan) for plan in dict.fromkeys(plans.values())}
     base = {"gamma_hat": gamma_hat, "omega_hat": omega_hat, "P_hat": p_hat,
             "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "drive_amplitude": drive,
             "tiles_requested": str(tiles), "tile_length": float(packing.box[0]), "N_tile": packing.n,
@@ -164,6 +219,21 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
 def _describe(channel: Channel) -> str:
     layout = f"{channel.tiles} tiles" if channel.tiles > 1 else "one packing"
     return f"channel of {layout}, {channel.n} particles, length {channel.box[0]:.0f}"
+
+
+def run_sweep(packing: Packing, polarizations, drives, *, tiles="auto", springs: str = "unstressed", dt: float = 0.05,
+              solver: str = "lammps", unwrap: str = "slabs",
+              progress: Callable[[str], None] | None = None) -> Iterator[tuple[int, dict[str, WaveResult]]]:
+    """:func:`run_waves` for each (gamma_hat, omega_hat) of ``drives``, sharing one
+    :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
+    the lowest omega_hat (the longest channels) first, so that the first channels built serve
+    the later ones. Every drive's stability is checked before the first run."""
+    cache = ChannelCache(packing)
+    for gamma_hat, omega_hat in drives:
+        check_stability(cache.channel((2, None)), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
+    for index in sorted(range(len(drives)), key=lambda i: (drives[i][1], drives[i][0])):
+        yield index, run_waves(packing, polarizations, *drives[index], tiles=tiles, springs=springs, dt=dt, solver=solver,
+                               unwrap=unwrap, progress=progress, cache=cache)
 
 
 def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, **options) -> WaveResult:

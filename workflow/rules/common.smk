@@ -2,7 +2,8 @@
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
 
-from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
+from jns.plan import (estimate_seconds, frequency_sweeps, memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of,
+                      wave_runs)
 
 
 
@@ -72,6 +73,36 @@ def wave_omega_hat(wildcards):
     return omega_of(wildcards.P_hat, wildcards.ratio)
 
 
+def sweep_job(sweep):
+    """A frequency-domain sweep's job (one per packing): its rule name, packing, outputs (for
+    each (gamma_hat, ratio) pair one file per polarization, the order `jns wave --out` takes),
+    and its --gamma-hat and --omega-hat lists."""
+    tile = tile_name(sweep["N"], sweep["aspect"])
+    name = f"{tile}_P{fmt(sweep['P_hat'])}_seed{sweep['seed']}"
+    polarizations = config["waves"]["polarizations"]
+    runs = {(run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]}
+    assert runs == {(g, r, pol) for g, r in sweep["drives"] for pol in polarizations}  # every polarization of every pair
+    return {
+        "rule": f"wave_frequency_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}",
+        "name": name,
+        "packing": packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"]),
+        "outputs": [wave_path("frequency", pol, sweep["N"], sweep["P_hat"], sweep["seed"], g, r, sweep["aspect"])
+                    for g, r in sweep["drives"] for pol in polarizations],
+        "gamma_hat": " ".join(fmt(g) for g, _ in sweep["drives"]),
+        "omega_hat": " ".join(fmt(omega_of(sweep["P_hat"], r)) for _, r in sweep["drives"]),
+        "mem_mb": memory_mb("wave_sweep", sweep),
+        "runtime": runtime_minutes("wave_sweep", sweep, config),
+        "estimate": estimate_seconds("wave_sweep", sweep, config),
+    }
+
+
+FREQUENCY_SWEEPS = [sweep_job(sweep) for sweep in frequency_sweeps(config)]
+# the longest sweeps first (priorities 0-9, below the packings'), so that two cores finish together
+_longest = max((job["estimate"] for job in FREQUENCY_SWEEPS), default=1)
+for job in FREQUENCY_SWEEPS:
+    job["priority"] = round(9 * job["estimate"] / _longest)
+
+
 def nearest(values, target):
     """The config value nearest ``target`` on a log scale."""
     return min(values, key=lambda value: abs(math.log(value / target)))
@@ -102,9 +133,8 @@ def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
     n, aspect = parse_tile(wildcards.tile) if "tile" in wildcards.keys() else (int(wildcards.N), 1)
     run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
-    if stage.startswith("wave"):
-        run.update(polarization=wildcards.get("polarization", config["waves"]["polarizations"][0]),
-                   ratio=float(wildcards.ratio), solver="frequency" if stage == "wave_frequency" else "lammps")
+    if stage == "wave_lammps":
+        run.update(polarization=wildcards.polarization, ratio=float(wildcards.ratio), solver="lammps")
     return run
 
 

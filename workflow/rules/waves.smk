@@ -28,38 +28,43 @@ rule wave_lammps:
         "--unwrap {params.unwrap} --out {output} 2> {log}"
 
 
-rule wave_frequency:
-    """The same channels' steady states: every polarization of the config in one job, one
-    channel and one sparse factorisation."""
-    input:
-        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
-    output:
-        expand(
-            "results/waves/frequency/{polarization}/{{tile}}_P{{P_hat}}_seed{{seed}}_gamma{{gamma_hat}}_w{{ratio}}.nc",
-            polarization=config["waves"]["polarizations"],
-        ),
-    log:
-        "logs/waves/frequency/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
-    benchmark:
-        "benchmarks/waves/frequency/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
-    params:
-        omega_hat=wave_omega_hat,
-        polarizations=" ".join(config["waves"]["polarizations"]),
-        tiles=config["waves"]["tiles"],
-        springs=config["waves"]["springs"],
-        dt=config["waves"]["dt"],
-        unwrap=config["waves"]["unwrap"],
-    threads: 1
-    resources:
-        mem_mb=job_memory("wave_frequency"),
-        runtime=job_runtime("wave_frequency"),
-    conda:
-        ENV
-    shell:
-        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-        "jns wave {input} --solver frequency --polarization {params.polarizations} --gamma-hat {wildcards.gamma_hat} "
-        "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
-        "--unwrap {params.unwrap} --out {output} 2> {log}"
+# The frequency domain: one job per packing, its whole sweep (every (gamma_hat, omega_hat) and
+# polarization of it) in one process, every channel cut from one contact search
+# (jns.wave_run.run_sweep). Each run still gets its own file; all of them are written when the
+# last run succeeds, none if any run fails.
+for sweep in FREQUENCY_SWEEPS:
+
+    rule:
+        name:
+            sweep["rule"]
+        input:
+            sweep["packing"],
+        output:
+            sweep["outputs"],
+        log:
+            f"logs/waves/frequency/{sweep['name']}.log",
+        benchmark:
+            f"benchmarks/waves/frequency/{sweep['name']}.tsv"
+        params:
+            gamma_hat=sweep["gamma_hat"],
+            omega_hat=sweep["omega_hat"],
+            polarizations=" ".join(config["waves"]["polarizations"]),
+            tiles=config["waves"]["tiles"],
+            springs=config["waves"]["springs"],
+            dt=config["waves"]["dt"],
+            unwrap=config["waves"]["unwrap"],
+        threads: 1
+        priority: sweep["priority"]
+        resources:
+            mem_mb=sweep["mem_mb"],
+            runtime=sweep["runtime"],
+        conda:
+            ENV
+        shell:
+            "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
+            "jns wave {input} --solver frequency --polarization {params.polarizations} --gamma-hat {params.gamma_hat} "
+            "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
+            "--unwrap {params.unwrap} --out {output} 2> {log}"
 
 
 rule waves:
