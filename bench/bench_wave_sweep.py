@@ -12,8 +12,9 @@ Side by side in one process, on one core:
    clock starts), each solved once at its (gamma_hat, omega_hat) for the polarizations that
    share it (jns.wave_frequency.steady_states), per run.
 
-Target: overhead (sweep - bare) / bare <= 1 per run. For reference, three of the pairs as one
-job each, the layout before the sweep (start-up per job).
+Target: overhead (sweep - bare) / bare <= 1 per run, in wall time; the same in CPU time beside
+it (the machine is shared: CPU time does not count the other processes' share). For reference,
+three of the pairs as one job each, the layout before the sweep (start-up per job).
 
 Usage: python bench/bench_wave_sweep.py
 """
@@ -43,13 +44,15 @@ RATIOS = (0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0)
 POLARIZATIONS = ("compression", "shear")
 
 
-def jns_wave(packing: Path, drives, outputs) -> float:
+def jns_wave(packing: Path, drives, outputs) -> tuple[float, float]:
+    """Wall and CPU seconds of one `jns wave` call."""
     command = [sys.executable, "-m", "jns", "wave", str(packing), "--solver", "frequency", "--polarization",
                *POLARIZATIONS, "--gamma-hat", *(repr(g) for g, _ in drives), "--omega-hat",
                *(repr(w) for _, w in drives), "--out", *map(str, outputs)]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), os.times()
     subprocess.run(command, check=True, capture_output=True)
-    return time.perf_counter() - start
+    after = os.times()
+    return time.perf_counter() - start, after.children_user + after.children_system - cpu.children_user - cpu.children_system
 
 
 def main() -> None:
@@ -60,31 +63,35 @@ def main() -> None:
         path = folder / "packing.nc"
         write_packing(packing, path, {"command": "bench"})
         outputs = [folder / f"run{i}_{pol}.nc" for i in range(len(drives)) for pol in POLARIZATIONS]
-        sweep = jns_wave(path, drives, outputs)
+        sweep, sweep_cpu = jns_wave(path, drives, outputs)
         tiles = []
         for out in outputs:
             with xr.open_dataset(out) as ds:
                 tiles.append(int(ds.attrs["tiles"]))
-        single = [jns_wave(path, [drive], [folder / f"single{i}_{pol}.nc" for pol in POLARIZATIONS])
+        single = [jns_wave(path, [drive], [folder / f"single{i}_{pol}.nc" for pol in POLARIZATIONS])[0]
                   for i, drive in enumerate(drives[::len(drives) // 3][:3])]
     drive = drive_amplitude(P_HAT)
     cache = ChannelCache(packing)
-    bare, particles = 0.0, 0
+    bare, bare_cpu, particles = 0.0, 0.0, 0
     for i, (gamma_hat, omega_hat) in enumerate(drives):
         plans = dict(zip(POLARIZATIONS, tiles[2 * i:2 * i + 2]))
         for t in dict.fromkeys(plans.values()):
             channel = cache.channel((t, None))
             sharing = [pol for pol in POLARIZATIONS if plans[pol] == t]
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             steady_states(channel, sharing, gamma_hat, omega_hat, amplitude=drive)
             bare += time.perf_counter() - start
+            bare_cpu += time.process_time() - cpu
             particles += channel.n * len(sharing)
     runs = len(outputs)
     print(f"N = 400 tile, P_hat = {P_HAT}: {len(drives)} (gamma_hat, omega_hat) pairs x {len(POLARIZATIONS)} "
           f"polarizations = {runs} runs, {particles / runs:.0f} channel particles per run on average")
-    print(f"  sweep (jns wave, one process): {sweep:7.2f} s, {sweep / runs:.3f} s per run")
-    print(f"  bare solves (steady_states):   {bare:7.2f} s, {bare / runs:.3f} s per run")
-    print(f"  overhead per run (sweep - bare) / bare: {(sweep - bare) / bare:.2f} (target <= 1)")
+    print(f"  sweep (jns wave, one process): {sweep:7.2f} s wall, {sweep / runs:.3f} s per run "
+          f"({sweep_cpu:.2f} s CPU, {sweep_cpu / runs:.3f} per run)")
+    print(f"  bare solves (steady_states):   {bare:7.2f} s wall, {bare / runs:.3f} s per run "
+          f"({bare_cpu:.2f} s CPU, {bare_cpu / runs:.3f} per run)")
+    print(f"  overhead per run (sweep - bare) / bare: {(sweep - bare) / bare:.2f} wall, "
+          f"{(sweep_cpu - bare_cpu) / bare_cpu:.2f} CPU (target <= 1)")
     print(f"  for reference, one pair per job (before the sweep): {sum(single) / len(single) / 2:.3f} s per run "
           f"({len(single)} jobs)")
 

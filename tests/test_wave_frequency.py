@@ -164,14 +164,14 @@ def test_a_sweep_gives_the_runs_of_separate_jobs(tile_100):
 def test_the_tangent_group_velocity_agrees_with_the_secant_where_dispersion_is_smooth(tile_100):
     """Compression well below omega_c in a stiff network (P_hat = 0.1, omega_hat = 0.1): the
     local slope of the fitted k (one factorisation) and the secant over +-5% (two more solves)
-    agree to 1%, and neither falls back to the phase speed."""
+    agree to 0.5% (0.1% measured), and neither falls back to the phase speed."""
     args = (tile_100, ("compression",), 0.01, 0.1, "unstressed")
     tangent = estimate_waves(*args, group_velocity="tangent")["compression"]
     secant = estimate_waves(*args, group_velocity="secant")["compression"]
     assert (tangent.k_hat, tangent.alpha_hat) == (secant.k_hat, secant.alpha_hat)
     phase_speed = 0.1 / secant.k_hat
     assert secant.group_velocity != phase_speed and tangent.group_velocity != phase_speed
-    assert tangent.group_velocity == pytest.approx(secant.group_velocity, rel=0.01)
+    assert tangent.group_velocity == pytest.approx(secant.group_velocity, rel=0.005)
 
 
 def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
