@@ -13,9 +13,10 @@ on the default study's measured run times (the ``benchmarks/`` files; README, "P
   the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
   for the wave speed (c^2 rho = 0.34 + 1.55 P^(1/2) for compression, 0.723 P^(1/2) for shear);
 * a frequency-domain sweep (one job per packing, every (gamma_hat, omega_hat) of it, both
-  polarizations): per (gamma_hat, omega_hat), 6e-6 s per particle of each polarization's
+  polarizations): per (gamma_hat, omega_hat), 7e-6 s per particle of each polarization's
   channel (solve, fits and file) and of the trial channel of the estimates (10 wavelengths at
-  c = 1, at least 4 tiles), plus 3 s of start-up per job (bench/bench_wave_sweep.py).
+  c = 1, at least 4 tiles), plus 3 s of start-up per job (measured: 124 to 134 s of CPU for
+  the sweeps of N = 400 tiles at P_hat = 0.001, 97 to 101 s at 0.002, on the paper's grid).
 
 Estimates are for planning (core-hours to within a factor of about two), never results.
 """
@@ -32,7 +33,7 @@ from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
-SWEEP_SECONDS_PER_PARTICLE = 6e-6
+SWEEP_SECONDS_PER_PARTICLE = 7e-6
 
 
 def packing_runs(config: dict) -> list[dict]:

@@ -104,9 +104,10 @@ def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
     n = u.shape[0] // 2
     per_particle = u.reshape(n, -1)
     difference = per_particle[contacts.i] - per_particle[contacts.j]
-    out = np.zeros_like(per_particle)
-    np.add.at(out, contacts.i, difference)
-    np.add.at(out, contacts.j, -difference)
+    out = np.zeros(per_particle.shape, dtype=complex)
+    for column in range(per_particle.shape[1]):
+        for part, unit in ((difference[:, column].real, 1.0), (difference[:, column].imag, 1j)):
+            out[:, column] += unit * (np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n))
     return out.reshape(u.shape)
 
 

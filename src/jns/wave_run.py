@@ -25,6 +25,7 @@ from jns.waves import (
     check_stability,
     drive_amplitude,
     measure,
+    network_limits,
 )
 
 
@@ -53,13 +54,22 @@ class ChannelCache:
     A channel of whole tiles is the first tiles of the longest one built so far
     (:func:`jns.channel.first_tiles`: the same channel, without a contact search); the
     ``keep`` channels asked for last are kept (a sweep asks for the same trial and run
-    channels at neighbouring drives).
+    channels at neighbouring drives), and the network's limits (two tiles) by gamma_hat.
     """
 
     def __init__(self, packing: Packing, keep: int = 4):
         self.packing, self.keep = packing, keep
         self.longest: Channel | None = None
         self.recent: dict[tuple, Channel] = {}
+        self.limits: dict[tuple, tuple[float, float]] = {}
+
+    def check_stability(self, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
+        """:func:`jns.waves.check_stability` on two tiles: the same bulk network as any longer
+        channel (to ~1e-5)."""
+        two_tiles = self.channel((2, None))
+        if (gamma_hat, springs) not in self.limits:
+            self.limits[gamma_hat, springs] = network_limits(two_tiles, gamma_hat, springs)
+        return check_stability(two_tiles, gamma_hat, omega_hat, dt, springs, self.limits[gamma_hat, springs])
 
     def channel(self, plan: tuple[int, float | None]) -> Channel:
         tiles, length = plan
@@ -166,8 +176,7 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     cache = cache or ChannelCache(packing)
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     drive = drive_amplitude(p_hat)
-    # the network's limits from two tiles: the same bulk network as any longer channel (to ~1e-5)
-    dt_stable = check_stability(cache.channel((2, None)), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
+    dt_stable = cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
     estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, springs,
                                group_velocity="secant" if solver == "lammps" else "tangent", cache=cache)
     plans = {pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
@@ -230,7 +239,7 @@ def run_sweep(packing: Packing, polarizations, drives, *, tiles="auto", springs:
     the later ones. Every drive's stability is checked before the first run."""
     cache = ChannelCache(packing)
     for gamma_hat, omega_hat in drives:
-        check_stability(cache.channel((2, None)), gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
+        cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
     for index in sorted(range(len(drives)), key=lambda i: (drives[i][1], drives[i][0])):
         yield index, run_waves(packing, polarizations, *drives[index], tiles=tiles, springs=springs, dt=dt, solver=solver,
                                unwrap=unwrap, progress=progress, cache=cache)

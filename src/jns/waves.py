@@ -72,10 +72,12 @@ def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[fl
     return omega_max, 2 / omega_max * (math.sqrt(1 + xi**2) - xi)
 
 
-def check_stability(channel: Channel, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
+def check_stability(channel: Channel, gamma_hat: float, omega_hat: float, dt: float | None, springs: str,
+                    limits: tuple[float, float] | None = None) -> float:
     """Refuse a drive above the network's highest frequency or an unstable time step (``dt``
-    None: no time stepping); the stable limit of dt."""
-    omega_max, dt_stable = network_limits(channel, gamma_hat, springs)
+    None: no time stepping); the stable limit of dt. ``limits``: the channel's
+    :func:`network_limits`, when known."""
+    omega_max, dt_stable = limits or network_limits(channel, gamma_hat, springs)
     if omega_hat >= omega_max:
         raise JnsError(f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates")
     if dt is not None and dt >= dt_stable:
