@@ -1,12 +1,18 @@
 """Damped modes: analytic crystal spectrum, dense vs contour, perturbation theory, bad input."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
+import xarray as xr
 
 from conftest import triangular_crystal
 from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes import backward_errors, contour_modes, dense_modes, solve_modes
+import jns.modes as modes_module
+from jns.io import write_packing
+from jns.modes import Modes, backward_errors, contour_modes, dense_modes, solve_modes, stiffness_count
 from jns.packing import Packing
 
 
@@ -119,3 +125,82 @@ def test_bad_parameters_are_named(packings, kwargs, message):
     gamma_hat = kwargs.pop("gamma_hat")
     with pytest.raises(JnsError, match=message):
         solve_modes(packings[(0.1, 1)], gamma_hat, **kwargs)
+
+
+def test_contour_slices_keep_degenerate_eigenvalues_that_sit_on_their_edges():
+    """Slice edges exactly on a 6-fold and a 4-fold eigenvalue of a crystal (Bloch theory):
+    neighbouring slices both find them, agree on them, and report them once."""
+    rows, cols, spacing, gamma_hat, omega_max = 12, 12, 0.97, 0.05, 1.1
+    expected = crystal_eigenvalues(rows, cols, spacing, gamma_hat)
+    expected = expected[expected.imag < omega_max]
+    omega = np.round(expected.imag, 9)
+    edges = [float(expected.imag[omega == w][0]) for w in (0.705336799, 0.949395017)]
+    assert [int((omega == round(e, 9)).sum()) for e in edges] == [6, 4]
+    modes = contour_modes(*matrices(triangular_crystal(rows, cols, spacing)), gamma_hat, omega_max, slice_edges=edges)
+    assert len(modes.info["slices"]) == 3
+    assert len(modes.eigenvalue) == len(expected) == 50
+    got = np.sort_complex(np.round(modes.eigenvalue, 9))
+    np.testing.assert_allclose(got, np.sort_complex(np.round(expected, 9)), atol=1e-8)
+    assert modes.backward_error.max() <= 1e-10
+
+
+def test_sliced_contour_matches_dense_and_does_not_depend_on_the_workers(packings):
+    stiffness, damping = matrices(packings[(0.005, 3)])
+    dense = dense_modes(stiffness, damping, 0.001, keep_vectors=False)
+    sliced = contour_modes(stiffness, damping, 0.001, 0.2, modes_per_slice=12, keep_vectors=False)
+    inside = dense.eigenvalue[dense.omega_hat < 0.2]
+    assert len(sliced.info["slices"]) >= 3 and len(sliced.eigenvalue) == len(inside)
+    for lam in inside:
+        assert np.min(np.abs(sliced.eigenvalue - lam)) <= 1e-9 * abs(lam)
+    assert sliced.backward_error.max() <= 1e-10
+    parallel = contour_modes(stiffness, damping, 0.001, 0.2, modes_per_slice=12, keep_vectors=False, workers=2)
+    assert parallel.eigenvalue.tobytes() == sliced.eigenvalue.tobytes()
+
+
+def test_stiffness_count_is_the_number_of_eigenvalues_below_the_shift(packings):
+    stiffness, _ = matrices(packings[(0.02, 2)], springs="stressed")
+    mu = np.linalg.eigvalsh(stiffness.toarray())
+    for shift in (-1e-3, 1e-6, 0.01, 0.3, 1.7):
+        assert stiffness_count(stiffness, shift) == int((mu < shift).sum())
+
+
+def jns_modes(*args):
+    return subprocess.run([sys.executable, "-m", "jns", "modes", *map(str, args)], capture_output=True, text=True,
+                          timeout=300)
+
+
+@pytest.fixture
+def packing_file(tmp_path, packings):
+    path = tmp_path / "p.nc"
+    write_packing(packings[(0.1, 1)], path, {"command": "packing"})
+    return path
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--gamma-hat", "1e4"], "gamma_hat = 10000 is above 100"),
+    (["--gamma-hat", "1e300"], "gamma_hat = 1e+300 is above 100"),
+    (["--gamma-hat", "0.1", "--method", "contour", "--omega-max", "0.5"], "the contour solve needs about"),
+])
+def test_modes_beyond_the_solvers_reach_are_refused_in_one_line(tmp_path, packing_file, args, message, monkeypatch):
+    monkeypatch.setenv("JNS_MEMORY_GIB", "0.001")  # a 400-disk contour solve plans for more than 1 MiB
+    out = tmp_path / "m.nc"
+    result = jns_modes(packing_file, *args, "--out", out)
+    assert result.returncode == 2 and message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.nc"]
+
+
+def test_a_contour_window_without_eigenvalues_gives_an_empty_modes_file(tmp_path, packing_file):
+    out = tmp_path / "m.nc"
+    result = jns_modes(packing_file, "--gamma-hat", "0.1", "--method", "contour", "--omega-max", "1e-3", "--out", out)
+    assert result.returncode == 0, result.stderr
+    with xr.open_dataset(out) as ds:
+        assert ds.sizes["mode"] == 0 and ds.attrs["method"] == "contour"
+        assert ds["omega_hat"].attrs["long_name"]
+
+
+def test_a_nan_backward_error_is_a_failure(packings, monkeypatch):
+    monkeypatch.setattr(modes_module, "dense_modes", lambda *args, **kwargs: Modes(
+        np.array([0.1j]), np.array([np.nan]), None, {}, np.array([1.0])))
+    with pytest.raises(JnsError, match="1 mode.s. with backward error above 1e-08 or not a number"):
+        solve_modes(packings[(0.1, 1)], 0.01, method="dense")

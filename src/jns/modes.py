@@ -18,8 +18,11 @@ translations is an invariant subspace of the QEP, and both solvers work inside i
 from __future__ import annotations
 
 import math
+import multiprocessing
+import os
 import time
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,6 +35,9 @@ from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix, transl
 from jns.packing import MIN_CONTACTS
 
 BACKWARD_ERROR_LIMIT = 1e-8
+MEMORY_FRACTION = 0.5  # a contour solve refuses to plan for more than this share of the machine's memory
+REPORTED_HEIGHT = 0.8  # a slice reports eigenvalues up to this fraction of its ellipse's half-height
+MIN_PROBES = 12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
 
 
 @dataclass
@@ -57,7 +63,7 @@ class Modes:
 def participation_ratio(vectors: np.ndarray) -> np.ndarray:
     """(sum_i |v_i|^2)^2 / (N sum_i |v_i|^4) per mode, |v_i| the displacement of particle i:
     about 1 for an extended plane wave, about 1/N for a mode on one particle."""
-    weight = (np.abs(vectors) ** 2).reshape(-1, 2, vectors.shape[1]).sum(axis=1)
+    weight = (np.abs(vectors) ** 2).reshape(vectors.shape[0] // 2, 2, vectors.shape[1]).sum(axis=1)
     return weight.sum(axis=0) ** 2 / (weight.shape[0] * (weight**2).sum(axis=0))
 
 
@@ -128,59 +134,69 @@ def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True)
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
 
 
-@dataclass(frozen=True)
-class Rectangle:
-    """The contour: Re z in [left, right], |Im z| <= half_height, traversed counterclockwise."""
+def memory_limit() -> int:
+    """Bytes a contour solve may plan to use: :data:`MEMORY_FRACTION` of the machine's memory,
+    or ``JNS_MEMORY_GIB`` GiB if that is set (a batch job's share of a node, say)."""
+    if os.environ.get("JNS_MEMORY_GIB"):
+        try:
+            return int(float(os.environ["JNS_MEMORY_GIB"]) * 2**30)
+        except ValueError:
+            raise JnsError(f"JNS_MEMORY_GIB must be a number of GiB, got {os.environ['JNS_MEMORY_GIB']!r}") from None
+    return int(MEMORY_FRACTION * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
 
-    left: float
-    right: float
-    half_height: float
+
+def stiffness_count(stiffness, omega_squared: float) -> int:
+    """The number of eigenvalues of K' below ``omega_squared`` (Sylvester's law of inertia).
+
+    K' - omega^2 I is factorised with a symmetric ordering and diagonal pivots, so that
+    P (K' - omega^2 I) P^T = L D L^T with U = D L^T: the count is that of negative diagonal
+    entries of U. A shift on an eigenvalue (a zero pivot) is nudged up by 1e-12 relative.
+    """
+    identity = sp.identity(stiffness.shape[0], format="csc")
+    for shift in (omega_squared, omega_squared + 1e-12 * max(abs(omega_squared), 1e-300)):
+        lu = spla.splu((stiffness - shift * identity).tocsc(), permc_spec="MMD_AT_PLUS_A",
+                       diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+        diagonal = lu.U.diagonal()
+        if np.array_equal(lu.perm_r, lu.perm_c) and np.all(diagonal != 0):
+            return int((diagonal.real < 0).sum())
+    raise RuntimeError(f"no symmetric factorisation of K' - {omega_squared:g} I for its inertia")
+
+
+@dataclass(frozen=True)
+class Ellipse:
+    """A contour: |(Re z - Re c) / a|^2 + |(Im z - Im c) / b|^2 = 1, with its mirror image in
+    the real axis (the same ellipse when c is real), traversed counterclockwise."""
+
+    center: complex
+    a: float
+    b: float
+
+    @property
+    def symmetric(self) -> bool:
+        return self.center.imag == 0
 
     def contains(self, z: np.ndarray) -> np.ndarray:
-        return (z.real > self.left) & (z.real < self.right) & (np.abs(z.imag) < self.half_height)
+        """z inside the ellipse or its mirror image."""
+        c = self.center
+        return ((z.real - c.real) / self.a) ** 2 + ((np.abs(z.imag) - c.imag) / self.b) ** 2 < 1
 
-    def upper_quadrature(self, nodes_per_side: int, max_spacing: float = np.inf):
-        """Gauss-Legendre nodes and weights of (1/2 pi i) oint f dz on the upper half of the
-        contour; for f(conj z) = conj f(z) the full integral is 2 Re of the sum.
-
-        Each side gets at least ``nodes_per_side`` nodes (an even number, so none falls on the
-        real axis), more where needed to keep the mean node spacing below ``max_spacing``.
-        """
-        h = self.half_height
-        corners = [complex(self.right, -h), complex(self.right, h), complex(self.left, h), complex(self.left, -h)]
-        nodes, weights = [], []
-        for start, end in zip(corners[:3], corners[1:]):  # right side, top, left side
-            count = max(nodes_per_side, 2 * math.ceil(0.5 * abs(end - start) / max_spacing))
-            t, w = np.polynomial.legendre.leggauss(count)
-            z = 0.5 * (start + end) + 0.5 * (end - start) * t
-            dz = 0.5 * (end - start) * w
-            upper = z.imag > 0
-            nodes.append(z[upper])
-            weights.append(dz[upper] / (2j * np.pi))
-        return np.concatenate(nodes), np.concatenate(weights)
-
-
-def contour_rectangle(stiffness, damping, gamma_hat: float, omega_max: float) -> Rectangle:
-    """A rectangle holding exactly the eigenvalues with |omega| < omega_max.
-
-    For a normalised eigenvector, lambda = (-gamma g +- sqrt(gamma^2 g^2 - 4k)) / 2 with
-    g = v* Gamma' v in [0, ||Gamma'||] and k = v* K' v, so -Re lambda <= gamma_hat ||Gamma'|| when
-    K' >= 0; a negative eigenvalue mu of K' (stressed springs) allows Re lambda up to sqrt(-mu).
-    """
-    pad = 0.5 * omega_max
-    mu = float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
-    return Rectangle(
-        left=-(gamma_hat * spectral_norm(damping) + pad),
-        right=math.sqrt(max(0.0, -mu)) + pad,
-        half_height=omega_max,
-    )
+    def quadrature(self, n_nodes: int):
+        """Trapezoidal nodes and weights of (1/2 pi i) oint f dz on the ellipse (n_nodes of
+        them; only the upper half when it is its own mirror image). For f(conj z) = conj f(z)
+        the integral over the ellipse and its mirror image is 2 Re of the sum."""
+        theta = 2 * np.pi * (np.arange(n_nodes) + 0.5) / n_nodes
+        if self.symmetric:
+            theta = theta[theta < np.pi]
+        z = self.center + self.a * np.cos(theta) + 1j * self.b * np.sin(theta)
+        dz = -self.a * np.sin(theta) + 1j * self.b * np.cos(theta)  # d z / d theta
+        return z, dz / (1j * n_nodes)
 
 
 def _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate):
     """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated)."""
     n, n_probes = probes.shape
     moments = np.zeros((n, n_moments, n_probes))  # reshaped to (n, M L) without a copy
-    complex_probes = probes.astype(complex)
+    complex_probes = np.asfortranarray(probes.astype(complex))
     for lu, z, w in zip(factors, nodes, weights):
         solved = lu.solve(complex_probes)
         real, imag = solved.real, solved.imag
@@ -198,96 +214,243 @@ def _orthonormal_basis(block: np.ndarray, rank_tolerance: float = 1e-12) -> np.n
     return u[:, sigma > rank_tolerance * sigma[0]]
 
 
+@dataclass(frozen=True)
+class Slice:
+    """Eigenvalues reported by one slice: omega in [low, high] (all real ones too when low is
+    0), filtered through ``ellipse``; ``estimate`` is the eigenvalue count of the undamped
+    problem inside the ellipse and its mirror image (2 per mode), ``band_estimate`` its mode
+    count in [low, high]."""
+
+    low: float
+    high: float
+    ellipse: Ellipse
+    estimate: int
+    band_estimate: int
+
+
+def _plan_slices(gamma_hat, norm_g, right, omega_max, edges, overlap, count):
+    """Slices of the window between the ``edges``: each reports ``overlap`` of its neighbours'
+    heights beyond its edges, and its ellipse has its tips 1 / REPORTED_HEIGHT beyond them."""
+    edges = [0.0, *edges, omega_max]
+    slices = []
+    for j in range(len(edges) - 1):
+        below = overlap * (edges[j] - edges[j - 1]) if j > 0 else 0.0
+        above = overlap * (edges[j + 2] - edges[j + 1]) if j + 2 < len(edges) else 0.0
+        low, high = edges[j] - below, edges[j + 1] + above
+        if j == 0:  # every real eigenvalue: Re lambda in [-gamma ||Gamma'|| - right, right]
+            x0, x1, y0 = -gamma_hat * norm_g - right, right, -high
+        else:  # complex lambda: Re lambda = -gamma v* Gamma' v / 2 for its unit eigenvector v
+            x0, x1, y0 = -0.5 * gamma_hat * norm_g, 0.0, low
+        hx, hy = 0.5 * (x1 - x0), 0.5 * (high - y0)
+        b = hy / REPORTED_HEIGHT
+        ellipse = Ellipse(complex(0.5 * (x0 + x1), 0.5 * (high + y0)), max(2.5 * hx, 0.6 * b), b)
+        tips = [max(0.0, ellipse.center.imag - b), ellipse.center.imag + b]
+        estimate = 2 * (count(tips[1] ** 2) - (count(tips[0] ** 2) if tips[0] > 0 else 2))
+        band_estimate = count(high**2) - (count(low**2) if low > 0 else 2)
+        slices.append(Slice(low, high, ellipse, max(estimate, 0), max(band_estimate, 0)))
+    return slices
+
+
+def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
+    return min(max(MIN_PROBES, math.ceil(1.6 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments))
+
+
+def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) -> None:
+    """Refuse (JnsError) a slice whose filter would need more than ``memory`` bytes: its factors,
+    its moments, their basis and vectors (n x r, 8 bytes, about 4 copies) and the projected
+    companion matrix with its eigenvectors (2r square, complex, about 3 copies)."""
+    need = factor_bytes + 32 * n_dof * n_columns + 3 * 16 * (2 * n_columns) ** 2
+    if need > memory:
+        raise JnsError(f"the contour solve needs about {need / 2**30:.2g} GiB for {n_columns} filter columns, "
+                       f"above its limit of {memory / 2**30:.2g} GiB (JNS_MEMORY_GIB, default {MEMORY_FRACTION:g} "
+                       "of the memory): use a smaller omega_max or fewer particles")
+
+
+def _factor_bytes(factor) -> int:
+    return 20 * factor.nnz  # complex values and int32 indices of the stored factors
+
+
+def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, n_nodes, tolerance, seed,
+                 memory, log):
+    """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
+    omega >= 0, their vectors and a summary. The probe block starts at 1.6 times the estimate
+    (divided among the moments) and grows by 1.3 until the subspace exceeds 1.25 times the
+    eigenvalues inside the ellipse, every reported eigenvalue has backward error <=
+    ``tolerance``, and the reported count agrees with the undamped one (or with the previous,
+    smaller block's)."""
+    n_dof = stiffness.shape[0]
+    rng = np.random.default_rng(seed)
+    t = translations(n_dof // 2)
+
+    def deflate(block):
+        return block - t @ (t.T @ block)
+
+    def check_memory(n_columns, factor_bytes):
+        _check_memory(n_dof, n_columns, factor_bytes, memory)
+
+    ellipse = piece.ellipse
+    nodes, weights = ellipse.quadrature(n_nodes)
+    n_probes = _initial_probes(piece, n_moments, n_dof)
+    check_memory(n_moments * n_probes, 0)
+    identity = sp.identity(n_dof, format="csc")
+    stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
+    factors, factor_bytes = [], 0
+    for z in nodes:
+        # Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
+        # pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD
+        factors.append(spla.splu((z * z * identity + (z * gamma_hat) * damping_csc + stiffness_csc).tocsc(),
+                                 permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True}))
+        factor_bytes += _factor_bytes(factors[-1])
+        check_memory(n_moments * n_probes, factor_bytes * len(nodes) / len(factors))
+    center, radius = ellipse.center, max(ellipse.a, ellipse.b)
+    log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes factorised, "
+        f"about {piece.estimate} eigenvalues in the ellipse")
+
+    moments = np.empty((n_dof, 0))
+    new_probes, previous = n_probes, None
+    while True:
+        probes = deflate(rng.standard_normal((n_dof, new_probes)))
+        moments = np.hstack([moments, _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments,
+                                                        deflate)])
+        basis = _orthonormal_basis(moments)
+        r = basis.shape[1]
+        k_red = basis.T @ (stiffness @ basis)
+        g_red = basis.T @ (damping @ basis)
+        companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
+        theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
+        if not np.all(np.isfinite(theta)):
+            raise JnsError(f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
+                           "gamma_hat is too large for the solver")
+        in_contour = int(ellipse.contains(theta).sum())
+        wanted = (theta.imag >= -1e-10 * math.sqrt(norms[0])) & (theta.imag <= piece.high) & (
+            (theta.imag >= piece.low) if piece.low > 0 else True)
+        theta, vectors = theta[wanted], basis @ z[:r, wanted]
+        error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
+        worst = float(error.max()) if len(error) else 0.0
+        found = len(theta)
+        log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
+            f"{in_contour} in the ellipse, {found} in the band, worst backward error {worst:.2e}")
+        good = worst <= tolerance and r >= 1.25 * in_contour
+        agrees = abs(found - piece.band_estimate) <= max(2, 0.05 * piece.band_estimate)
+        if (good and (agrees or found == previous)) or n_probes * n_moments >= n_dof - 2:
+            break
+        previous = found if good else None
+        new_probes = min(math.ceil(0.3 * n_probes) + 1, math.ceil((n_dof - 2) / n_moments) - n_probes)
+        n_probes += new_probes
+        check_memory(n_moments * n_probes, factor_bytes)
+    summary = {"low": piece.low, "high": piece.high, "nodes": len(nodes), "probes": n_probes, "subspace": r,
+               "in_contour": in_contour, "found": found, "estimate": piece.band_estimate, "worst": worst}
+    return theta, vectors, summary
+
+
+def _merge_slices(results, match_tolerance):
+    """The eigenvalues of neighbouring slices, each once.
+
+    Two neighbours both report the eigenvalues in the overlap of their bands, which must agree
+    one to one (else RuntimeError: a slice lost an eigenvalue at its edge). The cut between them
+    is the widest gap in the middle half of the overlap.
+    """
+    theta, vectors, _ = results[0]
+    for (upper, upper_vectors, info), (_, _, below) in zip(results[1:], results[:-1]):
+        low, high = info["low"], below["high"]
+        margin = 10 * match_tolerance * high
+        lower_zone = (theta.imag >= low + margin) & (theta.imag <= high - margin)
+        upper_zone = (upper.imag >= low + margin) & (upper.imag <= high - margin)
+        # one to one, degenerate eigenvalues included: as many copies near each one on both sides
+        zone = np.concatenate([theta[lower_zone], upper[upper_zone]])
+        near = [np.abs(zone[:, None] - side[None, :]) <= match_tolerance * np.abs(zone)[:, None] for side in (theta, upper)]
+        if np.any(near[0].sum(axis=1) != near[1].sum(axis=1)):
+            raise RuntimeError(f"contour slices disagree near omega = {0.5 * (low + high):.6g}: "
+                               f"{int(lower_zone.sum())} and {int(upper_zone.sum())} eigenvalues in their overlap")
+        quarter = 0.25 * (high - low)
+        candidates = np.sort(np.concatenate([[low + quarter, high - quarter],
+                                             theta.imag[(theta.imag > low + quarter) & (theta.imag < high - quarter)]]))
+        gap = int(np.argmax(np.diff(candidates)))
+        cut = 0.5 * (candidates[gap] + candidates[gap + 1])
+        keep_lower, keep_upper = theta.imag < cut, upper.imag >= cut
+        theta = np.concatenate([theta[keep_lower], upper[keep_upper]])
+        vectors = np.hstack([vectors[:, keep_lower], upper_vectors[:, keep_upper]])
+    return theta, vectors
+
+
 def contour_modes(
     stiffness,
     damping,
     gamma_hat: float,
     omega_max: float = 0.1,
     *,
+    modes_per_slice: int = 120,
+    slice_edges=None,
+    overlap: float = 0.1,
     n_moments: int = 8,
-    nodes_per_side: int = 16,
-    buffer: float = 0.15,
+    n_nodes: int = 16,
     tolerance: float = 1e-10,
     seed: int = 0,
+    workers: int = 1,
     keep_vectors: bool = True,
     log: Callable[[str], None] | None = None,
 ) -> Modes:
-    """The modes with |omega_hat| < omega_max, by contour-integral projection.
+    """The modes with |omega_hat| < omega_max, by contour-integral projection in slices.
 
-    The filter's contour is ``1 + buffer`` times taller than the target, so that every reported
-    eigenvalue lies well inside it. Its eigenvalue count is first estimated stochastically from
-    (1/2 pi i) oint tr(Q(z)^{-1} Q'(z)) dz (the argument principle, Rademacher probes). The
-    probe block starts at 1.6 times that estimate (divided among the moments) and grows by 1.3
-    until the Rayleigh-Ritz subspace exceeds 1.25 times the eigenvalues inside the contour,
-    every target eigenvalue has backward error <= ``tolerance``, and the count agrees with the
-    estimate (or with the previous, smaller block).
+    The window is cut at ``slice_edges`` (default: about ``modes_per_slice`` undamped modes per
+    slice, with a 2-d Debye solid's N(omega) ~ omega^2) and each slice is filtered on its own
+    ellipse of ``n_nodes`` trapezoidal nodes (the lowest slice, symmetric about the real axis,
+    needs half of them), each node factorised once. Mode counts come from the inertia of
+    K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
+    their heights and must agree on the eigenvalues there (:func:`_merge_slices`). With
+    ``workers`` > 1 the slices are solved in that many processes; the result does not depend
+    on it (each slice has its own seeded probes). A solve that would need more than
+    :func:`memory_limit` is refused (JnsError) before it allocates.
     """
     start = time.perf_counter()
     n_dof = stiffness.shape[0]
-    rng = np.random.default_rng(seed)
-    t = translations(n_dof // 2)
 
     def progress(line):
         if log:
             log(f"contour [{time.perf_counter() - start:6.1f} s]: {line}")
 
-    def deflate(block):
-        return block - t @ (t.T @ block)
-
     norms = (spectral_norm(stiffness), spectral_norm(damping))
-    target = contour_rectangle(stiffness, damping, gamma_hat, omega_max)
-    contour = Rectangle(target.left, target.right, (1 + buffer) * omega_max)
-    # eigenvalues just outside the contour are suppressed only if the quadrature resolves the
-    # buffer between the target and the contour: node spacing at most twice the buffer
-    nodes, weights = contour.upper_quadrature(nodes_per_side, max_spacing=2 * buffer * omega_max)
-    center = 0.5 * (contour.left + contour.right)
-    radius = math.hypot(0.5 * (contour.right - contour.left), contour.half_height)
-    identity = sp.identity(n_dof, format="csc")
-    stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
-    # Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
-    # pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD
-    factors = [
-        spla.splu((z * z * identity + (z * gamma_hat) * damping_csc + stiffness_csc).tocsc(),
-                  permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
-        for z in nodes
-    ]
-    progress(f"Re in [{contour.left:.4g}, {contour.right:.4g}], |Im| < {contour.half_height:.4g}, "
-        f"{2 * len(nodes)} nodes; factorised")
+    if not math.isfinite(gamma_hat * norms[1]):
+        raise JnsError(f"gamma_hat = {gamma_hat:g} times ||Gamma'|| overflows")
+    counts: dict[float, int] = {}
 
-    # argument-principle count: tr((1/2 pi i) oint Q^{-1}(z) Q'(z) dz) with Rademacher probes
-    n_trace = min(64, n_dof)
-    rademacher = deflate(rng.choice([-1.0, 1.0], size=(n_dof, n_trace)))
-    samples = np.zeros(n_trace)
-    for lu, z, w in zip(factors, nodes, weights):
-        derivative = 2 * z * rademacher + gamma_hat * (damping_csc @ rademacher)
-        samples += 2.0 * np.real(w * np.einsum("ij,ij->j", rademacher, lu.solve(derivative.astype(complex))))
-    estimate, estimate_error = samples.mean(), samples.std(ddof=1) / math.sqrt(n_trace)
-    progress(f"about {estimate:.0f} +- {estimate_error:.1f} eigenvalues inside the contour (stochastic trace)")
+    def count(omega_squared):
+        if omega_squared not in counts:
+            counts[omega_squared] = stiffness_count(stiffness, omega_squared)
+        return counts[omega_squared]
 
-    n_probes = max(2, math.ceil(1.6 * estimate / n_moments) + 2)
-    previous = None
-    while True:
-        probes = deflate(rng.standard_normal((n_dof, n_probes)))
-        basis = _orthonormal_basis(_filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate))
-        r = basis.shape[1]
-        k_red = basis.T @ (stiffness @ basis)
-        g_red = basis.T @ (damping @ basis)
-        companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
-        theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
-        in_contour = int(contour.contains(theta).sum())
-        wanted = target.contains(theta)
-        theta, vectors = theta[wanted], basis @ z[:r, wanted]
-        error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
-        worst = float(error.max()) if len(error) else 0.0
-        found = len(theta)
-        progress(f"{n_probes} probes x {n_moments} moments, subspace {r}: {in_contour} in the contour, "
-            f"{found} wanted, worst backward error {worst:.2e}")
-        good = worst <= tolerance and r >= 1.25 * in_contour
-        agrees = abs(in_contour - estimate) <= max(3 * estimate_error, 2.0)
-        if (good and (agrees or found == previous)) or r >= n_dof - 2 or n_probes * n_moments >= n_dof - 2:
-            break
-        previous = found if good else None
-        n_probes = math.ceil(1.3 * n_probes) + 1
+    # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
+    negative = count(-1e-9 * norms[0])
+    mu = float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0]) if negative else 0.0
+    right = math.sqrt(max(0.0, -mu)) + 0.05 * omega_max
+    if slice_edges is None:
+        n_slices = max(1, round((count(omega_max**2) - 2) / modes_per_slice))
+        slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
+    slices = _plan_slices(gamma_hat, norms[1], right, omega_max, list(slice_edges), overlap, count)
+    workers = max(1, min(workers, len(slices)))
+    # the memory plan before anything large is allocated: the factors' size from one node
+    z = slices[0].ellipse.quadrature(n_nodes)[0][0]
+    probe = spla.splu((z * z * sp.identity(n_dof, format="csc") + (z * gamma_hat) * damping + stiffness).tocsc(),
+                      permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
+    for piece in slices:
+        _check_memory(n_dof, n_moments * _initial_probes(piece, n_moments, n_dof),
+                      _factor_bytes(probe) * len(piece.ellipse.quadrature(n_nodes)[0]), memory_limit() // workers)
+    del probe
+    progress(f"{len(slices)} slice(s), {count(omega_max**2) - 2} undamped modes below omega_max")
+
+    options = {"n_moments": n_moments, "n_nodes": n_nodes, "tolerance": tolerance, "memory": memory_limit() // workers}
+    jobs = [(stiffness, damping, gamma_hat, piece, norms) for piece in slices]
+    seeds = [[seed, j] for j in range(len(slices))]
+    if workers == 1:
+        results = [_solve_slice(*job, seed=s, log=progress, **options) for job, s in zip(jobs, seeds)]
+    else:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            futures = [pool.submit(_solve_slice, *job, seed=s, log=_no_log, **options) for job, s in zip(jobs, seeds)]
+            results = [f.result() for f in futures]
+        for _, _, summary in results:
+            progress(f"omega in [{summary['low']:.4g}, {summary['high']:.4g}]: subspace {summary['subspace']}, "
+                     f"{summary['found']} in the band, worst backward error {summary['worst']:.2e}")
+    theta, vectors = _merge_slices(results, match_tolerance=1e-7)
 
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
     if zero.any():
@@ -296,19 +459,29 @@ def contour_modes(
     vectors /= np.linalg.norm(vectors, axis=0)
     # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
-    info = {"n_eigenvalues_inside": found, "count_estimate": float(estimate), "n_probes": n_probes,
-            "n_moments": n_moments, "subspace": r}
+    info = {"n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0)),
+            "n_undamped_inside": 2 * (count(omega_max**2) - 2), "slices": [s for _, _, s in results]}
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
+
+
+def _no_log(line: str) -> None:
+    pass
 
 
 METHODS = ("auto", "dense", "contour")
 DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
 DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
+# far beyond overdamping (the paper's largest is 0.25): the linearised QEP's backward error grows
+# about linearly in gamma_hat there (1e-10 at 100, 8e-9 at 1000 on a 40-disk packing)
+GAMMA_HAT_MAX = 100.0
 
 
 def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
     if not gamma_hat >= 0 or not math.isfinite(gamma_hat):
         raise JnsError(f"gamma_hat must be a finite number >= 0, got {gamma_hat!r}")
+    if gamma_hat > GAMMA_HAT_MAX:
+        raise JnsError(f"gamma_hat = {gamma_hat:g} is above {GAMMA_HAT_MAX:g}, where the solvers cannot keep the "
+                       f"backward error below {BACKWARD_ERROR_LIMIT:g}")
     if not omega_max > 0 or not math.isfinite(omega_max):
         raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
     if method not in METHODS:
@@ -321,8 +494,8 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
                 springs: str = "unstressed", keep_vectors: bool = False, log=None) -> tuple[Modes, str]:
     """Damped modes of a packing; returns the modes and the method used.
 
-    Refuses (JnsError) a packing with rattlers or extra zero modes, and fails loudly
-    (RuntimeError) if any returned mode has backward error above :data:`BACKWARD_ERROR_LIMIT`.
+    Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
+    backward error above :data:`BACKWARD_ERROR_LIMIT` or not a number.
     """
     validate_mode_request(gamma_hat, omega_max, method, springs)
     contacts = packing.contacts()
@@ -342,9 +515,8 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
         modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors)
     else:
         modes = contour_modes(stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log)
-    if len(modes.backward_error) and modes.backward_error.max() > BACKWARD_ERROR_LIMIT:
-        raise RuntimeError(
-            f"{int((modes.backward_error > BACKWARD_ERROR_LIMIT).sum())} mode(s) with backward error above "
-            f"{BACKWARD_ERROR_LIMIT:g} (worst {modes.backward_error.max():.2e})"
-        )
+    failed = ~(modes.backward_error <= BACKWARD_ERROR_LIMIT)  # NaN fails too
+    if failed.any():
+        raise JnsError(f"{int(failed.sum())} mode(s) with backward error above {BACKWARD_ERROR_LIMIT:g} or not a number "
+                       f"(worst {np.max(modes.backward_error[failed]):.2e}): no result written")
     return modes, method
