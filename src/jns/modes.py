@@ -10,9 +10,10 @@ translations is an invariant subspace of the QEP, and both solvers work inside i
 * :func:`dense_modes`: every mode, through the companion linearisation
   A = [[-gamma_hat Gamma', -K'], [I, 0]] of the deflated problem (LAPACK, O(N^3)).
 * :func:`contour_modes`: the modes with |omega_hat| < omega_max, by contour-integral projection
-  (block Sakurai-Sugiura Rayleigh-Ritz): the quadrature of (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz
-  on a rectangle spans the eigenvectors inside; the projected QEP gives them. Only sparse
-  factorisations of the N_dof-sized Q(z) are needed, never the doubled linearisation.
+  (block Sakurai-Sugiura Rayleigh-Ritz) in slices of the window: the quadrature of
+  (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz on an ellipse around each slice spans the eigenvectors
+  inside; the projected QEP gives them. Only sparse factorisations of the N_dof-sized Q(z) are
+  needed, never the doubled linearisation.
 """
 
 from __future__ import annotations
@@ -273,11 +274,11 @@ def _factor_bytes(factor) -> int:
 def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, n_nodes, tolerance, seed,
                  memory, log):
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
-    omega >= 0, their vectors and a summary. The probe block starts at 1.6 times the estimate
-    (divided among the moments) and grows by 1.3 until the subspace exceeds 1.25 times the
-    eigenvalues inside the ellipse, every reported eigenvalue has backward error <=
-    ``tolerance``, and the reported count agrees with the undamped one (or with the previous,
-    smaller block's)."""
+    omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
+    block starts at 1.6 times the estimate (divided among the moments) and grows by 1.3 until
+    the subspace exceeds 1.25 times the Ritz values inside the ellipse and the count of
+    converged eigenvalues in the band equals the undamped problem's there, or the previous,
+    smaller block's."""
     n_dof = stiffness.shape[0]
     rng = np.random.default_rng(seed)
     t = translations(n_dof // 2)
@@ -322,19 +323,23 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
             raise JnsError(f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
                            "gamma_hat is too large for the solver")
         in_contour = int(ellipse.contains(theta).sum())
-        wanted = (theta.imag >= -1e-10 * math.sqrt(norms[0])) & (theta.imag <= piece.high) & (
+        in_band = (theta.imag >= -1e-10 * math.sqrt(norms[0])) & (theta.imag <= piece.high) & (
             (theta.imag >= piece.low) if piece.low > 0 else True)
-        theta, vectors = theta[wanted], basis @ z[:r, wanted]
+        theta, vectors = theta[in_band], basis @ z[:r, in_band]
         error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
+        # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
+        # without an eigenpair of the full problem behind them are told apart by their error
+        converged = error <= tolerance
+        theta, vectors, error = theta[converged], vectors[:, converged], error[converged]
         worst = float(error.max()) if len(error) else 0.0
         found = len(theta)
         log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
-            f"{in_contour} in the ellipse, {found} in the band, worst backward error {worst:.2e}")
-        good = worst <= tolerance and r >= 1.25 * in_contour
-        agrees = abs(found - piece.band_estimate) <= max(2, 0.05 * piece.band_estimate)
-        if (good and (agrees or found == previous)) or n_probes * n_moments >= n_dof - 2:
+            f"{in_contour} in the ellipse, {found} converged in the band ({int(in_band.sum()) - found} not)")
+        # done when the count is that of the undamped problem, or stays when the block grows
+        good = r >= 1.25 * in_contour
+        if (good and (found == piece.band_estimate or 0 < found == previous)) or n_probes * n_moments >= n_dof - 2:
             break
-        previous = found if good else None
+        previous = found
         new_probes = min(math.ceil(0.3 * n_probes) + 1, math.ceil((n_dof - 2) / n_moments) - n_probes)
         n_probes += new_probes
         check_memory(n_moments * n_probes, factor_bytes)
@@ -383,7 +388,7 @@ def contour_modes(
     slice_edges=None,
     overlap: float = 0.1,
     n_moments: int = 8,
-    n_nodes: int = 16,
+    n_nodes: int = 32,
     tolerance: float = 1e-10,
     seed: int = 0,
     workers: int = 1,
