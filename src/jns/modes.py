@@ -11,7 +11,7 @@ translations is an invariant subspace of the QEP, and both solvers work inside i
   A = [[-gamma_hat Gamma', -K'], [I, 0]] of the deflated problem (LAPACK, O(N^3)).
 * :func:`contour_modes`: the modes with |omega_hat| < omega_max, by contour-integral projection
   (block Sakurai-Sugiura Rayleigh-Ritz) in slices of the window: the quadrature of
-  (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz on an ellipse around each slice spans the eigenvectors
+  (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz on a contour around each slice spans the eigenvectors
   inside; the projected QEP gives them. Only sparse factorisations of the N_dof-sized Q(z) are
   needed, never the doubled linearisation.
 """
@@ -37,7 +37,7 @@ from jns.packing import MIN_CONTACTS
 
 BACKWARD_ERROR_LIMIT = 1e-8
 MEMORY_FRACTION = 0.5  # a contour solve refuses to plan for more than this share of the machine's memory
-REPORTED_HEIGHT = 0.8  # a slice reports eigenvalues up to this fraction of its ellipse's half-height
+REPORTED_HEIGHT = 0.8  # an upper slice reports eigenvalues up to this fraction of its ellipse's half-height
 MIN_PROBES = 12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
 
 
@@ -171,26 +171,83 @@ class Ellipse:
     center: complex
     a: float
     b: float
+    n_nodes: int
 
     @property
     def symmetric(self) -> bool:
         return self.center.imag == 0
+
+    @property
+    def radius(self) -> float:
+        return max(self.a, self.b)
+
+    @property
+    def top(self) -> float:
+        return self.center.imag + self.b
 
     def contains(self, z: np.ndarray) -> np.ndarray:
         """z inside the ellipse or its mirror image."""
         c = self.center
         return ((z.real - c.real) / self.a) ** 2 + ((np.abs(z.imag) - c.imag) / self.b) ** 2 < 1
 
-    def quadrature(self, n_nodes: int):
-        """Trapezoidal nodes and weights of (1/2 pi i) oint f dz on the ellipse (n_nodes of
+    def quadrature(self):
+        """Trapezoidal nodes and weights of (1/2 pi i) oint f dz on the ellipse (``n_nodes`` of
         them; only the upper half when it is its own mirror image). For f(conj z) = conj f(z)
         the integral over the ellipse and its mirror image is 2 Re of the sum."""
+        n_nodes = self.n_nodes
         theta = 2 * np.pi * (np.arange(n_nodes) + 0.5) / n_nodes
         if self.symmetric:
             theta = theta[theta < np.pi]
         z = self.center + self.a * np.cos(theta) + 1j * self.b * np.sin(theta)
         dz = -self.a * np.sin(theta) + 1j * self.b * np.cos(theta)  # d z / d theta
         return z, dz / (1j * n_nodes)
+
+
+@dataclass(frozen=True)
+class Rectangle:
+    """The lowest slice's contour: Re z in [left, right], |Im z| <= half_height, traversed
+    counterclockwise; it holds the real eigenvalues, which spread over gamma_hat ||Gamma'||."""
+
+    left: float
+    right: float
+    half_height: float
+    nodes_per_side: int
+    max_spacing: float
+
+    @property
+    def center(self) -> complex:
+        return complex(0.5 * (self.left + self.right), 0.0)
+
+    @property
+    def radius(self) -> float:
+        return math.hypot(0.5 * (self.right - self.left), self.half_height)
+
+    @property
+    def top(self) -> float:
+        return self.half_height
+
+    def contains(self, z: np.ndarray) -> np.ndarray:
+        return (z.real > self.left) & (z.real < self.right) & (np.abs(z.imag) < self.half_height)
+
+    def quadrature(self):
+        """Gauss-Legendre nodes and weights of (1/2 pi i) oint f dz on the upper half of the
+        contour; for f(conj z) = conj f(z) the full integral is 2 Re of the sum.
+
+        Each side gets at least ``nodes_per_side`` nodes (an even number, so none falls on the
+        real axis), more where needed to keep the mean node spacing below ``max_spacing``.
+        """
+        h = self.half_height
+        corners = [complex(self.right, -h), complex(self.right, h), complex(self.left, h), complex(self.left, -h)]
+        nodes, weights = [], []
+        for start, end in zip(corners[:3], corners[1:]):  # right side, top, left side
+            count = max(self.nodes_per_side, 2 * math.ceil(0.5 * abs(end - start) / self.max_spacing))
+            t, w = np.polynomial.legendre.leggauss(count)
+            z = 0.5 * (start + end) + 0.5 * (end - start) * t
+            dz = 0.5 * (end - start) * w
+            upper = z.imag > 0
+            nodes.append(z[upper])
+            weights.append(dz[upper] / (2j * np.pi))
+        return np.concatenate(nodes), np.concatenate(weights)
 
 
 def _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate):
@@ -218,42 +275,49 @@ def _orthonormal_basis(block: np.ndarray, rank_tolerance: float = 1e-12) -> np.n
 @dataclass(frozen=True)
 class Slice:
     """Eigenvalues reported by one slice: omega in [low, high] (all real ones too when low is
-    0), filtered through ``ellipse``; ``estimate`` is the eigenvalue count of the undamped
-    problem inside the ellipse and its mirror image (2 per mode), ``band_estimate`` its mode
+    0), filtered through ``contour``; ``estimate`` is the eigenvalue count of the undamped
+    problem inside the contour and its mirror image (2 per mode), ``band_estimate`` its mode
     count in [low, high]."""
 
     low: float
     high: float
-    ellipse: Ellipse
+    contour: Ellipse | Rectangle
     estimate: int
     band_estimate: int
 
 
-def _plan_slices(gamma_hat, norm_g, right, omega_max, edges, overlap, count):
+def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes, count):
     """Slices of the window between the ``edges``: each reports ``overlap`` of its neighbours'
-    heights beyond its edges, and its ellipse has its tips 1 / REPORTED_HEIGHT beyond them."""
+    heights beyond its edges. The lowest one is filtered on a rectangle (as tall as 1.15 times
+    its band, 2 n_nodes Gauss-Legendre nodes on its upper half); the others, whose complex
+    eigenvalues have Re lambda = -gamma v* Gamma' v / 2 in [-gamma ||Gamma'|| / 2, 0] for the
+    unit eigenvector v, on an ellipse of ``n_nodes`` with its tips 1 / REPORTED_HEIGHT beyond
+    their bands."""
     edges = [0.0, *edges, omega_max]
     slices = []
     for j in range(len(edges) - 1):
         below = overlap * (edges[j] - edges[j - 1]) if j > 0 else 0.0
         above = overlap * (edges[j + 2] - edges[j + 1]) if j + 2 < len(edges) else 0.0
         low, high = edges[j] - below, edges[j + 1] + above
-        if j == 0:  # every real eigenvalue: Re lambda in [-gamma ||Gamma'|| - right, right]
-            x0, x1, y0 = -gamma_hat * norm_g - right, right, -high
-        else:  # complex lambda: Re lambda = -gamma v* Gamma' v / 2 for its unit eigenvector v
-            x0, x1, y0 = -0.5 * gamma_hat * norm_g, 0.0, low
-        hx, hy = 0.5 * (x1 - x0), 0.5 * (high - y0)
-        b = hy / REPORTED_HEIGHT
-        ellipse = Ellipse(complex(0.5 * (x0 + x1), 0.5 * (high + y0)), max(2.5 * hx, 0.6 * b), b)
-        tips = [max(0.0, ellipse.center.imag - b), ellipse.center.imag + b]
-        estimate = 2 * (count(tips[1] ** 2) - (count(tips[0] ** 2) if tips[0] > 0 else 2))
+        if j == 0:  # real eigenvalues too: Re lambda in [-gamma ||Gamma'|| - mu_root, mu_root]
+            pad, buffer = 0.5 * high, 0.15
+            # eigenvalues just outside are suppressed only if the quadrature resolves the buffer
+            # between the band and the contour: node spacing at most twice the buffer
+            contour = Rectangle(-(gamma_hat * norm_g + mu_root + pad), mu_root + pad, (1 + buffer) * high,
+                                n_nodes // 2, 2 * buffer * high)
+        else:
+            hx, hy = 0.25 * gamma_hat * norm_g, 0.5 * (high - low)
+            b = hy / REPORTED_HEIGHT
+            contour = Ellipse(complex(-hx, 0.5 * (high + low)), max(2.5 * hx, 0.6 * b), b, n_nodes)
+        bottom = 0.0 if j == 0 else contour.center.imag - contour.b
+        estimate = 2 * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else 2))
         band_estimate = count(high**2) - (count(low**2) if low > 0 else 2)
-        slices.append(Slice(low, high, ellipse, max(estimate, 0), max(band_estimate, 0)))
+        slices.append(Slice(low, high, contour, max(estimate, 0), max(band_estimate, 0)))
     return slices
 
 
 def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
-    return min(max(MIN_PROBES, math.ceil(1.6 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments))
+    return min(max(MIN_PROBES, math.ceil(2.2 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments))
 
 
 def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) -> None:
@@ -271,12 +335,12 @@ def _factor_bytes(factor) -> int:
     return 20 * factor.nnz  # complex values and int32 indices of the stored factors
 
 
-def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, n_nodes, tolerance, seed,
-                 memory, log):
+def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, tolerance, seed, memory, log):
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
     omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
-    block starts at 1.6 times the estimate (divided among the moments) and grows by 1.3 until
-    the subspace exceeds 1.25 times the Ritz values inside the ellipse and the count of
+    block starts at 2.2 times the estimate (divided among the moments: the filter's tail
+    outside the contour needs about as many columns again as the eigenvalues inside) and grows
+    by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the contour and the count of
     converged eigenvalues in the band equals the undamped problem's there, or the previous,
     smaller block's."""
     n_dof = stiffness.shape[0]
@@ -289,8 +353,8 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
     def check_memory(n_columns, factor_bytes):
         _check_memory(n_dof, n_columns, factor_bytes, memory)
 
-    ellipse = piece.ellipse
-    nodes, weights = ellipse.quadrature(n_nodes)
+    contour = piece.contour
+    nodes, weights = contour.quadrature()
     n_probes = _initial_probes(piece, n_moments, n_dof)
     check_memory(n_moments * n_probes, 0)
     identity = sp.identity(n_dof, format="csc")
@@ -303,9 +367,9 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
                                  permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True}))
         factor_bytes += _factor_bytes(factors[-1])
         check_memory(n_moments * n_probes, factor_bytes * len(nodes) / len(factors))
-    center, radius = ellipse.center, max(ellipse.a, ellipse.b)
+    center, radius = contour.center, contour.radius
     log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes factorised, "
-        f"about {piece.estimate} eigenvalues in the ellipse")
+        f"about {piece.estimate} eigenvalues in the contour")
 
     moments = np.empty((n_dof, 0))
     new_probes, previous = n_probes, None
@@ -322,7 +386,7 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
         if not np.all(np.isfinite(theta)):
             raise JnsError(f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
                            "gamma_hat is too large for the solver")
-        in_contour = int(ellipse.contains(theta).sum())
+        in_contour = int(contour.contains(theta).sum())
         in_band = (theta.imag >= -1e-10 * math.sqrt(norms[0])) & (theta.imag <= piece.high) & (
             (theta.imag >= piece.low) if piece.low > 0 else True)
         theta, vectors = theta[in_band], basis @ z[:r, in_band]
@@ -334,7 +398,7 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
         worst = float(error.max()) if len(error) else 0.0
         found = len(theta)
         log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
-            f"{in_contour} in the ellipse, {found} converged in the band ({int(in_band.sum()) - found} not)")
+            f"{in_contour} in the contour, {found} converged in the band ({int(in_band.sum()) - found} not)")
         # done when the count is that of the undamped problem, or stays when the block grows
         good = r >= 1.25 * in_contour
         if (good and (found == piece.band_estimate or 0 < found == previous)) or n_probes * n_moments >= n_dof - 2:
@@ -399,9 +463,8 @@ def contour_modes(
 
     The window is cut at ``slice_edges`` (default: about ``modes_per_slice`` undamped modes per
     slice, with a 2-d Debye solid's N(omega) ~ omega^2) and each slice is filtered on its own
-    ellipse of ``n_nodes`` trapezoidal nodes (the lowest slice, symmetric about the real axis,
-    needs half of them), each node factorised once. Mode counts come from the inertia of
-    K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
+    contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node factorised once. Mode
+    counts come from the inertia of K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
     their heights and must agree on the eigenvalues there (:func:`_merge_slices`). With
     ``workers`` > 1 the slices are solved in that many processes; the result does not depend
     on it (each slice has its own seeded probes). A solve that would need more than
@@ -427,23 +490,23 @@ def contour_modes(
     # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
     negative = count(-1e-9 * norms[0])
     mu = float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0]) if negative else 0.0
-    right = math.sqrt(max(0.0, -mu)) + 0.05 * omega_max
     if slice_edges is None:
         n_slices = max(1, round((count(omega_max**2) - 2) / modes_per_slice))
         slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
-    slices = _plan_slices(gamma_hat, norms[1], right, omega_max, list(slice_edges), overlap, count)
+    slices = _plan_slices(gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, list(slice_edges), overlap, n_nodes,
+                          count)
     workers = max(1, min(workers, len(slices)))
     # the memory plan before anything large is allocated: the factors' size from one node
-    z = slices[0].ellipse.quadrature(n_nodes)[0][0]
+    z = slices[0].contour.quadrature()[0][0]
     probe = spla.splu((z * z * sp.identity(n_dof, format="csc") + (z * gamma_hat) * damping + stiffness).tocsc(),
                       permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
     for piece in slices:
         _check_memory(n_dof, n_moments * _initial_probes(piece, n_moments, n_dof),
-                      _factor_bytes(probe) * len(piece.ellipse.quadrature(n_nodes)[0]), memory_limit() // workers)
+                      _factor_bytes(probe) * len(piece.contour.quadrature()[0]), memory_limit() // workers)
     del probe
     progress(f"{len(slices)} slice(s), {count(omega_max**2) - 2} undamped modes below omega_max")
 
-    options = {"n_moments": n_moments, "n_nodes": n_nodes, "tolerance": tolerance, "memory": memory_limit() // workers}
+    options = {"n_moments": n_moments, "tolerance": tolerance, "memory": memory_limit() // workers}
     jobs = [(stiffness, damping, gamma_hat, piece, norms) for piece in slices]
     seeds = [[seed, j] for j in range(len(slices))]
     if workers == 1:
