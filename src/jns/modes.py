@@ -493,8 +493,8 @@ def contour_modes(
     if slice_edges is None:
         n_slices = max(1, round((count(omega_max**2) - 2) / modes_per_slice))
         slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
-    slices = _plan_slices(gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, list(slice_edges), overlap, n_nodes,
-                          count)
+    slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
+    slices = _plan_slices(gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes, count)
     workers = max(1, min(workers, len(slices)))
     # the memory plan before anything large is allocated: the factors' size from one node
     z = slices[0].contour.quadrature()[0][0]
