@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-import scipy.linalg as la
 import xarray as xr
 
 from conftest import triangular_crystal
@@ -42,25 +41,22 @@ def test_line_fit_recovers_a_sampled_oscillator_and_flags_unresolved_lines():
 def test_normal_dashpots_damp_every_mode_by_half_gamma_omega0_squared(packings):
     """Dashpots on the normal relative velocity make gamma Gamma' proportional to the unstressed
     K': every mode of a jammed packing then has beta = gamma_hat (omega^2 + beta^2) / 2 exactly
-    (the companion linearisation of the QEP, solved densely)."""
+    (jns modes --dashpots normal, dense); the paper's full dashpots break the proportionality."""
+    from jns.modes import solve_modes
+
     packing = packings[(0.02, 1)]
     contacts = packing.contacts()
+    assert np.array_equal(damping_matrix(contacts, packing.n, "normal").toarray(),
+                          stiffness_matrix(contacts, packing.n).toarray())
     gamma_hat = 0.1
-    stiffness = stiffness_matrix(contacts, packing.n).toarray()
-    damping = damping_matrix(contacts, packing.n, "normal").toarray()
-    assert np.array_equal(damping, stiffness)
-    n = stiffness.shape[0]
-    companion = np.block([[np.zeros((n, n)), np.eye(n)], [-stiffness, -gamma_hat * damping]])
-    eigenvalues = la.eigvals(companion)
-    modes = eigenvalues[eigenvalues.imag > 1e-6]
-    beta, omega = -modes.real, modes.imag
+    modes, _ = solve_modes(packing, gamma_hat, method="dense", dashpots="normal")
+    under = modes.omega_hat > 1e-6
+    beta, omega = modes.beta_hat[under], modes.omega_hat[under]
+    assert under.sum() > 700
     np.testing.assert_allclose(beta, gamma_hat * (omega**2 + beta**2) / 2, rtol=1e-10)
-    # the full dashpots of the paper break the proportionality: the ratio varies across modes
-    full = damping_matrix(contacts, packing.n).toarray()
-    companion[n:, n:] = -gamma_hat * full
-    others = la.eigvals(companion)
-    others = others[others.imag > 1e-6]
-    ratio = -others.real / (gamma_hat * np.abs(others) ** 2 / 2)
+    full, _ = solve_modes(packing, gamma_hat, method="dense")
+    under = full.omega_hat > 1e-6
+    ratio = full.beta_hat[under] / (gamma_hat * (full.omega_hat[under] ** 2 + full.beta_hat[under] ** 2) / 2)
     assert ratio.max() / ratio.min() > 2
 
 

@@ -40,15 +40,18 @@ def _cmd_packing(args) -> None:
 
 def _cmd_modes(args) -> None:
     from jns.io import check_output_path, read_packing, write_modes
+    from jns.matrices import DASHPOT_MODELS
     from jns.modes import solve_modes, validate_mode_request
     from jns.packing import pressure_hat
 
     validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
+    if args.dashpots not in DASHPOT_MODELS:
+        raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
     check_output_path(args.out)
     packing = read_packing(args.packing)
     start = time.perf_counter()
     modes, method = solve_modes(packing, args.gamma_hat, method=args.method, omega_max=args.omega_max,
-                                springs=args.springs, keep_vectors=args.vectors, log=_progress)
+                                springs=args.springs, keep_vectors=args.vectors, log=_progress, dashpots=args.dashpots)
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     attrs = {
         "gamma_hat": args.gamma_hat,
@@ -58,12 +61,13 @@ def _cmd_modes(args) -> None:
         "N_particles": packing.n,
         "method": method,
         "springs": args.springs,
+        "dashpots": args.dashpots,
         "omega_max": args.omega_max if method == "contour" else float("inf"),
         "packing_file": str(args.packing),
         "packing_seed": packing.attrs.get("seed", -1),
     }
     config = {"command": "modes", "packing": str(args.packing), "gamma_hat": args.gamma_hat, "method": args.method,
-              "omega_max": args.omega_max, "springs": args.springs, "vectors": args.vectors}
+              "omega_max": args.omega_max, "springs": args.springs, "vectors": args.vectors, "dashpots": args.dashpots}
     write_modes(modes, args.out, attrs, config, packing.n)
     _progress(f"wrote {args.out}: {len(modes.eigenvalue)} modes ({method}), worst backward error "
               f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s")
@@ -236,6 +240,8 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--omega-max", type=float, default=0.1, help="contour: modes with omega_hat below this (0.1)")
     m.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     m.add_argument("--vectors", action="store_true", help="also store every mode's eigenvector")
+    m.add_argument("--dashpots", default="full",
+                   help="full (relative velocity, the paper's) | normal (normal relative velocity only: the control)")
     m.add_argument("--out", required=True, help="output NetCDF file")
     m.set_defaults(func=_cmd_modes)
 

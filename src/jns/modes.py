@@ -559,7 +559,8 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
 
 
 def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: float = 0.1,
-                springs: str = "unstressed", keep_vectors: bool = False, log=None) -> tuple[Modes, str]:
+                springs: str = "unstressed", keep_vectors: bool = False, log=None,
+                dashpots: str = "full") -> tuple[Modes, str]:
     """Damped modes of a packing; returns the modes and the method used.
 
     Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
@@ -578,7 +579,7 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
     if method == "dense" and packing.n > DENSE_MAX_N:
         raise JnsError(f"dense modes for N = {packing.n} need a {4 * packing.n}-square matrix: use --method contour")
     stiffness = stiffness_matrix(contacts, packing.n, springs)
-    damping = damping_matrix(contacts, packing.n)
+    damping = damping_matrix(contacts, packing.n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
     if method == "dense":
         modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors)
     else:
