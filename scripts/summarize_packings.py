@@ -3,7 +3,8 @@
 import csv
 import sys
 
-from jns.io import atomic_output, read_packing
+from jns.errors import JnsError
+from jns.io import atomic_output, damaged_file, read_packing
 from jns.packing import summary
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821  (snakemake injects the object)
@@ -15,7 +16,12 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
     writer = csv.DictWriter(out, fieldnames=COLUMNS)
     writer.writeheader()
     for path in snakemake.input:  # noqa: F821
-        packing = read_packing(path)
+        try:
+            packing = read_packing(path)
+        except JnsError as err:
+            for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
+                print(f"jns packing summary: {damaged_file(path, err)}", file=stream)
+            sys.exit(1)
         measured = summary(packing)  # recomputed from positions, not read from attributes
         phi = packing.attrs.get("phi", measured["phi_without_rattlers"])
         fit = 0.84 + 0.86 * measured["P_hat"]  # the paper's phi(P_hat), as a reference only

@@ -49,7 +49,7 @@ def _write(path, **variables):
         ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [-1.0]),
           "box": (("xy",), [2.0, 2.0])}, "diameters must be positive"),
         ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [1.0]),
-          "box": (("xy",), [0.0, 2.0])}, "box sides must be positive"),
+          "box": (("xy",), [0.0, 2.0])}, "box sides must be finite and longer than the largest disk"),
         ({"position": (("particle", "xyz"), [[0.5, 0.5, 0.5]]), "diameter": (("particle",), [1.0]),
           "box": (("xy",), [2.0, 2.0])}, "'position' has dims"),
         ({"position": (("particle", "xy"), [[np.nan, 0.5]]), "diameter": (("particle",), [1.0]),
@@ -70,3 +70,20 @@ def test_missing_and_non_netcdf_files(tmp_path):
     junk.write_text("not netcdf")
     with pytest.raises(JnsError, match="not a NetCDF file"):
         read_packing(junk)
+
+
+def test_near_duplicates_and_rattlers_are_refused_by_the_reader(tmp_path):
+    """The contract every command shares: a particle 1e-9 from another, or one with fewer
+    than 3 contacts, is refused on reading (jns modes and jns wave alike)."""
+    crystal = triangular_crystal(rows=4, cols=7, spacing=0.99)
+    twin = np.vstack([crystal.position, crystal.position[3] + 1e-9])
+    path = tmp_path / "twin.nc"
+    _write(path, position=(("particle", "xy"), twin), diameter=(("particle",), np.append(crystal.diameter, 1.0)),
+           box=(("xy",), crystal.box))
+    with pytest.raises(JnsError, match="particles 3 and 28 are 1.41e-09 apart"):
+        read_packing(path)
+    path = tmp_path / "lone.nc"
+    _write(path, position=(("particle", "xy"), [[1.0, 1.0], [3.0, 3.0]]), diameter=(("particle",), [1.0, 1.0]),
+           box=(("xy",), [5.0, 5.0]))
+    with pytest.raises(JnsError, match="2 particle.s. with fewer than 3 contacts"):
+        read_packing(path)

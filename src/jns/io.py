@@ -22,7 +22,7 @@ import xarray as xr
 
 import jns
 from jns.errors import JnsError
-from jns.packing import Packing, wrap_positions
+from jns.packing import Packing, check_packing
 
 PROVENANCE_PACKAGES = ("lammps", "numpy", "scipy", "xarray", "netCDF4", "mpich")
 
@@ -63,13 +63,42 @@ def provenance(config: dict) -> dict:
 
 
 def check_output_path(path: str | os.PathLike) -> Path:
-    """The output path, refused early if its folder is missing (before any work is done)."""
+    """The output path, refused early (before any work is done) if its folder is missing or
+    cannot take a new file."""
     path = Path(path)
     if not path.parent.is_dir():
         raise JnsError(f"output folder does not exist: {path.parent}")
     if path.is_dir():
         raise JnsError(f"output path is a folder: {path}")
+    try:  # a real probe: permissions, read-only mounts and pseudo file systems alike
+        fd, probe = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".probe", dir=path.parent)
+    except OSError as err:
+        raise JnsError(f"cannot write in the output folder {path.parent}: {err.strerror}") from None
+    os.close(fd)
+    os.unlink(probe)
     return path
+
+
+def check_output_paths(outputs, inputs=()) -> list[Path]:
+    """:func:`check_output_path` for each output, refusing an output that is one of ``inputs``
+    or another output (the same file under any name)."""
+    checked = [check_output_path(out) for out in outputs]
+    seen = {}
+    for kind, path in [("input", Path(p)) for p in inputs] + [("output", p) for p in checked]:
+        key = _identity(path)
+        if key in seen:
+            raise JnsError(f"output {path} is the same file as the {seen[key][0]} {seen[key][1]}")
+        seen[key] = (kind, path)
+    return checked
+
+
+def _identity(path: Path):
+    """What makes two paths the same file: device and inode when it exists, else the resolved path."""
+    try:
+        stat = path.stat()
+        return stat.st_dev, stat.st_ino
+    except OSError:
+        return str(path.resolve())
 
 
 @contextlib.contextmanager
@@ -105,6 +134,10 @@ def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
     encoding = {name: {"_FillValue": None} for name in dataset.variables if dataset[name].dtype.kind == "f"}
     with atomic_output(path) as tmp:
         dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
+        with xr.open_dataset(tmp, engine="netcdf4") as written:  # read back before it replaces anything
+            written.load()
+            if set(written.variables) != set(dataset.variables):
+                raise RuntimeError(f"{path}: the file written lacks variables of the dataset")
 
 
 def packing_dataset(packing: Packing, config: dict) -> xr.Dataset:
@@ -124,35 +157,55 @@ def write_packing(packing: Packing, path: str | os.PathLike, config: dict) -> No
 
 
 def read_packing(path: str | os.PathLike) -> Packing:
-    """Read any file of the packing contract (attributes optional), checking its shape and values."""
+    """Read any file of the packing contract (attributes optional; :func:`jns.packing.check_packing`):
+    every command refuses a broken packing with the same one-line message."""
     path = Path(path)
     if not path.is_file():
         raise JnsError(f"packing file not found: {path}")
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
             ds = ds.load()
-    except (OSError, ValueError) as err:
-        raise JnsError(f"cannot read packing file {path}: not a NetCDF file ({err})") from None
+    except (OSError, ValueError, RuntimeError) as err:
+        raise JnsError(f"cannot read packing file {path}: not a NetCDF file ({str(err).splitlines()[0]})") from None
     for name, dims in (("position", ("particle", "xy")), ("diameter", ("particle",)), ("box", ("xy",))):
         if name not in ds.variables:
             raise JnsError(f"packing file {path} lacks the variable '{name}'")
         if ds[name].dims != dims:
             raise JnsError(f"packing file {path}: '{name}' has dims {ds[name].dims}, expected {dims}")
+        if ds[name].dtype.kind not in "fiu":
+            raise JnsError(f"packing file {path}: '{name}' must be numbers, got {ds[name].dtype}")
     if ds.sizes["xy"] != 2:
         raise JnsError(f"packing file {path}: dimension 'xy' has size {ds.sizes['xy']}, expected 2")
-    position = np.asarray(ds["position"].values, dtype=float)
-    diameter = np.asarray(ds["diameter"].values, dtype=float)
-    box = np.asarray(ds["box"].values, dtype=float)
-    if len(diameter) == 0:
-        raise JnsError(f"packing file {path} has no particles")
-    if not (np.all(np.isfinite(box)) and np.all(box > 0)):
-        raise JnsError(f"packing file {path}: box sides must be positive and finite, got {box.tolist()}")
-    if not (np.all(np.isfinite(diameter)) and np.all(diameter > 0)):
-        raise JnsError(f"packing file {path}: diameters must be positive and finite")
-    if not np.all(np.isfinite(position)):
-        raise JnsError(f"packing file {path}: positions must be finite")
+    position = check_packing(ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}")
     attrs = {k: v.item() if isinstance(v, np.generic) else v for k, v in ds.attrs.items()}
-    return Packing(position=wrap_positions(position, box), diameter=diameter, box=box, attrs=attrs)
+    return Packing(position=position, diameter=np.asarray(ds["diameter"].values, dtype=float),
+                   box=np.asarray(ds["box"].values, dtype=float), attrs=attrs)
+
+
+def damaged_file(path, reason: str) -> str:
+    """The one-line message for a damaged file of the workflow: which file, and how to remake it."""
+    return f"damaged file {path} ({reason}): delete it and rerun snakemake, which remakes it"
+
+
+def reduce_runs(paths, reduce, extract=lambda run: run):
+    """``reduce`` of ``extract`` of each per-run file of ``paths`` (read in full, one at a time),
+    or a one-line JnsError naming the damaged one: unreadable (truncated, not NetCDF) or
+    lacking what ``reduce`` needs."""
+    runs = []
+    for path in paths:
+        try:
+            runs.append(extract(xr.load_dataset(path, engine="netcdf4")))
+        except (OSError, ValueError, RuntimeError) as err:
+            raise JnsError(damaged_file(path, f"unreadable: {str(err).splitlines()[0]}")) from None
+    try:
+        return reduce(runs)
+    except (KeyError, ValueError, TypeError):
+        for path, run in zip(paths, runs):  # which one: the run that fails on its own
+            try:
+                reduce([run])
+            except (KeyError, ValueError, TypeError) as err:
+                raise JnsError(damaged_file(path, f"lacks {err}" if isinstance(err, KeyError) else str(err))) from None
+        raise
 
 
 def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Dataset:

@@ -6,6 +6,11 @@ Conventions (d = m = kappa = 1):
 * ``P_hat = sqrt(2 U_bar / (kappa d^2))`` with ``U_bar = (1/N) sum_i sum_{j in c(i)} (kappa/2) delta_ij^2``:
   each contact counted once for each of its two particles, so ``P_hat = sqrt(z) * rms(delta)``.
 * A rattler has fewer than ``MIN_CONTACTS = 3`` contacts (d + 1 in 2D).
+
+The packing contract (:func:`check_packing`, applied by every reader): finite positive box
+sides longer than the largest disk, finite positive diameters, finite positions within one
+box length of the box (wrapped into it), no two centres closer than ``MIN_SEPARATION`` of
+their contact distance, and no rattler.
 """
 
 from __future__ import annotations
@@ -15,10 +20,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from jns.contacts import Contacts, find_contacts
+from jns.errors import JnsError
 
 SMALL_DIAMETER = 1.0
 LARGE_DIAMETER = 1.4
 MIN_CONTACTS = 3
+# centres closer than this fraction of (D_i + D_j) / 2: overlaps no jammed packing has (P_hat <= 0.5
+# gives overlaps of a few tenths at most), where the contact normal is ill-defined
+MIN_SEPARATION = 0.5
 
 
 @dataclass
@@ -105,3 +114,35 @@ def summary(packing: Packing) -> dict:
         "max_force": float(np.abs(np.hypot(*net_forces(contacts, n).T)).max()),
         "n_rattlers": int(rattler_mask(contacts, n).sum()),
     }
+
+
+def check_packing(position: np.ndarray, diameter: np.ndarray, box: np.ndarray, name: str = "packing") -> np.ndarray:
+    """The positions wrapped into the box, or JnsError naming the first broken rule of the
+    packing contract (module docstring); ``name`` starts the message (e.g. the file)."""
+    position, diameter, box = (np.asarray(a, dtype=float) for a in (position, diameter, box))
+    if position.ndim != 2 or position.shape[1:] != (2,) or diameter.shape != (len(position),) or box.shape != (2,):
+        raise JnsError(f"{name}: position must be (N, 2), diameter (N,) and box (2,), got {position.shape}, "
+                       f"{diameter.shape} and {box.shape}")
+    if len(diameter) == 0:
+        raise JnsError(f"{name} has no particles")
+    if not (np.all(np.isfinite(diameter)) and np.all(diameter > 0)):
+        raise JnsError(f"{name}: diameters must be positive and finite")
+    if not (np.all(np.isfinite(box)) and np.all(box > diameter.max())):
+        raise JnsError(f"{name}: box sides must be finite and longer than the largest disk "
+                       f"({diameter.max():.4g}), got {box.tolist()}")
+    if not np.all(np.isfinite(position)):
+        raise JnsError(f"{name}: positions must be finite")
+    if np.any(position < -box) or np.any(position >= 2 * box):
+        raise JnsError(f"{name}: positions must lie in the box [0, L) (one box length outside it is wrapped)")
+    position = wrap_positions(position, box)
+    contacts = find_contacts(position, diameter, box)
+    close = contacts.distance < MIN_SEPARATION * 0.5 * (diameter[contacts.i] + diameter[contacts.j])
+    if close.any():
+        k = int(np.flatnonzero(close)[0])
+        raise JnsError(f"{name}: particles {contacts.i[k]} and {contacts.j[k]} are {contacts.distance[k]:.3g} apart, "
+                       f"closer than {MIN_SEPARATION:g} of their contact distance (duplicated particles?)")
+    degree = contacts.degree(len(diameter))
+    if (degree < MIN_CONTACTS).any():
+        raise JnsError(f"{name} has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} "
+                       "contacts (rattlers: floppy modes, no stress): remove them first")
+    return position
