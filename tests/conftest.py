@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+import time
 from pathlib import Path
 
 import numpy as np
@@ -62,3 +63,20 @@ def workflow_copy(tmp_path):
         source = ROOT / name
         (shutil.copytree if source.is_dir() else shutil.copy)(source, tmp_path / name)
     return tmp_path
+
+
+def interrupt_when_ready(process, ready: str, delay: float, send) -> tuple[str, float]:
+    """Read ``process``'s stderr (text) to the line containing ``ready``, wait ``delay`` seconds,
+    ``send()`` the interrupt and wait for the exit; (all of stderr, seconds from send to exit)."""
+    lines = []
+    for line in process.stderr:
+        lines.append(line)
+        if ready in line:
+            break
+    time.sleep(delay)
+    assert process.poll() is None, "".join(lines)  # still running: the interrupt comes mid-computation
+    sent = time.perf_counter()
+    send()
+    rest = process.stderr.read()
+    process.wait(timeout=300)
+    return "".join(lines) + rest, time.perf_counter() - sent

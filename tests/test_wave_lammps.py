@@ -131,3 +131,20 @@ def test_unstable_time_step_and_drive_above_the_band_are_refused(tile_100):
         run_wave(tile_100, "compression", 0.1, 0.3, tiles=4, dt=1.5)
     with pytest.raises(JnsError, match="above the network's highest frequency"):
         run_wave(tile_100, "shear", 0.1, 4.0, tiles=4, solver="frequency")
+
+
+def test_an_error_inside_the_dft_callback_stops_the_run_and_is_raised(packings, monkeypatch):
+    """ctypes drops what a fix-external callback raises; drive_channel keeps it and raises it."""
+    from jns.dft import GatedDFT
+    from jns.wave_lammps import drive_channel
+
+    calls = []
+
+    def broken(self, step, u):
+        calls.append(step)
+        raise ZeroDivisionError("in the callback")
+
+    monkeypatch.setattr(GatedDFT, "add", broken)
+    with pytest.raises(ZeroDivisionError, match="in the callback"):
+        drive_channel(tile_channel(packings[(0.1, 1)], 2), "compression", 0.1, 0.5, amplitude=1e-3, max_steps=10**6)
+    assert len(calls) == 1  # LAMMPS stopped at once, not at the end of the run

@@ -8,13 +8,16 @@ Physics modules never import LAMMPS; orchestration modules call :func:`new_lammp
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import hashlib
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 from functools import cache
 from pathlib import Path
 
@@ -45,6 +48,43 @@ def new_lammps(threads: int = 1):
     if threads > 1:
         args += ["-pk", "omp", str(threads)]
     return lammps.lammps(cmdargs=args)
+
+
+@contextlib.contextmanager
+def stop_on_signal(lmp):
+    """Make SIGINT and SIGTERM stop ``lmp``'s run instead of raising inside a Python callback
+    (where ctypes would print and drop the exception, and the run would go on).
+
+    Yields ``check``: call it after each ``run``; it re-delivers a signal received meanwhile to
+    the handlers outside this block (KeyboardInterrupt, or termination). Off the main thread
+    (no signal handlers there) ``check`` does nothing.
+    """
+    received = []
+
+    def stop(signum, _frame):
+        received.append(signum)
+        lmp.force_timeout()  # a soft stop at the next step
+
+    if threading.current_thread() is not threading.main_thread():
+        yield lambda: None
+        return
+    previous = {signum: signal.signal(signum, stop) for signum in (signal.SIGINT, signal.SIGTERM)}
+
+    def restore():
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+
+    def check():
+        if received:
+            restore()
+            signal.raise_signal(received.pop(0))
+
+    try:
+        yield check
+    finally:
+        restore()
+        if received:  # arrived after the last check
+            signal.raise_signal(received[0])
 
 
 def template(name: str, **parameters) -> str:

@@ -26,7 +26,7 @@ import numpy as np
 from jns.channel import POLARIZATIONS, Channel
 from jns.dft import GatedDFT, drive_timing
 from jns.errors import JnsError
-from jns.lammps_session import load_plugin, new_lammps, template
+from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
 from jns.matrices import SPRING_MODELS, rest_lengths
 
 BOND_K = 0.5  # = kappa / 2
@@ -173,16 +173,24 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
                    gate_component=component)
     last = {}
     in_order = np.arange(1, len(x0) + 1)
+    stopped = []  # an error raised in the callback, re-raised after the run (signals: stop_on_signal)
 
     def callback(_caller, step, nlocal, tag, x, _force):
-        if nlocal == len(x0) and np.array_equal(tag, in_order):  # atoms in tag order (sorting is off)
-            u = x[:, :2] - x0
-        else:
-            u = np.empty((nlocal, 2))
-            u[tag - 1] = x[:, :2] - x0[tag - 1]
-        u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
-        dft.add(int(step), u)
-        last["u"] = u
+        # ctypes prints and drops what a callback raises, and LAMMPS would go on: keep it, stop LAMMPS
+        try:
+            if stopped:
+                return
+            if nlocal == len(x0) and np.array_equal(tag, in_order):  # atoms in tag order (sorting is off)
+                u = x[:, :2] - x0
+            else:
+                u = np.empty((nlocal, 2))
+                u[tag - 1] = x[:, :2] - x0[tag - 1]
+            u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
+            dft.add(int(step), u)
+            last["u"] = u
+        except BaseException as err:  # noqa: BLE001  (re-raised by advance)
+            stopped.append(err)
+            lmp.force_timeout()
 
     system = ChannelSystem(channel, springs, dt, gamma_hat)
     lmp = system.lmp
@@ -193,6 +201,9 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
     def advance(n: int) -> None:
         nonlocal steps, reported
         lmp.command(f"run {n} post no")
+        check_signals()
+        if stopped:
+            raise stopped[0]
         steps += n
         now = time.perf_counter()
         if progress and now - reported >= progress_seconds:
@@ -203,31 +214,32 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
                      f"{100 * front_done:.0f}% of the target, {steps / (now - start):.0f} steps/s")
 
     try:
-        for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
-            lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
-        lmp.command("group free subtract all wall fixed")
-        lmp.command("fix integrate free nve")
-        wiggle = [0.0, 0.0]
-        wiggle[component] = amplitude
-        lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}")
-        lmp.command(f"fix dft all external pf/callback {stride} {stride}")  # applies no force: add (zeros) rarely
-        lmp.set_fix_external_callback("dft", callback)
-        chunk = max(period_steps, stride * math.ceil(500 / stride))
-        front = dft.front(FRONT_BIN)
-        advanced_front, advanced_time = front, 0.0
-        while steps < max_steps:
-            advance(min(chunk, max_steps - steps))
-            now = steps * dt
+        with stop_on_signal(lmp) as check_signals:
+            for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
+                lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
+            lmp.command("group free subtract all wall fixed")
+            lmp.command("fix integrate free nve")
+            wiggle = [0.0, 0.0]
+            wiggle[component] = amplitude
+            lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}")
+            lmp.command(f"fix dft all external pf/callback {stride} {stride}")  # applies no force: add (zeros) rarely
+            lmp.set_fix_external_callback("dft", callback)
+            chunk = max(period_steps, stride * math.ceil(500 / stride))
             front = dft.front(FRONT_BIN)
-            if front > advanced_front:
-                advanced_front, advanced_time = front, now
-            speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
-            stalled = speed > 0 and now - advanced_time > max(5 * period_steps * dt, 4 * FRONT_BIN / speed)
-            # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
-            extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
-            if (front >= target or extrapolated) and now >= earliest:
-                arrival = "front" if front >= target else "extrapolated"
-                break
+            advanced_front, advanced_time = front, 0.0
+            while steps < max_steps:
+                advance(min(chunk, max_steps - steps))
+                now = steps * dt
+                front = dft.front(FRONT_BIN)
+                if front > advanced_front:
+                    advanced_front, advanced_time = front, now
+                speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
+                stalled = speed > 0 and now - advanced_time > max(5 * period_steps * dt, 4 * FRONT_BIN / speed)
+                # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
+                extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
+                if (front >= target or extrapolated) and now >= earliest:
+                    arrival = "front" if front >= target else "extrapolated"
+                    break
     finally:
         system.close()
     amplitude_xy, phase_xy = dft.amplitude_phase()

@@ -1,0 +1,55 @@
+"""Interrupts never yield a result: SIGINT (Ctrl-C) and SIGTERM during a LAMMPS wave run (inside
+the fix-external callback, where ctypes would otherwise drop the KeyboardInterrupt) and during
+a contour solve give a non-zero exit and no file at all in the output folder."""
+
+import signal
+import subprocess
+import sys
+
+import pytest
+
+from conftest import interrupt_when_ready
+from jns.io import write_packing
+from jns.packing_generator import generate_packing
+
+JNS = [sys.executable, "-m", "jns"]
+
+
+@pytest.fixture(scope="module")
+def packings(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("packings")
+    paths = {}
+    for n, p_hat in ((40, 0.1), (400, 0.02)):
+        paths[n] = folder / f"p{n}.nc"
+        write_packing(generate_packing(n, p_hat, 1), paths[n], {"command": "test"})
+    return paths
+
+
+def interrupt(args, signum, ready: str, folder, delay: float = 2.0):
+    """Start ``jns args``, wait for the stderr line containing ``ready``, then ``delay`` seconds,
+    send ``signum``; (exit status, stderr, seconds from the signal to the exit)."""
+    process = subprocess.Popen([*JNS, *map(str, args)], stderr=subprocess.PIPE, text=True, cwd=folder)
+    stderr, seconds = interrupt_when_ready(process, ready, delay, lambda: process.send_signal(signum))
+    return process.returncode, stderr, seconds
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_a_lammps_wave_run_stops_it_without_output(packings, tmp_path, signum):
+    out = tmp_path / "w.nc"
+    # omega_hat 0.05: a channel of about 15600 particles, a run of tens of seconds
+    status, stderr, seconds = interrupt(["wave", packings[40], "--polarization", "compression", "--gamma-hat", "0.01",
+                                         "--omega-hat", "0.05", "--out", out], signum, "channel of", tmp_path)
+    assert status == 128 + signum, stderr
+    assert f"interrupted by {signal.Signals(signum).name}" in stderr and "Exception ignored" not in stderr
+    assert list(tmp_path.iterdir()) == []
+    assert seconds < 10  # LAMMPS stops at its next step, not at the end of the run
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_a_contour_solve_stops_it_without_output(packings, tmp_path, signum):
+    out = tmp_path / "m.nc"
+    # the solve takes about a minute and prints nothing before its first estimate: 6 s is inside it
+    status, stderr, _ = interrupt(["modes", packings[400], "--gamma-hat", "0.1", "--method", "contour",
+                                   "--omega-max", "0.3", "--out", out], signum, "", tmp_path, delay=6.0)
+    assert status == 128 + signum and f"interrupted by {signal.Signals(signum).name}" in stderr, stderr
+    assert list(tmp_path.iterdir()) == []
