@@ -1,25 +1,28 @@
 # jns: the study as a Snakemake workflow. Run `make reproduce` (or `snakemake --cores 2`).
 import sys
 
-from snakemake.exceptions import WorkflowError
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version, update_config
+
+from jns.config import load_config, validate_config
+from jns.errors import JnsError
 
 min_version("9.0")
-
-
-configfile: "config/config.yaml"
 
 
 report: "workflow/report/workflow.rst"
 
 
+# The config: config/config.yaml, unless --configfile names one; then that file alone (with
+# any --config values), nothing of the default merged in. Validated like `jns plan` does it
+# (jns.config): a bad config is one line, `jns config error: <key>: <problem>`, exit status 2.
 try:
-    validate(config, "config/schema.yaml")
-except WorkflowError as err:
-    # one line naming the offending key, exit status 2; the jsonschema error is the context
-    detail = err.__context__
-    where = ".".join(map(str, getattr(detail, "absolute_path", []))) or "config"
-    print(f"jns config error: {where}: {getattr(detail, 'message', err)}", file=sys.stderr)
+    if not workflow.overwrite_configfiles:
+        default = load_config("config/config.yaml")
+        update_config(default, workflow.config_settings.overwrite_config)
+        config.update(default)
+    config.update(validate_config(config))
+except JnsError as err:
+    print(f"jns config error: {err}", file=sys.stderr)
     sys.exit(2)
 
 

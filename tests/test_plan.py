@@ -35,7 +35,6 @@ def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):
     assert result.returncode == 0 and "core-hours" in result.stdout and "wave (lammps)" in result.stdout
     bad = tmp_path / "config.yaml"
     bad.write_text((ROOT / "config" / "config.yaml").read_text().replace("P_hat: [0.1, 0.02, 0.005]", "P_hat: [0.7]", 1))
-    (tmp_path / "schema.yaml").write_text((ROOT / "config" / "schema.yaml").read_text())
     result = jns("plan", str(bad))
     assert result.returncode == 2 and result.stderr.strip().endswith("packings.P_hat.0: 0.7 is greater than the maximum of 0.5")
 
@@ -47,11 +46,11 @@ def test_plan_refuses_a_config_that_is_not_a_mapping_or_lacks_a_section(tmp_path
     listed = tmp_path / "list.yaml"
     listed.write_text("- 1\n- 2\n")
     result = jns("plan", str(listed))
-    assert result.returncode == 2 and result.stderr.strip().endswith("a config must be a mapping of sections (packings, modes, waves)")
+    assert result.returncode == 2 and result.stderr.strip().endswith("a config must be a mapping of sections (packings, modes, waves), got list '[1, 2]'")
     partial = tmp_path / "partial.yaml"
     partial.write_text("packings: {N: [40], P_hat: [0.1], seeds: [1]}\n")
     result = jns("plan", str(partial))
-    assert result.returncode == 2 and result.stderr.strip().endswith("missing config key 'waves'")
+    assert result.returncode == 2 and result.stderr.strip().endswith("config: 'modes' is a required property")
 
 
 def test_long_channels_run_on_packings_as_wide_as_their_tiles():

@@ -1,6 +1,10 @@
 # Helpers shared by all the workflow files: output paths built from the config's runs (one
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
+import shlex
+import sys
+
+from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
 from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
 
@@ -39,6 +43,10 @@ PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
 ENV = "../envs/jns.yaml"
+# the rules' `jns`: snakemake's own interpreter's (a shell function: no activated environment
+# needed), or under --sw-deployment-method conda the environment's; bash's strict mode kept
+if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
+    shell.prefix(f'set -euo pipefail; jns() {{{{ {shlex.quote(sys.executable)} -m jns "$@"; }}}}; ')
 
 
 def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):

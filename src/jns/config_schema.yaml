@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: jns study configuration (validated by the Snakefile with snakemake.utils.validate)
+description: jns study configuration (validated by jns.config.validate_config, for the Snakefile and jns plan)
 type: object
 properties:
   packings:

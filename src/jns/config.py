@@ -1,0 +1,133 @@
+"""Workflow configs: read and validated the same way by the Snakefile and ``jns plan``.
+
+A config is valid when it matches the package's schema (``config_schema.yaml``; integers must
+be integers, not 40.0), every number is finite, and every run it makes passes the same checks
+as the command that runs it (``jns packing``, ``jns modes``, ``jns wave``), so a config that
+validates never fails a job on its parameters. Numbers in exponent form without a dot (1e-1),
+which YAML 1.1 reads as strings, are read as numbers.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from functools import cache
+from pathlib import Path
+
+import yaml
+
+from jns.errors import JnsError
+
+SCHEMA = Path(__file__).with_name("config_schema.yaml")
+# YAML 1.1's floats need a dot; YAML 1.2 and JSON also read these as numbers
+_EXPONENT_NUMBER = re.compile(r"^[-+]?([0-9]+|[0-9]*\.[0-9]+)[eE][-+]?[0-9]+$")
+
+
+def load_config(path: str | Path) -> dict:
+    """The config in the YAML file ``path``, or a one-line JnsError (missing, not YAML, not a mapping)."""
+    path = Path(path)
+    if not path.is_file():
+        raise JnsError(f"config file not found: {path}")
+    try:
+        config = yaml.safe_load(path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        raise JnsError(f"cannot read {path}: not YAML ({' '.join(str(err).split())})") from None
+    if not isinstance(config, dict):
+        got = "an empty file" if config is None else f"{type(config).__name__} {str(config)[:40]!r}"
+        raise JnsError(f"{path}: a config must be a mapping of sections (packings, modes, waves), got {got}")
+    return config
+
+
+def _numbers(value):
+    """``value`` with exponent-form strings read as numbers, throughout."""
+    if isinstance(value, dict):
+        return {key: _numbers(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [_numbers(item) for item in value]
+    if isinstance(value, str) and _EXPONENT_NUMBER.match(value):
+        return float(value)
+    return value
+
+
+def _non_finite(value, where=()):
+    """The path of the first NaN or infinite number in ``value``, else None."""
+    if isinstance(value, dict):
+        items = value.items()
+    elif isinstance(value, list):
+        items = enumerate(value)
+    else:
+        return where if isinstance(value, float) and not math.isfinite(value) else None
+    for key, item in items:
+        found = _non_finite(item, (*where, key))
+        if found is not None:
+            return found
+    return None
+
+
+@cache
+def _validator():
+    import jsonschema
+
+    base = jsonschema.Draft202012Validator
+    strict = base.TYPE_CHECKER.redefine("integer", lambda _, x: isinstance(x, int) and not isinstance(x, bool))
+    return jsonschema.validators.extend(base, type_checker=strict)(yaml.safe_load(SCHEMA.read_text()))
+
+
+def _where(path) -> str:
+    return ".".join(map(str, path)) or "config"
+
+
+def validate_config(config: dict) -> dict:
+    """The config with exponent-form strings read as numbers, or a one-line JnsError
+    ``<key>: <problem>`` (module docstring)."""
+    if not isinstance(config, dict):
+        raise JnsError("config: a config must be a mapping of sections (packings, modes, waves)")
+    config = _numbers(config)
+    bad = _non_finite(config)
+    if bad is not None:
+        raise JnsError(f"{_where(bad)}: {_lookup(config, bad)} is not a finite number")
+    error = next(_validator().iter_errors(config), None)  # the first, in the schema's order
+    if error is not None:
+        raise JnsError(f"{_where(error.absolute_path)}: {error.message}")
+    _check_runs(config)
+    return config
+
+
+def _lookup(config, path):
+    for key in path:
+        config = config[key]
+    return config
+
+
+def _check_runs(config: dict) -> None:
+    """Every run of the config through its command's checks (its packing's too); the first
+    refusal, naming the run. Wave channels must fit in the memory of any plausible node."""
+    from jns.modes import validate_mode_request
+    from jns.packing_generator import validate_request
+    from jns.plan import long_packing_runs, mode_runs, packing_runs, wave_channel, wave_omega_hat, wave_runs
+    from jns.waves import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
+
+    def packing(run):
+        aspect = run.get("aspect", 1)
+        validate_request(run["N"] * aspect, run["P_hat"], float(aspect))
+
+    c, m = config["waves"], config["modes"]
+    checks = [("packings", run, packing) for run in packing_runs(config)]
+    checks += [("long_channels", run, packing) for run in long_packing_runs(config)]
+    checks += [("modes", run, packing) for run in mode_runs(config)]
+    checks += [("modes", run, lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]))
+               for run in mode_runs(config)]
+
+    def wave(run):
+        packing(run)
+        validate_wave_request(run["polarization"], run["gamma_hat"], wave_omega_hat(run["P_hat"], run["ratio"]),
+                              c["tiles"], c["springs"], c["dt"], run["solver"], c["unwrap"])
+        check_channel_particles(wave_channel(run)[1], MAX_NODE_MEMORY)
+
+    checks += [("waves", run, wave) for run in wave_runs(config)]
+    for section, run, check in checks:
+        try:
+            check(run)
+        except JnsError as err:
+            name = ", ".join(f"{key} {value}" for key, value in run.items())
+            raise JnsError(f"{section} (run {name}): {err}") from None
