@@ -34,9 +34,9 @@ def test_packing_command_writes_a_valid_file_and_is_byte_deterministic(tmp_path)
     [
         (["--n", "401", "--p-hat", "0.02", "--seed", "1"], "N must be an even integer"),
         (["--n", "8", "--p-hat", "0.02", "--seed", "1"], "N must be an even integer"),
-        (["--n", "400", "--p-hat", "0", "--seed", "1"], "P_hat must lie in (0, 0.5]"),
-        (["--n", "400", "--p-hat", "0.6", "--seed", "1"], "P_hat must lie in (0, 0.5]"),
-        (["--n", "400", "--p-hat", "nan", "--seed", "1"], "P_hat must lie in (0, 0.5]"),
+        (["--n", "400", "--p-hat", "0", "--seed", "1"], "P_hat must lie in [1e-05, 0.5]"),
+        (["--n", "400", "--p-hat", "0.6", "--seed", "1"], "P_hat must lie in [1e-05, 0.5]"),
+        (["--n", "400", "--p-hat", "nan", "--seed", "1"], "P_hat must lie in [1e-05, 0.5]"),
         (["--n", "400", "--p-hat", "abc", "--seed", "1"], "invalid float value"),
         (["--n", "400", "--seed", "1"], "required: --p-hat"),
     ],

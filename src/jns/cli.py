@@ -3,7 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import math
+import os
+import signal
 import sys
+import threading
 import time
 
 from jns.errors import JnsError
@@ -20,11 +24,13 @@ def _progress(line: str) -> None:
 
 
 def _cmd_packing(args) -> None:
-    from jns.io import check_output_path, write_packing
+    from jns.io import check_output_paths, write_packing
     from jns.packing_generator import generate_packing, validate_request
 
     validate_request(args.n, args.p_hat, args.aspect)
-    check_output_path(args.out)
+    if args.seed < 0:
+        raise JnsError(f"the seed must be an integer >= 0, got {args.seed}")
+    check_output_paths([args.out])
     start = time.perf_counter()
     packing = generate_packing(args.n, args.p_hat, args.seed, aspect=args.aspect, log=_progress)
     config = {"command": "packing", "N": args.n, "P_hat": args.p_hat, "seed": args.seed, "aspect": args.aspect}
@@ -37,12 +43,12 @@ def _cmd_packing(args) -> None:
 
 
 def _cmd_modes(args) -> None:
-    from jns.io import check_output_path, read_packing, write_modes
+    from jns.io import check_output_paths, read_packing, write_modes
     from jns.modes import solve_modes, validate_mode_request
     from jns.packing import pressure_hat
 
     validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
-    check_output_path(args.out)
+    check_output_paths([args.out], [args.packing])
     packing = read_packing(args.packing)
     start = time.perf_counter()
     modes, method = solve_modes(packing, args.gamma_hat, method=args.method, omega_max=args.omega_max,
@@ -77,9 +83,9 @@ def _tiles(value: str):
 
 
 def _cmd_wave(args) -> None:
-    from jns.io import check_output_path, read_packing, write_wave
+    from jns.io import check_output_paths, read_packing, write_wave
     from jns.wave_run import run_waves
-    from jns.waves import validate_wave_request
+    from jns.waves import check_run_size, validate_wave_request
 
     if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
         raise JnsError(f"give one --out per polarization: {len(args.polarization)} polarization(s) "
@@ -87,9 +93,9 @@ def _cmd_wave(args) -> None:
     for polarization in args.polarization:
         validate_wave_request(polarization, args.gamma_hat, args.omega_hat, args.tiles, args.springs, args.dt,
                               args.solver, args.unwrap)
-    for out in args.out:
-        check_output_path(out)
+    check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
+    check_run_size(packing, args.omega_hat, args.tiles)
     results = run_waves(packing, args.polarization, args.gamma_hat, args.omega_hat, tiles=args.tiles,
                         springs=args.springs, dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress)
     for polarization, out in zip(args.polarization, args.out):
@@ -115,7 +121,11 @@ def _cmd_fc(args) -> None:
     sediment = Sediment(args.diameter, args.wave_speed, args.young_modulus, args.poisson_ratio, args.buoyant_density,
                         args.depth)
     f_c = crossover_frequency(sediment, args.prefactor)
-    print(f"P_hat = {pressure_hat(sediment, args.prefactor):.4g} (prefactor {args.prefactor}, "
+    p_hat = pressure_hat(sediment, args.prefactor)
+    if not (0 < p_hat <= 0.5 and math.isfinite(f_c) and f_c > 0):
+        raise JnsError(f"this sediment's P_hat = {p_hat:.3g} is outside (0, 0.5]: the contact law of the paper "
+                       "does not hold there")
+    print(f"P_hat = {p_hat:.4g} (prefactor {args.prefactor}, "
           f"C = {PREFACTORS[args.prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}")
     print(f"f_c = {f_c:.4g} Hz (omega_hat = 1 is {frequency_unit(sediment):.4g} Hz)")
     other = "hertz" if args.prefactor == "paper" else "paper"
@@ -123,36 +133,17 @@ def _cmd_fc(args) -> None:
 
 
 def _cmd_plan(args) -> None:
-    from pathlib import Path
-
-    import yaml
-
+    from jns.config import load_config, validate_config
     from jns.plan import plan
 
-    path = Path(args.config)
-    if not path.is_file():
-        raise JnsError(f"config file not found: {path}")
+    config = load_config(args.config)  # its errors name the file
     try:
-        config = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as err:
-        raise JnsError(f"cannot read {path}: not YAML ({str(err).splitlines()[0]})") from None
-    if not isinstance(config, dict):
-        raise JnsError(f"{path}: a config must be a mapping of sections (packings, modes, waves)")
-    schema = path.parent / "schema.yaml"
-    if schema.is_file():
-        import jsonschema
-
-        try:
-            jsonschema.validate(config, yaml.safe_load(schema.read_text()))
-        except jsonschema.ValidationError as err:
-            where = ".".join(map(str, err.absolute_path)) or "config"
-            raise JnsError(f"{path}: {where}: {err.message}") from None
-    try:
-        rows = plan(config)
-    except KeyError as err:
-        raise JnsError(f"{path}: missing config key {err}") from None
+        config = validate_config(config)
+    except JnsError as err:
+        raise JnsError(f"{args.config}: {err}") from None
+    rows = plan(config)
     jobs, hours = sum(r["jobs"] for r in rows), sum(r["core_hours"] for r in rows)
-    print(f"{path}: {jobs} simulation jobs, about {hours:.3g} core-hours (estimates; jns.plan)")
+    print(f"{args.config}: {jobs} simulation jobs, about {hours:.3g} core-hours (estimates; jns.plan)")
     print(f"{'stage':<18} {'jobs':>6} {'core-hours':>11} {'longest job (h)':>16}")
     for r in rows:
         print(f"{r['stage']:<18} {r['jobs']:>6} {r['core_hours']:>11.3g} {r['longest_hours']:>16.3g}")
@@ -213,13 +204,33 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM, raised like Ctrl-C's KeyboardInterrupt so that no partial output survives."""
+
+
+def _terminate(signum, _frame):
+    raise Interrupted(signum)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    on_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _terminate) if on_main_thread else None
     try:
         args.func(args)
     except JnsError as err:
         print(f"jns {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as err:
+        signum = err.args[0] if isinstance(err, Interrupted) else signal.SIGINT
+        print(f"jns {args.command}: interrupted by {signal.Signals(signum).name}: nothing written", file=sys.stderr)
+        return 128 + signum
+    except BrokenPipeError:  # stdout closed early (e.g. piped into head): not an error of jns
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    finally:
+        if on_main_thread:
+            signal.signal(signal.SIGTERM, previous)
     return 0
 
 

@@ -48,13 +48,25 @@ def phi_guess(p_hat: float) -> float:
     return 0.84 + PHI_SLOPE_GUESS * p_hat
 
 
+# request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); below P_HAT_MIN the
+# secant search on P_hat(phi) stalls (phi steps near float resolution); a box narrower than
+# MIN_WIDTH large disks lets disks touch their own periodic images
+MAX_DISKS = 10**6
+P_HAT_MIN = 1e-5
+MIN_WIDTH = 2 * LARGE_DIAMETER
+
+
 def validate_request(n: int, p_hat: float, aspect: float = 1.0) -> None:
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 10 or n % 2:
-        raise JnsError(f"N must be an even integer >= 10, got {n!r}")
-    if not (0.0 < p_hat <= 0.5):
-        raise JnsError(f"P_hat must lie in (0, 0.5], got {p_hat!r}")
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 10 or n % 2 or n > MAX_DISKS:
+        raise JnsError(f"N must be an even integer from 10 to {MAX_DISKS:.0e}, got {n!r}")
+    if not (P_HAT_MIN <= p_hat <= 0.5):
+        raise JnsError(f"P_hat must lie in [{P_HAT_MIN:g}, 0.5], got {p_hat!r}")
     if not (np.isfinite(aspect) and aspect >= 1.0):
         raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
+    width = box_for(disk_area(bidisperse_diameters(n)), phi_guess(p_hat), aspect)[1]
+    if width < MIN_WIDTH:
+        raise JnsError(f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
+                       f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** 2:.3g})")
 
 
 def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
@@ -217,7 +229,8 @@ def generate_packing(
             box = box_for(total_area, phi, aspect)
             system.rescale(box)
         else:
-            raise RuntimeError(f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} steps")
+            raise JnsError(f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} "
+                           "search steps: try another seed or a higher P_hat")
     finally:
         system.close()
 

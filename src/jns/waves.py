@@ -9,6 +9,7 @@ with fewer than ``N_MIN`` whole periods in their DFT window are left out of the 
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
@@ -37,6 +38,45 @@ COHERENT_R2 = 0.95
 SOLVER_AGREEMENT = 0.02
 
 
+# a LAMMPS run whose drive period takes more steps than this (dt far below what the network
+# needs: DEFAULT_DT resolves it) would run for at least N_MIN + N_DELAY such periods
+MAX_PERIOD_STEPS = 10**7
+# contacts damped this hard relax 10^4 times slower than they oscillate: no wave to measure (the
+# paper's range is 0.001 to 0.25)
+GAMMA_HAT_MAX = 1e4
+BYTES_PER_CHANNEL_PARTICLE = 2e3  # measured peak memory of wave runs per channel particle (jns.plan.memory_mb)
+MAX_NODE_MEMORY = 2**40  # bytes: a config's runs must fit in a node this large (1 TiB)
+
+
+def max_channel_particles(memory: float | None = None) -> int:
+    """The largest channel a wave run may build in ``memory`` bytes (default: this machine's):
+    half of it at the measured memory per particle."""
+    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") if memory is None else memory
+    return int(0.5 * memory / BYTES_PER_CHANNEL_PARTICLE)
+
+
+def check_channel_particles(particles: float, memory: float | None = None) -> None:
+    """Refuse a channel of more particles than :func:`max_channel_particles` (``memory``)."""
+    limit = max_channel_particles(memory)
+    where = "this machine's memory" if memory is None else f"{memory / 2**30:.0f} GiB of memory"
+    if not particles <= limit:
+        raise JnsError(f"the channel would hold about {particles:.3g} particles, more than {where} allows "
+                       f"({limit:.3g}): raise omega_hat or lower the tiles")
+
+
+def check_run_size(packing, omega_hat: float, tiles) -> None:
+    """Refuse a wave run whose longest channel would not fit in memory: the trial channel of
+    10 wavelengths at c = 1 (jns.wave_run.estimate_waves, at least 4 tiles) or the run's own
+    (``tiles``, or --tiles auto's length at the fastest plausible phase speed)."""
+    from jns.wave_run import MAX_PHASE_SPEED
+
+    tile = float(packing.box[0])
+    wavelength = 2 * math.pi / omega_hat
+    run = tiles * tile if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
+    longest = max(10 * wavelength, 4 * tile, run) + tile
+    check_channel_particles(longest / tile * packing.n)
+
+
 def drive_amplitude(p_hat: float) -> float:
     return p_hat / 100
 
@@ -46,8 +86,8 @@ def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float,
     """One-line errors for requests that cannot make a wave run."""
     if polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
-    if not math.isfinite(gamma_hat) or gamma_hat < 0:
-        raise JnsError(f"gamma_hat must be >= 0, got {gamma_hat}")
+    if not math.isfinite(gamma_hat) or gamma_hat < 0 or gamma_hat > GAMMA_HAT_MAX:
+        raise JnsError(f"gamma_hat must be >= 0 and at most {GAMMA_HAT_MAX:g}, got {gamma_hat}")
     if not math.isfinite(omega_hat) or omega_hat <= 0:
         raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
     if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 1):
@@ -56,6 +96,9 @@ def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float,
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
     if not math.isfinite(dt) or dt <= 0:
         raise JnsError(f"the time step must be > 0, got {dt}")
+    if solver == "lammps" and not 2 * math.pi / omega_hat / dt <= MAX_PERIOD_STEPS:
+        raise JnsError(f"a drive period of omega_hat {omega_hat} at time step {dt} takes more than "
+                       f"{MAX_PERIOD_STEPS:.0e} steps: raise omega_hat or dt")
     if unwrap not in UNWRAP_MODES:
         raise JnsError(f"unknown unwrap mode {unwrap!r}: choose slabs or particles")
     if solver not in SOLVERS:
@@ -69,7 +112,7 @@ def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[fl
     omega_max = math.sqrt(spectral_norm(stiffness_matrix(channel.contacts, channel.n, springs)))
     damping_rate = gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
     xi = damping_rate / (2 * omega_max)
-    return omega_max, 2 / omega_max * (math.sqrt(1 + xi**2) - xi)
+    return omega_max, 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
 
 
 def check_stability(channel: Channel, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
