@@ -41,6 +41,14 @@ def mode_runs(config: dict) -> list[dict]:
             for n in c["N"] for p in config["packings"]["P_hat"] for s in c["seeds"] for g in c["gamma_hat"]]
 
 
+def picture_runs(config: dict) -> list[dict]:
+    """The dense runs with eigenvectors for the mode pictures (Fig. 3(b-e)): the smallest modes
+    N, its first seed and smallest gamma_hat, at the highest then the lowest packings P_hat."""
+    c, pressures = config["modes"], config["packings"]["P_hat"]
+    return [{"N": min(c["N"]), "P_hat": p, "seed": c["seeds"][0], "gamma_hat": min(c["gamma_hat"])}
+            for p in dict.fromkeys((max(pressures), min(pressures)))]
+
+
 def wave_omega_hat(P_hat: float, ratio: float) -> float:
     """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
     return float(ratio) * float(P_hat) ** 0.5
@@ -139,7 +147,7 @@ def plan(config: dict) -> list[dict]:
     # every packing a job reads: the config's own, the modes' and the wave tiles'
     needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1)) for r in packing_runs(config) + mode_runs(config) + waves}
     stages = {"packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
-              "modes": mode_runs(config)}
+              "modes": mode_runs(config), "modes (vectors)": picture_runs(config)}
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
     first_polarization = config["waves"]["polarizations"][0]
     stages["wave (frequency)"] = [w for w in waves if w["solver"] == "frequency" and w["polarization"] == first_polarization]

@@ -6,7 +6,7 @@ import sys
 
 from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
-from jns.plan import memory_mb, mode_runs, packing_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
+from jns.plan import memory_mb, mode_runs, packing_runs, picture_runs, runtime_minutes, wave_omega_hat as omega_of, wave_runs
 
 
 
@@ -56,12 +56,9 @@ def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
 MODES = [modes_path(**modes) for modes in mode_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
-PICTURE_RUN = {
-    "N": min(config["modes"]["N"]),
-    "seed": config["modes"]["seeds"][0],
-    "gamma_hat": min(config["modes"]["gamma_hat"]),
-}
-PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}
+PICTURE_RUNS = picture_runs(config)
+PICTURE_RUN = {key: PICTURE_RUNS[0][key] for key in ("N", "seed", "gamma_hat")}
+PICTURE_PRESSURES = {"high": PICTURE_RUNS[0]["P_hat"], "low": PICTURE_RUNS[-1]["P_hat"]}
 
 
 def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio, aspect=1):
