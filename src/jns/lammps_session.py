@@ -68,7 +68,8 @@ def stop_on_signal(lmp):
     if threading.current_thread() is not threading.main_thread():
         yield lambda: None
         return
-    previous = {signum: signal.signal(signum, stop) for signum in (signal.SIGINT, signal.SIGTERM)}
+    previous = {signum: signal.signal(signum, stop) for signum in (signal.SIGINT, signal.SIGTERM)
+                if signal.getsignal(signum) is not signal.SIG_IGN}  # an ignored signal stays ignored
 
     def restore():
         for signum, handler in previous.items():
