@@ -6,16 +6,13 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.jns-installed
 CORES  ?= 2
 
-# the workflow's rules call the `jns` command: the venv's bin/ comes first on PATH
-export PATH := $(CURDIR)/$(BIN):$(PATH)
-
 .PHONY: reproduce test bench lint clean-results
 
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || python3 -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -r requirements.lock
-	$(BIN)/python -m pip install --quiet --no-deps -e .
+	$(BIN)/python -m pip install --quiet --no-deps -e ".[test]"
 	touch $(STAMP)
 
 reproduce: $(STAMP)

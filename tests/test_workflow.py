@@ -1,6 +1,9 @@
 """The Snakemake workflow: lint clean, config validated in one line, a tiny study end to end."""
 
 import csv
+import os
+import re
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -9,14 +12,18 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from conftest import interrupt_when_ready
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def snakemake(workdir, *args, timeout=600):
-    """Snakemake as `make reproduce` runs it: the rules find `jns` on the ambient PATH
-    (the Makefile puts .venv/bin first; activate the venv when running pytest by hand)."""
+    """Snakemake with the venv's interpreter and a PATH without the venv's bin/: the rules
+    must not depend on an activated environment."""
+    env = {**os.environ, "PATH": os.pathsep.join(p for p in os.environ["PATH"].split(os.pathsep)
+                                                 if Path(p).resolve() != Path(sys.executable).resolve().parent)}
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args], cwd=workdir, capture_output=True, text=True, timeout=timeout
+        [sys.executable, "-m", "snakemake", *args], cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env
     )
 
 
@@ -45,10 +52,64 @@ def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
 
 
 
-def test_tiny_study_end_to_end(workflow_copy, tiny_config):
-    (workflow_copy / "config" / "config.yaml").write_text(tiny_config)
-    result = snakemake(workflow_copy, "--cores", "2")
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("packings: [", "cannot read config/config.yaml: not YAML"),
+        ("", "config/config.yaml: a config must be a mapping of sections (packings, modes, waves), got an empty file"),
+        ("42", "got int '42'"),
+    ],
+)
+def test_unreadable_default_config_is_one_line_and_status_2(workflow_copy, text, message):
+    (workflow_copy / "config" / "config.yaml").write_text(text + "\n")
+    result = snakemake(workflow_copy, "--cores", "1", "-n")
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert result.stderr.startswith("jns config error: ") and message in result.stderr, result.stderr
+
+
+def job_counts(output: str) -> dict[str, int]:
+    """Jobs per rule from snakemake's dry-run job table."""
+    table = output[output.index("Job stats:"):]
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy):
+    """--configfile config/paper.yaml plans what `jns plan config/paper.yaml` counts: nothing of
+    config/config.yaml (its tile-size and long-channel studies) comes along."""
+    from jns.config import load_config, validate_config
+    from jns.plan import plan
+
+    result = snakemake(workflow_copy, "-n", "--quiet", "rules", "--configfile", "config/paper.yaml", timeout=300)
     assert result.returncode == 0, result.stderr
+    counts = job_counts(result.stdout + result.stderr)
+    planned = {row["stage"]: row["jobs"] for row in plan(validate_config(load_config(ROOT / "config" / "paper.yaml")))}
+    assert counts["packing"] == planned["packing"]
+    assert counts["modes"] == planned["modes"] and counts["mode_vectors"] == planned["modes (vectors)"]
+    assert counts["wave_lammps"] == planned["wave (lammps)"]
+    assert counts["wave_frequency"] == planned["wave (frequency)"]
+
+
+def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
+    """Snakemake stopped by Ctrl-C (SIGINT to its whole process group, jobs too) ``delay``
+    seconds after ``ready`` appears on its stderr; (exit status, stderr)."""
+    process = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=workdir, stderr=subprocess.PIPE,
+                               stdout=subprocess.DEVNULL, text=True, start_new_session=True)
+    stderr, _ = interrupt_when_ready(process, ready, delay, lambda: os.killpg(process.pid, signal.SIGINT))
+    return process.returncode, stderr
+
+
+def test_tiny_study_end_to_end(workflow_copy, tiny_config):
+    """The tiny study, interrupted by Ctrl-C during a LAMMPS wave run and resumed; its cubes
+    equal a clean rerun's byte for byte; a damaged run file is named in one line."""
+    (workflow_copy / "config" / "config.yaml").write_text(tiny_config)
+    status, stderr = interrupted_snakemake(workflow_copy, "--cores", "2")
+    assert status != 0, stderr
+    waves = list((workflow_copy / "results" / "waves").rglob("*.nc"))
+    # resumes: finished files kept, incomplete ones remade (a job can finish its file just as
+    # snakemake is interrupted, before it records the job as complete)
+    result = snakemake(workflow_copy, "--cores", "2", "--rerun-incomplete")
+    assert result.returncode == 0, result.stderr
+    assert all(path.exists() for path in waves)
     with open(workflow_copy / "results" / "packings" / "summary.csv") as table:
         rows = list(csv.DictReader(table))
     assert len(rows) == 4
@@ -97,3 +158,22 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     script.write_text(script.read_text() + "\n# edited\n")
     figures = snakemake(workflow_copy, "--cores", "2", "figures", "-n")
     assert "wave_lammps" not in figures.stdout and "packing " not in figures.stdout, figures.stdout
+    cubes = {name: (workflow_copy / "results" / "cubes" / name).read_bytes() for name in ("waves.nc", "modes.nc")}
+    # a damaged run file: the cube rule names it in one line and says how to remake it
+    damaged = workflow_copy / "results" / "waves" / "lammps" / "shear" / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
+    intact = damaged.read_bytes()
+    damaged.write_bytes(intact[: len(intact) // 2])
+    result = snakemake(workflow_copy, "--cores", "1", "results/cubes/waves.nc")
+    lines = [line for line in result.stderr.splitlines() if line.startswith("jns waves cube:")]
+    assert result.returncode != 0 and lines == [
+        f"jns waves cube: damaged file {damaged.relative_to(workflow_copy)} (unreadable: "
+        + lines[0].split("(unreadable: ", 1)[1]], result.stderr
+    assert lines[0].endswith("delete it and rerun snakemake, which remakes it")
+    damaged.unlink()
+    assert snakemake(workflow_copy, "--cores", "2").returncode == 0
+    assert damaged.read_bytes() == intact
+    # every job again from scratch: the same cubes as the interrupted and resumed study's
+    again = snakemake(workflow_copy, "--cores", "2", "--forceall", "results/cubes/waves.nc", "results/cubes/modes.nc")
+    assert again.returncode == 0, again.stderr
+    for name, content in cubes.items():
+        assert (workflow_copy / "results" / "cubes" / name).read_bytes() == content, name
