@@ -152,3 +152,20 @@ def test_both_solvers_give_the_same_coherent_shear_wave(packings):
     assert np.linalg.norm(measured - exact) < 0.01 * np.linalg.norm(exact)
     for name in ("alpha_hat_coherent", "k_hat_coherent"):
         assert lammps.attrs[name] == pytest.approx(steady.attrs[name], rel=0.03), name
+
+
+def test_an_error_inside_the_dft_callback_stops_the_run_and_is_raised(packings, monkeypatch):
+    """ctypes drops what a fix-external callback raises; drive_channel keeps it and raises it."""
+    from jns.dft import GatedDFT
+    from jns.wave_lammps import drive_channel
+
+    calls = []
+
+    def broken(self, step, u):
+        calls.append(step)
+        raise ZeroDivisionError("in the callback")
+
+    monkeypatch.setattr(GatedDFT, "add", broken)
+    with pytest.raises(ZeroDivisionError, match="in the callback"):
+        drive_channel(tile_channel(packings[(0.1, 1)], 2), "compression", 0.1, 0.5, amplitude=1e-3, max_steps=10**6)
+    assert len(calls) == 1  # LAMMPS stopped at once, not at the end of the run

@@ -1,9 +1,13 @@
 # Helpers shared by all the workflow files: output paths built from the config's runs (one
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
+import shlex
+import sys
 
-from jns.plan import (estimate_seconds, frequency_sweeps, memory_mb, mode_runs, packing_runs, runtime_minutes, spectrum_runs,
-                      wave_omega_hat as omega_of, wave_runs)
+from snakemake_interface_executor_plugins.settings import DeploymentMethod
+
+from jns.plan import (estimate_seconds, frequency_sweeps, memory_mb, mode_runs, packing_runs, picture_runs, runtime_minutes,
+                      spectrum_runs, wave_omega_hat as omega_of, wave_runs)
 
 
 
@@ -40,6 +44,10 @@ PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
 ENV = "../envs/jns.yaml"
+# the rules' `jns`: snakemake's own interpreter's (a shell function: no activated environment
+# needed), or under --sw-deployment-method conda the environment's; bash's strict mode kept
+if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
+    shell.prefix(f'set -euo pipefail; jns() {{{{ {shlex.quote(sys.executable)} -m jns "$@"; }}}}; ')
 
 
 def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
@@ -56,12 +64,9 @@ def spectrum_path(N, P_hat, seed, gamma_hat, polarization, dashpots):
 SPECTRA = [spectrum_path(**run) for run in spectrum_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
-PICTURE_RUN = {
-    "N": min(config["modes"]["N"]),
-    "seed": config["modes"]["seeds"][0],
-    "gamma_hat": min(config["modes"]["gamma_hat"]),
-}
-PICTURE_PRESSURES = {"high": max(config["packings"]["P_hat"]), "low": min(config["packings"]["P_hat"])}
+PICTURE_RUNS = picture_runs(config)
+PICTURE_RUN = {key: PICTURE_RUNS[0][key] for key in ("N", "seed", "gamma_hat")}
+PICTURE_PRESSURES = {"high": PICTURE_RUNS[0]["P_hat"], "low": PICTURE_RUNS[-1]["P_hat"]}
 
 
 def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio, aspect=1):
