@@ -6,7 +6,7 @@ import pytest
 from conftest import PRESSURES, SEEDS
 from jns.contacts import find_contacts
 from jns.packing import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
-from jns.packing_generator import _Relaxer, generate_packing, initial_positions, newton_balance
+from jns.packing_generator import _Relaxer, generate_packing, newton_balance
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
@@ -104,15 +104,3 @@ def test_newton_balance_returns_a_perturbed_packing_to_its_minimum(packings):
     assert np.abs(drift).max() < 1e-8
     assert not newton_balance(shaken, packing.diameter, packing.box, 1e-30)[1]  # below rounding: no claim
 
-
-def test_long_box_starts_stratified_square_box_plainly_uniform():
-    diameter = bidisperse_diameters(400)
-    box = np.array([80.0, 10.0])  # eight square cells
-    position = initial_positions(np.random.default_rng(3), diameter, box)
-    cell = (position[:, 0] // 10.0).astype(int)
-    for size in (1.0, 1.4):
-        np.testing.assert_array_equal(np.bincount(cell[diameter == size], minlength=8), np.full(8, 25))
-    assert ((position >= 0) & (position < box)).all()
-    square = np.array([20.0, 20.0])
-    np.testing.assert_array_equal(initial_positions(np.random.default_rng(3), diameter, square),
-                                  np.random.default_rng(3).uniform(0.0, square, size=(400, 2)))

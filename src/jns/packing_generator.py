@@ -4,9 +4,7 @@ search on the box size.
 Protocol (one seed gives one packing, bit for bit):
 
 1. N/2 small and N/2 large disks at uniformly random positions in a box whose packing
-   fraction is the guess phi = 0.84 + 0.86 P_target. A long box is cut into about square
-   cells along x, each with the same share of small and large disks (``initial_positions``):
-   no density variation longer than a cell for FIRE to even out.
+   fraction is the guess phi = 0.84 + 0.86 P_target.
 2. FIRE energy minimisation (``min_modify norm max``) at fixed box, down to
    max |F| <= ``NEWTON_START`` P_target, where the contact network has settled.
 3. Newton's method on the contact energy of the non-rattler particles (rattlers stay put, their
@@ -17,8 +15,8 @@ Protocol (one seed gives one packing, bit for bit):
    the packing fraction chosen by a secant step on P_hat(phi), until |P_hat - P_target| is
    within ``search_tolerance``. The rattlers are then deleted: the rest is already balanced.
 
-FIRE alone relaxes a long box slowly (its soft, long-wavelength modes): the stratified start and
-Newton's sparse solve, which treats every wavelength alike, keep its cost near a square box's.
+FIRE alone relaxes a long box slowly (its soft, long-wavelength modes); Newton's sparse solve
+treats every wavelength alike.
 """
 
 from __future__ import annotations
@@ -154,19 +152,6 @@ class _Relaxer:
         self.lmp.close()
 
 
-def initial_positions(rng: np.random.Generator, diameter: np.ndarray, box: np.ndarray) -> np.ndarray:
-    """Uniformly random positions, stratified along a long box: it is cut into about square cells
-    along x, and each cell gets the same share of small and large disks (one cell in a square box).
-    """
-    n_cells = max(1, int(box[0] // box[1]))
-    cell = np.empty(len(diameter), dtype=int)
-    for size in np.unique(diameter):
-        members = np.flatnonzero(diameter == size)
-        cell[members] = np.arange(len(members)) % n_cells
-    unit = rng.uniform(0.0, 1.0, size=(len(diameter), 2))
-    return np.column_stack([(cell + unit[:, 0]) * (box[0] / n_cells), unit[:, 1] * box[1]])
-
-
 def backbone(position: np.ndarray, diameter: np.ndarray, box: np.ndarray) -> tuple[np.ndarray, Contacts]:
     """The rattler mask and the contacts between non-rattlers."""
     contacts = find_contacts(position, diameter, box)
@@ -259,7 +244,7 @@ def generate_packing(
     total_area = disk_area(diameter)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
     box = box_for(total_area, phi, aspect)
-    system = _Relaxer(initial_positions(rng, diameter, box), diameter, box)
+    system = _Relaxer(rng.uniform(0.0, box, size=(n, 2)), diameter, box)
     states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
     newton_runs = 0
     try:
