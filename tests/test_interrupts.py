@@ -25,10 +25,17 @@ def packings(tmp_path_factory):
     return paths
 
 
+def default_sigint():
+    """In the child: Ctrl-C at its default. A shell without job control starts background
+    commands with SIGINT ignored, which jns keeps ignored (as it should: nohup-like runs)."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def interrupt(args, signum, ready: str, folder, delay: float = 2.0):
     """Start ``jns args``, wait for the stderr line containing ``ready``, then ``delay`` seconds,
     send ``signum``; (exit status, stderr, seconds from the signal to the exit)."""
-    process = subprocess.Popen([*JNS, *map(str, args)], stderr=subprocess.PIPE, text=True, cwd=folder)
+    process = subprocess.Popen([*JNS, *map(str, args)], stderr=subprocess.PIPE, text=True, cwd=folder,
+                               preexec_fn=default_sigint)
     stderr, seconds = interrupt_when_ready(process, ready, delay, lambda: process.send_signal(signum))
     return process.returncode, stderr, seconds
 
@@ -48,8 +55,8 @@ def test_a_signal_during_a_lammps_wave_run_stops_it_without_output(packings, tmp
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_during_a_contour_solve_stops_it_without_output(packings, tmp_path, signum):
     out = tmp_path / "m.nc"
-    # the solve takes about a minute and prints nothing before its first estimate: 6 s is inside it
+    # the sliced solve of the modes below omega_max = 1 takes about 25 s: 4 s is inside it
     status, stderr, _ = interrupt(["modes", packings[400], "--gamma-hat", "0.1", "--method", "contour",
-                                   "--omega-max", "0.3", "--out", out], signum, "", tmp_path, delay=6.0)
+                                   "--omega-max", "1.0", "--out", out], signum, "", tmp_path, delay=4.0)
     assert status == 128 + signum and f"interrupted by {signal.Signals(signum).name}" in stderr, stderr
     assert list(tmp_path.iterdir()) == []

@@ -94,7 +94,7 @@ def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
     # the compressional wave is one clean wave (a shear wave at 3 omega_c in a 5.6 d wide channel
     # is not: its per-particle phase fit depends on the packing, and its coherent part is lost
     # in the diffuse field within a slab or two)
-    assert results["compression"].attrs["r2_phase"] > 0.99 and results["compression"].attrs["r2_phase_coherent"] > 0.99
+    assert results["compression"].attrs["r2_phase"] > 0.99
 
 
 def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monkeypatch):

@@ -86,14 +86,18 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
     assert counts["packing"] == planned["packing"]
     assert counts["modes"] == planned["modes"] and counts["mode_vectors"] == planned["modes (vectors)"]
     assert counts["wave_lammps"] == planned["wave (lammps)"]
-    assert counts["wave_frequency"] == planned["wave (frequency)"]
+    # one frequency-domain rule per packing (wave_frequency_<packing>), one job each
+    assert sum(n for rule, n in counts.items() if rule.startswith("wave_frequency")) == planned["wave (frequency)"]
+    assert counts.get("spectrum", 0) == planned["spectrum"]
 
 
 def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
     """Snakemake stopped by Ctrl-C (SIGINT to its whole process group, jobs too) ``delay``
     seconds after ``ready`` appears on its stderr; (exit status, stderr)."""
+    # Ctrl-C at its default in snakemake and its jobs (a background shell would ignore it)
     process = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=workdir, stderr=subprocess.PIPE,
-                               stdout=subprocess.DEVNULL, text=True, start_new_session=True)
+                               stdout=subprocess.DEVNULL, text=True, start_new_session=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.default_int_handler))
     stderr, _ = interrupt_when_ready(process, ready, delay, lambda: os.killpg(process.pid, signal.SIGINT))
     return process.returncode, stderr
 

@@ -102,8 +102,8 @@ def _cmd_wave(args) -> None:
         raise JnsError(f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
                        f"{len(drives)} pair(s) x {len(args.polarization)} polarization(s) "
                        f"({' '.join(args.polarization)}), {len(args.out)} output(s)")
-    if len(set(drives)) != len(drives) or len(set(args.out)) != len(args.out):
-        raise JnsError("the (gamma_hat, omega_hat) pairs and the outputs must be distinct")
+    if len(set(drives)) != len(drives):
+        raise JnsError("the (gamma_hat, omega_hat) pairs must be distinct")
     for gamma_hat, omega_hat in drives:
         for polarization in args.polarization:
             validate_wave_request(polarization, gamma_hat, omega_hat, args.tiles, args.springs, args.dt, args.solver,
