@@ -18,7 +18,7 @@ $(STAMP): requirements.lock pyproject.toml
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES)
 
-test: $(STAMP)
+test: $(STAMP) lint
 	$(BIN)/pytest
 
 bench: $(STAMP)
@@ -27,8 +27,11 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_waves.py
 	$(BIN)/python bench/bench_wave_sweep.py
 
+# formatting and lint of the code and the rules (make test runs it first)
 lint: $(STAMP)
-	$(BIN)/snakemake --lint
+	$(BIN)/ruff check --quiet .
+	$(BIN)/ruff format --check --quiet .
+	$(BIN)/snakefmt --check Snakefile workflow
 
 clean-results:
 	rm -rf results logs benchmarks

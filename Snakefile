@@ -34,6 +34,7 @@ include: "workflow/rules/spectra.smk"
 include: "workflow/rules/cubes.smk"
 include: "workflow/rules/figures.smk"
 
+
 wildcard_constraints:
     N=r"\d+",
     tile=r"N\d+(_A\d+)?",
@@ -45,10 +46,10 @@ wildcard_constraints:
 
 
 rule all:
+    default_target: True
     input:
         rules.packing_summary.output,
         rules.modes_cube.output,
         rules.waves_cube.output,
         SPECTRA_CUBE,
         rules.figures.input,
-    default_target: True

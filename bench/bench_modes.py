@@ -68,8 +68,12 @@ print(json.dumps(out))
 
 def run(n, method, *extra):
     cache = Path(tempfile.gettempdir()) / f"jns-bench-packing-N{n}-P0.005-seed1.nc"
-    out = subprocess.run([sys.executable, "-c", CHILD, str(n), "0.005", "0.001", method, str(cache), *map(str, extra)],
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", CHILD, str(n), "0.005", "0.001", method, str(cache), *map(str, extra)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -77,21 +81,31 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="skip N = 16000")
     args = parser.parse_args()
-    print(f"{'N':>6} {'method':>8} {'seconds':>8} {'peak GB':>8} {'modes':>6} {'eigenvalues':>11} {'worst err':>9}  ratios")
+    print(
+        f"{'N':>6} {'method':>8} {'seconds':>8} {'peak GB':>8} {'modes':>6} {'eigenvalues':>11} {'worst err':>9}  ratios"
+    )
     for n in (400, 1000):
         r = run(n, "dense")
-        print(f"{n:6d} {'dense':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
-              f"{r['worst']:9.1e}  dense / LAPACK eig {r['seconds'] / r['reference_seconds']:.2f} "
-              f"(LAPACK {r['reference_seconds']:.1f} s; target <= 1.2)", flush=True)
+        print(
+            f"{n:6d} {'dense':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
+            f"{r['worst']:9.1e}  dense / LAPACK eig {r['seconds'] / r['reference_seconds']:.2f} "
+            f"(LAPACK {r['reference_seconds']:.1f} s; target <= 1.2)",
+            flush=True,
+        )
     if args.quick:
         return
     r = run(16000, "contour")
-    print(f"{16000:6d} {'contour':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
-          f"{r['worst']:9.1e}  t / 60 s {r['seconds'] / 60:.2f}, peak / 3 GB {r['peak_gb'] / 3:.2f} (targets <= 1)",
-          flush=True)
+    print(
+        f"{16000:6d} {'contour':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
+        f"{r['worst']:9.1e}  t / 60 s {r['seconds'] / 60:.2f}, peak / 3 GB {r['peak_gb'] / 3:.2f} (targets <= 1)",
+        flush=True,
+    )
     a = run(16000, "arpack", r["modes"])
-    print(f"{16000:6d} {'ARPACK':>8} {a['seconds']:8.1f} {a['peak_gb']:8.2f} {a['modes']:6d} {'':>11} {'':>9}  "
-          f"ARPACK / contour {a['seconds'] / r['seconds']:.2f} (target >= 1)", flush=True)
+    print(
+        f"{16000:6d} {'ARPACK':>8} {a['seconds']:8.1f} {a['peak_gb']:8.2f} {a['modes']:6d} {'':>11} {'':>9}  "
+        f"ARPACK / contour {a['seconds'] / r['seconds']:.2f} (target >= 1)",
+        flush=True,
+    )
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from jns.packing_generator import generate_packing  # noqa: E402
+from jns.packing_generator import generate_packing
 
 TARGET_SECONDS = {400: 5.0, 1600: 20.0, 16000: 300.0}
 CASES = [(400, p) for p in (0.1, 0.02, 0.005, 0.001)] + [(1600, p) for p in (0.1, 0.02, 0.005, 0.001)]
@@ -40,24 +40,36 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
     if not args.long_only:
-        print(f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'target':>7} {'ratio':>6} {'FIRE steps':>10} {'N kept':>7}")
+        print(
+            f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'target':>7} {'ratio':>6} {'FIRE steps':>10} {'N kept':>7}"
+        )
         for n, p_hat in CASES + ([] if args.quick else BIG):
             seconds, packing = timed(n, p_hat, args.seed)
             target = TARGET_SECONDS[n]
-            print(f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {target:7.0f} {seconds / target:6.3f} "
-                  f"{packing.attrs['fire_steps']:10d} {packing.n:7d}", flush=True)
-    print(f"\nlong boxes at P_hat = {LONG_P_HAT}, each beside a square box of as many disks "
-          f"(per-disk time ratio long / square, target <= {LONG_TARGET_RATIO:g})")
-    print(f"{'box':>10} {'disks':>6} {'long s':>7} {'FIRE':>6} {'square s':>8} {'FIRE':>6} {'ratio':>6} {'long / target s':>16}")
+            print(
+                f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {target:7.0f} {seconds / target:6.3f} "
+                f"{packing.attrs['fire_steps']:10d} {packing.n:7d}",
+                flush=True,
+            )
+    print(
+        f"\nlong boxes at P_hat = {LONG_P_HAT}, each beside a square box of as many disks "
+        f"(per-disk time ratio long / square, target <= {LONG_TARGET_RATIO:g})"
+    )
+    print(
+        f"{'box':>10} {'disks':>6} {'long s':>7} {'FIRE':>6} {'square s':>8} {'FIRE':>6} {'ratio':>6} {'long / target s':>16}"
+    )
     for width, aspect in LONG[:1] if args.quick else LONG:
         n = width * aspect
         long_seconds, long_packing = timed(n, LONG_P_HAT, args.seed, float(aspect))
         square_seconds, square_packing = timed(n, LONG_P_HAT, args.seed)
         target = LONG_TARGET_SECONDS.get(n)
         against = f"{long_seconds / target:6.3f} of {target:.0f}" if target else "-"
-        print(f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_packing.attrs['fire_steps']:6d} "
-              f"{square_seconds:8.1f} {square_packing.attrs['fire_steps']:6d} {long_seconds / square_seconds:6.2f} "
-              f"{against:>16}", flush=True)
+        print(
+            f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_packing.attrs['fire_steps']:6d} "
+            f"{square_seconds:8.1f} {square_packing.attrs['fire_steps']:6d} {long_seconds / square_seconds:6.2f} "
+            f"{against:>16}",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -33,8 +33,9 @@ contacts = packing.contacts()
 stiffness, damping = stiffness_matrix(contacts, packing.n), damping_matrix(contacts, packing.n)
 omega_top = math.sqrt(spectral_norm(stiffness))
 start = time.perf_counter()
-result = measure_spectrum(stiffness, damping, packing.position, packing.box, 0.001, "compression", 0.6,
-                          omega_top=omega_top)
+result = measure_spectrum(
+    stiffness, damping, packing.position, packing.box, 0.001, "compression", 0.6, omega_top=omega_top
+)
 total = time.perf_counter() - start
 omega = float(np.median(result.omegas))
 dynamic = stiffness - omega**2 * sp.identity(stiffness.shape[0]) - 1j * omega * 0.001 * damping
@@ -42,6 +43,10 @@ start = time.perf_counter()
 factorise(dynamic)
 bare = time.perf_counter() - start
 k_count = int(np.isfinite(result.k).sum())
-print(f"spectrum N = {packing.n}: {k_count} wavevectors (k_min = {np.nanmin(result.k):.3g}) x {len(result.omegas)} "
-      f"frequencies in {total:.1f} s; one bare factorisation {bare:.3f} s")
-print(f"ratio per-frequency time / bare factorisation: {total / len(result.omegas) / bare:.2f} (1 = no overhead)")
+print(
+    f"spectrum N = {packing.n}: {k_count} wavevectors (k_min = {np.nanmin(result.k):.3g}) x {len(result.omegas)} "
+    f"frequencies in {total:.1f} s; one bare factorisation {bare:.3f} s"
+)
+print(
+    f"ratio per-frequency time / bare factorisation: {total / len(result.omegas) / bare:.2f} (1 = no overhead)"
+)

@@ -29,14 +29,14 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import xarray as xr  # noqa: E402
+import xarray as xr
 
-from jns.io import write_packing  # noqa: E402
-from jns.packing_generator import generate_packing  # noqa: E402
-from jns.plan import wave_omega_hat  # noqa: E402
-from jns.wave_frequency import steady_states  # noqa: E402
-from jns.wave_run import ChannelCache  # noqa: E402
-from jns.waves import drive_amplitude  # noqa: E402
+from jns.io import write_packing
+from jns.packing_generator import generate_packing
+from jns.plan import wave_omega_hat
+from jns.wave_frequency import steady_states
+from jns.wave_run import ChannelCache
+from jns.waves import drive_amplitude
 
 P_HAT = 0.02
 GAMMA_HATS = (0.001, 0.03, 0.25)
@@ -46,18 +46,37 @@ POLARIZATIONS = ("compression", "shear")
 
 def jns_wave(packing: Path, drives, outputs) -> tuple[float, float]:
     """Wall and CPU seconds of one `jns wave` call."""
-    command = [sys.executable, "-m", "jns", "wave", str(packing), "--solver", "frequency", "--polarization",
-               *POLARIZATIONS, "--gamma-hat", *(repr(g) for g, _ in drives), "--omega-hat",
-               *(repr(w) for _, w in drives), "--out", *map(str, outputs)]
+    command = [
+        sys.executable,
+        "-m",
+        "jns",
+        "wave",
+        str(packing),
+        "--solver",
+        "frequency",
+        "--polarization",
+        *POLARIZATIONS,
+        "--gamma-hat",
+        *(repr(g) for g, _ in drives),
+        "--omega-hat",
+        *(repr(w) for _, w in drives),
+        "--out",
+        *map(str, outputs),
+    ]
     start, cpu = time.perf_counter(), os.times()
     subprocess.run(command, check=True, capture_output=True)
     after = os.times()
-    return time.perf_counter() - start, after.children_user + after.children_system - cpu.children_user - cpu.children_system
+    return (
+        time.perf_counter() - start,
+        after.children_user + after.children_system - cpu.children_user - cpu.children_system,
+    )
 
 
 def main() -> None:
     packing = generate_packing(400, P_HAT, 1)
-    drives = [(g, wave_omega_hat(P_HAT, r)) for g in GAMMA_HATS for r in RATIOS if wave_omega_hat(P_HAT, r) <= 2.0]
+    drives = [
+        (g, wave_omega_hat(P_HAT, r)) for g in GAMMA_HATS for r in RATIOS if wave_omega_hat(P_HAT, r) <= 2.0
+    ]
     with tempfile.TemporaryDirectory() as folder:
         folder = Path(folder)
         path = folder / "packing.nc"
@@ -68,13 +87,15 @@ def main() -> None:
         for out in outputs:
             with xr.open_dataset(out) as ds:
                 tiles.append(int(ds.attrs["tiles"]))
-        single = [jns_wave(path, [drive], [folder / f"single{i}_{pol}.nc" for pol in POLARIZATIONS])[0]
-                  for i, drive in enumerate(drives[::len(drives) // 3][:3])]
+        single = [
+            jns_wave(path, [drive], [folder / f"single{i}_{pol}.nc" for pol in POLARIZATIONS])[0]
+            for i, drive in enumerate(drives[:: len(drives) // 3][:3])
+        ]
     drive = drive_amplitude(P_HAT)
     cache = ChannelCache(packing)
     bare, bare_cpu, particles = 0.0, 0.0, 0
     for i, (gamma_hat, omega_hat) in enumerate(drives):
-        plans = dict(zip(POLARIZATIONS, tiles[2 * i:2 * i + 2]))
+        plans = dict(zip(POLARIZATIONS, tiles[2 * i : 2 * i + 2]))
         for t in dict.fromkeys(plans.values()):
             channel = cache.channel((t, None))
             sharing = [pol for pol in POLARIZATIONS if plans[pol] == t]
@@ -84,16 +105,26 @@ def main() -> None:
             bare_cpu += time.process_time() - cpu
             particles += channel.n * len(sharing)
     runs = len(outputs)
-    print(f"N = 400 tile, P_hat = {P_HAT}: {len(drives)} (gamma_hat, omega_hat) pairs x {len(POLARIZATIONS)} "
-          f"polarizations = {runs} runs, {particles / runs:.0f} channel particles per run on average")
-    print(f"  sweep (jns wave, one process): {sweep:7.2f} s wall, {sweep / runs:.3f} s per run "
-          f"({sweep_cpu:.2f} s CPU, {sweep_cpu / runs:.3f} per run)")
-    print(f"  bare solves (steady_states):   {bare:7.2f} s wall, {bare / runs:.3f} s per run "
-          f"({bare_cpu:.2f} s CPU, {bare_cpu / runs:.3f} per run)")
-    print(f"  overhead per run (sweep - bare) / bare: {(sweep - bare) / bare:.2f} wall, "
-          f"{(sweep_cpu - bare_cpu) / bare_cpu:.2f} CPU (target <= 1)")
-    print(f"  for reference, one pair per job (before the sweep): {sum(single) / len(single) / 2:.3f} s per run "
-          f"({len(single)} jobs)")
+    print(
+        f"N = 400 tile, P_hat = {P_HAT}: {len(drives)} (gamma_hat, omega_hat) pairs x {len(POLARIZATIONS)} "
+        f"polarizations = {runs} runs, {particles / runs:.0f} channel particles per run on average"
+    )
+    print(
+        f"  sweep (jns wave, one process): {sweep:7.2f} s wall, {sweep / runs:.3f} s per run "
+        f"({sweep_cpu:.2f} s CPU, {sweep_cpu / runs:.3f} per run)"
+    )
+    print(
+        f"  bare solves (steady_states):   {bare:7.2f} s wall, {bare / runs:.3f} s per run "
+        f"({bare_cpu:.2f} s CPU, {bare_cpu / runs:.3f} per run)"
+    )
+    print(
+        f"  overhead per run (sweep - bare) / bare: {(sweep - bare) / bare:.2f} wall, "
+        f"{(sweep_cpu - bare_cpu) / bare_cpu:.2f} CPU (target <= 1)"
+    )
+    print(
+        f"  for reference, one pair per job (before the sweep): {sum(single) / len(single) / 2:.3f} s per run "
+        f"({len(single)} jobs)"
+    )
 
 
 if __name__ == "__main__":

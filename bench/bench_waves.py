@@ -20,12 +20,12 @@ import time
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-from jns.channel import tile_channel  # noqa: E402
-from jns.packing_generator import generate_packing  # noqa: E402
-from jns.wave_frequency import GlobalSolver, steady_state, steady_states  # noqa: E402
-from jns.wave_lammps import ChannelSystem, drive_channel  # noqa: E402
+from jns.channel import tile_channel
+from jns.packing_generator import generate_packing
+from jns.wave_frequency import GlobalSolver, steady_state, steady_states
+from jns.wave_lammps import ChannelSystem, drive_channel
 
 P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
 
@@ -49,22 +49,28 @@ def main() -> None:
     run = drive_channel(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
     alone = bonds_only(channel, run.steps, run.dt)
     full_rate, alone_rate = channel.n * run.steps / run.seconds, channel.n * run.steps / alone
-    print(f"LAMMPS, {run.steps} steps (dt {run.dt:.4f}, DFT every {run.stride} steps, arrival: {run.arrival}):")
+    print(
+        f"LAMMPS, {run.steps} steps (dt {run.dt:.4f}, DFT every {run.stride} steps, arrival: {run.arrival}):"
+    )
     print(f"  full jns run  {run.seconds:8.2f} s  {full_rate:.3g} atom-steps/s")
     print(f"  bonds alone   {alone:8.2f} s  {alone_rate:.3g} atom-steps/s")
     print(f"  throughput ratio full / bonds alone: {full_rate / alone_rate:.3f} (target >= 0.8)")
 
-    print("frequency domain (jns.wave_frequency.steady_states: tile-by-tile elimination, one LU for the tail):")
+    print(
+        "frequency domain (jns.wave_frequency.steady_states: tile-by-tile elimination, one LU for the tail):"
+    )
     seconds = {}
     for factor in (1, 2, 4):
         longer = channel if factor == 1 else tile_channel(packing, factor * TILES)
         start = time.perf_counter()
         steady_state(longer, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
         seconds[factor] = time.perf_counter() - start
-        print(f"  {factor}x length ({longer.n:6d} particles): {seconds[factor]:7.3f} s"
-              f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)")
+        print(
+            f"  {factor}x length ({longer.n:6d} particles): {seconds[factor]:7.3f} s"
+            f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)"
+        )
     # the whole-channel LU that the tile-by-tile elimination replaces, on the same system
-    import jns.wave_frequency as wave_frequency  # noqa: E402
+    import jns.wave_frequency as wave_frequency
 
     tiled = wave_frequency._bulk_tiles
     wave_frequency._bulk_tiles = lambda channel, diagonal: 0
@@ -72,14 +78,18 @@ def main() -> None:
     steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
     whole = time.perf_counter() - start
     wave_frequency._bulk_tiles = tiled
-    print(f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
-          f"{run.seconds / whole:.0f} times faster than LAMMPS")
+    print(
+        f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
+        f"{run.seconds / whole:.0f} times faster than LAMMPS"
+    )
     start = time.perf_counter()
     steady_states(channel, ("compression", "shear"), GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
     both = time.perf_counter() - start
     print(f"  both polarizations, one factorisation: {both:.3f} s ({both / 2:.3f} s per polarization)")
-    print(f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} for one polarization,"
-          f" {2 * run.seconds / both:.0f} per polarization when both share the factorisation (target >= 100)")
+    print(
+        f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} for one polarization,"
+        f" {2 * run.seconds / both:.0f} per polarization when both share the factorisation (target >= 100)"
+    )
 
 
 if __name__ == "__main__":

@@ -9,11 +9,18 @@ import xarray as xr
 from jns.claims import claims_long, glance_table, summary_line
 from jns.io import atomic_output
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-inputs, params, output = snakemake.input, snakemake.params, snakemake.output  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
+inputs, params, output = snakemake.input, snakemake.params, snakemake.output
 spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
-long = claims_long(xr.load_dataset(inputs.waves), xr.load_dataset(inputs.modes), pd.read_csv(inputs.packings),
-                   list(params.solvers), dict(params.tile_sizes), dict(params.long_channels), spectra)
+long = claims_long(
+    xr.load_dataset(inputs.waves),
+    xr.load_dataset(inputs.modes),
+    pd.read_csv(inputs.packings),
+    list(params.solvers),
+    dict(params.tile_sizes),
+    dict(params.long_channels),
+    spectra,
+)
 table = glance_table(long)
 notes = """\
 Measured from results/cubes/waves.nc, results/cubes/modes.nc and results/packings/summary.csv (jns.claims;
@@ -28,8 +35,11 @@ bound or interval must hold by 2 standard errors; a small change must stay under
 claim; a crossover ratio claimed 1 is reproduced within a factor 2, partly within 4."""
 with atomic_output(output.csv) as tmp:
     long.to_csv(tmp, index=False)
-text = (f"# Claims of the paper, measured by jns\n\n{summary_line(long)}\n\n"
-        + table.to_markdown(index=False) + f"\n\n{notes}\n")
+text = (
+    f"# Claims of the paper, measured by jns\n\n{summary_line(long)}\n\n"
+    + table.to_markdown(index=False)
+    + f"\n\n{notes}\n"
+)
 with atomic_output(output.markdown) as tmp:
     tmp.write_text(text)
 print(summary_line(long), file=sys.stderr)

@@ -5,7 +5,13 @@ import sys
 from jns.cubes import modes_cube
 from jns.io import cube_from_runs
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-cube = cube_from_runs(snakemake.input, modes_cube, snakemake.output[0], dict(snakemake.config),  # noqa: F821
-                      "jns damped modes: every mode of every (packing, gamma_hat) run", "modes cube")
-print(f"{cube.sizes.get('mode', 0)} modes from {len(snakemake.input)} runs", file=sys.stderr)  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
+cube = cube_from_runs(
+    snakemake.input,
+    modes_cube,
+    snakemake.output[0],
+    dict(snakemake.config),
+    "jns damped modes: every mode of every (packing, gamma_hat) run",
+    "modes cube",
+)
+print(f"{cube.sizes.get('mode', 0)} modes from {len(snakemake.input)} runs", file=sys.stderr)

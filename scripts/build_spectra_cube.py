@@ -5,7 +5,13 @@ import sys
 from jns.cubes import spectra_cube
 from jns.io import cube_from_runs
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-cube_from_runs(snakemake.input, spectra_cube, snakemake.output[0], dict(snakemake.config),  # noqa: F821
-               "jns spectra: fitted line centres, widths and attenuations of every spectrum", "spectra cube")
-print(f"{len(snakemake.input)} spectra", file=sys.stderr)  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
+cube_from_runs(
+    snakemake.input,
+    spectra_cube,
+    snakemake.output[0],
+    dict(snakemake.config),
+    "jns spectra: fitted line centres, widths and attenuations of every spectrum",
+    "spectra cube",
+)
+print(f"{len(snakemake.input)} spectra", file=sys.stderr)

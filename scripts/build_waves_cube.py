@@ -5,15 +5,21 @@ import sys
 from jns.cubes import waves_cube
 from jns.io import cube_from_runs, read_slabs
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
 
 
 def reduce(runs):
     return waves_cube([attrs for attrs, _ in runs], [slabs for _, slabs in runs])
 
 
-cube = cube_from_runs(snakemake.input, reduce, snakemake.output[0], dict(snakemake.config),  # noqa: F821
-                      "jns wave runs: fitted attenuation, wavenumber and speed of every run", "waves cube",
-                      extract=lambda run: (dict(run.attrs), read_slabs(run)))
+cube = cube_from_runs(
+    snakemake.input,
+    reduce,
+    snakemake.output[0],
+    dict(snakemake.config),
+    "jns wave runs: fitted attenuation, wavenumber and speed of every run",
+    "waves cube",
+    extract=lambda run: (dict(run.attrs), read_slabs(run)),
+)
 kept = int((cube["filtered"] == "").sum()) if "filtered" in cube else 0
-print(f"{len(snakemake.input)} runs, {kept} kept by the quality filters", file=sys.stderr)  # noqa: F821
+print(f"{len(snakemake.input)} runs, {kept} kept by the quality filters", file=sys.stderr)

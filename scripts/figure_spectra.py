@@ -11,8 +11,8 @@ from jns.spectral_analysis import damping_split, lines, link_table
 from jns.tables import write_table
 from jns.wave_analysis import kept_runs
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-inputs, out, params = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
+inputs, out, params = snakemake.input, snakemake.output, snakemake.params
 cube = xr.load_dataset(inputs.cube)
 table = lines(cube)
 waves = kept_runs(xr.load_dataset(inputs.waves), params.solver, method=params.fit)
@@ -20,8 +20,13 @@ link = link_table(waves, table, xr.load_dataset(inputs.modes))
 split = damping_split(table)
 save(spectrum_map_figure([xr.load_dataset(path) for path in inputs.maps]), outputs(out, "map"))
 save(spectral_attenuation_figure(table, link, split), outputs(out, "attenuation"))
-write_table(link, out.markdown, out.csv, title="Attenuation three ways: driven waves, spectral lines, damped modes",
-            notes=f"alpha_wave: {params.solver} runs, {params.fit} fit, seeds and N averaged. alpha_spectral: beta / v_g "
-                  "of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median beta "
-                  "of the damped modes within 10% of omega over the spectral group velocity there (jns.spectral_analysis).")
+write_table(
+    link,
+    out.markdown,
+    out.csv,
+    title="Attenuation three ways: driven waves, spectral lines, damped modes",
+    notes=f"alpha_wave: {params.solver} runs, {params.fit} fit, seeds and N averaged. alpha_spectral: beta / v_g "
+    "of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median beta "
+    "of the damped modes within 10% of omega over the spectral group velocity there (jns.spectral_analysis).",
+)
 print(f"{len(table)} lines, {len(link)} wave cells", file=sys.stderr)

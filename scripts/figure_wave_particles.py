@@ -7,12 +7,14 @@ import xarray as xr
 from jns.figures import outputs, plt, save
 from jns.figures.waves import particle_figure
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
 for polarization in ("compression", "shear"):
-    paths = list(snakemake.input.get(polarization, []))  # noqa: F821
+    paths = list(snakemake.input.get(polarization, []))
     runs = [xr.load_dataset(path) for path in paths]
-    labels = [f"P = {r.attrs['P_hat_target']:g}, gamma = {r.attrs['gamma_hat']:g}, "
-              f"omega = {r.attrs['omega_hat']:.3g} ({r.attrs['omega_hat'] / r.attrs['P_hat_target'] ** 0.5:.2g} omega_c)"
-              for r in runs]
+    labels = [
+        f"P = {r.attrs['P_hat_target']:g}, gamma = {r.attrs['gamma_hat']:g}, "
+        f"omega = {r.attrs['omega_hat']:.3g} ({r.attrs['omega_hat'] / r.attrs['P_hat_target'] ** 0.5:.2g} omega_c)"
+        for r in runs
+    ]
     figure = particle_figure(runs, labels, polarization) if runs else plt.figure()
-    save(figure, outputs(snakemake.output, polarization))  # noqa: F821
+    save(figure, outputs(snakemake.output, polarization))

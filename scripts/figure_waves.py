@@ -8,24 +8,27 @@ import xarray as xr
 from jns.figures import outputs, save
 from jns.figures.waves import (
     attenuation_collapse_figure,
-    coherent_field_figure,
     attenuation_vs_damping_figure,
+    coherent_field_figure,
     physical_attenuation_figure,
     wave_speed_figure,
 )
 from jns.physical import Sediment
 from jns.wave_analysis import kept_runs
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-out, params = snakemake.output, snakemake.params  # noqa: F821
-cube = xr.load_dataset(snakemake.input.cube)  # noqa: F821
+sys.stderr = open(snakemake.log[0], "w")
+out, params = snakemake.output, snakemake.params
+cube = xr.load_dataset(snakemake.input.cube)
 runs = kept_runs(cube, params.solver, method=params.fit)
 # the paper's method on top of the headline curves, where LAMMPS ran beside the frequency domain
 overlay = kept_runs(cube, "lammps", method=params.fit) if params.solver != "lammps" else None
 save(wave_speed_figure(runs), outputs(out, "speed"))
 save(attenuation_vs_damping_figure(runs, params.p_hat, overlay), outputs(out, "damping"))
 save(attenuation_collapse_figure(runs, "shear", overlay=overlay), outputs(out, "shear"))
-save(attenuation_collapse_figure(runs, "compression", pressure_power=0.25, overlay=overlay), outputs(out, "compression"))
+save(
+    attenuation_collapse_figure(runs, "compression", pressure_power=0.25, overlay=overlay),
+    outputs(out, "compression"),
+)
 save(physical_attenuation_figure(runs, Sediment()), outputs(out, "sediment"))
 save(coherent_field_figure(kept_runs(cube, params.solver, method="coherent")), outputs(out, "coherent"))
 print(f"{len(runs)} kept {params.solver} runs by the {params.fit} fit", file=sys.stderr)

@@ -7,15 +7,28 @@ from jns.errors import JnsError
 from jns.io import atomic_output, damaged_file, read_packing
 from jns.packing import summary
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821  (snakemake injects the object)
+sys.stderr = open(snakemake.log[0], "w")
 
-COLUMNS = ["file", "N", "P_hat_target", "seed", "P_hat", "phi", "phi_paper_fit", "phi_minus_fit",
-           "phi_without_rattlers", "z_mean", "rms_overlap", "n_rattlers_removed", "max_force"]
+COLUMNS = [
+    "file",
+    "N",
+    "P_hat_target",
+    "seed",
+    "P_hat",
+    "phi",
+    "phi_paper_fit",
+    "phi_minus_fit",
+    "phi_without_rattlers",
+    "z_mean",
+    "rms_overlap",
+    "n_rattlers_removed",
+    "max_force",
+]
 
-with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as out:  # noqa: F821
+with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as out:
     writer = csv.DictWriter(out, fieldnames=COLUMNS)
     writer.writeheader()
-    for path in snakemake.input:  # noqa: F821
+    for path in snakemake.input:
         try:
             packing = read_packing(path)
         except JnsError as err:
@@ -25,11 +38,20 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
         measured = summary(packing)  # recomputed from positions, not read from attributes
         phi = packing.attrs.get("phi", measured["phi_without_rattlers"])
         fit = 0.84 + 0.86 * measured["P_hat"]  # the paper's phi(P_hat), as a reference only
-        writer.writerow({
-            "file": path, "N": packing.n, "P_hat_target": packing.attrs.get("P_hat_target", ""),
-            "seed": packing.attrs.get("seed", ""), "P_hat": f"{measured['P_hat']:.6g}", "phi": f"{phi:.5f}",
-            "phi_paper_fit": f"{fit:.5f}", "phi_minus_fit": f"{phi - fit:+.5f}",
-            "phi_without_rattlers": f"{measured['phi_without_rattlers']:.5f}", "z_mean": f"{measured['z_mean']:.4f}",
-            "rms_overlap": f"{measured['rms_overlap']:.6g}",
-            "n_rattlers_removed": packing.attrs.get("n_rattlers_removed", ""), "max_force": f"{measured['max_force']:.3g}",
-        })
+        writer.writerow(
+            {
+                "file": path,
+                "N": packing.n,
+                "P_hat_target": packing.attrs.get("P_hat_target", ""),
+                "seed": packing.attrs.get("seed", ""),
+                "P_hat": f"{measured['P_hat']:.6g}",
+                "phi": f"{phi:.5f}",
+                "phi_paper_fit": f"{fit:.5f}",
+                "phi_minus_fit": f"{phi - fit:+.5f}",
+                "phi_without_rattlers": f"{measured['phi_without_rattlers']:.5f}",
+                "z_mean": f"{measured['z_mean']:.4f}",
+                "rms_overlap": f"{measured['rms_overlap']:.6g}",
+                "n_rattlers_removed": packing.attrs.get("n_rattlers_removed", ""),
+                "max_force": f"{measured['max_force']:.3g}",
+            }
+        )

@@ -13,5 +13,7 @@ print(f"L_tile {length:.3f}")
 for polarization in ("compression", "shear"):
     for ratio in np.geomspace(0.2, 3, 28):
         a = run_wave(tile, polarization, GAMMA_HAT, ratio * P_HAT**0.5, solver="frequency").attrs
-        print(f"{polarization:11s} omega/omega_c {ratio:5.2f}  kL/pi {a['k_hat'] * length / np.pi:6.3f}  "
-              f"alpha {a['alpha_hat']:.4g}  R2 {a['r2_amplitude']:.3f} {a['r2_phase']:.3f}  c {a['c_hat']:.3f}")
+        print(
+            f"{polarization:11s} omega/omega_c {ratio:5.2f}  kL/pi {a['k_hat'] * length / np.pi:6.3f}  "
+            f"alpha {a['alpha_hat']:.4g}  R2 {a['r2_amplitude']:.3f} {a['r2_phase']:.3f}  c {a['c_hat']:.3f}"
+        )

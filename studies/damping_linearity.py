@@ -11,10 +11,18 @@ for ratio in (0.5, 0.25):
     omega_hat = ratio * P_HAT**0.5
     previous = None
     for gamma_hat in (0.0125, 0.025, 0.05, 0.1, 0.2):
-        tiles, _ = plan_channel(tile, estimate_waves(tile, ("compression",), gamma_hat, omega_hat, "unstressed")["compression"])
-        alphas = [run_wave(tile, "compression", gamma_hat, omega_hat, tiles=t, solver="frequency").attrs["alpha_hat"]
-                  for t in (tiles, 2 * tiles)]
+        tiles, _ = plan_channel(
+            tile, estimate_waves(tile, ("compression",), gamma_hat, omega_hat, "unstressed")["compression"]
+        )
+        alphas = [
+            run_wave(tile, "compression", gamma_hat, omega_hat, tiles=t, solver="frequency").attrs[
+                "alpha_hat"
+            ]
+            for t in (tiles, 2 * tiles)
+        ]
         doubling = f"  x{alphas[0] / previous:.3f} per doubling" if previous else ""
-        print(f"omega/omega_c {ratio}  gamma_hat {gamma_hat:<7g} alpha {alphas[0]:.5f} ({tiles} tiles), "
-              f"{alphas[1]:.5f} ({2 * tiles} tiles){doubling}")
+        print(
+            f"omega/omega_c {ratio}  gamma_hat {gamma_hat:<7g} alpha {alphas[0]:.5f} ({tiles} tiles), "
+            f"{alphas[1]:.5f} ({2 * tiles} tiles){doubling}"
+        )
         previous = alphas[0]

@@ -20,8 +20,14 @@ RATIOS = np.geomspace(0.3, 3, 16)
 
 
 def packing(n, aspect=1):
-    path = Path("results/packings") / (f"N{n}" + (f"_A{aspect}" if aspect > 1 else "") + f"_P{P_HAT}_seed{SEED}.nc")
-    return read_packing(path) if path.exists() else generate_packing(n * aspect, P_HAT, SEED, aspect=float(aspect))
+    path = Path("results/packings") / (
+        f"N{n}" + (f"_A{aspect}" if aspect > 1 else "") + f"_P{P_HAT}_seed{SEED}.nc"
+    )
+    return (
+        read_packing(path)
+        if path.exists()
+        else generate_packing(n * aspect, P_HAT, SEED, aspect=float(aspect))
+    )
 
 
 layouts = {f"tiles N = {n}": packing(n) for n in (100, 400, 1600)}
@@ -30,8 +36,17 @@ rows = []
 for name, source in layouts.items():
     for ratio in RATIOS:
         a = run_wave(source, "compression", GAMMA_HAT, ratio * P_HAT**0.5, solver="frequency").attrs
-        rows.append({"layout": name, "P_hat": P_HAT, "omega_hat": a["omega_hat"], "omega_over_omega_c": ratio,
-                     "alpha_hat": a["alpha_hat"], "r2_amplitude": a["r2_amplitude"], "bragg_index": a["bragg_index"]})
+        rows.append(
+            {
+                "layout": name,
+                "P_hat": P_HAT,
+                "omega_hat": a["omega_hat"],
+                "omega_over_omega_c": ratio,
+                "alpha_hat": a["alpha_hat"],
+                "r2_amplitude": a["r2_amplitude"],
+                "bragg_index": a["bragg_index"],
+            }
+        )
 table = pd.DataFrame(rows)
 pd.set_option("display.width", 200)
 print(table.pivot(index="omega_over_omega_c", columns="layout", values="alpha_hat").round(5).to_string())

@@ -8,12 +8,16 @@ import numpy as np
 import xarray as xr
 
 name = sys.argv[1] if len(sys.argv) > 1 else "N100_P0.02_seed1_gamma0.05_w0.5"
-runs = {solver: xr.load_dataset(f"results/waves/{solver}/shear/{name}.nc") for solver in ("lammps", "frequency")}
+runs = {
+    solver: xr.load_dataset(f"results/waves/{solver}/shear/{name}.nc") for solver in ("lammps", "frequency")
+}
 for solver, run in runs.items():
     a = run.attrs
     fitted = run.x0.values[run.in_fit.values == 1]
-    print(f"{solver:9s} alpha {a['alpha_hat']:.4g} k {a['k_hat']:.4g} R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f} "
-          f"fit region to x0 = {fitted.max():.0f}")
+    print(
+        f"{solver:9s} alpha {a['alpha_hat']:.4g} k {a['k_hat']:.4g} R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f} "
+        f"fit region to x0 = {fitted.max():.0f}"
+    )
 x0 = runs["lammps"].x0.values
 edges = np.arange(0, x0.max(), 20)
 slab = np.digitize(x0, edges)
@@ -22,7 +26,10 @@ for b in range(1, len(edges)):
     m = slab == b
     row = [edges[b - 1]]
     for component in ("y", "x"):
-        row += [float(np.nanmean(runs[s].amplitude.sel(component=component).values[m])) for s in ("lammps", "frequency")]
+        row += [
+            float(np.nanmean(runs[s].amplitude.sel(component=component).values[m]))
+            for s in ("lammps", "frequency")
+        ]
     z = (runs["lammps"].amplitude * np.exp(1j * runs["lammps"].phase)).sel(component="y").values[m]
     coherence = abs(np.nanmean(z)) / np.nanmean(np.abs(z)) if np.isfinite(z).any() else np.nan
     print(f"{row[0]:5.0f}  {row[1]:.2e}   {row[2]:.2e}   {row[3]:.2e}   {row[4]:.2e}   {coherence:.2f}")

@@ -64,7 +64,9 @@ def test_a_long_packing_is_cut_to_length_not_tiled(long_packing):
     contacts = long_packing.contacts()
     inside = kept[contacts.i] & kept[contacts.j] & (contacts.shift[:, 0] == 0)
     assert len(channel.contacts) == inside.sum()
-    np.testing.assert_allclose(np.sort(channel.contacts.overlap), np.sort(contacts.overlap[inside]), atol=1e-12)
+    np.testing.assert_allclose(
+        np.sort(channel.contacts.overlap), np.sort(contacts.overlap[inside]), atol=1e-12
+    )
     x, r = channel.position[:, 0], 0.5 * channel.diameter
     np.testing.assert_array_equal(channel.fixed, x > length - r)
     assert channel.fixed.any() and channel.wall.any()

@@ -8,8 +8,8 @@ import xarray as xr
 
 from jns import wave_analysis as wa
 from jns.claims import claims_long, glance_table, interval_verdict, summary_line, value_verdict
-from jns.paper_claims import CLAIMS
 from jns.cubes import waves_cube
+from jns.paper_claims import CLAIMS
 
 PRESSURES, GAMMAS, RATIOS = (0.1, 0.02, 0.005), (0.01, 0.03, 0.1), (0.3, 0.6, 2.0, 4.0)
 
@@ -31,23 +31,50 @@ def synthetic_runs(a=0.5, b=0.1, g0=0.7, b1_g0=1.5):
                     if ratio < 1:
                         alpha = gamma_hat * omega_hat**2 * pressure
                     else:
-                        alpha = gamma_hat ** (b if polarization == "compression" else a) * omega_hat * pressure
+                        alpha = (
+                            gamma_hat ** (b if polarization == "compression" else a) * omega_hat * pressure
+                        )
                     alpha *= np.exp(0.01 * rng.standard_normal())
-                    runs.append({"polarization": polarization, "solver": "lammps", "N": 100, "N_tile": 100,
-                                 "packing_seed": 1, "P_hat_target": p_hat, "P_hat": p_hat, "gamma_hat": gamma_hat,
-                                 "omega_hat": omega_hat, "alpha_hat": alpha, "k_hat": omega_hat / c_hat, "c_hat": c_hat,
-                                 "r2_amplitude": 0.99, "r2_phase": 0.99, "n_fit": 100, "tiles": 10,
-                                 "transverse_ratio": 0.1 if ratio < 1 else 0.8, "phi": 0.85, "number_density": density})
+                    runs.append(
+                        {
+                            "polarization": polarization,
+                            "solver": "lammps",
+                            "N": 100,
+                            "N_tile": 100,
+                            "packing_seed": 1,
+                            "P_hat_target": p_hat,
+                            "P_hat": p_hat,
+                            "gamma_hat": gamma_hat,
+                            "omega_hat": omega_hat,
+                            "alpha_hat": alpha,
+                            "k_hat": omega_hat / c_hat,
+                            "c_hat": c_hat,
+                            "r2_amplitude": 0.99,
+                            "r2_phase": 0.99,
+                            "n_fit": 100,
+                            "tiles": 10,
+                            "transverse_ratio": 0.1 if ratio < 1 else 0.8,
+                            "phi": 0.85,
+                            "number_density": density,
+                        }
+                    )
     return wa.kept_runs(waves_cube(runs))
 
 
 def all_fits(records: pd.DataFrame, coherent_scale: float = 1.0) -> pd.DataFrame:
     """Runs whose coherent and diffuse fits measure what the per-particle one does (alpha scaled
     by ``coherent_scale`` for the coherent fit)."""
-    return records.assign(n_slabs_coherent=10, n_slabs_diffuse=10, alpha_hat_coherent=coherent_scale * records.alpha_hat,
-                          k_hat_coherent=records.k_hat, c_hat_coherent=records.c_hat, r2_amplitude_coherent=0.99,
-                          r2_phase_coherent=0.99, alpha_hat_diffuse=records.alpha_hat,
-                          ioffe_regel=records.k_hat / (coherent_scale * records.alpha_hat))
+    return records.assign(
+        n_slabs_coherent=10,
+        n_slabs_diffuse=10,
+        alpha_hat_coherent=coherent_scale * records.alpha_hat,
+        k_hat_coherent=records.k_hat,
+        c_hat_coherent=records.c_hat,
+        r2_amplitude_coherent=0.99,
+        r2_phase_coherent=0.99,
+        alpha_hat_diffuse=records.alpha_hat,
+        ioffe_regel=records.k_hat / (coherent_scale * records.alpha_hat),
+    )
 
 
 def by_route(long: pd.DataFrame, route: str = "headline") -> pd.DataFrame:
@@ -72,12 +99,23 @@ def test_exponents_and_moduli_of_known_laws_are_recovered():
 def test_claims_table_verdicts_follow_the_measurements():
     runs = synthetic_runs(a=0.5, b=0.1, g0=0.5)
     omega = np.geomspace(0.01, 3, 400)
-    modes = xr.Dataset({"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * np.minimum(omega**2, omega / 3))},
-                       coords={"P_hat": ("mode", np.full(400, 0.1)), "gamma_hat": ("mode", np.full(400, 0.001)),
-                               "N": ("mode", np.full(400, 400)), "seed": ("mode", np.full(400, 1))})
+    modes = xr.Dataset(
+        {"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * np.minimum(omega**2, omega / 3))},
+        coords={
+            "P_hat": ("mode", np.full(400, 0.1)),
+            "gamma_hat": ("mode", np.full(400, 0.001)),
+            "N": ("mode", np.full(400, 400)),
+            "seed": ("mode", np.full(400, 1)),
+        },
+    )
     packings = pd.DataFrame({"P_hat": [0.1, 0.02, 0.005, 0.1], "phi": [0.926, 0.857, 0.844, 0.926]})
-    long = claims_long(runs_to_cube(runs), modes, packings, solvers=["lammps"],
-                       tile_sizes={"N": [100], "P_hat": 0.02, "gamma_hat": 0.01, "seed": 1})
+    long = claims_long(
+        runs_to_cube(runs),
+        modes,
+        packings,
+        solvers=["lammps"],
+        tile_sizes={"N": [100], "P_hat": 0.02, "gamma_hat": 0.01, "seed": 1},
+    )
     table = by_route(long)
     verdict = table.verdict
     assert verdict["shear.alpha_gamma.above"] == "reproduced"  # a = 0.5 in (1/3, 1)
@@ -88,7 +126,9 @@ def test_claims_table_verdicts_follow_the_measurements():
     assert (long.verdict != "").all()
     # every claim has a headline measurement, and one row in the table at a glance
     glance = glance_table(long)
-    expected = {c.id for c in CLAIMS if c.stage != "spectral"} - {"tiling.vs_long"}  # no spectra, no long channels
+    expected = {c.id for c in CLAIMS if c.stage != "spectral"} - {
+        "tiling.vs_long"
+    }  # no spectra, no long channels
     assert len(glance) == len(glance.id.unique()) == len(expected)
     assert summary_line(long).startswith(f"{len(glance)} claims by the headline measurement: ")
     # the attenuation exponents also without the Bragg-flagged runs (none here: the same values)
@@ -140,16 +180,34 @@ def test_crossover_is_where_the_two_laws_meet():
 def test_long_channels_are_compared_with_the_tiles_of_their_width():
     runs = synthetic_runs()
     cube = runs_to_cube(pd.concat([runs, runs.assign(N=400, alpha_hat=1.1 * runs.alpha_hat)]))
-    long = runs_to_cube(pd.concat([runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=146.0, N=100 * 146),
-                                   runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=73.0, N=400 * 73)]))
+    long = runs_to_cube(
+        pd.concat(
+            [
+                runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=146.0, N=100 * 146),
+                runs.assign(alpha_hat=0.85 * runs.alpha_hat, aspect=73.0, N=400 * 73),
+            ]
+        )
+    )
     both = xr.concat([cube, long], dim="channel")
     assert wa.kept_runs(both, channel="long").N.unique().tolist() == [100, 400]
-    modes = xr.Dataset({"omega_hat": ("mode", [0.1]), "beta_hat": ("mode", [1e-5])},
-                       coords={"P_hat": ("mode", [0.1]), "gamma_hat": ("mode", [0.001]), "N": ("mode", [400]),
-                               "seed": ("mode", [1])})
+    modes = xr.Dataset(
+        {"omega_hat": ("mode", [0.1]), "beta_hat": ("mode", [1e-5])},
+        coords={
+            "P_hat": ("mode", [0.1]),
+            "gamma_hat": ("mode", [0.001]),
+            "N": ("mode", [400]),
+            "seed": ("mode", [1]),
+        },
+    )
     study = {"N": [100, 400], "P_hat": 0.02, "gamma_hat": 0.03, "seed": 1}
-    long_table = claims_long(both, modes, pd.DataFrame({"P_hat": [0.1], "phi": [0.9]}), solvers=["lammps"],
-                             tile_sizes=study, long_channels={**study, "length": 1700})
+    long_table = claims_long(
+        both,
+        modes,
+        pd.DataFrame({"P_hat": [0.1], "phi": [0.9]}),
+        solvers=["lammps"],
+        tile_sizes=study,
+        long_channels={**study, "length": 1700},
+    )
     table = by_route(long_table)
     # tiles of N = 100 against their long packing: 1 / 0.85 - 1; N = 400: 1.1 / 0.85 - 1, the worst
     assert table.loc["tiling.vs_long", "value"] == pytest.approx(1.1 / 0.85 - 1)
@@ -163,8 +221,19 @@ def test_ioffe_regel_frequency_is_interpolated_where_k_over_alpha_falls_to_pi():
     """k / alpha = 10 (omega / omega_c)^-1 crosses pi at omega = (10 / pi) omega_c; a group that
     stays above it reports only the highest frequency still above."""
     p_hat, ratios = 0.01, np.array([0.5, 1.0, 2.0, 4.0])
-    rows = [{"polarization": "shear", "N": 400, "seed": 1, "P_hat": p_hat, "gamma_hat": g, "omega_hat": r * 0.1,
-             "ioffe_regel": scale / r} for g, scale in ((0.01, 10.0), (0.1, 100.0)) for r in ratios]
+    rows = [
+        {
+            "polarization": "shear",
+            "N": 400,
+            "seed": 1,
+            "P_hat": p_hat,
+            "gamma_hat": g,
+            "omega_hat": r * 0.1,
+            "ioffe_regel": scale / r,
+        }
+        for g, scale in ((0.01, 10.0), (0.1, 100.0))
+        for r in ratios
+    ]
     found = wa.ioffe_regel_frequencies(pd.DataFrame(rows)).set_index("gamma_hat")
     assert found.loc[0.01, "ratio"] == pytest.approx(10 / np.pi, rel=1e-9)  # log-log exact for a power law
     assert np.isnan(found.loc[0.1, "ratio"]) and found.loc[0.1, "highest_above"] == 4.0
@@ -174,22 +243,42 @@ def test_claims_table_reports_the_wave_claims_by_every_fit():
     """The coherent fit attenuates twice as much as the per-particle one here: a factor keeps
     exponents, so every route finds a = 0.5; the diffuse route measures no speed (no phase)."""
     runs = synthetic_runs()
-    records = all_fits(runs.assign(solver="frequency", packing_seed=runs.seed, P_hat_target=runs.P_hat,
-                                   N_tile=runs.N), coherent_scale=2.0)
+    records = all_fits(
+        runs.assign(solver="frequency", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N),
+        coherent_scale=2.0,
+    )
     records = pd.concat([records, records.assign(solver="lammps")])
     omega = np.geomspace(0.01, 3, 100)
-    modes = xr.Dataset({"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * omega**2)},
-                       coords={"P_hat": ("mode", np.full(100, 0.1)), "gamma_hat": ("mode", np.full(100, 0.001)),
-                               "N": ("mode", np.full(100, 400)), "seed": ("mode", np.full(100, 1))})
-    long = claims_long(waves_cube(records.to_dict("records")), modes,
-                       pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]}))
+    modes = xr.Dataset(
+        {"omega_hat": ("mode", omega), "beta_hat": ("mode", 0.001 * omega**2)},
+        coords={
+            "P_hat": ("mode", np.full(100, 0.1)),
+            "gamma_hat": ("mode", np.full(100, 0.001)),
+            "N": ("mode", np.full(100, 400)),
+            "seed": ("mode", np.full(100, 1)),
+        },
+    )
+    long = claims_long(
+        waves_cube(records.to_dict("records")),
+        modes,
+        pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]}),
+    )
     shear_a = long[long.id == "shear.alpha_gamma.above"]
-    assert set(shear_a.route) == {"headline", "LAMMPS, paper fit (the paper's method)", "frequency, paper fit",
-                                  "LAMMPS, coherent fit", "frequency, diffuse fit", "headline without Bragg-flagged runs"}
+    assert set(shear_a.route) == {
+        "headline",
+        "LAMMPS, paper fit (the paper's method)",
+        "frequency, paper fit",
+        "LAMMPS, coherent fit",
+        "frequency, diffuse fit",
+        "headline without Bragg-flagged runs",
+    }
     assert shear_a.value.to_numpy() == pytest.approx(0.5, abs=0.03)
     assert not ((long.id == "shear.G0") & (long.fit == "diffuse")).any()
     headline = by_route(long)
-    assert headline.loc["shear.ioffe_regel", "fit"] == "coherent" and headline.loc["shear.ioffe_regel", "verdict"]
+    assert (
+        headline.loc["shear.ioffe_regel", "fit"] == "coherent"
+        and headline.loc["shear.ioffe_regel", "verdict"]
+    )
     diffuse = long[long.id == "shear.diffuse_gamma"]
     assert diffuse.fit.unique().tolist() == ["diffuse"]
     glance = glance_table(long).set_index("id")

@@ -51,7 +51,9 @@ def test_bad_input_is_one_line_status_2_and_no_file(tmp_path, args, message):
 
 
 def test_missing_output_folder_is_refused_before_any_work(tmp_path):
-    result = run("packing", "--n", "400", "--p-hat", "0.02", "--seed", "1", "--out", str(tmp_path / "no" / "p.nc"))
+    result = run(
+        "packing", "--n", "400", "--p-hat", "0.02", "--seed", "1", "--out", str(tmp_path / "no" / "p.nc")
+    )
     assert result.returncode == 2
     assert result.stderr.strip() == f"jns packing: error: output folder does not exist: {tmp_path / 'no'}"
 
@@ -80,7 +82,11 @@ def test_modes_command_writes_the_modes_file(tmp_path, packing_file):
     assert result.returncode == 0, result.stderr
     with xr.open_dataset(out) as ds:
         n = ds.attrs["N_particles"]
-        assert ds.attrs["method"] == "dense" and ds.attrs["springs"] == "unstressed" and ds.attrs["gamma_hat"] == 0.05
+        assert (
+            ds.attrs["method"] == "dense"
+            and ds.attrs["springs"] == "unstressed"
+            and ds.attrs["gamma_hat"] == 0.05
+        )
         assert 2 * int((ds.omega_hat > 0).sum()) + int((ds.omega_hat == 0).sum()) == 2 * (2 * n - 2)
         assert float(ds.backward_error.max()) < 1e-8
         for name in ("omega_hat", "beta_hat", "backward_error", "participation_ratio", "vector_real"):
@@ -115,15 +121,35 @@ def test_modes_refuses_a_broken_packing_file_and_a_rattler(tmp_path):
     result = run("modes", str(broken), "--gamma-hat", "0.1", "--out", str(tmp_path / "m.nc"))
     assert result.returncode == 2 and "lacks the variable 'position'" in result.stderr
     lone = tmp_path / "lone.nc"
-    xr.Dataset({"position": (("particle", "xy"), np.array([[1.0, 1.0], [3.0, 3.0]])),
-                "diameter": (("particle",), [1.0, 1.0]), "box": (("xy",), [5.0, 5.0])}).to_netcdf(lone)
+    xr.Dataset(
+        {
+            "position": (("particle", "xy"), np.array([[1.0, 1.0], [3.0, 3.0]])),
+            "diameter": (("particle",), [1.0, 1.0]),
+            "box": (("xy",), [5.0, 5.0]),
+        }
+    ).to_netcdf(lone)
     result = run("modes", str(lone), "--gamma-hat", "0.1", "--out", str(tmp_path / "m.nc"))
     assert result.returncode == 2 and "fewer than 3 contacts" in result.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["broken.nc", "lone.nc"]
 
 
-WAVE_ATTRS = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase", "transverse_ratio", "polarization", "gamma_hat",
-              "omega_hat", "P_hat", "tiles", "dt", "steps", "jns_config", "package_versions")
+WAVE_ATTRS = (
+    "alpha_hat",
+    "k_hat",
+    "c_hat",
+    "r2_amplitude",
+    "r2_phase",
+    "transverse_ratio",
+    "polarization",
+    "gamma_hat",
+    "omega_hat",
+    "P_hat",
+    "tiles",
+    "dt",
+    "steps",
+    "jns_config",
+    "package_versions",
+)
 
 
 def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packing_file):
@@ -132,8 +158,18 @@ def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packin
 
     outputs = [tmp_path / "w1.nc", tmp_path / "w2.nc"]
     for out in outputs:
-        result = run("wave", str(packing_file), "--polarization", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.2",
-                     "--out", str(out))
+        result = run(
+            "wave",
+            str(packing_file),
+            "--polarization",
+            "compression",
+            "--gamma-hat",
+            "0.1",
+            "--omega-hat",
+            "0.2",
+            "--out",
+            str(out),
+        )
         assert result.returncode == 0, result.stderr
     assert outputs[0].read_bytes() == outputs[1].read_bytes()
     assert "wrote" in result.stderr and "alpha_hat" in result.stderr
@@ -154,13 +190,34 @@ def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packin
     [
         (["--polarization", "shear", "--gamma-hat", "-0.1", "--omega-hat", "0.3"], "gamma_hat must be >= 0"),
         (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0"], "omega_hat must be > 0"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "9"], "above the network's highest frequency"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "0"], "tiles must be an integer >= 1"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "many"], "tiles must be an integer >= 1"),
-        (["--polarization", "bend", "--gamma-hat", "0.1", "--omega-hat", "0.3"], "unknown polarization 'bend'"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dt", "2"], "time step 2.0 is unstable"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--solver", "fem"], "unknown solver 'fem'"),
-        (["--polarization", "shear", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.3"], "give one --out per polarization"),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "9"],
+            "above the network's highest frequency",
+        ),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "0"],
+            "tiles must be an integer >= 1",
+        ),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "many"],
+            "tiles must be an integer >= 1",
+        ),
+        (
+            ["--polarization", "bend", "--gamma-hat", "0.1", "--omega-hat", "0.3"],
+            "unknown polarization 'bend'",
+        ),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dt", "2"],
+            "time step 2.0 is unstable",
+        ),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--solver", "fem"],
+            "unknown solver 'fem'",
+        ),
+        (
+            ["--polarization", "shear", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.3"],
+            "give one --out per polarization",
+        ),
     ],
 )
 def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file, args, message):
@@ -176,8 +233,23 @@ def test_wave_command_solves_both_polarizations_in_one_call(tmp_path, packing_fi
     import xarray as xr
 
     outputs = [tmp_path / "c.nc", tmp_path / "s.nc"]
-    result = run("wave", str(packing_file), "--solver", "frequency", "--polarization", "compression", "shear",
-                 "--gamma-hat", "0.1", "--omega-hat", "0.2", "--tiles", "12", "--out", *map(str, outputs))
+    result = run(
+        "wave",
+        str(packing_file),
+        "--solver",
+        "frequency",
+        "--polarization",
+        "compression",
+        "shear",
+        "--gamma-hat",
+        "0.1",
+        "--omega-hat",
+        "0.2",
+        "--tiles",
+        "12",
+        "--out",
+        *map(str, outputs),
+    )
     assert result.returncode == 0, result.stderr
     assert "compression and shear, channel of 12 tiles" in result.stderr
     for polarization, out in zip(("compression", "shear"), outputs):

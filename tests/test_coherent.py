@@ -3,9 +3,9 @@ pooling over seeds."""
 
 import numpy as np
 import pytest
+from conftest import triangular_crystal
 from scipy.optimize import newton
 
-from conftest import triangular_crystal
 from jns.channel import POLARIZATIONS, tile_channel
 from jns.coherent import (
     dominance_region,
@@ -65,10 +65,14 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
     for seed in range(8):
         x0, u, exact = mixture(seed)
         slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
-        single.append(measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION))
+        single.append(
+            measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+        )
         pooled.append(slabs)
     assert all(f["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.07) for f in single)
-    fields = measure_fields(pool_slabs(pooled), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+    fields = measure_fields(
+        pool_slabs(pooled), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION
+    )
     assert fields["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.015)
     assert fields["k_hat_coherent"] == pytest.approx(exact["k_1"], rel=0.003)
     assert fields["ioffe_regel"] == pytest.approx(exact["k_1"] / exact["alpha_1"], rel=0.02)
@@ -78,7 +82,9 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
     assert fields["conversion_ratio"] == pytest.approx(0.15, rel=0.1)
     # the diffuse rms decays at its own rate (plus the coherent wave's spread within a slab)
     assert fields["alpha_hat_diffuse"] == pytest.approx(exact["alpha_d"], rel=0.1)
-    paper = fit_wave(x0, np.abs(u[:, 1]), np.angle(u[:, 1]), OMEGA, amplitude_floor=3e-4, fit_fraction=FIT_FRACTION)
+    paper = fit_wave(
+        x0, np.abs(u[:, 1]), np.angle(u[:, 1]), OMEGA, amplitude_floor=3e-4, fit_fraction=FIT_FRACTION
+    )
     # recorded: the paper's per-particle fit of one seed measures neither wave
     assert abs(paper["alpha_hat"] / exact["alpha_1"] - 1) > 0.2, paper  # measured: 27% low
 
@@ -111,6 +117,7 @@ def _crystal_branch(polarization: str, omega: float, gamma_hat: float, spacing: 
     """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
     of a triangular lattice (rows along x, unit springs along the bonds, dashpots on the full
     relative velocity), for a wave along x: D(q) - omega^2 + i omega gamma_hat G(q) = 0."""
+
     def dispersion(q):
         near, far = 1 - np.cos(q * spacing), 1 - np.cos(q * spacing / 2)
         stiffness = 2 * near + far if polarization == "compression" else 3 * far
@@ -140,8 +147,11 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
     slabs = slab_fields(x0, state.displacement, slab_width(k, widest=3 * spacing), usable)
     fields = measure_fields(slabs, along, omega, floor=FLOOR * 1e-3, fit_fraction=FIT_FRACTION)
     paper, _ = measure(x0, state.amplitude, state.phase, polarization, omega, 1e-3, usable)
-    for name, value in (("paper", paper["alpha_hat"]), ("coherent", fields["alpha_hat_coherent"]),
-                        ("diffuse", fields["alpha_hat_diffuse"])):
+    for name, value in (
+        ("paper", paper["alpha_hat"]),
+        ("coherent", fields["alpha_hat_coherent"]),
+        ("diffuse", fields["alpha_hat_diffuse"]),
+    ):
         assert value == pytest.approx(alpha, rel=0.005), name
     assert paper["k_hat"] == pytest.approx(k, rel=0.005)
     assert fields["k_hat_coherent"] == pytest.approx(k, rel=0.005)
@@ -161,16 +171,39 @@ def test_cube_pools_the_coherent_field_over_seeds():
         slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
         attrs = measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
         p_hat = 0.1 if seed < 3 else 0.02  # seed 3 alone at another pressure
-        runs.append({**attrs, "polarization": "shear", "solver": "frequency", "N": 1600, "N_tile": 1600,
-                     "packing_seed": seed, "P_hat_target": p_hat, "P_hat": p_hat, "gamma_hat": 0.05,
-                     "omega_hat": OMEGA, "alpha_hat": 0.1, "k_hat": 0.8, "c_hat": OMEGA / 0.8, "r2_amplitude": 0.9,
-                     "r2_phase": 0.9, "transverse_ratio": 0.5, "n_fit": 100, "tiles": 10, "drive_amplitude": 1.0,
-                     "number_density": 0.9})
+        runs.append(
+            {
+                **attrs,
+                "polarization": "shear",
+                "solver": "frequency",
+                "N": 1600,
+                "N_tile": 1600,
+                "packing_seed": seed,
+                "P_hat_target": p_hat,
+                "P_hat": p_hat,
+                "gamma_hat": 0.05,
+                "omega_hat": OMEGA,
+                "alpha_hat": 0.1,
+                "k_hat": 0.8,
+                "c_hat": OMEGA / 0.8,
+                "r2_amplitude": 0.9,
+                "r2_phase": 0.9,
+                "transverse_ratio": 0.5,
+                "n_fit": 100,
+                "tiles": 10,
+                "drive_amplitude": 1.0,
+                "number_density": 0.9,
+            }
+        )
         fields.append(slabs)
     cube = waves_cube(runs, fields)
-    pooled = measure_fields(pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+    pooled = measure_fields(
+        pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION
+    )
     ensemble = kept_runs(cube, "frequency", method=ENSEMBLE)
-    assert len(ensemble) == 1 and ensemble.seed.tolist() == [ENSEMBLE_SEED] and ensemble.P_hat.tolist() == [0.1]
+    assert (
+        len(ensemble) == 1 and ensemble.seed.tolist() == [ENSEMBLE_SEED] and ensemble.P_hat.tolist() == [0.1]
+    )
     assert ensemble.alpha_hat.iloc[0] == pooled["alpha_hat_coherent"]
     assert ensemble.alpha_hat.iloc[0] == pytest.approx(exact["alpha_1"], rel=0.05)
     cells = cube[["filtered_ensemble", "n_seeds_ensemble"]].to_dataframe().reset_index()

@@ -4,8 +4,8 @@ from itertools import product
 
 import numpy as np
 import pytest
-
 from conftest import triangular_crystal
+
 from jns.contacts import find_contacts
 
 

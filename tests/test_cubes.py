@@ -7,11 +7,28 @@ from jns.cubes import frequency_ratio, waves_cube
 from jns.solver_comparison import compare_solvers
 
 
-def run(solver="lammps", polarization="compression", P_hat=0.1, omega_hat=0.1, alpha_hat=0.01, k_hat=0.1, **extra):
-    attrs = {"polarization": polarization, "solver": solver, "N": 100, "N_tile": 96, "packing_seed": 1,
-             "P_hat_target": P_hat, "P_hat": P_hat * 1.001, "gamma_hat": 0.1, "omega_hat": omega_hat,
-             "alpha_hat": alpha_hat, "k_hat": k_hat, "c_hat": omega_hat / k_hat, "r2_amplitude": 0.99,
-             "r2_phase": 0.999, "transverse_ratio": 0.05, "n_fit": 500, "tiles": 40}
+def run(
+    solver="lammps", polarization="compression", P_hat=0.1, omega_hat=0.1, alpha_hat=0.01, k_hat=0.1, **extra
+):
+    attrs = {
+        "polarization": polarization,
+        "solver": solver,
+        "N": 100,
+        "N_tile": 96,
+        "packing_seed": 1,
+        "P_hat_target": P_hat,
+        "P_hat": P_hat * 1.001,
+        "gamma_hat": 0.1,
+        "omega_hat": omega_hat,
+        "alpha_hat": alpha_hat,
+        "k_hat": k_hat,
+        "c_hat": omega_hat / k_hat,
+        "r2_amplitude": 0.99,
+        "r2_phase": 0.999,
+        "transverse_ratio": 0.05,
+        "n_fit": 500,
+        "tiles": 40,
+    }
     return {**attrs, **extra}
 
 
@@ -20,24 +37,54 @@ def ratio(omega_hat, p_hat):
 
 
 def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
-    runs = [run(), run(omega_hat=0.2, k_hat=-0.1), run(P_hat=0.02, omega_hat=0.05, n_fit=2),
-            run(polarization="shear", arrival="step limit")]
+    runs = [
+        run(),
+        run(omega_hat=0.2, k_hat=-0.1),
+        run(P_hat=0.02, omega_hat=0.05, n_fit=2),
+        run(polarization="shear", arrival="step limit"),
+    ]
     cube = waves_cube(runs)
-    assert dict(cube.sizes) == {"polarization": 2, "solver": 1, "channel": 1, "N": 1, "seed": 1, "P_hat": 2,
-                                "gamma_hat": 1, "omega_over_omega_c": 3, "fit": 3}
+    assert dict(cube.sizes) == {
+        "polarization": 2,
+        "solver": 1,
+        "channel": 1,
+        "N": 1,
+        "seed": 1,
+        "P_hat": 2,
+        "gamma_hat": 1,
+        "omega_over_omega_c": 3,
+        "fit": 3,
+    }
     cell = dict(solver="lammps", channel="tiled", N=100, seed=1, gamma_hat=0.1, fit="paper")
     kept = cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **cell)
     assert kept.alpha_hat == 0.01 and kept.filtered == "" and kept.P_hat_measured == pytest.approx(0.1001)
     negative = cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.2, 0.1), **cell)
     assert np.isnan(negative.k_hat) and negative.filtered == "k_hat <= 0" and negative.r2_phase == 0.999
-    assert cube.sel(polarization="compression", P_hat=0.02, omega_over_omega_c=ratio(0.05, 0.02), **cell).filtered == "fit failed"
-    assert cube.sel(polarization="shear", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **cell).filtered == "step limit"
+    assert (
+        cube.sel(
+            polarization="compression", P_hat=0.02, omega_over_omega_c=ratio(0.05, 0.02), **cell
+        ).filtered
+        == "fit failed"
+    )
+    assert (
+        cube.sel(polarization="shear", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **cell).filtered
+        == "step limit"
+    )
     missing = cube.sel(polarization="shear", P_hat=0.02, omega_over_omega_c=ratio(0.05, 0.02), **cell)
     assert missing.filtered == "not run" and np.isnan(missing.r2_phase)
     # runs without slab fields (older files) have no coherent or diffuse measurement
-    assert (cube.sel(polarization="compression", P_hat=0.1, omega_over_omega_c=ratio(0.1, 0.1), **{**cell, "fit": "coherent"}).filtered
-            == "not measured")
-    assert float(kept.omega_hat) == pytest.approx(0.1, rel=1e-9)  # a coordinate on (P_hat, omega_over_omega_c)
+    assert (
+        cube.sel(
+            polarization="compression",
+            P_hat=0.1,
+            omega_over_omega_c=ratio(0.1, 0.1),
+            **{**cell, "fit": "coherent"},
+        ).filtered
+        == "not measured"
+    )
+    assert float(kept.omega_hat) == pytest.approx(
+        0.1, rel=1e-9
+    )  # a coordinate on (P_hat, omega_over_omega_c)
     for name, variable in cube.variables.items():
         assert {"long_name", "units"} <= set(variable.attrs), name
 
@@ -49,15 +96,26 @@ def test_two_runs_in_one_cell_are_refused():
 
 def test_solver_comparison_judges_only_the_coherent_regime():
     omega_c = 0.1**0.5
-    runs = [run("lammps"), run("frequency", alpha_hat=0.0101),  # coherent, 1% apart: agree
-            run("lammps", omega_hat=0.2), run("frequency", omega_hat=0.2, k_hat=0.104),  # coherent, 4%: DISAGREE
-            run("lammps", omega_hat=2 * omega_c), run("frequency", omega_hat=2 * omega_c, alpha_hat=0.02),  # above omega_c
-            run("lammps", omega_hat=0.05, r2_amplitude=0.5), run("frequency", omega_hat=0.05),  # poor fit
-            run("lammps", omega_hat=0.07)]  # one solver only: no row
+    runs = [
+        run("lammps"),
+        run("frequency", alpha_hat=0.0101),  # coherent, 1% apart: agree
+        run("lammps", omega_hat=0.2),
+        run("frequency", omega_hat=0.2, k_hat=0.104),  # coherent, 4%: DISAGREE
+        run("lammps", omega_hat=2 * omega_c),
+        run("frequency", omega_hat=2 * omega_c, alpha_hat=0.02),  # above omega_c
+        run("lammps", omega_hat=0.05, r2_amplitude=0.5),
+        run("frequency", omega_hat=0.05),  # poor fit
+        run("lammps", omega_hat=0.07),
+    ]  # one solver only: no row
     table = compare_solvers(waves_cube(runs))
     assert table.omega_hat.to_numpy() == pytest.approx([0.05, 0.1, 0.2, 2 * omega_c], rel=1e-9)
     table = table.set_index(np.round(table.omega_hat, 9))
-    assert table.verdict.to_dict() == {0.05: "reported", 0.1: "agree", 0.2: "DISAGREE", round(2 * omega_c, 9): "reported"}
+    assert table.verdict.to_dict() == {
+        0.05: "reported",
+        0.1: "agree",
+        0.2: "DISAGREE",
+        round(2 * omega_c, 9): "reported",
+    }
     assert table.loc[0.1, "alpha_hat_rel_diff"] == pytest.approx(0.01)
     assert table.loc[0.2, "c_hat_rel_diff"] == pytest.approx(1 / 1.04 - 1)
     assert table.loc[round(2 * omega_c, 9), "regime"] == "scattering or poor fit"
@@ -67,11 +125,21 @@ def test_bragg_index_and_flag_from_the_fitted_wavenumber():
     import math
 
     tile = 23.0
-    runs = [run(omega_hat=0.1, k_hat=math.pi / tile * 1.05, tile_length=tile),  # near m = 1
-            run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
-            run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile)]  # far below the first
-    cube = waves_cube(runs).sel(polarization="compression", solver="lammps", channel="tiled", N=100, seed=1, P_hat=0.1,
-                                gamma_hat=0.1, fit="paper")
+    runs = [
+        run(omega_hat=0.1, k_hat=math.pi / tile * 1.05, tile_length=tile),  # near m = 1
+        run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
+        run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile),
+    ]  # far below the first
+    cube = waves_cube(runs).sel(
+        polarization="compression",
+        solver="lammps",
+        channel="tiled",
+        N=100,
+        seed=1,
+        P_hat=0.1,
+        gamma_hat=0.1,
+        fit="paper",
+    )
     assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
     assert cube.near_bragg.values.tolist() == [1, 0, 0]
 
@@ -79,11 +147,22 @@ def test_bragg_index_and_flag_from_the_fitted_wavenumber():
 def test_long_channels_get_their_own_layout_and_no_bragg_index():
     """A run on one long packing (aspect 146, N = 14600 disks generated) sits in channel 'long'
     at the N of its width's square tile, beside the tiled run of that N; one tile has no period."""
-    runs = [run(tile_length=11.6), run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0)]
+    runs = [
+        run(tile_length=11.6),
+        run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0),
+    ]
     cube = waves_cube(runs)
     assert cube.channel.values.tolist() == ["long", "tiled"] and cube.N.values.tolist() == [100]
-    cell = dict(polarization="compression", solver="lammps", N=100, seed=1, P_hat=0.1, gamma_hat=0.1,
-                omega_over_omega_c=ratio(0.1, 0.1), fit="paper")
+    cell = dict(
+        polarization="compression",
+        solver="lammps",
+        N=100,
+        seed=1,
+        P_hat=0.1,
+        gamma_hat=0.1,
+        omega_over_omega_c=ratio(0.1, 0.1),
+        fit="paper",
+    )
     long, tiled = cube.sel(channel="long", **cell), cube.sel(channel="tiled", **cell)
     assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
     assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)

@@ -62,7 +62,9 @@ def test_strided_sampling_equals_every_step_on_a_pure_tone():
     omega, dt = 2 * np.pi / (120 * 0.02), 0.02  # 120 steps per period
     signal = lambda t: tone(x0, t, 1e-3, 0.5, omega, transverse=2e-4)  # noqa: E731
     every = GatedDFT(x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]))
-    strided = GatedDFT(x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]), stride=8)
+    strided = GatedDFT(
+        x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]), stride=8
+    )
     run(every, 60 * 120, signal)
     run(strided, 60 * 120, signal)
     np.testing.assert_array_equal(every.n_cycles, strided.n_cycles)
@@ -71,7 +73,15 @@ def test_strided_sampling_equals_every_step_on_a_pure_tone():
 
 def test_stride_must_divide_the_period():
     with pytest.raises(JnsError, match="not a multiple of the sampling stride"):
-        GatedDFT(x0=np.zeros(1), omega=2 * np.pi / (100 * 0.01), dt=0.01, c0=1, trigger=1, wall=np.ones(1, bool), stride=7)
+        GatedDFT(
+            x0=np.zeros(1),
+            omega=2 * np.pi / (100 * 0.01),
+            dt=0.01,
+            c0=1,
+            trigger=1,
+            wall=np.ones(1, bool),
+            stride=7,
+        )
 
 
 @pytest.mark.parametrize("omega, dt_max", [(0.1, 0.05), (0.3, 0.05), (3.0, 0.05), (0.0123, 0.02)])

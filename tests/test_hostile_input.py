@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 import xarray as xr
 import yaml
+from conftest import TINY_CONFIG
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -28,23 +29,50 @@ from jns.errors import JnsError
 from jns.io import read_packing, write_packing
 from jns.packing_generator import generate_packing
 
-from conftest import TINY_CONFIG
-
 CASES = {"packing": 30, "modes": 25, "wave": 40, "fc": 80, "plan": 100, "damaged": 50}
 
 
 def hypothesis_settings(name):
-    return settings(max_examples=CASES[name], derandomize=True, deadline=None, database=None,
-                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+    return settings(
+        max_examples=CASES[name],
+        derandomize=True,
+        deadline=None,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+    )
 
 
 # hostile spellings of a number on the command line: NaN, infinities, signs, zero, huge, tiny,
 # overflowing, non-integers where an integer is meant, and things that are not numbers at all
-HOSTILE_NUMBERS = ["nan", "NaN", "inf", "-inf", "1e400", "-1", "-0.0", "0", "1e300", "-1e300", "1e-300", "5e-324",
-                   "1e-9", "1e9", "40.0", "4e1", "0x10", "1_0", "abc", "", " ", "[1]", "--", "1,5"]
+HOSTILE_NUMBERS = [
+    "nan",
+    "NaN",
+    "inf",
+    "-inf",
+    "1e400",
+    "-1",
+    "-0.0",
+    "0",
+    "1e300",
+    "-1e300",
+    "1e-300",
+    "5e-324",
+    "1e-9",
+    "1e9",
+    "40.0",
+    "4e1",
+    "0x10",
+    "1_0",
+    "abc",
+    "",
+    " ",
+    "[1]",
+    "--",
+    "1,5",
+]
 
 
-def number(*valid, floats=True, integers=(-10**40, 10**40), largest=None):
+def number(*valid, floats=True, integers=(-(10**40), 10**40), largest=None):
     """(valid, hostile) strategies of a command-line number: ``valid`` values (cheap to compute);
     hostile spellings, any integer and any float (ranges limited where a valid draw could take
     minutes to compute; ``largest``: finite magnitudes up to it only)."""
@@ -52,7 +80,9 @@ def number(*valid, floats=True, integers=(-10**40, 10**40), largest=None):
     hostile = [st.sampled_from(spellings), st.integers(*integers).map(str)]
     if floats:
         bounded = {} if largest is None else {"min_value": -largest, "max_value": largest}
-        hostile.append(st.floats(allow_nan=largest is None, allow_infinity=largest is None, **bounded).map(repr))
+        hostile.append(
+            st.floats(allow_nan=largest is None, allow_infinity=largest is None, **bounded).map(repr)
+        )
     return st.sampled_from([str(v) for v in valid]), st.one_of(hostile)
 
 
@@ -114,8 +144,16 @@ def tile(tmp_path_factory):
 
 
 @hypothesis_settings("packing")
-@given(args=options(**{"n": number(10, 12, 40, floats=False, integers=(-20, 70)), "p-hat": number(0.1, 0.3),
-                       "seed": number(0, 1, 7), "aspect": number(1, 1.5, 2.0)}))
+@given(
+    args=options(
+        **{
+            "n": number(10, 12, 40, floats=False, integers=(-20, 70)),
+            "p-hat": number(0.1, 0.3),
+            "seed": number(0, 1, 7),
+            "aspect": number(1, 1.5, 2.0),
+        }
+    )
+)
 def test_packing_options(args):
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "p.nc"
@@ -131,10 +169,16 @@ MODES_LARGEST = 1e3
 
 
 @hypothesis_settings("modes")
-@given(args=options(**{"gamma-hat": number(0, 0.1, integers=(-10**40, 1000), largest=MODES_LARGEST),
-                       "omega-max": number(0.5, 2.0),
-                       "method": choice("auto", "dense", hostile=("qz", "", "DENSE")),
-                       "springs": choice("unstressed", "stressed")}))
+@given(
+    args=options(
+        **{
+            "gamma-hat": number(0, 0.1, integers=(-(10**40), 1000), largest=MODES_LARGEST),
+            "omega-max": number(0.5, 2.0),
+            "method": choice("auto", "dense", hostile=("qz", "", "DENSE")),
+            "springs": choice("unstressed", "stressed"),
+        }
+    )
+)
 def test_modes_options(tile, args):
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "m.nc"
@@ -144,12 +188,19 @@ def test_modes_options(tile, args):
 
 
 @hypothesis_settings("wave")
-@given(args=options(**{"gamma-hat": number(0, 0.1), "omega-hat": number(0.5, 1.0, floats=False, integers=(-2, 2)),
-                       "tiles": number(2, 4, "auto", floats=False, integers=(-2, 8)),
-                       "dt": number(0.05, 0.03, floats=False, integers=(-2, 2)),
-                       "solver": choice("frequency", "lammps", hostile=("fem", "")),
-                       "polarization": choice("compression", "shear", hostile=("bend", "")),
-                       "unwrap": choice("slabs", "particles")}))
+@given(
+    args=options(
+        **{
+            "gamma-hat": number(0, 0.1),
+            "omega-hat": number(0.5, 1.0, floats=False, integers=(-2, 2)),
+            "tiles": number(2, 4, "auto", floats=False, integers=(-2, 8)),
+            "dt": number(0.05, 0.03, floats=False, integers=(-2, 2)),
+            "solver": choice("frequency", "lammps", hostile=("fem", "")),
+            "polarization": choice("compression", "shear", hostile=("bend", "")),
+            "unwrap": choice("slabs", "particles"),
+        }
+    )
+)
 def test_wave_options(tile, args):
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "w.nc"
@@ -160,10 +211,19 @@ def test_wave_options(tile, args):
 
 
 @hypothesis_settings("fc")
-@given(args=options(**{"diameter": number(200e-6, 1e-3), "wave-speed": number(1700, 300),
-                       "young-modulus": number(70e9, 1e8), "poisson-ratio": number(0.17, -0.5, 0.49),
-                       "buoyant-density": number(1650, 100), "depth": number(0.02, 10)},
-                    prefactor=choice("paper", "hertz")))
+@given(
+    args=options(
+        **{
+            "diameter": number(200e-6, 1e-3),
+            "wave-speed": number(1700, 300),
+            "young-modulus": number(70e9, 1e8),
+            "poisson-ratio": number(0.17, -0.5, 0.49),
+            "buoyant-density": number(1650, 100),
+            "depth": number(0.02, 10),
+        },
+        prefactor=choice("paper", "hertz"),
+    )
+)
 def test_fc_options(args):
     with tempfile.TemporaryDirectory() as folder:
         status, _, printed = invoke(["fc", *args], Path(folder))
@@ -173,8 +233,33 @@ def test_fc_options(args):
 
 # hostile YAML for a config value: NaN, infinities, signs, zero, huge, floats where integers are
 # meant, exponent forms YAML 1.1 reads as strings, wrong types
-HOSTILE_YAML = [".nan", ".inf", "-.inf", "-1", "0", "-0.0", "1e300", "1.0e300", "1e-300", "40.0", "4e1", "1e-1", "2.5",
-                "abc", "''", "null", "true", "[]", "[1]", "[40.0]", "[-40]", "[.nan]", "[1e300]", "{}", "{a: 1}"]
+HOSTILE_YAML = [
+    ".nan",
+    ".inf",
+    "-.inf",
+    "-1",
+    "0",
+    "-0.0",
+    "1e300",
+    "1.0e300",
+    "1e-300",
+    "40.0",
+    "4e1",
+    "1e-1",
+    "2.5",
+    "abc",
+    "''",
+    "null",
+    "true",
+    "[]",
+    "[1]",
+    "[40.0]",
+    "[-40]",
+    "[.nan]",
+    "[1e300]",
+    "{}",
+    "{a: 1}",
+]
 
 
 def config_leaves(config, where=()):
@@ -184,7 +269,7 @@ def config_leaves(config, where=()):
             yield (*where, key)
             yield from config_leaves(value, (*where, key))
     elif isinstance(config, list):
-        for index, value in enumerate(config):
+        for index in range(len(config)):
             yield (*where, index)
 
 
@@ -205,13 +290,18 @@ def replaced(config, path, value):
 
 
 @hypothesis_settings("plan")
-@given(changes=st.lists(st.tuples(st.sampled_from(LEAVES), st.sampled_from([*HOSTILE_YAML, KeyError])), min_size=1,
-                        max_size=2))
+@given(
+    changes=st.lists(
+        st.tuples(st.sampled_from(LEAVES), st.sampled_from([*HOSTILE_YAML, KeyError])), min_size=1, max_size=2
+    )
+)
 def test_config_values(changes):
     config = TINY
     for path, value in changes:
         try:
-            config = replaced(config, path, KeyError if value is KeyError else yaml.safe_load(f"x: {value}")["x"])
+            config = replaced(
+                config, path, KeyError if value is KeyError else yaml.safe_load(f"x: {value}")["x"]
+            )
         except (KeyError, IndexError, TypeError):
             pass  # an earlier change removed or replaced this path
     with tempfile.TemporaryDirectory() as folder:
@@ -248,6 +338,7 @@ def _poison(name, value):
         index = draw(st.integers(0, values.size - 1))
         values.flat[index] = value
         return ds.assign({name: (ds[name].dims, values)})
+
     return damage
 
 
@@ -257,7 +348,9 @@ def _duplicate(ds, draw):
     offset = draw(st.sampled_from([0.0, 1e-12, 1e-9, 1e-6, 1e-3]))
     position = np.vstack([ds.position.values, ds.position.values[k] + offset])
     diameter = np.append(ds.diameter.values, ds.diameter.values[k])
-    return xr.Dataset({"position": (("particle", "xy"), position), "diameter": (("particle",), diameter), "box": ds.box})
+    return xr.Dataset(
+        {"position": (("particle", "xy"), position), "diameter": (("particle",), diameter), "box": ds.box}
+    )
 
 
 def _rattler(ds, draw):
@@ -265,10 +358,17 @@ def _rattler(ds, draw):
     if draw(st.booleans()):
         box = ds.box.values * 3
         position = np.vstack([ds.position.values, box * 0.6])
-        return xr.Dataset({"position": (("particle", "xy"), position), "diameter": (("particle",), np.append(ds.diameter.values, 1.0)),
-                           "box": (("xy",), box)})
+        return xr.Dataset(
+            {
+                "position": (("particle", "xy"), position),
+                "diameter": (("particle",), np.append(ds.diameter.values, 1.0)),
+                "box": (("xy",), box),
+            }
+        )
     keep = np.ones(ds.sizes["particle"], bool)
-    keep[draw(st.integers(0, len(keep) - 1))] = False  # removing one disk leaves its neighbours short of contacts
+    keep[draw(st.integers(0, len(keep) - 1))] = (
+        False  # removing one disk leaves its neighbours short of contacts
+    )
     return ds.isel(particle=keep)
 
 
@@ -284,22 +384,40 @@ def _bytes(kind):
         else:  # a folder in its place
             path.unlink()
             path.mkdir()
+
     return damage
 
 
 DATASET_DAMAGES = {
-    "no position": _drop("position"), "no diameter": _drop("diameter"), "no box": _drop("box"),
-    "nan position": _poison("position", np.nan), "inf position": _poison("position", np.inf),
-    "far position": _poison("position", 1e300), "nan diameter": _poison("diameter", np.nan),
-    "zero diameter": _poison("diameter", 0.0), "negative diameter": _poison("diameter", -1.0),
-    "huge diameter": _poison("diameter", 1e300), "nan box": _poison("box", np.nan), "zero box": _poison("box", 0.0),
-    "negative box": _poison("box", -5.0), "tiny box": _poison("box", 0.5), "inf box": _poison("box", np.inf),
-    "duplicate": _duplicate, "rattler": _rattler,
+    "no position": _drop("position"),
+    "no diameter": _drop("diameter"),
+    "no box": _drop("box"),
+    "nan position": _poison("position", np.nan),
+    "inf position": _poison("position", np.inf),
+    "far position": _poison("position", 1e300),
+    "nan diameter": _poison("diameter", np.nan),
+    "zero diameter": _poison("diameter", 0.0),
+    "negative diameter": _poison("diameter", -1.0),
+    "huge diameter": _poison("diameter", 1e300),
+    "nan box": _poison("box", np.nan),
+    "zero box": _poison("box", 0.0),
+    "negative box": _poison("box", -5.0),
+    "tiny box": _poison("box", 0.5),
+    "inf box": _poison("box", np.inf),
+    "duplicate": _duplicate,
+    "rattler": _rattler,
     "empty": lambda ds, draw: ds.isel(particle=slice(0, 0)),
-    "three columns": lambda ds, draw: xr.Dataset({"position": (("particle", "xy"), np.hstack([ds.position.values, ds.position.values[:, :1]])),
-                                                  "diameter": ds.diameter, "box": (("xy",), np.append(ds.box.values, 1.0))}),
+    "three columns": lambda ds, draw: xr.Dataset(
+        {
+            "position": (("particle", "xy"), np.hstack([ds.position.values, ds.position.values[:, :1]])),
+            "diameter": ds.diameter,
+            "box": (("xy",), np.append(ds.box.values, 1.0)),
+        }
+    ),
     "transposed": lambda ds, draw: ds.assign(position=ds.position.transpose()),
-    "strings": lambda ds, draw: ds.assign(diameter=("particle", np.array(["d"] * ds.sizes["particle"], dtype=object))),
+    "strings": lambda ds, draw: ds.assign(
+        diameter=("particle", np.array(["d"] * ds.sizes["particle"], dtype=object))
+    ),
 }
 FILE_DAMAGES = {kind: _bytes(kind) for kind in ("truncated", "garbage", "text", "folder")}
 
@@ -317,15 +435,32 @@ def test_damaged_packings_get_the_same_refusal_from_every_command(tile, damage, 
             path.write_bytes(tile.read_bytes())
             FILE_DAMAGES[damage](path, data.draw)
         results = {}
-        for command, options in (("modes", ["--gamma-hat", "0.1"]),
-                                 ("wave", ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.5",
-                                           "--tiles", "2", "--solver", "frequency"])):
+        for command, options in (
+            ("modes", ["--gamma-hat", "0.1"]),
+            (
+                "wave",
+                [
+                    "--polarization",
+                    "shear",
+                    "--gamma-hat",
+                    "0.1",
+                    "--omega-hat",
+                    "0.5",
+                    "--tiles",
+                    "2",
+                    "--solver",
+                    "frequency",
+                ],
+            ),
+        ):
             out = folder / f"{command}.nc"
             status, lines, _ = invoke([command, path, *options, "--out", out], folder, [out])
             results[command] = (status, lines[0].split("error: ", 1)[1] if status else "")
             out.unlink(missing_ok=True)
         assert results["modes"] == results["wave"], results
-        assert results["modes"][0] == 2 or damage in ("rattler", "duplicate"), results  # these may leave a valid packing
+        assert results["modes"][0] == 2 or damage in ("rattler", "duplicate"), (
+            results
+        )  # these may leave a valid packing
 
 
 def test_an_output_that_is_an_input_or_another_output_is_refused(tile, tmp_path):
@@ -335,8 +470,21 @@ def test_an_output_that_is_an_input_or_another_output_is_refused(tile, tmp_path)
     assert status == 2 and "is the same file as the input" in lines[0]
     link = tmp_path / "link.nc"
     link.symlink_to(copy)
-    wave = ["wave", copy, "--polarization", "compression", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.5",
-            "--tiles", "2", "--solver", "frequency"]
+    wave = [
+        "wave",
+        copy,
+        "--polarization",
+        "compression",
+        "shear",
+        "--gamma-hat",
+        "0.1",
+        "--omega-hat",
+        "0.5",
+        "--tiles",
+        "2",
+        "--solver",
+        "frequency",
+    ]
     assert "same file as the input" in invoke([*wave, "--out", tmp_path / "c.nc", link], tmp_path)[1][0]
     status, lines, _ = invoke([*wave, "--out", tmp_path / "w.nc", tmp_path / "w.nc"], tmp_path)
     assert status == 2 and "is the same file as the output" in lines[0]

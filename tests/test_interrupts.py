@@ -7,8 +7,8 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import interrupt_when_ready
+
 from jns.io import write_packing
 from jns.packing_generator import generate_packing
 
@@ -34,8 +34,9 @@ def default_sigint():
 def interrupt(args, signum, ready: str, folder, delay: float = 2.0):
     """Start ``jns args``, wait for the stderr line containing ``ready``, then ``delay`` seconds,
     send ``signum``; (exit status, stderr, seconds from the signal to the exit)."""
-    process = subprocess.Popen([*JNS, *map(str, args)], stderr=subprocess.PIPE, text=True, cwd=folder,
-                               preexec_fn=default_sigint)
+    process = subprocess.Popen(
+        [*JNS, *map(str, args)], stderr=subprocess.PIPE, text=True, cwd=folder, preexec_fn=default_sigint
+    )
     stderr, seconds = interrupt_when_ready(process, ready, delay, lambda: process.send_signal(signum))
     return process.returncode, stderr, seconds
 
@@ -44,8 +45,23 @@ def interrupt(args, signum, ready: str, folder, delay: float = 2.0):
 def test_a_signal_during_a_lammps_wave_run_stops_it_without_output(packings, tmp_path, signum):
     out = tmp_path / "w.nc"
     # omega_hat 0.05: a channel of about 15600 particles, a run of tens of seconds
-    status, stderr, seconds = interrupt(["wave", packings[40], "--polarization", "compression", "--gamma-hat", "0.01",
-                                         "--omega-hat", "0.05", "--out", out], signum, "channel of", tmp_path)
+    status, stderr, seconds = interrupt(
+        [
+            "wave",
+            packings[40],
+            "--polarization",
+            "compression",
+            "--gamma-hat",
+            "0.01",
+            "--omega-hat",
+            "0.05",
+            "--out",
+            out,
+        ],
+        signum,
+        "channel of",
+        tmp_path,
+    )
     assert status == 128 + signum, stderr
     assert f"interrupted by {signal.Signals(signum).name}" in stderr and "Exception ignored" not in stderr
     assert list(tmp_path.iterdir()) == []
@@ -56,7 +72,23 @@ def test_a_signal_during_a_lammps_wave_run_stops_it_without_output(packings, tmp
 def test_a_signal_during_a_contour_solve_stops_it_without_output(packings, tmp_path, signum):
     out = tmp_path / "m.nc"
     # the sliced solve of the modes below omega_max = 1 takes about 25 s: 4 s is inside it
-    status, stderr, _ = interrupt(["modes", packings[400], "--gamma-hat", "0.1", "--method", "contour",
-                                   "--omega-max", "1.0", "--out", out], signum, "", tmp_path, delay=4.0)
+    status, stderr, _ = interrupt(
+        [
+            "modes",
+            packings[400],
+            "--gamma-hat",
+            "0.1",
+            "--method",
+            "contour",
+            "--omega-max",
+            "1.0",
+            "--out",
+            out,
+        ],
+        signum,
+        "",
+        tmp_path,
+        delay=4.0,
+    )
     assert status == 128 + signum and f"interrupted by {signal.Signals(signum).name}" in stderr, stderr
     assert list(tmp_path.iterdir()) == []

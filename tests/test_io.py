@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import triangular_crystal
+
 from jns.errors import JnsError
 from jns.io import read_packing, write_packing
 
@@ -28,9 +28,11 @@ def test_hand_made_non_square_crystal_without_attributes_is_valid(tmp_path):
     crystal = triangular_crystal(rows=4, cols=7, spacing=0.99)
     path = tmp_path / "crystal.nc"
     xr.Dataset(
-        {"position": (("particle", "xy"), crystal.position + crystal.box),  # unwrapped on purpose
-         "diameter": (("particle",), crystal.diameter),
-         "box": (("xy",), crystal.box)}
+        {
+            "position": (("particle", "xy"), crystal.position + crystal.box),  # unwrapped on purpose
+            "diameter": (("particle",), crystal.diameter),
+            "box": (("xy",), crystal.box),
+        }
     ).to_netcdf(path)
     packing = read_packing(path)
     assert packing.attrs == {}
@@ -46,14 +48,38 @@ def _write(path, **variables):
     "variables, message",
     [
         ({"diameter": (("particle",), [1.0]), "box": (("xy",), [2.0, 2.0])}, "lacks the variable 'position'"),
-        ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [-1.0]),
-          "box": (("xy",), [2.0, 2.0])}, "diameters must be positive"),
-        ({"position": (("particle", "xy"), [[0.5, 0.5]]), "diameter": (("particle",), [1.0]),
-          "box": (("xy",), [0.0, 2.0])}, "box sides must be finite and longer than the largest disk"),
-        ({"position": (("particle", "xyz"), [[0.5, 0.5, 0.5]]), "diameter": (("particle",), [1.0]),
-          "box": (("xy",), [2.0, 2.0])}, "'position' has dims"),
-        ({"position": (("particle", "xy"), [[np.nan, 0.5]]), "diameter": (("particle",), [1.0]),
-          "box": (("xy",), [2.0, 2.0])}, "positions must be finite"),
+        (
+            {
+                "position": (("particle", "xy"), [[0.5, 0.5]]),
+                "diameter": (("particle",), [-1.0]),
+                "box": (("xy",), [2.0, 2.0]),
+            },
+            "diameters must be positive",
+        ),
+        (
+            {
+                "position": (("particle", "xy"), [[0.5, 0.5]]),
+                "diameter": (("particle",), [1.0]),
+                "box": (("xy",), [0.0, 2.0]),
+            },
+            "box sides must be finite and longer than the largest disk",
+        ),
+        (
+            {
+                "position": (("particle", "xyz"), [[0.5, 0.5, 0.5]]),
+                "diameter": (("particle",), [1.0]),
+                "box": (("xy",), [2.0, 2.0]),
+            },
+            "'position' has dims",
+        ),
+        (
+            {
+                "position": (("particle", "xy"), [[np.nan, 0.5]]),
+                "diameter": (("particle",), [1.0]),
+                "box": (("xy",), [2.0, 2.0]),
+            },
+            "positions must be finite",
+        ),
     ],
 )
 def test_contract_violations_are_named(tmp_path, variables, message):
@@ -78,12 +104,20 @@ def test_near_duplicates_and_rattlers_are_refused_by_the_reader(tmp_path):
     crystal = triangular_crystal(rows=4, cols=7, spacing=0.99)
     twin = np.vstack([crystal.position, crystal.position[3] + 1e-9])
     path = tmp_path / "twin.nc"
-    _write(path, position=(("particle", "xy"), twin), diameter=(("particle",), np.append(crystal.diameter, 1.0)),
-           box=(("xy",), crystal.box))
+    _write(
+        path,
+        position=(("particle", "xy"), twin),
+        diameter=(("particle",), np.append(crystal.diameter, 1.0)),
+        box=(("xy",), crystal.box),
+    )
     with pytest.raises(JnsError, match="particles 3 and 28 are 1.41e-09 apart"):
         read_packing(path)
     path = tmp_path / "lone.nc"
-    _write(path, position=(("particle", "xy"), [[1.0, 1.0], [3.0, 3.0]]), diameter=(("particle",), [1.0, 1.0]),
-           box=(("xy",), [5.0, 5.0]))
+    _write(
+        path,
+        position=(("particle", "xy"), [[1.0, 1.0], [3.0, 3.0]]),
+        diameter=(("particle",), [1.0, 1.0]),
+        box=(("xy",), [5.0, 5.0]),
+    )
     with pytest.raises(JnsError, match="2 particle.s. with fewer than 3 contacts"):
         read_packing(path)

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-
 from conftest import triangular_crystal
+
 from jns.matrices import damping_matrix, rest_lengths, spring_forces, stiffness_matrix
 
 
@@ -14,7 +14,9 @@ def finite_difference_jacobian(position, contacts, rest_length, h=1e-6):
         plus, minus = position.copy(), position.copy()
         plus[k // 2, k % 2] += h
         minus[k // 2, k % 2] -= h
-        jac[:, k] = (spring_forces(plus, contacts, rest_length) - spring_forces(minus, contacts, rest_length)).ravel() / (2 * h)
+        jac[:, k] = (
+            spring_forces(plus, contacts, rest_length) - spring_forces(minus, contacts, rest_length)
+        ).ravel() / (2 * h)
     return jac
 
 
@@ -31,22 +33,30 @@ def test_stiffness_is_minus_the_force_jacobian(packings, springs):
     np.testing.assert_allclose(k[np.ix_(rows, rows)], -jac[np.ix_(rows, rows)], atol=1e-7)
     if springs == "stressed":
         # the stressed springs are the harmonic contacts themselves: at rest, their net force balances
-        assert np.abs(spring_forces(packing.position, contacts, rest_lengths(contacts, "stressed"))).max() < 1e-12
+        assert (
+            np.abs(spring_forces(packing.position, contacts, rest_lengths(contacts, "stressed"))).max()
+            < 1e-12
+        )
         assert not np.allclose(k, stiffness_matrix(sub, packing.n, "unstressed").toarray())
 
 
 def test_both_matrices_are_symmetric_and_gamma_gives_relative_velocities(packings):
     packing = packings[(0.02, 2)]
     contacts = packing.contacts()
-    for matrix in (stiffness_matrix(contacts, packing.n), stiffness_matrix(contacts, packing.n, "stressed"),
-                   damping_matrix(contacts, packing.n)):
+    for matrix in (
+        stiffness_matrix(contacts, packing.n),
+        stiffness_matrix(contacts, packing.n, "stressed"),
+        damping_matrix(contacts, packing.n),
+    ):
         assert abs(matrix - matrix.T).max() < 1e-15
     velocity = np.random.default_rng(3).standard_normal((packing.n, 2))
     expected = np.zeros_like(velocity)
     for i, j in zip(contacts.i, contacts.j):  # sum_j (v_i - v_j) over contacts, by hand
         expected[i] += velocity[i] - velocity[j]
         expected[j] += velocity[j] - velocity[i]
-    np.testing.assert_allclose(damping_matrix(contacts, packing.n) @ velocity.ravel(), expected.ravel(), atol=1e-12)
+    np.testing.assert_allclose(
+        damping_matrix(contacts, packing.n) @ velocity.ravel(), expected.ravel(), atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("p_hat", [0.1, 0.005])

@@ -6,12 +6,12 @@ import sys
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import triangular_crystal
-from jns.errors import JnsError
-from jns.matrices import damping_matrix, stiffness_matrix
+
 import jns.modes as modes_module
+from jns.errors import JnsError
 from jns.io import write_packing
+from jns.matrices import damping_matrix, stiffness_matrix
 from jns.modes import Modes, backward_errors, contour_modes, dense_modes, solve_modes, stiffness_count
 from jns.packing import Packing
 
@@ -70,7 +70,9 @@ def test_one_entry_per_pair_and_every_overdamped_mode(packings):
     assert np.all(modes.omega_hat >= 0) and np.all(modes.beta_hat > 0)
 
 
-@pytest.mark.parametrize("p_hat, gamma_hat, omega_max", [(0.005, 0.001, 0.1), (0.1, 0.001, 0.3), (0.005, 0.25, 0.3)])
+@pytest.mark.parametrize(
+    "p_hat, gamma_hat, omega_max", [(0.005, 0.001, 0.1), (0.1, 0.001, 0.3), (0.005, 0.25, 0.3)]
+)
 def test_contour_returns_exactly_the_dense_eigenvalues_inside(packings, p_hat, gamma_hat, omega_max):
     stiffness, damping = matrices(packings[(p_hat, 1)])
     dense = dense_modes(stiffness, damping, gamma_hat, keep_vectors=False)
@@ -105,22 +107,33 @@ def test_backward_error_detects_a_wrong_eigenvalue(packings):
 
 
 def test_floppy_networks_and_rattlers_are_refused():
-    square = Packing(position=np.array([[x + 0.5, y + 0.5] for x in range(4) for y in range(4)], float) * 0.98,
-                     diameter=np.ones(16), box=np.array([3.92, 3.92]))
+    square = Packing(
+        position=np.array([[x + 0.5, y + 0.5] for x in range(4) for y in range(4)], float) * 0.98,
+        diameter=np.ones(16),
+        box=np.array([3.92, 3.92]),
+    )
     assert np.all(square.contacts().degree(16) == 4)  # a square lattice: 4 contacts, but floppy shear
     with pytest.raises(JnsError, match="zero mode"):
         solve_modes(square, 0.01, method="dense")
     crystal = triangular_crystal(rows=4, cols=4, spacing=0.98)
-    with_rattler = Packing(np.vstack([crystal.position, [[0.5 * crystal.box[0], 0.5 * crystal.box[1] + 0.3]]]),
-                           np.append(crystal.diameter, 0.1), crystal.box)
+    with_rattler = Packing(
+        np.vstack([crystal.position, [[0.5 * crystal.box[0], 0.5 * crystal.box[1] + 0.3]]]),
+        np.append(crystal.diameter, 0.1),
+        crystal.box,
+    )
     with pytest.raises(JnsError, match="fewer than 3 contacts"):
         solve_modes(with_rattler, 0.01)
 
 
-@pytest.mark.parametrize("kwargs, message", [({"gamma_hat": -0.1}, "gamma_hat must be"),
-                                             ({"gamma_hat": 0.1, "omega_max": 0.0}, "omega_max must be"),
-                                             ({"gamma_hat": 0.1, "method": "qr"}, "unknown method"),
-                                             ({"gamma_hat": 0.1, "springs": "soft"}, "unknown spring model")])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"gamma_hat": -0.1}, "gamma_hat must be"),
+        ({"gamma_hat": 0.1, "omega_max": 0.0}, "omega_max must be"),
+        ({"gamma_hat": 0.1, "method": "qr"}, "unknown method"),
+        ({"gamma_hat": 0.1, "springs": "soft"}, "unknown spring model"),
+    ],
+)
 def test_bad_parameters_are_named(packings, kwargs, message):
     gamma_hat = kwargs.pop("gamma_hat")
     with pytest.raises(JnsError, match=message):
@@ -136,7 +149,9 @@ def test_contour_slices_keep_degenerate_eigenvalues_that_sit_on_their_edges():
     omega = np.round(expected.imag, 9)
     edges = [float(expected.imag[omega == w][0]) for w in (0.705336799, 0.949395017)]
     assert [int((omega == round(e, 9)).sum()) for e in edges] == [6, 4]
-    modes = contour_modes(*matrices(triangular_crystal(rows, cols, spacing)), gamma_hat, omega_max, slice_edges=edges)
+    modes = contour_modes(
+        *matrices(triangular_crystal(rows, cols, spacing)), gamma_hat, omega_max, slice_edges=edges
+    )
     assert len(modes.info["slices"]) == 3
     assert len(modes.eigenvalue) == len(expected) == 50
     got = np.sort_complex(np.round(modes.eigenvalue, 9))
@@ -153,7 +168,9 @@ def test_sliced_contour_matches_dense_and_does_not_depend_on_the_workers(packing
     for lam in inside:
         assert np.min(np.abs(sliced.eigenvalue - lam)) <= 1e-9 * abs(lam)
     assert sliced.backward_error.max() <= 1e-10
-    parallel = contour_modes(stiffness, damping, 0.001, 0.2, modes_per_slice=12, keep_vectors=False, workers=2)
+    parallel = contour_modes(
+        stiffness, damping, 0.001, 0.2, modes_per_slice=12, keep_vectors=False, workers=2
+    )
     assert parallel.eigenvalue.tobytes() == sliced.eigenvalue.tobytes()
 
 
@@ -165,8 +182,9 @@ def test_stiffness_count_is_the_number_of_eigenvalues_below_the_shift(packings):
 
 
 def jns_modes(*args):
-    return subprocess.run([sys.executable, "-m", "jns", "modes", *map(str, args)], capture_output=True, text=True,
-                          timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "jns", "modes", *map(str, args)], capture_output=True, text=True, timeout=300
+    )
 
 
 @pytest.fixture
@@ -176,12 +194,20 @@ def packing_file(tmp_path, packings):
     return path
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--gamma-hat", "1e4"], "gamma_hat = 10000 is above 100"),
-    (["--gamma-hat", "1e300"], "gamma_hat = 1e+300 is above 100"),
-    (["--gamma-hat", "0.1", "--method", "contour", "--omega-max", "0.5"], "the contour solve needs about"),
-])
-def test_modes_beyond_the_solvers_reach_are_refused_in_one_line(tmp_path, packing_file, args, message, monkeypatch):
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--gamma-hat", "1e4"], "gamma_hat = 10000 is above 100"),
+        (["--gamma-hat", "1e300"], "gamma_hat = 1e+300 is above 100"),
+        (
+            ["--gamma-hat", "0.1", "--method", "contour", "--omega-max", "0.5"],
+            "the contour solve needs about",
+        ),
+    ],
+)
+def test_modes_beyond_the_solvers_reach_are_refused_in_one_line(
+    tmp_path, packing_file, args, message, monkeypatch
+):
     monkeypatch.setenv("JNS_MEMORY_GIB", "0.001")  # a 400-disk contour solve plans for more than 1 MiB
     out = tmp_path / "m.nc"
     result = jns_modes(packing_file, *args, "--out", out)
@@ -192,7 +218,9 @@ def test_modes_beyond_the_solvers_reach_are_refused_in_one_line(tmp_path, packin
 
 def test_a_contour_window_without_eigenvalues_gives_an_empty_modes_file(tmp_path, packing_file):
     out = tmp_path / "m.nc"
-    result = jns_modes(packing_file, "--gamma-hat", "0.1", "--method", "contour", "--omega-max", "1e-3", "--out", out)
+    result = jns_modes(
+        packing_file, "--gamma-hat", "0.1", "--method", "contour", "--omega-max", "1e-3", "--out", out
+    )
     assert result.returncode == 0, result.stderr
     with xr.open_dataset(out) as ds:
         assert ds.sizes["mode"] == 0 and ds.attrs["method"] == "contour"
@@ -200,7 +228,10 @@ def test_a_contour_window_without_eigenvalues_gives_an_empty_modes_file(tmp_path
 
 
 def test_a_nan_backward_error_is_a_failure(packings, monkeypatch):
-    monkeypatch.setattr(modes_module, "dense_modes", lambda *args, **kwargs: Modes(
-        np.array([0.1j]), np.array([np.nan]), None, {}, np.array([1.0])))
+    monkeypatch.setattr(
+        modes_module,
+        "dense_modes",
+        lambda *args, **kwargs: Modes(np.array([0.1j]), np.array([np.nan]), None, {}, np.array([1.0])),
+    )
     with pytest.raises(JnsError, match="1 mode.s. with backward error above 1e-08 or not a number"):
         solve_modes(packings[(0.1, 1)], 0.01, method="dense")

@@ -49,7 +49,9 @@ def test_forces_are_minus_the_energy_gradient():
 def _contacts(pairs):
     pairs = np.array(pairs)
     z = np.zeros(len(pairs))
-    return Contacts(pairs[:, 0], pairs[:, 1], np.zeros((len(pairs), 2)), np.ones((len(pairs), 2)), z + 1, z + 0.1)
+    return Contacts(
+        pairs[:, 0], pairs[:, 1], np.zeros((len(pairs), 2)), np.ones((len(pairs), 2)), z + 1, z + 0.1
+    )
 
 
 def test_rattler_removal_is_iterative():

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-
 from conftest import PRESSURES, SEEDS
+
 from jns.contacts import find_contacts
 from jns.packing import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
 from jns.packing_generator import _Relaxer, generate_packing, newton_balance
@@ -103,4 +103,3 @@ def test_newton_balance_returns_a_perturbed_packing_to_its_minimum(packings):
     drift -= drift.mean(axis=0)  # a rigid translation is free (one disk is pinned, not this one)
     assert np.abs(drift).max() < 1e-8
     assert not newton_balance(shaken, packing.diameter, packing.box, 1e-30)[1]  # below rounding: no claim
-

@@ -29,7 +29,9 @@ def test_scalings_with_depth_and_grain_size():
     finer = Sediment(diameter=sand.diameter / 2)
     assert crossover_frequency(finer) == pytest.approx(2 * crossover_frequency(sand), rel=1e-12)
     frequency, alpha = to_physical(1.0, 0.01, sand)
-    assert frequency == pytest.approx(crossover_frequency(sand)) and alpha == pytest.approx(0.01 / sand.diameter)
+    assert frequency == pytest.approx(crossover_frequency(sand)) and alpha == pytest.approx(
+        0.01 / sand.diameter
+    )
 
 
 @pytest.mark.parametrize("field, value", [("depth", 0.0), ("diameter", -1e-4), ("poisson_ratio", 0.5)])

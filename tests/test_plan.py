@@ -20,12 +20,17 @@ def test_wave_runs_skip_drives_above_the_limit():
 
 
 def test_paper_grid_is_far_larger_than_the_default():
-    rows = {name: plan(yaml.safe_load((ROOT / "config" / f"{name}.yaml").read_text())) for name in ("config", "paper")}
+    rows = {
+        name: plan(yaml.safe_load((ROOT / "config" / f"{name}.yaml").read_text()))
+        for name in ("config", "paper")
+    }
     hours = {name: sum(r["core_hours"] for r in table) for name, table in rows.items()}
     assert hours["paper"] > 100 * hours["config"] > 0
     default = {r["stage"]: r["jobs"] for r in rows["config"]}
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    tiles = {(w["N"], w["P_hat"], w["seed"], w["aspect"]) for w in wave_runs(config) if w["solver"] == "frequency"}
+    tiles = {
+        (w["N"], w["P_hat"], w["seed"], w["aspect"]) for w in wave_runs(config) if w["solver"] == "frequency"
+    }
     assert default["wave (frequency)"] == len(tiles)  # one frequency job per packing: its whole sweep
 
 
@@ -37,7 +42,10 @@ def test_a_frequency_sweep_holds_every_run_of_its_packing_once():
     runs = [run for sweep in sweeps for run in sweep["runs"]]
     assert sorted(map(str, runs)) == sorted(map(str, wave_runs(config)))
     for sweep in sweeps:
-        assert all((run["N"], run["P_hat"], run["seed"]) == (sweep["N"], sweep["P_hat"], sweep["seed"]) for run in sweep["runs"])
+        assert all(
+            (run["N"], run["P_hat"], run["seed"]) == (sweep["N"], sweep["P_hat"], sweep["seed"])
+            for run in sweep["runs"]
+        )
         assert len(sweep["runs"]) == 2 * len(sweep["drives"]) == 2 * len(set(sweep["drives"]))
     # 13 ratios below omega_hat = 2 up to P_hat = 0.02, 12 at 0.05, 11 at 0.1; 6 gamma_hat
     assert sum(len(sweep["drives"]) for sweep in sweeps) == 3 * 6 * (5 * 13 + 12 + 11)
@@ -53,9 +61,13 @@ def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):
     result = jns("plan", str(ROOT / "config" / "paper.yaml"))
     assert result.returncode == 0 and "core-hours" in result.stdout and "wave (lammps)" in result.stdout
     bad = tmp_path / "config.yaml"
-    bad.write_text((ROOT / "config" / "config.yaml").read_text().replace("P_hat: [0.1, 0.02, 0.005]", "P_hat: [0.7]", 1))
+    bad.write_text(
+        (ROOT / "config" / "config.yaml").read_text().replace("P_hat: [0.1, 0.02, 0.005]", "P_hat: [0.7]", 1)
+    )
     result = jns("plan", str(bad))
-    assert result.returncode == 2 and result.stderr.strip().endswith("packings.P_hat.0: 0.7 is greater than the maximum of 0.5")
+    assert result.returncode == 2 and result.stderr.strip().endswith(
+        "packings.P_hat.0: 0.7 is greater than the maximum of 0.5"
+    )
 
 
 def test_plan_refuses_a_config_that_is_not_a_mapping_or_lacks_a_section(tmp_path):
@@ -65,7 +77,9 @@ def test_plan_refuses_a_config_that_is_not_a_mapping_or_lacks_a_section(tmp_path
     listed = tmp_path / "list.yaml"
     listed.write_text("- 1\n- 2\n")
     result = jns("plan", str(listed))
-    assert result.returncode == 2 and result.stderr.strip().endswith("a config must be a mapping of sections (packings, modes, waves), got list '[1, 2]'")
+    assert result.returncode == 2 and result.stderr.strip().endswith(
+        "a config must be a mapping of sections (packings, modes, waves), got list '[1, 2]'"
+    )
     partial = tmp_path / "partial.yaml"
     partial.write_text("packings: {N: [40], P_hat: [0.1], seeds: [1]}\n")
     result = jns("plan", str(partial))
@@ -78,13 +92,23 @@ def test_long_channels_run_on_packings_as_wide_as_their_tiles():
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     config["long_channels"] = {"N": [100, 400], "length": 1700, "P_hat": 0.02, "gamma_hat": 0.05, "seed": 1}
     # a square of 100 disks at P_hat = 0.02 is about 11.6 d wide (the N = 100 packing of the default study: 11.66)
-    assert long_packing_runs(config) == [{"N": 100, "P_hat": 0.02, "seed": 1, "aspect": 146},
-                                         {"N": 400, "P_hat": 0.02, "seed": 1, "aspect": 73}]
+    assert long_packing_runs(config) == [
+        {"N": 100, "P_hat": 0.02, "seed": 1, "aspect": 146},
+        {"N": 400, "P_hat": 0.02, "seed": 1, "aspect": 73},
+    ]
     long = [run for run in wave_runs(config) if run["aspect"] > 1]
-    ratios, solvers, polarizations = (len(config["waves"][key]) for key in ("omega_over_omega_c", "solvers", "polarizations"))
+    ratios, solvers, polarizations = (
+        len(config["waves"][key]) for key in ("omega_over_omega_c", "solvers", "polarizations")
+    )
     assert len(long) == 2 * ratios * solvers * polarizations
-    assert {(run["N"], run["aspect"], run["gamma_hat"]) for run in long} == {(100, 146, 0.05), (400, 73, 0.05)}
-    without = {row["stage"]: row for row in plan({key: value for key, value in config.items() if key != "long_channels"})}
+    assert {(run["N"], run["aspect"], run["gamma_hat"]) for run in long} == {
+        (100, 146, 0.05),
+        (400, 73, 0.05),
+    }
+    without = {
+        row["stage"]: row
+        for row in plan({key: value for key, value in config.items() if key != "long_channels"})
+    }
     stages = {row["stage"]: row for row in plan(config)}
     assert stages["packing"]["jobs"] == without["packing"]["jobs"] + 2
     # the long packings (14600 and 29200 disks) cost more than all the others together

@@ -20,7 +20,9 @@ ROOT = Path(__file__).resolve().parents[1]
 CLUSTER = ROOT / "tests" / "cluster"
 
 pytestmark = pytest.mark.skipif(
-    os.geteuid() != 0 or os.environ.get("JNS_SKIP_SLURM") == "1" or not (shutil.which("slurmctld") or shutil.which("apt-get")),
+    os.geteuid() != 0
+    or os.environ.get("JNS_SKIP_SLURM") == "1"
+    or not (shutil.which("slurmctld") or shutil.which("apt-get")),
     reason="the SLURM test needs root and Debian's packages (or JNS_SKIP_SLURM=1)",
 )
 
@@ -30,9 +32,14 @@ def slurm_cluster(tmp_path):
     """A running one-node cluster; every daemon it started is stopped afterwards, by PID."""
     state = tmp_path / "slurm-state"
     env = {**os.environ, "JNS_SLURM_STATE": str(state)}
-    up = subprocess.run(["bash", str(CLUSTER / "slurm-up.sh")], env=env, capture_output=True, text=True, timeout=300)
-    pids = [int((state / f"{name}.pid").read_text()) for name in ("munged", "slurmctld", "slurmd")
-            if (state / f"{name}.pid").exists()]
+    up = subprocess.run(
+        ["bash", str(CLUSTER / "slurm-up.sh")], env=env, capture_output=True, text=True, timeout=300
+    )
+    pids = [
+        int((state / f"{name}.pid").read_text())
+        for name in ("munged", "slurmctld", "slurmd")
+        if (state / f"{name}.pid").exists()
+    ]
     try:
         assert up.returncode == 0 and "slurm up" in up.stdout, up.stderr
         yield state
@@ -45,7 +52,9 @@ def slurm_cluster(tmp_path):
 
 def completed_jobs(state: Path) -> int:
     log = state / "slurmctld.log"
-    return sum(1 for line in log.read_text().splitlines() if "_job_complete" in line and line.endswith("done"))
+    return sum(
+        1 for line in log.read_text().splitlines() if "_job_complete" in line and line.endswith("done")
+    )
 
 
 def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, tiny_config):
@@ -60,19 +69,39 @@ def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, 
         routes[route] = folder
     before = completed_jobs(slurm_cluster)
     start = time.monotonic()
-    args = ["--profile", "profiles/slurm", "--slurm-status-command", "squeue",
-            "--slurm-init-seconds-before-status-checks", "2"]
-    slurm = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=routes["slurm"], capture_output=True,
-                           text=True, timeout=1200)
+    args = [
+        "--profile",
+        "profiles/slurm",
+        "--slurm-status-command",
+        "squeue",
+        "--slurm-init-seconds-before-status-checks",
+        "2",
+    ]
+    slurm = subprocess.run(
+        [sys.executable, "-m", "snakemake", *args],
+        cwd=routes["slurm"],
+        capture_output=True,
+        text=True,
+        timeout=1200,
+    )
     seconds = time.monotonic() - start
     assert slurm.returncode == 0, slurm.stdout[-3000:] + slurm.stderr[-3000:]
     jobs = completed_jobs(slurm_cluster) - before
-    local = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2"], cwd=routes["local"],
-                           capture_output=True, text=True, timeout=600)
+    local = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "2"],
+        cwd=routes["local"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert local.returncode == 0, local.stderr[-3000:]
     assert jobs >= 25, f"only {jobs} jobs ran through SLURM"  # every job but the local target rule
     for cube in ("modes", "waves"):
         through_slurm = xr.load_dataset(routes["slurm"] / "results" / "cubes" / f"{cube}.nc")
-        xr.testing.assert_identical(through_slurm, xr.load_dataset(routes["local"] / "results" / "cubes" / f"{cube}.nc"))
-    assert (routes["slurm"] / "results" / "claims.md").read_text() == (routes["local"] / "results" / "claims.md").read_text()
+        xr.testing.assert_identical(
+            through_slurm, xr.load_dataset(routes["local"] / "results" / "cubes" / f"{cube}.nc")
+        )
+    assert (routes["slurm"] / "results" / "claims.md").read_text() == (
+        routes["local"] / "results" / "claims.md"
+    ).read_text()
     print(f"SLURM route: {jobs} jobs in {seconds:.0f} s")

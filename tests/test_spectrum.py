@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import triangular_crystal
+
 from jns.cli import main
 from jns.matrices import damping_matrix, stiffness_matrix
 from jns.spectrum import fit_line, measure_spectrum, oscillator_line, wavevectors
@@ -17,9 +17,16 @@ def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization):
     spacing, gamma_hat = 0.98, 0.05
     crystal = triangular_crystal(rows=8, cols=8, spacing=spacing)
     contacts = crystal.contacts()
-    found = measure_spectrum(stiffness_matrix(contacts, crystal.n), damping_matrix(contacts, crystal.n),
-                             crystal.position, crystal.box, gamma_hat, polarization, k_max=3.0,
-                             omegas=np.linspace(0.05, 2.5, 2000))
+    found = measure_spectrum(
+        stiffness_matrix(contacts, crystal.n),
+        damping_matrix(contacts, crystal.n),
+        crystal.position,
+        crystal.box,
+        gamma_hat,
+        polarization,
+        k_max=3.0,
+        omegas=np.linspace(0.05, 2.5, 2000),
+    )
     k = found.k[0][np.isfinite(found.k[0])]
     near, far = 1 - np.cos(k * spacing), 1 - np.cos(k * spacing / 2)
     branch = 2 * near + far if polarization == "compression" else 3 * far
@@ -46,8 +53,10 @@ def test_normal_dashpots_damp_every_mode_by_half_gamma_omega0_squared(packings):
 
     packing = packings[(0.02, 1)]
     contacts = packing.contacts()
-    assert np.array_equal(damping_matrix(contacts, packing.n, "normal").toarray(),
-                          stiffness_matrix(contacts, packing.n).toarray())
+    assert np.array_equal(
+        damping_matrix(contacts, packing.n, "normal").toarray(),
+        stiffness_matrix(contacts, packing.n).toarray(),
+    )
     gamma_hat = 0.1
     modes, _ = solve_modes(packing, gamma_hat, method="dense", dashpots="normal")
     under = modes.omega_hat > 1e-6
@@ -66,7 +75,18 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
     packing = packings[(0.1, 1)]
     source, out = tmp_path / "p.nc", tmp_path / "s.nc"
     write_packing(packing, source, {})
-    argv = ["spectrum", str(source), "--gamma-hat", "0.05", "--polarization", "shear", "--k-max", "0.8", "--out", str(out)]
+    argv = [
+        "spectrum",
+        str(source),
+        "--gamma-hat",
+        "0.05",
+        "--polarization",
+        "shear",
+        "--k-max",
+        "0.8",
+        "--out",
+        str(out),
+    ]
     assert main(argv) == 0
     with xr.open_dataset(out) as spectrum:
         expected = wavevectors(packing.box, 0.8)["x"]
@@ -78,15 +98,23 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
         assert np.isfinite(spectrum.omega_spectral).all()
 
 
-@pytest.mark.parametrize("option, value", [("--gamma-hat", "0"), ("--gamma-hat", "nan"), ("--k-max", "-1"),
-                                           ("--polarization", "sideways")])
+@pytest.mark.parametrize(
+    "option, value",
+    [("--gamma-hat", "0"), ("--gamma-hat", "nan"), ("--k-max", "-1"), ("--polarization", "sideways")],
+)
 def test_spectrum_refuses_bad_input_in_one_line(tmp_path, packings, capsys, option, value):
     from jns.io import write_packing
 
     source, out = tmp_path / "p.nc", tmp_path / "s.nc"
     write_packing(packings[(0.1, 1)], source, {})
     arguments = {"--gamma-hat": "0.05", "--polarization": "shear", "--k-max": "0.8", option: value}
-    argv = ["spectrum", str(source), *[item for pair in arguments.items() for item in pair], "--out", str(out)]
+    argv = [
+        "spectrum",
+        str(source),
+        *[item for pair in arguments.items() for item in pair],
+        "--out",
+        str(out),
+    ]
     assert main(argv) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1 and not out.exists()
 
@@ -104,19 +132,42 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
         for gamma_hat in (0.001, 0.01, 0.1):
             for n, w in enumerate(omega, start=1):
                 beta = scattering * w**3 + gamma_hat * w**2 / 2
-                rows.append({"dashpots": dashpots, "polarization": "compression", "N": 1600, "seed": 1, "P_hat": 0.1,
-                             "gamma_hat": gamma_hat, "direction": "average", "n": n, "k_hat": w / 0.9,
-                             "omega_spectral": w, "beta_spectral": beta, "alpha_spectral": beta / 0.9,
-                             "group_velocity": 0.9, "omega_over_omega_c": w / 0.1**0.5})
+                rows.append(
+                    {
+                        "dashpots": dashpots,
+                        "polarization": "compression",
+                        "N": 1600,
+                        "seed": 1,
+                        "P_hat": 0.1,
+                        "gamma_hat": gamma_hat,
+                        "direction": "average",
+                        "n": n,
+                        "k_hat": w / 0.9,
+                        "omega_spectral": w,
+                        "beta_spectral": beta,
+                        "alpha_spectral": beta / 0.9,
+                        "group_velocity": 0.9,
+                        "omega_over_omega_c": w / 0.1**0.5,
+                    }
+                )
     lines = pd.DataFrame(rows)
     split = damping_split(lines)
     full, normal = split[split.dashpots == "full"], split[split.dashpots == "normal"]
     np.testing.assert_allclose(full.beta_0, 2 * omega**3, rtol=1e-9)
     np.testing.assert_allclose(normal.damping_ratio, 1.0, rtol=1e-9)
     assert rayleigh_exponent(split).exponent == pytest.approx(3.0, abs=1e-9)
-    waves = pd.DataFrame({"polarization": "compression", "P_hat": 0.1, "gamma_hat": 0.01,
-                          "omega_over_omega_c": [0.06 / 0.1**0.5], "alpha_hat": [0.001]})
+    waves = pd.DataFrame(
+        {
+            "polarization": "compression",
+            "P_hat": 0.1,
+            "gamma_hat": 0.01,
+            "omega_over_omega_c": [0.06 / 0.1**0.5],
+            "alpha_hat": [0.001],
+        }
+    )
     link = link_table(waves, lines)
-    expected = np.exp(np.interp(np.log(0.06), np.log(omega), np.log(2 * omega**3 / 0.9 + 0.01 * omega**2 / 1.8)))
+    expected = np.exp(
+        np.interp(np.log(0.06), np.log(omega), np.log(2 * omega**3 / 0.9 + 0.01 * omega**2 / 1.8))
+    )
     assert link.alpha_spectral.iloc[0] == pytest.approx(expected, rel=1e-9)
     assert link.spectral_over_wave.iloc[0] == pytest.approx(expected / 0.001, rel=1e-9)

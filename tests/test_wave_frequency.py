@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
+from jns import wave_frequency
 from jns.channel import POLARIZATIONS, tile_channel
 from jns.fits import fit_wave
-from jns import wave_frequency
 from jns.wave_frequency import steady_state, steady_states
 from jns.wave_run import estimate_waves, plan_channel
 from jns.waves import measure
@@ -25,7 +25,9 @@ def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_10
     the same x0 range (the short channel's fit region) agree to 0.5% with the absorber; without
     it the reflection from the fixed end changes alpha_hat by more than 5%."""
     gamma_hat, omega_hat, drive = 0.01, 0.1, 1e-3
-    tiles, _ = plan_channel(tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization])
+    tiles, _ = plan_channel(
+        tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization]
+    )
     along = POLARIZATIONS[polarization]
     changes = {}
     for layer in (None, 0.0):
@@ -35,12 +37,27 @@ def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_10
             x0 = channel.position[:, 0]
             state = steady_state(channel, polarization, gamma_hat, omega_hat, amplitude=drive, layer=layer)
             if n_tiles == tiles:
-                _, region = measure(x0, state.amplitude, state.phase, polarization, omega_hat, drive,
-                                    usable=x0 < 2 * channel.box[0] / 3)
+                _, region = measure(
+                    x0,
+                    state.amplitude,
+                    state.phase,
+                    polarization,
+                    omega_hat,
+                    drive,
+                    usable=x0 < 2 * channel.box[0] / 3,
+                )
                 window = (x0[region].min(), x0[region].max())
             keep = (x0 >= window[0]) & (x0 <= window[1])
-            fits.append(fit_wave(x0[keep], state.amplitude[keep, along], state.phase[keep, along], omega_hat,
-                                 amplitude_floor=0.0, fit_fraction=1.0))
+            fits.append(
+                fit_wave(
+                    x0[keep],
+                    state.amplitude[keep, along],
+                    state.phase[keep, along],
+                    omega_hat,
+                    amplitude_floor=0.0,
+                    fit_fraction=1.0,
+                )
+            )
         assert fits[0]["r2_phase"] > 0.99
         changes[layer] = {name: fits[1][name] / fits[0][name] - 1 for name in ("alpha_hat", "k_hat")}
     assert abs(changes[None]["alpha_hat"]) < 0.005 and abs(changes[None]["k_hat"]) < 0.005
@@ -55,7 +72,9 @@ def test_one_factorisation_serves_both_polarizations(tile_100):
         exact = alone.displacement
         assert np.linalg.norm(both[polarization].displacement - exact) <= 1e-12 * np.linalg.norm(exact)
         wall = both[polarization].displacement[channel.wall]
-        assert np.allclose(wall[:, POLARIZATIONS[polarization]], -1e-3j) and np.all(wall[:, 1 - POLARIZATIONS[polarization]] == 0)
+        assert np.allclose(wall[:, POLARIZATIONS[polarization]], -1e-3j) and np.all(
+            wall[:, 1 - POLARIZATIONS[polarization]] == 0
+        )
     assert np.all(both["compression"].displacement[channel.fixed] == 0)
 
 
@@ -76,7 +95,9 @@ def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
     length = lambda channel: float(channel.box[0])  # noqa: E731
     for tiles, expected in ((3, 0), (12, 8), (40, 26)):
         channel = tile_channel(tile_100, tiles)
-        drag = np.repeat(wave_frequency.absorber_drag(channel.position[:, 0], length(channel), length(channel) / 3, 1.0), 2)
+        drag = np.repeat(
+            wave_frequency.absorber_drag(channel.position[:, 0], length(channel), length(channel) / 3, 1.0), 2
+        )
         assert wave_frequency._bulk_tiles(channel, 1j * drag - 0.01) == expected
 
 
@@ -103,11 +124,18 @@ def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monk
     from jns import wave_run
 
     omega_hat = 0.2
-    monkeypatch.setattr(wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 30, "alpha_hat": 0.05}, None))
+    monkeypatch.setattr(
+        wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 30, "alpha_hat": 0.05}, None)
+    )
     estimate = wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"]
     assert estimate.k_hat == omega_hat and estimate.alpha_hat == 0.05 and estimate.group_velocity == 1.0
-    monkeypatch.setattr(wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 0.5, "alpha_hat": 0.05}, None))
-    assert wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"].k_hat == omega_hat / 0.5
+    monkeypatch.setattr(
+        wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 0.5, "alpha_hat": 0.05}, None)
+    )
+    assert (
+        wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"].k_hat
+        == omega_hat / 0.5
+    )
 
 
 @pytest.mark.parametrize("tiled", [True, False])
@@ -118,10 +146,16 @@ def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(t
         monkeypatch.setattr(wave_frequency, "_bulk_tiles", lambda channel, diagonal: 0)
     channel = tile_channel(tile_100, 12)
     gamma_hat, omega_hat, step = 0.05, 0.3, 1e-6
-    states = steady_states(channel, ("compression", "shear"), gamma_hat, omega_hat, amplitude=1e-3, derivative=True)
+    states = steady_states(
+        channel, ("compression", "shear"), gamma_hat, omega_hat, amplitude=1e-3, derivative=True
+    )
     for polarization, state in states.items():
-        up, down = (steady_state(channel, polarization, gamma_hat, omega_hat + sign * step, amplitude=1e-3).displacement
-                    for sign in (1, -1))
+        up, down = (
+            steady_state(
+                channel, polarization, gamma_hat, omega_hat + sign * step, amplitude=1e-3
+            ).displacement
+            for sign in (1, -1)
+        )
         difference = (up - down) / (2 * step)
         assert np.linalg.norm(state.derivative - difference) <= 1e-6 * np.linalg.norm(difference)
         assert np.all(state.derivative[channel.wall | channel.fixed] == 0)
@@ -134,7 +168,10 @@ def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one
     omega_hat = 0.3
     blocks = stiffness_blocks(channel.contacts) + 0.05j * omega_hat * np.eye(2)
     x0, length = channel.position[:, 0], float(channel.box[0])
-    diagonal = 1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2) - omega_hat**2
+    diagonal = (
+        1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2)
+        - omega_hat**2
+    )
     bulk = wave_frequency._bulk_tiles(channel, diagonal)
     assert bulk == 8
     rng = np.random.default_rng(1)
@@ -190,9 +227,29 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
     write_packing(tile_100, packing, {"command": "test"})
 
     def jns_wave(gammas, omegas, outputs):
-        return subprocess.run([sys.executable, "-m", "jns", "wave", str(packing), "--solver", "frequency",
-                               "--polarization", "compression", "shear", "--gamma-hat", *gammas, "--omega-hat", *omegas,
-                               "--out", *map(str, outputs)], capture_output=True, text=True, timeout=300)
+        return subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "jns",
+                "wave",
+                str(packing),
+                "--solver",
+                "frequency",
+                "--polarization",
+                "compression",
+                "shear",
+                "--gamma-hat",
+                *gammas,
+                "--omega-hat",
+                *omegas,
+                "--out",
+                *map(str, outputs),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
 
     swept = [tmp_path / f"sweep_{i}.nc" for i in range(4)]
     result = jns_wave(["0.05", "0.01"], ["0.4", "0.2"], swept)
@@ -200,7 +257,9 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
     for pair, (gamma, omega) in enumerate((("0.05", "0.4"), ("0.01", "0.2"))):
         alone = [tmp_path / f"alone_{pair}_{pol}.nc" for pol in ("c", "s")]
         assert jns_wave([gamma], [omega], alone).returncode == 0
-        assert [path.read_bytes() for path in alone] == [path.read_bytes() for path in swept[2 * pair:2 * pair + 2]]
+        assert [path.read_bytes() for path in alone] == [
+            path.read_bytes() for path in swept[2 * pair : 2 * pair + 2]
+        ]
     failed = [tmp_path / "failed" / f"{i}.nc" for i in range(4)]
     failed[0].parent.mkdir()
     result = jns_wave(["0.05", "0.05"], ["0.4", "9"], failed)  # refused before the first run
@@ -229,6 +288,23 @@ def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_10
     folder = tmp_path / "out"
     folder.mkdir()
     outputs = [str(folder / f"{i}.nc") for i in range(4)]
-    status = cli.main(["wave", str(packing), "--solver", "frequency", "--polarization", "compression", "shear",
-                       "--gamma-hat", "0.05", "0.05", "--omega-hat", "0.2", "0.4", "--out", *outputs])
+    status = cli.main(
+        [
+            "wave",
+            str(packing),
+            "--solver",
+            "frequency",
+            "--polarization",
+            "compression",
+            "shear",
+            "--gamma-hat",
+            "0.05",
+            "0.05",
+            "--omega-hat",
+            "0.2",
+            "0.4",
+            "--out",
+            *outputs,
+        ]
+    )
     assert status == 2 and not list(folder.iterdir())  # no output, no temporary file

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from jns.channel import tile_channel
-from jns.matrices import damping_matrix, stiffness_matrix
 from jns.errors import JnsError
+from jns.matrices import damping_matrix, stiffness_matrix
 from jns.wave_lammps import ChannelSystem
 from jns.wave_run import estimate_waves, plan_channel, run_wave
 from jns.waves import DEFAULT_DT
@@ -65,7 +65,9 @@ def test_dashpot_force_equals_minus_gamma_laplacian_velocity(packings):
         system.close()
     expected = -0.37 * (damping_matrix(channel.contacts, channel.n) @ velocity.ravel()).reshape(-1, 2)
     assert np.abs(force - expected).max() <= 1e-12 * np.abs(expected).max()
-    assert np.any(channel.contacts.shift[:, 1] != 0)  # bonds across the periodic y boundary (ghost partners) included
+    assert np.any(
+        channel.contacts.shift[:, 1] != 0
+    )  # bonds across the periodic y boundary (ghost partners) included
 
 
 @pytest.fixture(scope="module")
@@ -93,8 +95,16 @@ def time_step_pair(tile_100):
     = 0.1) at the default time step and at half of it, on a channel twice the --tiles auto
     length (so that the particles near the wall accumulate 20 periods and more), and its
     frequency-domain steady state."""
-    tiles = 2 * plan_channel(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3, "unstressed")["compression"])[0]
-    runs = {dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, dt=dt) for dt in (DEFAULT_DT, DEFAULT_DT / 2)}
+    tiles = (
+        2
+        * plan_channel(
+            tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3, "unstressed")["compression"]
+        )[0]
+    )
+    runs = {
+        dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, dt=dt)
+        for dt in (DEFAULT_DT, DEFAULT_DT / 2)
+    }
     steady = run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, solver="frequency")
     return runs, steady
 
@@ -167,5 +177,7 @@ def test_an_error_inside_the_dft_callback_stops_the_run_and_is_raised(packings, 
 
     monkeypatch.setattr(GatedDFT, "add", broken)
     with pytest.raises(ZeroDivisionError, match="in the callback"):
-        drive_channel(tile_channel(packings[(0.1, 1)], 2), "compression", 0.1, 0.5, amplitude=1e-3, max_steps=10**6)
+        drive_channel(
+            tile_channel(packings[(0.1, 1)], 2), "compression", 0.1, 0.5, amplitude=1e-3, max_steps=10**6
+        )
     assert len(calls) == 1  # LAMMPS stopped at once, not at the end of the run

@@ -11,7 +11,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import interrupt_when_ready
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -20,10 +19,21 @@ ROOT = Path(__file__).resolve().parents[1]
 def snakemake(workdir, *args, timeout=600):
     """Snakemake with the venv's interpreter and a PATH without the venv's bin/: the rules
     must not depend on an activated environment."""
-    env = {**os.environ, "PATH": os.pathsep.join(p for p in os.environ["PATH"].split(os.pathsep)
-                                                 if Path(p).resolve() != Path(sys.executable).resolve().parent)}
+    env = {
+        **os.environ,
+        "PATH": os.pathsep.join(
+            p
+            for p in os.environ["PATH"].split(os.pathsep)
+            if Path(p).resolve() != Path(sys.executable).resolve().parent
+        ),
+    }
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args], cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env
+        [sys.executable, "-m", "snakemake", *args],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
     )
 
 
@@ -35,7 +45,10 @@ def test_lint_is_clean():
 @pytest.mark.parametrize(
     "config, message",
     [
-        ("packings: {N: [400], P_hat: [0.7], seeds: [1]}", "packings.P_hat.0: 0.7 is greater than the maximum of 0.5"),
+        (
+            "packings: {N: [400], P_hat: [0.7], seeds: [1]}",
+            "packings.P_hat.0: 0.7 is greater than the maximum of 0.5",
+        ),
         ("packings: {N: [401], P_hat: [0.1], seeds: [1]}", "packings.N.0: 401 is not a multiple of 2"),
         ("packings: {N: [400], seeds: [1]}", "packings: 'P_hat' is a required property"),
         ("packings: {N: 400, P_hat: [0.1], seeds: [1]}", "packings.N: 400 is not of type 'array'"),
@@ -50,13 +63,14 @@ def test_bad_config_is_one_line_and_status_2(workflow_copy, config, message):
     assert not (workflow_copy / "results").exists()
 
 
-
-
 @pytest.mark.parametrize(
     "text, message",
     [
         ("packings: [", "cannot read config/config.yaml: not YAML"),
-        ("", "config/config.yaml: a config must be a mapping of sections (packings, modes, waves), got an empty file"),
+        (
+            "",
+            "config/config.yaml: a config must be a mapping of sections (packings, modes, waves), got an empty file",
+        ),
         ("42", "got int '42'"),
     ],
 )
@@ -69,7 +83,7 @@ def test_unreadable_default_config_is_one_line_and_status_2(workflow_copy, text,
 
 def job_counts(output: str) -> dict[str, int]:
     """Jobs per rule from snakemake's dry-run job table."""
-    table = output[output.index("Job stats:"):]
+    table = output[output.index("Job stats:") :]
     return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
 
@@ -79,15 +93,23 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
     from jns.config import load_config, validate_config
     from jns.plan import plan
 
-    result = snakemake(workflow_copy, "-n", "--quiet", "rules", "--configfile", "config/paper.yaml", timeout=300)
+    result = snakemake(
+        workflow_copy, "-n", "--quiet", "rules", "--configfile", "config/paper.yaml", timeout=300
+    )
     assert result.returncode == 0, result.stderr
     counts = job_counts(result.stdout + result.stderr)
-    planned = {row["stage"]: row["jobs"] for row in plan(validate_config(load_config(ROOT / "config" / "paper.yaml")))}
+    planned = {
+        row["stage"]: row["jobs"]
+        for row in plan(validate_config(load_config(ROOT / "config" / "paper.yaml")))
+    }
     assert counts["packing"] == planned["packing"]
     assert counts["modes"] == planned["modes"] and counts["mode_vectors"] == planned["modes (vectors)"]
     assert counts["wave_lammps"] == planned["wave (lammps)"]
     # one frequency-domain rule per packing (wave_frequency_<packing>), one job each
-    assert sum(n for rule, n in counts.items() if rule.startswith("wave_frequency")) == planned["wave (frequency)"]
+    assert (
+        sum(n for rule, n in counts.items() if rule.startswith("wave_frequency"))
+        == planned["wave (frequency)"]
+    )
     assert counts.get("spectrum", 0) == planned["spectrum"]
 
 
@@ -95,9 +117,15 @@ def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
     """Snakemake stopped by Ctrl-C (SIGINT to its whole process group, jobs too) ``delay``
     seconds after ``ready`` appears on its stderr; (exit status, stderr)."""
     # Ctrl-C at its default in snakemake and its jobs (a background shell would ignore it)
-    process = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=workdir, stderr=subprocess.PIPE,
-                               stdout=subprocess.DEVNULL, text=True, start_new_session=True,
-                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.default_int_handler))
+    process = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", *args],
+        cwd=workdir,
+        stderr=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
+        text=True,
+        start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.default_int_handler),
+    )
     stderr, _ = interrupt_when_ready(process, ready, delay, lambda: os.killpg(process.pid, signal.SIGINT))
     return process.returncode, stderr
 
@@ -121,7 +149,9 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
         assert abs(float(row["P_hat"]) - float(row["P_hat_target"])) <= 0.01 * float(row["P_hat_target"])
         assert float(row["max_force"]) <= 1e-12
     for stage in ("logs", "benchmarks"):
-        assert len(list((workflow_copy / stage / "packings").iterdir())) == 8  # 6 packings, a long one, summary
+        assert (
+            len(list((workflow_copy / stage / "packings").iterdir())) == 8
+        )  # 6 packings, a long one, summary
     cube = xr.load_dataset(workflow_copy / "results" / "cubes" / "modes.nc")
     one_run = cube.isel(mode=(cube.P_hat == 0.01) & (cube.gamma_hat == 0.2) & (cube.N == 40))
     assert one_run.sizes["mode"] > 0 and set(cube.method.values) == {"dense"}
@@ -131,7 +161,14 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
             assert (workflow_copy / "results" / "figures" / f"{name}{suffix}").stat().st_size > 1000
     for solver in ("lammps", "frequency"):
         for polarization in ("compression", "shear"):
-            path = workflow_copy / "results" / "waves" / solver / polarization / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
+            path = (
+                workflow_copy
+                / "results"
+                / "waves"
+                / solver
+                / polarization
+                / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
+            )
             with xr.open_dataset(path) as run:
                 assert run.attrs["polarization"] == polarization and run.attrs["solver"] == solver
                 assert run.attrs["omega_hat"] == pytest.approx(0.1**0.5) and run.attrs["n_fit"] > 10
@@ -139,24 +176,49 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     # one frequency-domain job per packing: the tile and the long packing
     assert len(list((workflow_copy / "logs" / "waves" / "frequency").glob("*.log"))) == 2
     waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
-    assert dict(waves.sizes) == {"polarization": 2, "solver": 2, "channel": 2, "N": 1, "seed": 1, "P_hat": 1,
-                                 "gamma_hat": 1, "omega_over_omega_c": 1, "fit": 3}
+    assert dict(waves.sizes) == {
+        "polarization": 2,
+        "solver": 2,
+        "channel": 2,
+        "N": 1,
+        "seed": 1,
+        "P_hat": 1,
+        "gamma_hat": 1,
+        "omega_over_omega_c": 1,
+        "fit": 3,
+    }
     # the long channel: 40 x 9 disks in a box 9 squares of 40 disks long (60 d / 7.1 d, rounded up)
     long = waves.sel(channel="long", N=40, seed=1, P_hat=0.1, gamma_hat=0.1)
     assert (long.aspect == 9).all() and (long.filtered != "not run").all()
     with open(workflow_copy / "results" / "tables" / "tile_sizes.csv") as table:
         assert {"tiles N = 40", "long N = 40"} <= set(next(csv.reader(table)))
-    assert np.isfinite(waves.r2_phase.sel(fit=["paper", "coherent"])).all() and waves.alpha_hat.attrs["units"] == "1"
+    assert (
+        np.isfinite(waves.r2_phase.sel(fit=["paper", "coherent"])).all()
+        and waves.alpha_hat.attrs["units"] == "1"
+    )
     assert waves.filtered_ensemble.values.ravel().tolist().count("one seed") == 8  # one seed: no ensemble
     with open(workflow_copy / "results" / "tables" / "wave_solvers.csv") as table:
         assert len(list(csv.DictReader(table))) == 4  # both polarizations, tiled and long
-    for name in ("wave_solvers", "fig5_wave_speed", "fig6_attenuation_vs_damping", "fig7_compression_particles",
-                 "fig8_shear_particles", "fig9_shear_attenuation", "fig10_compression_attenuation",
-                 "sediment_attenuation", "coherent_field", "spectrum_map", "spectral_attenuation"):
+    for name in (
+        "wave_solvers",
+        "fig5_wave_speed",
+        "fig6_attenuation_vs_damping",
+        "fig7_compression_particles",
+        "fig8_shear_particles",
+        "fig9_shear_attenuation",
+        "fig10_compression_attenuation",
+        "sediment_attenuation",
+        "coherent_field",
+        "spectrum_map",
+        "spectral_attenuation",
+    ):
         assert (workflow_copy / "results" / "figures" / f"{name}.png").stat().st_size > 1000, name
     claims = (workflow_copy / "results" / "claims.md").read_text()
     assert "crossover frequency f_c" in claims and "not measured" in claims  # one P_hat, gamma_hat, omega_hat
-    assert "tiles against one long packing of the same width" in claims and "claims by the headline measurement" in claims
+    assert (
+        "tiles against one long packing of the same width" in claims
+        and "claims by the headline measurement" in claims
+    )
     assert "link.spectral.above" in claims and "control.normal_dashpots" in claims
     spectra = xr.load_dataset(workflow_copy / "results" / "cubes" / "spectra.nc")
     assert set(spectra.dashpots.values) == {"full", "normal"} and spectra.gamma_hat.size == 2
@@ -170,7 +232,9 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     figures = snakemake(workflow_copy, "--cores", "2", "figures", "-n")
     assert "wave_lammps" not in figures.stdout and "packing " not in figures.stdout, figures.stdout
     assert "wave_frequency" not in figures.stdout, figures.stdout
-    cubes = {name: (workflow_copy / "results" / "cubes" / name).read_bytes() for name in ("waves.nc", "modes.nc")}
+    cubes = {
+        name: (workflow_copy / "results" / "cubes" / name).read_bytes() for name in ("waves.nc", "modes.nc")
+    }
     # a damaged run file: the cube rule names it in one line and says how to remake it
     damaged = workflow_copy / "results" / "waves" / "lammps" / "shear" / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
     intact = damaged.read_bytes()
@@ -179,13 +243,16 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     lines = [line for line in result.stderr.splitlines() if line.startswith("jns waves cube:")]
     assert result.returncode != 0 and lines == [
         f"jns waves cube: damaged file {damaged.relative_to(workflow_copy)} (unreadable: "
-        + lines[0].split("(unreadable: ", 1)[1]], result.stderr
+        + lines[0].split("(unreadable: ", 1)[1]
+    ], result.stderr
     assert lines[0].endswith("delete it and rerun snakemake, which remakes it")
     damaged.unlink()
     assert snakemake(workflow_copy, "--cores", "2").returncode == 0
     assert damaged.read_bytes() == intact
     # every job again from scratch: the same cubes as the interrupted and resumed study's
-    again = snakemake(workflow_copy, "--cores", "2", "--forceall", "results/cubes/waves.nc", "results/cubes/modes.nc")
+    again = snakemake(
+        workflow_copy, "--cores", "2", "--forceall", "results/cubes/waves.nc", "results/cubes/modes.nc"
+    )
     assert again.returncode == 0, again.stderr
     for name, content in cubes.items():
         assert (workflow_copy / "results" / "cubes" / name).read_bytes() == content, name

@@ -55,7 +55,9 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     tile_length = float(packing.box[0])
     length = tiles * tile_length if length is None else float(length)
     if not 0 < length <= tiles * tile_length:
-        raise JnsError(f"a channel of {tiles} tiles of length {tile_length:.4g} cannot be cut at x = {length:.4g}")
+        raise JnsError(
+            f"a channel of {tiles} tiles of length {tile_length:.4g} cannot be cut at x = {length:.4g}"
+        )
     shifts = np.repeat(np.arange(tiles) * tile_length, packing.n)
     position = np.tile(packing.position, (tiles, 1))
     position[:, 0] += shifts
@@ -63,8 +65,14 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     inside = position[:, 0] < length
     position, diameter = position[inside], diameter[inside]
     box = np.array([length, packing.box[1]])
-    return _with_ends(position, diameter, box, int(tiles), tile_length,
-                      find_contacts(position, diameter, box, periodic=(False, True)))
+    return _with_ends(
+        position,
+        diameter,
+        box,
+        int(tiles),
+        tile_length,
+        find_contacts(position, diameter, box, periodic=(False, True)),
+    )
 
 
 def first_tiles(channel: Channel, tiles: int) -> Channel:
@@ -72,11 +80,15 @@ def first_tiles(channel: Channel, tiles: int) -> Channel:
     :func:`tile_channel` of its packing with ``tiles`` (the same particles in the same order,
     and the contacts that have both ends among them, already sorted), without a contact search."""
     if not 1 <= tiles <= channel.tiles or channel.tiles * channel.tile_length != channel.box[0]:
-        raise JnsError(f"cannot take {tiles} tiles of a channel of {channel.tiles} tiles of length {channel.box[0]:.4g}")
+        raise JnsError(
+            f"cannot take {tiles} tiles of a channel of {channel.tiles} tiles of length {channel.box[0]:.4g}"
+        )
     n = channel.n // channel.tiles * tiles
     contacts = channel.contacts.subset((channel.contacts.i < n) & (channel.contacts.j < n))
     box = np.array([tiles * channel.tile_length, channel.box[1]])
-    return _with_ends(channel.position[:n], channel.diameter[:n], box, int(tiles), channel.tile_length, contacts)
+    return _with_ends(
+        channel.position[:n], channel.diameter[:n], box, int(tiles), channel.tile_length, contacts
+    )
 
 
 def _with_ends(position, diameter, box, tiles, tile_length, contacts) -> Channel:

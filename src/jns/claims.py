@@ -78,7 +78,13 @@ def smallness_verdict(measured: float, reproduced_below: float, partly_below: fl
     """For a claim that a change or spread is small: under ``reproduced_below`` reproduces it."""
     if not np.isfinite(measured):
         return "not measured"
-    return "reproduced" if measured < reproduced_below else "partly" if measured < partly_below else "not reproduced"
+    return (
+        "reproduced"
+        if measured < reproduced_below
+        else "partly"
+        if measured < partly_below
+        else "not reproduced"
+    )
 
 
 def interval_verdict(measured: float, stderr: float, low: float, high: float) -> str:
@@ -117,7 +123,13 @@ def verdict(rule: tuple, measured: float, stderr: float, extra: float = np.nan) 
     if kind == "transverse":
         if not (np.isfinite(measured) and np.isfinite(extra)):
             return "not measured"
-        return "reproduced" if extra < 0.3 and measured > 0.5 else "partly" if measured > extra else "not reproduced"
+        return (
+            "reproduced"
+            if extra < 0.3 and measured > 0.5
+            else "partly"
+            if measured > extra
+            else "not reproduced"
+        )
     raise ValueError(f"unknown verdict rule {rule!r}")
 
 
@@ -137,7 +149,9 @@ def _fit(fit: ExponentFit, basis: str = "") -> Measurement:
     return Measurement(fit.exponent, fit.stderr, f"{basis}; {counts}" if basis else counts)
 
 
-def _replicated(measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFrame, basis: str) -> Measurement:
+def _replicated(
+    measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFrame, basis: str
+) -> Measurement:
     """An exponent fitted to all ``runs`` (pooled over seeds), with seeds as replicates: its
     uncertainty is the larger of the pooled fit's standard error and the standard error of the
     mean of the per-seed exponents (their scatter / sqrt(seeds))."""
@@ -149,8 +163,12 @@ def _replicated(measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFra
         return _fit(pooled, basis)
     scatter = float(np.std(per_seed, ddof=1) / np.sqrt(len(per_seed)))
     stderr = max(pooled.stderr, scatter) if np.isfinite(pooled.stderr) else scatter
-    return Measurement(pooled.exponent, stderr, f"{basis}; {pooled.n_points} points, {pooled.n_groups} groups; "
-                                                 f"{len(per_seed)} seeds, seed-to-seed standard error {scatter:.2g}")
+    return Measurement(
+        pooled.exponent,
+        stderr,
+        f"{basis}; {pooled.n_points} points, {pooled.n_groups} groups; "
+        f"{len(per_seed)} seeds, seed-to-seed standard error {scatter:.2g}",
+    )
 
 
 @dataclass(frozen=True)
@@ -185,6 +203,7 @@ def routes(solvers, seeds: int = 1) -> list[Route]:
 
 # --- what each claim measures ---
 
+
 def _packing_claims(packings: pd.DataFrame) -> dict[str, Measurement]:
     if len(packings) < 2:
         return {}
@@ -194,25 +213,35 @@ def _packing_claims(packings: pd.DataFrame) -> dict[str, Measurement]:
         errors = np.sqrt(np.diag(covariance))
     else:
         (slope, intercept), errors = np.polyfit(packings.P_hat, packings.phi, 1), (np.nan, np.nan)
-    return {"packings.phi_J": Measurement(intercept, errors[1], basis),
-            "packings.phi_slope": Measurement(slope, errors[0], basis)}
+    return {
+        "packings.phi_J": Measurement(intercept, errors[1], basis),
+        "packings.phi_slope": Measurement(slope, errors[0], basis),
+    }
 
 
 def _mode_claims(modes: xr.Dataset) -> dict[str, Measurement]:
     if not modes.sizes.get("mode"):
         return {}
     basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()):g}"
-    found = {f"modes.beta_exponent.{band}": _fit(ma.mode_exponent(modes, band), basis)
-             for band in ("below", "between", "above")}
+    found = {
+        f"modes.beta_exponent.{band}": _fit(ma.mode_exponent(modes, band), basis)
+        for band in ("below", "between", "above")
+    }
     crossovers = ma.mode_crossovers(modes)
     ratios = crossovers.ratio.dropna()
     values = ", ".join(f"P_hat = {c.P_hat:g}: {c.ratio:.3g}" for c in crossovers.itertuples())
-    found["modes.crossover"] = Measurement(float(ratios.median()) if len(ratios) else np.nan, np.nan,
-                                           f"beta/gamma falls 2x below its omega^2 law; {values}")
+    found["modes.crossover"] = Measurement(
+        float(ratios.median()) if len(ratios) else np.nan,
+        np.nan,
+        f"beta/gamma falls 2x below its omega^2 law; {values}",
+    )
     measured = crossovers[np.isfinite(crossovers.omega_x)]
-    found["modes.crossover_exponent"] = _fit(pooled_exponent(measured.P_hat, measured.omega_x), "omega_x of each P_hat")
-    found["modes.gamma_independence"] = Measurement(ma.mode_damping_independence(modes), np.nan,
-                                                    "modes matched by rank in omega")
+    found["modes.crossover_exponent"] = _fit(
+        pooled_exponent(measured.P_hat, measured.omega_x), "omega_x of each P_hat"
+    )
+    found["modes.gamma_independence"] = Measurement(
+        ma.mode_damping_independence(modes), np.nan, "modes matched by rank in omega"
+    )
     return found
 
 
@@ -222,83 +251,112 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
     found = {}
     if route.fit != "diffuse":  # the diffuse field has no phase, so no speed
         for polarization in ("compression", "shear"):
-            found[f"{polarization}.speed_vs_gamma"] = Measurement(wa.speed_damping_sensitivity(runs, polarization),
-                                                                  np.nan, basis)
+            found[f"{polarization}.speed_vs_gamma"] = Measurement(
+                wa.speed_damping_sensitivity(runs, polarization), np.nan, basis
+            )
         fit = wa.moduli(runs)
         found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")
         found["shear.modulus_exponent"] = _fit(fit["shear_exponent"], basis)
-        found["compression.B1_plus_G0"] = Measurement(fit["B1_plus_G0"], fit["B1_plus_G0_err"],
-                                                      f"{basis}; {fit['n_compression']} pressures")
+        found["compression.B1_plus_G0"] = Measurement(
+            fit["B1_plus_G0"], fit["B1_plus_G0_err"], f"{basis}; {fit['n_compression']} pressures"
+        )
     for polarization in ("compression", "shear"):
         for which in ("below", "above"):
             found[f"{polarization}.alpha_gamma.{which}"] = _replicated(
-                lambda r, p=polarization, w=which: wa.gamma_exponent(r, p, w), runs, basis)
+                lambda r, p=polarization, w=which: wa.gamma_exponent(r, p, w), runs, basis
+            )
             found[f"{polarization}.alpha_omega.{which}"] = _replicated(
-                lambda r, p=polarization, w=which: wa.omega_exponent(r, p, w), runs, basis)
+                lambda r, p=polarization, w=which: wa.omega_exponent(r, p, w), runs, basis
+            )
     crossovers = wa.wave_crossovers(runs)
     for polarization in ("compression", "shear"):
         ratios = crossovers[crossovers.polarization == polarization].ratio
         spread = f"range {ratios.min():.3g} to {ratios.max():.3g}; " if len(ratios) else ""
-        found[f"{polarization}.crossover"] = Measurement(float(ratios.median()) if len(ratios) else np.nan, np.nan,
-                                                         f"{basis}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)")
+        found[f"{polarization}.crossover"] = Measurement(
+            float(ratios.median()) if len(ratios) else np.nan,
+            np.nan,
+            f"{basis}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)",
+        )
     found["compression.pressure_residual"] = _replicated(wa.pressure_residual, runs, basis)
     a, b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
     found["b_minus_a"] = Measurement(b.exponent - a.exponent, math.hypot(b.stderr, a.stderr), basis)
     if route.fit == "paper":  # per-particle amplitudes
         for polarization in ("compression", "shear"):
             below, above = wa.transverse_ratios(runs, polarization)
-            found[f"{polarization}.transverse_ratio"] = Measurement(above, np.nan, f"{basis}; median below {below:.3g}",
-                                                                    extra=below)
+            found[f"{polarization}.transverse_ratio"] = Measurement(
+                above, np.nan, f"{basis}; median below {below:.3g}", extra=below
+            )
     if route.fit in ("coherent", wa.ENSEMBLE):
         frequencies = wa.ioffe_regel_frequencies(runs)
         for polarization in ("compression", "shear"):
             sel = frequencies[frequencies.polarization == polarization]
             smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
             found_ratios = smallest.ratio.dropna()
-            values = ", ".join(f"P_hat = {r.P_hat:g}: " + (f"{r.ratio:.3g}" if np.isfinite(r.ratio) else
-                                                            f"> {r.highest_above:.3g}" if np.isfinite(r.highest_above)
-                                                            else "none") for r in smallest.itertuples())
+            values = ", ".join(
+                f"P_hat = {r.P_hat:g}: "
+                + (
+                    f"{r.ratio:.3g}"
+                    if np.isfinite(r.ratio)
+                    else f"> {r.highest_above:.3g}"
+                    if np.isfinite(r.highest_above)
+                    else "none"
+                )
+                for r in smallest.itertuples()
+            )
             found[f"{polarization}.ioffe_regel"] = Measurement(
-                float(found_ratios.median()) if len(found_ratios) else np.nan, np.nan,
-                f"{basis}; smallest gamma_hat; {values or 'no runs'}")
+                float(found_ratios.median()) if len(found_ratios) else np.nan,
+                np.nan,
+                f"{basis}; smallest gamma_hat; {values or 'no runs'}",
+            )
     if route.fit == "diffuse":
         for polarization in ("compression", "shear"):
             found[f"{polarization}.diffuse_gamma"] = _replicated(
-                lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), runs, basis)
+                lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), runs, basis
+            )
     return found
 
 
-def _tiling_claims(tiled: pd.DataFrame, long: pd.DataFrame, tile_sizes: dict | None,
-                   long_channels: dict | None) -> dict[str, Measurement]:
+def _tiling_claims(
+    tiled: pd.DataFrame, long: pd.DataFrame, tile_sizes: dict | None, long_channels: dict | None
+) -> dict[str, Measurement]:
     """The tile-size study's agreement across N, and each width's tiles against its long packing."""
     found = {}
     if tile_sizes:
         where = f"at P_hat = {tile_sizes['P_hat']:g}, gamma_hat = {tile_sizes['gamma_hat']:g}"
         spread = wa.tile_size_spread(tiled, tile_sizes["P_hat"], tile_sizes["gamma_hat"])
         worst = f"largest {spread.spread.max():.3g}; " if len(spread) else ""
-        found["tiling.alpha_spread"] = Measurement(float(spread.spread.median()) if len(spread) else np.nan, np.nan,
-                                                   f"N = {', '.join(map(str, tile_sizes['N']))}; {worst}"
-                                                   f"{len(spread)} (polarization, omega) {where}")
+        found["tiling.alpha_spread"] = Measurement(
+            float(spread.spread.median()) if len(spread) else np.nan,
+            np.nan,
+            f"N = {', '.join(map(str, tile_sizes['N']))}; {worst}{len(spread)} (polarization, omega) {where}",
+        )
         crossovers = wa.wave_crossovers(wa.runs_at(tiled, tile_sizes["P_hat"], tile_sizes["gamma_hat"]))
         for polarization in ("compression", "shear"):
             by_n = crossovers[crossovers.polarization == polarization].groupby("N").ratio.mean()
             relative = (by_n.max() - by_n.min()) / by_n.mean() if len(by_n) >= 2 else np.nan
             values = ", ".join(f"N = {n}: {ratio:.3g}" for n, ratio in by_n.items()) or "none"
-            found[f"tiling.{polarization}_crossover_spread"] = Measurement(relative, np.nan, f"{values} {where}")
+            found[f"tiling.{polarization}_crossover_spread"] = Measurement(
+                relative, np.nan, f"{values} {where}"
+            )
     if long_channels:
         medians = {}
         for n in long_channels["N"]:
             ratio = wa.layout_ratio(tiled, long, n, long_channels["P_hat"], long_channels["gamma_hat"])
             medians[n] = float(np.median(np.abs(ratio.ratio - 1))) if len(ratio) else np.nan
         finite = {n: m for n, m in medians.items() if np.isfinite(m)}
-        found["tiling.vs_long"] = Measurement(max(finite.values()) if finite else np.nan, np.nan,
-                                              ", ".join(f"N = {n}: {m:.3g}" for n, m in medians.items())
-                                              + f" at P_hat = {long_channels['P_hat']:g}, gamma_hat = "
-                                              f"{long_channels['gamma_hat']:g}")
+        found["tiling.vs_long"] = Measurement(
+            max(finite.values()) if finite else np.nan,
+            np.nan,
+            ", ".join(f"N = {n}: {m:.3g}" for n, m in medians.items())
+            + f" at P_hat = {long_channels['P_hat']:g}, gamma_hat = "
+            f"{long_channels['gamma_hat']:g}",
+        )
     return found
 
 
-def _spectral_claims(spectra: xr.Dataset | None, waves: pd.DataFrame, modes: xr.Dataset) -> dict[str, Measurement]:
+def _spectral_claims(
+    spectra: xr.Dataset | None, waves: pd.DataFrame, modes: xr.Dataset
+) -> dict[str, Measurement]:
     """The mode-to-wave link (headline waves against the spectra and the modes), the scattering
     width's Rayleigh exponent, its share below omega_c, and the normal-dashpot control."""
     if spectra is None or not spectra.sizes:
@@ -308,33 +366,49 @@ def _spectral_claims(spectra: xr.Dataset | None, waves: pd.DataFrame, modes: xr.
     table = sa.lines(spectra)
     link = sa.link_table(waves, table, modes)
     found = {}
-    for which, sel in (("below", link[link.omega_over_omega_c < 1]), ("above", link[link.omega_over_omega_c > 1])):
+    for which, sel in (
+        ("below", link[link.omega_over_omega_c < 1]),
+        ("above", link[link.omega_over_omega_c > 1]),
+    ):
         for name, column in (("spectral", "spectral_over_wave"), ("modes", "modes_over_wave")):
             ratios = sel[column].dropna()
             found[f"link.{name}.{which}"] = Measurement(
-                float(ratios.median()) if len(ratios) else np.nan, np.nan,
+                float(ratios.median()) if len(ratios) else np.nan,
+                np.nan,
                 f"{len(ratios)} (polarization, P_hat, gamma_hat, omega); range "
-                + (f"{ratios.min():.3g} to {ratios.max():.3g}" if len(ratios) else "none"))
+                + (f"{ratios.min():.3g} to {ratios.max():.3g}" if len(ratios) else "none"),
+            )
     split = sa.damping_split(table)
     found["spectral.rayleigh"] = _fit(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")
     full = table[(table.dashpots == "full") & (table.omega_over_omega_c < 1)]
     if len(full) and len(split):
         top = full.gamma_hat.max()
-        merged = full[full.gamma_hat == top].merge(split[split.dashpots == "full"],
-                                                   on=["polarization", "N", "seed", "P_hat", "direction", "n"])
+        merged = full[full.gamma_hat == top].merge(
+            split[split.dashpots == "full"], on=["polarization", "N", "seed", "P_hat", "direction", "n"]
+        )
         share = (merged.beta_0 / merged.beta_spectral).clip(lower=0)
-        found["spectral.damping_share"] = Measurement(float(share.median()) if len(share) else np.nan, np.nan,
-                                                      f"gamma_hat = {top:g}; {len(share)} lines")
+        found["spectral.damping_share"] = Measurement(
+            float(share.median()) if len(share) else np.nan,
+            np.nan,
+            f"gamma_hat = {top:g}; {len(share)} lines",
+        )
     normal = split[split.dashpots == "normal"]
     if len(normal):
-        found["control.normal_dashpots"] = Measurement(float(np.median(np.abs(normal.damping_ratio - 1))), np.nan,
-                                                       f"{len(normal)} lines")
+        found["control.normal_dashpots"] = Measurement(
+            float(np.median(np.abs(normal.damping_ratio - 1))), np.nan, f"{len(normal)} lines"
+        )
     return found
 
 
 def _physical_claims() -> dict[str, Measurement]:
-    return {"physical.f_c": Measurement(crossover_frequency(Sediment()), np.nan, "jns fc, the paper's formula and parameters"),
-            "physical.f_c_hertz": Measurement(crossover_frequency(Sediment(), "hertz"), np.nan, "jns fc --prefactor hertz")}
+    return {
+        "physical.f_c": Measurement(
+            crossover_frequency(Sediment()), np.nan, "jns fc, the paper's formula and parameters"
+        ),
+        "physical.f_c_hertz": Measurement(
+            crossover_frequency(Sediment(), "hertz"), np.nan, "jns fc --prefactor hertz"
+        ),
+    }
 
 
 # --- the tables ---
@@ -342,18 +416,33 @@ def _physical_claims() -> dict[str, Measurement]:
 LONG_COLUMNS = ["id", "route", "solver", "fit", "value", "uncertainty", "verdict", "basis"]
 
 
-def claims_long(waves: xr.Dataset, modes: xr.Dataset, packings: pd.DataFrame, solvers=("lammps", "frequency"),
-                tile_sizes: dict | None = None, long_channels: dict | None = None,
-                spectra: xr.Dataset | None = None) -> pd.DataFrame:
+def claims_long(
+    waves: xr.Dataset,
+    modes: xr.Dataset,
+    packings: pd.DataFrame,
+    solvers=("lammps", "frequency"),
+    tile_sizes: dict | None = None,
+    long_channels: dict | None = None,
+    spectra: xr.Dataset | None = None,
+) -> pd.DataFrame:
     """Every (claim, route) measurement: id, route, solver, fit, value, uncertainty, verdict,
     basis. Claims of the packings, modes and sediment have the headline route only; the
     coherent-only and diffuse-only claims, the routes of their fit."""
     rows = []
 
     def add(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> None:
-        rows.append({"id": claim.id, "route": route, "solver": solver, "fit": fit, "value": found.value,
-                     "uncertainty": found.stderr, "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
-                     "basis": found.basis})
+        rows.append(
+            {
+                "id": claim.id,
+                "route": route,
+                "solver": solver,
+                "fit": fit,
+                "value": found.value,
+                "uncertainty": found.stderr,
+                "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
+                "basis": found.basis,
+            }
+        )
 
     fixed = {**_packing_claims(packings), **_mode_claims(modes), **_physical_claims()}
     measured: dict[str, dict[Route, Measurement]] = {}
@@ -407,10 +496,15 @@ def glance_table(long: pd.DataFrame) -> pd.DataFrame:
     from jns.paper_claims import BY_ID
 
     top = headline(long)
-    table = pd.DataFrame({"id": top.index, "claim": [BY_ID[i].statement for i in top.index],
-                          "paper": [BY_ID[i].paper for i in top.index],
-                          "headline": [_cell(r) for r in top.itertuples()],
-                          "headline route": [f"{r.solver}, {r.fit} fit" if r.solver else "" for r in top.itertuples()]})
+    table = pd.DataFrame(
+        {
+            "id": top.index,
+            "claim": [BY_ID[i].statement for i in top.index],
+            "paper": [BY_ID[i].paper for i in top.index],
+            "headline": [_cell(r) for r in top.itertuples()],
+            "headline route": [f"{r.solver}, {r.fit} fit" if r.solver else "" for r in top.itertuples()],
+        }
+    )
     others = long.merge(top[["route"]].rename(columns={"route": "top"}), left_on="id", right_index=True)
     others = others[others.route != others.top]
     for route in dict.fromkeys(others.route):

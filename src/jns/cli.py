@@ -35,7 +35,13 @@ def _cmd_packing(args) -> None:
     check_output_paths([args.out])
     start = time.perf_counter()
     packing = generate_packing(args.n, args.p_hat, args.seed, aspect=args.aspect, log=_progress)
-    config = {"command": "packing", "N": args.n, "P_hat": args.p_hat, "seed": args.seed, "aspect": args.aspect}
+    config = {
+        "command": "packing",
+        "N": args.n,
+        "P_hat": args.p_hat,
+        "seed": args.seed,
+        "aspect": args.aspect,
+    }
     write_packing(packing, args.out, config)
     a = packing.attrs
     _progress(
@@ -56,14 +62,24 @@ def _cmd_modes(args) -> None:
     check_output_paths([args.out], [args.packing])
     packing = read_packing(args.packing)
     start = time.perf_counter()
-    modes, method = solve_modes(packing, args.gamma_hat, method=args.method, omega_max=args.omega_max,
-                                springs=args.springs, keep_vectors=args.vectors, log=_progress, dashpots=args.dashpots)
+    modes, method = solve_modes(
+        packing,
+        args.gamma_hat,
+        method=args.method,
+        omega_max=args.omega_max,
+        springs=args.springs,
+        keep_vectors=args.vectors,
+        log=_progress,
+        dashpots=args.dashpots,
+    )
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     attrs = {
         "gamma_hat": args.gamma_hat,
         "P_hat": p_hat,
         "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
-        "N": packing.attrs.get("n_generated", packing.n),  # nominal N: the packing's size before rattler removal
+        "N": packing.attrs.get(
+            "n_generated", packing.n
+        ),  # nominal N: the packing's size before rattler removal
         "N_particles": packing.n,
         "method": method,
         "springs": args.springs,
@@ -72,11 +88,21 @@ def _cmd_modes(args) -> None:
         "packing_file": str(args.packing),
         "packing_seed": packing.attrs.get("seed", -1),
     }
-    config = {"command": "modes", "packing": str(args.packing), "gamma_hat": args.gamma_hat, "method": args.method,
-              "omega_max": args.omega_max, "springs": args.springs, "vectors": args.vectors, "dashpots": args.dashpots}
+    config = {
+        "command": "modes",
+        "packing": str(args.packing),
+        "gamma_hat": args.gamma_hat,
+        "method": args.method,
+        "omega_max": args.omega_max,
+        "springs": args.springs,
+        "vectors": args.vectors,
+        "dashpots": args.dashpots,
+    }
     write_modes(modes, args.out, attrs, config, packing.n)
-    _progress(f"wrote {args.out}: {len(modes.eigenvalue)} modes ({method}), worst backward error "
-              f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s")
+    _progress(
+        f"wrote {args.out}: {len(modes.eigenvalue)} modes ({method}), worst backward error "
+        f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s"
+    )
 
 
 def _tiles(value: str):
@@ -94,20 +120,32 @@ def _cmd_wave(args) -> None:
     from jns.waves import check_run_size, validate_wave_request
 
     if len(args.gamma_hat) != len(args.omega_hat):
-        raise JnsError(f"give one --gamma-hat per --omega-hat (the runs are their pairs): {len(args.gamma_hat)} "
-                       f"gamma_hat, {len(args.omega_hat)} omega_hat")
+        raise JnsError(
+            f"give one --gamma-hat per --omega-hat (the runs are their pairs): {len(args.gamma_hat)} "
+            f"gamma_hat, {len(args.omega_hat)} omega_hat"
+        )
     drives = list(zip(args.gamma_hat, args.omega_hat))
     runs = [(drive, polarization) for drive in drives for polarization in args.polarization]
     if len(args.out) != len(runs) or len(set(args.polarization)) != len(args.polarization):
-        raise JnsError(f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
-                       f"{len(drives)} pair(s) x {len(args.polarization)} polarization(s) "
-                       f"({' '.join(args.polarization)}), {len(args.out)} output(s)")
+        raise JnsError(
+            f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
+            f"{len(drives)} pair(s) x {len(args.polarization)} polarization(s) "
+            f"({' '.join(args.polarization)}), {len(args.out)} output(s)"
+        )
     if len(set(drives)) != len(drives):
         raise JnsError("the (gamma_hat, omega_hat) pairs must be distinct")
     for gamma_hat, omega_hat in drives:
         for polarization in args.polarization:
-            validate_wave_request(polarization, gamma_hat, omega_hat, args.tiles, args.springs, args.dt, args.solver,
-                                  args.unwrap)
+            validate_wave_request(
+                polarization,
+                gamma_hat,
+                omega_hat,
+                args.tiles,
+                args.springs,
+                args.dt,
+                args.solver,
+                args.unwrap,
+            )
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
     for _, omega_hat in drives:
@@ -117,24 +155,61 @@ def _cmd_wave(args) -> None:
     done = []
     with atomic_outputs(args.out) as temporary:
         written = dict(zip(args.out, temporary))
-        for index, results in run_sweep(packing, args.polarization, drives, tiles=args.tiles, springs=args.springs,
-                                        dt=args.dt, solver=args.solver, unwrap=args.unwrap, progress=_progress):
+        for index, results in run_sweep(
+            packing,
+            args.polarization,
+            drives,
+            tiles=args.tiles,
+            springs=args.springs,
+            dt=args.dt,
+            solver=args.solver,
+            unwrap=args.unwrap,
+            progress=_progress,
+        ):
             gamma_hat, omega_hat = drives[index]
             for polarization in args.polarization:
                 result, out = results[polarization], outputs[drives[index], polarization]
-                config = {"command": "wave", "packing": str(args.packing), "polarization": polarization,
-                          "polarizations": " ".join(args.polarization), "gamma_hat": gamma_hat,
-                          "omega_hat": omega_hat, "tiles": args.tiles, "springs": args.springs, "dt": args.dt,
-                          "solver": args.solver, "unwrap": args.unwrap}
-                attrs = {**result.attrs, "packing_file": str(args.packing), "packing_seed": packing.attrs.get("seed", -1)}
-                attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed below
+                config = {
+                    "command": "wave",
+                    "packing": str(args.packing),
+                    "polarization": polarization,
+                    "polarizations": " ".join(args.polarization),
+                    "gamma_hat": gamma_hat,
+                    "omega_hat": omega_hat,
+                    "tiles": args.tiles,
+                    "springs": args.springs,
+                    "dt": args.dt,
+                    "solver": args.solver,
+                    "unwrap": args.unwrap,
+                }
+                attrs = {
+                    **result.attrs,
+                    "packing_file": str(args.packing),
+                    "packing_seed": packing.attrs.get("seed", -1),
+                }
+                attrs.pop(
+                    "wall_seconds"
+                )  # kept out of the file so that equal inputs give equal files; printed below
                 position = result.channel.position
-                write_wave(written[out], position[:, 0], position[:, 1], result.amplitude, result.phase,
-                           result.n_cycles, result.snapshot, result.in_fit, attrs, config, slabs=result.slabs)
+                write_wave(
+                    written[out],
+                    position[:, 0],
+                    position[:, 1],
+                    result.amplitude,
+                    result.phase,
+                    result.n_cycles,
+                    result.snapshot,
+                    result.in_fit,
+                    attrs,
+                    config,
+                    slabs=result.slabs,
+                )
                 a = result.attrs
-                done.append(f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
-                            f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "
-                            f"{a['wall_seconds']:.1f} s")
+                done.append(
+                    f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
+                    f"R2 {a['r2_amplitude']:.3f}/{a['r2_phase']:.3f}, {a['n_fit']} particles fitted, "
+                    f"{a['wall_seconds']:.1f} s"
+                )
     for line in done:
         _progress(line)
 
@@ -147,7 +222,9 @@ def _cmd_spectrum(args) -> None:
     from jns.spectrum import POLARIZATIONS, measure_spectrum
 
     if not (math.isfinite(args.gamma_hat) and args.gamma_hat > 0):
-        raise JnsError(f"gamma_hat must be > 0 (at 0 the spectrum is a sum of delta peaks), got {args.gamma_hat}")
+        raise JnsError(
+            f"gamma_hat must be > 0 (at 0 the spectrum is a sum of delta peaks), got {args.gamma_hat}"
+        )
     if args.polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {args.polarization!r}: choose compression or shear")
     if not (math.isfinite(args.k_max) and args.k_max > 0):
@@ -155,43 +232,85 @@ def _cmd_spectrum(args) -> None:
     if args.omega is not None and not all(math.isfinite(w) and w > 0 for w in args.omega):
         raise JnsError("every --omega must be > 0")
     if args.springs not in SPRING_MODELS or args.dashpots not in DASHPOT_MODELS:
-        raise JnsError(f"choose --springs from {', '.join(SPRING_MODELS)} and --dashpots from {', '.join(DASHPOT_MODELS)}")
+        raise JnsError(
+            f"choose --springs from {', '.join(SPRING_MODELS)} and --dashpots from {', '.join(DASHPOT_MODELS)}"
+        )
     check_output_paths([args.out], [args.packing])
     packing = read_packing(args.packing)
     start = time.perf_counter()
     contacts = packing.contacts()
     stiffness = stiffness_matrix(contacts, packing.n, args.springs)
     damping = damping_matrix(contacts, packing.n, args.dashpots)
-    result = measure_spectrum(stiffness, damping, packing.position, packing.box, args.gamma_hat, args.polarization,
-                              args.k_max, args.omega, omega_top=math.sqrt(spectral_norm(stiffness)), progress=_progress)
+    result = measure_spectrum(
+        stiffness,
+        damping,
+        packing.position,
+        packing.box,
+        args.gamma_hat,
+        args.polarization,
+        args.k_max,
+        args.omega,
+        omega_top=math.sqrt(spectral_norm(stiffness)),
+        progress=_progress,
+    )
     p_hat = pressure_hat(contacts.overlap, packing.n)
-    attrs = {"gamma_hat": args.gamma_hat, "polarization": args.polarization, "P_hat": p_hat,
-             "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "N": packing.attrs.get("n_generated", packing.n),
-             "N_particles": packing.n, "packing_seed": packing.attrs.get("seed", -1), "springs": args.springs,
-             "dashpots": args.dashpots, "k_max": args.k_max, "packing_file": str(args.packing)}
-    config = {"command": "spectrum", "packing": str(args.packing), "gamma_hat": args.gamma_hat,
-              "polarization": args.polarization, "k_max": args.k_max, "omega": args.omega, "springs": args.springs,
-              "dashpots": args.dashpots}
+    attrs = {
+        "gamma_hat": args.gamma_hat,
+        "polarization": args.polarization,
+        "P_hat": p_hat,
+        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
+        "N": packing.attrs.get("n_generated", packing.n),
+        "N_particles": packing.n,
+        "packing_seed": packing.attrs.get("seed", -1),
+        "springs": args.springs,
+        "dashpots": args.dashpots,
+        "k_max": args.k_max,
+        "packing_file": str(args.packing),
+    }
+    config = {
+        "command": "spectrum",
+        "packing": str(args.packing),
+        "gamma_hat": args.gamma_hat,
+        "polarization": args.polarization,
+        "k_max": args.k_max,
+        "omega": args.omega,
+        "springs": args.springs,
+        "dashpots": args.dashpots,
+    }
     write_spectrum(result, args.out, attrs, config)
-    _progress(f"wrote {args.out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
-              f"{time.perf_counter() - start:.1f} s")
+    _progress(
+        f"wrote {args.out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
+        f"{time.perf_counter() - start:.1f} s"
+    )
 
 
 def _cmd_fc(args) -> None:
     from jns.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
 
-    sediment = Sediment(args.diameter, args.wave_speed, args.young_modulus, args.poisson_ratio, args.buoyant_density,
-                        args.depth)
+    sediment = Sediment(
+        args.diameter,
+        args.wave_speed,
+        args.young_modulus,
+        args.poisson_ratio,
+        args.buoyant_density,
+        args.depth,
+    )
     f_c = crossover_frequency(sediment, args.prefactor)
     p_hat = pressure_hat(sediment, args.prefactor)
     if not (0 < p_hat <= 0.5 and math.isfinite(f_c) and f_c > 0):
-        raise JnsError(f"this sediment's P_hat = {p_hat:.3g} is outside (0, 0.5]: the contact law of the paper "
-                       "does not hold there")
-    print(f"P_hat = {p_hat:.4g} (prefactor {args.prefactor}, "
-          f"C = {PREFACTORS[args.prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}")
+        raise JnsError(
+            f"this sediment's P_hat = {p_hat:.3g} is outside (0, 0.5]: the contact law of the paper "
+            "does not hold there"
+        )
+    print(
+        f"P_hat = {p_hat:.4g} (prefactor {args.prefactor}, "
+        f"C = {PREFACTORS[args.prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}"
+    )
     print(f"f_c = {f_c:.4g} Hz (omega_hat = 1 is {frequency_unit(sediment):.4g} Hz)")
     other = "hertz" if args.prefactor == "paper" else "paper"
-    print(f"with prefactor {other} (C = {PREFACTORS[other]:.4g}): f_c = {crossover_frequency(sediment, other):.4g} Hz")
+    print(
+        f"with prefactor {other} (C = {PREFACTORS[other]:.4g}): f_c = {crossover_frequency(sediment, other):.4g} Hz"
+    )
 
 
 def _cmd_plan(args) -> None:
@@ -216,41 +335,87 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("packing", help="make a jammed bidisperse packing in LAMMPS")
-    p.add_argument("--n", type=int, required=True, help="number of disks before rattler removal (even, >= 10)")
-    p.add_argument("--p-hat", type=float, required=True, help="target dimensionless pressure P_hat, in (0, 0.5]")
+    p.add_argument(
+        "--n", type=int, required=True, help="number of disks before rattler removal (even, >= 10)"
+    )
+    p.add_argument(
+        "--p-hat", type=float, required=True, help="target dimensionless pressure P_hat, in (0, 0.5]"
+    )
     p.add_argument("--seed", type=int, required=True, help="random seed of the initial positions")
-    p.add_argument("--aspect", type=float, default=1.0, help="box aspect ratio L_x / L_y, >= 1 (default 1: square)")
+    p.add_argument(
+        "--aspect", type=float, default=1.0, help="box aspect ratio L_x / L_y, >= 1 (default 1: square)"
+    )
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=_cmd_packing)
 
     m = sub.add_parser("modes", help="damped modes of a packing (quadratic eigenvalue problem)")
     m.add_argument("packing", help="packing NetCDF file (position, diameter, box)")
     m.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
-    m.add_argument("--method", default="auto", help="dense | contour | auto (dense up to N = 500); default auto")
-    m.add_argument("--omega-max", type=float, default=0.1, help="contour: modes with omega_hat below this (0.1)")
+    m.add_argument(
+        "--method", default="auto", help="dense | contour | auto (dense up to N = 500); default auto"
+    )
+    m.add_argument(
+        "--omega-max", type=float, default=0.1, help="contour: modes with omega_hat below this (0.1)"
+    )
     m.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     m.add_argument("--vectors", action="store_true", help="also store every mode's eigenvector")
-    m.add_argument("--dashpots", default="full",
-                   help="full (relative velocity, the paper's) | normal (normal relative velocity only: the control)")
+    m.add_argument(
+        "--dashpots",
+        default="full",
+        help="full (relative velocity, the paper's) | normal (normal relative velocity only: the control)",
+    )
     m.add_argument("--out", required=True, help="output NetCDF file")
     m.set_defaults(func=_cmd_modes)
 
     w = sub.add_parser("wave", help="drive a wave into a channel tiled from a packing; fit alpha, k and c")
     w.add_argument("packing", help="packing NetCDF file (the tile)")
-    w.add_argument("--polarization", required=True, nargs="+",
-                   help="compression | shear, or both (the frequency solver then shares one channel and factorisation)")
-    w.add_argument("--gamma-hat", type=float, required=True, nargs="+",
-                   help="dimensionless contact damping, >= 0; several: one run per (gamma_hat, omega_hat) pair")
-    w.add_argument("--omega-hat", type=float, required=True, nargs="+",
-                   help="drive frequency omega sqrt(m/kappa), > 0; as many as --gamma-hat")
-    w.add_argument("--tiles", type=_tiles, default="auto",
-                   help="tiles along x (>= 1) or auto (default: about 20 wavelengths; a long packing is cut to that length)")
+    w.add_argument(
+        "--polarization",
+        required=True,
+        nargs="+",
+        help="compression | shear, or both (the frequency solver then shares one channel and factorisation)",
+    )
+    w.add_argument(
+        "--gamma-hat",
+        type=float,
+        required=True,
+        nargs="+",
+        help="dimensionless contact damping, >= 0; several: one run per (gamma_hat, omega_hat) pair",
+    )
+    w.add_argument(
+        "--omega-hat",
+        type=float,
+        required=True,
+        nargs="+",
+        help="drive frequency omega sqrt(m/kappa), > 0; as many as --gamma-hat",
+    )
+    w.add_argument(
+        "--tiles",
+        type=_tiles,
+        default="auto",
+        help="tiles along x (>= 1) or auto (default: about 20 wavelengths; a long packing is cut to that length)",
+    )
     w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
-    w.add_argument("--dt", type=float, default=DEFAULT_DT, help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps")
-    w.add_argument("--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)")
-    w.add_argument("--unwrap", default="slabs", help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)")
-    w.add_argument("--out", required=True, nargs="+",
-                   help="output NetCDF files, for each (gamma_hat, omega_hat) pair one per polarization")
+    w.add_argument(
+        "--dt",
+        type=float,
+        default=DEFAULT_DT,
+        help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps",
+    )
+    w.add_argument(
+        "--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)"
+    )
+    w.add_argument(
+        "--unwrap",
+        default="slabs",
+        help="phase unwrapping: slabs (default, 1 d slabs) | particles (particle by particle)",
+    )
+    w.add_argument(
+        "--out",
+        required=True,
+        nargs="+",
+        help="output NetCDF files, for each (gamma_hat, omega_hat) pair one per polarization",
+    )
     w.set_defaults(func=_cmd_wave)
 
     s = sub.add_parser("spectrum", help="line widths of a periodic packing's response to plane-wave forces")
@@ -258,23 +423,36 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, > 0")
     s.add_argument("--polarization", required=True, help="compression (along k) | shear (across k)")
     s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
-    s.add_argument("--omega", type=float, nargs="+", default=None,
-                   help="frequencies (default: 300 from 0.05 k_min to 1.5 k_max, log-spaced)")
+    s.add_argument(
+        "--omega",
+        type=float,
+        nargs="+",
+        default=None,
+        help="frequencies (default: 300 from 0.05 k_min to 1.5 k_max, log-spaced)",
+    )
     s.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
-    s.add_argument("--dashpots", default="full", help="full (relative velocity, the paper's) | normal (control)")
+    s.add_argument(
+        "--dashpots", default="full", help="full (relative velocity, the paper's) | normal (control)"
+    )
     s.add_argument("--out", required=True, help="output NetCDF file")
     s.set_defaults(func=_cmd_spectrum)
 
-    f = sub.add_parser("fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)")
+    f = sub.add_parser(
+        "fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)"
+    )
     f.add_argument("--diameter", type=float, default=200e-6, help="grain diameter d in m (200e-6)")
     f.add_argument("--wave-speed", type=float, default=1700.0, help="measured wave speed c in m/s (1700)")
     f.add_argument("--young-modulus", type=float, default=70e9, help="grain Young's modulus E in Pa (70e9)")
     f.add_argument("--poisson-ratio", type=float, default=0.17, help="grain Poisson ratio nu (0.17)")
-    f.add_argument("--buoyant-density", type=float, default=1650.0,
-                   help="rho_grain - rho_water in kg/m^3 (1650)")
+    f.add_argument(
+        "--buoyant-density", type=float, default=1650.0, help="rho_grain - rho_water in kg/m^3 (1650)"
+    )
     f.add_argument("--depth", type=float, default=0.02, help="depth h in m (0.02)")
-    f.add_argument("--prefactor", default="paper",
-                   help="paper (C = 3/4, the paper's Eq. for f_c) | hertz (C = 3/sqrt(2), from its stated Hertz law)")
+    f.add_argument(
+        "--prefactor",
+        default="paper",
+        help="paper (C = 3/4, the paper's Eq. for f_c) | hertz (C = 3/sqrt(2), from its stated Hertz law)",
+    )
     f.set_defaults(func=_cmd_fc)
 
     pl = sub.add_parser("plan", help="count the simulation jobs of a config and estimate their core-hours")
@@ -302,7 +480,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt as err:
         signum = err.args[0] if isinstance(err, Interrupted) else signal.SIGINT
-        print(f"jns {args.command}: interrupted by {signal.Signals(signum).name}: nothing written", file=sys.stderr)
+        print(
+            f"jns {args.command}: interrupted by {signal.Signals(signum).name}: nothing written",
+            file=sys.stderr,
+        )
         return 128 + signum
     except BrokenPipeError:  # stdout closed early (e.g. piped into head): not an error of jns
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

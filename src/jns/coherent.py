@@ -83,7 +83,9 @@ class Slabs:
         return np.arange(len(self.count)) * self.width
 
 
-def slab_fields(x0: np.ndarray, displacement: np.ndarray, width: float, usable: np.ndarray | None = None) -> Slabs:
+def slab_fields(
+    x0: np.ndarray, displacement: np.ndarray, width: float, usable: np.ndarray | None = None
+) -> Slabs:
     """The coherent (slab-mean) and diffuse (rms of the remainder) fields of the complex
     displacements ``displacement`` (N, 2) in slabs of ``width`` along ``x0`` >= 0; only the
     ``usable`` particles (default: all with finite displacements) count."""
@@ -93,16 +95,24 @@ def slab_fields(x0: np.ndarray, displacement: np.ndarray, width: float, usable: 
     slab = np.floor(x / width).astype(np.int64)
     n_slabs = int(slab.max()) + 1 if slab.size else 0
     count = np.bincount(slab, minlength=n_slabs)
-    return _moments(width, count, np.bincount(slab, x, minlength=n_slabs),
-                    np.stack([_complex_bincount(slab, u[:, c], n_slabs) for c in range(2)], axis=1),
-                    np.stack([np.bincount(slab, np.abs(u[:, c]) ** 2, minlength=n_slabs) for c in range(2)], axis=1))
+    return _moments(
+        width,
+        count,
+        np.bincount(slab, x, minlength=n_slabs),
+        np.stack([_complex_bincount(slab, u[:, c], n_slabs) for c in range(2)], axis=1),
+        np.stack([np.bincount(slab, np.abs(u[:, c]) ** 2, minlength=n_slabs) for c in range(2)], axis=1),
+    )
 
 
 def _complex_bincount(index: np.ndarray, values: np.ndarray, size: int) -> np.ndarray:
-    return np.bincount(index, values.real, minlength=size) + 1j * np.bincount(index, values.imag, minlength=size)
+    return np.bincount(index, values.real, minlength=size) + 1j * np.bincount(
+        index, values.imag, minlength=size
+    )
 
 
-def _moments(width: float, count: np.ndarray, sum_x: np.ndarray, sum_u: np.ndarray, sum_u2: np.ndarray) -> Slabs:
+def _moments(
+    width: float, count: np.ndarray, sum_x: np.ndarray, sum_u: np.ndarray, sum_u2: np.ndarray
+) -> Slabs:
     """Slabs from per-slab sums of x0, U and |U|^2."""
     with np.errstate(invalid="ignore", divide="ignore"):
         n = np.where(count > 0, count, np.nan)
@@ -125,8 +135,10 @@ def pool_slabs(fields: list[Slabs]) -> Slabs:
         n = np.bincount(group, f.count)
         weight = np.nan_to_num(f.count)  # empty slabs carry NaN statistics and count 0
         sum_x = np.bincount(group, np.nan_to_num(f.x) * weight)
-        sum_u = np.stack([_complex_bincount(group, np.nan_to_num(f.coherent[:, c]) * weight, len(n))
-                          for c in range(2)], axis=1)
+        sum_u = np.stack(
+            [_complex_bincount(group, np.nan_to_num(f.coherent[:, c]) * weight, len(n)) for c in range(2)],
+            axis=1,
+        )
         second = np.nan_to_num(f.diffuse_rms**2 + np.abs(f.coherent) ** 2) * weight[:, None]
         sum_u2 = np.stack([np.bincount(group, second[:, c]) for c in range(2)], axis=1)
         sums.append((n, sum_x, sum_u, sum_u2))
@@ -135,8 +147,14 @@ def pool_slabs(fields: list[Slabs]) -> Slabs:
     return _moments(width, total[0].astype(np.int64), *total[1:])
 
 
-def dominance_region(slabs: Slabs, along: int, offset: float = NEAR_WALL_OFFSET, dominance: float = DOMINANCE,
-                     noise_factor: float = NOISE_FACTOR, amplitude: np.ndarray | None = None) -> np.ndarray:
+def dominance_region(
+    slabs: Slabs,
+    along: int,
+    offset: float = NEAR_WALL_OFFSET,
+    dominance: float = DOMINANCE,
+    noise_factor: float = NOISE_FACTOR,
+    amplitude: np.ndarray | None = None,
+) -> np.ndarray:
     """Mask of the slabs where component ``along``'s coherent field dominates: contiguous from
     the first occupied slab starting at or past ``offset``, while its amplitude (``amplitude``,
     default the measured one) exceeds ``dominance`` times the other component's and
@@ -144,12 +162,15 @@ def dominance_region(slabs: Slabs, along: int, offset: float = NEAR_WALL_OFFSET,
     measured = np.abs(slabs.coherent)
     amplitude = measured[:, along] if amplitude is None else amplitude
     with np.errstate(invalid="ignore"):
-        good = (amplitude > dominance * measured[:, 1 - along]) & (amplitude > noise_factor * slabs.noise[:, along])
+        good = (amplitude > dominance * measured[:, 1 - along]) & (
+            amplitude > noise_factor * slabs.noise[:, along]
+        )
     return _contiguous(good, slabs, offset)
 
 
-def above_noise_region(slabs: Slabs, component: int, offset: float = NEAR_WALL_OFFSET,
-                       noise_factor: float = NOISE_FACTOR) -> np.ndarray:
+def above_noise_region(
+    slabs: Slabs, component: int, offset: float = NEAR_WALL_OFFSET, noise_factor: float = NOISE_FACTOR
+) -> np.ndarray:
     """Mask of the longest run of occupied slabs past ``offset`` (empty slabs skipped; the
     first on a tie) where ``component``'s coherent amplitude exceeds ``noise_factor`` times
     its noise."""
@@ -178,12 +199,15 @@ def _contiguous(good: np.ndarray, slabs: Slabs, offset: float) -> np.ndarray:
     return mask
 
 
-def floor_region(values: np.ndarray, slabs: Slabs, floor: float, fit_fraction: float,
-                 offset: float = NEAR_WALL_OFFSET) -> np.ndarray:
+def floor_region(
+    values: np.ndarray, slabs: Slabs, floor: float, fit_fraction: float, offset: float = NEAR_WALL_OFFSET
+) -> np.ndarray:
     """The paper's filters on slabs: past ``offset``, ``values`` at or above ``floor``, and
     the first ``fit_fraction`` of the surviving x range."""
     with np.errstate(invalid="ignore"):
-        keep = (slabs.count > 0) & (slabs.lower_edge >= offset - 1e-12) & np.isfinite(values) & (values >= floor)
+        keep = (
+            (slabs.count > 0) & (slabs.lower_edge >= offset - 1e-12) & np.isfinite(values) & (values >= floor)
+        )
     if keep.sum() < 2:
         return keep
     x_min, x_max = slabs.x[keep].min(), slabs.x[keep].max()
@@ -198,8 +222,14 @@ def fit_complex(x: np.ndarray, field: np.ndarray, omega: float, noise: np.ndarra
     |field|^2 - noise^2 (noise adds to it on average), and each point is weighted by its
     inverse variance, 2 |field|^2 / noise^2 for ln|field| and for the phase alike."""
     if len(x) < MIN_SLABS:
-        return {"alpha_hat": np.nan, "k_hat": np.nan, "c_hat": np.nan, "r2_amplitude": np.nan, "r2_phase": np.nan,
-                "amplitude_0": np.nan}
+        return {
+            "alpha_hat": np.nan,
+            "k_hat": np.nan,
+            "c_hat": np.nan,
+            "r2_amplitude": np.nan,
+            "r2_phase": np.nan,
+            "amplitude_0": np.nan,
+        }
     amplitude = np.abs(field)
     weight = None
     if noise is not None and np.all(noise > 0):  # (an exact plane wave has no noise: equal weights)
@@ -208,8 +238,14 @@ def fit_complex(x: np.ndarray, field: np.ndarray, omega: float, noise: np.ndarra
     slope_a, intercept_a, r2_a = linear_fit(x, np.log(amplitude), weight)
     slope_p, _, r2_p = linear_fit(x, np.unwrap(np.angle(field)), weight)
     k_hat = -slope_p
-    return {"alpha_hat": -slope_a, "k_hat": k_hat, "c_hat": omega / k_hat if k_hat != 0 else np.nan,
-            "r2_amplitude": r2_a, "r2_phase": r2_p, "amplitude_0": float(np.exp(intercept_a))}
+    return {
+        "alpha_hat": -slope_a,
+        "k_hat": k_hat,
+        "c_hat": omega / k_hat if k_hat != 0 else np.nan,
+        "r2_amplitude": r2_a,
+        "r2_phase": r2_p,
+        "amplitude_0": float(np.exp(intercept_a)),
+    }
 
 
 def fit_decay(x: np.ndarray, values: np.ndarray) -> tuple[float, float]:
@@ -239,22 +275,38 @@ def measure_fields(slabs: Slabs, along: int, omega: float, floor: float, fit_fra
         # region would end where a slab happens to fluctuate low, keeping the high ones (a bias)
         fitted = coherent["amplitude_0"] * np.exp(-coherent["alpha_hat"] * slabs.x)
         region = dominance_region(slabs, along, amplitude=fitted)
-        coherent = fit_complex(slabs.x[region], slabs.coherent[region, along], omega, slabs.noise[region, along])
+        coherent = fit_complex(
+            slabs.x[region], slabs.coherent[region, along], omega, slabs.noise[region, along]
+        )
     result = {f"{name}_coherent": value for name, value in coherent.items() if name != "amplitude_0"}
     result["n_slabs_coherent"] = int(region.sum())
     result["coherent_fit_start"], result["coherent_fit_end"] = _span(slabs, region)
     k, alpha = coherent["k_hat"], coherent["alpha_hat"]
-    result["ioffe_regel"] = float(k / alpha) if np.isfinite(k) and np.isfinite(alpha) and alpha > 0 else np.nan
+    result["ioffe_regel"] = (
+        float(k / alpha) if np.isfinite(k) and np.isfinite(alpha) and alpha > 0 else np.nan
+    )
 
     diffuse_region = floor_region(slabs.diffuse_rms[:, along], slabs, floor, fit_fraction)
     alpha_d, r2_d = fit_decay(slabs.x[diffuse_region], slabs.diffuse_rms[diffuse_region, along])
-    result.update(alpha_hat_diffuse=alpha_d, r2_amplitude_diffuse=r2_d, n_slabs_diffuse=int(diffuse_region.sum()))
+    result.update(
+        alpha_hat_diffuse=alpha_d, r2_amplitude_diffuse=r2_d, n_slabs_diffuse=int(diffuse_region.sum())
+    )
     result["diffuse_fit_start"], result["diffuse_fit_end"] = _span(slabs, diffuse_region)
 
     converted_region = above_noise_region(slabs, other)
-    converted = fit_complex(slabs.x[converted_region], slabs.coherent[converted_region, other], omega,
-                            slabs.noise[converted_region, other])
-    result.update(alpha_hat_converted=converted["alpha_hat"], k_hat_converted=converted["k_hat"],
-                  n_slabs_converted=int(converted_region.sum()),
-                  conversion_ratio=converted["amplitude_0"] / coherent["amplitude_0"])
-    return {name: float(value) if isinstance(value, float | np.floating) else value for name, value in result.items()}
+    converted = fit_complex(
+        slabs.x[converted_region],
+        slabs.coherent[converted_region, other],
+        omega,
+        slabs.noise[converted_region, other],
+    )
+    result.update(
+        alpha_hat_converted=converted["alpha_hat"],
+        k_hat_converted=converted["k_hat"],
+        n_slabs_converted=int(converted_region.sum()),
+        conversion_ratio=converted["amplitude_0"] / coherent["amplitude_0"],
+    )
+    return {
+        name: float(value) if isinstance(value, float | np.floating) else value
+        for name, value in result.items()
+    }

@@ -69,7 +69,9 @@ def _validator():
     import jsonschema
 
     base = jsonschema.Draft202012Validator
-    strict = base.TYPE_CHECKER.redefine("integer", lambda _, x: isinstance(x, int) and not isinstance(x, bool))
+    strict = base.TYPE_CHECKER.redefine(
+        "integer", lambda _, x: isinstance(x, int) and not isinstance(x, bool)
+    )
     return jsonschema.validators.extend(base, type_checker=strict)(yaml.safe_load(SCHEMA.read_text()))
 
 
@@ -115,13 +117,27 @@ def _check_runs(config: dict) -> None:
     checks = [("packings", run, packing) for run in packing_runs(config)]
     checks += [("long_channels", run, packing) for run in long_packing_runs(config)]
     checks += [("modes", run, packing) for run in mode_runs(config)]
-    checks += [("modes", run, lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]))
-               for run in mode_runs(config)]
+    checks += [
+        (
+            "modes",
+            run,
+            lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]),
+        )
+        for run in mode_runs(config)
+    ]
 
     def wave(run):
         packing(run)
-        validate_wave_request(run["polarization"], run["gamma_hat"], wave_omega_hat(run["P_hat"], run["ratio"]),
-                              c["tiles"], c["springs"], c["dt"], run["solver"], c["unwrap"])
+        validate_wave_request(
+            run["polarization"],
+            run["gamma_hat"],
+            wave_omega_hat(run["P_hat"], run["ratio"]),
+            c["tiles"],
+            c["springs"],
+            c["dt"],
+            run["solver"],
+            c["unwrap"],
+        )
         check_channel_particles(wave_channel(run)[1], MAX_NODE_MEMORY)
 
     checks += [("waves", run, wave) for run in wave_runs(config)]

@@ -44,7 +44,9 @@ class Contacts:
 
     def subset(self, keep: np.ndarray) -> Contacts:
         """The contacts selected by a boolean mask or index array."""
-        return Contacts(*(getattr(self, f)[keep] for f in ("i", "j", "shift", "separation", "distance", "overlap")))
+        return Contacts(
+            *(getattr(self, f)[keep] for f in ("i", "j", "shift", "separation", "distance", "overlap"))
+        )
 
 
 def _image_shifts(box: np.ndarray, reach: float, periodic: tuple[bool, bool]) -> list[np.ndarray]:

@@ -56,9 +56,13 @@ class GatedDFT:
     def __post_init__(self):
         self.period_steps = round(2 * math.pi / (self.omega * self.dt))
         if self.period_steps % self.stride:
-            raise JnsError(f"a drive period of {self.period_steps} steps is not a multiple of the sampling stride {self.stride}")
+            raise JnsError(
+                f"a drive period of {self.period_steps} steps is not a multiple of the sampling stride {self.stride}"
+            )
         n = len(self.x0)
-        self.arrival_step = np.where(self.wall, 0, np.floor(self.x0 / (self.c0 * self.eps_arrival * self.dt))).astype(np.int64)
+        self.arrival_step = np.where(
+            self.wall, 0, np.floor(self.x0 / (self.c0 * self.eps_arrival * self.dt))
+        ).astype(np.int64)
         self.onset_step = np.where(self.wall, 0, -1).astype(np.int64)  # -1: not yet open
         self.last_step = -1
         self._n_waiting = int((self.onset_step < 0).sum())

@@ -35,8 +35,9 @@ UNWRAP_MODES = ("slabs", "particles")
 SLAB_WIDTH = 1.0  # d
 
 
-def unwrapped_phase(x0: np.ndarray, phase: np.ndarray, amplitude: np.ndarray | None = None,
-                    mode: str = "slabs") -> tuple[np.ndarray, np.ndarray]:
+def unwrapped_phase(
+    x0: np.ndarray, phase: np.ndarray, amplitude: np.ndarray | None = None, mode: str = "slabs"
+) -> tuple[np.ndarray, np.ndarray]:
     """Phases sorted by x0, wrapped to [0, 2 pi) and unwrapped along x0.
 
     ``particles``: ``np.unwrap`` from particle to particle, as Appendix B reads literally; a
@@ -59,7 +60,9 @@ def unwrapped_phase(x0: np.ndarray, phase: np.ndarray, amplitude: np.ndarray | N
     return x_sorted, slab_phase[slab] + np.angle(phasor / mean[slab])
 
 
-def fit_region(x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float = 0.5) -> np.ndarray:
+def fit_region(
+    x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float = 0.5
+) -> np.ndarray:
     """Mask of the particles kept by filters (1) and (2) (finite amplitudes above the floor,
     in the first ``fit_fraction`` of the surviving x0 range)."""
     keep = np.isfinite(amplitude) & (amplitude >= amplitude_floor)
@@ -69,8 +72,15 @@ def fit_region(x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fi
     return keep & (x0 <= x_min + fit_fraction * (x_max - x_min))
 
 
-def fit_wave(x0, amplitude, phase, omega: float, amplitude_floor: float, fit_fraction: float = 0.5,
-             unwrap: str = "slabs") -> dict:
+def fit_wave(
+    x0,
+    amplitude,
+    phase,
+    omega: float,
+    amplitude_floor: float,
+    fit_fraction: float = 0.5,
+    unwrap: str = "slabs",
+) -> dict:
     """alpha_hat, k_hat, c_hat, r2_amplitude, r2_phase and the particle count of the fit.
 
     NaN results (with ``n_fit`` < 3) when too few particles survive the filters.

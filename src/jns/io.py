@@ -32,11 +32,18 @@ def _git_commit() -> str:
     root = Path(__file__).resolve().parents[2]
     try:
         out = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, check=True, timeout=10
+            ["git", "-C", str(root), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=10,
         )
         dirty = subprocess.run(
             ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-            capture_output=True, text=True, check=True, timeout=10,
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=10,
         )
     except (OSError, subprocess.SubprocessError):
         return "unknown"
@@ -164,7 +171,11 @@ def packing_dataset(packing: Packing, config: dict) -> xr.Dataset:
     attrs = {**packing.attrs, **provenance(config)}
     return xr.Dataset(
         {
-            "position": (("particle", "xy"), packing.position, {"long_name": "disk centre position", "units": "d"}),
+            "position": (
+                ("particle", "xy"),
+                packing.position,
+                {"long_name": "disk centre position", "units": "d"},
+            ),
             "diameter": (("particle",), packing.diameter, {"long_name": "disk diameter", "units": "d"}),
             "box": (("xy",), packing.box, {"long_name": "periodic box side lengths", "units": "d"}),
         },
@@ -186,7 +197,9 @@ def read_packing(path: str | os.PathLike) -> Packing:
         with xr.open_dataset(path, engine="netcdf4") as ds:
             ds = ds.load()
     except (OSError, ValueError, RuntimeError) as err:
-        raise JnsError(f"cannot read packing file {path}: not a NetCDF file ({str(err).splitlines()[0]})") from None
+        raise JnsError(
+            f"cannot read packing file {path}: not a NetCDF file ({str(err).splitlines()[0]})"
+        ) from None
     for name, dims in (("position", ("particle", "xy")), ("diameter", ("particle",)), ("box", ("xy",))):
         if name not in ds.variables:
             raise JnsError(f"packing file {path} lacks the variable '{name}'")
@@ -196,10 +209,16 @@ def read_packing(path: str | os.PathLike) -> Packing:
             raise JnsError(f"packing file {path}: '{name}' must be numbers, got {ds[name].dtype}")
     if ds.sizes["xy"] != 2:
         raise JnsError(f"packing file {path}: dimension 'xy' has size {ds.sizes['xy']}, expected 2")
-    position = check_packing(ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}")
+    position = check_packing(
+        ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}"
+    )
     attrs = {k: v.item() if isinstance(v, np.generic) else v for k, v in ds.attrs.items()}
-    return Packing(position=position, diameter=np.asarray(ds["diameter"].values, dtype=float),
-                   box=np.asarray(ds["box"].values, dtype=float), attrs=attrs)
+    return Packing(
+        position=position,
+        diameter=np.asarray(ds["diameter"].values, dtype=float),
+        box=np.asarray(ds["box"].values, dtype=float),
+        attrs=attrs,
+    )
 
 
 def damaged_file(path, reason: str) -> str:
@@ -224,11 +243,15 @@ def reduce_runs(paths, reduce, extract=lambda run: run):
             try:
                 reduce([run])
             except (KeyError, ValueError, TypeError) as err:
-                raise JnsError(damaged_file(path, f"lacks {err}" if isinstance(err, KeyError) else str(err))) from None
+                raise JnsError(
+                    damaged_file(path, f"lacks {err}" if isinstance(err, KeyError) else str(err))
+                ) from None
         raise
 
 
-def cube_from_runs(paths, reduce, path, config: dict, title: str, label: str, extract=lambda run: run) -> xr.Dataset:
+def cube_from_runs(
+    paths, reduce, path, config: dict, title: str, label: str, extract=lambda run: run
+) -> xr.Dataset:
     """:func:`reduce_runs` written as a cube (:func:`write_cube`); for the workflow's cube
     scripts: a damaged input is one line, in the rule's log and on the console, and exit 1."""
     import sys
@@ -246,20 +269,39 @@ def cube_from_runs(paths, reduce, path, config: dict, title: str, label: str, ex
 def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Dataset:
     """The modes file: dim ``mode``; eigenvectors (optional) as real and imaginary parts."""
     data = {
-        "omega_hat": (("mode",), modes.omega_hat, {"long_name": "mode angular frequency omega_i sqrt(m/kappa)", "units": "1"}),
-        "beta_hat": (("mode",), modes.beta_hat, {"long_name": "mode decay rate beta_i sqrt(m/kappa)", "units": "1"}),
-        "backward_error": (("mode",), modes.backward_error,
-                           {"long_name": "QEP backward error ||Q(lambda)v|| / ((|lambda|^2 + |lambda| gamma ||Gamma'|| + ||K'||) ||v||)",
-                            "units": "1"}),
+        "omega_hat": (
+            ("mode",),
+            modes.omega_hat,
+            {"long_name": "mode angular frequency omega_i sqrt(m/kappa)", "units": "1"},
+        ),
+        "beta_hat": (
+            ("mode",),
+            modes.beta_hat,
+            {"long_name": "mode decay rate beta_i sqrt(m/kappa)", "units": "1"},
+        ),
+        "backward_error": (
+            ("mode",),
+            modes.backward_error,
+            {
+                "long_name": "QEP backward error ||Q(lambda)v|| / ((|lambda|^2 + |lambda| gamma ||Gamma'|| + ||K'||) ||v||)",
+                "units": "1",
+            },
+        ),
     }
     if modes.participation_ratio is not None:
-        data["participation_ratio"] = (("mode",), modes.participation_ratio,
-                                       {"long_name": "participation ratio (sum |v_i|^2)^2 / (N sum |v_i|^4)", "units": "1"})
+        data["participation_ratio"] = (
+            ("mode",),
+            modes.participation_ratio,
+            {"long_name": "participation ratio (sum |v_i|^2)^2 / (N sum |v_i|^4)", "units": "1"},
+        )
     if modes.vectors is not None:
         shaped = modes.vectors.T.reshape(len(modes.eigenvalue), n_particles, 2)
         for part, values in (("real", shaped.real), ("imag", shaped.imag)):
-            data[f"vector_{part}"] = (("mode", "particle", "xy"), values,
-                                      {"long_name": f"{part} part of the unit-norm mode displacement v_i", "units": "1"})
+            data[f"vector_{part}"] = (
+                ("mode", "particle", "xy"),
+                values,
+                {"long_name": f"{part} part of the unit-norm mode displacement v_i", "units": "1"},
+            )
     return xr.Dataset(data, attrs={**attrs, **provenance(config)})
 
 
@@ -267,20 +309,48 @@ def write_modes(modes, path, attrs: dict, config: dict, n_particles: int) -> Non
     write_dataset(modes_dataset(modes, attrs, config, n_particles), path)
 
 
-def wave_dataset(x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict,
-                 slabs=None) -> xr.Dataset:
+def wave_dataset(
+    x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict, slabs=None
+) -> xr.Dataset:
     """The per-run wave file: dims ``particle`` and ``component`` (x, y), and ``slab`` for the
     coherent and diffuse fields (``slabs``, a :class:`jns.coherent.Slabs`). ``n_cycles`` is -1
     for the frequency-domain solver (no time window)."""
     pc = ("particle", "component")
     data = {
-        "x0": (("particle",), x0, {"long_name": "initial x position (distance from the driven end)", "units": "d"}),
+        "x0": (
+            ("particle",),
+            x0,
+            {"long_name": "initial x position (distance from the driven end)", "units": "d"},
+        ),
         "y0": (("particle",), y0, {"long_name": "initial y position", "units": "d"}),
-        "amplitude": (pc, amplitude, {"long_name": "steady-state displacement amplitude A_i (u = A cos(omega t + phi))", "units": "d"}),
-        "phase": (pc, phase, {"long_name": "steady-state phase phi_i (u = A cos(omega t + phi))", "units": "rad"}),
-        "n_cycles": (("particle",), n_cycles, {"long_name": "whole drive periods in the DFT window (-1: not applicable)", "units": "1"}),
-        "snapshot": (pc, snapshot, {"long_name": "displacement from x0 at the last step (real part of U for the frequency solver)", "units": "d"}),
-        "in_fit": (("particle",), in_fit.astype(np.int8), {"long_name": "1 if the particle is in the fit region of Appendix B", "units": "1"}),
+        "amplitude": (
+            pc,
+            amplitude,
+            {"long_name": "steady-state displacement amplitude A_i (u = A cos(omega t + phi))", "units": "d"},
+        ),
+        "phase": (
+            pc,
+            phase,
+            {"long_name": "steady-state phase phi_i (u = A cos(omega t + phi))", "units": "rad"},
+        ),
+        "n_cycles": (
+            ("particle",),
+            n_cycles,
+            {"long_name": "whole drive periods in the DFT window (-1: not applicable)", "units": "1"},
+        ),
+        "snapshot": (
+            pc,
+            snapshot,
+            {
+                "long_name": "displacement from x0 at the last step (real part of U for the frequency solver)",
+                "units": "d",
+            },
+        ),
+        "in_fit": (
+            ("particle",),
+            in_fit.astype(np.int8),
+            {"long_name": "1 if the particle is in the fit region of Appendix B", "units": "1"},
+        ),
     }
     if slabs is not None:
         data.update(slab_variables(slabs))
@@ -295,14 +365,31 @@ def slab_variables(slabs) -> dict:
     sc = ("slab", "component")
     width = f"slabs of {slabs.width:g} d along x0"
     return {
-        "slab_x": (("slab",), slabs.x, {"long_name": f"mean x0 of the particles of each slab ({width}; NaN: empty)", "units": "d"}),
-        "slab_count": (("slab",), slabs.count, {"long_name": "particles in the slab (usable ones only)", "units": "1"}),
-        "coherent_amplitude": (sc, np.abs(slabs.coherent),
-                               {"long_name": "|slab mean of U|: amplitude of the coherent (k_y = 0) field", "units": "d"}),
-        "coherent_phase": (sc, np.angle(slabs.coherent),
-                           {"long_name": "arg(slab mean of U), u = Re(U exp(i omega t))", "units": "rad"}),
-        "diffuse_rms": (sc, slabs.diffuse_rms,
-                        {"long_name": "rms of U minus its slab mean: amplitude of the diffuse field", "units": "d"}),
+        "slab_x": (
+            ("slab",),
+            slabs.x,
+            {"long_name": f"mean x0 of the particles of each slab ({width}; NaN: empty)", "units": "d"},
+        ),
+        "slab_count": (
+            ("slab",),
+            slabs.count,
+            {"long_name": "particles in the slab (usable ones only)", "units": "1"},
+        ),
+        "coherent_amplitude": (
+            sc,
+            np.abs(slabs.coherent),
+            {"long_name": "|slab mean of U|: amplitude of the coherent (k_y = 0) field", "units": "d"},
+        ),
+        "coherent_phase": (
+            sc,
+            np.angle(slabs.coherent),
+            {"long_name": "arg(slab mean of U), u = Re(U exp(i omega t))", "units": "rad"},
+        ),
+        "diffuse_rms": (
+            sc,
+            slabs.diffuse_rms,
+            {"long_name": "rms of U minus its slab mean: amplitude of the diffuse field", "units": "d"},
+        ),
     }
 
 
@@ -313,8 +400,13 @@ def read_slabs(dataset: xr.Dataset):
     if not all(name in dataset for name in SLAB_VARIABLES):
         return None
     coherent = dataset["coherent_amplitude"].values * np.exp(1j * dataset["coherent_phase"].values)
-    return Slabs(float(dataset.attrs["slab_width"]), dataset["slab_x"].values, dataset["slab_count"].values.astype(np.int64),
-                 coherent, dataset["diffuse_rms"].values)
+    return Slabs(
+        float(dataset.attrs["slab_width"]),
+        dataset["slab_x"].values,
+        dataset["slab_count"].values.astype(np.int64),
+        coherent,
+        dataset["diffuse_rms"].values,
+    )
 
 
 def write_wave(path, *args, **kwargs) -> None:
@@ -330,20 +422,36 @@ def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
         "beta_spectral": (result.table("beta"), "line half width beta (amplitude decay rate in time)", "1"),
         "amplitude_spectral": (result.table("amplitude"), "line amplitude a of the fit", "1"),
         "r2_spectral": (result.table("r2"), "R^2 of the line fit in its window", "1"),
-        "resolved_spectral": (result.table("resolved"), "1 if the half width spans a step of the frequency grid", "1"),
+        "resolved_spectral": (
+            result.table("resolved"),
+            "1 if the half width spans a step of the frequency grid",
+            "1",
+        ),
         "c_spectral": (result.table("omega") / result.k, "phase speed Omega / k", "1"),
         "group_velocity": (result.group_velocity, "group velocity d Omega / d k", "1"),
         "alpha_spectral": (result.alpha, "spatial attenuation beta / v_g", "1"),
     }
-    data = {name: (dn, values, {"long_name": long_name, "units": units}) for name, (values, long_name, units) in lines.items()}
-    data["S"] = (("direction", "n", "omega_hat"), result.spectrum,
-                 {"long_name": "Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^-1 e_k]", "units": "1"})
-    coords = {"direction": result.directions, "n": np.arange(1, result.k.shape[1] + 1), "omega_hat": result.omegas,
-              "k_hat": (dn, result.k, {"long_name": "wavenumber k d = 2 pi n / L", "units": "1"})}
+    data = {
+        name: (dn, values, {"long_name": long_name, "units": units})
+        for name, (values, long_name, units) in lines.items()
+    }
+    data["S"] = (
+        ("direction", "n", "omega_hat"),
+        result.spectrum,
+        {"long_name": "Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^-1 e_k]", "units": "1"},
+    )
+    coords = {
+        "direction": result.directions,
+        "n": np.arange(1, result.k.shape[1] + 1),
+        "omega_hat": result.omegas,
+        "k_hat": (dn, result.k, {"long_name": "wavenumber k d = 2 pi n / L", "units": "1"}),
+    }
     dataset = xr.Dataset(data, coords=coords, attrs={**attrs, **provenance(config)})
     dataset["n"].attrs.update(long_name="harmonic of the box: k = 2 pi n / L", units="1")
     dataset["omega_hat"].attrs.update(long_name="drive angular frequency omega sqrt(m / kappa)", units="1")
-    dataset["direction"].attrs.update(long_name="direction of k: x, y, or their average (square boxes)", units="1")
+    dataset["direction"].attrs.update(
+        long_name="direction of k: x, y, or their average (square boxes)", units="1"
+    )
     return dataset
 
 

@@ -31,9 +31,11 @@ PLUGIN_SOURCES = Path(__file__).resolve().parent / "plugins"
 def _lammps_module():
     libmpi = Path(sys.prefix) / "lib" / "libmpi.so.12"
     if not libmpi.exists():
-        raise JnsError(f"libmpi.so.12 not found at {libmpi}: install the pip 'mpich' package in this environment")
+        raise JnsError(
+            f"libmpi.so.12 not found at {libmpi}: install the pip 'mpich' package in this environment"
+        )
     ctypes.CDLL(str(libmpi), mode=ctypes.RTLD_GLOBAL)
-    import lammps  # noqa: PLC0415  (must follow the preload)
+    import lammps
 
     return lammps
 
@@ -68,8 +70,11 @@ def stop_on_signal(lmp):
     if threading.current_thread() is not threading.main_thread():
         yield lambda: None
         return
-    previous = {signum: signal.signal(signum, stop) for signum in (signal.SIGINT, signal.SIGTERM)
-                if signal.getsignal(signum) is not signal.SIG_IGN}  # an ignored signal stays ignored
+    previous = {
+        signum: signal.signal(signum, stop)
+        for signum in (signal.SIGINT, signal.SIGTERM)
+        if signal.getsignal(signum) is not signal.SIG_IGN
+    }  # an ignored signal stays ignored
 
     def restore():
         for signum, handler in previous.items():
@@ -114,8 +119,19 @@ def plugin_library(name: str) -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as folder:
         built = Path(folder) / target.name
-        command = [compiler, "-O2", "-std=c++17", "-shared", "-fPIC", f'-DJNS_LAMMPS_VERSION="{version}"',
-                   f"-I{package / 'include' / 'lammps'}", f"-I{Path(sys.prefix) / 'include'}", str(source), "-o", str(built)]
+        command = [
+            compiler,
+            "-O2",
+            "-std=c++17",
+            "-shared",
+            "-fPIC",
+            f'-DJNS_LAMMPS_VERSION="{version}"',
+            f"-I{package / 'include' / 'lammps'}",
+            f"-I{Path(sys.prefix) / 'include'}",
+            str(source),
+            "-o",
+            str(built),
+        ]
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode:
             raise RuntimeError(f"building the LAMMPS plugin {name} failed:\n{result.stderr}")

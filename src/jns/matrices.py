@@ -42,7 +42,9 @@ def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr
         cols.append((2 * q[:, None, None] + b).ravel())
         vals.append((sign * blocks).ravel())
     n_dof = 2 * n_particles
-    matrix = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_dof, n_dof))
+    matrix = sp.coo_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_dof, n_dof)
+    )
     return matrix.tocsr()
 
 

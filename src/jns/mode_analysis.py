@@ -18,7 +18,9 @@ UNDERDAMPED_OMEGA = 1e-6
 
 
 def _underdamped(modes: xr.Dataset, gamma_hat: float) -> pd.DataFrame:
-    sel = modes.isel(mode=np.isclose(modes.gamma_hat.values, gamma_hat) & (modes.omega_hat.values > UNDERDAMPED_OMEGA))
+    sel = modes.isel(
+        mode=np.isclose(modes.gamma_hat.values, gamma_hat) & (modes.omega_hat.values > UNDERDAMPED_OMEGA)
+    )
     table = pd.DataFrame({name: sel[name].values for name in ("omega_hat", "beta_hat", "P_hat", "N", "seed")})
     table["beta_over_gamma"] = table.beta_hat / gamma_hat
     table["omega_over_omega_c"] = table.omega_hat / np.sqrt(table.P_hat)
@@ -29,8 +31,11 @@ def mode_exponent(modes: xr.Dataset, band: str) -> ExponentFit:
     """The exponent of beta_hat / gamma_hat in omega_hat at the smallest gamma_hat, pooled over
     (P_hat, N, seed): ``band`` below omega_c, between omega_c and 1, or above 1."""
     table = _underdamped(modes, float(modes.gamma_hat.min()))
-    masks = {"below": table.omega_over_omega_c < 1,
-             "between": (table.omega_over_omega_c > 1) & (table.omega_hat < 1), "above": table.omega_hat > 1}
+    masks = {
+        "below": table.omega_over_omega_c < 1,
+        "between": (table.omega_over_omega_c > 1) & (table.omega_hat < 1),
+        "above": table.omega_hat > 1,
+    }
     sel = table[masks[band]]
     return pooled_exponent(sel.omega_hat, sel.beta_over_gamma, sel.groupby(["P_hat", "N", "seed"]).ngroup())
 
@@ -67,6 +72,9 @@ def mode_damping_independence(modes: xr.Dataset) -> float:
         b = high[(high.P_hat == key[0]) & (high.N == key[1]) & (high.seed == key[2])]
         n = min(len(a), len(b))
         if n:
-            x, y = a.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n], b.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n]
+            x, y = (
+                a.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n],
+                b.sort_values("omega_hat").beta_over_gamma.to_numpy()[:n],
+            )
             differences.append(np.abs(y / x - 1))
     return float(np.median(np.concatenate(differences))) if differences else np.nan

@@ -38,7 +38,9 @@ from jns.packing import MIN_CONTACTS
 BACKWARD_ERROR_LIMIT = 1e-8
 MEMORY_FRACTION = 0.5  # a contour solve refuses to plan for more than this share of the machine's memory
 REPORTED_HEIGHT = 0.8  # an upper slice reports eigenvalues up to this fraction of its ellipse's half-height
-MIN_PROBES = 12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
+MIN_PROBES = (
+    12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
+)
 
 
 @dataclass
@@ -78,7 +80,9 @@ def spectral_norm(matrix: sp.spmatrix) -> float:
     return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))
 
 
-def backward_errors(stiffness, damping, gamma_hat: float, eigenvalue: np.ndarray, vectors: np.ndarray, norms=None):
+def backward_errors(
+    stiffness, damping, gamma_hat: float, eigenvalue: np.ndarray, vectors: np.ndarray, norms=None
+):
     """||Q(lambda) v|| / ((|lambda|^2 + |lambda| gamma_hat ||Gamma'|| + ||K'||) ||v||), per column."""
     norm_k, norm_g = norms if norms is not None else (spectral_norm(stiffness), spectral_norm(damping))
     error = np.empty(len(eigenvalue))
@@ -142,7 +146,9 @@ def memory_limit() -> int:
         try:
             return int(float(os.environ["JNS_MEMORY_GIB"]) * 2**30)
         except ValueError:
-            raise JnsError(f"JNS_MEMORY_GIB must be a number of GiB, got {os.environ['JNS_MEMORY_GIB']!r}") from None
+            raise JnsError(
+                f"JNS_MEMORY_GIB must be a number of GiB, got {os.environ['JNS_MEMORY_GIB']!r}"
+            ) from None
     return int(MEMORY_FRACTION * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
 
 
@@ -155,8 +161,12 @@ def stiffness_count(stiffness, omega_squared: float) -> int:
     """
     identity = sp.identity(stiffness.shape[0], format="csc")
     for shift in (omega_squared, omega_squared + 1e-12 * max(abs(omega_squared), 1e-300)):
-        lu = spla.splu((stiffness - shift * identity).tocsc(), permc_spec="MMD_AT_PLUS_A",
-                       diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+        lu = spla.splu(
+            (stiffness - shift * identity).tocsc(),
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
         diagonal = lu.U.diagonal()
         if np.array_equal(lu.perm_r, lu.perm_c) and np.all(diagonal != 0):
             return int((diagonal.real < 0).sum())
@@ -237,7 +247,12 @@ class Rectangle:
         real axis), more where needed to keep the mean node spacing below ``max_spacing``.
         """
         h = self.half_height
-        corners = [complex(self.right, -h), complex(self.right, h), complex(self.left, h), complex(self.left, -h)]
+        corners = [
+            complex(self.right, -h),
+            complex(self.right, h),
+            complex(self.left, h),
+            complex(self.left, -h),
+        ]
         nodes, weights = [], []
         for start, end in zip(corners[:3], corners[1:]):  # right side, top, left side
             count = max(self.nodes_per_side, 2 * math.ceil(0.5 * abs(end - start) / self.max_spacing))
@@ -303,8 +318,13 @@ def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes,
             pad, buffer = 0.5 * high, 0.15
             # eigenvalues just outside are suppressed only if the quadrature resolves the buffer
             # between the band and the contour: node spacing at most twice the buffer
-            contour = Rectangle(-(gamma_hat * norm_g + mu_root + pad), mu_root + pad, (1 + buffer) * high,
-                                n_nodes // 2, 2 * buffer * high)
+            contour = Rectangle(
+                -(gamma_hat * norm_g + mu_root + pad),
+                mu_root + pad,
+                (1 + buffer) * high,
+                n_nodes // 2,
+                2 * buffer * high,
+            )
         else:
             hx, hy = 0.25 * gamma_hat * norm_g, 0.5 * (high - low)
             b = hy / REPORTED_HEIGHT
@@ -317,7 +337,9 @@ def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes,
 
 
 def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
-    return min(max(MIN_PROBES, math.ceil(2.2 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments))
+    return min(
+        max(MIN_PROBES, math.ceil(2.2 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments)
+    )
 
 
 def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) -> None:
@@ -326,16 +348,20 @@ def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) 
     companion matrix with its eigenvectors (2r square, complex, about 3 copies)."""
     need = factor_bytes + 32 * n_dof * n_columns + 3 * 16 * (2 * n_columns) ** 2
     if need > memory:
-        raise JnsError(f"the contour solve needs about {need / 2**30:.2g} GiB for {n_columns} filter columns, "
-                       f"above its limit of {memory / 2**30:.2g} GiB (JNS_MEMORY_GIB, default {MEMORY_FRACTION:g} "
-                       "of the memory): use a smaller omega_max or fewer particles")
+        raise JnsError(
+            f"the contour solve needs about {need / 2**30:.2g} GiB for {n_columns} filter columns, "
+            f"above its limit of {memory / 2**30:.2g} GiB (JNS_MEMORY_GIB, default {MEMORY_FRACTION:g} "
+            "of the memory): use a smaller omega_max or fewer particles"
+        )
 
 
 def _factor_bytes(factor) -> int:
     return 20 * factor.nnz  # complex values and int32 indices of the stored factors
 
 
-def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, tolerance, seed, memory, log):
+def _solve_slice(
+    stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, tolerance, seed, memory, log
+):
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
     omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
     block starts at 2.2 times the estimate (divided among the moments: the filter's tail
@@ -363,20 +389,29 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
     for z in nodes:
         # Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
         # pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD
-        factors.append(spla.splu((z * z * identity + (z * gamma_hat) * damping_csc + stiffness_csc).tocsc(),
-                                 permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True}))
+        factors.append(
+            spla.splu(
+                (z * z * identity + (z * gamma_hat) * damping_csc + stiffness_csc).tocsc(),
+                permc_spec="MMD_AT_PLUS_A",
+                diag_pivot_thresh=0.01,
+                options={"SymmetricMode": True},
+            )
+        )
         factor_bytes += _factor_bytes(factors[-1])
         check_memory(n_moments * n_probes, factor_bytes * len(nodes) / len(factors))
     center, radius = contour.center, contour.radius
-    log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes factorised, "
-        f"about {piece.estimate} eigenvalues in the contour")
+    log(
+        f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes factorised, "
+        f"about {piece.estimate} eigenvalues in the contour"
+    )
 
     moments = np.empty((n_dof, 0))
     new_probes, previous = n_probes, None
     while True:
         probes = deflate(rng.standard_normal((n_dof, new_probes)))
-        moments = np.hstack([moments, _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments,
-                                                        deflate)])
+        moments = np.hstack(
+            [moments, _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate)]
+        )
         basis = _orthonormal_basis(moments)
         r = basis.shape[1]
         k_red = basis.T @ (stiffness @ basis)
@@ -384,11 +419,16 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
         companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
         theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
         if not np.all(np.isfinite(theta)):
-            raise JnsError(f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
-                           "gamma_hat is too large for the solver")
+            raise JnsError(
+                f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
+                "gamma_hat is too large for the solver"
+            )
         in_contour = int(contour.contains(theta).sum())
-        in_band = (theta.imag >= -1e-10 * math.sqrt(norms[0])) & (theta.imag <= piece.high) & (
-            (theta.imag >= piece.low) if piece.low > 0 else True)
+        in_band = (
+            (theta.imag >= -1e-10 * math.sqrt(norms[0]))
+            & (theta.imag <= piece.high)
+            & ((theta.imag >= piece.low) if piece.low > 0 else True)
+        )
         theta, vectors = theta[in_band], basis @ z[:r, in_band]
         error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
         # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
@@ -397,18 +437,31 @@ def _solve_slice(stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moment
         theta, vectors, error = theta[converged], vectors[:, converged], error[converged]
         worst = float(error.max()) if len(error) else 0.0
         found = len(theta)
-        log(f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
-            f"{in_contour} in the contour, {found} converged in the band ({int(in_band.sum()) - found} not)")
+        log(
+            f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
+            f"{in_contour} in the contour, {found} converged in the band ({int(in_band.sum()) - found} not)"
+        )
         # done when the count is that of the undamped problem, or stays when the block grows
         good = r >= 1.25 * in_contour
-        if (good and (found == piece.band_estimate or 0 < found == previous)) or n_probes * n_moments >= n_dof - 2:
+        if (
+            good and (found == piece.band_estimate or 0 < found == previous)
+        ) or n_probes * n_moments >= n_dof - 2:
             break
         previous = found
         new_probes = min(math.ceil(0.3 * n_probes) + 1, math.ceil((n_dof - 2) / n_moments) - n_probes)
         n_probes += new_probes
         check_memory(n_moments * n_probes, factor_bytes)
-    summary = {"low": piece.low, "high": piece.high, "nodes": len(nodes), "probes": n_probes, "subspace": r,
-               "in_contour": in_contour, "found": found, "estimate": piece.band_estimate, "worst": worst}
+    summary = {
+        "low": piece.low,
+        "high": piece.high,
+        "nodes": len(nodes),
+        "probes": n_probes,
+        "subspace": r,
+        "in_contour": in_contour,
+        "found": found,
+        "estimate": piece.band_estimate,
+        "worst": worst,
+    }
     return theta, vectors, summary
 
 
@@ -427,13 +480,24 @@ def _merge_slices(results, match_tolerance):
         upper_zone = (upper.imag >= low + margin) & (upper.imag <= high - margin)
         # one to one, degenerate eigenvalues included: as many copies near each one on both sides
         zone = np.concatenate([theta[lower_zone], upper[upper_zone]])
-        near = [np.abs(zone[:, None] - side[None, :]) <= match_tolerance * np.abs(zone)[:, None] for side in (theta, upper)]
+        near = [
+            np.abs(zone[:, None] - side[None, :]) <= match_tolerance * np.abs(zone)[:, None]
+            for side in (theta, upper)
+        ]
         if np.any(near[0].sum(axis=1) != near[1].sum(axis=1)):
-            raise RuntimeError(f"contour slices disagree near omega = {0.5 * (low + high):.6g}: "
-                               f"{int(lower_zone.sum())} and {int(upper_zone.sum())} eigenvalues in their overlap")
+            raise RuntimeError(
+                f"contour slices disagree near omega = {0.5 * (low + high):.6g}: "
+                f"{int(lower_zone.sum())} and {int(upper_zone.sum())} eigenvalues in their overlap"
+            )
         quarter = 0.25 * (high - low)
-        candidates = np.sort(np.concatenate([[low + quarter, high - quarter],
-                                             theta.imag[(theta.imag > low + quarter) & (theta.imag < high - quarter)]]))
+        candidates = np.sort(
+            np.concatenate(
+                [
+                    [low + quarter, high - quarter],
+                    theta.imag[(theta.imag > low + quarter) & (theta.imag < high - quarter)],
+                ]
+            )
+        )
         gap = int(np.argmax(np.diff(candidates)))
         cut = 0.5 * (candidates[gap] + candidates[gap + 1])
         keep_lower, keep_upper = theta.imag < cut, upper.imag >= cut
@@ -489,20 +553,34 @@ def contour_modes(
 
     # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
     negative = count(-1e-9 * norms[0])
-    mu = float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0]) if negative else 0.0
+    mu = (
+        float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
+        if negative
+        else 0.0
+    )
     if slice_edges is None:
         n_slices = max(1, round((count(omega_max**2) - 2) / modes_per_slice))
         slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
     slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
-    slices = _plan_slices(gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes, count)
+    slices = _plan_slices(
+        gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes, count
+    )
     workers = max(1, min(workers, len(slices)))
     # the memory plan before anything large is allocated: the factors' size from one node
     z = slices[0].contour.quadrature()[0][0]
-    probe = spla.splu((z * z * sp.identity(n_dof, format="csc") + (z * gamma_hat) * damping + stiffness).tocsc(),
-                      permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
+    probe = spla.splu(
+        (z * z * sp.identity(n_dof, format="csc") + (z * gamma_hat) * damping + stiffness).tocsc(),
+        permc_spec="MMD_AT_PLUS_A",
+        diag_pivot_thresh=0.01,
+        options={"SymmetricMode": True},
+    )
     for piece in slices:
-        _check_memory(n_dof, n_moments * _initial_probes(piece, n_moments, n_dof),
-                      _factor_bytes(probe) * len(piece.contour.quadrature()[0]), memory_limit() // workers)
+        _check_memory(
+            n_dof,
+            n_moments * _initial_probes(piece, n_moments, n_dof),
+            _factor_bytes(probe) * len(piece.contour.quadrature()[0]),
+            memory_limit() // workers,
+        )
     del probe
     progress(f"{len(slices)} slice(s), {count(omega_max**2) - 2} undamped modes below omega_max")
 
@@ -513,11 +591,15 @@ def contour_modes(
         results = [_solve_slice(*job, seed=s, log=progress, **options) for job, s in zip(jobs, seeds)]
     else:
         with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            futures = [pool.submit(_solve_slice, *job, seed=s, log=_no_log, **options) for job, s in zip(jobs, seeds)]
+            futures = [
+                pool.submit(_solve_slice, *job, seed=s, log=_no_log, **options) for job, s in zip(jobs, seeds)
+            ]
             results = [f.result() for f in futures]
         for _, _, summary in results:
-            progress(f"omega in [{summary['low']:.4g}, {summary['high']:.4g}]: subspace {summary['subspace']}, "
-                     f"{summary['found']} in the band, worst backward error {summary['worst']:.2e}")
+            progress(
+                f"omega in [{summary['low']:.4g}, {summary['high']:.4g}]: subspace {summary['subspace']}, "
+                f"{summary['found']} in the band, worst backward error {summary['worst']:.2e}"
+            )
     theta, vectors = _merge_slices(results, match_tolerance=1e-7)
 
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
@@ -527,8 +609,11 @@ def contour_modes(
     vectors /= np.linalg.norm(vectors, axis=0)
     # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
-    info = {"n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0)),
-            "n_undamped_inside": 2 * (count(omega_max**2) - 2), "slices": [s for _, _, s in results]}
+    info = {
+        "n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0)),
+        "n_undamped_inside": 2 * (count(omega_max**2) - 2),
+        "slices": [s for _, _, s in results],
+    }
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
 
 
@@ -548,8 +633,10 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
     if not gamma_hat >= 0 or not math.isfinite(gamma_hat):
         raise JnsError(f"gamma_hat must be a finite number >= 0, got {gamma_hat!r}")
     if gamma_hat > GAMMA_HAT_MAX:
-        raise JnsError(f"gamma_hat = {gamma_hat:g} is above {GAMMA_HAT_MAX:g}, where the solvers cannot keep the "
-                       f"backward error below {BACKWARD_ERROR_LIMIT:g}")
+        raise JnsError(
+            f"gamma_hat = {gamma_hat:g} is above {GAMMA_HAT_MAX:g}, where the solvers cannot keep the "
+            f"backward error below {BACKWARD_ERROR_LIMIT:g}"
+        )
     if not omega_max > 0 or not math.isfinite(omega_max):
         raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
     if method not in METHODS:
@@ -558,9 +645,17 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
 
 
-def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: float = 0.1,
-                springs: str = "unstressed", keep_vectors: bool = False, log=None,
-                dashpots: str = "full") -> tuple[Modes, str]:
+def solve_modes(
+    packing,
+    gamma_hat: float,
+    *,
+    method: str = "auto",
+    omega_max: float = 0.1,
+    springs: str = "unstressed",
+    keep_vectors: bool = False,
+    log=None,
+    dashpots: str = "full",
+) -> tuple[Modes, str]:
     """Damped modes of a packing; returns the modes and the method used.
 
     Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
@@ -577,7 +672,9 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
     if method == "auto":
         method = "dense" if packing.n <= DENSE_AUTO_MAX_N else "contour"
     if method == "dense" and packing.n > DENSE_MAX_N:
-        raise JnsError(f"dense modes for N = {packing.n} need a {4 * packing.n}-square matrix: use --method contour")
+        raise JnsError(
+            f"dense modes for N = {packing.n} need a {4 * packing.n}-square matrix: use --method contour"
+        )
     stiffness = stiffness_matrix(contacts, packing.n, springs)
     damping = damping_matrix(contacts, packing.n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
     if method == "dense":
@@ -586,6 +683,8 @@ def solve_modes(packing, gamma_hat: float, *, method: str = "auto", omega_max: f
         modes = contour_modes(stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log)
     failed = ~(modes.backward_error <= BACKWARD_ERROR_LIMIT)  # NaN fails too
     if failed.any():
-        raise JnsError(f"{int(failed.sum())} mode(s) with backward error above {BACKWARD_ERROR_LIMIT:g} or not a number "
-                       f"(worst {np.max(modes.backward_error[failed]):.2e}): no result written")
+        raise JnsError(
+            f"{int(failed.sum())} mode(s) with backward error above {BACKWARD_ERROR_LIMIT:g} or not a number "
+            f"(worst {np.max(modes.backward_error[failed]):.2e}): no result written"
+        )
     return modes, method

@@ -116,20 +116,31 @@ def summary(packing: Packing) -> dict:
     }
 
 
-def check_packing(position: np.ndarray, diameter: np.ndarray, box: np.ndarray, name: str = "packing") -> np.ndarray:
+def check_packing(
+    position: np.ndarray, diameter: np.ndarray, box: np.ndarray, name: str = "packing"
+) -> np.ndarray:
     """The positions wrapped into the box, or JnsError naming the first broken rule of the
     packing contract (module docstring); ``name`` starts the message (e.g. the file)."""
     position, diameter, box = (np.asarray(a, dtype=float) for a in (position, diameter, box))
-    if position.ndim != 2 or position.shape[1:] != (2,) or diameter.shape != (len(position),) or box.shape != (2,):
-        raise JnsError(f"{name}: position must be (N, 2), diameter (N,) and box (2,), got {position.shape}, "
-                       f"{diameter.shape} and {box.shape}")
+    if (
+        position.ndim != 2
+        or position.shape[1:] != (2,)
+        or diameter.shape != (len(position),)
+        or box.shape != (2,)
+    ):
+        raise JnsError(
+            f"{name}: position must be (N, 2), diameter (N,) and box (2,), got {position.shape}, "
+            f"{diameter.shape} and {box.shape}"
+        )
     if len(diameter) == 0:
         raise JnsError(f"{name} has no particles")
     if not (np.all(np.isfinite(diameter)) and np.all(diameter > 0)):
         raise JnsError(f"{name}: diameters must be positive and finite")
     if not (np.all(np.isfinite(box)) and np.all(box > diameter.max())):
-        raise JnsError(f"{name}: box sides must be finite and longer than the largest disk "
-                       f"({diameter.max():.4g}), got {box.tolist()}")
+        raise JnsError(
+            f"{name}: box sides must be finite and longer than the largest disk "
+            f"({diameter.max():.4g}), got {box.tolist()}"
+        )
     if not np.all(np.isfinite(position)):
         raise JnsError(f"{name}: positions must be finite")
     if np.any(position < -box) or np.any(position >= 2 * box):
@@ -139,10 +150,14 @@ def check_packing(position: np.ndarray, diameter: np.ndarray, box: np.ndarray, n
     close = contacts.distance < MIN_SEPARATION * 0.5 * (diameter[contacts.i] + diameter[contacts.j])
     if close.any():
         k = int(np.flatnonzero(close)[0])
-        raise JnsError(f"{name}: particles {contacts.i[k]} and {contacts.j[k]} are {contacts.distance[k]:.3g} apart, "
-                       f"closer than {MIN_SEPARATION:g} of their contact distance (duplicated particles?)")
+        raise JnsError(
+            f"{name}: particles {contacts.i[k]} and {contacts.j[k]} are {contacts.distance[k]:.3g} apart, "
+            f"closer than {MIN_SEPARATION:g} of their contact distance (duplicated particles?)"
+        )
     degree = contacts.degree(len(diameter))
     if (degree < MIN_CONTACTS).any():
-        raise JnsError(f"{name} has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} "
-                       "contacts (rattlers: floppy modes, no stress): remove them first")
+        raise JnsError(
+            f"{name} has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} "
+            "contacts (rattlers: floppy modes, no stress): remove them first"
+        )
     return position

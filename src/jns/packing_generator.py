@@ -76,8 +76,10 @@ def validate_request(n: int, p_hat: float, aspect: float = 1.0) -> None:
         raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
     width = box_for(disk_area(bidisperse_diameters(n)), phi_guess(p_hat), aspect)[1]
     if width < MIN_WIDTH:
-        raise JnsError(f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
-                       f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** 2:.3g})")
+        raise JnsError(
+            f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
+            f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** 2:.3g})"
+        )
 
 
 def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
@@ -124,7 +126,9 @@ class _Relaxer:
         return steps < max_steps
 
     def rescale(self, box: np.ndarray) -> None:
-        self.lmp.command(f"change_box all x final 0 {float(box[0])!r} y final 0 {float(box[1])!r} remap units box")
+        self.lmp.command(
+            f"change_box all x final 0 {float(box[0])!r} y final 0 {float(box[1])!r} remap units box"
+        )
         self.box = box
 
     def _per_atom(self, name: str) -> np.ndarray:
@@ -191,8 +195,9 @@ def newton_balance(
         free[2 * np.argmin(rattler) + np.arange(2)] = False  # the pin: first non-rattler
         stiffness = stiffness_matrix(contacts, n, "stressed")[free][:, free].tocsc()
         try:  # diagonal pivots of a symmetric ordering: an LDL^T, whose signs give the inertia
-            lu = sla.splu(stiffness, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                          options={"SymmetricMode": True})
+            lu = sla.splu(
+                stiffness, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
+            )
         except RuntimeError:  # exactly singular
             return position, False
         if (lu.U.diagonal() <= 0).any():
@@ -204,7 +209,9 @@ def newton_balance(
         for _ in range(10):
             trial = position + step.reshape(n, 2)
             # rounding allowance: near the balance, the energy changes by far less than its last digit
-            if 0.5 * np.sum(find_contacts(trial[moving], diameter[moving], box).overlap ** 2) <= energy * (1 + 1e-12):
+            if 0.5 * np.sum(find_contacts(trial[moving], diameter[moving], box).overlap ** 2) <= energy * (
+                1 + 1e-12
+            ):
                 break
             step *= 0.5
         else:
@@ -269,7 +276,9 @@ def generate_packing(
                 balanced = False
                 if converged:
                     newton_runs += 1
-                    balanced_position, balanced = newton_balance(position, live_diameter, box, force_tolerance)
+                    balanced_position, balanced = newton_balance(
+                        position, live_diameter, box, force_tolerance
+                    )
                     if balanced:
                         position = balanced_position
                 rattler, contacts = backbone(position, live_diameter, box)
@@ -293,8 +302,10 @@ def generate_packing(
             box = box_for(total_area, phi, aspect)
             system.rescale(box)
         else:
-            raise JnsError(f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} "
-                           "search steps: try another seed or a higher P_hat")
+            raise JnsError(
+                f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} "
+                "search steps: try another seed or a higher P_hat"
+            )
     finally:
         system.close()
 

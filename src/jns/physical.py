@@ -48,7 +48,9 @@ def pressure_hat(sediment: Sediment, prefactor: str = "paper") -> float:
     if prefactor not in PREFACTORS:
         raise JnsError(f"unknown prefactor {prefactor!r}: choose paper or hertz")
     stress = sediment.buoyant_density * GRAVITY * sediment.depth
-    return (PREFACTORS[prefactor] * (1 - sediment.poisson_ratio**2) * stress / sediment.young_modulus) ** (2 / 3)
+    return (PREFACTORS[prefactor] * (1 - sediment.poisson_ratio**2) * stress / sediment.young_modulus) ** (
+        2 / 3
+    )
 
 
 def frequency_unit(sediment: Sediment) -> float:

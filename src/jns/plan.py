@@ -40,21 +40,30 @@ SWEEP_SECONDS_PER_PARTICLE = 7e-6
 
 def packing_runs(config: dict) -> list[dict]:
     c = config["packings"]
-    return [{"N": n, "P_hat": p, "seed": s, "aspect": 1} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]]
+    return [
+        {"N": n, "P_hat": p, "seed": s, "aspect": 1} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]
+    ]
 
 
 def mode_runs(config: dict) -> list[dict]:
     c = config["modes"]
-    return [{"N": n, "P_hat": p, "seed": s, "gamma_hat": g}
-            for n in c["N"] for p in config["packings"]["P_hat"] for s in c["seeds"] for g in c["gamma_hat"]]
+    return [
+        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g}
+        for n in c["N"]
+        for p in config["packings"]["P_hat"]
+        for s in c["seeds"]
+        for g in c["gamma_hat"]
+    ]
 
 
 def picture_runs(config: dict) -> list[dict]:
     """The dense runs with eigenvectors for the mode pictures (Fig. 3(b-e)): the smallest modes
     N, its first seed and smallest gamma_hat, at the highest then the lowest packings P_hat."""
     c, pressures = config["modes"], config["packings"]["P_hat"]
-    return [{"N": min(c["N"]), "P_hat": p, "seed": c["seeds"][0], "gamma_hat": min(c["gamma_hat"])}
-            for p in dict.fromkeys((max(pressures), min(pressures)))]
+    return [
+        {"N": min(c["N"]), "P_hat": p, "seed": c["seeds"][0], "gamma_hat": min(c["gamma_hat"])}
+        for p in dict.fromkeys((max(pressures), min(pressures)))
+    ]
 
 
 def wave_omega_hat(P_hat: float, ratio: float) -> float:
@@ -75,8 +84,10 @@ def long_packing_runs(config: dict) -> list[dict]:
     c = config.get("long_channels")
     if not c:
         return []
-    return [{"N": n, "P_hat": c["P_hat"], "seed": c["seed"], "aspect": long_aspect(n, c["P_hat"], c["length"])}
-            for n in c["N"]]
+    return [
+        {"N": n, "P_hat": c["P_hat"], "seed": c["seed"], "aspect": long_aspect(n, c["P_hat"], c["length"])}
+        for n in c["N"]
+    ]
 
 
 def wave_runs(config: dict) -> list[dict]:
@@ -93,14 +104,30 @@ def wave_runs(config: dict) -> list[dict]:
         t = config["tile_sizes"]
         grids.append((t["N"], [t["P_hat"]], [t["seed"]], [t["gamma_hat"]], 1))
     for packing in long_packing_runs(config):
-        grids.append(([packing["N"]], [packing["P_hat"]], [packing["seed"]], [config["long_channels"]["gamma_hat"]],
-                      packing["aspect"]))
+        grids.append(
+            (
+                [packing["N"]],
+                [packing["P_hat"]],
+                [packing["seed"]],
+                [config["long_channels"]["gamma_hat"]],
+                packing["aspect"],
+            )
+        )
     runs = []
     for sizes, pressures, seeds, dampings, aspect in grids:
-        for solver, pol, n, p, s, g, r in product(c["solvers"], c["polarizations"], sizes, pressures, seeds, dampings,
-                                                  c["omega_over_omega_c"]):
-            run = {"solver": solver, "polarization": pol, "N": n, "P_hat": p, "seed": s, "gamma_hat": g, "ratio": r,
-                   "aspect": aspect}
+        for solver, pol, n, p, s, g, r in product(
+            c["solvers"], c["polarizations"], sizes, pressures, seeds, dampings, c["omega_over_omega_c"]
+        ):
+            run = {
+                "solver": solver,
+                "polarization": pol,
+                "N": n,
+                "P_hat": p,
+                "seed": s,
+                "gamma_hat": g,
+                "ratio": r,
+                "aspect": aspect,
+            }
             if wave_omega_hat(p, r) <= limit and run not in runs:
                 runs.append(run)
     return runs
@@ -112,9 +139,12 @@ def spectrum_runs(config: dict) -> list[dict]:
     c = config.get("spectra")
     if not c:
         return []
-    return [{"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d}
-            for n, p, s, g, pol, d in product(c["N"], config["packings"]["P_hat"], c["seeds"], c["gamma_hat"],
-                                              c["polarizations"], c["dashpots"])]
+    return [
+        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d}
+        for n, p, s, g, pol, d in product(
+            c["N"], config["packings"]["P_hat"], c["seeds"], c["gamma_hat"], c["polarizations"], c["dashpots"]
+        )
+    ]
 
 
 def frequency_sweeps(config: dict) -> list[dict]:
@@ -125,8 +155,10 @@ def frequency_sweeps(config: dict) -> list[dict]:
     for run in wave_runs(config):
         if run["solver"] == "frequency":
             key = (run["N"], run["P_hat"], run["seed"], run["aspect"])
-            sweep = sweeps.setdefault(key, {"N": key[0], "P_hat": key[1], "seed": key[2], "aspect": key[3],
-                                            "runs": [], "drives": []})
+            sweep = sweeps.setdefault(
+                key,
+                {"N": key[0], "P_hat": key[1], "seed": key[2], "aspect": key[3], "runs": [], "drives": []},
+            )
             sweep["runs"].append(run)
             if (run["gamma_hat"], run["ratio"]) not in sweep["drives"]:
                 sweep["drives"].append((run["gamma_hat"], run["ratio"]))
@@ -164,8 +196,9 @@ def memory_mb(stage: str, run: dict) -> int:
     if stage == "spectrum":
         return 500 + run["N"] // 4
     if stage == "wave_sweep":
-        return max(memory_mb("wave", wave) for wave in run["runs"]) + int(1e-3 * max(
-            max(wave_channel(wave)[1], trial_particles(wave)) for wave in run["runs"]))
+        return max(memory_mb("wave", wave) for wave in run["runs"]) + int(
+            1e-3 * max(max(wave_channel(wave)[1], trial_particles(wave)) for wave in run["runs"])
+        )
     return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
 
 
@@ -201,17 +234,35 @@ def plan(config: dict) -> list[dict]:
     waves = wave_runs(config)
     # every packing a job reads: the config's own, the modes' and the wave tiles'
     spectra = spectrum_runs(config)
-    needed = {(r["N"], r["P_hat"], r["seed"], r.get("aspect", 1))
-              for r in packing_runs(config) + mode_runs(config) + waves + spectra}
-    stages = {"packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
-              "modes": mode_runs(config), "modes (vectors)": picture_runs(config), "spectrum": spectra}
+    needed = {
+        (r["N"], r["P_hat"], r["seed"], r.get("aspect", 1))
+        for r in packing_runs(config) + mode_runs(config) + waves + spectra
+    }
+    stages = {
+        "packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
+        "modes": mode_runs(config),
+        "modes (vectors)": picture_runs(config),
+        "spectrum": spectra,
+    }
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
     stages["wave (frequency)"] = frequency_sweeps(config)
-    kinds = {"packing": "packing", "modes": "modes", "modes (vectors)": "modes", "spectrum": "spectrum",
-             "wave (lammps)": "wave", "wave (frequency)": "wave_sweep"}
+    kinds = {
+        "packing": "packing",
+        "modes": "modes",
+        "modes (vectors)": "modes",
+        "spectrum": "spectrum",
+        "wave (lammps)": "wave",
+        "wave (frequency)": "wave_sweep",
+    }
     rows = []
     for stage, runs in stages.items():
         seconds = [estimate_seconds(kinds[stage], run, config) for run in runs]
-        rows.append({"stage": stage, "jobs": len(runs), "core_hours": sum(seconds) / 3600,
-                     "longest_hours": max(seconds, default=0) / 3600})
+        rows.append(
+            {
+                "stage": stage,
+                "jobs": len(runs),
+                "core_hours": sum(seconds) / 3600,
+                "longest_hours": max(seconds, default=0) / 3600,
+            }
+        )
     return rows

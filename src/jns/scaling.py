@@ -36,7 +36,11 @@ def pooled_exponent(x, y, group=None) -> ExponentFit:
     Non-finite or non-positive points are dropped, then groups with fewer than two distinct x.
     """
     x, y = np.asarray(x, float).ravel(), np.asarray(y, float).ravel()
-    group = np.zeros(x.size, int) if group is None else np.unique(np.asarray(group).ravel(), return_inverse=True)[1]
+    group = (
+        np.zeros(x.size, int)
+        if group is None
+        else np.unique(np.asarray(group).ravel(), return_inverse=True)[1]
+    )
     ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
     log_x, log_y, group = np.log(x[ok]), np.log(y[ok]), group[ok]
     keep = np.zeros(log_x.size, bool)

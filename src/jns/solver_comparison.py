@@ -24,10 +24,17 @@ def compare_solvers(cube: xr.Dataset, method: str = "paper") -> pd.DataFrame:
     if "solver" not in cube.dims or not {"lammps", "frequency"} <= set(cube.solver.values.tolist()):
         return pd.DataFrame(columns=CELL)
     names = list(QUANTITIES) + ["r2_amplitude", "r2_phase", "filtered"]
-    both = [cube.sel(solver=solver, fit=method)[names].to_dataframe()
-            .drop(columns=["solver", "fit", "omega_hat"], errors="ignore")
-            for solver in ("lammps", "frequency")]
-    table = both[0].merge(both[1], left_index=True, right_index=True, suffixes=("_lammps", "_frequency")).reset_index()
+    both = [
+        cube.sel(solver=solver, fit=method)[names]
+        .to_dataframe()
+        .drop(columns=["solver", "fit", "omega_hat"], errors="ignore")
+        for solver in ("lammps", "frequency")
+    ]
+    table = (
+        both[0]
+        .merge(both[1], left_index=True, right_index=True, suffixes=("_lammps", "_frequency"))
+        .reset_index()
+    )
     table = table[(table.filtered_lammps != "not run") & (table.filtered_frequency != "not run")]
     table.insert(CELL.index("omega_hat"), "omega_hat", table.omega_over_omega_c * np.sqrt(table.P_hat))
     r2 = table[[f"r2_{fit}_{solver}" for fit in ("amplitude", "phase") for solver in ("lammps", "frequency")]]
@@ -37,8 +44,13 @@ def compare_solvers(cube: xr.Dataset, method: str = "paper") -> pd.DataFrame:
         table[f"{name}_rel_diff"] = table[f"{name}_frequency"] / table[f"{name}_lammps"] - 1
     worst = table[[f"{name}_rel_diff" for name in QUANTITIES]].abs().max(axis=1)
     table["regime"] = np.where(coherent, "coherent", "scattering or poor fit")
-    table["verdict"] = np.where(~coherent, "reported", np.where(worst <= SOLVER_AGREEMENT, "agree", "DISAGREE"))
-    columns = CELL + ["omega_over_omega_c"] + [f"{name}_{solver}" for name in QUANTITIES
-                                               for solver in ("lammps", "frequency")]
+    table["verdict"] = np.where(
+        ~coherent, "reported", np.where(worst <= SOLVER_AGREEMENT, "agree", "DISAGREE")
+    )
+    columns = (
+        CELL
+        + ["omega_over_omega_c"]
+        + [f"{name}_{solver}" for name in QUANTITIES for solver in ("lammps", "frequency")]
+    )
     columns += [f"{name}_rel_diff" for name in QUANTITIES] + ["r2_min", "regime", "verdict"]
     return table[columns].reset_index(drop=True)

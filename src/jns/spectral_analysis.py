@@ -19,11 +19,25 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.scaling import ExponentFit, NO_FIT, pooled_exponent
+from jns.scaling import NO_FIT, ExponentFit, pooled_exponent
 
 MODE_BAND = 0.1  # relative half width of the frequency band of modes around a wave's omega
-LINE_COLUMNS = ["dashpots", "polarization", "N", "seed", "P_hat", "gamma_hat", "direction", "n", "k_hat",
-                "omega_spectral", "beta_spectral", "alpha_spectral", "group_velocity", "omega_over_omega_c"]
+LINE_COLUMNS = [
+    "dashpots",
+    "polarization",
+    "N",
+    "seed",
+    "P_hat",
+    "gamma_hat",
+    "direction",
+    "n",
+    "k_hat",
+    "omega_spectral",
+    "beta_spectral",
+    "alpha_spectral",
+    "group_velocity",
+    "omega_over_omega_c",
+]
 
 
 def lines(cube: xr.Dataset, min_r2: float = 0.5) -> pd.DataFrame:
@@ -48,14 +62,37 @@ def damping_split(table: pd.DataFrame) -> pd.DataFrame:
             continue
         beta_1, beta_0 = np.polyfit(line.gamma_hat, line.beta_spectral, 1)
         omega = float(line.omega_spectral.mean())
-        rows.append({**dict(zip(["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n"], key)),
-                     "k_hat": float(line.k_hat.iloc[0]), "omega_spectral": omega,
-                     "omega_over_omega_c": omega / np.sqrt(key[4]), "beta_0": beta_0, "beta_1": beta_1,
-                     "damping_ratio": beta_1 / (omega**2 / 2),
-                     "group_velocity": float(line.group_velocity.mean())})
-    return pd.DataFrame(rows, columns=["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n", "k_hat",
-                                       "omega_spectral", "omega_over_omega_c", "beta_0", "beta_1", "damping_ratio",
-                                       "group_velocity"])
+        rows.append(
+            {
+                **dict(zip(["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n"], key)),
+                "k_hat": float(line.k_hat.iloc[0]),
+                "omega_spectral": omega,
+                "omega_over_omega_c": omega / np.sqrt(key[4]),
+                "beta_0": beta_0,
+                "beta_1": beta_1,
+                "damping_ratio": beta_1 / (omega**2 / 2),
+                "group_velocity": float(line.group_velocity.mean()),
+            }
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "dashpots",
+            "polarization",
+            "N",
+            "seed",
+            "P_hat",
+            "direction",
+            "n",
+            "k_hat",
+            "omega_spectral",
+            "omega_over_omega_c",
+            "beta_0",
+            "beta_1",
+            "damping_ratio",
+            "group_velocity",
+        ],
+    )
 
 
 def rayleigh_exponent(split: pd.DataFrame, polarization: str | None = None) -> ExponentFit:
@@ -87,23 +124,52 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
     rows = []
     full = spectral[spectral.dashpots == "full"] if "dashpots" in spectral else spectral
     for (polarization, p_hat, gamma_hat, ratio), runs in waves.groupby(
-            ["polarization", "P_hat", "gamma_hat", "omega_over_omega_c"]):
+        ["polarization", "P_hat", "gamma_hat", "omega_over_omega_c"]
+    ):
         omega = float(ratio * np.sqrt(p_hat))
-        sel = full[(full.polarization == polarization) & np.isclose(full.P_hat, p_hat)
-                   & np.isclose(full.gamma_hat, gamma_hat)]
+        sel = full[
+            (full.polarization == polarization)
+            & np.isclose(full.P_hat, p_hat)
+            & np.isclose(full.gamma_hat, gamma_hat)
+        ]
         alpha_spectral = _interpolate(sel.omega_spectral.to_numpy(), sel.alpha_spectral.to_numpy(), omega)
         velocity = _interpolate(sel.omega_spectral.to_numpy(), sel.group_velocity.to_numpy(), omega)
         alpha_modes = np.nan
         if modes is not None and modes.sizes.get("mode"):
-            pick = (np.isclose(modes.P_hat.values, p_hat) & np.isclose(modes.gamma_hat.values, gamma_hat)
-                    & (np.abs(modes.omega_hat.values / omega - 1) <= MODE_BAND))
+            pick = (
+                np.isclose(modes.P_hat.values, p_hat)
+                & np.isclose(modes.gamma_hat.values, gamma_hat)
+                & (np.abs(modes.omega_hat.values / omega - 1) <= MODE_BAND)
+            )
             if pick.any() and np.isfinite(velocity):
                 alpha_modes = float(np.median(modes.beta_hat.values[pick]) / velocity)
         alpha_wave = float(runs.alpha_hat.mean())
-        rows.append({"polarization": polarization, "P_hat": p_hat, "gamma_hat": gamma_hat,
-                     "omega_over_omega_c": ratio, "omega_hat": omega, "alpha_wave": alpha_wave,
-                     "alpha_spectral": alpha_spectral, "alpha_modes": alpha_modes,
-                     "spectral_over_wave": alpha_spectral / alpha_wave, "modes_over_wave": alpha_modes / alpha_wave})
-    return pd.DataFrame(rows, columns=["polarization", "P_hat", "gamma_hat", "omega_over_omega_c", "omega_hat",
-                                       "alpha_wave", "alpha_spectral", "alpha_modes", "spectral_over_wave",
-                                       "modes_over_wave"])
+        rows.append(
+            {
+                "polarization": polarization,
+                "P_hat": p_hat,
+                "gamma_hat": gamma_hat,
+                "omega_over_omega_c": ratio,
+                "omega_hat": omega,
+                "alpha_wave": alpha_wave,
+                "alpha_spectral": alpha_spectral,
+                "alpha_modes": alpha_modes,
+                "spectral_over_wave": alpha_spectral / alpha_wave,
+                "modes_over_wave": alpha_modes / alpha_wave,
+            }
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "polarization",
+            "P_hat",
+            "gamma_hat",
+            "omega_over_omega_c",
+            "omega_hat",
+            "alpha_wave",
+            "alpha_spectral",
+            "alpha_modes",
+            "spectral_over_wave",
+            "modes_over_wave",
+        ],
+    )

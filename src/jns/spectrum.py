@@ -43,8 +43,10 @@ WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half w
 
 def wavevectors(box: np.ndarray, k_max: float) -> dict[str, np.ndarray]:
     """The allowed k = 2 pi n / L_d (n >= 1) up to ``k_max``, for each direction d."""
-    return {d: 2 * np.pi * np.arange(1, int(math.floor(k_max * box[a] / (2 * np.pi) + 1e-12)) + 1) / box[a]
-            for a, d in enumerate(DIRECTIONS)}
+    return {
+        d: 2 * np.pi * np.arange(1, int(math.floor(k_max * box[a] / (2 * np.pi) + 1e-12)) + 1) / box[a]
+        for a, d in enumerate(DIRECTIONS)
+    }
 
 
 def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarization: str) -> np.ndarray:
@@ -58,8 +60,14 @@ def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarizatio
     return waves
 
 
-def response(stiffness: sp.spmatrix, damping: sp.spmatrix, gamma_hat: float, omegas: np.ndarray,
-             forces: np.ndarray, progress: Callable[[str], None] | None = None) -> np.ndarray:
+def response(
+    stiffness: sp.spmatrix,
+    damping: sp.spmatrix,
+    gamma_hat: float,
+    omegas: np.ndarray,
+    forces: np.ndarray,
+    progress: Callable[[str], None] | None = None,
+) -> np.ndarray:
     """S (len(omegas), columns of ``forces``): Im[f^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) f]
     for every force column f, one factorisation per omega."""
     from jns.wave_frequency import factorise
@@ -180,9 +188,18 @@ class Spectrum:
             return np.where(v > 0, self.table("beta") / v, np.nan)
 
 
-def measure_spectrum(stiffness: sp.spmatrix, damping: sp.spmatrix, position: np.ndarray, box: np.ndarray,
-                     gamma_hat: float, polarization: str, k_max: float, omegas: np.ndarray | None = None,
-                     omega_top: float = np.inf, progress: Callable[[str], None] | None = None) -> Spectrum:
+def measure_spectrum(
+    stiffness: sp.spmatrix,
+    damping: sp.spmatrix,
+    position: np.ndarray,
+    box: np.ndarray,
+    gamma_hat: float,
+    polarization: str,
+    k_max: float,
+    omegas: np.ndarray | None = None,
+    omega_top: float = np.inf,
+    progress: Callable[[str], None] | None = None,
+) -> Spectrum:
     """The spectrum of every allowed k up to ``k_max`` along x and y, and its fitted lines
     (``omegas`` default: :func:`default_omegas`)."""
     if polarization not in POLARIZATIONS:
@@ -206,6 +223,8 @@ def measure_spectrum(stiffness: sp.spmatrix, damping: sp.spmatrix, position: np.
         directions.append("average")
         k = np.vstack([k, k[:1]])
         spectrum = np.concatenate([spectrum, spectrum.mean(axis=0, keepdims=True)])
-    lines = [[fit_line(omegas, spectrum[d, n]) for n in range(int(np.isfinite(k[d]).sum()))]
-             for d in range(len(directions))]
+    lines = [
+        [fit_line(omegas, spectrum[d, n]) for n in range(int(np.isfinite(k[d]).sum()))]
+        for d in range(len(directions))
+    ]
     return Spectrum(directions, k, omegas, spectrum, lines)

@@ -9,8 +9,13 @@ import pandas as pd
 from jns.io import atomic_output
 
 
-def write_table(table: pd.DataFrame, markdown_path: str | os.PathLike, csv_path: str | os.PathLike,
-                title: str = "", notes: str = "") -> None:
+def write_table(
+    table: pd.DataFrame,
+    markdown_path: str | os.PathLike,
+    csv_path: str | os.PathLike,
+    title: str = "",
+    notes: str = "",
+) -> None:
     """``table`` as a Markdown file (``title`` heading, the table, ``notes`` below) and a CSV file."""
     with atomic_output(csv_path) as tmp:
         table.to_csv(tmp, index=False)

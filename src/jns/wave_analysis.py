@@ -20,14 +20,23 @@ from jns.coherent import IOFFE_REGEL_THRESHOLD
 from jns.paper_claims import B0_ELLENBROEK
 from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 
-
-
 ENSEMBLE = "ensemble"  # kept_runs' method for the coherent field pooled over seeds
 ENSEMBLE_SEED = 0  # the seed label of its rows
-EMPTY_RUNS = ["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_hat", "omega_over_omega_c", "alpha_hat"]
+EMPTY_RUNS = [
+    "polarization",
+    "N",
+    "seed",
+    "P_hat",
+    "gamma_hat",
+    "omega_hat",
+    "omega_over_omega_c",
+    "alpha_hat",
+]
 
 
-def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", method: str = "paper") -> pd.DataFrame:
+def kept_runs(
+    cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", method: str = "paper"
+) -> pd.DataFrame:
     """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
     by the quality filters of ``method`` (jns.waves.METHODS: its alpha_hat, k_hat and c_hat),
     with ``omega_over_omega_c``, ``omega_hat`` and ``modulus`` (c_hat^2 rho_bulk, the paper's
@@ -47,11 +56,21 @@ def kept_runs(cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", 
         others = [n for n in per_run if "fit" not in cube[n].dims and cube[n].dtype.kind == "f"]
         averaged = cube[others].sel(cell).mean("seed")
         pooled = cube[[f"{n}_ensemble" for n in names]].sel(cell)
-        table = xr.merge([averaged, pooled.rename({f"{n}_ensemble": n for n in names})], compat="no_conflicts", join="outer").to_dataframe().reset_index()
+        table = (
+            xr.merge(
+                [averaged, pooled.rename({f"{n}_ensemble": n for n in names})],
+                compat="no_conflicts",
+                join="outer",
+            )
+            .to_dataframe()
+            .reset_index()
+        )
         table["seed"] = ENSEMBLE_SEED
     else:
         table = cube[per_run].sel(wanted).to_dataframe().reset_index()
-    table = table[table.filtered == ""].drop(columns=["solver", "channel", "fit", "filtered"], errors="ignore")
+    table = table[table.filtered == ""].drop(
+        columns=["solver", "channel", "fit", "filtered"], errors="ignore"
+    )
     table["modulus"] = table.c_hat**2 * table.number_density
     return table.reset_index(drop=True)
 
@@ -69,8 +88,16 @@ def low_limit_speeds(runs: pd.DataFrame, polarization: str) -> pd.DataFrame:
     for p_hat, at_p in below.groupby("P_hat"):
         at_gamma = at_p[at_p.gamma_hat == at_p.gamma_hat.min()]
         chosen = at_gamma[at_gamma.omega_hat == at_gamma.omega_hat.min()]
-        rows.append({"P_hat": p_hat, "gamma_hat": chosen.gamma_hat.iloc[0], "omega_hat": chosen.omega_hat.iloc[0],
-                     "c_hat": chosen.c_hat.mean(), "modulus": chosen.modulus.mean(), "phi": chosen.phi.mean()})
+        rows.append(
+            {
+                "P_hat": p_hat,
+                "gamma_hat": chosen.gamma_hat.iloc[0],
+                "omega_hat": chosen.omega_hat.iloc[0],
+                "c_hat": chosen.c_hat.mean(),
+                "modulus": chosen.modulus.mean(),
+                "phi": chosen.phi.mean(),
+            }
+        )
     return pd.DataFrame(rows, columns=["P_hat", "gamma_hat", "omega_hat", "c_hat", "modulus", "phi"])
 
 
@@ -80,9 +107,16 @@ def moduli(runs: pd.DataFrame) -> dict:
     shear, compression = low_limit_speeds(runs, "shear"), low_limit_speeds(runs, "compression")
     g0, g0_err = prefactor_fit(shear.P_hat, shear.modulus, 0.5)
     b1_g0, b1_g0_err = prefactor_fit(compression.P_hat, compression.modulus, 0.5, offset=B0_ELLENBROEK)
-    return {"G0": g0, "G0_err": g0_err, "shear_exponent": pooled_exponent(shear.P_hat, shear.modulus),
-            "B1_plus_G0": b1_g0, "B1_plus_G0_err": b1_g0_err, "B1": b1_g0 - g0,
-            "n_shear": len(shear), "n_compression": len(compression)}
+    return {
+        "G0": g0,
+        "G0_err": g0_err,
+        "shear_exponent": pooled_exponent(shear.P_hat, shear.modulus),
+        "B1_plus_G0": b1_g0,
+        "B1_plus_G0_err": b1_g0_err,
+        "B1": b1_g0 - g0,
+        "n_shear": len(shear),
+        "n_compression": len(compression),
+    }
 
 
 def gamma_exponent(runs: pd.DataFrame, polarization: str, which: str) -> ExponentFit:
@@ -115,16 +149,21 @@ def speed_damping_sensitivity(runs: pd.DataFrame, polarization: str) -> float:
     """The largest relative change of c_hat over the gamma_hat values at one (N, seed, P_hat,
     omega_hat) below omega_c: (max - min) / mean."""
     sel = regime(runs[runs.polarization == polarization], "below")
-    changes = [(g.c_hat.max() - g.c_hat.min()) / g.c_hat.mean()
-               for _, g in sel.groupby(["N", "seed", "P_hat", "omega_hat"]) if len(g) > 1]
+    changes = [
+        (g.c_hat.max() - g.c_hat.min()) / g.c_hat.mean()
+        for _, g in sel.groupby(["N", "seed", "P_hat", "omega_hat"])
+        if len(g) > 1
+    ]
     return float(max(changes)) if changes else np.nan
 
 
 def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, float]:
     """The median transverse ratio below and above omega_c."""
     sel = runs[runs.polarization == polarization]
-    return tuple(float(regime(sel, which).transverse_ratio.median()) if not regime(sel, which).empty else np.nan
-                 for which in ("below", "above"))
+    return tuple(
+        float(regime(sel, which).transverse_ratio.median()) if not regime(sel, which).empty else np.nan
+        for which in ("below", "above")
+    )
 
 
 CROSSOVER_GROUPS = ("polarization", "N", "seed", "P_hat", "gamma_hat")
@@ -147,15 +186,20 @@ def wave_crossovers(runs: pd.DataFrame, by: tuple[str, ...] = CROSSOVER_GROUPS) 
     return pd.DataFrame(rows, columns=[*by, "omega_x", "ratio"])
 
 
-def ioffe_regel_frequencies(runs: pd.DataFrame, threshold: float = IOFFE_REGEL_THRESHOLD,
-                            by: tuple[str, ...] = CROSSOVER_GROUPS) -> pd.DataFrame:
+def ioffe_regel_frequencies(
+    runs: pd.DataFrame, threshold: float = IOFFE_REGEL_THRESHOLD, by: tuple[str, ...] = CROSSOVER_GROUPS
+) -> pd.DataFrame:
     """Per group of ``by`` (coherent-method runs, with ``ioffe_regel`` = k_hat / alpha_hat):
     the frequency omega_IR where k / alpha falls to ``threshold``, interpolated log-log between
     the last run above it and the first below (NaN where it never falls below it), with
     ``omega_IR / omega_c``, and ``highest_above``: the largest omega / omega_c still above."""
     rows = []
     columns = [*by, "omega_ir", "ratio", "highest_above"]
-    valid = runs[np.isfinite(runs.ioffe_regel) & (runs.ioffe_regel > 0)] if "ioffe_regel" in runs else runs.iloc[:0]
+    valid = (
+        runs[np.isfinite(runs.ioffe_regel) & (runs.ioffe_regel > 0)]
+        if "ioffe_regel" in runs
+        else runs.iloc[:0]
+    )
     for key, group in valid.groupby(list(by)):
         group = group.sort_values("omega_hat")
         above = group.ioffe_regel.to_numpy() > threshold
@@ -169,7 +213,14 @@ def ioffe_regel_frequencies(runs: pd.DataFrame, threshold: float = IOFFE_REGEL_T
             t = np.log(ratio[i] / threshold) / np.log(ratio[i] / ratio[i + 1])
             omega_ir = float(np.exp(np.log(omega[i]) + t * np.log(omega[i + 1] / omega[i])))
         highest = float(omega[above].max() / omega_c) if above.any() else np.nan
-        rows.append({**dict(zip(by, key)), "omega_ir": omega_ir, "ratio": omega_ir / omega_c, "highest_above": highest})
+        rows.append(
+            {
+                **dict(zip(by, key)),
+                "omega_ir": omega_ir,
+                "ratio": omega_ir / omega_c,
+                "highest_above": highest,
+            }
+        )
     return pd.DataFrame(rows, columns=columns)
 
 
@@ -195,14 +246,23 @@ def tile_size_spread(runs: pd.DataFrame, p_hat: float, gamma_hat: float) -> pd.D
     for (polarization, omega_hat), group in sel.groupby(["polarization", "omega_hat"]):
         alpha = group.groupby("N").alpha_hat.mean()
         if len(alpha) >= 2:
-            rows.append({"polarization": polarization, "omega_hat": omega_hat, "sizes": len(alpha),
-                         "spread": (alpha.max() - alpha.min()) / alpha.mean()})
+            rows.append(
+                {
+                    "polarization": polarization,
+                    "omega_hat": omega_hat,
+                    "sizes": len(alpha),
+                    "spread": (alpha.max() - alpha.min()) / alpha.mean(),
+                }
+            )
     return pd.DataFrame(rows, columns=["polarization", "omega_hat", "sizes", "spread"])
 
 
-def layout_ratio(tiled: pd.DataFrame, long: pd.DataFrame, n: int, p_hat: float, gamma_hat: float) -> pd.DataFrame:
+def layout_ratio(
+    tiled: pd.DataFrame, long: pd.DataFrame, n: int, p_hat: float, gamma_hat: float
+) -> pd.DataFrame:
     """Per (polarization, omega_hat) run both ways at ``p_hat`` and ``gamma_hat``: alpha_hat of
     tiles of ``n`` disks over alpha_hat of one long packing as wide (seeds averaged)."""
+
     def at(runs):
         sel = runs_at(runs[runs.N == n], p_hat, gamma_hat)
         return sel.groupby(["polarization", "omega_hat"]).alpha_hat.mean()

@@ -34,6 +34,7 @@ import scipy.sparse.linalg as spla
 from jns.channel import POLARIZATIONS, Channel
 from jns.matrices import assemble, stiffness_blocks
 
+
 @dataclass
 class SteadyState:
     """Complex displacement amplitudes U (N, 2) of every particle (wall and fixed end included)."""
@@ -58,9 +59,18 @@ def absorber_drag(x0: np.ndarray, length: float, layer: float, eta_max: float) -
     return eta_max * s**3
 
 
-def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: float, *, amplitude: float,
-                  springs: str = "unstressed", layer: float | None = None, eta_max: float | None = None,
-                  derivative: bool = False) -> dict[str, SteadyState]:
+def steady_states(
+    channel: Channel,
+    polarizations,
+    gamma_hat: float,
+    omega_hat: float,
+    *,
+    amplitude: float,
+    springs: str = "unstressed",
+    layer: float | None = None,
+    eta_max: float | None = None,
+    derivative: bool = False,
+) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
@@ -84,7 +94,7 @@ def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: 
     wall_dof = np.repeat(channel.wall, 2)
     prescribed = np.zeros((2 * n, len(polarizations)), dtype=complex)
     for column, polarization in enumerate(polarizations):
-        prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization]::2], column] = -1j * amplitude
+        prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization] :: 2], column] = -1j * amplitude
     bulk = _bulk_tiles(channel, diagonal)
     solver = TiledSolver(channel, blocks, diagonal, bulk) if bulk else GlobalSolver(channel, blocks, diagonal)
     displacement = solver.solve(prescribed)
@@ -92,11 +102,20 @@ def steady_states(channel: Channel, polarizations, gamma_hat: float, omega_hat: 
     if derivative:
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
-        change = 1j * gamma_hat * _laplacian_times(channel.contacts, displacement) + d_diagonal[:, None] * displacement
+        change = (
+            1j * gamma_hat * _laplacian_times(channel.contacts, displacement)
+            + d_diagonal[:, None] * displacement
+        )
         slope = solver.solve(np.zeros_like(prescribed), -change)
-    return {polarization: SteadyState(displacement[:, column].reshape(n, 2), float(omega_hat), length - layer,
-                                      None if slope is None else slope[:, column].reshape(n, 2))
-            for column, polarization in enumerate(polarizations)}
+    return {
+        polarization: SteadyState(
+            displacement[:, column].reshape(n, 2),
+            float(omega_hat),
+            length - layer,
+            None if slope is None else slope[:, column].reshape(n, 2),
+        )
+        for column, polarization in enumerate(polarizations)
+    }
 
 
 def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
@@ -107,15 +126,22 @@ def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
     out = np.zeros(per_particle.shape, dtype=complex)
     for column in range(per_particle.shape[1]):
         for part, unit in ((difference[:, column].real, 1.0), (difference[:, column].imag, 1j)):
-            out[:, column] += unit * (np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n))
+            out[:, column] += unit * (
+                np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n)
+            )
     return out.reshape(u.shape)
 
 
 def factorise(matrix: sp.spmatrix):
     """The sparse LU of a complex symmetric dynamic matrix (SuperLU)."""
     # long thin channels: a symmetric minimum-degree ordering keeps the fill near banded
-    return spla.splu(matrix.tocsc(), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True},
-                     diag_pivot_thresh=0.01, panel_size=4)
+    return spla.splu(
+        matrix.tocsc(),
+        permc_spec="MMD_AT_PLUS_A",
+        options={"SymmetricMode": True},
+        diag_pivot_thresh=0.01,
+        panel_size=4,
+    )
 
 
 class GlobalSolver:
@@ -158,7 +184,9 @@ def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     if (channel.wall | channel.fixed)[crossing].any():
         return 0
     shift = diagonal.reshape(tiles, 2 * per_tile)
-    same = np.all(shift == shift[1], axis=1) & ~(channel.wall | channel.fixed).reshape(tiles, per_tile).any(axis=1)
+    same = np.all(shift == shift[1], axis=1) & ~(channel.wall | channel.fixed).reshape(tiles, per_tile).any(
+        axis=1
+    )
     bulk = 1
     while bulk < tiles - 1 and same[bulk]:
         bulk += 1
@@ -201,7 +229,7 @@ class TiledSolver:
         # tiles 0, 1 and 2 with every contact touching them: A_0, the bulk A = A_1, C = A_12
         near = assembled((tile_i <= 2) | (tile_j <= 2))
         self.wall_block = near[:m][:, :m] + sp.diags(diagonal[:m])
-        coupling = near[m:2 * m][:, 2 * m:3 * m]
+        coupling = near[m : 2 * m][:, 2 * m : 3 * m]
         pattern = coupling.tocoo()
         self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
         self.coupling_rl = coupling_rl = coupling[right][:, left].toarray()
@@ -210,9 +238,9 @@ class TiledSolver:
         edges = np.zeros((m, len(left) + len(right)), dtype=complex)
         edges[left, np.arange(len(left))] = 1
         edges[right, len(left) + np.arange(len(right))] = 1
-        self.right_edges = edges[:, len(left):]
+        self.right_edges = edges[:, len(left) :]
         z = bulk_lu.solve(edges)  # A^{-1} [P_L P_R]
-        self.z_left, self.z_right = z_left, z_right = z[:, :len(left)], z[:, len(left):]
+        self.z_left, self.z_right = z_left, z_right = z[:, : len(left)], z[:, len(left) :]
         self.g_ll, self.g_rl, self.g_lr = g_ll, g_rl, g_lr = z_left[left], z_left[right], z_right[left]
         g_rr = z_right[right]
         # forward: the update E_t that tile t receives, and its kernel E_t (I - G_LL E_t)^{-1}
@@ -227,14 +255,22 @@ class TiledSolver:
         tail_matrix = diagonal_block(assembled((tile_i >= bulk) | (tile_j >= bulk)), bulk, tiles)
         rows, cols = np.meshgrid(left, left, indexing="ij")
         size = tail_matrix.shape[0]
-        tail_matrix = tail_matrix - sp.coo_matrix((update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size))
+        tail_matrix = tail_matrix - sp.coo_matrix(
+            (update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size)
+        )
         self.tail_lu = factorise(tail_matrix)
 
     def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
         """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
         ``prescribed`` (2N, k) on the wall (tile 0) and 0 on the fixed end."""
         m, bulk, free, left, right = self.m, self.bulk, self.free, self.left, self.right
-        coupling_rl, g_ll, g_rl, g_lr, kernels = self.coupling_rl, self.g_ll, self.g_rl, self.g_lr, self.kernels
+        coupling_rl, g_ll, g_rl, g_lr, kernels = (
+            self.coupling_rl,
+            self.g_ll,
+            self.g_rl,
+            self.g_lr,
+            self.kernels,
+        )
         k = prescribed.shape[1]
         if source is not None:
             source = np.where(free[:, None], source, 0)
@@ -249,7 +285,9 @@ class TiledSolver:
         reduced = -coupling_rl.T @ q_first[right]
         sigmas = {}
         if source is not None:  # every bulk tile's A^{-1} s_t in one solve
-            stacked = source[m:m * bulk].reshape(bulk - 1, m, k).transpose(1, 0, 2).reshape(m, (bulk - 1) * k)
+            stacked = (
+                source[m : m * bulk].reshape(bulk - 1, m, k).transpose(1, 0, 2).reshape(m, (bulk - 1) * k)
+            )
             own = self.bulk_lu.solve(np.ascontiguousarray(stacked)).reshape(m, bulk - 1, k).transpose(1, 0, 2)
         for t in range(1, bulk):
             if source is None:
@@ -262,24 +300,26 @@ class TiledSolver:
         if source is None:
             tail_rhs[left] = reduced
         else:
-            tail_rhs += source[m * bulk:]
+            tail_rhs += source[m * bulk :]
             tail_rhs[left] += reduced
         tail_solution = self.tail_lu.solve(tail_rhs)
         # back substitution towards the wall
         solution = np.empty((2 * self.n, k), dtype=complex)
-        solution[m * bulk:] = tail_solution
+        solution[m * bulk :] = tail_solution
         next_left = tail_solution[left]
         for t in range(bulk - 1, 0, -1):
             pushed = coupling_rl @ next_left
             x = self.z_left @ (sigmas[t] - kernels[t] @ (g_lr @ pushed)) - self.z_right @ pushed
             if source is not None:
                 x += own[t - 1]
-            solution[m * t:m * (t + 1)] = x
+            solution[m * t : m * (t + 1)] = x
             next_left = x[left]
         solution[:m] = q_first - self.first.solve(self.right_edges @ (coupling_rl @ next_left))
         return solution
 
 
-def steady_state(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, **options) -> SteadyState:
+def steady_state(
+    channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, **options
+) -> SteadyState:
     """:func:`steady_states` for one polarization."""
     return steady_states(channel, (polarization,), gamma_hat, omega_hat, **options)[polarization]

@@ -47,23 +47,41 @@ def bond_types(channel: Channel, springs: str) -> tuple[np.ndarray, np.ndarray]:
 def _data_file(channel: Channel, types: np.ndarray, n_types: int) -> str:
     margin = 2.0
     lines = [
-        "jns wave channel", "",
-        f"{channel.n} atoms", "1 atom types", f"{len(channel.contacts)} bonds", f"{n_types} bond types", "",
-        f"{_num(-margin)} {_num(channel.box[0] + margin)} xlo xhi", f"0.0 {_num(channel.box[1])} ylo yhi",
+        "jns wave channel",
+        "",
+        f"{channel.n} atoms",
+        "1 atom types",
+        f"{len(channel.contacts)} bonds",
+        f"{n_types} bond types",
+        "",
+        f"{_num(-margin)} {_num(channel.box[0] + margin)} xlo xhi",
+        f"0.0 {_num(channel.box[1])} ylo yhi",
         "-0.5 0.5 zlo zhi",
-        "", "Atoms # bond", "",
+        "",
+        "Atoms # bond",
+        "",
     ]
     lines += [f"{k + 1} 1 1 {_num(x)} {_num(y)} 0.0" for k, (x, y) in enumerate(channel.position)]
     lines += ["", "Bonds", ""]
-    lines += [f"{b + 1} {t} {i + 1} {j + 1}" for b, (t, i, j) in enumerate(zip(types, channel.contacts.i, channel.contacts.j))]
+    lines += [
+        f"{b + 1} {t} {i + 1} {j + 1}"
+        for b, (t, i, j) in enumerate(zip(types, channel.contacts.i, channel.contacts.j))
+    ]
     return "\n".join(lines) + "\n"
 
 
 class ChannelSystem:
     """A LAMMPS instance holding ``channel`` with springs and dashpots (gamma_hat) on all its contacts."""
 
-    def __init__(self, channel: Channel, springs: str = "unstressed", dt: float = 0.05, gamma_hat: float = 0.0,
-                 bond_style: str = "jns/network", threads: int = 1):
+    def __init__(
+        self,
+        channel: Channel,
+        springs: str = "unstressed",
+        dt: float = 0.05,
+        gamma_hat: float = 0.0,
+        bond_style: str = "jns/network",
+        threads: int = 1,
+    ):
         if springs not in SPRING_MODELS:
             raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
         if bond_style not in BOND_STYLES or (bond_style == "harmonic" and gamma_hat != 0):
@@ -77,10 +95,18 @@ class ChannelSystem:
         with tempfile.TemporaryDirectory() as folder:
             data, coeffs = Path(folder) / "channel.data", Path(folder) / "bond_coeffs.in"
             data.write_text(_data_file(channel, types, len(rest)))
-            coeffs.write_text("".join(f"bond_coeff {t + 1} {BOND_K} {_num(r0)}\n" for t, r0 in enumerate(rest)))
+            coeffs.write_text(
+                "".join(f"bond_coeff {t + 1} {BOND_K} {_num(r0)}\n" for t, r0 in enumerate(rest))
+            )
             self.lmp.commands_string(
-                template("channel", data_file=str(data), coeff_file=str(coeffs), bond_style=bond_style,
-                         pair_cutoff=_num(channel.diameter.max() + 0.5), dt=_num(dt))
+                template(
+                    "channel",
+                    data_file=str(data),
+                    coeff_file=str(coeffs),
+                    bond_style=bond_style,
+                    pair_cutoff=_num(channel.diameter.max() + 0.5),
+                    dt=_num(dt),
+                )
             )
         self.lmp.command("run 0 post no")
 
@@ -140,10 +166,23 @@ class DrivenRun:
 FRONT_BIN = 2.0  # d: bins of the arrival front
 
 
-def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_hat: float, *, amplitude: float,
-                  dt_max: float = 0.05, springs: str = "unstressed", samples_per_period: int = 32,
-                  trigger: float | None = None, arrival_fraction: float = 0.9, expected_speed: float | None = None,
-                  max_steps: int | None = None, progress: Callable[[str], None] | None = None, progress_seconds: float = 10.0) -> DrivenRun:
+def drive_channel(
+    channel: Channel,
+    polarization: str,
+    gamma_hat: float,
+    omega_hat: float,
+    *,
+    amplitude: float,
+    dt_max: float = 0.05,
+    springs: str = "unstressed",
+    samples_per_period: int = 32,
+    trigger: float | None = None,
+    arrival_fraction: float = 0.9,
+    expected_speed: float | None = None,
+    max_steps: int | None = None,
+    progress: Callable[[str], None] | None = None,
+    progress_seconds: float = 10.0,
+) -> DrivenRun:
     """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
     (compression) or y (shear) and accumulate the gated DFT (``jns.dft``) until the wave has
     reached ``arrival_fraction`` of the channel.
@@ -169,8 +208,16 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
     side_y = channel.box[1]
     # the time gate moves with the expected wave (the paper: c0 = 1), so that faster coupled
     # motion ahead of a slow shear wave does not open the windows during its transient
-    dft = GatedDFT(x0=x0[:, 0], omega=omega_hat, dt=dt, c0=expected_speed or 1.0, trigger=trigger, wall=channel.wall, stride=stride,
-                   gate_component=component)
+    dft = GatedDFT(
+        x0=x0[:, 0],
+        omega=omega_hat,
+        dt=dt,
+        c0=expected_speed or 1.0,
+        trigger=trigger,
+        wall=channel.wall,
+        stride=stride,
+        gate_component=component,
+    )
     last = {}
     in_order = np.arange(1, len(x0) + 1)
     stopped = []  # an error raised in the callback, re-raised after the run (signals: stop_on_signal)
@@ -188,7 +235,7 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
             u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
             dft.add(int(step), u)
             last["u"] = u
-        except BaseException as err:  # noqa: BLE001  (re-raised by advance)
+        except BaseException as err:
             stopped.append(err)
             lmp.force_timeout()
 
@@ -210,8 +257,10 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
             reported = now
             front_done = dft.front(FRONT_BIN) / target
             done = min(front_done, steps * dt / earliest) if earliest else front_done  # both must be reached
-            progress(f"wave: {100 * min(done, 1):.0f}% done, step {steps}, t = {steps * dt:.0f}, gated front at "
-                     f"{100 * front_done:.0f}% of the target, {steps / (now - start):.0f} steps/s")
+            progress(
+                f"wave: {100 * min(done, 1):.0f}% done, step {steps}, t = {steps * dt:.0f}, gated front at "
+                f"{100 * front_done:.0f}% of the target, {steps / (now - start):.0f} steps/s"
+            )
 
     try:
         with stop_on_signal(lmp) as check_signals:
@@ -221,8 +270,12 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
             lmp.command("fix integrate free nve")
             wiggle = [0.0, 0.0]
             wiggle[component] = amplitude
-            lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}")
-            lmp.command(f"fix dft all external pf/callback {stride} {stride}")  # applies no force: add (zeros) rarely
+            lmp.command(
+                f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}"
+            )
+            lmp.command(
+                f"fix dft all external pf/callback {stride} {stride}"
+            )  # applies no force: add (zeros) rarely
             lmp.set_fix_external_callback("dft", callback)
             chunk = max(period_steps, stride * math.ceil(500 / stride))
             front = dft.front(FRONT_BIN)
@@ -234,7 +287,9 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
                 if front > advanced_front:
                     advanced_front, advanced_time = front, now
                 speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
-                stalled = speed > 0 and now - advanced_time > max(5 * period_steps * dt, 4 * FRONT_BIN / speed)
+                stalled = speed > 0 and now - advanced_time > max(
+                    5 * period_steps * dt, 4 * FRONT_BIN / speed
+                )
                 # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
                 extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
                 if (front >= target or extrapolated) and now >= earliest:
@@ -244,5 +299,17 @@ def drive_channel(channel: Channel, polarization: str, gamma_hat: float, omega_h
         system.close()
     amplitude_xy, phase_xy = dft.amplitude_phase()
     speed = advanced_front / advanced_time if advanced_time > 0 else float("nan")
-    return DrivenRun(amplitude_xy, phase_xy, dft.n_cycles.copy(), last["u"], omega_hat, dt, stride, steps, arrival,
-                     dft.front(FRONT_BIN), speed, time.perf_counter() - start)
+    return DrivenRun(
+        amplitude_xy,
+        phase_xy,
+        dft.n_cycles.copy(),
+        last["u"],
+        omega_hat,
+        dt,
+        stride,
+        steps,
+        arrival,
+        dft.front(FRONT_BIN),
+        speed,
+        time.perf_counter() - start,
+    )

@@ -23,14 +23,13 @@ from jns.waves import (
     FLOOR,
     N_MIN,
     bragg_index,
-    near_bragg,
     channel_length,
     check_stability,
     drive_amplitude,
     measure,
+    near_bragg,
     network_limits,
 )
-
 
 # no wave of these networks is this fast (compression: c_hat of about 1 and below); a faster
 # fitted phase speed is a failed fit (shear phases mixed with compression), whose wavelength
@@ -89,8 +88,15 @@ class ChannelCache:
         return channel
 
 
-def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: float, springs: str,
-                   group_velocity: str = "secant", cache: ChannelCache | None = None) -> dict[str, WaveEstimate]:
+def estimate_waves(
+    packing: Packing,
+    polarizations,
+    gamma_hat: float,
+    omega_hat: float,
+    springs: str,
+    group_velocity: str = "secant",
+    cache: ChannelCache | None = None,
+) -> dict[str, WaveEstimate]:
     """k_hat and alpha_hat from a frequency-domain solve on a channel of 10 wavelengths at c = 1
     (jns.wave_frequency), and the group velocity d omega / d k, for each of ``polarizations``
     (one factorisation per frequency serves them all). ``group_velocity``:
@@ -115,20 +121,40 @@ def estimate_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat:
     relative_step = 1e-3 if tangent else 0.05
 
     def fits_at(omega, derivative=False):
-        states = steady_states(trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs,
-                               derivative=derivative)
-        return states, {pol: measure(x0, state.amplitude, state.phase, pol, omega, 1.0, usable=x0 < state.absorber_start)[0]
-                        for pol, state in states.items()}
+        states = steady_states(
+            trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs, derivative=derivative
+        )
+        return states, {
+            pol: measure(x0, state.amplitude, state.phase, pol, omega, 1.0, usable=x0 < state.absorber_start)[
+                0
+            ]
+            for pol, state in states.items()
+        }
 
     states, at = fits_at(omega_hat, derivative=tangent)
     if tangent:
         k_shifted = {}
         for pol, state in states.items():
-            slope = np.imag(np.divide(state.derivative, state.displacement, out=np.zeros_like(state.derivative),
-                                      where=state.displacement != 0))  # d phi / d omega
-            k_shifted[pol] = [measure(x0, state.amplitude, state.phase + sign * relative_step * omega_hat * slope, pol,
-                                      omega_hat * (1 + sign * relative_step), 1.0, usable=x0 < state.absorber_start)[0]["k_hat"]
-                              for sign in (1, -1)]
+            slope = np.imag(
+                np.divide(
+                    state.derivative,
+                    state.displacement,
+                    out=np.zeros_like(state.derivative),
+                    where=state.displacement != 0,
+                )
+            )  # d phi / d omega
+            k_shifted[pol] = [
+                measure(
+                    x0,
+                    state.amplitude,
+                    state.phase + sign * relative_step * omega_hat * slope,
+                    pol,
+                    omega_hat * (1 + sign * relative_step),
+                    1.0,
+                    usable=x0 < state.absorber_start,
+                )[0]["k_hat"]
+                for sign in (1, -1)
+            ]
     else:
         up, down = (fits_at(omega_hat * factor)[1] for factor in (1 + relative_step, 1 - relative_step))
         k_shifted = {pol: [up[pol]["k_hat"], down[pol]["k_hat"]] for pol in polarizations}
@@ -165,9 +191,20 @@ class WaveResult:
     attrs: dict
 
 
-def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: float, *, tiles="auto",
-              springs: str = "unstressed", dt: float = 0.05, solver: str = "lammps", unwrap: str = "slabs",
-              progress: Callable[[str], None] | None = None, cache: ChannelCache | None = None) -> dict[str, WaveResult]:
+def run_waves(
+    packing: Packing,
+    polarizations,
+    gamma_hat: float,
+    omega_hat: float,
+    *,
+    tiles="auto",
+    springs: str = "unstressed",
+    dt: float = 0.05,
+    solver: str = "lammps",
+    unwrap: str = "slabs",
+    progress: Callable[[str], None] | None = None,
+    cache: ChannelCache | None = None,
+) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
     (request already validated).
 
@@ -181,18 +218,38 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     drive = drive_amplitude(p_hat)
     dt_stable = cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
-    estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, springs,
-                               group_velocity="secant" if solver == "lammps" else "tangent", cache=cache)
-    plans = {pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
-             for pol, estimate in estimates.items()}
+    estimates = estimate_waves(
+        packing,
+        polarizations,
+        gamma_hat,
+        omega_hat,
+        springs,
+        group_velocity="secant" if solver == "lammps" else "tangent",
+        cache=cache,
+    )
+    plans = {
+        pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
+        for pol, estimate in estimates.items()
+    }
     channels = {plan: cache.channel(plan) for plan in dict.fromkeys(plans.values())}
-    base = {"gamma_hat": gamma_hat, "omega_hat": omega_hat, "P_hat": p_hat,
-            "P_hat_target": packing.attrs.get("P_hat_target", p_hat), "drive_amplitude": drive,
-            "tiles_requested": str(tiles), "tile_length": float(packing.box[0]), "N_tile": packing.n,
-            "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
-            "N": packing.attrs.get("n_generated", packing.n), "phi": packing_fraction(packing.diameter, packing.box),
-            "number_density": packing.n / float(packing.box[0] * packing.box[1]),
-            "springs": springs, "solver": solver, "unwrap": unwrap, "dt_stable": dt_stable}
+    base = {
+        "gamma_hat": gamma_hat,
+        "omega_hat": omega_hat,
+        "P_hat": p_hat,
+        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
+        "drive_amplitude": drive,
+        "tiles_requested": str(tiles),
+        "tile_length": float(packing.box[0]),
+        "N_tile": packing.n,
+        "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
+        "N": packing.attrs.get("n_generated", packing.n),
+        "phi": packing_fraction(packing.diameter, packing.box),
+        "number_density": packing.n / float(packing.box[0] * packing.box[1]),
+        "springs": springs,
+        "solver": solver,
+        "unwrap": unwrap,
+        "dt_stable": dt_stable,
+    }
     fields = {}  # polarization -> (amplitude, phase, n_cycles, snapshot, usable, solver attrs)
     if solver == "lammps":
         from jns.wave_lammps import drive_channel
@@ -201,11 +258,32 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
             channel = channels[plans[pol]]
             if progress:
                 progress(f"wave: {pol}, {_describe(channel)}")
-            run = drive_channel(channel, pol, gamma_hat, omega_hat, amplitude=drive, dt_max=dt, springs=springs,
-                                expected_speed=estimates[pol].group_velocity, progress=progress)
-            fields[pol] = (run.amplitude, run.phase, run.n_cycles, run.displacement, run.n_cycles >= N_MIN,
-                           {"dt": run.dt, "stride": run.stride, "steps": run.steps, "arrival": run.arrival,
-                            "front": run.front, "front_speed": run.front_speed})
+            run = drive_channel(
+                channel,
+                pol,
+                gamma_hat,
+                omega_hat,
+                amplitude=drive,
+                dt_max=dt,
+                springs=springs,
+                expected_speed=estimates[pol].group_velocity,
+                progress=progress,
+            )
+            fields[pol] = (
+                run.amplitude,
+                run.phase,
+                run.n_cycles,
+                run.displacement,
+                run.n_cycles >= N_MIN,
+                {
+                    "dt": run.dt,
+                    "stride": run.stride,
+                    "steps": run.steps,
+                    "arrival": run.arrival,
+                    "front": run.front,
+                    "front_speed": run.front_speed,
+                },
+            )
     else:
         for plan, channel in channels.items():
             sharing = [pol for pol in polarizations if plans[pol] == plan]
@@ -213,27 +291,47 @@ def run_waves(packing: Packing, polarizations, gamma_hat: float, omega_hat: floa
                 progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
             states = steady_states(channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs)
             for pol, state in states.items():
-                fields[pol] = (state.amplitude, state.phase, np.full(channel.n, -1), state.displacement.real,
-                               channel.position[:, 0] < state.absorber_start, {"absorber_start": state.absorber_start})
+                fields[pol] = (
+                    state.amplitude,
+                    state.phase,
+                    np.full(channel.n, -1),
+                    state.displacement.real,
+                    channel.position[:, 0] < state.absorber_start,
+                    {"absorber_start": state.absorber_start},
+                )
     results = {}
     for pol, (amplitude, phase, n_cycles, snapshot, usable, solver_attrs) in fields.items():
         channel, estimate = channels[plans[pol]], estimates[pol]
         fit, in_fit = measure(channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap)
         fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
-        slabs = coherent_slabs(channel.position[:, 0], amplitude, phase, usable, (estimate.k_hat, fit["k_hat"]))
-        fit.update(slab_width=slabs.width,
-                   **measure_fields(slabs, POLARIZATIONS[pol], omega_hat, FLOOR * drive, FIT_FRACTION))
-        attrs = {"polarization": pol, **base, "tiles": channel.tiles, "channel_length": float(channel.box[0]),
-                 "N_particles": channel.n, "estimated_k_hat": estimate.k_hat, "estimated_alpha_hat": estimate.alpha_hat,
-                 "estimated_group_velocity": estimate.group_velocity, **solver_attrs, **fit,
-                 "wall_seconds": time.perf_counter() - start}
+        slabs = coherent_slabs(
+            channel.position[:, 0], amplitude, phase, usable, (estimate.k_hat, fit["k_hat"])
+        )
+        fit.update(
+            slab_width=slabs.width,
+            **measure_fields(slabs, POLARIZATIONS[pol], omega_hat, FLOOR * drive, FIT_FRACTION),
+        )
+        attrs = {
+            "polarization": pol,
+            **base,
+            "tiles": channel.tiles,
+            "channel_length": float(channel.box[0]),
+            "N_particles": channel.n,
+            "estimated_k_hat": estimate.k_hat,
+            "estimated_alpha_hat": estimate.alpha_hat,
+            "estimated_group_velocity": estimate.group_velocity,
+            **solver_attrs,
+            **fit,
+            "wall_seconds": time.perf_counter() - start,
+        }
         results[pol] = WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, slabs, attrs)
     return results
 
 
-def coherent_slabs(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, usable: np.ndarray,
-                   wavenumbers) -> Slabs:
+def coherent_slabs(
+    x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, usable: np.ndarray, wavenumbers
+) -> Slabs:
     """The slab fields (:func:`jns.coherent.slab_fields`) of a run's per-particle amplitudes and
     phases, in slabs fine enough for the largest finite positive of ``wavenumbers`` (the
     estimate and the per-particle fit: the shorter wavelength is the safer one)."""
@@ -246,9 +344,18 @@ def _describe(channel: Channel) -> str:
     return f"channel of {layout}, {channel.n} particles, length {channel.box[0]:.0f}"
 
 
-def run_sweep(packing: Packing, polarizations, drives, *, tiles="auto", springs: str = "unstressed", dt: float = 0.05,
-              solver: str = "lammps", unwrap: str = "slabs",
-              progress: Callable[[str], None] | None = None) -> Iterator[tuple[int, dict[str, WaveResult]]]:
+def run_sweep(
+    packing: Packing,
+    polarizations,
+    drives,
+    *,
+    tiles="auto",
+    springs: str = "unstressed",
+    dt: float = 0.05,
+    solver: str = "lammps",
+    unwrap: str = "slabs",
+    progress: Callable[[str], None] | None = None,
+) -> Iterator[tuple[int, dict[str, WaveResult]]]:
     """:func:`run_waves` for each (gamma_hat, omega_hat) of ``drives``, sharing one
     :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
     the lowest omega_hat (the longest channels) first, so that the first channels built serve
@@ -257,10 +364,25 @@ def run_sweep(packing: Packing, polarizations, drives, *, tiles="auto", springs:
     for gamma_hat, omega_hat in drives:
         cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
     for index in sorted(range(len(drives)), key=lambda i: (drives[i][1], drives[i][0])):
-        yield index, run_waves(packing, polarizations, *drives[index], tiles=tiles, springs=springs, dt=dt, solver=solver,
-                               unwrap=unwrap, progress=progress, cache=cache)
+        yield (
+            index,
+            run_waves(
+                packing,
+                polarizations,
+                *drives[index],
+                tiles=tiles,
+                springs=springs,
+                dt=dt,
+                solver=solver,
+                unwrap=unwrap,
+                progress=progress,
+                cache=cache,
+            ),
+        )
 
 
-def run_wave(packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, **options) -> WaveResult:
+def run_wave(
+    packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, **options
+) -> WaveResult:
     """:func:`run_waves` for one polarization."""
     return run_waves(packing, (polarization,), gamma_hat, omega_hat, **options)[polarization]

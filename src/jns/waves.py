@@ -44,7 +44,9 @@ MAX_PERIOD_STEPS = 10**7
 # contacts damped this hard relax 10^4 times slower than they oscillate: no wave to measure (the
 # paper's range is 0.001 to 0.25)
 GAMMA_HAT_MAX = 1e4
-BYTES_PER_CHANNEL_PARTICLE = 2e3  # measured peak memory of wave runs per channel particle (jns.plan.memory_mb)
+BYTES_PER_CHANNEL_PARTICLE = (
+    2e3  # measured peak memory of wave runs per channel particle (jns.plan.memory_mb)
+)
 MAX_NODE_MEMORY = 2**40  # bytes: a config's runs must fit in a node this large (1 TiB)
 
 
@@ -60,8 +62,10 @@ def check_channel_particles(particles: float, memory: float | None = None) -> No
     limit = max_channel_particles(memory)
     where = "this machine's memory" if memory is None else f"{memory / 2**30:.0f} GiB of memory"
     if not particles <= limit:
-        raise JnsError(f"the channel would hold about {particles:.3g} particles, more than {where} allows "
-                       f"({limit:.3g}): raise omega_hat or lower the tiles")
+        raise JnsError(
+            f"the channel would hold about {particles:.3g} particles, more than {where} allows "
+            f"({limit:.3g}): raise omega_hat or lower the tiles"
+        )
 
 
 def check_run_size(packing, omega_hat: float, tiles) -> None:
@@ -81,8 +85,16 @@ def drive_amplitude(p_hat: float) -> float:
     return p_hat / 100
 
 
-def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float, tiles, springs: str,
-                          dt: float, solver: str = "lammps", unwrap: str = "slabs") -> None:
+def validate_wave_request(
+    polarization: str,
+    gamma_hat: float,
+    omega_hat: float,
+    tiles,
+    springs: str,
+    dt: float,
+    solver: str = "lammps",
+    unwrap: str = "slabs",
+) -> None:
     """One-line errors for requests that cannot make a wave run."""
     if polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
@@ -97,8 +109,10 @@ def validate_wave_request(polarization: str, gamma_hat: float, omega_hat: float,
     if not math.isfinite(dt) or dt <= 0:
         raise JnsError(f"the time step must be > 0, got {dt}")
     if solver == "lammps" and not 2 * math.pi / omega_hat / dt <= MAX_PERIOD_STEPS:
-        raise JnsError(f"a drive period of omega_hat {omega_hat} at time step {dt} takes more than "
-                       f"{MAX_PERIOD_STEPS:.0e} steps: raise omega_hat or dt")
+        raise JnsError(
+            f"a drive period of omega_hat {omega_hat} at time step {dt} takes more than "
+            f"{MAX_PERIOD_STEPS:.0e} steps: raise omega_hat or dt"
+        )
     if unwrap not in UNWRAP_MODES:
         raise JnsError(f"unknown unwrap mode {unwrap!r}: choose slabs or particles")
     if solver not in SOLVERS:
@@ -110,22 +124,34 @@ def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[fl
     velocity-Verlet stability limit (2 / omega_max)(sqrt(1 + xi^2) - xi) of a damped oscillator,
     xi = gamma_hat lambda_max(Gamma') / (2 omega_max) (the central-difference bound)."""
     omega_max = math.sqrt(spectral_norm(stiffness_matrix(channel.contacts, channel.n, springs)))
-    damping_rate = gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
+    damping_rate = (
+        gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
+    )
     xi = damping_rate / (2 * omega_max)
     return omega_max, 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
 
 
-def check_stability(channel: Channel, gamma_hat: float, omega_hat: float, dt: float | None, springs: str,
-                    limits: tuple[float, float] | None = None) -> float:
+def check_stability(
+    channel: Channel,
+    gamma_hat: float,
+    omega_hat: float,
+    dt: float | None,
+    springs: str,
+    limits: tuple[float, float] | None = None,
+) -> float:
     """Refuse a drive above the network's highest frequency or an unstable time step (``dt``
     None: no time stepping); the stable limit of dt. ``limits``: the channel's
     :func:`network_limits`, when known."""
     omega_max, dt_stable = limits or network_limits(channel, gamma_hat, springs)
     if omega_hat >= omega_max:
-        raise JnsError(f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates")
+        raise JnsError(
+            f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates"
+        )
     if dt is not None and dt >= dt_stable:
-        raise JnsError(f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
-                       f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})")
+        raise JnsError(
+            f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
+            f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})"
+        )
     return dt_stable
 
 
@@ -142,15 +168,30 @@ def channel_length(wavelength: float, alpha_hat: float, amplitude: float) -> flo
     return min(by_wavelengths, by_decay) / ARRIVAL_FRACTION
 
 
-def measure(x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, polarization: str, omega_hat: float,
-            drive: float, usable: np.ndarray | None = None, unwrap: str = "slabs") -> tuple[dict, np.ndarray]:
+def measure(
+    x0: np.ndarray,
+    amplitude: np.ndarray,
+    phase: np.ndarray,
+    polarization: str,
+    omega_hat: float,
+    drive: float,
+    usable: np.ndarray | None = None,
+    unwrap: str = "slabs",
+) -> tuple[dict, np.ndarray]:
     """The fits of Appendix B on the drive's component, and the transverse ratio; (results,
     fit-region mask). ``usable`` (e.g. n_cycles >= N_MIN) preselects the particles."""
     along = POLARIZATIONS[polarization]
     usable = np.ones(len(x0), bool) if usable is None else usable
     polarized = np.where(usable, amplitude[:, along], np.nan)
-    fit = fit_wave(x0, polarized, phase[:, along], omega_hat, amplitude_floor=FLOOR * drive, fit_fraction=FIT_FRACTION,
-                   unwrap=unwrap)
+    fit = fit_wave(
+        x0,
+        polarized,
+        phase[:, along],
+        omega_hat,
+        amplitude_floor=FLOOR * drive,
+        fit_fraction=FIT_FRACTION,
+        unwrap=unwrap,
+    )
     keep = fit_region(x0, polarized, FLOOR * drive, FIT_FRACTION)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
     return fit, keep

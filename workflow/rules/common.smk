@@ -6,9 +6,18 @@ import sys
 
 from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
-from jns.plan import (estimate_seconds, frequency_sweeps, memory_mb, mode_runs, packing_runs, picture_runs, runtime_minutes,
-                      spectrum_runs, wave_omega_hat as omega_of, wave_runs)
-
+from jns.plan import (
+    estimate_seconds,
+    frequency_sweeps,
+    memory_mb,
+    mode_runs,
+    packing_runs,
+    picture_runs,
+    runtime_minutes,
+    spectrum_runs,
+    wave_omega_hat as omega_of,
+    wave_runs,
+)
 
 
 def fmt(value):
@@ -41,13 +50,14 @@ def packing_path(N, P_hat, seed, aspect=1):
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
 
-
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
 ENV = "../envs/jns.yaml"
 # the rules' `jns`: snakemake's own interpreter's (a shell function: no activated environment
 # needed), or under --sw-deployment-method conda the environment's; bash's strict mode kept
 if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
-    shell.prefix(f'set -euo pipefail; jns() {{{{ {shlex.quote(sys.executable)} -m jns "$@"; }}}}; ')
+    shell.prefix(
+        f'set -euo pipefail; jns() {{{{ {shlex.quote(sys.executable)} -m jns "$@"; }}}}; '
+    )
 
 
 def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
@@ -80,7 +90,6 @@ WAVE_RUNS = wave_runs(config)
 WAVES = [wave_path(**wave) for wave in WAVE_RUNS]
 
 
-
 def wave_omega_hat(wildcards):
     return omega_of(wildcards.P_hat, wildcards.ratio)
 
@@ -92,16 +101,36 @@ def sweep_job(sweep):
     tile = tile_name(sweep["N"], sweep["aspect"])
     name = f"{tile}_P{fmt(sweep['P_hat'])}_seed{sweep['seed']}"
     polarizations = config["waves"]["polarizations"]
-    runs = {(run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]}
-    assert runs == {(g, r, pol) for g, r in sweep["drives"] for pol in polarizations}  # every polarization of every pair
+    runs = {
+        (run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]
+    }
+    assert runs == {
+        (g, r, pol) for g, r in sweep["drives"] for pol in polarizations
+    }  # every polarization of every pair
     return {
         "rule": f"wave_frequency_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}",
         "name": name,
-        "packing": packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"]),
-        "outputs": [wave_path("frequency", pol, sweep["N"], sweep["P_hat"], sweep["seed"], g, r, sweep["aspect"])
-                    for g, r in sweep["drives"] for pol in polarizations],
+        "packing": packing_path(
+            sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"]
+        ),
+        "outputs": [
+            wave_path(
+                "frequency",
+                pol,
+                sweep["N"],
+                sweep["P_hat"],
+                sweep["seed"],
+                g,
+                r,
+                sweep["aspect"],
+            )
+            for g, r in sweep["drives"]
+            for pol in polarizations
+        ],
         "gamma_hat": " ".join(fmt(g) for g, _ in sweep["drives"]),
-        "omega_hat": " ".join(fmt(omega_of(sweep["P_hat"], r)) for _, r in sweep["drives"]),
+        "omega_hat": " ".join(
+            fmt(omega_of(sweep["P_hat"], r)) for _, r in sweep["drives"]
+        ),
         "mem_mb": memory_mb("wave_sweep", sweep),
         "runtime": runtime_minutes("wave_sweep", sweep, config),
         "estimate": estimate_seconds("wave_sweep", sweep, config),
@@ -136,34 +165,69 @@ FIGURE_GAMMA = nearest(config["waves"]["gamma_hat"], 0.1)
 
 def particle_runs(polarization):
     """The figure runs below and above omega_c nearest to it, among those the config makes."""
-    wanted = (PARTICLE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, 1)
+    wanted = (
+        PARTICLE_SOLVER,
+        polarization,
+        FIGURE_N,
+        FIGURE_P_HAT,
+        FIGURE_SEED,
+        FIGURE_GAMMA,
+        1,
+    )
     keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat", "aspect")
-    ratios = sorted(wave["ratio"] for wave in WAVE_RUNS if tuple(wave[key] for key in keys) == wanted)
+    ratios = sorted(
+        wave["ratio"]
+        for wave in WAVE_RUNS
+        if tuple(wave[key] for key in keys) == wanted
+    )
     chosen = [r for r in ratios if r < 1][-1:] + [r for r in ratios if r > 1][:1]
-    return [wave_path(PARTICLE_SOLVER, polarization, FIGURE_N, FIGURE_P_HAT, FIGURE_SEED, FIGURE_GAMMA, r) for r in chosen]
+    return [
+        wave_path(
+            PARTICLE_SOLVER,
+            polarization,
+            FIGURE_N,
+            FIGURE_P_HAT,
+            FIGURE_SEED,
+            FIGURE_GAMMA,
+            r,
+        )
+        for r in chosen
+    ]
 
 
-PARTICLE_RUNS = {polarization: particle_runs(polarization) for polarization in config["waves"]["polarizations"]}
+PARTICLE_RUNS = {
+    polarization: particle_runs(polarization)
+    for polarization in config["waves"]["polarizations"]
+}
 
 
 def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
-    n, aspect = parse_tile(wildcards.tile) if "tile" in wildcards.keys() else (int(wildcards.N), 1)
+    n, aspect = (
+        parse_tile(wildcards.tile)
+        if "tile" in wildcards.keys()
+        else (int(wildcards.N), 1)
+    )
     run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
     if stage == "spectrum":
         return run
     if stage == "wave_lammps":
-        run.update(polarization=wildcards.polarization, ratio=float(wildcards.ratio), solver="lammps")
+        run.update(
+            polarization=wildcards.polarization,
+            ratio=float(wildcards.ratio),
+            solver="lammps",
+        )
     return run
 
 
 def job_memory(stage):
     """The rule's memory request (MB), from jns.plan's measured scalings."""
-    return lambda wildcards: memory_mb("wave" if stage.startswith("wave") else stage, job_run(stage, wildcards))
+    return lambda wildcards: memory_mb(
+        "wave" if stage.startswith("wave") else stage, job_run(stage, wildcards)
+    )
 
 
 def job_runtime(stage):
     """The rule's time limit (minutes): three times jns.plan's estimate, at least 10."""
     kind = "wave" if stage.startswith("wave") else stage
     return lambda wildcards: runtime_minutes(kind, job_run(stage, wildcards), config)
-

@@ -4,19 +4,27 @@ rule figure_modes:
     input:
         cube="results/cubes/modes.nc",
     output:
-        spectrum_png=report("results/figures/fig3a_mode_spectrum.png", caption="../report/fig3a_mode_spectrum.rst", category="Damped modes"),
+        spectrum_png=report(
+            "results/figures/fig3a_mode_spectrum.png",
+            caption="../report/fig3a_mode_spectrum.rst",
+            category="Damped modes",
+        ),
         spectrum_pdf="results/figures/fig3a_mode_spectrum.pdf",
-        gamma_panels_png=report("results/figures/fig4_modes_over_gamma.png", caption="../report/fig4_modes_over_gamma.rst", category="Damped modes"),
+        gamma_panels_png=report(
+            "results/figures/fig4_modes_over_gamma.png",
+            caption="../report/fig4_modes_over_gamma.rst",
+            category="Damped modes",
+        ),
         gamma_panels_pdf="results/figures/fig4_modes_over_gamma.pdf",
     log:
         "logs/figures/modes.log",
     benchmark:
         "benchmarks/figures/modes.tsv"
+    conda:
+        ENV
     params:
         gamma_hat=PICTURE_RUN["gamma_hat"],
         pressures=[PICTURE_PRESSURES["high"], PICTURE_PRESSURES["low"]],
-    conda:
-        ENV
     script:
         "../../scripts/figure_modes.py"
 
@@ -25,12 +33,28 @@ rule figure_mode_pictures:
     """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
     scattering mode and a plane-wave-like one."""
     input:
-        high_packing=packing_path(PICTURE_RUN["N"], PICTURE_PRESSURES["high"], PICTURE_RUN["seed"]),
-        low_packing=packing_path(PICTURE_RUN["N"], PICTURE_PRESSURES["low"], PICTURE_RUN["seed"]),
-        high_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["high"], folder="results/modes/vectors"),
-        low_modes=modes_path(**PICTURE_RUN, P_hat=PICTURE_PRESSURES["low"], folder="results/modes/vectors"),
+        high_packing=packing_path(
+            PICTURE_RUN["N"], PICTURE_PRESSURES["high"], PICTURE_RUN["seed"]
+        ),
+        low_packing=packing_path(
+            PICTURE_RUN["N"], PICTURE_PRESSURES["low"], PICTURE_RUN["seed"]
+        ),
+        high_modes=modes_path(
+            **PICTURE_RUN,
+            P_hat=PICTURE_PRESSURES["high"],
+            folder="results/modes/vectors",
+        ),
+        low_modes=modes_path(
+            **PICTURE_RUN,
+            P_hat=PICTURE_PRESSURES["low"],
+            folder="results/modes/vectors",
+        ),
     output:
-        png=report("results/figures/fig3be_mode_pictures.png", caption="../report/fig3be_mode_pictures.rst", category="Damped modes"),
+        png=report(
+            "results/figures/fig3be_mode_pictures.png",
+            caption="../report/fig3be_mode_pictures.rst",
+            category="Damped modes",
+        ),
         pdf="results/figures/fig3be_mode_pictures.pdf",
     log:
         "logs/figures/mode_pictures.log",
@@ -50,28 +74,52 @@ rule figure_waves:
     input:
         cube="results/cubes/waves.nc",
     output:
-        speed_png=report("results/figures/fig5_wave_speed.png", caption="../report/fig5_wave_speed.rst", category="Waves"),
+        speed_png=report(
+            "results/figures/fig5_wave_speed.png",
+            caption="../report/fig5_wave_speed.rst",
+            category="Waves",
+        ),
         speed_pdf="results/figures/fig5_wave_speed.pdf",
-        damping_png=report("results/figures/fig6_attenuation_vs_damping.png", caption="../report/fig6_attenuation_vs_damping.rst", category="Waves"),
+        damping_png=report(
+            "results/figures/fig6_attenuation_vs_damping.png",
+            caption="../report/fig6_attenuation_vs_damping.rst",
+            category="Waves",
+        ),
         damping_pdf="results/figures/fig6_attenuation_vs_damping.pdf",
-        shear_png=report("results/figures/fig9_shear_attenuation.png", caption="../report/fig9_shear_attenuation.rst", category="Waves"),
+        shear_png=report(
+            "results/figures/fig9_shear_attenuation.png",
+            caption="../report/fig9_shear_attenuation.rst",
+            category="Waves",
+        ),
         shear_pdf="results/figures/fig9_shear_attenuation.pdf",
-        compression_png=report("results/figures/fig10_compression_attenuation.png", caption="../report/fig10_compression_attenuation.rst", category="Waves"),
+        compression_png=report(
+            "results/figures/fig10_compression_attenuation.png",
+            caption="../report/fig10_compression_attenuation.rst",
+            category="Waves",
+        ),
         compression_pdf="results/figures/fig10_compression_attenuation.pdf",
-        sediment_png=report("results/figures/sediment_attenuation.png", caption="../report/sediment_attenuation.rst", category="Physical units"),
+        sediment_png=report(
+            "results/figures/sediment_attenuation.png",
+            caption="../report/sediment_attenuation.rst",
+            category="Physical units",
+        ),
         sediment_pdf="results/figures/sediment_attenuation.pdf",
-        coherent_png=report("results/figures/coherent_field.png", caption="../report/coherent_field.rst", category="Waves"),
+        coherent_png=report(
+            "results/figures/coherent_field.png",
+            caption="../report/coherent_field.rst",
+            category="Waves",
+        ),
         coherent_pdf="results/figures/coherent_field.pdf",
     log:
         "logs/figures/waves.log",
     benchmark:
         "benchmarks/figures/waves.tsv"
+    conda:
+        ENV
     params:
         solver=FIGURE_SOLVER,
         p_hat=FIGURE_P_HAT,
         fit=FIGURE_FIT,
-    conda:
-        ENV
     script:
         "../../scripts/figure_waves.py"
 
@@ -83,7 +131,11 @@ rule figure_tile_sizes:
     input:
         cube="results/cubes/waves.nc",
     output:
-        figure_png=report("results/figures/tile_sizes.png", caption="../report/tile_sizes.rst", category="Waves"),
+        figure_png=report(
+            "results/figures/tile_sizes.png",
+            caption="../report/tile_sizes.rst",
+            category="Waves",
+        ),
         figure_pdf="results/figures/tile_sizes.pdf",
         markdown="results/tables/tile_sizes.md",
         csv="results/tables/tile_sizes.csv",
@@ -91,12 +143,12 @@ rule figure_tile_sizes:
         "logs/figures/tile_sizes.log",
     benchmark:
         "benchmarks/figures/tile_sizes.tsv"
+    conda:
+        ENV
     params:
         solver=FIGURE_SOLVER,
         p_hat=config.get("tile_sizes", {}).get("P_hat", FIGURE_P_HAT),
         gamma_hat=config.get("tile_sizes", {}).get("gamma_hat", FIGURE_GAMMA),
-    conda:
-        ENV
     script:
         "../../scripts/figure_tile_sizes.py"
 
@@ -108,9 +160,17 @@ rule figure_wave_particles:
         compression=PARTICLE_RUNS.get("compression", []),
         shear=PARTICLE_RUNS.get("shear", []),
     output:
-        compression_png=report("results/figures/fig7_compression_particles.png", caption="../report/fig7_compression_particles.rst", category="Waves"),
+        compression_png=report(
+            "results/figures/fig7_compression_particles.png",
+            caption="../report/fig7_compression_particles.rst",
+            category="Waves",
+        ),
         compression_pdf="results/figures/fig7_compression_particles.pdf",
-        shear_png=report("results/figures/fig8_shear_particles.png", caption="../report/fig8_shear_particles.rst", category="Waves"),
+        shear_png=report(
+            "results/figures/fig8_shear_particles.png",
+            caption="../report/fig8_shear_particles.rst",
+            category="Waves",
+        ),
         shear_pdf="results/figures/fig8_shear_particles.pdf",
     log:
         "logs/figures/wave_particles.log",
@@ -129,7 +189,11 @@ rule wave_solvers:
     output:
         markdown="results/tables/wave_solvers.md",
         csv="results/tables/wave_solvers.csv",
-        figure_png=report("results/figures/wave_solvers.png", caption="../report/wave_solvers.rst", category="Solver cross-validation"),
+        figure_png=report(
+            "results/figures/wave_solvers.png",
+            caption="../report/wave_solvers.rst",
+            category="Solver cross-validation",
+        ),
         figure_pdf="results/figures/wave_solvers.pdf",
     log:
         "logs/figures/wave_solvers.log",
@@ -141,7 +205,11 @@ rule wave_solvers:
         "../../scripts/compare_wave_solvers.py"
 
 
-SOLVER_COMPARISON = rules.wave_solvers.output if set(config["waves"]["solvers"]) == {"lammps", "frequency"} else []
+SOLVER_COMPARISON = (
+    rules.wave_solvers.output
+    if set(config["waves"]["solvers"]) == {"lammps", "frequency"}
+    else []
+)
 
 
 rule claims:
@@ -154,27 +222,41 @@ rule claims:
         spectra=SPECTRA_CUBE,
     output:
         markdown="results/claims.md",
-        csv=report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
+        csv=report(
+            "results/claims.csv", caption="../report/claims.rst", category="Claims"
+        ),
     log:
         "logs/figures/claims.log",
     benchmark:
         "benchmarks/figures/claims.tsv"
+    conda:
+        ENV
     params:
         solvers=config["waves"]["solvers"],
         tile_sizes=config.get("tile_sizes", {}),
         long_channels=config.get("long_channels", {}),
-    conda:
-        ENV
     script:
         "../../scripts/build_claims.py"
 
 
 # the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
-SPECTRUM_MAPS = [
-    spectrum_path(config["spectra"]["N"][0], p, config["spectra"]["seeds"][0], min(config["spectra"]["gamma_hat"]),
-                  config["spectra"]["polarizations"][0], config["spectra"]["dashpots"][0])
-    for p in dict.fromkeys([max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])])
-] if SPECTRA else []
+SPECTRUM_MAPS = (
+    [
+        spectrum_path(
+            config["spectra"]["N"][0],
+            p,
+            config["spectra"]["seeds"][0],
+            min(config["spectra"]["gamma_hat"]),
+            config["spectra"]["polarizations"][0],
+            config["spectra"]["dashpots"][0],
+        )
+        for p in dict.fromkeys(
+            [max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])]
+        )
+    ]
+    if SPECTRA
+    else []
+)
 
 
 rule figure_spectra:
@@ -186,9 +268,17 @@ rule figure_spectra:
         modes="results/cubes/modes.nc",
         maps=SPECTRUM_MAPS,
     output:
-        map_png=report("results/figures/spectrum_map.png", caption="../report/spectrum_map.rst", category="Spectra"),
+        map_png=report(
+            "results/figures/spectrum_map.png",
+            caption="../report/spectrum_map.rst",
+            category="Spectra",
+        ),
         map_pdf="results/figures/spectrum_map.pdf",
-        attenuation_png=report("results/figures/spectral_attenuation.png", caption="../report/spectral_attenuation.rst", category="Spectra"),
+        attenuation_png=report(
+            "results/figures/spectral_attenuation.png",
+            caption="../report/spectral_attenuation.rst",
+            category="Spectra",
+        ),
         attenuation_pdf="results/figures/spectral_attenuation.pdf",
         markdown="results/tables/attenuation_three_ways.md",
         csv="results/tables/attenuation_three_ways.csv",
@@ -196,11 +286,11 @@ rule figure_spectra:
         "logs/figures/spectra.log",
     benchmark:
         "benchmarks/figures/spectra.tsv"
+    conda:
+        ENV
     params:
         solver=FIGURE_SOLVER,
         fit=FIGURE_FIT,
-    conda:
-        ENV
     script:
         "../../scripts/figure_spectra.py"
 

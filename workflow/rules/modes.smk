@@ -8,16 +8,16 @@ rule modes:
         "logs/modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
     benchmark:
         "benchmarks/modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
-    params:
-        omega_max=config["modes"]["omega_max"],
-        springs=config["modes"]["springs"],
+    conda:
+        ENV
     # dense LAPACK runs are best one per core; the contour solver uses both
     threads: lambda wildcards: 1 if int(wildcards.N) <= 500 else 2
     resources:
         mem_mb=job_memory("modes"),
         runtime=job_runtime("modes"),
-    conda:
-        ENV
+    params:
+        omega_max=config["modes"]["omega_max"],
+        springs=config["modes"]["springs"],
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
         "jns modes {input} --gamma-hat {wildcards.gamma_hat} --method auto --omega-max {params.omega_max} "
@@ -34,14 +34,14 @@ rule mode_vectors:
         "logs/modes/vectors_N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
     benchmark:
         "benchmarks/modes/vectors_N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
-    params:
-        springs=config["modes"]["springs"],
+    conda:
+        ENV
     threads: 1
     resources:
         mem_mb=job_memory("modes"),
         runtime=job_runtime("modes"),
-    conda:
-        ENV
+    params:
+        springs=config["modes"]["springs"],
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
         "jns modes {input} --gamma-hat {wildcards.gamma_hat} --method dense --springs {params.springs} "

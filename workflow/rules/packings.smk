@@ -7,16 +7,18 @@ rule packing:
         "logs/packings/{tile}_P{P_hat}_seed{seed}.log",
     benchmark:
         "benchmarks/packings/{tile}_P{P_hat}_seed{seed}.tsv"
-    params:
-        shape=lambda wildcards: "--n {} --aspect {}".format(*packing_shape(wildcards.tile)),
-    threads: 1
     # every later job waits on a packing, and the long ones take longest: start them first
     priority: 10
     conda:
         ENV
+    threads: 1
     resources:
         mem_mb=job_memory("packing"),
         runtime=job_runtime("packing"),
+    params:
+        shape=lambda wildcards: "--n {} --aspect {}".format(
+            *packing_shape(wildcards.tile)
+        ),
     shell:
         "jns packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
         "--out {output} 2> {log}"

@@ -8,15 +8,15 @@ rule spectrum:
         "logs/spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
     benchmark:
         "benchmarks/spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
-    params:
-        k_max=config.get("spectra", {}).get("k_max", 1.0),
-        springs=config["modes"]["springs"],
+    conda:
+        ENV
     threads: 1
     resources:
         mem_mb=job_memory("spectrum"),
         runtime=job_runtime("spectrum"),
-    conda:
-        ENV
+    params:
+        k_max=config.get("spectra", {}).get("k_max", 1.0),
+        springs=config["modes"]["springs"],
     shell:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
         "jns spectrum {input} --gamma-hat {wildcards.gamma_hat} --polarization {wildcards.polarization} "

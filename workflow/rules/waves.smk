@@ -1,6 +1,7 @@
 rule wave_lammps:
     """One driven channel in LAMMPS: tiles of the packing {tile}_P{P_hat}_seed{seed} (a long
-    packing, N{N}_A{aspect}: one copy, cut to length), driven at omega_hat = {ratio} omega_c."""
+    packing, N{N}_A{aspect}: one copy, cut to length), driven at omega_hat = {ratio} omega_c.
+    """
     input:
         "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
     output:
@@ -9,18 +10,18 @@ rule wave_lammps:
         "logs/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
     benchmark:
         "benchmarks/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=job_memory("wave_lammps"),
+        runtime=job_runtime("wave_lammps"),
     params:
         omega_hat=wave_omega_hat,
         tiles=config["waves"]["tiles"],
         springs=config["waves"]["springs"],
         dt=config["waves"]["dt"],
         unwrap=config["waves"]["unwrap"],
-    threads: 1
-    resources:
-        mem_mb=job_memory("wave_lammps"),
-        runtime=job_runtime("wave_lammps"),
-    conda:
-        ENV
     shell:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
         "jns wave {input} --polarization {wildcards.polarization} --gamma-hat {wildcards.gamma_hat} "
@@ -45,6 +46,13 @@ for sweep in FREQUENCY_SWEEPS:
             f"logs/waves/frequency/{sweep['name']}.log",
         benchmark:
             f"benchmarks/waves/frequency/{sweep['name']}.tsv"
+        priority: sweep["priority"]
+        conda:
+            ENV
+        threads: 1
+        resources:
+            mem_mb=sweep["mem_mb"],
+            runtime=sweep["runtime"],
         params:
             gamma_hat=sweep["gamma_hat"],
             omega_hat=sweep["omega_hat"],
@@ -53,13 +61,6 @@ for sweep in FREQUENCY_SWEEPS:
             springs=config["waves"]["springs"],
             dt=config["waves"]["dt"],
             unwrap=config["waves"]["unwrap"],
-        threads: 1
-        priority: sweep["priority"]
-        resources:
-            mem_mb=sweep["mem_mb"],
-            runtime=sweep["runtime"],
-        conda:
-            ENV
         shell:
             "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
             "jns wave {input} --solver frequency --polarization {params.polarizations} --gamma-hat {params.gamma_hat} "

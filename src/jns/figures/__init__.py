@@ -8,9 +8,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from jns.io import atomic_output  # noqa: E402
+from jns.io import atomic_output
 
 
 def save(figure, paths) -> None:
@@ -19,8 +19,13 @@ def save(figure, paths) -> None:
         ax.tick_params(which="minor", labelsize=6)  # log axes spanning under a decade label minor ticks
     for path in map(Path, paths):
         with atomic_output(path) as tmp:
-            figure.savefig(tmp, format=path.suffix.lstrip("."), dpi=150, bbox_inches="tight",
-                           metadata={"CreationDate": None} if path.suffix == ".pdf" else None)
+            figure.savefig(
+                tmp,
+                format=path.suffix.lstrip("."),
+                dpi=150,
+                bbox_inches="tight",
+                metadata={"CreationDate": None} if path.suffix == ".pdf" else None,
+            )
     plt.close(figure)
 
 

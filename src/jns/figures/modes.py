@@ -35,14 +35,24 @@ def spectrum_figure(cube: xr.Dataset, gamma_hat: float, pressures: list[float]):
         for marker, n in zip(MARKERS, sizes):
             omega, beta = _underdamped(_selection(cube, P_hat=p_hat, gamma_hat=gamma_hat, N=n))
             if len(omega):
-                ax.loglog(omega, beta / gamma_hat, marker, ms=3, color=colour, mfc="none" if marker == "o" else colour,
-                          ls="none", label=f"P = {p_hat:g}, N = {n}")
+                ax.loglog(
+                    omega,
+                    beta / gamma_hat,
+                    marker,
+                    ms=3,
+                    color=colour,
+                    mfc="none" if marker == "o" else colour,
+                    ls="none",
+                    label=f"P = {p_hat:g}, N = {n}",
+                )
         ax.axvline(np.sqrt(p_hat), color=colour, ls="--", lw=0.8)
     omega_ref = np.array([1e-2, 1e-1])
     ax.loglog(omega_ref, 2 * omega_ref**2 / omega_ref[-1] ** 2 * 0.05, "k-", lw=0.8, label="slope 2")
     ax.set_xlabel(r"$\hat\omega_i$")
     ax.set_ylabel(r"$\hat\beta_i / \hat\gamma$")
-    ax.set_title(rf"damped modes, $\hat\gamma$ = {gamma_hat:g} (dashed: $\hat\omega_c = \hat P^{{1/2}}$)", fontsize=9)
+    ax.set_title(
+        rf"damped modes, $\hat\gamma$ = {gamma_hat:g} (dashed: $\hat\omega_c = \hat P^{{1/2}}$)", fontsize=9
+    )
     ax.legend(fontsize=7, frameon=False)
     return fig
 
@@ -54,16 +64,25 @@ def gamma_panels_figure(cube: xr.Dataset):
     pressures = sorted(set(float(p) for p in cube.P_hat.values))
     sizes = sorted(set(int(n) for n in cube.N.values))
     norm = LogNorm(min(pressures), max(pressures)) if len(pressures) > 1 else None
-    fig, axes = plt.subplots(2, len(gammas), figsize=(3.2 * len(gammas), 6.4), squeeze=False, sharey="row",
-                             layout="constrained")
+    fig, axes = plt.subplots(
+        2, len(gammas), figsize=(3.2 * len(gammas), 6.4), squeeze=False, sharey="row", layout="constrained"
+    )
     for column, gamma_hat in enumerate(gammas):
         for p_hat in pressures:
             colour = plt.cm.coolwarm(norm(p_hat)) if norm else "C3"
             for marker, n in zip(MARKERS[1:], sizes):
                 omega, beta = _underdamped(_selection(cube, P_hat=p_hat, gamma_hat=gamma_hat, N=n))
                 for row, x in ((0, omega), (1, omega / np.sqrt(p_hat))):
-                    axes[row, column].loglog(x, beta / gamma_hat, marker, ms=2, color=colour, ls="none",
-                                             mfc="none" if marker == "o" else colour, alpha=0.7)
+                    axes[row, column].loglog(
+                        x,
+                        beta / gamma_hat,
+                        marker,
+                        ms=2,
+                        color=colour,
+                        ls="none",
+                        mfc="none" if marker == "o" else colour,
+                        alpha=0.7,
+                    )
         axes[0, column].set_title(rf"$\hat\gamma$ = {gamma_hat:g}")
         axes[0, column].set_xlabel(r"$\hat\omega_i$")
         axes[1, column].set_xlabel(r"$\hat\omega_i / \hat P^{1/2}$")
@@ -97,11 +116,30 @@ def mode_pictures_figure(panels: list[tuple[str, xr.Dataset, xr.Dataset, int]]):
         vector = modes.vector_real.values[index] + 1j * modes.vector_imag.values[index]
         phase = 0.5 * np.angle(np.sum(vector**2))  # the most real-looking representative of v e^{i phi}
         field = np.real(vector * np.exp(-1j * phase))
-        ax.add_collection(EllipseCollection(diameter, diameter, 0, units="xy", offsets=position,
-                                            offset_transform=ax.transData, facecolors="none",
-                                            edgecolors="0.7", linewidths=0.4))
-        ax.quiver(position[:, 0], position[:, 1], field[:, 0], field[:, 1], color="C0", angles="xy", scale_units="xy",
-                  scale=np.abs(field).max() / 1.5, width=0.004)
+        ax.add_collection(
+            EllipseCollection(
+                diameter,
+                diameter,
+                0,
+                units="xy",
+                offsets=position,
+                offset_transform=ax.transData,
+                facecolors="none",
+                edgecolors="0.7",
+                linewidths=0.4,
+            )
+        )
+        ax.quiver(
+            position[:, 0],
+            position[:, 1],
+            field[:, 0],
+            field[:, 1],
+            color="C0",
+            angles="xy",
+            scale_units="xy",
+            scale=np.abs(field).max() / 1.5,
+            width=0.004,
+        )
         box = packing.box.values
         ax.set_xlim(0, box[0])
         ax.set_ylim(0, box[1])
@@ -109,6 +147,9 @@ def mode_pictures_figure(panels: list[tuple[str, xr.Dataset, xr.Dataset, int]]):
         ax.set_xticks([])
         ax.set_yticks([])
         omega = float(modes.omega_hat[index])
-        ax.set_title(f"{label}\nP = {modes.attrs['P_hat_target']:.3g}, N = {modes.attrs['N_particles']}, "
-                     rf"$\hat\omega$ = {omega:.3g}, PR = {float(modes.participation_ratio[index]):.2f}", fontsize=8)
+        ax.set_title(
+            f"{label}\nP = {modes.attrs['P_hat_target']:.3g}, N = {modes.attrs['N_particles']}, "
+            rf"$\hat\omega$ = {omega:.3g}, PR = {float(modes.participation_ratio[index]):.2f}",
+            fontsize=8,
+        )
     return fig

@@ -14,16 +14,24 @@ def spectrum_map_figure(runs: list[xr.Dataset]):
     """S(k, omega) of one packing per panel (one panel per file in ``runs``): each k's
     spectrum normalised to its peak, in colour, with the fitted line centre Omega (white) and
     Omega +- beta (dashed)."""
-    fig, axes = plt.subplots(1, max(len(runs), 1), figsize=(4.2 * max(len(runs), 1), 3.8), layout="constrained",
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        1, max(len(runs), 1), figsize=(4.2 * max(len(runs), 1), 3.8), layout="constrained", squeeze=False
+    )
     for ax, run in zip(axes[0], runs):
         direction = "average" if "average" in run.direction.values else "x"
         sel = run.sel(direction=direction)
         valid = np.isfinite(sel.k_hat.values)
         k, spectrum = sel.k_hat.values[valid], sel.S.values[valid]
         peak = np.nanmax(spectrum, axis=1, keepdims=True)
-        image = ax.pcolormesh(run.omega_hat.values, np.arange(len(k)), spectrum / peak, shading="nearest",
-                              cmap="magma", vmin=0, vmax=1)
+        image = ax.pcolormesh(
+            run.omega_hat.values,
+            np.arange(len(k)),
+            spectrum / peak,
+            shading="nearest",
+            cmap="magma",
+            vmin=0,
+            vmax=1,
+        )
         omega, beta = sel.omega_spectral.values[valid], sel.beta_spectral.values[valid]
         rows = np.arange(len(k))
         ax.plot(omega, rows, "w.", ms=4)
@@ -34,8 +42,12 @@ def spectrum_map_figure(runs: list[xr.Dataset]):
         ax.set_xlabel(r"$\hat\omega$")
         ax.set_ylabel(r"$\hat k$")
         a = run.attrs
-        ax.set_title(f"{a['polarization']}, P = {a.get('P_hat_target', a['P_hat']):g}, "
-                     f"$\\hat\\gamma$ = {a['gamma_hat']:g} ({direction})", fontsize=8, loc="left")
+        ax.set_title(
+            f"{a['polarization']}, P = {a.get('P_hat_target', a['P_hat']):g}, "
+            f"$\\hat\\gamma$ = {a['gamma_hat']:g} ({direction})",
+            fontsize=8,
+            loc="left",
+        )
         fig.colorbar(image, ax=ax, label="S / max over omega")
     return fig
 
@@ -53,22 +65,45 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
         top, bottom = axes[0, column], axes[1, column]
         sel = lines[(lines.dashpots == "full") & (lines.polarization == polarization)]
         for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
-            curve = group.groupby("n")[["omega_over_omega_c", "alpha_spectral"]].mean().sort_values("omega_over_omega_c")
-            top.loglog(curve.omega_over_omega_c, curve.alpha_spectral, marker=markers[gamma_hat], ms=4, lw=0.8,
-                       color=colours[p_hat], label=f"P = {p_hat:g}, $\\gamma$ = {gamma_hat:g}")
-            waves = link[(link.polarization == polarization) & np.isclose(link.P_hat, p_hat)
-                         & np.isclose(link.gamma_hat, gamma_hat)]
+            curve = (
+                group.groupby("n")[["omega_over_omega_c", "alpha_spectral"]]
+                .mean()
+                .sort_values("omega_over_omega_c")
+            )
+            top.loglog(
+                curve.omega_over_omega_c,
+                curve.alpha_spectral,
+                marker=markers[gamma_hat],
+                ms=4,
+                lw=0.8,
+                color=colours[p_hat],
+                label=f"P = {p_hat:g}, $\\gamma$ = {gamma_hat:g}",
+            )
+            waves = link[
+                (link.polarization == polarization)
+                & np.isclose(link.P_hat, p_hat)
+                & np.isclose(link.gamma_hat, gamma_hat)
+            ]
             top.plot(waves.omega_over_omega_c, waves.alpha_wave, "s", mfc="none", ms=6, color=colours[p_hat])
         for dashpots, style in (("full", "-o"), ("normal", ":^")):
             ratio = split[(split.dashpots == dashpots) & (split.polarization == polarization)]
             for p_hat, group in ratio.groupby("P_hat"):
                 group = group.sort_values("omega_over_omega_c")
-                bottom.semilogx(group.omega_over_omega_c, group.damping_ratio, style, ms=3, lw=0.8,
-                                color=colours.get(p_hat, "k"), label=f"{dashpots}, P = {p_hat:g}")
+                bottom.semilogx(
+                    group.omega_over_omega_c,
+                    group.damping_ratio,
+                    style,
+                    ms=3,
+                    lw=0.8,
+                    color=colours.get(p_hat, "k"),
+                    label=f"{dashpots}, P = {p_hat:g}",
+                )
         for ax in (top, bottom):
             ax.axvline(1, color="k", ls="--", lw=0.7)
         bottom.axhline(1, color="0.5", lw=0.6)
-        top.set_title(f"{polarization}: spectral (lines), driven waves (open squares)", fontsize=8, loc="left")
+        top.set_title(
+            f"{polarization}: spectral (lines), driven waves (open squares)", fontsize=8, loc="left"
+        )
         top.set_ylabel(r"$\hat\alpha$ = $\beta / v_g$ (spectral)")
         bottom.set_ylabel(r"$\beta_1 / (\Omega^2 / 2)$, $\beta_1 = d\beta / d\hat\gamma$")
         bottom.set_xlabel(r"$\Omega / \hat\omega_c$")

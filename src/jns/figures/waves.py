@@ -10,8 +10,8 @@ from matplotlib.colors import LogNorm
 from matplotlib.ticker import NullFormatter
 
 from jns.figures import plt
-from jns.solver_comparison import QUANTITIES
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
+from jns.solver_comparison import QUANTITIES
 from jns.wave_analysis import gamma_exponent, low_limit_speeds, moduli, regime, runs_at
 from jns.waves import SOLVER_AGREEMENT
 
@@ -23,17 +23,25 @@ def solver_comparison_figure(table: pd.DataFrame):
     """Top: each quantity from the frequency solver against LAMMPS, with the identity line.
     Bottom: their relative difference against omega / omega_c, with the +-2% band of the
     coherent regime. Filled markers: coherent regime; open: scattering or poor fit."""
-    fig, axes = plt.subplots(2, len(QUANTITIES), figsize=(3.4 * len(QUANTITIES), 6.4), layout="constrained",
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        2, len(QUANTITIES), figsize=(3.4 * len(QUANTITIES), 6.4), layout="constrained", squeeze=False
+    )
     for column, name in enumerate(QUANTITIES):
         top, bottom = axes[0, column], axes[1, column]
         for polarization, marker in MARKERS.items():
             for coherent in (True, False):
-                rows = table[(table.polarization == polarization) & ((table.regime == "coherent") == coherent)]
+                rows = table[
+                    (table.polarization == polarization) & ((table.regime == "coherent") == coherent)
+                ]
                 if rows.empty:
                     continue
-                style = dict(marker=marker, ls="none", ms=5, color="C0" if polarization == "compression" else "C3",
-                             mfc=None if coherent else "none")
+                style = dict(
+                    marker=marker,
+                    ls="none",
+                    ms=5,
+                    color="C0" if polarization == "compression" else "C3",
+                    mfc=None if coherent else "none",
+                )
                 label = f"{polarization}, {'coherent' if coherent else 'scattering or poor fit'}"
                 top.plot(rows[f"{name}_lammps"], rows[f"{name}_frequency"], label=label, **style)
                 bottom.plot(rows.omega_over_omega_c, 100 * rows[f"{name}_rel_diff"], **style)
@@ -76,12 +84,25 @@ def wave_speed_figure(runs: pd.DataFrame):
     low-frequency, low-damping limit, with the fitted G_0 and B_1 + G_0 (B_0 = 0.34 fixed)."""
     fig = plt.figure(figsize=(7.5, 7), layout="constrained")
     grid = fig.add_gridspec(2, 2)
-    speeds, shear_ax, compression_ax = fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
+    speeds, shear_ax, compression_ax = (
+        fig.add_subplot(grid[0, :]),
+        fig.add_subplot(grid[1, 0]),
+        fig.add_subplot(grid[1, 1]),
+    )
     colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}
-    for (polarization, p_hat, omega_hat), curve in regime(runs, "below").groupby(["polarization", "P_hat", "omega_hat"]):
+    for (polarization, p_hat, omega_hat), curve in regime(runs, "below").groupby(
+        ["polarization", "P_hat", "omega_hat"]
+    ):
         curve = curve.groupby("gamma_hat").c_hat.mean()
-        speeds.plot(curve.index, curve.values, POLARIZATION_STYLE[polarization], marker="o", ms=3,
-                    color=colours[p_hat], label=f"{polarization}, P = {p_hat:g}, w = {omega_hat:.3g}")
+        speeds.plot(
+            curve.index,
+            curve.values,
+            POLARIZATION_STYLE[polarization],
+            marker="o",
+            ms=3,
+            color=colours[p_hat],
+            label=f"{polarization}, P = {p_hat:g}, w = {omega_hat:.3g}",
+        )
     speeds.set_xscale("log")
     speeds.set_xlabel(r"$\hat\gamma$")
     speeds.set_ylabel(r"$\hat c$")
@@ -96,12 +117,20 @@ def wave_speed_figure(runs: pd.DataFrame):
         ax.set_ylabel(r"$\hat c^2 \phi F$ ($= \hat c^2 N d^2 / L^2$)")
     if np.isfinite(fit["G0"]):
         shear_ax.loglog(p_line, fit["G0"] * p_line**0.5, "k-", lw=0.8)
-    shear_ax.set_title(f"(b) shear: $G_0$ = {fit['G0']:.3g} $\\pm$ {fit['G0_err']:.2g}\n"
-                       f"free exponent {fit['shear_exponent']} (paper: $G_0$ = {G0})", fontsize=8, loc="left")
+    shear_ax.set_title(
+        f"(b) shear: $G_0$ = {fit['G0']:.3g} $\\pm$ {fit['G0_err']:.2g}\n"
+        f"free exponent {fit['shear_exponent']} (paper: $G_0$ = {G0})",
+        fontsize=8,
+        loc="left",
+    )
     if np.isfinite(fit["B1_plus_G0"]):
         compression_ax.loglog(p_line, B0_ELLENBROEK + fit["B1_plus_G0"] * p_line**0.5, "k-", lw=0.8)
-    compression_ax.set_title(f"(c) compression, $B_0$ = {B0_ELLENBROEK} fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} "
-                             f"$\\pm$ {fit['B1_plus_G0_err']:.2g} (paper: {B1_PLUS_G0})", fontsize=8, loc="left")
+    compression_ax.set_title(
+        f"(c) compression, $B_0$ = {B0_ELLENBROEK} fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} "
+        f"$\\pm$ {fit['B1_plus_G0_err']:.2g} (paper: {B1_PLUS_G0})",
+        fontsize=8,
+        loc="left",
+    )
     return fig
 
 
@@ -125,8 +154,10 @@ def _legends(ax, colours: dict, markers: dict, overlay: bool) -> None:
     from matplotlib.lines import Line2D
 
     pressure = [Line2D([], [], color=c, lw=2, label=f"$\\hat P$ = {p:g}") for p, c in sorted(colours.items())]
-    damping = [Line2D([], [], color="0.3", marker=m, ls="none", label=f"$\\hat\\gamma$ = {g:g}")
-               for g, m in sorted(markers.items())]
+    damping = [
+        Line2D([], [], color="0.3", marker=m, ls="none", label=f"$\\hat\\gamma$ = {g:g}")
+        for g, m in sorted(markers.items())
+    ]
     if overlay:
         damping.append(Line2D([], [], color="0.3", marker="o", mfc="none", ls="none", label="LAMMPS (open)"))
     first = ax.legend(handles=pressure, fontsize=6, frameon=False, loc="upper left")
@@ -147,11 +178,23 @@ def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.
         colours = dict(zip(ratios, plt.cm.viridis(np.linspace(0, 0.9, max(len(ratios), 1)))))
         for ratio in ratios:
             curve = _seed_means(sel[sel.omega_over_omega_c == ratio], ["gamma_hat"], "alpha_hat")
-            _errorbars(ax, curve.gamma_hat, curve["mean"], curve["sem"], fmt="-o", ms=3, color=colours[ratio],
-                       mfc=None if ratio < 1 else "none", label=rf"{ratio:.3g} $\hat\omega_c$")
+            _errorbars(
+                ax,
+                curve.gamma_hat,
+                curve["mean"],
+                curve["sem"],
+                fmt="-o",
+                ms=3,
+                color=colours[ratio],
+                mfc=None if ratio < 1 else "none",
+                label=rf"{ratio:.3g} $\hat\omega_c$",
+            )
             if overlay is not None:
-                on_top = overlay[(overlay.polarization == polarization) & (overlay.P_hat == chosen)
-                                 & np.isclose(overlay.omega_over_omega_c, ratio)]
+                on_top = overlay[
+                    (overlay.polarization == polarization)
+                    & (overlay.P_hat == chosen)
+                    & np.isclose(overlay.omega_over_omega_c, ratio)
+                ]
                 on_top = on_top.groupby("gamma_hat").alpha_hat.mean()
                 ax.plot(on_top.index, on_top.values, "x", ms=6, color=colours[ratio])
         if not sel.empty:
@@ -167,8 +210,9 @@ def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.
     return fig
 
 
-def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0,
-                                overlay: pd.DataFrame | None = None):
+def attenuation_collapse_figure(
+    runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0, overlay: pd.DataFrame | None = None
+):
     """Figs. 9 (shear) and 10 (compression): top alpha_hat / gamma_hat against omega / omega_c;
     bottom alpha_hat / (gamma_hat^e P_hat^``pressure_power``) with e the gamma_hat exponent
     fitted above omega_c (printed with its standard error). Colour: P_hat; marker: gamma_hat;
@@ -188,11 +232,26 @@ def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_
             f = factor(None, gamma_hat, p_hat)
             _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
         if overlay is not None:
-            on_top = overlay[(overlay.polarization == polarization) & (overlay.P_hat == p_hat)
-                             & (overlay.gamma_hat == gamma_hat)].groupby("omega_over_omega_c").alpha_hat.mean()
+            on_top = (
+                overlay[
+                    (overlay.polarization == polarization)
+                    & (overlay.P_hat == p_hat)
+                    & (overlay.gamma_hat == gamma_hat)
+                ]
+                .groupby("omega_over_omega_c")
+                .alpha_hat.mean()
+            )
             for ax, factor in zip(axes, scale):
-                ax.plot(on_top.index, factor(None, gamma_hat, p_hat) * on_top.values, ls="none",
-                        marker=markers[gamma_hat], mfc="none", ms=7, mew=0.9, color=colours[p_hat])
+                ax.plot(
+                    on_top.index,
+                    factor(None, gamma_hat, p_hat) * on_top.values,
+                    ls="none",
+                    marker=markers[gamma_hat],
+                    mfc="none",
+                    ms=7,
+                    mew=0.9,
+                    color=colours[p_hat],
+                )
     for ax in axes:
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -205,7 +264,9 @@ def attenuation_collapse_figure(runs: pd.DataFrame, polarization: str, pressure_
     axes[1].set_ylabel(rf"$\hat\alpha / (\hat\gamma^{{{name}}}{pressure})$")
     axes[1].set_xlabel(r"$\hat\omega / \hat\omega_c$")
     axes[0].set_title(f"{polarization}", fontsize=9, loc="left")
-    axes[1].set_title(f"{name} = {fit} (gamma_hat exponent above omega_c, {fit.n_groups} groups)", fontsize=8, loc="left")
+    axes[1].set_title(
+        f"{name} = {fit} (gamma_hat exponent above omega_c, {fit.n_groups} groups)", fontsize=8, loc="left"
+    )
     if colours:
         _legends(axes[0], colours, markers, overlay is not None and not overlay.empty)
     return fig
@@ -255,19 +316,30 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
     for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
         curve = curve.groupby("omega_over_omega_c").alpha_hat.mean()
         frequency, alpha = to_physical(curve.index.to_numpy(), curve.to_numpy(), sediment, prefactor)
-        ax.loglog(frequency, 20 / np.log(10) * alpha, "-o", ms=3, color=colours[p_hat],
-                  label=rf"$\hat P$ = {p_hat:g}, $\hat\gamma$ = {gamma_hat:g}")
+        ax.loglog(
+            frequency,
+            20 / np.log(10) * alpha,
+            "-o",
+            ms=3,
+            color=colours[p_hat],
+            label=rf"$\hat P$ = {p_hat:g}, $\hat\gamma$ = {gamma_hat:g}",
+        )
     f_c = crossover_frequency(sediment, prefactor)
     ax.axvline(f_c, color="k", ls="--", lw=0.7)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("attenuation (dB/m)")
-    ax.set_title(f"compression, for d = {sediment.diameter * 1e6:g} um, c = {sediment.wave_speed:g} m/s, "
-                 f"h = {sediment.depth:g} m: f_c = {f_c / 1e3:.3g} kHz", fontsize=8)
+    ax.set_title(
+        f"compression, for d = {sediment.diameter * 1e6:g} um, c = {sediment.wave_speed:g} m/s, "
+        f"h = {sediment.depth:g} m: f_c = {f_c / 1e3:.3g} kHz",
+        fontsize=8,
+    )
     ax.legend(fontsize=6, frameon=False)
     return fig
 
 
-def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_runs: pd.DataFrame | None = None):
+def tile_size_figure(
+    runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_runs: pd.DataFrame | None = None
+):
     """alpha_hat against omega / omega_c at ``p_hat`` and ``gamma_hat`` for each tile size N,
     one panel per polarization. Dotted lines: the Bragg frequencies m pi c / L_tile (m = 1, 2,
     3; c the median phase speed of that N) in the colour of N; open markers: runs flagged near
@@ -277,8 +349,9 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_ru
     long_sel = sel.iloc[:0] if long_runs is None else runs_at(long_runs, p_hat, gamma_hat)
     polarizations = sorted(set(sel.polarization) | set(long_sel.polarization)) or ["compression"]
     colours = {n: f"C{i % 10}" for i, n in enumerate(sorted(set(sel.N) | set(long_sel.N)))}
-    fig, axes = plt.subplots(len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(
+        len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False, layout="constrained"
+    )
     omega_c = np.sqrt(p_hat)
     for ax, polarization in zip(axes[:, 0], polarizations):
         at = sel[sel.polarization == polarization]
@@ -287,9 +360,16 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_ru
             curve = curve.sort_values("omega_over_omega_c")
             ax.loglog(curve.omega_over_omega_c, curve.alpha_hat, "-", color=colour, lw=0.8)
             flagged = curve.near_bragg == 1
-            ax.loglog(curve.omega_over_omega_c[~flagged], curve.alpha_hat[~flagged], "o", color=colour,
-                      label=f"tiles of N = {n}")
-            ax.loglog(curve.omega_over_omega_c[flagged], curve.alpha_hat[flagged], "o", color=colour, mfc="none")
+            ax.loglog(
+                curve.omega_over_omega_c[~flagged],
+                curve.alpha_hat[~flagged],
+                "o",
+                color=colour,
+                label=f"tiles of N = {n}",
+            )
+            ax.loglog(
+                curve.omega_over_omega_c[flagged], curve.alpha_hat[flagged], "o", color=colour, mfc="none"
+            )
             speed, length = np.nanmedian(curve.c_hat), np.nanmedian(curve.tile_length)
             low, high = at.omega_over_omega_c.min(), at.omega_over_omega_c.max()
             for m in (1, 2, 3):
@@ -298,13 +378,24 @@ def tile_size_figure(runs: pd.DataFrame, p_hat: float, gamma_hat: float, long_ru
                     ax.axvline(ratio, color=colour, ls=":", lw=0.8)
         for n, curve in long_sel[long_sel.polarization == polarization].groupby("N"):
             curve = curve.sort_values("omega_over_omega_c")
-            ax.loglog(curve.omega_over_omega_c, curve.alpha_hat, "s--", color=colours[n], lw=0.8, mfc="none",
-                      label=f"one long packing, width of N = {n}")
+            ax.loglog(
+                curve.omega_over_omega_c,
+                curve.alpha_hat,
+                "s--",
+                color=colours[n],
+                lw=0.8,
+                mfc="none",
+                label=f"one long packing, width of N = {n}",
+            )
         ax.axvline(1, color="k", ls="--", lw=0.7)
         ax.set_xlabel(r"$\hat\omega / \hat\omega_c$")
         ax.set_ylabel(r"$\hat\alpha$")
-        ax.set_title(f"{polarization}, $\\hat P$ = {p_hat:g}, $\\hat\\gamma$ = {gamma_hat:g} "
-                     "(dotted: Bragg, k L_tile = m pi; open: flagged)", fontsize=8, loc="left")
+        ax.set_title(
+            f"{polarization}, $\\hat P$ = {p_hat:g}, $\\hat\\gamma$ = {gamma_hat:g} "
+            "(dotted: Bragg, k L_tile = m pi; open: flagged)",
+            fontsize=8,
+            loc="left",
+        )
         ax.legend(fontsize=7, frameon=False)
     return fig
 
