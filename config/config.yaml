@@ -1,31 +1,40 @@
-# Default study: small, minutes on 2 cores. Units: d = m = kappa = 1.
+# Default study: the paper's own settings (N = 400 tiles, its P_hat, gamma_hat and omega /
+# omega_c grid, three seeds) in the frequency domain, a time-domain (LAMMPS) subset, modes at
+# N = 400 and 1600 (and 9000 at the extreme pressures). Units: d = m = kappa = 1.
+# Every key: config/README.md. `jns plan config/config.yaml` prints the jobs and their cost.
 packings:
   # disks per packing before rattler removal (even, >= 10)
-  N: [400]
+  N: [400, 1600]
   # target dimensionless pressure P_hat = sqrt(2 U_bar / kappa d^2), in (0, 0.5]
-  P_hat: [0.1, 0.02, 0.005]
+  P_hat: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
   # random seeds of the initial positions; one packing per (N, P_hat, seed)
   seeds: [1, 2, 3]
 modes:
-  # damped modes of the packings with these N (of every packings.P_hat) and seeds; N = 100
-  # are the wave tiles' packings
-  N: [100, 400, 1600]
+  # damped modes of the packings with these N (of every packings.P_hat) and seeds
+  N: [400, 1600]
   seeds: [1]
   # dimensionless contact damping gamma_hat = gamma / sqrt(kappa m), >= 0
-  gamma_hat: [0.001, 0.01, 0.1, 0.25]
+  gamma_hat: [0.001, 0.003, 0.01, 0.03, 0.1, 0.25]
   # contour method (N above 500): modes with omega_hat below this
   omega_max: 0.1
   # unstressed (the paper's: springs anchored to the initial separations) or stressed
   springs: unstressed
+  # the paper's large packings (Figs. 3(a) and 4), at the lowest and highest P_hat only
+  large:
+    N: [9000]
+    P_hat: [0.001, 0.1]
+    gamma_hat: [0.001]
 waves:
   # driven channels tiled from the packings with these N, P_hat (of packings.P_hat) and seeds
-  N: [100]
-  P_hat: [0.1, 0.02, 0.005]
-  seeds: [1]
+  N: [400]
+  P_hat: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
+  seeds: [1, 2, 3]
   polarizations: [compression, shear]
-  gamma_hat: [0.01, 0.05]
-  # drive frequencies omega_hat = ratio * omega_c, omega_c = P_hat^(1/2)
-  omega_over_omega_c: [0.5, 0.8, 1.5, 3.0]
+  gamma_hat: [0.001, 0.003, 0.01, 0.03, 0.1, 0.25]
+  # drive frequencies omega_hat = ratio * omega_c, omega_c = P_hat^(1/2) ...
+  omega_over_omega_c: [0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0]
+  # ... below the band edge of the stiffest networks (about 2.4 at P_hat = 0.1)
+  omega_hat_max: 2.0
   # tiles along x: an integer >= 2, or auto (about 20 wavelengths, or the decay to the floor)
   tiles: auto
   springs: unstressed
@@ -38,13 +47,19 @@ waves:
   # the claims table reports all three (docs: jns.coherent)
   fit: coherent
   # lammps (time domain, the paper's) and/or frequency (steady state, one sparse solve for
-  # both polarizations); with both, the workflow tabulates their differences
-  solvers: [lammps, frequency]
+  # both polarizations) on the whole grid
+  solvers: [frequency]
+  # the paper's method (LAMMPS) on part of the grid, both regimes, the first seed; the
+  # workflow tabulates its differences from the frequency domain
+  lammps_subset:
+    P_hat: [0.1, 0.05, 0.02]
+    gamma_hat: [0.01, 0.1]
+    omega_over_omega_c: [0.5, 0.7, 1.0, 1.5, 2.0, 3.0]
 tile_sizes:
   # the paper's three tile sizes at one P_hat and gamma_hat (the Bragg reflections of the tiling)
   N: [100, 400, 1600]
   P_hat: 0.02
-  gamma_hat: 0.05
+  gamma_hat: 0.1
   seed: 1
 long_channels:
   # the same, on channels cut from one packing in a long periodic box as wide as the square
@@ -53,7 +68,7 @@ long_channels:
   N: [100, 400]
   length: 1700
   P_hat: 0.02
-  gamma_hat: 0.05
+  gamma_hat: 0.1
   seed: 1
 spectra:
   # line widths of the packings' response to plane-wave forces (jns spectrum), at every

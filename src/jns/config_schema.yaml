@@ -44,6 +44,27 @@ properties:
         items: {type: number, minimum: 0}
       omega_max: {type: number, exclusiveMinimum: 0}
       springs: {enum: [unstressed, stressed]}
+      large:
+        type: object
+        description: larger packings at a few pressures only (the modes' first seed)
+        properties:
+          N:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: integer, minimum: 10, multipleOf: 2}
+          P_hat:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          gamma_hat:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0}
+        required: [N, P_hat, gamma_hat]
+        additionalProperties: false
     required: [N, seeds, gamma_hat, omega_max, springs]
     additionalProperties: false
   waves:
@@ -97,6 +118,27 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {enum: [lammps, frequency]}
+      lammps_subset:
+        type: object
+        description: time-domain (LAMMPS) runs on part of the grid only, beside the solvers' full grid (optional) - the waves' tiles N and polarizations at these P_hat, gamma_hat and omega_over_omega_c, on the waves' first seed
+        properties:
+          P_hat:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          gamma_hat:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0}
+          omega_over_omega_c:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+        required: [P_hat, gamma_hat, omega_over_omega_c]
+        additionalProperties: false
     required: [N, P_hat, seeds, polarizations, gamma_hat, omega_over_omega_c, tiles, springs, dt, unwrap, solvers]
     additionalProperties: false
   tile_sizes:

@@ -46,14 +46,23 @@ def packing_runs(config: dict) -> list[dict]:
 
 
 def mode_runs(config: dict) -> list[dict]:
+    """Every (N, P_hat, seed, gamma_hat) of the modes: modes.N at every packings.P_hat, then
+    the optional ``modes.large`` sizes at their own P_hat and gamma_hat (first seed)."""
     c = config["modes"]
-    return [
+    runs = [
         {"N": n, "P_hat": p, "seed": s, "gamma_hat": g}
         for n in c["N"]
         for p in config["packings"]["P_hat"]
         for s in c["seeds"]
         for g in c["gamma_hat"]
     ]
+    large = c.get("large")
+    if large:
+        for n, p, g in product(large["N"], large["P_hat"], large["gamma_hat"]):
+            run = {"N": n, "P_hat": p, "seed": c["seeds"][0], "gamma_hat": g}
+            if run not in runs:
+                runs.append(run)
+    return runs
 
 
 def picture_runs(config: dict) -> list[dict]:
@@ -95,8 +104,10 @@ def wave_runs(config: dict) -> list[dict]:
     wave grid (tiled channels: aspect 1), of its tile-size study (``tile_sizes``: the same
     polarizations, ratios and solvers at one P_hat, gamma_hat and seed, for each tile size N)
     and of its long-channel study (``long_channels``: the same at one P_hat, gamma_hat and seed,
-    on long packings as wide as the N-disk tiles), without drive frequencies above
-    ``waves.omega_hat_max`` (when set)."""
+    on long packings as wide as the N-disk tiles), and of the optional time-domain subset
+    (``waves.lammps_subset``: LAMMPS on the waves' tiles, polarizations and first seed at its
+    own P_hat, gamma_hat and ratios), without drive frequencies above ``waves.omega_hat_max``
+    (when set)."""
     c = config["waves"]
     limit = c.get("omega_hat_max", math.inf)
     grids = [(c["N"], c["P_hat"], c["seeds"], c["gamma_hat"], 1)]
@@ -113,10 +124,24 @@ def wave_runs(config: dict) -> list[dict]:
                 packing["aspect"],
             )
         )
+    grids = [(c["solvers"], *grid, c["omega_over_omega_c"]) for grid in grids]
+    subset = c.get("lammps_subset")
+    if subset:
+        grids.append(
+            (
+                ["lammps"],
+                c["N"],
+                subset["P_hat"],
+                c["seeds"][:1],
+                subset["gamma_hat"],
+                1,
+                subset["omega_over_omega_c"],
+            )
+        )
     runs = []
-    for sizes, pressures, seeds, dampings, aspect in grids:
+    for solvers, sizes, pressures, seeds, dampings, aspect, ratios in grids:
         for solver, pol, n, p, s, g, r in product(
-            c["solvers"], c["polarizations"], sizes, pressures, seeds, dampings, c["omega_over_omega_c"]
+            solvers, c["polarizations"], sizes, pressures, seeds, dampings, ratios
         ):
             run = {
                 "solver": solver,
@@ -131,6 +156,15 @@ def wave_runs(config: dict) -> list[dict]:
             if wave_omega_hat(p, r) <= limit and run not in runs:
                 runs.append(run)
     return runs
+
+
+def wave_solvers(config: dict) -> list[str]:
+    """The solvers that run waves: ``waves.solvers``, and LAMMPS when ``waves.lammps_subset``
+    is given (lammps first, as in the solvers' order)."""
+    solvers = set(config["waves"]["solvers"]) | (
+        {"lammps"} if config["waves"].get("lammps_subset") else set()
+    )
+    return [solver for solver in ("lammps", "frequency") if solver in solvers]
 
 
 def spectrum_runs(config: dict) -> list[dict]:

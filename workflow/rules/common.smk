@@ -17,6 +17,7 @@ from jns.plan import (
     spectrum_runs,
     wave_omega_hat as omega_of,
     wave_runs,
+    wave_solvers,
 )
 
 
@@ -151,9 +152,10 @@ def nearest(values, target):
 
 # the figures' solver: the frequency domain's steady state when it runs (LAMMPS runs are drawn
 # on top of its curves), else LAMMPS
-FIGURE_SOLVER = "frequency" if "frequency" in config["waves"]["solvers"] else "lammps"
+WAVE_SOLVERS = wave_solvers(config)
+FIGURE_SOLVER = "frequency" if "frequency" in WAVE_SOLVERS else "lammps"
 # Figs. 7 and 8 (particle by particle): LAMMPS, the paper's, when it runs
-PARTICLE_SOLVER = "lammps" if "lammps" in config["waves"]["solvers"] else "frequency"
+PARTICLE_SOLVER = "lammps" if "lammps" in WAVE_SOLVERS else "frequency"
 # the figures' measurement of alpha, k and c (jns.waves.METHODS)
 FIGURE_FIT = config["waves"].get("fit", "coherent")
 # Figs. 6-8 at P_hat near 0.02 and (7, 8) gamma_hat near 0.1, as in the paper; Figs. 7 and 8 at

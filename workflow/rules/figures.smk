@@ -206,9 +206,7 @@ rule wave_solvers:
 
 
 SOLVER_COMPARISON = (
-    rules.wave_solvers.output
-    if set(config["waves"]["solvers"]) == {"lammps", "frequency"}
-    else []
+    rules.wave_solvers.output if set(WAVE_SOLVERS) == {"lammps", "frequency"} else []
 )
 
 
@@ -232,7 +230,7 @@ rule claims:
     conda:
         ENV
     params:
-        solvers=config["waves"]["solvers"],
+        solvers=WAVE_SOLVERS,
         tile_sizes=config.get("tile_sizes", {}),
         long_channels=config.get("long_channels", {}),
     script:
