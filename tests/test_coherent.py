@@ -59,23 +59,25 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
     """The slab means isolate the shear wave where the per-particle (paper's) fit of the same
     field measures a mixture of the shear, converted and diffuse waves. One 40 d channel gives
     alpha_1 to a few percent (its statistical error: 1.5% to 6% over seeds 0 to 7); the field
-    pooled over 8 seeds gives it to 1.5% (measured bias -0.7% +- 0.5% over 16 seeds, growing
-    with the diffuse amplitude) and k_1 to 0.3%."""
+    pooled over 64 seeds gives alpha_1 to 1% and k_1 to 0.1% (the error is statistical: 0.9%
+    rms over pools of 8 seeds, 0.3% over pools of 64, bias below 0.3%; the complex
+    least-squares fit of the field does no better than the weighted fits of ln|U| and phase)."""
     single, pooled = [], []
-    for seed in range(8):
+    for seed in range(64):
         x0, u, exact = mixture(seed)
         slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
-        single.append(
-            measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
-        )
+        if seed < 8:
+            single.append(
+                measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+            )
         pooled.append(slabs)
     assert all(f["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.07) for f in single)
     fields = measure_fields(
         pool_slabs(pooled), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION
     )
-    assert fields["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.015)
-    assert fields["k_hat_coherent"] == pytest.approx(exact["k_1"], rel=0.003)
-    assert fields["ioffe_regel"] == pytest.approx(exact["k_1"] / exact["alpha_1"], rel=0.02)
+    assert fields["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.01)
+    assert fields["k_hat_coherent"] == pytest.approx(exact["k_1"], rel=0.001)
+    assert fields["ioffe_regel"] == pytest.approx(exact["k_1"] / exact["alpha_1"], rel=0.01)
     # the converted compressional wave, fitted where it stands above its noise
     assert fields["alpha_hat_converted"] == pytest.approx(exact["alpha_2"], rel=0.01)
     assert fields["k_hat_converted"] == pytest.approx(exact["k_2"], rel=0.01)
@@ -86,7 +88,7 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
         x0, np.abs(u[:, 1]), np.angle(u[:, 1]), OMEGA, amplitude_floor=3e-4, fit_fraction=FIT_FRACTION
     )
     # recorded: the paper's per-particle fit of one seed measures neither wave
-    assert abs(paper["alpha_hat"] / exact["alpha_1"] - 1) > 0.2, paper  # measured: 27% low
+    assert abs(paper["alpha_hat"] / exact["alpha_1"] - 1) > 0.2, paper  # measured: 28% low (seed 63)
 
 
 def test_dominance_region_starts_past_the_wall_and_stops_at_the_first_failing_slab():

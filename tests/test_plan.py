@@ -61,9 +61,9 @@ def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):
     result = jns("plan", str(ROOT / "config" / "paper.yaml"))
     assert result.returncode == 0 and "core-hours" in result.stdout and "wave (lammps)" in result.stdout
     bad = tmp_path / "config.yaml"
-    bad.write_text(
-        (ROOT / "config" / "config.yaml").read_text().replace("P_hat: [0.1, 0.02, 0.005]", "P_hat: [0.7]", 1)
-    )
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config["packings"]["P_hat"] = [0.7]
+    bad.write_text(yaml.safe_dump(config))
     result = jns("plan", str(bad))
     assert result.returncode == 2 and result.stderr.strip().endswith(
         "packings.P_hat.0: 0.7 is greater than the maximum of 0.5"
@@ -113,3 +113,43 @@ def test_long_channels_run_on_packings_as_wide_as_their_tiles():
     assert stages["packing"]["jobs"] == without["packing"]["jobs"] + 2
     # the long packings (14600 and 29200 disks) cost more than all the others together
     assert stages["packing"]["core_hours"] > 2 * without["packing"]["core_hours"]
+
+
+def test_lammps_subset_adds_time_domain_runs_on_the_first_seed_only():
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config["waves"].update(
+        solvers=["frequency"],
+        lammps_subset={"P_hat": [0.1, 0.02], "gamma_hat": [0.1], "omega_over_omega_c": [0.5, 3.0]},
+    )
+    lammps = [run for run in wave_runs(config) if run["solver"] == "lammps"]
+    assert len(lammps) == 2 * 2 * 1 * 2 * len(config["waves"]["N"])  # polarizations x P_hat x gamma x ratios
+    assert {run["seed"] for run in lammps} == {config["waves"]["seeds"][0]}
+    assert {(run["P_hat"], run["ratio"]) for run in lammps} == {
+        (0.1, 0.5),
+        (0.1, 3.0),
+        (0.02, 0.5),
+        (0.02, 3.0),
+    }
+    from jns.plan import wave_solvers
+
+    assert wave_solvers(config) == ["lammps", "frequency"]
+    del config["waves"]["lammps_subset"]
+    assert wave_solvers(config) == ["frequency"]
+    assert not any(run["solver"] == "lammps" for run in wave_runs(config))
+
+
+def test_large_modes_run_at_their_own_pressures_and_dampings():
+    from jns.plan import mode_runs
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config["modes"].update(
+        N=[400], gamma_hat=[0.01], large={"N": [9000], "P_hat": [0.001, 0.1], "gamma_hat": [0.001]}
+    )
+    runs = mode_runs(config)
+    large = [run for run in runs if run["N"] == 9000]
+    assert len(runs) == len(config["packings"]["P_hat"]) + 2
+    assert large == [
+        {"N": 9000, "P_hat": p, "seed": config["modes"]["seeds"][0], "gamma_hat": 0.001} for p in (0.001, 0.1)
+    ]
+    stages = {row["stage"]: row["jobs"] for row in plan(config)}
+    assert stages["modes"] == len(runs)
