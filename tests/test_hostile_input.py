@@ -29,7 +29,7 @@ from jns.errors import JnsError
 from jns.io import read_packing, write_packing
 from jns.packing_generator import generate_packing
 
-CASES = {"packing": 30, "modes": 25, "wave": 40, "fc": 80, "plan": 100, "damaged": 50}
+CASES = {"packing": 30, "modes": 30, "spectrum": 25, "wave": 40, "fc": 80, "plan": 100, "damaged": 50}
 
 
 def hypothesis_settings(name):
@@ -162,20 +162,15 @@ def test_packing_options(args):
             assert abs(read_packing(out).attrs["P_hat"] - p_hat) <= 0.01 * p_hat
 
 
-# Huge gamma_hat is left out of the modes cases, and so is the contour method (slow, and its
-# memory is not yet bounded, so omega_max only meets validation here): jns.modes does not yet
-# refuse or compute them (NaN backward errors, allocations of TiB); add them once it does.
-MODES_LARGEST = 1e3
-
-
 @hypothesis_settings("modes")
 @given(
     args=options(
         **{
-            "gamma-hat": number(0, 0.1, integers=(-(10**40), 1000), largest=MODES_LARGEST),
+            "gamma-hat": number(0, 0.1, 30.0),
             "omega-max": number(0.5, 2.0),
-            "method": choice("auto", "dense", hostile=("qz", "", "DENSE")),
+            "method": choice("auto", "dense", "contour", hostile=("qz", "", "DENSE")),
             "springs": choice("unstressed", "stressed"),
+            "dashpots": choice("full", "normal", hostile=("tangential", "")),
         }
     )
 )
@@ -185,6 +180,28 @@ def test_modes_options(tile, args):
         if invoke(["modes", tile, *args, "--out", out], Path(folder), [out])[0] == 0:
             with xr.open_dataset(out) as ds:
                 assert np.isfinite(ds.omega_hat).all() and float(ds.backward_error.max()) <= 1e-8
+
+
+@hypothesis_settings("spectrum")
+@given(
+    args=options(
+        **{
+            "gamma-hat": number(0.1, 0.01),
+            "k-max": number(1.0, 2.5),
+            "polarization": choice("compression", "shear", hostile=("bend", "")),
+            "springs": choice("unstressed", "stressed"),
+            "dashpots": choice("full", "normal", hostile=("tangential", "")),
+        }
+    )
+)
+def test_spectrum_options(tile, args):
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "s.nc"
+        if invoke(["spectrum", tile, *args, "--out", out], Path(folder), [out])[0] == 0:
+            with xr.open_dataset(out) as ds:
+                assert ds.attrs["polarization"] == args[args.index("--polarization") + 1]
+                assert ds.sizes["n"] > 0 and np.isfinite(ds.S).all()
+                assert float(ds.k_hat.max()) <= float(args[args.index("--k-max") + 1]) + 1e-12
 
 
 @hypothesis_settings("wave")
