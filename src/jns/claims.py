@@ -447,13 +447,20 @@ def claims_long(
     fixed = {**_packing_claims(packings), **_mode_claims(modes), **_physical_claims()}
     measured: dict[str, dict[Route, Measurement]] = {}
     seeds = waves.sizes.get("seed", 1) if waves.sizes else 1
+    kept: dict[tuple, pd.DataFrame] = {}  # routes of the same solver and fit share their runs
+
+    def runs_of(solver: str, channel: str, fit: str) -> pd.DataFrame:
+        if (solver, channel, fit) not in kept:
+            kept[solver, channel, fit] = wa.kept_runs(waves, solver, channel, fit)
+        return kept[solver, channel, fit]
+
     for route in routes(solvers, seeds):
-        runs = wa.kept_runs(waves, route.solver, method=route.fit)
+        runs = runs_of(route.solver, "tiled", route.fit)
         if route.subset == "no_bragg":
             runs = wa.without_bragg(runs)
         found = _wave_claims(runs, route)
         if route.subset == "all":
-            long = wa.kept_runs(waves, route.solver, "long", route.fit)
+            long = runs_of(route.solver, "long", route.fit)
             found.update(_tiling_claims(runs, long, tile_sizes, long_channels))
         if route.name == "headline":
             found.update(_spectral_claims(spectra, runs, modes))
@@ -516,9 +523,10 @@ def glance_table(long: pd.DataFrame) -> pd.DataFrame:
 
 def summary_line(long: pd.DataFrame) -> str:
     """How many claims hold, partly hold, fail or are inconclusive by the headline measurement."""
-    counts = headline(long).verdict.value_counts()
+    best = headline(long)
+    counts = best.verdict.value_counts()
     parts = [f"{counts.get(v, 0)} {v}" for v in VERDICTS]
-    return f"{len(headline(long))} claims by the headline measurement: " + ", ".join(parts) + "."
+    return f"{len(best)} claims by the headline measurement: " + ", ".join(parts) + "."
 
 
 def claims_table(*args, **kwargs) -> pd.DataFrame:
