@@ -1,5 +1,5 @@
-"""Benchmark: LAMMPS throughput of a full jns wave run against the springs alone (issue 4),
-and the frequency-domain solve against the LAMMPS run (issue 5).
+"""Benchmark: LAMMPS throughput of a full jns wave run against the springs alone,
+and the frequency-domain solve against the LAMMPS run.
 
 One 16000-particle channel (40 tiles of an N = 400 packing at P_hat = 0.02), compression at
 gamma_hat = 0.1, omega_hat = 0.1 (0.7 omega_c). Side by side in one process, on one core:

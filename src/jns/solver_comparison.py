@@ -1,4 +1,4 @@
-"""LAMMPS against the frequency-domain solver, run by run, from the waves cube (issue 5).
+"""LAMMPS against the frequency-domain solver, run by run, from the waves cube.
 
 A run is in the coherent regime when omega_hat < omega_c = P_hat^(1/2) and both fits of both
 solvers have R^2 above ``COHERENT_R2``; there the two solvers must agree within

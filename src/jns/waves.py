@@ -28,12 +28,11 @@ ARRIVAL_FRACTION = 0.9
 FIT_FRACTION = 0.5
 FIT_WAVELENGTHS = 5  # --tiles auto: the fit region spans this many wavelengths ...
 SOLVERS = ("lammps", "frequency")
-# Bragg reflection by the tiling (issue 8): k L_tile / pi within this of a whole number m >= 1.
-# From a frequency-domain scan (compression, N = 400 tiles, P_hat = 0.02, gamma_hat = 0.05,
-# omega 0.2 to 3 omega_c): the amplitude R^2 falls to its minimum (0.80, against 0.92 to 0.99
-# elsewhere below k L / pi = 2) and alpha_hat stalls over k L / pi = 0.87 to 1.17, and dips again near 2.
+# Bragg reflection by the tiling: k L_tile / pi within this of a whole number m >= 1.
+# From the frequency-domain scan of studies/bragg_band.py: near k L / pi = 1 the amplitude R^2
+# falls to its minimum and alpha_hat stalls, and it dips again near 2.
 BRAGG_BAND = 0.1
-# cross-validation of the solvers (issue 5): the coherent regime and the agreement asked there
+# cross-validation of the solvers: the coherent regime and the agreement asked there
 COHERENT_R2 = 0.95
 SOLVER_AGREEMENT = 0.02
 

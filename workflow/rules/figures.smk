@@ -127,7 +127,7 @@ rule figure_waves:
 rule figure_tile_sizes:
     """Attenuation against omega / omega_c for the tile sizes of the tile-size study and the
     widths of the long-channel study, with the Bragg frequencies of each tiling marked, and the
-    same numbers as a table (issue 8)."""
+    same numbers as a table."""
     input:
         cube="results/cubes/waves.nc",
     output:
