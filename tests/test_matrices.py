@@ -4,7 +4,16 @@ import numpy as np
 import pytest
 from conftest import triangular_crystal
 
-from jns.matrices import damping_matrix, rest_lengths, spring_forces, stiffness_matrix
+from jns.matrices import (
+    assemble,
+    blocks_times,
+    damping_blocks,
+    damping_matrix,
+    rest_lengths,
+    spring_forces,
+    stiffness_blocks,
+    stiffness_matrix,
+)
 
 
 def finite_difference_jacobian(position, contacts, rest_length, h=1e-6):
@@ -78,3 +87,17 @@ def test_self_image_contact_adds_nothing():
     own = contacts.subset(contacts.i == contacts.j)
     assert np.allclose(stiffness_matrix(own, crystal.n).toarray(), 0)
     assert np.allclose(k, k.T)
+
+
+@pytest.mark.parametrize("model", ["full", "normal", "stressed"])
+def test_blocks_times_is_the_assembled_matrix_times_u(packings, model):
+    """The matrix-free product (the frequency solver's dU / d omega) equals the assembled matrix's,
+    for real and complex fields of several columns."""
+    packing = packings[(0.02, 1)]
+    contacts = packing.contacts()
+    blocks = stiffness_blocks(contacts, model) if model == "stressed" else damping_blocks(contacts, model)
+    rng = np.random.default_rng(3)
+    u = rng.standard_normal((2 * packing.n, 3))
+    for field in (u, u + 1j * rng.standard_normal(u.shape)):
+        expected = assemble(contacts, blocks, packing.n) @ field
+        assert np.allclose(blocks_times(contacts, blocks, field), expected, rtol=0, atol=1e-12)

@@ -79,6 +79,28 @@ def damping_matrix(contacts: Contacts, n_particles: int, dashpots: str = "full")
     return assemble(contacts, damping_blocks(contacts, dashpots), n_particles)
 
 
+def blocks_times(contacts: Contacts, blocks: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """``assemble(contacts, blocks, N) @ u`` for u (2N, k), without assembling the matrix: each
+    contact adds B (u_i - u_j) to particle i and subtracts it from j."""
+    n = u.shape[0] // 2
+    per_particle = u.reshape(n, 2, -1)
+    pair = np.einsum("cab,cbk->cak", blocks, per_particle[contacts.i] - per_particle[contacts.j])
+    pair = pair.reshape(len(contacts), -1)
+    out = np.zeros((n, pair.shape[1]), dtype=pair.dtype)
+    for column in range(pair.shape[1]):
+        # bincount sums real weights: a complex product is summed part by part
+        parts = (
+            ((pair[:, column].real, 1.0), (pair[:, column].imag, 1j))
+            if np.iscomplexobj(pair)
+            else ((pair[:, column], 1.0),)
+        )
+        for part, unit in parts:
+            out[:, column] += unit * (
+                np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n)
+            )
+    return out.reshape(u.shape)
+
+
 def rest_lengths(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
     """Spring rest lengths: the initial separations, or the contact diameters (D_i + D_j)/2."""
     if springs == "unstressed":

@@ -32,7 +32,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.channel import POLARIZATIONS, Channel
-from jns.matrices import assemble, stiffness_blocks
+from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
 
 
 @dataclass
@@ -88,7 +88,8 @@ def steady_states(
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * np.eye(2)
+    dashpots = damping_blocks(channel.contacts)  # Gamma', the paper's full relative-velocity dashpots
+    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * dashpots
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
     diagonal = 1j * omega_hat * drag - omega_hat**2
     wall_dof = np.repeat(channel.wall, 2)
@@ -103,7 +104,7 @@ def steady_states(
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
         change = (
-            1j * gamma_hat * _laplacian_times(channel.contacts, displacement)
+            1j * gamma_hat * blocks_times(channel.contacts, dashpots, displacement)
             + d_diagonal[:, None] * displacement
         )
         slope = solver.solve(np.zeros_like(prescribed), -change)
@@ -116,20 +117,6 @@ def steady_states(
         )
         for column, polarization in enumerate(polarizations)
     }
-
-
-def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
-    """Gamma' u (2N, k) without assembling Gamma' = L (x) I_2: sum over contacts of u_i - u_j."""
-    n = u.shape[0] // 2
-    per_particle = u.reshape(n, -1)
-    difference = per_particle[contacts.i] - per_particle[contacts.j]
-    out = np.zeros(per_particle.shape, dtype=complex)
-    for column in range(per_particle.shape[1]):
-        for part, unit in ((difference[:, column].real, 1.0), (difference[:, column].imag, 1j)):
-            out[:, column] += unit * (
-                np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n)
-            )
-    return out.reshape(u.shape)
 
 
 def factorise(matrix: sp.spmatrix):

@@ -2,7 +2,8 @@
 
 The contact network is ``bond_style jns/network`` (``src/jns/plugins/network.cpp``): on every
 bond a linear spring K (r - r0)^2 with K = kappa / 2 and a dashpot on the full relative
-velocity, -gamma_hat (v_i - v_j), in one loop. Rest lengths (``jns.matrices.rest_lengths``):
+velocity, -gamma_hat (v_i - v_j), in one loop: the mirror of ``jns.matrices.damping_blocks``
+(``full``), checked against it by the tests. Rest lengths (``jns.matrices.rest_lengths``):
 
 * ``unstressed``: the initial separations, so the network is at rest in its initial state;
 * ``stressed``: the contact diameters (D_i + D_j) / 2.

@@ -3,7 +3,10 @@
 // Each bond (i, j) is a linear spring with energy K (r - r0)^2 (bond_coeff type K r0, as
 // bond_style harmonic) plus a dashpot on the full relative velocity,
 //   F_i -= gamma (v_i - v_j),  F_j += gamma (v_i - v_j),
-// i.e. the force -gamma (L (x) I_2) v of jns.matrices.damping_matrix. Ghost partners use their
+// i.e. the force -gamma Gamma' v, Gamma' = L (x) I_2. This loop mirrors the one definition of the
+// dashpots, jns.matrices.damping_blocks (model "full", block I per contact), which the modes and
+// the frequency-domain solver assemble; tests/test_wave_lammps.py checks the forces LAMMPS
+// computes against -gamma jns.matrices.damping_matrix v. Ghost partners use their
 // ghost velocities (comm_modify vel yes is required) and their forces return through LAMMPS'
 // reverse communication, so it runs in parallel too. The energy is the springs' only; the
 // virial is that of the spring forces (the dashpots' is left out).
