@@ -70,14 +70,9 @@ def main() -> None:
             f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)"
         )
     # the whole-channel LU that the tile-by-tile elimination replaces, on the same system
-    import jns.wave_frequency as wave_frequency
-
-    tiled = wave_frequency._bulk_tiles
-    wave_frequency._bulk_tiles = lambda channel, diagonal: 0
     start = time.perf_counter()
-    steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
+    steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude, layout="global")
     whole = time.perf_counter() - start
-    wave_frequency._bulk_tiles = tiled
     print(
         f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
         f"{run.seconds / whole:.0f} times faster than LAMMPS"

@@ -16,7 +16,7 @@ from jns.coherent import (
 )
 from jns.fits import fit_wave
 from jns.wave_frequency import steady_states
-from jns.waves import FIT_FRACTION, FLOOR, measure
+from jns.waves import PROTOCOL, measure
 
 OMEGA = 0.3
 
@@ -66,12 +66,14 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
         x0, u, exact = mixture(seed)
         slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
         single.append(
-            measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+            measure_fields(
+                slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=PROTOCOL.fit_fraction
+            )
         )
         pooled.append(slabs)
     assert all(f["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.07) for f in single)
     fields = measure_fields(
-        pool_slabs(pooled), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION
+        pool_slabs(pooled), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=PROTOCOL.fit_fraction
     )
     assert fields["alpha_hat_coherent"] == pytest.approx(exact["alpha_1"], rel=0.015)
     assert fields["k_hat_coherent"] == pytest.approx(exact["k_1"], rel=0.003)
@@ -83,7 +85,12 @@ def test_coherent_method_recovers_the_driven_wave_of_a_mixture():
     # the diffuse rms decays at its own rate (plus the coherent wave's spread within a slab)
     assert fields["alpha_hat_diffuse"] == pytest.approx(exact["alpha_d"], rel=0.1)
     paper = fit_wave(
-        x0, np.abs(u[:, 1]), np.angle(u[:, 1]), OMEGA, amplitude_floor=3e-4, fit_fraction=FIT_FRACTION
+        x0,
+        np.abs(u[:, 1]),
+        np.angle(u[:, 1]),
+        OMEGA,
+        amplitude_floor=3e-4,
+        fit_fraction=PROTOCOL.fit_fraction,
     )
     # recorded: the paper's per-particle fit of one seed measures neither wave
     assert abs(paper["alpha_hat"] / exact["alpha_1"] - 1) > 0.2, paper  # measured: 27% low
@@ -145,7 +152,9 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
     # 3 d slabs hold whole lattice columns (spacing 0.98: not exactly), so also the diffuse rms
     # of the within-slab phase spread decays as exp(-alpha x)
     slabs = slab_fields(x0, state.displacement, slab_width(k, widest=3 * spacing), usable)
-    fields = measure_fields(slabs, along, omega, floor=FLOOR * 1e-3, fit_fraction=FIT_FRACTION)
+    fields = measure_fields(
+        slabs, along, omega, floor=PROTOCOL.floor * 1e-3, fit_fraction=PROTOCOL.fit_fraction
+    )
     paper, _ = measure(x0, state.amplitude, state.phase, polarization, omega, 1e-3, usable)
     for name, value in (
         ("paper", paper["alpha_hat"]),
@@ -169,7 +178,9 @@ def test_cube_pools_the_coherent_field_over_seeds():
     for seed in (1, 2, 3):
         x0, u, exact = mixture(seed)
         slabs = slab_fields(x0, u, slab_width(exact["k_1"]))
-        attrs = measure_fields(slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION)
+        attrs = measure_fields(
+            slabs, POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=PROTOCOL.fit_fraction
+        )
         p_hat = 0.1 if seed < 3 else 0.02  # seed 3 alone at another pressure
         runs.append(
             {
@@ -198,7 +209,7 @@ def test_cube_pools_the_coherent_field_over_seeds():
         fields.append(slabs)
     cube = waves_cube(runs, fields)
     pooled = measure_fields(
-        pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=FIT_FRACTION
+        pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=PROTOCOL.fit_fraction
     )
     ensemble = kept_runs(cube, "frequency", method=ENSEMBLE)
     assert (

@@ -23,7 +23,9 @@ def run(dft, steps, signal):
 def test_pure_tone_gives_its_amplitude_and_phase():
     x0 = np.array([0.0, 3.0, 7.5])
     omega, dt, k = 0.3, 0.01, 0.4
-    dft = GatedDFT(x0=x0, omega=omega, dt=dt, c0=1.0, trigger=1e-9, wall=np.array([True, False, False]))
+    dft = GatedDFT(
+        x0=x0, omega=omega, dt=dt, c0=1.0, trigger=1e-9, wall=np.array([True, False, False]), delay_periods=3
+    )
     run(dft, 40 * dft.period_steps, lambda t: tone(x0, t, 2e-3, k, omega, transverse=5e-4))
     amplitude, phase = dft.amplitude_phase()
     # period_steps is rounded, so the projection frequency differs from omega by < 1e-3 relative
@@ -36,7 +38,9 @@ def test_pure_tone_gives_its_amplitude_and_phase():
 def test_time_motion_and_delay_gates():
     x0 = np.array([0.0, 50.0])
     omega, dt = 1.0, 0.05
-    dft = GatedDFT(x0=x0, omega=omega, dt=dt, c0=1.0, trigger=1e-3, wall=np.array([True, False]))
+    dft = GatedDFT(
+        x0=x0, omega=omega, dt=dt, c0=1.0, trigger=1e-3, wall=np.array([True, False]), delay_periods=3
+    )
     arrival = 50.0 / 1.2  # time gate of the second particle
     # it moves (above the trigger) from t = 10, before its time gate opens
     run(dft, 4000, lambda t: tone(x0, t, 1e-2 * (t > 10), 0.0, omega))
@@ -52,7 +56,7 @@ def test_time_motion_and_delay_gates():
 
 def test_no_motion_means_no_window():
     x0 = np.array([5.0])
-    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-6, wall=np.array([False]))
+    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-6, wall=np.array([False]), delay_periods=3)
     run(dft, 3000, lambda t: np.zeros((1, 2)))
     assert dft.n_cycles[0] == 0 and np.isnan(dft.amplitude_phase()[0]).all()
 
@@ -61,9 +65,18 @@ def test_strided_sampling_equals_every_step_on_a_pure_tone():
     x0 = np.array([0.0, 2.0, 9.0])
     omega, dt = 2 * np.pi / (120 * 0.02), 0.02  # 120 steps per period
     signal = lambda t: tone(x0, t, 1e-3, 0.5, omega, transverse=2e-4)  # noqa: E731
-    every = GatedDFT(x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]))
+    every = GatedDFT(
+        x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]), delay_periods=3
+    )
     strided = GatedDFT(
-        x0=x0, omega=omega, dt=dt, c0=2.0, trigger=1e-8, wall=np.array([True, False, False]), stride=8
+        x0=x0,
+        omega=omega,
+        dt=dt,
+        c0=2.0,
+        trigger=1e-8,
+        wall=np.array([True, False, False]),
+        delay_periods=3,
+        stride=8,
     )
     run(every, 60 * 120, signal)
     run(strided, 60 * 120, signal)
@@ -80,6 +93,7 @@ def test_stride_must_divide_the_period():
             c0=1,
             trigger=1,
             wall=np.ones(1, bool),
+            delay_periods=3,
             stride=7,
         )
 
@@ -94,8 +108,8 @@ def test_drive_timing_makes_the_period_whole_steps_and_samples(omega, dt_max):
 
 def test_a_repeated_step_is_accumulated_once():
     x0 = np.array([0.0])
-    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]))
-    once = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]))
+    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]), delay_periods=3)
+    once = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1e-9, wall=np.array([True]), delay_periods=3)
     for step in range(0, 10 * dft.period_steps):
         u = tone(x0, step * dft.dt, 1e-3, 0.0, 1.0)
         dft.add(step, u)
@@ -107,7 +121,7 @@ def test_a_repeated_step_is_accumulated_once():
 
 def test_front_is_the_run_of_half_opened_bins_from_the_wall():
     x0 = np.repeat(np.arange(0.0, 20.0, 1.0), 4)  # 4 particles at each x
-    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1.0, wall=x0 == 0)
+    dft = GatedDFT(x0=x0, omega=1.0, dt=0.05, c0=1.0, trigger=1.0, wall=x0 == 0, delay_periods=3)
     dft.onset_step[(x0 < 8) | (x0 == 15)] = 0  # opened up to x = 8, plus an isolated bin ahead
     assert dft.front(bin_width=2.0) == 8.0
     dft.onset_step[(x0 >= 8) & (x0 < 10) & (np.arange(x0.size) % 2 == 0)] = 0  # half of the next bin

@@ -16,7 +16,7 @@ def synthetic(alpha=0.02, k=0.7, n=600, length=200.0, noise=0.0, seed=0):
 
 def test_exact_plane_wave_is_recovered():
     x0, amplitude, phase = synthetic()
-    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0)
+    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0, fit_fraction=0.5)
     assert np.isclose(fit["alpha_hat"], 0.02, rtol=1e-10)
     assert np.isclose(fit["k_hat"], 0.7, rtol=1e-10)
     assert np.isclose(fit["c_hat"], 0.5, rtol=1e-10)
@@ -25,7 +25,7 @@ def test_exact_plane_wave_is_recovered():
 
 def test_noisy_wave_gives_lower_r2_but_close_values():
     x0, amplitude, phase = synthetic(noise=0.05)
-    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0)
+    fit = fit_wave(x0, amplitude, phase, omega=0.35, amplitude_floor=0.0, fit_fraction=0.5)
     assert abs(fit["alpha_hat"] - 0.02) < 0.002 and abs(fit["k_hat"] - 0.7) < 0.005
     assert 0.5 < fit["r2_amplitude"] < 0.999
 
@@ -33,9 +33,9 @@ def test_noisy_wave_gives_lower_r2_but_close_values():
 def test_floor_then_first_half_of_the_surviving_range():
     x0, amplitude, phase = synthetic(alpha=0.05)
     floor = 1e-3 * np.exp(-0.05 * 100.0)  # survivors reach x0 = 100, so the fit keeps x0 <= ~50
-    keep = fit_region(x0, amplitude, floor)
+    keep = fit_region(x0, amplitude, floor, 0.5)
     assert x0[keep].max() <= 0.5 * 100.0 + 1e-9 and x0[keep].max() > 45
-    assert fit_wave(x0, amplitude, phase, 0.35, floor)["n_fit"] == keep.sum()
+    assert fit_wave(x0, amplitude, phase, 0.35, floor, 0.5)["n_fit"] == keep.sum()
 
 
 def test_unwrapping_sorts_and_removes_jumps():
@@ -46,7 +46,7 @@ def test_unwrapping_sorts_and_removes_jumps():
 
 
 def test_too_few_particles_give_nan():
-    fit = fit_wave(np.array([1.0, 2.0]), np.array([1e-3, 1e-3]), np.zeros(2), 0.3, 0.0)
+    fit = fit_wave(np.array([1.0, 2.0]), np.array([1e-3, 1e-3]), np.zeros(2), 0.3, 0.0, 0.5)
     assert np.isnan(fit["alpha_hat"]) and fit["n_fit"] < 3
 
 

@@ -5,6 +5,7 @@ import pytest
 
 from jns import wave_frequency
 from jns.channel import POLARIZATIONS, tile_channel
+from jns.errors import JnsError
 from jns.fits import fit_wave
 from jns.wave_frequency import steady_state, steady_states
 from jns.wave_run import estimate_waves, plan_channel
@@ -79,15 +80,23 @@ def test_one_factorisation_serves_both_polarizations(tile_100):
 
 
 @pytest.mark.parametrize("springs, layer", [("unstressed", None), ("stressed", None), ("unstressed", 0.0)])
-def test_tile_by_tile_solve_equals_the_whole_channel_lu(tile_100, monkeypatch, springs, layer):
+def test_tile_by_tile_solve_equals_the_whole_channel_lu(tile_100, springs, layer):
     channel = tile_channel(tile_100, 12)
     options = dict(amplitude=1e-3, springs=springs, layer=layer)
-    tiled = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
-    monkeypatch.setattr(wave_frequency, "_bulk_tiles", lambda channel, diagonal: 0)
-    whole = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
+    tiled = steady_states(channel, ("compression", "shear"), 0.05, 0.3, layout="tiled", **options)
+    whole = steady_states(channel, ("compression", "shear"), 0.05, 0.3, layout="global", **options)
+    auto = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
     for polarization in ("compression", "shear"):
         exact = whole[polarization].displacement
         assert np.linalg.norm(tiled[polarization].displacement - exact) <= 1e-10 * np.linalg.norm(exact)
+        assert np.array_equal(auto[polarization].displacement, tiled[polarization].displacement)
+
+
+def test_a_tiled_solve_of_a_channel_without_bulk_tiles_is_refused(tile_100):
+    with pytest.raises(JnsError, match="fewer than 3 bulk tiles"):
+        steady_states(tile_channel(tile_100, 3), ("compression",), 0.05, 0.3, amplitude=1e-3, layout="tiled")
+    with pytest.raises(JnsError, match="unknown layout"):
+        steady_states(tile_channel(tile_100, 3), ("compression",), 0.05, 0.3, amplitude=1e-3, layout="tiles")
 
 
 def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
@@ -98,7 +107,7 @@ def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
         drag = np.repeat(
             wave_frequency.absorber_drag(channel.position[:, 0], length(channel), length(channel) / 3, 1.0), 2
         )
-        assert wave_frequency._bulk_tiles(channel, 1j * drag - 0.01) == expected
+        assert wave_frequency.bulk_tiles(channel, 1j * drag - 0.01) == expected
 
 
 def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
@@ -138,21 +147,25 @@ def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monk
     )
 
 
-@pytest.mark.parametrize("tiled", [True, False])
-def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(tile_100, monkeypatch, tiled):
+@pytest.mark.parametrize("layout", ["tiled", "global"])
+def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(tile_100, layout):
     """dU / d omega from the one factorisation (absorber moving with omega, as by default)
     against central differences of two more solves, tile by tile and as one LU."""
-    if not tiled:
-        monkeypatch.setattr(wave_frequency, "_bulk_tiles", lambda channel, diagonal: 0)
     channel = tile_channel(tile_100, 12)
     gamma_hat, omega_hat, step = 0.05, 0.3, 1e-6
     states = steady_states(
-        channel, ("compression", "shear"), gamma_hat, omega_hat, amplitude=1e-3, derivative=True
+        channel,
+        ("compression", "shear"),
+        gamma_hat,
+        omega_hat,
+        amplitude=1e-3,
+        derivative=True,
+        layout=layout,
     )
     for polarization, state in states.items():
         up, down = (
             steady_state(
-                channel, polarization, gamma_hat, omega_hat + sign * step, amplitude=1e-3
+                channel, polarization, gamma_hat, omega_hat + sign * step, amplitude=1e-3, layout=layout
             ).displacement
             for sign in (1, -1)
         )
@@ -162,17 +175,17 @@ def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(t
 
 
 def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one_lu(tile_100):
-    from jns.matrices import stiffness_blocks
+    from jns.matrices import damping_blocks, stiffness_blocks
 
     channel = tile_channel(tile_100, 12)
     omega_hat = 0.3
-    blocks = stiffness_blocks(channel.contacts) + 0.05j * omega_hat * np.eye(2)
+    blocks = stiffness_blocks(channel.contacts) + 0.05j * omega_hat * damping_blocks(channel.contacts)
     x0, length = channel.position[:, 0], float(channel.box[0])
     diagonal = (
         1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2)
         - omega_hat**2
     )
-    bulk = wave_frequency._bulk_tiles(channel, diagonal)
+    bulk = wave_frequency.bulk_tiles(channel, diagonal)
     assert bulk == 8
     rng = np.random.default_rng(1)
     source = rng.standard_normal((2 * channel.n, 2)) + 1j * rng.standard_normal((2 * channel.n, 2))

@@ -1,5 +1,7 @@
 """LAMMPS springs of the wave channel against the modes' K'; energy conservation without damping."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -8,7 +10,7 @@ from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
 from jns.wave_lammps import ChannelSystem
 from jns.wave_run import estimate_waves, plan_channel, run_wave
-from jns.waves import DEFAULT_DT
+from jns.waves import PROTOCOL
 
 
 @pytest.mark.parametrize("springs", ["unstressed", "stressed"])
@@ -102,8 +104,8 @@ def time_step_pair(tile_100):
         )[0]
     )
     runs = {
-        dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, dt=dt)
-        for dt in (DEFAULT_DT, DEFAULT_DT / 2)
+        dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, protocol=replace(PROTOCOL, dt=dt))
+        for dt in (PROTOCOL.dt, PROTOCOL.dt / 2)
     }
     steady = run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, solver="frequency")
     return runs, steady
@@ -111,8 +113,8 @@ def time_step_pair(tile_100):
 
 def test_halving_the_default_time_step_changes_alpha_and_c_by_under_one_percent(time_step_pair):
     runs, _ = time_step_pair
-    coarse, fine = (runs[dt].attrs for dt in (DEFAULT_DT, DEFAULT_DT / 2))
-    assert coarse["dt"] <= DEFAULT_DT and fine["dt"] <= DEFAULT_DT / 2
+    coarse, fine = (runs[dt].attrs for dt in (PROTOCOL.dt, PROTOCOL.dt / 2))
+    assert coarse["dt"] <= PROTOCOL.dt and fine["dt"] <= PROTOCOL.dt / 2
     assert coarse["alpha_hat"] == pytest.approx(fine["alpha_hat"], rel=0.01)
     assert coarse["c_hat"] == pytest.approx(fine["c_hat"], rel=0.01)
 
@@ -126,7 +128,7 @@ def test_lammps_steady_state_equals_the_frequency_domain_solution(time_step_pair
     along = 0
     exact = steady.amplitude[:, along] * np.exp(1j * steady.phase[:, along])
     errors = []
-    for dt in (DEFAULT_DT, DEFAULT_DT / 2):
+    for dt in (PROTOCOL.dt, PROTOCOL.dt / 2):
         run = runs[dt]
         region = run.in_fit & (run.n_cycles >= 20)
         assert region.sum() > 500
@@ -138,7 +140,7 @@ def test_lammps_steady_state_equals_the_frequency_domain_solution(time_step_pair
 
 def test_unstable_time_step_and_drive_above_the_band_are_refused(tile_100):
     with pytest.raises(JnsError, match="time step 1.5 is unstable"):
-        run_wave(tile_100, "compression", 0.1, 0.3, tiles=4, dt=1.5)
+        run_wave(tile_100, "compression", 0.1, 0.3, tiles=4, protocol=replace(PROTOCOL, dt=1.5))
     with pytest.raises(JnsError, match="above the network's highest frequency"):
         run_wave(tile_100, "shear", 0.1, 4.0, tiles=4, solver="frequency")
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import os
 import signal
@@ -13,7 +14,7 @@ import time
 import numpy as np
 
 from jns.errors import JnsError
-from jns.waves import DEFAULT_DT
+from jns.waves import PROTOCOL
 
 
 class _Parser(argparse.ArgumentParser):
@@ -161,7 +162,7 @@ def _cmd_wave(args) -> None:
             drives,
             tiles=args.tiles,
             springs=args.springs,
-            dt=args.dt,
+            protocol=dataclasses.replace(PROTOCOL, dt=args.dt),
             solver=args.solver,
             unwrap=args.unwrap,
             progress=_progress,
@@ -399,8 +400,8 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument(
         "--dt",
         type=float,
-        default=DEFAULT_DT,
-        help=f"largest time step (default {DEFAULT_DT}); the drive period is a whole number of steps",
+        default=PROTOCOL.dt,
+        help=f"largest time step (default {PROTOCOL.dt}); the drive period is a whole number of steps",
     )
     w.add_argument(
         "--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)"

@@ -10,7 +10,7 @@ import xarray as xr
 
 from jns.channel import POLARIZATIONS
 from jns.coherent import measure_fields, pool_slabs
-from jns.waves import FIT_FRACTION, FLOOR, METHOD_SUFFIX, METHODS, bragg_index, near_bragg, run_filter
+from jns.waves import METHOD_SUFFIX, METHODS, PROTOCOL, bragg_index, near_bragg, run_filter
 
 MODE_VARIABLES = ("omega_hat", "beta_hat", "backward_error", "participation_ratio")
 
@@ -271,8 +271,8 @@ def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
                 pool_slabs([fields for _, fields in members]),
                 POLARIZATIONS[key[0]],
                 omega_hat,
-                FLOOR * drive,
-                FIT_FRACTION,
+                PROTOCOL.floor * drive,
+                PROTOCOL.fit_fraction,
             )
             fit = {name: measured[f"{name}_coherent"] for name in fit}
             attrs = {

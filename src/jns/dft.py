@@ -45,9 +45,9 @@ class GatedDFT:
     c0: float
     trigger: float
     wall: np.ndarray
+    delay_periods: int  # jns.waves.Protocol.n_delay
     stride: int = 1
     eps_arrival: float = 1.2
-    delay_periods: int = 3
     gate_component: int = 0
     period_steps: int = field(init=False)
     onset_step: np.ndarray = field(init=False)

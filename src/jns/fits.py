@@ -61,7 +61,7 @@ def unwrapped_phase(
 
 
 def fit_region(
-    x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float = 0.5
+    x0: np.ndarray, amplitude: np.ndarray, amplitude_floor: float, fit_fraction: float
 ) -> np.ndarray:
     """Mask of the particles kept by filters (1) and (2) (finite amplitudes above the floor,
     in the first ``fit_fraction`` of the surviving x0 range)."""
@@ -78,7 +78,7 @@ def fit_wave(
     phase,
     omega: float,
     amplitude_floor: float,
-    fit_fraction: float = 0.5,
+    fit_fraction: float,
     unwrap: str = "slabs",
 ) -> dict:
     """alpha_hat, k_hat, c_hat, r2_amplitude, r2_phase and the particle count of the fit.

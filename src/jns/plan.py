@@ -29,7 +29,7 @@ from itertools import product
 
 from jns.packing import bidisperse_diameters, disk_area
 from jns.packing_generator import phi_guess
-from jns.waves import ARRIVAL_FRACTION, N_DELAY, N_MIN, channel_length
+from jns.waves import PROTOCOL, channel_length
 
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
@@ -225,7 +225,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return START_UP_SECONDS + SWEEP_SECONDS_PER_PARTICLE * particles
     length, particles, speed = wave_channel(run)
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
-    duration = ARRIVAL_FRACTION * length / speed + (N_MIN + N_DELAY) * 2 * math.pi / omega_hat
+    p = PROTOCOL
+    duration = p.arrival_fraction * length / speed + (p.n_min + p.n_delay) * 2 * math.pi / omega_hat
     return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
 
 

@@ -32,6 +32,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.channel import POLARIZATIONS, Channel
+from jns.errors import JnsError
 from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
 
 
@@ -53,6 +54,9 @@ class SteadyState:
         return np.angle(self.displacement)
 
 
+LAYOUTS = ("auto", "tiled", "global")
+
+
 def absorber_drag(x0: np.ndarray, length: float, layer: float, eta_max: float) -> np.ndarray:
     """The on-site drag eta(x0): 0 before ``length - layer``, then eta_max s^3, s in [0, 1]."""
     s = np.clip((x0 - (length - layer)) / layer, 0.0, 1.0) if layer > 0 else np.zeros_like(x0)
@@ -70,15 +74,17 @@ def steady_states(
     layer: float | None = None,
     eta_max: float | None = None,
     derivative: bool = False,
+    layout: str = "auto",
 ) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
     ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
     length of about one wavelength at the layer's end) set the absorber; ``layer = 0`` gives
-    the bare channel, reflections included. Channels with 3 bulk tiles or more are solved tile
-    by tile (:class:`TiledSolver`), others by one sparse LU of the whole channel
-    (:class:`GlobalSolver`). With ``derivative``, also dU / d omega_hat (the absorber moving
+    the bare channel, reflections included. ``layout``: ``auto`` solves channels with 3 bulk
+    tiles or more (:func:`bulk_tiles`) tile by tile (:class:`TiledSolver`) and others by one
+    sparse LU of the whole channel (:class:`GlobalSolver`); ``tiled`` or ``global`` asks for
+    one of them (``tiled`` on a channel without 3 bulk tiles is an error). With ``derivative``, also dU / d omega_hat (the absorber moving
     with omega_hat when ``eta_max`` is its default) from the same factorisation: the solution
     of D(omega) U' = -(dD / d omega) U with U' = 0 on the wall and the fixed end, D the
     dynamical matrix.
@@ -96,7 +102,11 @@ def steady_states(
     prescribed = np.zeros((2 * n, len(polarizations)), dtype=complex)
     for column, polarization in enumerate(polarizations):
         prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization] :: 2], column] = -1j * amplitude
-    bulk = _bulk_tiles(channel, diagonal)
+    if layout not in LAYOUTS:
+        raise JnsError(f"unknown layout {layout!r}: choose one of {', '.join(LAYOUTS)}")
+    bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
+    if layout == "tiled" and not bulk:
+        raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
     solver = TiledSolver(channel, blocks, diagonal, bulk) if bulk else GlobalSolver(channel, blocks, diagonal)
     displacement = solver.solve(prescribed)
     slope = None
@@ -152,7 +162,7 @@ class GlobalSolver:
         return displacement
 
 
-def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
+def bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     """The number b of leading tiles 0..b-1 that the tile-by-tile solver can take: a channel of
     T identical tiles, each coupled only to its neighbours, whose tiles 1..b-1 are bulk (no
     absorber, no wall or fixed particle, the same shift on the diagonal); 0 if there are fewer
@@ -182,7 +192,7 @@ def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
 
 class TiledSolver:
     """:class:`GlobalSolver` for a channel whose tiles 1..b-1 are identical bulk tiles
-    (b = ``bulk_tiles``, from :func:`_bulk_tiles`), by block elimination from the wall.
+    (b = ``bulk_tiles``, from :func:`bulk_tiles`), by block elimination from the wall.
 
     The matrix is block tridiagonal: A_0 (the wall's tile), the bulk A (tiles 1..b-1), then the
     tail (tiles b..T-1: the absorber and the fixed end) as one block; the coupling C between

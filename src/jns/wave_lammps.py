@@ -29,6 +29,7 @@ from jns.dft import GatedDFT, drive_timing
 from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
 from jns.matrices import SPRING_MODELS, rest_lengths
+from jns.waves import PROTOCOL, Protocol
 
 BOND_K = 0.5  # = kappa / 2
 BOND_STYLES = ("jns/network", "harmonic")  # harmonic: the same springs without dashpots (benchmark baseline)
@@ -174,11 +175,9 @@ def drive_channel(
     omega_hat: float,
     *,
     amplitude: float,
-    dt_max: float = 0.05,
+    protocol: Protocol = PROTOCOL,
     springs: str = "unstressed",
     samples_per_period: int = 32,
-    trigger: float | None = None,
-    arrival_fraction: float = 0.9,
     expected_speed: float | None = None,
     max_steps: int | None = None,
     progress: Callable[[str], None] | None = None,
@@ -186,12 +185,13 @@ def drive_channel(
 ) -> DrivenRun:
     """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
     (compression) or y (shear) and accumulate the gated DFT (``jns.dft``) until the wave has
-    reached ``arrival_fraction`` of the channel.
+    reached the protocol's arrival fraction of the channel.
 
-    The time step is the largest at most ``dt_max`` that makes the drive period a whole
+    The time step is the largest at most the protocol's dt that makes the drive period a whole
     number of steps (:func:`jns.dft.drive_timing`), so the DFT projects onto omega_hat exactly;
     the DFT callback (``fix external pf/callback``) samples ``samples_per_period`` times a
-    period. The motion gate is ``trigger`` (default 1e-3 ``amplitude``).
+    period. The motion gate is the protocol's trigger times ``amplitude``, and a particle's
+    window opens its n_delay periods after its gates.
 
     The run ends when the gated front (:meth:`jns.dft.GatedDFT.front`) reaches the target, or,
     if it stalls first (the wave decays below the motion gate), when a front at its average
@@ -200,9 +200,8 @@ def drive_channel(
     shear wave. ``max_steps`` defaults to the time a front at speed 0.02 would need.
     """
     component = POLARIZATIONS[polarization]
-    dt, stride, period_steps = drive_timing(omega_hat, dt_max, samples_per_period)
-    trigger = 1e-3 * amplitude if trigger is None else trigger
-    target = arrival_fraction * channel.box[0]
+    dt, stride, period_steps = drive_timing(omega_hat, protocol.dt, samples_per_period)
+    target = protocol.arrival_fraction * channel.box[0]
     max_steps = math.ceil(target / (0.02 * dt)) if max_steps is None else max_steps
     start = time.perf_counter()
     x0 = channel.position
@@ -214,8 +213,9 @@ def drive_channel(
         omega=omega_hat,
         dt=dt,
         c0=expected_speed or 1.0,
-        trigger=trigger,
+        trigger=protocol.trigger * amplitude,
         wall=channel.wall,
+        delay_periods=protocol.n_delay,
         stride=stride,
         gate_component=component,
     )

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -19,9 +19,8 @@ from jns.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.packing import Packing, packing_fraction, pressure_hat
 from jns.wave_frequency import steady_states
 from jns.waves import (
-    FIT_FRACTION,
-    FLOOR,
-    N_MIN,
+    PROTOCOL,
+    Protocol,
     bragg_index,
     channel_length,
     check_stability,
@@ -96,6 +95,7 @@ def estimate_waves(
     springs: str,
     group_velocity: str = "secant",
     cache: ChannelCache | None = None,
+    protocol: Protocol = PROTOCOL,
 ) -> dict[str, WaveEstimate]:
     """k_hat and alpha_hat from a frequency-domain solve on a channel of 10 wavelengths at c = 1
     (jns.wave_frequency), and the group velocity d omega / d k, for each of ``polarizations``
@@ -125,9 +125,16 @@ def estimate_waves(
             trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs, derivative=derivative
         )
         return states, {
-            pol: measure(x0, state.amplitude, state.phase, pol, omega, 1.0, usable=x0 < state.absorber_start)[
-                0
-            ]
+            pol: measure(
+                x0,
+                state.amplitude,
+                state.phase,
+                pol,
+                omega,
+                1.0,
+                x0 < state.absorber_start,
+                protocol=protocol,
+            )[0]
             for pol, state in states.items()
         }
 
@@ -152,6 +159,7 @@ def estimate_waves(
                     omega_hat * (1 + sign * relative_step),
                     1.0,
                     usable=x0 < state.absorber_start,
+                    protocol=protocol,
                 )[0]["k_hat"]
                 for sign in (1, -1)
             ]
@@ -173,10 +181,59 @@ def estimate_waves(
     return estimates
 
 
-def plan_channel(packing: Packing, estimate: WaveEstimate) -> tuple[int, float | None]:
+def plan_channel(
+    packing: Packing, estimate: WaveEstimate, protocol: Protocol = PROTOCOL
+) -> tuple[int, float | None]:
     """``--tiles auto``: a channel of :func:`jns.waves.channel_length` (whole tiles, or a long
     packing cut to it), as (tiles, length) for :func:`jns.channel.tile_channel`."""
-    return channel_plan(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0))
+    return channel_plan(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0, protocol))
+
+
+@dataclass
+class Response:
+    """What either solver gives for one polarization: per-particle amplitudes and phases (N, 2),
+    DFT periods per particle (-1 for the steady state), the displacement snapshot, the particles
+    usable in the fits, and the solver's own run attributes."""
+
+    amplitude: np.ndarray
+    phase: np.ndarray
+    n_cycles: np.ndarray
+    snapshot: np.ndarray
+    usable: np.ndarray
+    attrs: dict = field(default_factory=dict)
+
+
+def lammps_response(run, protocol: Protocol) -> Response:
+    """The :class:`Response` of a :class:`jns.wave_lammps.DrivenRun`: particles with at least
+    the protocol's n_min whole periods are usable."""
+    return Response(
+        run.amplitude,
+        run.phase,
+        run.n_cycles,
+        run.displacement,
+        run.n_cycles >= protocol.n_min,
+        {
+            "dt": run.dt,
+            "stride": run.stride,
+            "steps": run.steps,
+            "arrival": run.arrival,
+            "front": run.front,
+            "front_speed": run.front_speed,
+        },
+    )
+
+
+def steady_state_response(state, channel: Channel) -> Response:
+    """The :class:`Response` of a :class:`jns.wave_frequency.SteadyState`: particles before the
+    absorber are usable."""
+    return Response(
+        state.amplitude,
+        state.phase,
+        np.full(channel.n, -1),
+        state.displacement.real,
+        channel.position[:, 0] < state.absorber_start,
+        {"absorber_start": state.absorber_start},
+    )
 
 
 @dataclass
@@ -199,7 +256,7 @@ def run_waves(
     *,
     tiles="auto",
     springs: str = "unstressed",
-    dt: float = 0.05,
+    protocol: Protocol = PROTOCOL,
     solver: str = "lammps",
     unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
@@ -212,8 +269,10 @@ def run_waves(
     shorter than compression waves), the same for both solvers. The frequency solver factorises
     each distinct channel once, for all the polarizations that share it (all of them, with a
     fixed ``tiles``). ``cache`` (a sweep's) gives the channels; the results do not depend on it.
+    ``protocol`` sets the gates, filters, channel sizing and the largest time step.
     """
     start = time.perf_counter()
+    dt = protocol.dt
     cache = cache or ChannelCache(packing)
     p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     drive = drive_amplitude(p_hat)
@@ -226,9 +285,10 @@ def run_waves(
         springs,
         group_velocity="secant" if solver == "lammps" else "tangent",
         cache=cache,
+        protocol=protocol,
     )
     plans = {
-        pol: plan_channel(packing, estimate) if tiles == "auto" else (tiles, None)
+        pol: plan_channel(packing, estimate, protocol) if tiles == "auto" else (tiles, None)
         for pol, estimate in estimates.items()
     }
     channels = {plan: cache.channel(plan) for plan in dict.fromkeys(plans.values())}
@@ -250,7 +310,7 @@ def run_waves(
         "unwrap": unwrap,
         "dt_stable": dt_stable,
     }
-    fields = {}  # polarization -> (amplitude, phase, n_cycles, snapshot, usable, solver attrs)
+    responses: dict[str, Response] = {}
     if solver == "lammps":
         from jns.wave_lammps import drive_channel
 
@@ -264,26 +324,12 @@ def run_waves(
                 gamma_hat,
                 omega_hat,
                 amplitude=drive,
-                dt_max=dt,
+                protocol=protocol,
                 springs=springs,
                 expected_speed=estimates[pol].group_velocity,
                 progress=progress,
             )
-            fields[pol] = (
-                run.amplitude,
-                run.phase,
-                run.n_cycles,
-                run.displacement,
-                run.n_cycles >= N_MIN,
-                {
-                    "dt": run.dt,
-                    "stride": run.stride,
-                    "steps": run.steps,
-                    "arrival": run.arrival,
-                    "front": run.front,
-                    "front_speed": run.front_speed,
-                },
-            )
+            responses[pol] = lammps_response(run, protocol)
     else:
         for plan, channel in channels.items():
             sharing = [pol for pol in polarizations if plans[pol] == plan]
@@ -291,18 +337,14 @@ def run_waves(
                 progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
             states = steady_states(channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs)
             for pol, state in states.items():
-                fields[pol] = (
-                    state.amplitude,
-                    state.phase,
-                    np.full(channel.n, -1),
-                    state.displacement.real,
-                    channel.position[:, 0] < state.absorber_start,
-                    {"absorber_start": state.absorber_start},
-                )
+                responses[pol] = steady_state_response(state, channel)
     results = {}
-    for pol, (amplitude, phase, n_cycles, snapshot, usable, solver_attrs) in fields.items():
+    for pol, response in responses.items():
         channel, estimate = channels[plans[pol]], estimates[pol]
-        fit, in_fit = measure(channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap)
+        amplitude, phase, usable = response.amplitude, response.phase, response.usable
+        fit, in_fit = measure(
+            channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap, protocol
+        )
         fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
         slabs = coherent_slabs(
@@ -310,7 +352,9 @@ def run_waves(
         )
         fit.update(
             slab_width=slabs.width,
-            **measure_fields(slabs, POLARIZATIONS[pol], omega_hat, FLOOR * drive, FIT_FRACTION),
+            **measure_fields(
+                slabs, POLARIZATIONS[pol], omega_hat, protocol.floor * drive, protocol.fit_fraction
+            ),
         )
         attrs = {
             "polarization": pol,
@@ -321,11 +365,13 @@ def run_waves(
             "estimated_k_hat": estimate.k_hat,
             "estimated_alpha_hat": estimate.alpha_hat,
             "estimated_group_velocity": estimate.group_velocity,
-            **solver_attrs,
+            **response.attrs,
             **fit,
             "wall_seconds": time.perf_counter() - start,
         }
-        results[pol] = WaveResult(channel, amplitude, phase, n_cycles, snapshot, in_fit, slabs, attrs)
+        results[pol] = WaveResult(
+            channel, amplitude, phase, response.n_cycles, response.snapshot, in_fit, slabs, attrs
+        )
     return results
 
 
@@ -351,7 +397,7 @@ def run_sweep(
     *,
     tiles="auto",
     springs: str = "unstressed",
-    dt: float = 0.05,
+    protocol: Protocol = PROTOCOL,
     solver: str = "lammps",
     unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
@@ -362,7 +408,7 @@ def run_sweep(
     the later ones. Every drive's stability is checked before the first run."""
     cache = ChannelCache(packing)
     for gamma_hat, omega_hat in drives:
-        cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
+        cache.check_stability(gamma_hat, omega_hat, protocol.dt if solver == "lammps" else None, springs)
     for index in sorted(range(len(drives)), key=lambda i: (drives[i][1], drives[i][0])):
         yield (
             index,
@@ -372,7 +418,7 @@ def run_sweep(
                 *drives[index],
                 tiles=tiles,
                 springs=springs,
-                dt=dt,
+                protocol=protocol,
                 solver=solver,
                 unwrap=unwrap,
                 progress=progress,

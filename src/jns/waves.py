@@ -1,15 +1,15 @@
 """A wave run from request to result: validation, stability, channel length, measurement.
 
 Conventions (d = m = kappa = 1): the wall's displacement amplitude is A = P_hat / 100 (the
-paper's); the motion gate and the amplitude floor are relative to A, ``TRIGGER`` A and
-``FLOOR`` A (the paper's absolute 1e-6 and 3e-7 at P_hat = 0.1, where A = 1e-3); particles
-with fewer than ``N_MIN`` whole periods in their DFT window are left out of the fits.
+paper's). The protocol of a run, its gates, filters and channel sizing, is one
+:class:`Protocol` (``PROTOCOL``: the paper's); the solvers, the DFT and the fits receive it.
 """
 
 from __future__ import annotations
 
 import math
 import os
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -19,14 +19,34 @@ from jns.fits import UNWRAP_MODES, fit_region, fit_wave, transverse_ratio
 from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix
 from jns.modes import spectral_norm
 
-DEFAULT_DT = 0.05  # from the time-step convergence test (README, tests/test_wave_lammps.py)
-TRIGGER = 1e-3
-FLOOR = 3e-4
-N_MIN = 5
-N_DELAY = 3
-ARRIVAL_FRACTION = 0.9
-FIT_FRACTION = 0.5
-FIT_WAVELENGTHS = 5  # --tiles auto: the fit region spans this many wavelengths ...
+
+@dataclass(frozen=True)
+class Protocol:
+    """The protocol of a driven wave run (Appendices A and B), thresholds relative to the wall's
+    displacement amplitude A (the paper's absolute 1e-6 and 3e-7 at P_hat = 0.1, A = 1e-3, so
+    that the filters mean the same at every pressure).
+
+    trigger : the motion gate: a particle's DFT gate opens once |u| > trigger A.
+    floor : the amplitude floor of the fits, floor A.
+    n_min : particles with fewer whole periods in their DFT window are left out of the fits.
+    n_delay : whole periods a particle's window waits after its gates open.
+    arrival_fraction : a run ends when the wave has reached this fraction of the channel.
+    fit_fraction : the fits keep the first this fraction of the x0 range above the floor.
+    fit_wavelengths : ``--tiles auto``: the fit region spans this many wavelengths.
+    dt : the largest time step (from the time-step convergence test, tests/test_wave_lammps.py).
+    """
+
+    trigger: float = 1e-3
+    floor: float = 3e-4
+    n_min: int = 5
+    n_delay: int = 3
+    arrival_fraction: float = 0.9
+    fit_fraction: float = 0.5
+    fit_wavelengths: float = 5
+    dt: float = 0.05
+
+
+PROTOCOL = Protocol()
 SOLVERS = ("lammps", "frequency")
 # Bragg reflection by the tiling: k L_tile / pi within this of a whole number m >= 1.
 # From the frequency-domain scan of studies/bragg_band.py: near k L / pi = 1 the amplitude R^2
@@ -38,7 +58,7 @@ SOLVER_AGREEMENT = 0.02
 
 
 # a LAMMPS run whose drive period takes more steps than this (dt far below what the network
-# needs: DEFAULT_DT resolves it) would run for at least N_MIN + N_DELAY such periods
+# needs: the protocol's dt resolves it) would run for at least n_min + n_delay such periods
 MAX_PERIOD_STEPS = 10**7
 # contacts damped this hard relax 10^4 times slower than they oscillate: no wave to measure (the
 # paper's range is 0.001 to 0.25)
@@ -154,17 +174,21 @@ def check_stability(
     return dt_stable
 
 
-def channel_length(wavelength: float, alpha_hat: float, amplitude: float) -> float:
-    """The channel length --tiles auto asks for: the shorter of
+def channel_length(
+    wavelength: float, alpha_hat: float, amplitude: float, protocol: Protocol = PROTOCOL
+) -> float:
+    """The channel length --tiles auto asks for, behind a front at the protocol's arrival
+    fraction: the shorter of
 
-    * N_MIN + N_DELAY periods of accumulation behind a front at 90% plus a fit region of
-      FIT_WAVELENGTHS wavelengths (the first half of the usable range): about 20 wavelengths;
+    * n_min + n_delay periods of accumulation plus a fit region of fit_wavelengths wavelengths
+      (the first fit_fraction of the usable range): about 20 wavelengths;
     * the same accumulation plus the whole decay of the amplitude to the floor.
     """
-    accumulate = (N_MIN + N_DELAY) * wavelength
-    by_wavelengths = accumulate + FIT_WAVELENGTHS * wavelength / FIT_FRACTION
-    by_decay = accumulate + (math.log(1 / FLOOR) / alpha_hat if alpha_hat > 0 else math.inf)
-    return min(by_wavelengths, by_decay) / ARRIVAL_FRACTION
+    p = protocol
+    accumulate = (p.n_min + p.n_delay) * wavelength
+    by_wavelengths = accumulate + p.fit_wavelengths * wavelength / p.fit_fraction
+    by_decay = accumulate + (math.log(1 / p.floor) / alpha_hat if alpha_hat > 0 else math.inf)
+    return min(by_wavelengths, by_decay) / p.arrival_fraction
 
 
 def measure(
@@ -176,9 +200,11 @@ def measure(
     drive: float,
     usable: np.ndarray | None = None,
     unwrap: str = "slabs",
+    protocol: Protocol = PROTOCOL,
 ) -> tuple[dict, np.ndarray]:
-    """The fits of Appendix B on the drive's component, and the transverse ratio; (results,
-    fit-region mask). ``usable`` (e.g. n_cycles >= N_MIN) preselects the particles."""
+    """The fits of Appendix B on the drive's component (the protocol's floor and fit fraction),
+    and the transverse ratio; (results, fit-region mask). ``usable`` (e.g. n_cycles >= n_min)
+    preselects the particles."""
     along = POLARIZATIONS[polarization]
     usable = np.ones(len(x0), bool) if usable is None else usable
     polarized = np.where(usable, amplitude[:, along], np.nan)
@@ -187,11 +213,11 @@ def measure(
         polarized,
         phase[:, along],
         omega_hat,
-        amplitude_floor=FLOOR * drive,
-        fit_fraction=FIT_FRACTION,
+        amplitude_floor=protocol.floor * drive,
+        fit_fraction=protocol.fit_fraction,
         unwrap=unwrap,
     )
-    keep = fit_region(x0, polarized, FLOOR * drive, FIT_FRACTION)
+    keep = fit_region(x0, polarized, protocol.floor * drive, protocol.fit_fraction)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
     return fit, keep
 
