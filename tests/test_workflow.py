@@ -220,6 +220,9 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
         and "claims by the headline measurement" in claims
     )
     assert "link.spectral.above" in claims and "control.normal_dashpots" in claims
+    findings = (workflow_copy / "results" / "findings.md").read_text()
+    summary = next(line for line in claims.splitlines() if "claims by the headline measurement" in line)
+    assert summary in findings and "frequency solver with the coherent fit" in findings
     spectra = xr.load_dataset(workflow_copy / "results" / "cubes" / "spectra.nc")
     assert set(spectra.dashpots.values) == {"full", "normal"} and spectra.gamma_hat.size == 2
     again = snakemake(workflow_copy, "--cores", "2", "-n")

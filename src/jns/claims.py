@@ -483,11 +483,13 @@ def headline(long: pd.DataFrame) -> pd.DataFrame:
     return pd.concat([chosen, first.set_index("id").drop(index=chosen.index, errors="ignore")]).loc[first.id]
 
 
-def _cell(row) -> str:
+def cell(row, verdict: bool = True) -> str:
+    """A measurement as text: value +- one standard error (verdict), or (verdict); without the
+    verdict when ``verdict`` is false."""
     if not np.isfinite(row.value):
         return f"({row.verdict})"
     error = f" +- {row.uncertainty:.2g}" if np.isfinite(row.uncertainty) else ""
-    return f"{row.value:.4g}{error} ({row.verdict})"
+    return f"{row.value:.4g}{error}" + (f" ({row.verdict})" if verdict else "")
 
 
 def glance_table(long: pd.DataFrame) -> pd.DataFrame:
@@ -501,14 +503,14 @@ def glance_table(long: pd.DataFrame) -> pd.DataFrame:
             "id": top.index,
             "claim": [BY_ID[i].statement for i in top.index],
             "paper": [BY_ID[i].paper for i in top.index],
-            "headline": [_cell(r) for r in top.itertuples()],
+            "headline": [cell(r) for r in top.itertuples()],
             "headline route": [f"{r.solver}, {r.fit} fit" if r.solver else "" for r in top.itertuples()],
         }
     )
     others = long.merge(top[["route"]].rename(columns={"route": "top"}), left_on="id", right_index=True)
     others = others[others.route != others.top]
     for route in dict.fromkeys(others.route):
-        cells = {r.id: _cell(r) for r in others[others.route == route].itertuples()}
+        cells = {r.id: cell(r) for r in others[others.route == route].itertuples()}
         table[route] = [cells.get(i, "") for i in table.id]
     table["where"] = [BY_ID[i].where for i in table.id]
     return table
@@ -526,4 +528,13 @@ def claims_table(*args, **kwargs) -> pd.DataFrame:
     return glance_table(claims_long(*args, **kwargs))
 
 
-__all__ = ["claims_long", "claims_table", "glance_table", "headline", "routes", "summary_line", "verdict"]
+__all__ = [
+    "cell",
+    "claims_long",
+    "claims_table",
+    "glance_table",
+    "headline",
+    "routes",
+    "summary_line",
+    "verdict",
+]

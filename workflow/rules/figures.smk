@@ -239,6 +239,27 @@ rule claims:
         "../../scripts/build_claims.py"
 
 
+rule findings:
+    """The study's findings in words, written from the claims long table and the waves cube
+    (jns.findings): the headline route, the verdict counts, each claim beside the paper's
+    value, and the notable findings where the study measured them."""
+    input:
+        claims=rules.claims.output.csv,
+        waves="results/cubes/waves.nc",
+    output:
+        report(
+            "results/findings.md", caption="../report/findings.rst", category="Claims"
+        ),
+    log:
+        "logs/figures/findings.log",
+    benchmark:
+        "benchmarks/figures/findings.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/build_findings.py"
+
+
 # the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
 SPECTRUM_MAPS = (
     [
@@ -308,4 +329,5 @@ rule figures:
         rules.figure_wave_particles.output,
         rules.figure_tile_sizes.output,
         rules.claims.output,
+        rules.findings.output,
         SPECTRA_FIGURES,
