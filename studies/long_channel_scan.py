@@ -11,7 +11,7 @@ import pandas as pd
 
 from jns.io import read_packing
 from jns.packing_generator import generate_packing
-from jns.plan import long_aspect
+from jns.plan import long_aspect, packing_path
 from jns.wave_analysis import wave_crossovers
 from jns.wave_run import run_wave
 
@@ -20,9 +20,7 @@ RATIOS = np.geomspace(0.3, 3, 16)
 
 
 def packing(n, aspect=1):
-    path = Path("results/packings") / (
-        f"N{n}" + (f"_A{aspect}" if aspect > 1 else "") + f"_P{P_HAT}_seed{SEED}.nc"
-    )
+    path = Path(packing_path(n, P_HAT, SEED, aspect))
     return (
         read_packing(path)
         if path.exists()

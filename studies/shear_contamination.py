@@ -3,14 +3,22 @@ against the frequency domain, and the coherence |<A e^(i phi)>| / <A> of y: wher
 own component stops dominating. Usage: shear_contamination.py [RUN NAME]"""
 
 import sys
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-name = sys.argv[1] if len(sys.argv) > 1 else "N100_P0.02_seed1_gamma0.05_w0.5"
-runs = {
-    solver: xr.load_dataset(f"results/waves/{solver}/shear/{name}.nc") for solver in ("lammps", "frequency")
-}
+from jns.plan import wave_path
+
+
+def path(solver: str) -> Path:
+    """The run's file (jns.plan's scheme): N = 100, P_hat = 0.02, gamma_hat = 0.05 at
+    0.5 omega_c, or the run named on the command line."""
+    default = Path(wave_path(solver, "shear", 100, 0.02, 1, 0.05, 0.5))
+    return default.with_name(f"{sys.argv[1]}.nc") if len(sys.argv) > 1 else default
+
+
+runs = {solver: xr.load_dataset(path(solver)) for solver in ("lammps", "frequency")}
 for solver, run in runs.items():
     a = run.attrs
     fitted = run.x0.values[run.in_fit.values == 1]

@@ -113,3 +113,20 @@ def test_long_channels_run_on_packings_as_wide_as_their_tiles():
     assert stages["packing"]["jobs"] == without["packing"]["jobs"] + 2
     # the long packings (14600 and 29200 disks) cost more than all the others together
     assert stages["packing"]["core_hours"] > 2 * without["packing"]["core_hours"]
+
+
+def test_file_names_follow_the_one_scheme_per_stage():
+    """run_path fills the stage's wildcard pattern (the rules' own) with a run's values, numbers
+    in their shortest form; a tile name parses back to (N, aspect)."""
+    from jns.plan import parse_tile, run_path, scheme, tile_name
+
+    wave = {"solver": "lammps", "polarization": "shear", "N": 100, "P_hat": 0.02, "seed": 1}
+    wave.update(gamma_hat=0.05, ratio=1.0, aspect=146)
+    assert run_path("wave", wave) == "results/waves/lammps/shear/N100_A146_P0.02_seed1_gamma0.05_w1.0.nc"
+    assert run_path("packing", wave, "logs") == "logs/packings/N100_A146_P0.02_seed1.log"
+    assert run_path("modes", {**wave, "aspect": 1}) == "results/modes/N100_P0.02_seed1_gamma0.05.nc"
+    assert scheme("wave", "benchmarks", solver="lammps") == (
+        "benchmarks/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+    )
+    for n, aspect in ((40, 1), (100, 146)):
+        assert parse_tile(tile_name(n, aspect)) == (n, aspect)

@@ -1,10 +1,11 @@
 """The runs a config asks for, and what they cost: one definition for the Snakefile and ``jns plan``.
 
 ``packing_runs``, ``long_packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's
-runs as dicts of wildcards (the workflow builds its file names from them); ``frequency_sweeps``
+runs as dicts of wildcards, and ``SCHEMES`` (with :func:`run_path`) names their files: the one
+definition of the file names for the workflow's rules and ``studies/``; ``frequency_sweeps``
 groups the frequency-domain runs into their jobs, one per packing. ``estimate_seconds`` is a rough
 cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
-on the default study's measured run times (the ``benchmarks/`` files; README, "Planning"):
+on the default study's measured run times (the ``benchmarks/`` files):
 
 * packing: 2e-4 n^1.5 s, n = N x aspect disks (FIRE minimisation, roughly n^1.5 steps x n;
   measured about 190 s and 590 s for the long packings of 14600 and 29200 disks);
@@ -36,6 +37,64 @@ ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
 SPECTRUM_FREQUENCIES = 300  # jns.spectrum.default_omegas
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
+
+
+# --- file names: one scheme per stage, for the workflow's rules, its inputs and studies/ ---
+
+# Snakemake wildcard patterns of each stage's run files, below a root folder (results, logs or
+# benchmarks); {tile} is N{N} (a square of N disks) or N{N}_A{aspect} (a long periodic box)
+SCHEMES = {
+    "packing": "packings/{tile}_P{P_hat}_seed{seed}",
+    "modes": "modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
+    "mode_vectors": "modes/vectors/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
+    "wave": "waves/{solver}/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}",
+    "spectrum": "spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
+}
+SUFFIXES = {"results": ".nc", "logs": ".log", "benchmarks": ".tsv"}
+
+
+def scheme(stage: str, root: str = "results", **fixed) -> str:
+    """The file pattern of ``stage`` below ``root`` (``results``, ``logs``, ``benchmarks``), with
+    the wildcards in ``fixed`` filled in (numbers as in file names, :func:`fmt`): every
+    wildcard filled gives one run's path."""
+    pattern = f"{root}/{SCHEMES[stage]}{SUFFIXES[root]}"
+    for key, value in fixed.items():
+        pattern = pattern.replace(f"{{{key}}}", fmt(value))
+    return pattern
+
+
+def fmt(value) -> str:
+    """A config number as it appears in file names (shortest round-tripping form)."""
+    return repr(float(value)) if isinstance(value, float) else str(value)
+
+
+def tile_name(N: int, aspect: int = 1) -> str:
+    """The packing's shape in file names: N{N}, a square of N disks, or N{N}_A{aspect}, a long
+    periodic box ``aspect`` squares of N disks long (N x aspect disks)."""
+    return f"N{N}" if aspect == 1 else f"N{N}_A{aspect}"
+
+
+def parse_tile(tile: str) -> tuple[int, int]:
+    """(N, aspect) of a tile name."""
+    n, _, aspect = tile[1:].partition("_A")
+    return int(n), int(aspect or 1)
+
+
+def run_path(stage: str, run: dict, root: str = "results") -> str:
+    """The file of one run (a dict of this module's run functions) of ``stage`` below ``root``:
+    its N and aspect make the {tile}, keys the scheme lacks are ignored."""
+    fields = dict(run)
+    aspect = fields.pop("aspect", 1)
+    if "{tile}" in SCHEMES[stage]:
+        fields["tile"] = tile_name(fields.pop("N"), aspect)
+    return scheme(stage, root, **fields)
+
+
+def packing_path(N: int, P_hat: float, seed: int, aspect: int = 1) -> str:
+    return run_path("packing", {"N": N, "P_hat": P_hat, "seed": seed, "aspect": aspect})
+
+
+# --- the runs of a config ---
 
 
 def packing_runs(config: dict) -> list[dict]:

@@ -3,48 +3,33 @@
 import math
 import shlex
 import sys
+from pathlib import Path
 
 from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
 from jns.plan import (
     estimate_seconds,
+    fmt,
     frequency_sweeps,
     memory_mb,
     mode_runs,
+    packing_path,
     packing_runs,
+    parse_tile,
     picture_runs,
+    run_path,
     runtime_minutes,
+    scheme,
     spectrum_runs,
     wave_omega_hat as omega_of,
     wave_runs,
 )
 
 
-def fmt(value):
-    """A config number as it appears in file names (shortest round-tripping form)."""
-    return repr(float(value)) if isinstance(value, float) else str(value)
-
-
-def tile_name(N, aspect=1):
-    """The packing's shape in file names: N{N}, a square of N disks, or N{N}_A{aspect}, a long
-    periodic box ``aspect`` squares of N disks long (N x aspect disks)."""
-    return f"N{N}" if aspect == 1 else f"N{N}_A{aspect}"
-
-
-def parse_tile(tile):
-    """(N, aspect) of a tile name."""
-    n, _, aspect = tile[1:].partition("_A")
-    return int(n), int(aspect or 1)
-
-
 def packing_shape(tile):
     """(disks, aspect) that `jns packing` makes for a tile name."""
     n, aspect = parse_tile(tile)
     return n * aspect, aspect
-
-
-def packing_path(N, P_hat, seed, aspect=1):
-    return f"results/packings/{tile_name(N, aspect)}_P{fmt(P_hat)}_seed{seed}.nc"
 
 
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
@@ -60,18 +45,10 @@ if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
     )
 
 
-def modes_path(N, P_hat, seed, gamma_hat, folder="results/modes"):
-    return f"{folder}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}.nc"
+MODES = [run_path("modes", modes) for modes in mode_runs(config)]
 
 
-MODES = [modes_path(**modes) for modes in mode_runs(config)]
-
-
-def spectrum_path(N, P_hat, seed, gamma_hat, polarization, dashpots):
-    return f"results/spectra/{dashpots}/{polarization}/N{N}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}.nc"
-
-
-SPECTRA = [spectrum_path(**run) for run in spectrum_runs(config)]
+SPECTRA = [run_path("spectrum", run) for run in spectrum_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
 PICTURE_RUNS = picture_runs(config)
@@ -79,15 +56,8 @@ PICTURE_RUN = {key: PICTURE_RUNS[0][key] for key in ("N", "seed", "gamma_hat")}
 PICTURE_PRESSURES = {"high": PICTURE_RUNS[0]["P_hat"], "low": PICTURE_RUNS[-1]["P_hat"]}
 
 
-def wave_path(solver, polarization, N, P_hat, seed, gamma_hat, ratio, aspect=1):
-    return (
-        f"results/waves/{solver}/{polarization}/"
-        f"{tile_name(N, aspect)}_P{fmt(P_hat)}_seed{seed}_gamma{fmt(gamma_hat)}_w{fmt(ratio)}.nc"
-    )
-
-
 WAVE_RUNS = wave_runs(config)
-WAVES = [wave_path(**wave) for wave in WAVE_RUNS]
+WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
 
 
 def wave_omega_hat(wildcards):
@@ -98,8 +68,8 @@ def sweep_job(sweep):
     """A frequency-domain sweep's job (one per packing): its rule name, packing, outputs (for
     each (gamma_hat, ratio) pair one file per polarization, the order `jns wave --out` takes),
     and its --gamma-hat and --omega-hat lists."""
-    tile = tile_name(sweep["N"], sweep["aspect"])
-    name = f"{tile}_P{fmt(sweep['P_hat'])}_seed{sweep['seed']}"
+    packing = packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"])
+    name = Path(packing).stem
     polarizations = config["waves"]["polarizations"]
     runs = {
         (run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]
@@ -110,19 +80,17 @@ def sweep_job(sweep):
     return {
         "rule": f"wave_frequency_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}",
         "name": name,
-        "packing": packing_path(
-            sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"]
-        ),
+        "packing": packing,
         "outputs": [
-            wave_path(
-                "frequency",
-                pol,
-                sweep["N"],
-                sweep["P_hat"],
-                sweep["seed"],
-                g,
-                r,
-                sweep["aspect"],
+            run_path(
+                "wave",
+                {
+                    **sweep,
+                    "solver": "frequency",
+                    "polarization": pol,
+                    "gamma_hat": g,
+                    "ratio": r,
+                },
             )
             for g, r in sweep["drives"]
             for pol in polarizations
@@ -165,34 +133,23 @@ FIGURE_GAMMA = nearest(config["waves"]["gamma_hat"], 0.1)
 
 def particle_runs(polarization):
     """The figure runs below and above omega_c nearest to it, among those the config makes."""
-    wanted = (
-        PARTICLE_SOLVER,
-        polarization,
-        FIGURE_N,
-        FIGURE_P_HAT,
-        FIGURE_SEED,
-        FIGURE_GAMMA,
-        1,
+    wanted = {
+        "solver": PARTICLE_SOLVER,
+        "polarization": polarization,
+        "N": FIGURE_N,
+        "P_hat": FIGURE_P_HAT,
+        "seed": FIGURE_SEED,
+        "gamma_hat": FIGURE_GAMMA,
+        "aspect": 1,
+    }
+    runs = sorted(
+        (wave for wave in WAVE_RUNS if all(wave[key] == wanted[key] for key in wanted)),
+        key=lambda wave: wave["ratio"],
     )
-    keys = ("solver", "polarization", "N", "P_hat", "seed", "gamma_hat", "aspect")
-    ratios = sorted(
-        wave["ratio"]
-        for wave in WAVE_RUNS
-        if tuple(wave[key] for key in keys) == wanted
-    )
-    chosen = [r for r in ratios if r < 1][-1:] + [r for r in ratios if r > 1][:1]
-    return [
-        wave_path(
-            PARTICLE_SOLVER,
-            polarization,
-            FIGURE_N,
-            FIGURE_P_HAT,
-            FIGURE_SEED,
-            FIGURE_GAMMA,
-            r,
-        )
-        for r in chosen
-    ]
+    chosen = [w for w in runs if w["ratio"] < 1][-1:] + [
+        w for w in runs if w["ratio"] > 1
+    ][:1]
+    return [run_path("wave", wave) for wave in chosen]
 
 
 PARTICLE_RUNS = {

@@ -33,22 +33,10 @@ rule figure_mode_pictures:
     """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
     scattering mode and a plane-wave-like one."""
     input:
-        high_packing=packing_path(
-            PICTURE_RUN["N"], PICTURE_PRESSURES["high"], PICTURE_RUN["seed"]
-        ),
-        low_packing=packing_path(
-            PICTURE_RUN["N"], PICTURE_PRESSURES["low"], PICTURE_RUN["seed"]
-        ),
-        high_modes=modes_path(
-            **PICTURE_RUN,
-            P_hat=PICTURE_PRESSURES["high"],
-            folder="results/modes/vectors",
-        ),
-        low_modes=modes_path(
-            **PICTURE_RUN,
-            P_hat=PICTURE_PRESSURES["low"],
-            folder="results/modes/vectors",
-        ),
+        high_packing=run_path("packing", PICTURE_RUNS[0]),
+        low_packing=run_path("packing", PICTURE_RUNS[-1]),
+        high_modes=run_path("mode_vectors", PICTURE_RUNS[0]),
+        low_modes=run_path("mode_vectors", PICTURE_RUNS[-1]),
     output:
         png=report(
             "results/figures/fig3be_mode_pictures.png",
@@ -263,13 +251,16 @@ rule findings:
 # the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
 SPECTRUM_MAPS = (
     [
-        spectrum_path(
-            config["spectra"]["N"][0],
-            p,
-            config["spectra"]["seeds"][0],
-            min(config["spectra"]["gamma_hat"]),
-            config["spectra"]["polarizations"][0],
-            config["spectra"]["dashpots"][0],
+        run_path(
+            "spectrum",
+            {
+                "N": config["spectra"]["N"][0],
+                "P_hat": p,
+                "seed": config["spectra"]["seeds"][0],
+                "gamma_hat": min(config["spectra"]["gamma_hat"]),
+                "polarization": config["spectra"]["polarizations"][0],
+                "dashpots": config["spectra"]["dashpots"][0],
+            },
         )
         for p in dict.fromkeys(
             [max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])]

@@ -1,13 +1,13 @@
 rule modes:
     """Damped modes of one packing at one gamma_hat (dense up to N = 500, contour above)."""
     input:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        scheme("packing", tile="N{N}"),
     output:
-        "results/modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.nc",
+        scheme("modes"),
     log:
-        "logs/modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
+        scheme("modes", "logs"),
     benchmark:
-        "benchmarks/modes/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
+        scheme("modes", "benchmarks")
     conda:
         ENV
     # dense LAPACK runs are best one per core; the contour solver uses both
@@ -27,13 +27,13 @@ rule modes:
 rule mode_vectors:
     """Dense modes with eigenvectors, for the mode pictures."""
     input:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        scheme("packing", tile="N{N}"),
     output:
-        "results/modes/vectors/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.nc",
+        scheme("mode_vectors"),
     log:
-        "logs/modes/vectors_N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
+        scheme("mode_vectors", "logs"),
     benchmark:
-        "benchmarks/modes/vectors_N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
+        scheme("mode_vectors", "benchmarks")
     conda:
         ENV
     threads: 1

@@ -2,11 +2,11 @@ rule packing:
     """A jammed packing at P_hat (LAMMPS, one core): {tile} = N{N}, N disks in a square box, or
     N{N}_A{aspect}, N x aspect disks in a box aspect times as long as it is wide."""
     output:
-        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
+        scheme("packing"),
     log:
-        "logs/packings/{tile}_P{P_hat}_seed{seed}.log",
+        scheme("packing", "logs"),
     benchmark:
-        "benchmarks/packings/{tile}_P{P_hat}_seed{seed}.tsv"
+        scheme("packing", "benchmarks")
     # every later job waits on a packing, and the long ones take longest: start them first
     priority: 10
     conda:

@@ -1,13 +1,13 @@
 rule spectrum:
     """Line widths of one packing's response to plane-wave forces at one gamma_hat."""
     input:
-        "results/packings/N{N}_P{P_hat}_seed{seed}.nc",
+        scheme("packing", tile="N{N}"),
     output:
-        "results/spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.nc",
+        scheme("spectrum"),
     log:
-        "logs/spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.log",
+        scheme("spectrum", "logs"),
     benchmark:
-        "benchmarks/spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}.tsv"
+        scheme("spectrum", "benchmarks")
     conda:
         ENV
     threads: 1

@@ -3,13 +3,13 @@ rule wave_lammps:
     packing, N{N}_A{aspect}: one copy, cut to length), driven at omega_hat = {ratio} omega_c.
     """
     input:
-        "results/packings/{tile}_P{P_hat}_seed{seed}.nc",
+        scheme("packing"),
     output:
-        "results/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.nc",
+        scheme("wave", solver="lammps"),
     log:
-        "logs/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.log",
+        scheme("wave", "logs", solver="lammps"),
     benchmark:
-        "benchmarks/waves/lammps/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}.tsv"
+        scheme("wave", "benchmarks", solver="lammps")
     conda:
         ENV
     threads: 1
