@@ -1,5 +1,5 @@
-"""Benchmark: LAMMPS throughput of a full jns wave run against the springs alone (issue 4),
-and the frequency-domain solve against the LAMMPS run (issue 5).
+"""Benchmark: LAMMPS throughput of a full jns wave run against the springs alone,
+and the frequency-domain solve against the LAMMPS run.
 
 One 16000-particle channel (40 tiles of an N = 400 packing at P_hat = 0.02), compression at
 gamma_hat = 0.1, omega_hat = 0.1 (0.7 omega_c). Side by side in one process, on one core:
@@ -70,14 +70,9 @@ def main() -> None:
             f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)"
         )
     # the whole-channel LU that the tile-by-tile elimination replaces, on the same system
-    import jns.wave_frequency as wave_frequency
-
-    tiled = wave_frequency._bulk_tiles
-    wave_frequency._bulk_tiles = lambda channel, diagonal: 0
     start = time.perf_counter()
-    steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
+    steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude, layout="global")
     whole = time.perf_counter() - start
-    wave_frequency._bulk_tiles = tiled
     print(
         f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
         f"{run.seconds / whole:.0f} times faster than LAMMPS"

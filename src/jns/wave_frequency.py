@@ -32,7 +32,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.channel import POLARIZATIONS, Channel
-from jns.matrices import assemble, stiffness_blocks
+from jns.errors import JnsError
+from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
 
 
 @dataclass
@@ -53,6 +54,9 @@ class SteadyState:
         return np.angle(self.displacement)
 
 
+LAYOUTS = ("auto", "tiled", "global")
+
+
 def absorber_drag(x0: np.ndarray, length: float, layer: float, eta_max: float) -> np.ndarray:
     """The on-site drag eta(x0): 0 before ``length - layer``, then eta_max s^3, s in [0, 1]."""
     s = np.clip((x0 - (length - layer)) / layer, 0.0, 1.0) if layer > 0 else np.zeros_like(x0)
@@ -70,15 +74,17 @@ def steady_states(
     layer: float | None = None,
     eta_max: float | None = None,
     derivative: bool = False,
+    layout: str = "auto",
 ) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
     ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
     length of about one wavelength at the layer's end) set the absorber; ``layer = 0`` gives
-    the bare channel, reflections included. Channels with 3 bulk tiles or more are solved tile
-    by tile (:class:`TiledSolver`), others by one sparse LU of the whole channel
-    (:class:`GlobalSolver`). With ``derivative``, also dU / d omega_hat (the absorber moving
+    the bare channel, reflections included. ``layout``: ``auto`` solves channels with 3 bulk
+    tiles or more (:func:`bulk_tiles`) tile by tile (:class:`TiledSolver`) and others by one
+    sparse LU of the whole channel (:class:`GlobalSolver`); ``tiled`` or ``global`` asks for
+    one of them (``tiled`` on a channel without 3 bulk tiles is an error). With ``derivative``, also dU / d omega_hat (the absorber moving
     with omega_hat when ``eta_max`` is its default) from the same factorisation: the solution
     of D(omega) U' = -(dD / d omega) U with U' = 0 on the wall and the fixed end, D the
     dynamical matrix.
@@ -88,14 +94,19 @@ def steady_states(
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * np.eye(2)
+    dashpots = damping_blocks(channel.contacts)  # Gamma', the paper's full relative-velocity dashpots
+    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * dashpots
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
     diagonal = 1j * omega_hat * drag - omega_hat**2
     wall_dof = np.repeat(channel.wall, 2)
     prescribed = np.zeros((2 * n, len(polarizations)), dtype=complex)
     for column, polarization in enumerate(polarizations):
         prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization] :: 2], column] = -1j * amplitude
-    bulk = _bulk_tiles(channel, diagonal)
+    if layout not in LAYOUTS:
+        raise JnsError(f"unknown layout {layout!r}: choose one of {', '.join(LAYOUTS)}")
+    bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
+    if layout == "tiled" and not bulk:
+        raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
     solver = TiledSolver(channel, blocks, diagonal, bulk) if bulk else GlobalSolver(channel, blocks, diagonal)
     displacement = solver.solve(prescribed)
     slope = None
@@ -103,7 +114,7 @@ def steady_states(
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
         change = (
-            1j * gamma_hat * _laplacian_times(channel.contacts, displacement)
+            1j * gamma_hat * blocks_times(channel.contacts, dashpots, displacement)
             + d_diagonal[:, None] * displacement
         )
         slope = solver.solve(np.zeros_like(prescribed), -change)
@@ -116,20 +127,6 @@ def steady_states(
         )
         for column, polarization in enumerate(polarizations)
     }
-
-
-def _laplacian_times(contacts, u: np.ndarray) -> np.ndarray:
-    """Gamma' u (2N, k) without assembling Gamma' = L (x) I_2: sum over contacts of u_i - u_j."""
-    n = u.shape[0] // 2
-    per_particle = u.reshape(n, -1)
-    difference = per_particle[contacts.i] - per_particle[contacts.j]
-    out = np.zeros(per_particle.shape, dtype=complex)
-    for column in range(per_particle.shape[1]):
-        for part, unit in ((difference[:, column].real, 1.0), (difference[:, column].imag, 1j)):
-            out[:, column] += unit * (
-                np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n)
-            )
-    return out.reshape(u.shape)
 
 
 def factorise(matrix: sp.spmatrix):
@@ -165,7 +162,7 @@ class GlobalSolver:
         return displacement
 
 
-def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
+def bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     """The number b of leading tiles 0..b-1 that the tile-by-tile solver can take: a channel of
     T identical tiles, each coupled only to its neighbours, whose tiles 1..b-1 are bulk (no
     absorber, no wall or fixed particle, the same shift on the diagonal); 0 if there are fewer
@@ -195,7 +192,7 @@ def _bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
 
 class TiledSolver:
     """:class:`GlobalSolver` for a channel whose tiles 1..b-1 are identical bulk tiles
-    (b = ``bulk_tiles``, from :func:`_bulk_tiles`), by block elimination from the wall.
+    (b = ``bulk_tiles``, from :func:`bulk_tiles`), by block elimination from the wall.
 
     The matrix is block tridiagonal: A_0 (the wall's tile), the bulk A (tiles 1..b-1), then the
     tail (tiles b..T-1: the absorber and the fixed end) as one block; the coupling C between

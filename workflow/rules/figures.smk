@@ -33,22 +33,10 @@ rule figure_mode_pictures:
     """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
     scattering mode and a plane-wave-like one."""
     input:
-        high_packing=packing_path(
-            PICTURE_RUN["N"], PICTURE_PRESSURES["high"], PICTURE_RUN["seed"]
-        ),
-        low_packing=packing_path(
-            PICTURE_RUN["N"], PICTURE_PRESSURES["low"], PICTURE_RUN["seed"]
-        ),
-        high_modes=modes_path(
-            **PICTURE_RUN,
-            P_hat=PICTURE_PRESSURES["high"],
-            folder="results/modes/vectors",
-        ),
-        low_modes=modes_path(
-            **PICTURE_RUN,
-            P_hat=PICTURE_PRESSURES["low"],
-            folder="results/modes/vectors",
-        ),
+        high_packing=run_path("packing", PICTURE_RUNS[0]),
+        low_packing=run_path("packing", PICTURE_RUNS[-1]),
+        high_modes=run_path("mode_vectors", PICTURE_RUNS[0]),
+        low_modes=run_path("mode_vectors", PICTURE_RUNS[-1]),
     output:
         png=report(
             "results/figures/fig3be_mode_pictures.png",
@@ -127,7 +115,7 @@ rule figure_waves:
 rule figure_tile_sizes:
     """Attenuation against omega / omega_c for the tile sizes of the tile-size study and the
     widths of the long-channel study, with the Bragg frequencies of each tiling marked, and the
-    same numbers as a table (issue 8)."""
+    same numbers as a table."""
     input:
         cube="results/cubes/waves.nc",
     output:
@@ -237,16 +225,40 @@ rule claims:
         "../../scripts/build_claims.py"
 
 
+rule findings:
+    """The study's findings in words, written from the claims long table and the waves cube
+    (jns.findings): the headline route, the verdict counts, each claim beside the paper's
+    value, and the notable findings where the study measured them."""
+    input:
+        claims=rules.claims.output.csv,
+        waves="results/cubes/waves.nc",
+    output:
+        report(
+            "results/findings.md", caption="../report/findings.rst", category="Claims"
+        ),
+    log:
+        "logs/figures/findings.log",
+    benchmark:
+        "benchmarks/figures/findings.tsv"
+    conda:
+        ENV
+    script:
+        "../../scripts/build_findings.py"
+
+
 # the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
 SPECTRUM_MAPS = (
     [
-        spectrum_path(
-            config["spectra"]["N"][0],
-            p,
-            config["spectra"]["seeds"][0],
-            min(config["spectra"]["gamma_hat"]),
-            config["spectra"]["polarizations"][0],
-            config["spectra"]["dashpots"][0],
+        run_path(
+            "spectrum",
+            {
+                "N": config["spectra"]["N"][0],
+                "P_hat": p,
+                "seed": config["spectra"]["seeds"][0],
+                "gamma_hat": min(config["spectra"]["gamma_hat"]),
+                "polarization": config["spectra"]["polarizations"][0],
+                "dashpots": config["spectra"]["dashpots"][0],
+            },
         )
         for p in dict.fromkeys(
             [max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])]
@@ -306,4 +318,5 @@ rule figures:
         rules.figure_wave_particles.output,
         rules.figure_tile_sizes.output,
         rules.claims.output,
+        rules.findings.output,
         SPECTRA_FIGURES,
