@@ -5,7 +5,14 @@ bare SuperLU factorisation of the same dynamic matrix measured in the same run.
 Prints the total time (target: minutes on 2 cores) and the ratio (total / frequencies) / bare
 factorisation: the per-frequency overhead above the factorisation itself (1 = none).
 Usage: python bench/bench_spectrum.py [--n N]   (the packing is cached under /tmp)
+One BLAS thread, as in the workflow's rule: threaded BLAS inside SuperLU's small dense kernels
+costs up to 100 times more on a loaded machine.
 """
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import argparse
 import math

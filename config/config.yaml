@@ -58,11 +58,15 @@ long_channels:
 spectra:
   # line widths of the packings' response to plane-wave forces (jns spectrum), at every
   # packings.P_hat; k = 2 pi n / L up to k_max along x and y. N = 1600: k_min = 0.13, below
-  # omega_c at the higher pressures
+  # omega_c at the higher pressures (the tile_sizes study's N = 1600 waves run on the same
+  # packing). gamma_hat = 0 gives the scattering width itself; the others, the waves' dampings
   N: [1600]
   seeds: [1]
-  gamma_hat: [0.001, 0.01, 0.05]
+  gamma_hat: [0, 0.01, 0.05]
   polarizations: [compression, shear]
   k_max: 0.6
+  # every mode's line widened by broadening * omega, taken out of the line fit: above the
+  # 1.7% steps of the 300 frequencies, and above the mode spacing at N = 1600 (docs/methods.md)
+  broadening: 0.03
   # full (the paper's relative-velocity dashpots) and/or normal (the control: no crossover)
   dashpots: [full, normal]

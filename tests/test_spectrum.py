@@ -7,14 +7,16 @@ from conftest import triangular_crystal
 
 from jns.cli import main
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.spectrum import fit_line, measure_spectrum, oscillator_line, wavevectors
+from jns.spectrum import damping_part, fit_line, measure_spectrum, oscillator_line, wavevectors
 
 
 @pytest.mark.parametrize("polarization", ["compression", "shear"])
-def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization):
+@pytest.mark.parametrize("gamma_hat", [0.05, 0.0])
+def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization, gamma_hat):
     """A triangular crystal (k along a bond): e_k is an exact eigenvector of K' and Gamma', so
-    Omega^2 = K'(k) and 2 beta = gamma_hat Gamma'(k) of each branch, to the fit's precision."""
-    spacing, gamma_hat = 0.98, 0.05
+    Omega^2 = K'(k) and 2 beta = gamma_hat Gamma'(k) of each branch, to the fit's precision,
+    the broadening taken out exactly, and the damping part d beta / d gamma_hat = Gamma'(k) / 2."""
+    spacing = 0.98
     crystal = triangular_crystal(rows=8, cols=8, spacing=spacing)
     contacts = crystal.contacts()
     found = measure_spectrum(
@@ -32,8 +34,11 @@ def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization):
     branch = 2 * near + far if polarization == "compression" else 3 * far
     assert len(k) == 3 and found.directions == ["x", "y"]  # not square: no average
     np.testing.assert_allclose(found.table("omega")[0, :3], np.sqrt(branch), rtol=1e-8)
-    np.testing.assert_allclose(found.table("beta")[0, :3], gamma_hat * (2 * near + 4 * far) / 2, rtol=1e-7)
-    assert (found.table("r2")[0, :3] > 1 - 1e-12).all()
+    np.testing.assert_allclose(
+        found.table("beta")[0, :3], gamma_hat * (2 * near + 4 * far) / 2, rtol=1e-7, atol=1e-12
+    )
+    np.testing.assert_allclose(found.table("damping")[0, :3], (2 * near + 4 * far) / 2, rtol=1e-8)
+    assert found.broadening == 0.03 and (found.table("r2")[0, :3] > 1 - 1e-12).all()
 
 
 def test_line_fit_recovers_a_sampled_oscillator_and_flags_unresolved_lines():
@@ -43,6 +48,40 @@ def test_line_fit_recovers_a_sampled_oscillator_and_flags_unresolved_lines():
     assert line.resolved
     narrow = fit_line(omegas, oscillator_line(omegas, 2.0, 0.4, 1e-5))  # far narrower than the grid
     assert not narrow.resolved
+    # the broadening (above the grid's 0.8% steps) makes it resolved, and is taken out exactly
+    broadened = fit_line(omegas, oscillator_line(omegas, 2.0, 0.4, 1e-5, 0.02), 0.02)
+    assert broadened.resolved and (broadened.omega, broadened.beta) == pytest.approx((0.4, 1e-5), rel=1e-6)
+
+
+def test_broadening_turns_a_comb_of_modes_into_its_line():
+    """Twenty modes of one damping rate spread over a Lorentzian of half width b: unbroadened,
+    the fit sees one mode (a comb); broadened, it sees the line, b plus the modes' own width,
+    and the damping part is exactly the modes' rate."""
+    omegas = np.geomspace(0.5, 2.0, 600)
+    b, rate, gamma_hat, epsilon = 0.02, 0.3, 0.001, 0.02
+    centres = 1.0 + b * np.tan(np.pi * (np.arange(20) + 0.5) / 20 - np.pi / 2)  # Lorentzian quantiles
+    comb = sum(oscillator_line(omegas, 1.0, w, gamma_hat * rate, epsilon) for w in centres)
+    d_gamma = sum(
+        (
+            oscillator_line(omegas, 1.0, w, (gamma_hat + 1e-7) * rate, epsilon)
+            - oscillator_line(omegas, 1.0, w, (gamma_hat - 1e-7) * rate, epsilon)
+        )
+        / 2e-7
+        for w in centres
+    )
+    d_epsilon = sum(
+        (
+            oscillator_line(omegas, 1.0, w, gamma_hat * rate, epsilon + 1e-7)
+            - oscillator_line(omegas, 1.0, w, gamma_hat * rate, epsilon - 1e-7)
+        )
+        / 2e-7
+        for w in centres
+    )
+    bare = fit_line(omegas, sum(oscillator_line(omegas, 1.0, w, gamma_hat * rate) for w in centres))
+    line = fit_line(omegas, comb, epsilon)
+    assert bare.beta < 0.1 * b  # one mode's width
+    assert line.beta == pytest.approx(b + gamma_hat * rate, rel=0.15)
+    assert damping_part(omegas, comb, d_gamma, d_epsilon) == pytest.approx(rate, rel=1e-6)
 
 
 def test_normal_dashpots_damp_every_mode_by_half_gamma_omega0_squared(packings):
@@ -69,6 +108,38 @@ def test_normal_dashpots_damp_every_mode_by_half_gamma_omega0_squared(packings):
     assert ratio.max() / ratio.min() > 2
 
 
+@pytest.mark.parametrize("polarization", ["compression", "shear"])
+def test_normal_dashpot_lines_have_damping_part_half_omega_squared(packings, polarization):
+    """The control on a jammed packing: with normal-only dashpots every mode has
+    beta = gamma_hat omega_0^2 / 2, so the damping part of every well-defined line (below
+    omega_c, beta_0 / Omega < 0.1) is the mean omega_0^2 / 2 of its modes: Omega^2 / 2 within
+    2 beta_0 / Omega, the spread of omega_0^2 / Omega^2 over a line of half width beta_0. The
+    full dashpots' tangential part damps the same lines several times more."""
+    packing = packings[(0.1, 1)]
+    contacts = packing.contacts()
+    stiffness = stiffness_matrix(contacts, packing.n)
+    found = {
+        dashpots: measure_spectrum(
+            stiffness,
+            damping_matrix(contacts, packing.n, dashpots),
+            packing.position,
+            packing.box,
+            0.0,
+            polarization,
+            k_max=0.7,
+        )
+        for dashpots in ("normal", "full")
+    }
+    d = found["normal"].directions.index("average")
+    omega, beta = found["normal"].table("omega")[d], found["normal"].table("beta")[d]
+    well_defined = (omega < 0.1**0.5) & (beta / omega < 0.1)
+    assert well_defined.sum() >= 1
+    ratio = found["normal"].table("damping")[d, well_defined] / (omega[well_defined] ** 2 / 2)
+    assert (np.abs(ratio - 1) <= 2 * beta[well_defined] / omega[well_defined]).all(), ratio
+    full = found["full"].table("damping")[d, well_defined] / (omega[well_defined] ** 2 / 2)
+    assert (full > 3).all()
+
+
 def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
     from jns.io import write_packing
 
@@ -79,7 +150,7 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
         "spectrum",
         str(source),
         "--gamma-hat",
-        "0.05",
+        "0",
         "--polarization",
         "shear",
         "--k-max",
@@ -93,21 +164,36 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
         assert spectrum.direction.values.tolist() == ["x", "y", "average"]  # a square box
         np.testing.assert_allclose(spectrum.k_hat.sel(direction="x").values, expected)
         assert spectrum.S.dims == ("direction", "n", "omega_hat") and (spectrum.S.values >= -1e-12).all()
-        for name in ("omega_spectral", "beta_spectral", "alpha_spectral", "group_velocity"):
+        assert spectrum.attrs["broadening"] == 0.03 and spectrum.attrs["gamma_hat"] == 0
+        for name in (
+            "omega_spectral",
+            "beta_spectral",
+            "damping_spectral",
+            "alpha_spectral",
+            "group_velocity",
+        ):
             assert {"long_name", "units"} <= set(spectrum[name].attrs)
         assert np.isfinite(spectrum.omega_spectral).all()
 
 
 @pytest.mark.parametrize(
-    "option, value",
-    [("--gamma-hat", "0"), ("--gamma-hat", "nan"), ("--k-max", "-1"), ("--polarization", "sideways")],
+    "changes",
+    [
+        {"--gamma-hat": "-0.1"},
+        {"--gamma-hat": "nan"},
+        {"--gamma-hat": "0", "--broadening": "0"},
+        {"--broadening": "-0.01"},
+        {"--broadening": "inf"},
+        {"--k-max": "-1"},
+        {"--polarization": "sideways"},
+    ],
 )
-def test_spectrum_refuses_bad_input_in_one_line(tmp_path, packings, capsys, option, value):
+def test_spectrum_refuses_bad_input_in_one_line(tmp_path, packings, capsys, changes):
     from jns.io import write_packing
 
     source, out = tmp_path / "p.nc", tmp_path / "s.nc"
     write_packing(packings[(0.1, 1)], source, {})
-    arguments = {"--gamma-hat": "0.05", "--polarization": "shear", "--k-max": "0.8", option: value}
+    arguments = {"--gamma-hat": "0.05", "--polarization": "shear", "--k-max": "0.8", **changes}
     argv = [
         "spectrum",
         str(source),
@@ -120,11 +206,12 @@ def test_spectrum_refuses_bad_input_in_one_line(tmp_path, packings, capsys, opti
 
 
 def test_damping_split_and_rayleigh_exponent_of_known_lines():
-    """beta = 2 Omega^3 + gamma Omega^2 / 2 (full) and gamma Omega^2 / 2 (normal): the split
-    gives beta_0 = 2 Omega^3, the Rayleigh exponent 3, and beta_1 / (Omega^2 / 2) = 1."""
+    """beta = 2 Omega^3 + gamma Omega^2 / 2 (full) and gamma Omega^2 / 2 (normal), with the
+    damping part Omega^2 / 2: the split gives beta_0 = 2 Omega^3, the Rayleigh exponent 3 and
+    beta_1 / (Omega^2 / 2) = 1; the link and the gamma ratios of the same packing follow."""
     import pandas as pd
 
-    from jns.spectral_analysis import damping_split, link_table, rayleigh_exponent
+    from jns.spectral_analysis import damping_split, gamma_ratios, link_table, rayleigh_exponent
 
     rows = []
     omega = np.array([0.02, 0.04, 0.08, 0.16])  # below omega_c = 0.316 at P_hat = 0.1
@@ -145,6 +232,7 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
                         "k_hat": w / 0.9,
                         "omega_spectral": w,
                         "beta_spectral": beta,
+                        "damping_spectral": w**2 / 2,
                         "alpha_spectral": beta / 0.9,
                         "group_velocity": 0.9,
                         "omega_over_omega_c": w / 0.1**0.5,
@@ -155,19 +243,28 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
     full, normal = split[split.dashpots == "full"], split[split.dashpots == "normal"]
     np.testing.assert_allclose(full.beta_0, 2 * omega**3, rtol=1e-9)
     np.testing.assert_allclose(normal.damping_ratio, 1.0, rtol=1e-9)
+    np.testing.assert_allclose(normal.beta_0, 0.0, atol=1e-15)
     assert rayleigh_exponent(split).exponent == pytest.approx(3.0, abs=1e-9)
+    cell = {"polarization": "compression", "N": 1600, "seed": 1, "P_hat": 0.1, "near_bragg": 0}
+    at = 0.06
     waves = pd.DataFrame(
-        {
-            "polarization": "compression",
-            "P_hat": 0.1,
-            "gamma_hat": 0.01,
-            "omega_over_omega_c": [0.06 / 0.1**0.5],
-            "alpha_hat": [0.001],
-        }
+        [
+            {**cell, "gamma_hat": g, "omega_over_omega_c": at / 0.1**0.5, "alpha_hat": a}
+            for g, a in ((0.01, 0.001), (0.1, 0.004))
+        ]
+        + [{**cell, "N": 400, "gamma_hat": 0.01, "omega_over_omega_c": at / 0.1**0.5, "alpha_hat": 1.0}]
+        + [{**cell, "near_bragg": 1, "gamma_hat": 0.01, "omega_over_omega_c": 0.1, "alpha_hat": 1.0}]
     )
     link = link_table(waves, lines)
+    assert len(link) == 2  # not the N = 400 packing (no spectra), not the run near a Bragg condition
+    first = link[link.gamma_hat == 0.01].iloc[0]
     expected = np.exp(
-        np.interp(np.log(0.06), np.log(omega), np.log(2 * omega**3 / 0.9 + 0.01 * omega**2 / 1.8))
+        np.interp(np.log(at), np.log(omega), np.log(2 * omega**3 / 0.9 + 0.01 * omega**2 / 1.8))
     )
-    assert link.alpha_spectral.iloc[0] == pytest.approx(expected, rel=1e-9)
-    assert link.spectral_over_wave.iloc[0] == pytest.approx(expected / 0.001, rel=1e-9)
+    assert first.alpha_spectral == pytest.approx(expected, rel=1e-9)
+    assert first.spectral_over_wave == pytest.approx(expected / 0.001, rel=1e-9)
+    ratios = gamma_ratios(waves, split)
+    beta_0 = np.exp(np.interp(np.log(at), np.log(omega), np.log(2 * omega**3)))
+    beta_1 = np.exp(np.interp(np.log(at), np.log(omega), np.log(omega**2 / 2)))
+    assert len(ratios) == 1 and ratios.measured.iloc[0] == pytest.approx(4.0)
+    assert ratios.predicted.iloc[0] == pytest.approx((beta_0 + 0.1 * beta_1) / (beta_0 + 0.01 * beta_1))

@@ -384,7 +384,7 @@ def _spectral_claims(
     if len(full) and len(split):
         top = full.gamma_hat.max()
         merged = full[full.gamma_hat == top].merge(
-            split[split.dashpots == "full"], on=["polarization", "N", "seed", "P_hat", "direction", "n"]
+            split[split.dashpots == "full"][[*sa.LINE_KEY, "beta_0"]], on=sa.LINE_KEY
         )
         share = (merged.beta_0 / merged.beta_spectral).clip(lower=0)
         found["spectral.damping_share"] = Measurement(
@@ -392,10 +392,25 @@ def _spectral_claims(
             np.nan,
             f"gamma_hat = {top:g}; {len(share)} lines",
         )
-    normal = split[split.dashpots == "normal"]
+    ratios = sa.gamma_ratios(waves, split)
+    below = ratios[ratios.omega_over_omega_c < 1]
+    if len(below):
+        found["spectral.gamma_ratio"] = Measurement(
+            float((below.measured / below.predicted).median()),
+            np.nan,
+            f"{len(below)} (polarization, packing, omega) cells below omega_c; measured "
+            + ", ".join(f"{m:.3g}" for m in below.measured)
+            + "; predicted "
+            + ", ".join(f"{m:.3g}" for m in below.predicted)
+            + f"; linear damping alone: {below.gamma_2.iloc[0] / below.gamma_1.iloc[0]:.3g}",
+        )
+    normal = split[(split.dashpots == "normal") & (split.omega_over_omega_c < 1)]
     if len(normal):
+        deviation = np.abs(normal.damping_ratio - 1)
         found["control.normal_dashpots"] = Measurement(
-            float(np.median(np.abs(normal.damping_ratio - 1))), np.nan, f"{len(normal)} lines"
+            float(deviation.median()),
+            np.nan,
+            f"{len(normal)} lines below omega_c; largest {deviation.max():.3g}",
         )
     return found
 

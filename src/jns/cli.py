@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from jns.errors import JnsError
+from jns.spectrum import BROADENING
 from jns.waves import DEFAULT_DT
 
 
@@ -221,10 +222,12 @@ def _cmd_spectrum(args) -> None:
     from jns.packing import pressure_hat
     from jns.spectrum import POLARIZATIONS, measure_spectrum
 
-    if not (math.isfinite(args.gamma_hat) and args.gamma_hat > 0):
-        raise JnsError(
-            f"gamma_hat must be > 0 (at 0 the spectrum is a sum of delta peaks), got {args.gamma_hat}"
-        )
+    if not (math.isfinite(args.broadening) and 0 <= args.broadening < 0.5):
+        raise JnsError(f"broadening must be in [0, 0.5), got {args.broadening}")
+    if not (math.isfinite(args.gamma_hat) and args.gamma_hat >= 0):
+        raise JnsError(f"gamma_hat must be >= 0, got {args.gamma_hat}")
+    if args.gamma_hat == 0 and args.broadening == 0:
+        raise JnsError("gamma_hat = 0 needs --broadening > 0 (else the spectrum is a sum of delta peaks)")
     if args.polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {args.polarization!r}: choose compression or shear")
     if not (math.isfinite(args.k_max) and args.k_max > 0):
@@ -252,6 +255,7 @@ def _cmd_spectrum(args) -> None:
         args.omega,
         omega_top=math.sqrt(spectral_norm(stiffness)),
         progress=_progress,
+        broadening=args.broadening,
     )
     p_hat = pressure_hat(contacts.overlap, packing.n)
     attrs = {
@@ -265,6 +269,7 @@ def _cmd_spectrum(args) -> None:
         "springs": args.springs,
         "dashpots": args.dashpots,
         "k_max": args.k_max,
+        "broadening": args.broadening,
         "packing_file": str(args.packing),
     }
     config = {
@@ -276,6 +281,7 @@ def _cmd_spectrum(args) -> None:
         "omega": args.omega,
         "springs": args.springs,
         "dashpots": args.dashpots,
+        "broadening": args.broadening,
     }
     write_spectrum(result, args.out, attrs, config)
     _progress(
@@ -420,7 +426,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("spectrum", help="line widths of a periodic packing's response to plane-wave forces")
     s.add_argument("packing", help="packing NetCDF file (periodic)")
-    s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, > 0")
+    s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
     s.add_argument("--polarization", required=True, help="compression (along k) | shear (across k)")
     s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
     s.add_argument(
@@ -433,6 +439,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
     s.add_argument(
         "--dashpots", default="full", help="full (relative velocity, the paper's) | normal (control)"
+    )
+    s.add_argument(
+        "--broadening",
+        type=float,
+        default=BROADENING,
+        help=f"epsilon: every mode's line widened by epsilon omega, taken out of the fit (default {BROADENING})",
     )
     s.add_argument("--out", required=True, help="output NetCDF file")
     s.set_defaults(func=_cmd_spectrum)

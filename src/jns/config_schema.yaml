@@ -146,13 +146,19 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, exclusiveMinimum: 0}
+        items: {type: number, minimum: 0}
+        description: "contact dampings; 0 (with broadening > 0) measures the scattering width directly"
       polarizations:
         type: array
         minItems: 1
         uniqueItems: true
         items: {enum: [compression, shear]}
       k_max: {type: number, exclusiveMinimum: 0, description: "largest wavenumber k d"}
+      broadening:
+        type: number
+        minimum: 0
+        exclusiveMaximum: 0.5
+        description: "epsilon: every mode's line widened by epsilon omega, taken out of the line fit (default 0.03)"
       dashpots:
         type: array
         minItems: 1

@@ -293,6 +293,7 @@ SPECTRUM_VARIABLES = (
     "k_hat",
     "omega_spectral",
     "beta_spectral",
+    "damping_spectral",
     "alpha_spectral",
     "c_spectral",
     "group_velocity",

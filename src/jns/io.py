@@ -419,12 +419,21 @@ def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
     dn = ("direction", "n")
     lines = {
         "omega_spectral": (result.table("omega"), "line centre Omega of the damped-oscillator fit", "1"),
-        "beta_spectral": (result.table("beta"), "line half width beta (amplitude decay rate in time)", "1"),
+        "beta_spectral": (
+            result.table("beta"),
+            "line half width beta above the broadening epsilon Omega (amplitude decay rate in time)",
+            "1",
+        ),
+        "damping_spectral": (
+            result.table("damping"),
+            "damping part d beta / d gamma_hat: the damping rate per unit gamma_hat of the line's modes",
+            "1",
+        ),
         "amplitude_spectral": (result.table("amplitude"), "line amplitude a of the fit", "1"),
         "r2_spectral": (result.table("r2"), "R^2 of the line fit in its window", "1"),
         "resolved_spectral": (
             result.table("resolved"),
-            "1 if the half width spans a step of the frequency grid",
+            "1 if the whole half width beta + epsilon Omega spans a step of the frequency grid",
             "1",
         ),
         "c_spectral": (result.table("omega") / result.k, "phase speed Omega / k", "1"),
@@ -438,7 +447,11 @@ def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
     data["S"] = (
         ("direction", "n", "omega_hat"),
         result.spectrum,
-        {"long_name": "Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^-1 e_k]", "units": "1"},
+        {
+            "long_name": "Im[e_k^H (K' - omega^2 (1 + 2 i epsilon) - i omega gamma_hat Gamma')^-1 e_k], "
+            "epsilon = broadening",
+            "units": "1",
+        },
     )
     coords = {
         "direction": result.directions,

@@ -351,9 +351,20 @@ CLAIMS: tuple[Claim, ...] = (
         "spectral",
     ),
     Claim(
+        "spectral.gamma_ratio",
+        "driven waves' alpha(gamma_2) / alpha(gamma_1) below omega_c over the ratio predicted by "
+        "the spectral split (beta_0 + beta_1 gamma_2) / (beta_0 + beta_1 gamma_1) of the same "
+        "packing (median)",
+        "1 if scattering plus linear damping explains the sublinear gamma dependence "
+        "(the paper's alpha ~ gamma predicts gamma_2 / gamma_1)",
+        ("interval", 0.8, 1.25),
+        "Results: attenuation vs damping, Fig. 6",
+        "spectral",
+    ),
+    Claim(
         "control.normal_dashpots",
-        "normal-only dashpots: |beta_1 / (Omega^2 / 2) - 1| of the spectral lines "
-        "(median; beta_1 = d beta / d gamma_hat)",
+        "normal-only dashpots: |beta_1 / (Omega^2 / 2) - 1| of the spectral lines below omega_c "
+        "(median; beta_1 = d beta / d gamma_hat of the line's modes)",
         "0 (exact for every mode: beta = gamma omega_0^2 / 2)",
         ("small", 0.05, 0.15),
         "not the paper's: a control of jns",

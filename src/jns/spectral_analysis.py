@@ -2,15 +2,20 @@
 
 * :func:`lines`: the spectra cube as a tidy table of fitted lines (the direction average where
   the box is square, else both directions).
-* :func:`damping_split`: per line (k), beta_spectral = beta_0 + beta_1 gamma_hat fitted over
-  the spectra's gamma_hat: beta_0, the width at vanishing damping, is the disorder's own
-  scattering; beta_1 the damping's share. For normal-only dashpots every mode has
-  beta = gamma omega_0^2 / 2, so beta_1 = Omega^2 / 2 at every frequency (no crossover); the
-  ratio beta_1 / (Omega^2 / 2) against omega / omega_c shows where the crossover comes from.
-* :func:`link_table`: per driven wave run, its alpha beside the spectral alpha at the same
-  (polarization, P_hat, gamma_hat, omega) (log-log interpolation between lines) and beta / v_g
-  of the damped modes near omega (the median beta of the modes within ``MODE_BAND`` of omega,
-  over the spectral group velocity there).
+* :func:`damping_split`: per line (k), beta_spectral = beta_0 + beta_1 gamma_hat at the
+  smallest gamma_hat of the spectra (gamma_hat = 0: beta_0 measured, not extrapolated), with
+  beta_1 = d beta / d gamma_hat of the line's modes (``damping_spectral``, jns.spectrum.damping_part):
+  beta_0, the width at vanishing damping, is the disorder's own scattering; beta_1 gamma_hat
+  the damping's share. For normal-only dashpots every mode has beta = gamma omega_0^2 / 2, so
+  beta_1 = Omega^2 / 2 for every well-defined line (no crossover); the ratio
+  beta_1 / (Omega^2 / 2) against omega / omega_c shows where the crossover comes from.
+* :func:`link_table`: per driven wave (polarization, N, seed, P_hat, gamma_hat, omega) of a
+  packing with spectra, off the Bragg conditions of its tiling, its alpha beside the spectral
+  alpha of the same packing (log-log interpolation between lines) and beta / v_g of the
+  damped modes near omega (the median beta of the packing's modes within ``MODE_BAND`` of
+  omega, over the spectral group velocity there).
+* :func:`gamma_ratios`: alpha(gamma_2) / alpha(gamma_1) of the driven waves beside the
+  ratio the split predicts, (beta_0 + beta_1 gamma_2) / (beta_0 + beta_1 gamma_1).
 """
 
 from __future__ import annotations
@@ -34,9 +39,23 @@ LINE_COLUMNS = [
     "k_hat",
     "omega_spectral",
     "beta_spectral",
+    "damping_spectral",
     "alpha_spectral",
     "group_velocity",
     "omega_over_omega_c",
+]
+LINE_KEY = ["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n"]
+SPLIT_COLUMNS = [
+    *LINE_KEY,
+    "k_hat",
+    "gamma_hat",
+    "omega_spectral",
+    "omega_over_omega_c",
+    "beta_0",
+    "beta_1",
+    "relative_width",
+    "damping_ratio",
+    "group_velocity",
 ]
 
 
@@ -53,46 +72,29 @@ def lines(cube: xr.Dataset, min_r2: float = 0.5) -> pd.DataFrame:
 
 
 def damping_split(table: pd.DataFrame) -> pd.DataFrame:
-    """Per line (dashpots, polarization, N, seed, P_hat, direction, n) seen at two gamma_hat or
-    more: beta_0 and beta_1 of beta_spectral = beta_0 + beta_1 gamma_hat (least squares), the
-    line's mean Omega, its omega / omega_c, and beta_1 / (Omega^2 / 2)."""
+    """Per line (dashpots, polarization, N, seed, P_hat, direction, n), at its smallest
+    gamma_hat g: beta_1 = damping_spectral, beta_0 = beta_spectral - g beta_1 (the scattering
+    width), relative_width = beta_0 / Omega, omega / omega_c and beta_1 / (Omega^2 / 2)."""
     rows = []
-    for key, line in table.groupby(["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n"]):
-        if line.gamma_hat.nunique() < 2:
-            continue
-        beta_1, beta_0 = np.polyfit(line.gamma_hat, line.beta_spectral, 1)
-        omega = float(line.omega_spectral.mean())
+    for key, line in table.groupby(LINE_KEY):
+        first = line.loc[line.gamma_hat.idxmin()]
+        omega, beta_1 = float(first.omega_spectral), float(first.damping_spectral)
+        beta_0 = float(first.beta_spectral) - first.gamma_hat * beta_1
         rows.append(
             {
-                **dict(zip(["dashpots", "polarization", "N", "seed", "P_hat", "direction", "n"], key)),
-                "k_hat": float(line.k_hat.iloc[0]),
+                **dict(zip(LINE_KEY, key)),
+                "k_hat": float(first.k_hat),
+                "gamma_hat": float(first.gamma_hat),
                 "omega_spectral": omega,
                 "omega_over_omega_c": omega / np.sqrt(key[4]),
                 "beta_0": beta_0,
                 "beta_1": beta_1,
+                "relative_width": beta_0 / omega,
                 "damping_ratio": beta_1 / (omega**2 / 2),
-                "group_velocity": float(line.group_velocity.mean()),
+                "group_velocity": float(first.group_velocity),
             }
         )
-    return pd.DataFrame(
-        rows,
-        columns=[
-            "dashpots",
-            "polarization",
-            "N",
-            "seed",
-            "P_hat",
-            "direction",
-            "n",
-            "k_hat",
-            "omega_spectral",
-            "omega_over_omega_c",
-            "beta_0",
-            "beta_1",
-            "damping_ratio",
-            "group_velocity",
-        ],
-    )
+    return pd.DataFrame(rows, columns=SPLIT_COLUMNS)
 
 
 def rayleigh_exponent(split: pd.DataFrame, polarization: str | None = None) -> ExponentFit:
@@ -117,21 +119,34 @@ def _interpolate(x: np.ndarray, y: np.ndarray, at: float) -> float:
     return float(np.exp(np.interp(np.log(at), np.log(x[order]), np.log(y[order]))))
 
 
+def _same_packing(table: pd.DataFrame, polarization, n, seed, p_hat) -> pd.Series:
+    return (
+        (table.polarization == polarization)
+        & (table.N == n)
+        & (table.seed == seed)
+        & np.isclose(table.P_hat, p_hat)
+    )
+
+
+WAVE_CELL = ["polarization", "N", "seed", "P_hat", "gamma_hat", "omega_over_omega_c"]
+
+
 def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | None = None) -> pd.DataFrame:
-    """Per (polarization, P_hat, gamma_hat, omega_over_omega_c) of the driven ``waves`` (kept
-    runs, seeds and N averaged): alpha_wave, alpha_spectral (full dashpots) and alpha_modes =
-    beta_modes / v_g, with their ratios to alpha_wave."""
+    """Per (polarization, N, seed, P_hat, gamma_hat, omega_over_omega_c) of the driven
+    ``waves`` (kept runs) whose packing has spectra, off the Bragg conditions of their tiling
+    (the spectral k = 2 pi n / L are exactly those of a channel tiled from the packing):
+    alpha_wave, alpha_spectral (full dashpots) and alpha_modes = beta_modes / v_g, with their
+    ratios to alpha_wave."""
+    from jns.wave_analysis import without_bragg
+
     rows = []
     full = spectral[spectral.dashpots == "full"] if "dashpots" in spectral else spectral
-    for (polarization, p_hat, gamma_hat, ratio), runs in waves.groupby(
-        ["polarization", "P_hat", "gamma_hat", "omega_over_omega_c"]
-    ):
+    waves = without_bragg(waves)
+    for (polarization, n, seed, p_hat, gamma_hat, ratio), runs in waves.groupby(WAVE_CELL):
         omega = float(ratio * np.sqrt(p_hat))
-        sel = full[
-            (full.polarization == polarization)
-            & np.isclose(full.P_hat, p_hat)
-            & np.isclose(full.gamma_hat, gamma_hat)
-        ]
+        sel = full[_same_packing(full, polarization, n, seed, p_hat) & np.isclose(full.gamma_hat, gamma_hat)]
+        if sel.empty:
+            continue
         alpha_spectral = _interpolate(sel.omega_spectral.to_numpy(), sel.alpha_spectral.to_numpy(), omega)
         velocity = _interpolate(sel.omega_spectral.to_numpy(), sel.group_velocity.to_numpy(), omega)
         alpha_modes = np.nan
@@ -139,6 +154,8 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
             pick = (
                 np.isclose(modes.P_hat.values, p_hat)
                 & np.isclose(modes.gamma_hat.values, gamma_hat)
+                & (modes.N.values == n)
+                & (modes.seed.values == seed)
                 & (np.abs(modes.omega_hat.values / omega - 1) <= MODE_BAND)
             )
             if pick.any() and np.isfinite(velocity):
@@ -147,6 +164,8 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
         rows.append(
             {
                 "polarization": polarization,
+                "N": n,
+                "seed": seed,
                 "P_hat": p_hat,
                 "gamma_hat": gamma_hat,
                 "omega_over_omega_c": ratio,
@@ -161,9 +180,7 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
     return pd.DataFrame(
         rows,
         columns=[
-            "polarization",
-            "P_hat",
-            "gamma_hat",
+            *WAVE_CELL[:-1],
             "omega_over_omega_c",
             "omega_hat",
             "alpha_wave",
@@ -171,5 +188,58 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
             "alpha_modes",
             "spectral_over_wave",
             "modes_over_wave",
+        ],
+    )
+
+
+def gamma_ratios(waves: pd.DataFrame, split: pd.DataFrame) -> pd.DataFrame:
+    """Per (polarization, N, seed, P_hat, omega_over_omega_c) of the driven ``waves`` seen at
+    two gamma_hat or more, the smallest g_1 and largest g_2: measured alpha(g_2) / alpha(g_1)
+    beside the ratio predicted by the split of the same packing's lines (full dashpots),
+    (beta_0 + beta_1 g_2) / (beta_0 + beta_1 g_1), beta_0 and beta_1 interpolated at omega
+    (log-log). Linear damping alone predicts g_2 / g_1."""
+    from jns.wave_analysis import without_bragg
+
+    rows = []
+    full = split[split.dashpots == "full"]
+    waves = without_bragg(waves)
+    for (polarization, n, seed, p_hat, ratio), runs in waves.groupby(
+        ["polarization", "N", "seed", "P_hat", "omega_over_omega_c"]
+    ):
+        alpha = runs.groupby("gamma_hat").alpha_hat.mean()
+        sel = full[_same_packing(full, polarization, n, seed, p_hat)]
+        if len(alpha) < 2 or sel.empty:
+            continue
+        omega = float(ratio * np.sqrt(p_hat))
+        g_1, g_2 = float(alpha.index.min()), float(alpha.index.max())
+        beta_0 = _interpolate(sel.omega_spectral.to_numpy(), sel.beta_0.to_numpy(), omega)
+        beta_1 = _interpolate(sel.omega_spectral.to_numpy(), sel.beta_1.to_numpy(), omega)
+        rows.append(
+            {
+                "polarization": polarization,
+                "N": n,
+                "seed": seed,
+                "P_hat": p_hat,
+                "omega_over_omega_c": ratio,
+                "gamma_1": g_1,
+                "gamma_2": g_2,
+                "measured": float(alpha[g_2] / alpha[g_1]),
+                "predicted": (beta_0 + beta_1 * g_2) / (beta_0 + beta_1 * g_1),
+                "scattering_share": beta_0 / (beta_0 + beta_1 * g_1),
+            }
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "polarization",
+            "N",
+            "seed",
+            "P_hat",
+            "omega_over_omega_c",
+            "gamma_1",
+            "gamma_2",
+            "measured",
+            "predicted",
+            "scattering_share",
         ],
     )

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -39,6 +39,7 @@ from jns.errors import JnsError
 POLARIZATIONS = ("compression", "shear")
 DIRECTIONS = ("x", "y")
 WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half width at half maximum
+BROADENING = 0.03  # default epsilon: every mode's line widened by epsilon omega (above the grid's 1.7% steps)
 
 
 def wavevectors(box: np.ndarray, k_max: float) -> dict[str, np.ndarray]:
@@ -67,45 +68,56 @@ def response(
     omegas: np.ndarray,
     forces: np.ndarray,
     progress: Callable[[str], None] | None = None,
+    broadening: float = 0.0,
 ) -> np.ndarray:
-    """S (len(omegas), columns of ``forces``): Im[f^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) f]
-    for every force column f, one factorisation per omega."""
+    """(3, len(omegas), columns of ``forces``): S = Im[f^H A^(-1) f] of every force column f,
+    A = K' - omega^2 (1 + 2 i epsilon) - i omega gamma_hat Gamma' (epsilon = ``broadening``),
+    and its derivatives dS / d gamma_hat = omega Re[y^T Gamma' x] and dS / d epsilon =
+    2 omega^2 Re[y^T x], x = A^(-1) f, y = A^(-1) conj(f) (A is complex symmetric, so
+    f^H A^(-1) = y^T); one factorisation per omega."""
     from jns.wave_frequency import factorise
 
     identity = sp.identity(stiffness.shape[0], format="csr")
-    spectrum = np.empty((len(omegas), forces.shape[1]))
+    columns = forces.shape[1]
+    both = np.ascontiguousarray(np.hstack([forces, forces.conj()]))
+    out = np.empty((3, len(omegas), columns))
     for row, omega in enumerate(omegas):
-        dynamic = stiffness - omega**2 * identity - 1j * omega * gamma_hat * damping
-        solved = factorise(dynamic).solve(np.ascontiguousarray(forces))
-        spectrum[row] = np.einsum("ij,ij->j", forces.conj(), solved).imag
+        dynamic = stiffness - omega**2 * (1 + 2j * broadening) * identity - 1j * omega * gamma_hat * damping
+        solved = factorise(dynamic).solve(both)
+        x, y = solved[:, :columns], solved[:, columns:]
+        out[0, row] = np.einsum("ij,ij->j", forces.conj(), x).imag
+        out[1, row] = omega * np.einsum("ij,ij->j", y, damping @ x).real
+        out[2, row] = 2 * omega**2 * np.einsum("ij,ij->j", y, x).real
         if progress and (row + 1) % max(1, len(omegas) // 10) == 0:
             progress(f"spectrum: {100 * (row + 1) / len(omegas):.0f}% of {len(omegas)} frequencies")
-    return spectrum
+    return out
 
 
-def oscillator_line(omega: np.ndarray, amplitude: float, omega_0: float, beta: float) -> np.ndarray:
-    """a Im[1 / (Omega^2 - omega^2 - 2 i beta omega)]."""
-    return amplitude * 2 * beta * omega / ((omega_0**2 - omega**2) ** 2 + 4 * beta**2 * omega**2)
+def oscillator_line(
+    omega: np.ndarray, amplitude: float, omega_0: float, beta: float, broadening: float = 0.0
+) -> np.ndarray:
+    """a Im[1 / (Omega^2 - omega^2 - 2 i (beta + epsilon omega) omega)], epsilon = ``broadening``."""
+    width = beta + broadening * omega
+    return amplitude * 2 * width * omega / ((omega_0**2 - omega**2) ** 2 + 4 * width**2 * omega**2)
 
 
 @dataclass(frozen=True)
 class Line:
     omega: float  # Omega
-    beta: float  # the half width
+    beta: float  # the half width above the broadening
     amplitude: float
     r2: float  # of the fit, in its window
-    resolved: bool  # the half width spans at least one step of the frequency grid
+    resolved: bool  # the whole half width spans at least one step of the frequency grid
+    damping: float = np.nan  # d beta / d gamma_hat of the modes in the line (damping_part)
 
 
 NO_LINE = Line(np.nan, np.nan, np.nan, np.nan, False)
 
 
-def fit_line(omegas: np.ndarray, spectrum: np.ndarray) -> Line:
-    """The damped-oscillator line fitted to the main peak of ``spectrum`` (sampled at
-    increasing ``omegas``), over WINDOW_HALF_WIDTHS half widths on either side of it."""
+def line_window(omegas: np.ndarray, spectrum: np.ndarray) -> tuple[int, float, np.ndarray]:
+    """The main peak of ``spectrum``: its index, its half width at half maximum (at least half
+    a grid step) and the fit window, WINDOW_HALF_WIDTHS of them on either side."""
     finite = np.isfinite(spectrum)
-    if finite.sum() < 4 or np.nanmax(spectrum) <= 0:
-        return NO_LINE
     peak = int(np.nanargmax(spectrum))
     half = spectrum > spectrum[peak] / 2
     low, high = peak, peak
@@ -120,21 +132,56 @@ def fit_line(omegas: np.ndarray, spectrum: np.ndarray) -> Line:
     window &= finite
     if window.sum() < 4:
         window = finite & (np.abs(np.arange(len(omegas)) - peak) <= 3)
+    return peak, half_width, window
+
+
+def fit_line(omegas: np.ndarray, spectrum: np.ndarray, broadening: float = 0.0) -> Line:
+    """The damped-oscillator line (:func:`oscillator_line`, its known ``broadening`` included)
+    fitted to the main peak of ``spectrum`` (sampled at increasing ``omegas``) in its
+    :func:`line_window`. ``beta`` is the width above the broadening: beta + epsilon Omega, the
+    whole half width at the centre, is fitted (> 0)."""
+    if np.isfinite(spectrum).sum() < 4 or np.nanmax(spectrum) <= 0:
+        return NO_LINE
+    peak, half_width, window = line_window(omegas, spectrum)
     x, y = omegas[window], spectrum[window]
     start = np.log([spectrum[peak] * 2 * half_width * omegas[peak], omegas[peak], half_width])
     scale = spectrum[peak]
 
     def residual(log_params):
-        return (oscillator_line(x, *np.exp(log_params)) - y) / scale
+        amplitude, omega_0, whole = np.exp(log_params)
+        return (oscillator_line(x, amplitude, omega_0, whole - broadening * omega_0, broadening) - y) / scale
 
     try:
         fitted = least_squares(residual, start, method="lm", xtol=1e-14, ftol=1e-14, max_nfev=2000)
     except (ValueError, FloatingPointError):
         return NO_LINE
-    amplitude, omega_0, beta = np.exp(fitted.x)
+    amplitude, omega_0, whole = np.exp(fitted.x)
     total = np.sum((y - y.mean()) ** 2)
     r2 = float(1 - np.sum((fitted.fun * scale) ** 2) / total) if total > 0 else np.nan
-    return Line(float(omega_0), float(beta), float(amplitude), r2, bool(beta >= 0.5 * resolution))
+    step = np.diff(omegas)[min(peak, len(omegas) - 2)]
+    return Line(
+        float(omega_0), float(whole - broadening * omega_0), float(amplitude), r2, bool(whole >= 0.5 * step)
+    )
+
+
+def damping_part(
+    omegas: np.ndarray, spectrum: np.ndarray, d_gamma: np.ndarray, d_broadening: np.ndarray
+) -> float:
+    """D = d beta / d gamma_hat of the line: the least-squares D of dS / d gamma_hat =
+    D (dS / d epsilon) / omega over the line's window (an integral in omega).
+
+    The broadening widens every mode m of the line by epsilon omega and the damping by
+    gamma_hat b_m (b_m its damping rate per unit gamma_hat), so D is the mean b_m of the modes
+    in the line, weighted by their share of its response: exact for a crystal (D = Gamma'(k) / 2)
+    and for normal-only dashpots wherever the line's modes share one b_m = omega_0^2 / 2, with
+    no fit of the line's shape (a comb of resolved modes or a smooth line alike)."""
+    if np.isfinite(spectrum).sum() < 4 or np.nanmax(spectrum) <= 0:
+        return np.nan
+    _, _, window = line_window(omegas, spectrum)
+    basis = d_broadening[window] / omegas[window]
+    step = np.gradient(omegas)[window]  # an integral over omega, not a sum over a log grid
+    norm = np.sum(step * basis**2)
+    return float(np.sum(step * d_gamma[window] * basis) / norm) if norm > 0 else np.nan
 
 
 def group_velocity(k: np.ndarray, omega: np.ndarray) -> np.ndarray:
@@ -163,6 +210,7 @@ class Spectrum:
     omegas: np.ndarray
     spectrum: np.ndarray  # (direction, n, omega)
     lines: list[list[Line]]
+    broadening: float = 0.0
 
     def table(self, name: str) -> np.ndarray:
         """A Line attribute as a (direction, n) array (NaN where there is no k)."""
@@ -199,32 +247,38 @@ def measure_spectrum(
     omegas: np.ndarray | None = None,
     omega_top: float = np.inf,
     progress: Callable[[str], None] | None = None,
+    broadening: float = BROADENING,
 ) -> Spectrum:
     """The spectrum of every allowed k up to ``k_max`` along x and y, and its fitted lines
-    (``omegas`` default: :func:`default_omegas`)."""
+    (``omegas`` default: :func:`default_omegas`), every mode widened by ``broadening``."""
     if polarization not in POLARIZATIONS:
         raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
     ks = wavevectors(box, k_max)
     every = np.concatenate(list(ks.values()))
     omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))
     forces = np.concatenate([plane_waves(position, ks[d], d, polarization) for d in DIRECTIONS], axis=1)
-    full = response(stiffness, damping, gamma_hat, omegas, forces, progress)
+    full = response(stiffness, damping, gamma_hat, omegas, forces, progress, broadening)
     width = max(len(k) for k in ks.values())
     directions = list(DIRECTIONS)
     k = np.full((2, width), np.nan)
-    spectrum = np.full((2, width, len(omegas)), np.nan)
+    parts = np.full((3, 2, width, len(omegas)), np.nan)  # S, dS / d gamma_hat, dS / d epsilon
     start = 0
     for d, name in enumerate(DIRECTIONS):
         count = len(ks[name])
         k[d, :count] = ks[name]
-        spectrum[d, :count] = full[:, start : start + count].T
+        parts[:, d, :count] = full[:, :, start : start + count].transpose(0, 2, 1)
         start += count
     if abs(box[0] - box[1]) <= 1e-9 * box.max():  # square: the same k both ways
         directions.append("average")
         k = np.vstack([k, k[:1]])
-        spectrum = np.concatenate([spectrum, spectrum.mean(axis=0, keepdims=True)])
+        parts = np.concatenate([parts, parts.mean(axis=1, keepdims=True)], axis=1)
     lines = [
-        [fit_line(omegas, spectrum[d, n]) for n in range(int(np.isfinite(k[d]).sum()))]
+        [
+            replace(
+                fit_line(omegas, parts[0, d, n], broadening), damping=damping_part(omegas, *parts[:, d, n])
+            )
+            for n in range(int(np.isfinite(k[d]).sum()))
+        ]
         for d in range(len(directions))
     ]
-    return Spectrum(directions, k, omegas, spectrum, lines)
+    return Spectrum(directions, k, omegas, parts[0], lines, broadening)
