@@ -25,8 +25,10 @@ write_table(
     out.markdown,
     out.csv,
     title="Attenuation three ways: driven waves, spectral lines, damped modes",
-    notes=f"alpha_wave: {params.solver} runs, {params.fit} fit, seeds and N averaged. alpha_spectral: beta / v_g "
-    "of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median beta "
-    "of the damped modes within 10% of omega over the spectral group velocity there (jns.spectral_analysis).",
+    notes=f"alpha_wave: {params.solver} runs, {params.fit} fit, of channels tiled from the packing of the "
+    "spectra (same N, seed, P_hat), runs near a Bragg condition of the tiling left out. alpha_spectral: "
+    "beta / v_g of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median "
+    "beta of the packing's damped modes within 10% of omega over the spectral group velocity there "
+    "(jns.spectral_analysis).",
 )
 print(f"{len(table)} lines, {len(link)} wave cells", file=sys.stderr)

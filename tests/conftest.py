@@ -48,7 +48,7 @@ waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], 
         omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
         solvers: [lammps, frequency]}
 long_channels: {N: [40], length: 60, P_hat: 0.1, gamma_hat: 0.1, seed: 1}
-spectra: {N: [40], seeds: [1], gamma_hat: [0.01, 0.1], polarizations: [compression], k_max: 2.5,
+spectra: {N: [40], seeds: [1], gamma_hat: [0, 0.1], polarizations: [compression], k_max: 2.5,
           dashpots: [full, normal]}
 """
 

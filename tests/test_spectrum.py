@@ -263,7 +263,7 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
     )
     assert first.alpha_spectral == pytest.approx(expected, rel=1e-9)
     assert first.spectral_over_wave == pytest.approx(expected / 0.001, rel=1e-9)
-    ratios = gamma_ratios(waves, split)
+    ratios = gamma_ratios(waves[waves.N == 1600], split)
     beta_0 = np.exp(np.interp(np.log(at), np.log(omega), np.log(2 * omega**3)))
     beta_1 = np.exp(np.interp(np.log(at), np.log(omega), np.log(omega**2 / 2)))
     assert len(ratios) == 1 and ratios.measured.iloc[0] == pytest.approx(4.0)

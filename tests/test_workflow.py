@@ -222,6 +222,7 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     assert "link.spectral.above" in claims and "control.normal_dashpots" in claims
     spectra = xr.load_dataset(workflow_copy / "results" / "cubes" / "spectra.nc")
     assert set(spectra.dashpots.values) == {"full", "normal"} and spectra.gamma_hat.size == 2
+    assert {"long_name", "units"} <= set(spectra.damping_spectral.attrs)
     again = snakemake(workflow_copy, "--cores", "2", "-n")
     assert "Nothing to be done" in again.stdout + again.stderr
     report = snakemake(workflow_copy, "--report", "report.html")

@@ -393,7 +393,7 @@ def _spectral_claims(
             f"gamma_hat = {top:g}; {len(share)} lines",
         )
     ratios = sa.gamma_ratios(waves, split)
-    below = ratios[ratios.omega_over_omega_c < 1]
+    below = ratios[(ratios.omega_over_omega_c < 1) & np.isfinite(ratios.predicted)]
     if len(below):
         found["spectral.gamma_ratio"] = Measurement(
             float((below.measured / below.predicted).median()),
@@ -404,13 +404,19 @@ def _spectral_claims(
             + ", ".join(f"{m:.3g}" for m in below.predicted)
             + f"; linear damping alone: {below.gamma_2.iloc[0] / below.gamma_1.iloc[0]:.3g}",
         )
-    normal = split[(split.dashpots == "normal") & (split.omega_over_omega_c < 1)]
+    normal = split[
+        (split.dashpots == "normal")
+        & (split.omega_over_omega_c < 1)
+        & (split.relative_width < sa.WELL_DEFINED)
+    ]
     if len(normal):
         deviation = np.abs(normal.damping_ratio - 1)
         found["control.normal_dashpots"] = Measurement(
             float(deviation.median()),
             np.nan,
-            f"{len(normal)} lines below omega_c; largest {deviation.max():.3g}",
+            f"{len(normal)} lines below omega_c with beta_0 / Omega < {sa.WELL_DEFINED:g}; largest "
+            f"{deviation.max():.3g}, within 2 beta_0 / Omega: "
+            f"{int((deviation <= 2 * normal.relative_width).sum())} of {len(normal)}",
         )
     return found
 

@@ -363,8 +363,8 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "control.normal_dashpots",
-        "normal-only dashpots: |beta_1 / (Omega^2 / 2) - 1| of the spectral lines below omega_c "
-        "(median; beta_1 = d beta / d gamma_hat of the line's modes)",
+        "normal-only dashpots: |beta_1 / (Omega^2 / 2) - 1| of the well-defined spectral lines "
+        "(below omega_c, beta_0 / Omega < 0.1; median; beta_1 = d beta / d gamma_hat of the line's modes)",
         "0 (exact for every mode: beta = gamma omega_0^2 / 2)",
         ("small", 0.05, 0.15),
         "not the paper's: a control of jns",

@@ -27,6 +27,7 @@ import xarray as xr
 from jns.scaling import NO_FIT, ExponentFit, pooled_exponent
 
 MODE_BAND = 0.1  # relative half width of the frequency band of modes around a wave's omega
+WELL_DEFINED = 0.1  # beta_0 / Omega below which a line is one excitation (the control's lines)
 LINE_COLUMNS = [
     "dashpots",
     "polarization",
@@ -193,11 +194,13 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
 
 
 def gamma_ratios(waves: pd.DataFrame, split: pd.DataFrame) -> pd.DataFrame:
-    """Per (polarization, N, seed, P_hat, omega_over_omega_c) of the driven ``waves`` seen at
-    two gamma_hat or more, the smallest g_1 and largest g_2: measured alpha(g_2) / alpha(g_1)
-    beside the ratio predicted by the split of the same packing's lines (full dashpots),
+    """Per (polarization, N, seed, P_hat, omega_over_omega_c) of the driven ``waves`` (kept runs
+    off the Bragg conditions) seen at two gamma_hat or more, the smallest g_1 and the largest
+    g_2: the measured alpha(g_2) / alpha(g_1) beside the ratio the split of the spectral lines
+    at that P_hat predicts (full dashpots, every packing's lines pooled),
     (beta_0 + beta_1 g_2) / (beta_0 + beta_1 g_1), beta_0 and beta_1 interpolated at omega
-    (log-log). Linear damping alone predicts g_2 / g_1."""
+    (log-log). Linear damping alone predicts g_2 / g_1. The scattering width is a property of
+    the pressure's packings, not of one packing, so the packings need not be the same."""
     from jns.wave_analysis import without_bragg
 
     rows = []
@@ -207,7 +210,7 @@ def gamma_ratios(waves: pd.DataFrame, split: pd.DataFrame) -> pd.DataFrame:
         ["polarization", "N", "seed", "P_hat", "omega_over_omega_c"]
     ):
         alpha = runs.groupby("gamma_hat").alpha_hat.mean()
-        sel = full[_same_packing(full, polarization, n, seed, p_hat)]
+        sel = full[(full.polarization == polarization) & np.isclose(full.P_hat, p_hat)]
         if len(alpha) < 2 or sel.empty:
             continue
         omega = float(ratio * np.sqrt(p_hat))

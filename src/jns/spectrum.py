@@ -19,6 +19,14 @@ and ``beta_spectral`` (beta, the peak's half width: the amplitude decay rate in 
 the group velocity v_g = d Omega / d k, ``alpha_spectral`` = beta / v_g is the spatial
 attenuation rate of a wave packet, the spectral counterpart of the driven channel's alpha.
 
+A disordered packing spreads e_k over the modes within its line; at small gamma_hat they are
+further apart than their widths and S is a comb of resolved modes. The broadening epsilon
+(omega^2 -> omega^2 (1 + 2 i epsilon) in the response) widens every mode by epsilon omega, so
+the comb merges into its line, and the fitted form includes it exactly:
+a Im[1 / (Omega^2 - omega^2 - 2 i (beta + epsilon omega) omega)], beta the width above it.
+:func:`damping_part` gives d beta / d gamma_hat of the line from dS / d gamma_hat and
+dS / d epsilon of the same solves (docs/methods.md, "Spectral line widths").
+
 Wavevectors are the allowed ones, k = 2 pi n / L, n = 1, 2, ..., along x and along y
 separately (a crystal or a long box is not isotropic); one sparse factorisation per omega
 serves every k and direction as right-hand sides.

@@ -54,15 +54,16 @@ def spectrum_map_figure(runs: list[xr.Dataset]):
 
 def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: pd.DataFrame):
     """Top: alpha_spectral against omega / omega_c (full dashpots; colour P_hat, marker
-    gamma_hat, one panel per polarization) with the driven waves' alpha at the same (P_hat,
-    gamma_hat) as open squares. Bottom: the damping's share of the line width,
-    beta_1 / (Omega^2 / 2) (beta_1 = d beta / d gamma_hat), for the full and the normal-only
-    dashpots: normal dashpots give 1 at every frequency, no crossover."""
-    fig, axes = plt.subplots(2, 2, figsize=(8.5, 7), layout="constrained", squeeze=False)
+    gamma_hat, one panel per polarization) with the driven waves' alpha of the same packings
+    as open squares. Middle: the damping part of the line width, beta_1 / (Omega^2 / 2)
+    (beta_1 = d beta / d gamma_hat), for the full and the normal-only dashpots: normal
+    dashpots give 1 for every well-defined line, no crossover. Bottom: the scattering width
+    beta_0 (gamma_hat -> 0) against Omega, with the 2D Rayleigh law Omega^3 as a guide."""
+    fig, axes = plt.subplots(3, 2, figsize=(8.5, 10), layout="constrained", squeeze=False)
     colours = _pressure_colours(set(lines.P_hat)) if not lines.empty else {}
     markers = dict(zip(sorted(set(lines.gamma_hat)), "os^vD*"))
     for column, polarization in enumerate(("compression", "shear")):
-        top, bottom = axes[0, column], axes[1, column]
+        top, bottom, scattering = axes[0, column], axes[1, column], axes[2, column]
         sel = lines[(lines.dashpots == "full") & (lines.polarization == polarization)]
         for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
             curve = (
@@ -89,7 +90,7 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
             ratio = split[(split.dashpots == dashpots) & (split.polarization == polarization)]
             for p_hat, group in ratio.groupby("P_hat"):
                 group = group.sort_values("omega_over_omega_c")
-                bottom.semilogx(
+                bottom.loglog(
                     group.omega_over_omega_c,
                     group.damping_ratio,
                     style,
@@ -98,6 +99,33 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
                     color=colours.get(p_hat, "k"),
                     label=f"{dashpots}, P = {p_hat:g}",
                 )
+        width = split[(split.dashpots == "full") & (split.polarization == polarization) & (split.beta_0 > 0)]
+        for p_hat, group in width.groupby("P_hat"):
+            group = group.sort_values("omega_spectral")
+            scattering.loglog(
+                group.omega_spectral,
+                group.beta_0,
+                "o-",
+                ms=3,
+                lw=0.8,
+                color=colours.get(p_hat, "k"),
+                label=f"P = {p_hat:g}",
+            )
+            omega_c = np.sqrt(p_hat)
+            scattering.axvline(omega_c, color=colours.get(p_hat, "k"), ls="--", lw=0.6)
+        if len(width):
+            anchor = width.loc[width.omega_spectral.idxmin()]
+            guide = np.geomspace(width.omega_spectral.min(), width.omega_spectral.max(), 10)
+            scattering.loglog(
+                guide,
+                anchor.beta_0 * (guide / anchor.omega_spectral) ** 3,
+                "k:",
+                lw=0.8,
+                label=r"$\propto\Omega^3$",
+            )
+            scattering.legend(fontsize=5.5, frameon=False)
+        scattering.set_xlabel(r"$\Omega$ (dashed: $\hat\omega_c$)")
+        scattering.set_ylabel(r"$\beta_0$ (scattering width, $\hat\gamma \to 0$)")
         for ax in (top, bottom):
             ax.axvline(1, color="k", ls="--", lw=0.7)
         bottom.axhline(1, color="0.5", lw=0.6)
