@@ -393,7 +393,7 @@ def _spectral_claims(
             f"gamma_hat = {top:g}; {len(share)} lines",
         )
     ratios = sa.gamma_ratios(waves, split)
-    below = ratios[(ratios.omega_over_omega_c < 1) & np.isfinite(ratios.predicted)]
+    below = ratios[(ratios.omega_over_omega_c < 1) & ratios.predicted.notna()]
     if len(below):
         found["spectral.gamma_ratio"] = Measurement(
             float((below.measured / below.predicted).median()),
