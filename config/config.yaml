@@ -71,13 +71,15 @@ long_channels:
   gamma_hat: 0.1
   seed: 1
 spectra:
-  # line widths of the packings' response to plane-wave forces (jns spectrum), at every
-  # packings.P_hat; k = 2 pi n / L up to k_max along x and y. N = 1600: k_min = 0.13, below
-  # omega_c at the higher pressures (the tile_sizes study's N = 1600 waves run on the same
-  # packing). gamma_hat = 0 gives the scattering width itself; the others, the waves' dampings
+  # line widths of the packings' response to plane-wave forces (jns spectrum); k = 2 pi n / L
+  # up to k_max along x and y. N = 1600: k_min = 0.13, below omega_c at the higher pressures
+  # (the tile_sizes study's N = 1600 waves run on the same packing). gamma_hat = 0 gives the
+  # scattering width itself; the others, two of the waves' dampings
   N: [1600]
+  # three of packings.P_hat (default: all of them)
+  P_hat: [0.1, 0.02, 0.005]
   seeds: [1]
-  gamma_hat: [0, 0.01, 0.05]
+  gamma_hat: [0, 0.01, 0.1]
   polarizations: [compression, shear]
   k_max: 0.6
   # every mode's line widened by broadening * omega, taken out of the line fit: above the

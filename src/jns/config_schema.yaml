@@ -172,13 +172,18 @@ properties:
     additionalProperties: false
   spectra:
     type: object
-    description: spectral line widths (optional) - jns spectrum of the packings with these N and seeds, at every packings.P_hat
+    description: spectral line widths (optional) - jns spectrum of the packings with these N and seeds, at its P_hat (default every packings.P_hat)
     properties:
       N:
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: integer, minimum: 10, multipleOf: 2}
+      P_hat:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       seeds:
         type: array
         minItems: 1

@@ -229,14 +229,15 @@ def wave_solvers(config: dict) -> list[str]:
 
 def spectrum_runs(config: dict) -> list[dict]:
     """Every (N, P_hat, seed, gamma_hat, polarization, dashpots) of the optional ``spectra``
-    section (at every packings.P_hat)."""
+    section (at its own P_hat, default every packings.P_hat)."""
     c = config.get("spectra")
     if not c:
         return []
+    pressures = c.get("P_hat", config["packings"]["P_hat"])
     return [
         {"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d}
         for n, p, s, g, pol, d in product(
-            c["N"], config["packings"]["P_hat"], c["seeds"], c["gamma_hat"], c["polarizations"], c["dashpots"]
+            c["N"], pressures, c["seeds"], c["gamma_hat"], c["polarizations"], c["dashpots"]
         )
     ]
 
