@@ -30,6 +30,7 @@ import numpy as np
 import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from threadpoolctl import threadpool_limits
 
 from jns.errors import JnsError
 from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix, translations
@@ -161,12 +162,13 @@ def stiffness_count(stiffness, omega_squared: float) -> int:
     """
     identity = sp.identity(stiffness.shape[0], format="csc")
     for shift in (omega_squared, omega_squared + 1e-12 * max(abs(omega_squared), 1e-300)):
-        lu = spla.splu(
-            (stiffness - shift * identity).tocsc(),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
+        with threadpool_limits(1):  # SuperLU's supernodes are small: see :func:`contour_modes`
+            lu = spla.splu(
+                (stiffness - shift * identity).tocsc(),
+                permc_spec="MMD_AT_PLUS_A",
+                diag_pivot_thresh=0.0,
+                options={"SymmetricMode": True},
+            )
         diagonal = lu.U.diagonal()
         if np.array_equal(lu.perm_r, lu.perm_c) and np.all(diagonal != 0):
             return int((diagonal.real < 0).sum())
@@ -265,20 +267,37 @@ class Rectangle:
         return np.concatenate(nodes), np.concatenate(weights)
 
 
+def _factorise_node(z, stiffness, damping, gamma_hat):
+    """The sparse LU of Q(z) = z^2 I + z gamma_hat Gamma' + K' (CSC matrices).
+
+    Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
+    pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD.
+    """
+    matrix = (
+        z * z * sp.identity(stiffness.shape[0], format="csc") + (z * gamma_hat) * damping + stiffness
+    ).tocsc()
+    return spla.splu(
+        matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True}
+    )
+
+
 def _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate):
-    """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated)."""
+    """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated), its
+    columns ordered probe by probe."""
     n, n_probes = probes.shape
-    moments = np.zeros((n, n_moments, n_probes))  # reshaped to (n, M L) without a copy
+    moments = np.zeros((n_probes * n, n_moments))
     complex_probes = np.asfortranarray(probes.astype(complex))
+    powers = np.arange(n_moments)
     for lu, z, w in zip(factors, nodes, weights):
-        solved = lu.solve(complex_probes)
-        real, imag = solved.real, solved.imag
-        coefficient = 2.0 * w
-        for m in range(n_moments):  # 2 Re(c X) = 2 (Re c Re X - Im c Im X)
-            moments[:, m] += coefficient.real * real
-            moments[:, m] -= coefficient.imag * imag
-            coefficient *= (z - center) / radius
-    return deflate(moments.reshape(n, n_moments * n_probes))
+        solved = np.asfortranarray(lu.solve(complex_probes))
+        # 2 Re(c X) = 2 (Re c Re X - Im c Im X): one product with the (Re X, Im X) pairs of the
+        # solution, read in place (column-major complex is (Re, Im) interleaved per entry)
+        coefficient = 2.0 * w * ((z - center) / radius) ** powers
+        moments += solved.T.view(np.float64).reshape(n_probes * n, 2) @ np.stack(
+            [coefficient.real, -coefficient.imag]
+        )
+    moments = moments.reshape(n_probes, n, n_moments).transpose(1, 0, 2).reshape(n, n_probes * n_moments)
+    return deflate(moments)
 
 
 def _orthonormal_basis(block: np.ndarray, rank_tolerance: float = 1e-12) -> np.ndarray:
@@ -370,6 +389,7 @@ def _solve_slice(
     converged eigenvalues in the band equals the undamped problem's there, or the previous,
     smaller block's."""
     n_dof = stiffness.shape[0]
+    cpu_start = time.process_time()
     rng = np.random.default_rng(seed)
     t = translations(n_dof // 2)
 
@@ -383,20 +403,10 @@ def _solve_slice(
     nodes, weights = contour.quadrature()
     n_probes = _initial_probes(piece, n_moments, n_dof)
     check_memory(n_moments * n_probes, 0)
-    identity = sp.identity(n_dof, format="csc")
     stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
     factors, factor_bytes = [], 0
     for z in nodes:
-        # Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
-        # pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD
-        factors.append(
-            spla.splu(
-                (z * z * identity + (z * gamma_hat) * damping_csc + stiffness_csc).tocsc(),
-                permc_spec="MMD_AT_PLUS_A",
-                diag_pivot_thresh=0.01,
-                options={"SymmetricMode": True},
-            )
-        )
+        factors.append(_factorise_node(z, stiffness_csc, damping_csc, gamma_hat))
         factor_bytes += _factor_bytes(factors[-1])
         check_memory(n_moments * n_probes, factor_bytes * len(nodes) / len(factors))
     center, radius = contour.center, contour.radius
@@ -461,6 +471,7 @@ def _solve_slice(
         "found": found,
         "estimate": piece.band_estimate,
         "worst": worst,
+        "cpu_seconds": time.process_time() - cpu_start,
     }
     return theta, vectors, summary
 
@@ -506,6 +517,7 @@ def _merge_slices(results, match_tolerance):
     return theta, vectors
 
 
+@threadpool_limits.wrap(limits=1)
 def contour_modes(
     stiffness,
     damping,
@@ -531,8 +543,10 @@ def contour_modes(
     counts come from the inertia of K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
     their heights and must agree on the eigenvalues there (:func:`_merge_slices`). With
     ``workers`` > 1 the slices are solved in that many processes; the result does not depend
-    on it (each slice has its own seeded probes). A solve that would need more than
-    :func:`memory_limit` is refused (JnsError) before it allocates.
+    on it (each slice has its own seeded probes). Each process uses one BLAS thread: SuperLU's
+    supernodes are small, and threads on them cost several times more than one (10 times on a
+    busy 2-core machine), as they do on the projected problems of a few hundred columns. A solve
+    that would need more than :func:`memory_limit` is refused (JnsError) before it allocates.
     """
     start = time.perf_counter()
     n_dof = stiffness.shape[0]
@@ -568,12 +582,7 @@ def contour_modes(
     workers = max(1, min(workers, len(slices)))
     # the memory plan before anything large is allocated: the factors' size from one node
     z = slices[0].contour.quadrature()[0][0]
-    probe = spla.splu(
-        (z * z * sp.identity(n_dof, format="csc") + (z * gamma_hat) * damping + stiffness).tocsc(),
-        permc_spec="MMD_AT_PLUS_A",
-        diag_pivot_thresh=0.01,
-        options={"SymmetricMode": True},
-    )
+    probe = _factorise_node(z, stiffness.tocsc(), damping.tocsc(), gamma_hat)
     for piece in slices:
         _check_memory(
             n_dof,
@@ -590,7 +599,12 @@ def contour_modes(
     if workers == 1:
         results = [_solve_slice(*job, seed=s, log=progress, **options) for job, s in zip(jobs, seeds)]
     else:
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        with ProcessPoolExecutor(
+            workers,
+            mp_context=multiprocessing.get_context("fork"),
+            initializer=threadpool_limits,
+            initargs=(1,),
+        ) as pool:
             futures = [
                 pool.submit(_solve_slice, *job, seed=s, log=_no_log, **options) for job, s in zip(jobs, seeds)
             ]
@@ -598,7 +612,8 @@ def contour_modes(
         for _, _, summary in results:
             progress(
                 f"omega in [{summary['low']:.4g}, {summary['high']:.4g}]: subspace {summary['subspace']}, "
-                f"{summary['found']} in the band, worst backward error {summary['worst']:.2e}"
+                f"{summary['found']} in the band, worst backward error {summary['worst']:.2e}, "
+                f"{summary['cpu_seconds']:.1f} CPU s"
             )
     theta, vectors = _merge_slices(results, match_tolerance=1e-7)
 
