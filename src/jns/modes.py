@@ -281,15 +281,16 @@ def _factorise_node(z, stiffness, damping, gamma_hat):
     )
 
 
-def _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate):
+def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate):
     """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated), its
-    columns ordered probe by probe."""
+    columns ordered probe by probe. Each node is factorised (``factorise(z)``) when it is used
+    and dropped after: the memory is that of one factor."""
     n, n_probes = probes.shape
     moments = np.zeros((n_probes * n, n_moments))
     complex_probes = np.asfortranarray(probes.astype(complex))
     powers = np.arange(n_moments)
-    for lu, z, w in zip(factors, nodes, weights):
-        solved = np.asfortranarray(lu.solve(complex_probes))
+    for z, w in zip(nodes, weights):
+        solved = np.asfortranarray(factorise(z).solve(complex_probes))
         # 2 Re(c X) = 2 (Re c Re X - Im c Im X): one product with the (Re X, Im X) pairs of the
         # solution, read in place (column-major complex is (Re, Im) interleaved per entry)
         coefficient = 2.0 * w * ((z - center) / radius) ** powers
@@ -362,7 +363,7 @@ def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
 
 
 def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) -> None:
-    """Refuse (JnsError) a slice whose filter would need more than ``memory`` bytes: its factors,
+    """Refuse (JnsError) a slice whose filter would need more than ``memory`` bytes: one factor,
     its moments, their basis and vectors (n x r, 8 bytes, about 4 copies) and the projected
     companion matrix with its eigenvectors (2r square, complex, about 3 copies)."""
     need = factor_bytes + 32 * n_dof * n_columns + 3 * 16 * (2 * n_columns) ** 2
@@ -402,16 +403,20 @@ def _solve_slice(
     contour = piece.contour
     nodes, weights = contour.quadrature()
     n_probes = _initial_probes(piece, n_moments, n_dof)
-    check_memory(n_moments * n_probes, 0)
     stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
-    factors, factor_bytes = [], 0
-    for z in nodes:
-        factors.append(_factorise_node(z, stiffness_csc, damping_csc, gamma_hat))
-        factor_bytes += _factor_bytes(factors[-1])
-        check_memory(n_moments * n_probes, factor_bytes * len(nodes) / len(factors))
+    factor_bytes = 0
+
+    def factorise(z):
+        nonlocal factor_bytes
+        lu = _factorise_node(z, stiffness_csc, damping_csc, gamma_hat)
+        factor_bytes = max(factor_bytes, _factor_bytes(lu))
+        check_memory(n_moments * n_probes, factor_bytes)
+        return lu
+
+    check_memory(n_moments * n_probes, 0)
     center, radius = contour.center, contour.radius
     log(
-        f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes factorised, "
+        f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes, "
         f"about {piece.estimate} eigenvalues in the contour"
     )
 
@@ -420,7 +425,10 @@ def _solve_slice(
     while True:
         probes = deflate(rng.standard_normal((n_dof, new_probes)))
         moments = np.hstack(
-            [moments, _filtered_moments(factors, nodes, weights, center, radius, probes, n_moments, deflate)]
+            [
+                moments,
+                _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate),
+            ]
         )
         basis = _orthonormal_basis(moments)
         r = basis.shape[1]
@@ -528,7 +536,7 @@ def contour_modes(
     slice_edges=None,
     overlap: float = 0.1,
     n_moments: int = 8,
-    n_nodes: int = 32,
+    n_nodes: int = 24,
     tolerance: float = 1e-10,
     seed: int = 0,
     workers: int = 1,
@@ -539,7 +547,8 @@ def contour_modes(
 
     The window is cut at ``slice_edges`` (default: about ``modes_per_slice`` undamped modes per
     slice, with a 2-d Debye solid's N(omega) ~ omega^2) and each slice is filtered on its own
-    contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node factorised once. Mode
+    contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node factorised once per probe
+    block and dropped after its solve (a slice holds one factor at a time). Mode
     counts come from the inertia of K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
     their heights and must agree on the eigenvalues there (:func:`_merge_slices`). With
     ``workers`` > 1 the slices are solved in that many processes; the result does not depend
@@ -587,7 +596,7 @@ def contour_modes(
         _check_memory(
             n_dof,
             n_moments * _initial_probes(piece, n_moments, n_dof),
-            _factor_bytes(probe) * len(piece.contour.quadrature()[0]),
+            _factor_bytes(probe),
             memory_limit() // workers,
         )
     del probe
