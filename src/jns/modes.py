@@ -536,7 +536,7 @@ def contour_modes(
     slice_edges=None,
     overlap: float = 0.1,
     n_moments: int = 8,
-    n_nodes: int = 24,
+    n_nodes: int = 32,
     tolerance: float = 1e-10,
     seed: int = 0,
     workers: int = 1,
