@@ -20,6 +20,7 @@ rule packing:
             *packing_shape(wildcards.tile)
         ),
     shell:
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
         "jns packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
         "--out {output} 2> {log}"
 
