@@ -39,7 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jns.fits import linear_fit
+from jns.fits import linear_fit, wave_numbers
 
 SLAB_WIDTH = 3.0  # d: the widest slab
 SLABS_PER_WAVELENGTH = 4
@@ -237,15 +237,7 @@ def fit_complex(x: np.ndarray, field: np.ndarray, omega: float, noise: np.ndarra
         weight = 2 * amplitude**2 / noise**2
     slope_a, intercept_a, r2_a = linear_fit(x, np.log(amplitude), weight)
     slope_p, _, r2_p = linear_fit(x, np.unwrap(np.angle(field)), weight)
-    k_hat = -slope_p
-    return {
-        "alpha_hat": -slope_a,
-        "k_hat": k_hat,
-        "c_hat": omega / k_hat if k_hat != 0 else np.nan,
-        "r2_amplitude": r2_a,
-        "r2_phase": r2_p,
-        "amplitude_0": float(np.exp(intercept_a)),
-    }
+    return {**wave_numbers(slope_a, slope_p, r2_a, r2_p, omega), "amplitude_0": float(np.exp(intercept_a))}
 
 
 def fit_decay(x: np.ndarray, values: np.ndarray) -> tuple[float, float]:

@@ -92,14 +92,21 @@ def fit_wave(
     slope_a, _, r2_a = linear_fit(x0[keep], np.log(amplitude[keep]))
     x_sorted, phi = unwrapped_phase(x0[keep], phase[keep], amplitude[keep], unwrap)
     slope_p, _, r2_p = linear_fit(x_sorted, phi)
-    k_hat = -slope_p
+    return {**wave_numbers(slope_a, slope_p, r2_a, r2_p, omega), "n_fit": int(keep.sum())}
+
+
+def wave_numbers(
+    slope_amplitude: float, slope_phase: float, r2_amplitude: float, r2_phase: float, omega: float
+) -> dict:
+    """alpha_hat, k_hat, c_hat = omega / k_hat and both R^2 of a wave A exp(-alpha x) cos(omega t - k x)
+    from the slopes of its straight-line fits of ln A and of the phase against x."""
+    k_hat = -slope_phase
     return {
-        "alpha_hat": -slope_a,
+        "alpha_hat": -slope_amplitude,
         "k_hat": k_hat,
         "c_hat": omega / k_hat if k_hat != 0 else np.nan,
-        "r2_amplitude": r2_a,
-        "r2_phase": r2_p,
-        "n_fit": int(keep.sum()),
+        "r2_amplitude": r2_amplitude,
+        "r2_phase": r2_phase,
     }
 
 
