@@ -24,6 +24,8 @@ rule waves_cube:
         "logs/cubes/waves.log",
     benchmark:
         "benchmarks/cubes/waves.tsv"
+    # the figures and claims wait on it: as soon as the last wave run is done
+    priority: 20
     conda:
         ENV
     script:

@@ -8,6 +8,9 @@ rule modes:
         scheme("modes", "logs"),
     benchmark:
         scheme("modes", "benchmarks")
+    # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short
+    # jobs: the two-core contour runs early, the one-core jobs fill both cores at the end
+    priority: 5
     conda:
         ENV
     # dense LAPACK runs are best one per core; the contour solver uses both

@@ -144,9 +144,19 @@ def _seed_means(runs: pd.DataFrame, by: list[str], value: str) -> pd.DataFrame:
 
 
 def _errorbars(ax, x, mean, sem, **style) -> None:
-    """Seed means with their standard errors (bars only where there are two seeds or more)."""
-    errors = np.where(np.isfinite(sem), sem, 0.0)
-    ax.errorbar(x, mean, yerr=np.minimum(errors, 0.95 * mean), capsize=1.5, elinewidth=0.6, **style)
+    """Seed means with their standard errors (bars only where there are two seeds or more), on
+    log axes: means that are not positive (a fit of a growing amplitude) are left out."""
+    x, mean, sem = (np.asarray(values, dtype=float) for values in (x, mean, sem))
+    shown = np.isfinite(mean) & (mean > 0)
+    errors = np.where(np.isfinite(sem[shown]), sem[shown], 0.0)
+    ax.errorbar(
+        x[shown],
+        mean[shown],
+        yerr=np.minimum(errors, 0.95 * mean[shown]),
+        capsize=1.5,
+        elinewidth=0.6,
+        **style,
+    )
 
 
 def _legends(ax, colours: dict, markers: dict, overlay: bool) -> None:
