@@ -218,6 +218,23 @@ def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packin
             ["--polarization", "shear", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.3"],
             "give one --out per polarization",
         ),
+        (
+            [
+                "--polarization",
+                "shear",
+                "--gamma-hat",
+                "0.1",
+                "--omega-hat",
+                "0.3",
+                "--dashpots",
+                "tangential",
+            ],
+            "unknown dashpot model 'tangential'",
+        ),
+        (
+            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dashpots", "normal"],
+            "--dashpots normal needs --solver frequency",
+        ),
     ],
 )
 def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file, args, message):

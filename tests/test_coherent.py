@@ -122,15 +122,19 @@ def test_pooled_seeds_equal_one_field_of_all_their_particles():
     assert np.allclose(pooled.x, whole.x, rtol=1e-12)
 
 
-def _crystal_branch(polarization: str, omega: float, gamma_hat: float, spacing: float) -> complex:
+def _crystal_branch(
+    polarization: str, omega: float, gamma_hat: float, spacing: float, dashpots: str = "full"
+) -> complex:
     """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
     of a triangular lattice (rows along x, unit springs along the bonds, dashpots on the full
-    relative velocity), for a wave along x: D(q) - omega^2 + i omega gamma_hat G(q) = 0."""
+    relative velocity or, ``normal``, along the bonds only), for a wave along x:
+    D(q) - omega^2 + i omega gamma_hat G(q) = 0, with G = D for normal dashpots."""
 
     def dispersion(q):
         near, far = 1 - np.cos(q * spacing), 1 - np.cos(q * spacing / 2)
         stiffness = 2 * near + far if polarization == "compression" else 3 * far
-        return stiffness - omega**2 + 1j * omega * gamma_hat * (2 * near + 4 * far)
+        damping = stiffness if dashpots == "normal" else 2 * near + 4 * far
+        return stiffness - omega**2 + 1j * omega * gamma_hat * damping
 
     speed = spacing * (np.sqrt(9 / 8) if polarization == "compression" else np.sqrt(3 / 8))
     q = newton(dispersion, complex(omega / speed), tol=1e-14, maxiter=100)  # complex secant iteration
@@ -222,3 +226,29 @@ def test_cube_pools_the_coherent_field_over_seeds():
     cells = cube[["filtered_ensemble", "n_seeds_ensemble"]].to_dataframe().reset_index()
     assert cells[cells.filtered_ensemble == "one seed"].P_hat.tolist() == [0.02]
     assert cells.n_seeds_ensemble.max() == 2
+
+
+@pytest.mark.parametrize("polarization", ["compression", "shear"])
+def test_normal_dashpots_in_the_frequency_domain_give_the_crystal_branch_with_complex_stiffness(polarization):
+    """Dashpots along the bonds only: the crystal's wave is the branch of the stiffness
+    kappa (1 + i omega gamma_hat); its coherent alpha and k to 0.5%, and less attenuated than
+    with the full dashpots (no tangential damping)."""
+    spacing, gamma_hat, omega = 0.98, 0.05, 0.3
+    q = _crystal_branch(polarization, omega, gamma_hat, spacing, "normal")
+    crystal = triangular_crystal(rows=4, cols=12, spacing=spacing)
+    channel = tile_channel(crystal, 30)
+    state = steady_states(channel, (polarization,), gamma_hat, omega, amplitude=1e-3, dashpots="normal")
+    state = state[polarization]
+    x0 = channel.position[:, 0]
+    usable = (x0 < state.absorber_start) & ~channel.wall
+    slabs = slab_fields(x0, state.displacement, slab_width(q.real, widest=3 * spacing), usable)
+    fields = measure_fields(
+        slabs,
+        POLARIZATIONS[polarization],
+        omega,
+        floor=PROTOCOL.floor * 1e-3,
+        fit_fraction=PROTOCOL.fit_fraction,
+    )
+    assert fields["alpha_hat_coherent"] == pytest.approx(-q.imag, rel=0.005)
+    assert fields["k_hat_coherent"] == pytest.approx(q.real, rel=0.005)
+    assert -q.imag < -_crystal_branch(polarization, omega, gamma_hat, spacing).imag

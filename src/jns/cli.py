@@ -148,6 +148,14 @@ def _cmd_wave(args) -> None:
                 args.solver,
                 args.unwrap,
             )
+    from jns.matrices import DASHPOT_MODELS
+
+    if args.dashpots not in DASHPOT_MODELS:
+        raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+    if args.dashpots != "full" and args.solver == "lammps":
+        raise JnsError(
+            "--dashpots normal needs --solver frequency: the LAMMPS bond style has the full dashpots"
+        )
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
     for _, omega_hat in drives:
@@ -167,6 +175,7 @@ def _cmd_wave(args) -> None:
             solver=args.solver,
             unwrap=args.unwrap,
             progress=_progress,
+            dashpots=args.dashpots,
         ):
             gamma_hat, omega_hat = drives[index]
             for polarization in args.polarization:
@@ -180,6 +189,7 @@ def _cmd_wave(args) -> None:
                     "omega_hat": omega_hat,
                     "tiles": args.tiles,
                     "springs": args.springs,
+                    "dashpots": args.dashpots,
                     "dt": args.dt,
                     "solver": args.solver,
                     "unwrap": args.unwrap,
@@ -403,6 +413,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="tiles along x (>= 1) or auto (default: about 20 wavelengths; a long packing is cut to that length)",
     )
     w.add_argument("--springs", default="unstressed", help="unstressed (the paper's) | stressed")
+    w.add_argument(
+        "--dashpots",
+        default="full",
+        help="full (relative velocity, the paper's) | normal (control; the frequency solver only)",
+    )
     w.add_argument(
         "--dt",
         type=float,

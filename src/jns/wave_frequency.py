@@ -75,11 +75,13 @@ def steady_states(
     eta_max: float | None = None,
     derivative: bool = False,
     layout: str = "auto",
+    dashpots: str = "full",
 ) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
 
-    ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
+    ``dashpots``: ``full`` (the paper's relative-velocity dashpots) or ``normal`` (along the
+    contact normal only, the control of jns.matrices). ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
     length of about one wavelength at the layer's end) set the absorber; ``layer = 0`` gives
     the bare channel, reflections included. ``layout``: ``auto`` solves channels with 3 bulk
     tiles or more (:func:`bulk_tiles`) tile by tile (:class:`TiledSolver`) and others by one
@@ -94,7 +96,7 @@ def steady_states(
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    dashpots = damping_blocks(channel.contacts)  # Gamma', the paper's full relative-velocity dashpots
+    dashpots = damping_blocks(channel.contacts, dashpots)  # Gamma' (full: the paper's)
     blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * dashpots
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
     diagonal = 1j * omega_hat * drag - omega_hat**2

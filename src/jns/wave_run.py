@@ -96,6 +96,7 @@ def estimate_waves(
     group_velocity: str = "secant",
     cache: ChannelCache | None = None,
     protocol: Protocol = PROTOCOL,
+    dashpots: str = "full",
 ) -> dict[str, WaveEstimate]:
     """k_hat and alpha_hat from a frequency-domain solve on a channel of 10 wavelengths at c = 1
     (jns.wave_frequency), and the group velocity d omega / d k, for each of ``polarizations``
@@ -122,7 +123,14 @@ def estimate_waves(
 
     def fits_at(omega, derivative=False):
         states = steady_states(
-            trial, polarizations, gamma_hat, omega, amplitude=1.0, springs=springs, derivative=derivative
+            trial,
+            polarizations,
+            gamma_hat,
+            omega,
+            amplitude=1.0,
+            springs=springs,
+            derivative=derivative,
+            dashpots=dashpots,
         )
         return states, {
             pol: measure(
@@ -261,6 +269,7 @@ def run_waves(
     unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
     cache: ChannelCache | None = None,
+    dashpots: str = "full",
 ) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
     (request already validated).
@@ -286,6 +295,7 @@ def run_waves(
         group_velocity="secant" if solver == "lammps" else "tangent",
         cache=cache,
         protocol=protocol,
+        dashpots=dashpots,
     )
     plans = {
         pol: plan_channel(packing, estimate, protocol) if tiles == "auto" else (tiles, None)
@@ -306,6 +316,7 @@ def run_waves(
         "phi": packing_fraction(packing.diameter, packing.box),
         "number_density": packing.n / float(packing.box[0] * packing.box[1]),
         "springs": springs,
+        "dashpots": dashpots,
         "solver": solver,
         "unwrap": unwrap,
         "dt_stable": dt_stable,
@@ -335,7 +346,9 @@ def run_waves(
             sharing = [pol for pol in polarizations if plans[pol] == plan]
             if progress:
                 progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
-            states = steady_states(channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs)
+            states = steady_states(
+                channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs, dashpots=dashpots
+            )
             for pol, state in states.items():
                 responses[pol] = steady_state_response(state, channel)
     results = {}
@@ -401,6 +414,7 @@ def run_sweep(
     solver: str = "lammps",
     unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
+    dashpots: str = "full",
 ) -> Iterator[tuple[int, dict[str, WaveResult]]]:
     """:func:`run_waves` for each (gamma_hat, omega_hat) of ``drives``, sharing one
     :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
@@ -423,6 +437,7 @@ def run_sweep(
                 unwrap=unwrap,
                 progress=progress,
                 cache=cache,
+                dashpots=dashpots,
             ),
         )
 
