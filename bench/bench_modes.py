@@ -28,8 +28,9 @@ import scipy.linalg as la
 import scipy.sparse.linalg as spla
 from jns.io import read_packing, write_packing
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes import _deflation_basis, contour_modes, dense_modes
-from jns.packing_generator import generate_packing
+from jns.modes.qep import deflation_basis, dense_modes
+from jns.modes.contour import contour_modes
+from jns.packings.generator import generate_packing
 n, p_hat, gamma_hat, method, cache = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], sys.argv[5]
 if Path(cache).exists():
     packing = read_packing(cache)
@@ -43,7 +44,7 @@ start = time.perf_counter()
 if method == "dense":
     modes = dense_modes(k, g, gamma_hat, keep_vectors=False)
     out["seconds"] = time.perf_counter() - start
-    basis = _deflation_basis(k.shape[0])  # the same real companion matrix as dense_modes'
+    basis = deflation_basis(k.shape[0])  # the same real companion matrix as dense_modes'
     k_red, g_red, m = basis.T @ (k @ basis), basis.T @ (g @ basis), basis.shape[1]
     companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
     start = time.perf_counter()

@@ -16,7 +16,7 @@ import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from jns.packing_generator import generate_packing
+from jns.packings.generator import generate_packing
 
 TARGET_SECONDS = {400: 5.0, 1600: 20.0, 16000: 300.0}
 CASES = [(400, p) for p in (0.1, 0.02, 0.005, 0.001)] + [(1600, p) for p in (0.1, 0.02, 0.005, 0.001)]

@@ -23,11 +23,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from jns.io import read_packing, write_packing
-from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes import spectral_norm
-from jns.packing_generator import generate_packing
-from jns.spectrum import measure_spectrum
-from jns.wave_frequency import factorise
+from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
+from jns.modes.spectrum import measure_spectrum
+from jns.packings.generator import generate_packing
+from jns.waves.frequency import factorise
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--n", type=int, default=16000)

@@ -10,7 +10,7 @@ Side by side in one process, on one core:
    solves, fits, files), wall time per run;
 2. the bare solves: the channels of the runs (tiles read from the run files, built before the
    clock starts), each solved once at its (gamma_hat, omega_hat) for the polarizations that
-   share it (jns.wave_frequency.steady_states), per run.
+   share it (jns.waves.frequency.steady_states), per run.
 
 Target: overhead (sweep - bare) / bare <= 1 per run, in wall time; the same in CPU time beside
 it (the machine is shared: CPU time does not count the other processes' share). For reference,
@@ -32,11 +32,11 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import xarray as xr
 
 from jns.io import write_packing
-from jns.packing_generator import generate_packing
+from jns.packings.generator import generate_packing
 from jns.plan import wave_omega_hat
-from jns.wave_frequency import steady_states
-from jns.wave_run import ChannelCache
-from jns.waves import drive_amplitude
+from jns.waves.frequency import steady_states
+from jns.waves.protocol import drive_amplitude
+from jns.waves.run import ChannelCache
 
 P_HAT = 0.02
 GAMMA_HATS = (0.001, 0.03, 0.25)
@@ -46,23 +46,10 @@ POLARIZATIONS = ("compression", "shear")
 
 def jns_wave(packing: Path, drives, outputs) -> tuple[float, float]:
     """Wall and CPU seconds of one `jns wave` call."""
-    command = [
-        sys.executable,
-        "-m",
-        "jns",
-        "wave",
-        str(packing),
-        "--solver",
-        "frequency",
-        "--polarization",
-        *POLARIZATIONS,
-        "--gamma-hat",
-        *(repr(g) for g, _ in drives),
-        "--omega-hat",
-        *(repr(w) for _, w in drives),
-        "--out",
-        *map(str, outputs),
-    ]
+    gammas, omegas = [repr(g) for g, _ in drives], [repr(w) for _, w in drives]
+    request = ["wave", str(packing), "--solver", "frequency", "--polarization", *POLARIZATIONS]
+    command = [sys.executable, "-m", "jns", *request, "--gamma-hat", *gammas, "--omega-hat", *omegas, "--out"]
+    command += map(str, outputs)
     start, cpu = time.perf_counter(), os.times()
     subprocess.run(command, check=True, capture_output=True)
     after = os.times()

@@ -22,10 +22,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np
 
-from jns.channel import tile_channel
-from jns.packing_generator import generate_packing
-from jns.wave_frequency import GlobalSolver, steady_state, steady_states
-from jns.wave_lammps import ChannelSystem, drive_channel
+from jns.packings.generator import generate_packing
+from jns.waves.channel import tile_channel
+from jns.waves.frequency import GlobalSolver, steady_state, steady_states
+from jns.waves.lammps import ChannelSystem, drive_channel
 
 P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
 
@@ -57,7 +57,7 @@ def main() -> None:
     print(f"  throughput ratio full / bonds alone: {full_rate / alone_rate:.3f} (target >= 0.8)")
 
     print(
-        "frequency domain (jns.wave_frequency.steady_states: tile-by-tile elimination, one LU for the tail):"
+        "frequency domain (jns.waves.frequency.steady_states: tile-by-tile elimination, one LU for the tail):"
     )
     seconds = {}
     for factor in (1, 2, 4):

@@ -44,7 +44,7 @@ waves:
   unwrap: slabs
   # the figures' measurement of alpha, k and c: coherent (slab means where the driven wave
   # dominates: the wave itself), paper (per-particle fits) or diffuse (rms of the remainder);
-  # the claims table reports all three (docs: jns.coherent)
+  # the claims table reports all three (docs: jns.waves.coherent)
   fit: coherent
   # lammps (time domain, the paper's) and/or frequency (steady state, one sparse solve for
   # both polarizations) on the whole grid

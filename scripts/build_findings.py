@@ -1,4 +1,4 @@
-"""Snakemake script: results/findings.md, the study's findings in words (jns.findings), from
+"""Snakemake script: results/findings.md, the study's findings in words (jns.analysis.findings), from
 results/claims.csv and the waves cube."""
 
 import sys
@@ -6,7 +6,7 @@ import sys
 import pandas as pd
 import xarray as xr
 
-from jns.findings import findings_markdown
+from jns.analysis.findings import findings_markdown
 from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")

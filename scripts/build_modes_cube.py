@@ -2,7 +2,7 @@
 
 import sys
 
-from jns.cubes import modes_cube
+from jns.analysis.cubes import modes_cube
 from jns.io import cube_from_runs
 
 sys.stderr = open(snakemake.log[0], "w")

@@ -2,7 +2,7 @@
 
 import sys
 
-from jns.cubes import waves_cube
+from jns.analysis.cubes import waves_cube
 from jns.io import cube_from_runs, read_slabs
 
 sys.stderr = open(snakemake.log[0], "w")

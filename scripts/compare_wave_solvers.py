@@ -5,11 +5,10 @@ import sys
 
 import xarray as xr
 
+from jns.analysis.solvers import COHERENT_R2, SOLVER_AGREEMENT, compare_solvers
+from jns.analysis.tables import write_table
 from jns.figures import outputs, save
 from jns.figures.waves import solver_comparison_figure
-from jns.solver_comparison import compare_solvers
-from jns.tables import write_table
-from jns.waves import COHERENT_R2, SOLVER_AGREEMENT
 
 sys.stderr = open(snakemake.log[0], "w")
 table = compare_solvers(xr.load_dataset(snakemake.input.cube))

@@ -5,11 +5,11 @@ import sys
 
 import xarray as xr
 
+from jns.analysis.spectra import damping_split, lines, link_table
+from jns.analysis.tables import write_table
+from jns.analysis.waves import kept_runs
 from jns.figures import outputs, save
 from jns.figures.spectra import spectral_attenuation_figure, spectrum_map_figure
-from jns.spectral_analysis import damping_split, lines, link_table
-from jns.tables import write_table
-from jns.wave_analysis import kept_runs
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, out, params = snakemake.input, snakemake.output, snakemake.params
@@ -29,6 +29,6 @@ write_table(
     "spectra (same N, seed, P_hat), runs near a Bragg condition of the tiling left out. alpha_spectral: "
     "beta / v_g of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median "
     "beta of the packing's damped modes within 10% of omega over the spectral group velocity there "
-    "(jns.spectral_analysis).",
+    "(jns.analysis.spectra).",
 )
 print(f"{len(table)} lines, {len(link)} wave cells", file=sys.stderr)

@@ -5,10 +5,10 @@ import sys
 
 import xarray as xr
 
+from jns.analysis.tables import write_table
+from jns.analysis.waves import kept_runs, layout_table
 from jns.figures import outputs, save
 from jns.figures.waves import tile_size_figure
-from jns.tables import write_table
-from jns.wave_analysis import kept_runs, layout_table
 
 sys.stderr = open(snakemake.log[0], "w")
 params = snakemake.params

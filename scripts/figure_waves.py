@@ -5,6 +5,8 @@ import sys
 
 import xarray as xr
 
+from jns.analysis.physical import Sediment
+from jns.analysis.waves import kept_runs
 from jns.figures import outputs, save
 from jns.figures.waves import (
     attenuation_collapse_figure,
@@ -13,8 +15,6 @@ from jns.figures.waves import (
     physical_attenuation_figure,
     wave_speed_figure,
 )
-from jns.physical import Sediment
-from jns.wave_analysis import kept_runs
 
 sys.stderr = open(snakemake.log[0], "w")
 out, params = snakemake.output, snakemake.params

@@ -5,7 +5,7 @@ import sys
 
 from jns.errors import JnsError
 from jns.io import atomic_output, damaged_file, read_packing
-from jns.packing import summary
+from jns.packings.physics import phi_guess, summary
 
 sys.stderr = open(snakemake.log[0], "w")
 
@@ -37,7 +37,7 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
             sys.exit(1)
         measured = summary(packing)  # recomputed from positions, not read from attributes
         phi = packing.attrs.get("phi", measured["phi_without_rattlers"])
-        fit = 0.84 + 0.86 * measured["P_hat"]  # the paper's phi(P_hat), as a reference only
+        fit = phi_guess(measured["P_hat"])  # the paper's phi(P_hat), as a reference only
         writer.writerow(
             {
                 "file": path,

@@ -3,8 +3,8 @@ tiles, P_hat = 0.02, gamma_hat = 0.05): where the tiling's Bragg conditions degr
 
 import numpy as np
 
-from jns.packing_generator import generate_packing
-from jns.wave_run import run_wave
+from jns.packings.generator import generate_packing
+from jns.waves.run import run_wave
 
 P_HAT, GAMMA_HAT = 0.02, 0.05
 tile = generate_packing(400, P_HAT, 1)

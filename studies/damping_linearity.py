@@ -2,8 +2,8 @@
 frequency domain), on the --tiles auto channel and on one twice as long: the ratio per doubling
 of gamma_hat is 2 where alpha is linear in gamma."""
 
-from jns.packing_generator import generate_packing
-from jns.wave_run import estimate_waves, plan_channel, run_wave
+from jns.packings.generator import generate_packing
+from jns.waves.run import estimate_waves, plan_channel, run_wave
 
 P_HAT = 0.02
 tile = generate_packing(100, P_HAT, 1)
@@ -12,7 +12,7 @@ for ratio in (0.5, 0.25):
     previous = None
     for gamma_hat in (0.0125, 0.025, 0.05, 0.1, 0.2):
         tiles, _ = plan_channel(
-            tile, estimate_waves(tile, ("compression",), gamma_hat, omega_hat, "unstressed")["compression"]
+            tile, estimate_waves(tile, ("compression",), gamma_hat, omega_hat)["compression"]
         )
         alphas = [
             run_wave(tile, "compression", gamma_hat, omega_hat, tiles=t, solver="frequency").attrs[

@@ -2,18 +2,18 @@
 gamma_hat = 0.05) on channels tiled from square packings of N = 100, 400 and 1600 disks and on
 channels cut from one long packing as wide as the N = 100 and N = 400 tiles (the default
 config's long-channel study; its packings are read from results/packings when the workflow
-made them), with each layout's crossover omega_x / omega_c (jns.wave_analysis.wave_crossovers)."""
+made them), with each layout's crossover omega_x / omega_c (jns.analysis.waves.wave_crossovers)."""
 
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from jns.analysis.waves import wave_crossovers
 from jns.io import read_packing
-from jns.packing_generator import generate_packing
+from jns.packings.generator import generate_packing
 from jns.plan import long_aspect, packing_path
-from jns.wave_analysis import wave_crossovers
-from jns.wave_run import run_wave
+from jns.waves.run import run_wave
 
 P_HAT, GAMMA_HAT, SEED, LENGTH = 0.02, 0.05, 1, 1700
 RATIOS = np.geomspace(0.3, 3, 16)

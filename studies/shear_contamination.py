@@ -8,13 +8,14 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from jns.plan import wave_path
+from jns.plan import run_path
 
 
 def path(solver: str) -> Path:
-    """The run's file (jns.plan's scheme): N = 100, P_hat = 0.02, gamma_hat = 0.05 at
-    0.5 omega_c, or the run named on the command line."""
-    default = Path(wave_path(solver, "shear", 100, 0.02, 1, 0.05, 0.5))
+    """The run's file (jns.plan's scheme): N = 400, P_hat = 0.02, gamma_hat = 0.1 at
+    0.5 omega_c, seed 1 (in the default config's LAMMPS subset), or the run named on the command line."""
+    run = {"solver": solver, "polarization": "shear", "N": 400, "P_hat": 0.02, "seed": 1}
+    default = Path(run_path("wave", run | {"gamma_hat": 0.1, "ratio": 0.5}))
     return default.with_name(f"{sys.argv[1]}.nc") if len(sys.argv) > 1 else default
 
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from jns.packing import Packing
-from jns.packing_generator import generate_packing
+from jns.packings.generator import generate_packing
+from jns.packings.physics import Packing
 
 PRESSURES = (0.1, 0.02, 0.005)
 SEEDS = (1, 2, 3)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from jns.channel import channel_plan, first_tiles, tile_channel
 from jns.errors import JnsError
-from jns.waves import bragg_index, near_bragg
+from jns.waves.channel import channel_plan, first_tiles, tile_channel
+from jns.waves.quality import bragg_index, near_bragg
 
 
 def test_tiling_keeps_every_contact_but_those_across_the_ends(packings):

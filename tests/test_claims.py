@@ -6,9 +6,9 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from jns import wave_analysis as wa
-from jns.claims import claims_long, glance_table, interval_verdict, summary_line, value_verdict
-from jns.cubes import waves_cube
+from jns.analysis import waves as wa
+from jns.analysis.claims import claims_long, glance_table, interval_verdict, summary_line, value_verdict
+from jns.analysis.cubes import waves_cube
 from jns.paper_claims import CLAIMS
 
 PRESSURES, GAMMAS, RATIOS = (0.1, 0.02, 0.005), (0.01, 0.03, 0.1), (0.3, 0.6, 2.0, 4.0)
@@ -288,7 +288,7 @@ def test_claims_table_reports_the_wave_claims_by_every_fit():
 def test_seed_to_seed_scatter_sets_the_uncertainty_of_an_exponent():
     """Two seeds whose gamma exponents above omega_c differ (0.4 and 0.6): the pooled fit
     gives their mean, and its uncertainty is at least the seed-to-seed standard error (0.1)."""
-    from jns.claims import Route, _wave_claims
+    from jns.analysis.claims import Route, _wave_claims
 
     runs = pd.concat([synthetic_runs(a=0.4).assign(seed=1), synthetic_runs(a=0.6).assign(seed=2)])
     found = _wave_claims(runs, Route("headline", "lammps", "paper"))["shear.alpha_gamma.above"]

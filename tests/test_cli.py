@@ -185,62 +185,33 @@ def test_wave_command_writes_the_per_run_file_deterministically(tmp_path, packin
         assert np.isfinite(ds.attrs["alpha_hat"]) and ds.attrs["k_hat"] > 0
 
 
+# a valid shear request; each case changes or adds options
+SHEAR = "--polarization shear --gamma-hat 0.1 --omega-hat 0.3"
+
+
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["--polarization", "shear", "--gamma-hat", "-0.1", "--omega-hat", "0.3"], "gamma_hat must be >= 0"),
-        (["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0"], "omega_hat must be > 0"),
+        ("--polarization shear --gamma-hat -0.1 --omega-hat 0.3", "gamma_hat must be >= 0"),
+        ("--polarization shear --gamma-hat 0.1 --omega-hat 0", "omega_hat must be > 0"),
+        ("--polarization shear --gamma-hat 0.1 --omega-hat 9", "above the network's highest frequency"),
+        (f"{SHEAR} --tiles 0", "tiles must be an integer >= 1"),
+        (f"{SHEAR} --tiles many", "tiles must be an integer >= 1"),
+        ("--polarization bend --gamma-hat 0.1 --omega-hat 0.3", "unknown polarization 'bend'"),
+        (f"{SHEAR} --dt 2", "time step 2.0 is unstable"),
+        (f"{SHEAR} --solver fem", "unknown solver 'fem'"),
         (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "9"],
-            "above the network's highest frequency",
-        ),
-        (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "0"],
-            "tiles must be an integer >= 1",
-        ),
-        (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--tiles", "many"],
-            "tiles must be an integer >= 1",
-        ),
-        (
-            ["--polarization", "bend", "--gamma-hat", "0.1", "--omega-hat", "0.3"],
-            "unknown polarization 'bend'",
-        ),
-        (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dt", "2"],
-            "time step 2.0 is unstable",
-        ),
-        (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--solver", "fem"],
-            "unknown solver 'fem'",
-        ),
-        (
-            ["--polarization", "shear", "compression", "--gamma-hat", "0.1", "--omega-hat", "0.3"],
+            "--polarization shear compression --gamma-hat 0.1 --omega-hat 0.3",
             "give one --out per polarization",
         ),
-        (
-            [
-                "--polarization",
-                "shear",
-                "--gamma-hat",
-                "0.1",
-                "--omega-hat",
-                "0.3",
-                "--dashpots",
-                "tangential",
-            ],
-            "unknown dashpot model 'tangential'",
-        ),
-        (
-            ["--polarization", "shear", "--gamma-hat", "0.1", "--omega-hat", "0.3", "--dashpots", "normal"],
-            "--dashpots normal needs --solver frequency",
-        ),
+        (f"{SHEAR} --dashpots tangential", "unknown dashpot model 'tangential'"),
+        (f"{SHEAR} --dashpots normal", "--dashpots normal needs --solver frequency"),
     ],
 )
 def test_wave_bad_input_is_one_line_status_2_and_no_file(tmp_path, packing_file, args, message):
     out = tmp_path / "w.nc"
-    tiles = [] if "--tiles" in args else ["--tiles", "4"]
-    result = run("wave", str(packing_file), *args, *tiles, "--out", str(out))
+    args = args.split() + ([] if "--tiles" in args else ["--tiles", "4"])
+    result = run("wave", str(packing_file), *args, "--out", str(out))
     assert result.returncode == 2 and message in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert not out.exists()
@@ -250,23 +221,8 @@ def test_wave_command_solves_both_polarizations_in_one_call(tmp_path, packing_fi
     import xarray as xr
 
     outputs = [tmp_path / "c.nc", tmp_path / "s.nc"]
-    result = run(
-        "wave",
-        str(packing_file),
-        "--solver",
-        "frequency",
-        "--polarization",
-        "compression",
-        "shear",
-        "--gamma-hat",
-        "0.1",
-        "--omega-hat",
-        "0.2",
-        "--tiles",
-        "12",
-        "--out",
-        *map(str, outputs),
-    )
+    request = "--solver frequency --polarization compression shear --gamma-hat 0.1 --omega-hat 0.2 --tiles 12"
+    result = run("wave", str(packing_file), *request.split(), "--out", *map(str, outputs))
     assert result.returncode == 0, result.stderr
     assert "compression and shear, channel of 12 tiles" in result.stderr
     for polarization, out in zip(("compression", "shear"), outputs):

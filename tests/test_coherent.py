@@ -6,17 +6,17 @@ import pytest
 from conftest import triangular_crystal
 from scipy.optimize import newton
 
-from jns.channel import POLARIZATIONS, tile_channel
-from jns.coherent import (
+from jns.waves.channel import POLARIZATIONS, tile_channel
+from jns.waves.coherent import (
     dominance_region,
     measure_fields,
     pool_slabs,
     slab_fields,
     slab_width,
 )
-from jns.fits import fit_wave
-from jns.wave_frequency import steady_states
-from jns.waves import PROTOCOL, measure
+from jns.waves.fits import fit_wave, measure
+from jns.waves.frequency import steady_states
+from jns.waves.protocol import PROTOCOL
 
 OMEGA = 0.3
 
@@ -177,8 +177,8 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
 def test_cube_pools_the_coherent_field_over_seeds():
     """Two seeds in one cell: the cube's ensemble entry is the fit of their pooled slab
     fields, and kept_runs reads it as one run (seed 0); one seed alone has none."""
-    from jns.cubes import waves_cube
-    from jns.wave_analysis import ENSEMBLE, ENSEMBLE_SEED, kept_runs
+    from jns.analysis.cubes import waves_cube
+    from jns.analysis.waves import ENSEMBLE, ENSEMBLE_SEED, kept_runs
 
     runs, fields = [], []
     for seed in (1, 2, 3):

@@ -3,8 +3,12 @@
 import numpy as np
 import pytest
 
-from jns.cubes import frequency_ratio, waves_cube
-from jns.solver_comparison import compare_solvers
+from jns.analysis.cubes import frequency_ratio, waves_cube
+from jns.analysis.solvers import compare_solvers
+
+# the cell of run()'s defaults in a waves cube, but for its channel and frequency
+CELL = {"polarization": "compression", "solver": "lammps", "N": 100, "seed": 1, "P_hat": 0.1}
+CELL |= {"gamma_hat": 0.1, "fit": "paper"}
 
 
 def run(
@@ -130,16 +134,7 @@ def test_bragg_index_and_flag_from_the_fitted_wavenumber():
         run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
         run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile),
     ]  # far below the first
-    cube = waves_cube(runs).sel(
-        polarization="compression",
-        solver="lammps",
-        channel="tiled",
-        N=100,
-        seed=1,
-        P_hat=0.1,
-        gamma_hat=0.1,
-        fit="paper",
-    )
+    cube = waves_cube(runs).sel(channel="tiled", **CELL)
     assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
     assert cube.near_bragg.values.tolist() == [1, 0, 0]
 
@@ -153,16 +148,7 @@ def test_long_channels_get_their_own_layout_and_no_bragg_index():
     ]
     cube = waves_cube(runs)
     assert cube.channel.values.tolist() == ["long", "tiled"] and cube.N.values.tolist() == [100]
-    cell = dict(
-        polarization="compression",
-        solver="lammps",
-        N=100,
-        seed=1,
-        P_hat=0.1,
-        gamma_hat=0.1,
-        omega_over_omega_c=ratio(0.1, 0.1),
-        fit="paper",
-    )
+    cell = CELL | {"omega_over_omega_c": ratio(0.1, 0.1)}
     long, tiled = cube.sel(channel="long", **cell), cube.sel(channel="tiled", **cell)
     assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
     assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from jns.dft import GatedDFT, drive_timing
 from jns.errors import JnsError
+from jns.waves.dft import GatedDFT, drive_timing
 
 
 def tone(x0, t, amplitude, k, omega, transverse=0.0):

@@ -5,15 +5,15 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.claims import LONG_COLUMNS
-from jns.findings import conversion_summary, findings_markdown
+from jns.analysis.claims import LONG_COLUMNS
+from jns.analysis.findings import conversion_summary, findings_markdown
 from jns.paper_claims import BY_ID
 
 PAPER = "LAMMPS, paper fit (the paper's method)"
 
 
 def long_table(rows):
-    """A claims long table (jns.claims.LONG_COLUMNS) from (id, route, solver, fit, value, err, verdict)."""
+    """A claims long table (jns.analysis.claims.LONG_COLUMNS) from (id, route, solver, fit, value, err, verdict)."""
     return pd.DataFrame([(*row, "synthetic") for row in rows], columns=LONG_COLUMNS)
 
 

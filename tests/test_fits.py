@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.fits import fit_region, fit_wave, transverse_ratio, unwrapped_phase
+from jns.waves.fits import fit_region, fit_wave, transverse_ratio, unwrapped_phase
 
 
 def synthetic(alpha=0.02, k=0.7, n=600, length=200.0, noise=0.0, seed=0):

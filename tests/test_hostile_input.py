@@ -26,8 +26,8 @@ from hypothesis import strategies as st
 from jns.cli import main
 from jns.config import validate_config
 from jns.errors import JnsError
-from jns.io import read_packing, write_packing
-from jns.packing_generator import generate_packing
+from jns.io import write_packing
+from jns.packings.generator import generate_packing
 
 CASES = {"packing": 30, "modes": 30, "spectrum": 25, "wave": 40, "fc": 80, "plan": 100, "damaged": 50}
 
@@ -135,6 +135,24 @@ def invoke(args, folder: Path, outputs=()) -> tuple[int, list[str], str]:
     return status, lines, out.getvalue()
 
 
+@contextlib.contextmanager
+def written(args):
+    """:func:`invoke` of ``jns args --out <scratch file>``; the output file, open, if the run
+    succeeded, else None."""
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "out.nc"
+        if invoke([*args, "--out", out], Path(folder), [out])[0] != 0:
+            yield None
+        else:
+            with xr.open_dataset(out) as ds:
+                yield ds
+
+
+def value(args, option: str) -> str:
+    """The value given to ``--option`` in ``args``."""
+    return args[args.index(f"--{option}") + 1]
+
+
 @pytest.fixture(scope="module")
 def tile(tmp_path_factory):
     """A 40-disk packing file: cheap for every command."""
@@ -155,11 +173,10 @@ def tile(tmp_path_factory):
     )
 )
 def test_packing_options(args):
-    with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "p.nc"
-        if invoke(["packing", *args, "--out", out], Path(folder), [out])[0] == 0:
-            p_hat = float(args[args.index("--p-hat") + 1])
-            assert abs(read_packing(out).attrs["P_hat"] - p_hat) <= 0.01 * p_hat
+    with written(["packing", *args]) as ds:
+        if ds is not None:
+            p_hat = float(value(args, "p-hat"))
+            assert abs(ds.attrs["P_hat"] - p_hat) <= 0.01 * p_hat
 
 
 @hypothesis_settings("modes")
@@ -175,11 +192,9 @@ def test_packing_options(args):
     )
 )
 def test_modes_options(tile, args):
-    with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "m.nc"
-        if invoke(["modes", tile, *args, "--out", out], Path(folder), [out])[0] == 0:
-            with xr.open_dataset(out) as ds:
-                assert np.isfinite(ds.omega_hat).all() and float(ds.backward_error.max()) <= 1e-8
+    with written(["modes", tile, *args]) as ds:
+        if ds is not None:
+            assert np.isfinite(ds.omega_hat).all() and float(ds.backward_error.max()) <= 1e-8
 
 
 @hypothesis_settings("spectrum")
@@ -195,13 +210,11 @@ def test_modes_options(tile, args):
     )
 )
 def test_spectrum_options(tile, args):
-    with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "s.nc"
-        if invoke(["spectrum", tile, *args, "--out", out], Path(folder), [out])[0] == 0:
-            with xr.open_dataset(out) as ds:
-                assert ds.attrs["polarization"] == args[args.index("--polarization") + 1]
-                assert ds.sizes["n"] > 0 and np.isfinite(ds.S).all()
-                assert float(ds.k_hat.max()) <= float(args[args.index("--k-max") + 1]) + 1e-12
+    with written(["spectrum", tile, *args]) as ds:
+        if ds is not None:
+            assert ds.attrs["polarization"] == value(args, "polarization")
+            assert ds.sizes["n"] > 0 and np.isfinite(ds.S).all()
+            assert float(ds.k_hat.max()) <= float(value(args, "k-max")) + 1e-12
 
 
 @hypothesis_settings("wave")
@@ -219,12 +232,10 @@ def test_spectrum_options(tile, args):
     )
 )
 def test_wave_options(tile, args):
-    with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "w.nc"
-        if invoke(["wave", tile, *args, "--out", out], Path(folder), [out])[0] == 0:
-            with xr.open_dataset(out) as ds:
-                assert ds.attrs["polarization"] == args[args.index("--polarization") + 1]
-                assert ds.attrs["solver"] == args[args.index("--solver") + 1]
+    with written(["wave", tile, *args]) as ds:
+        if ds is not None:
+            assert ds.attrs["polarization"] == value(args, "polarization")
+            assert ds.attrs["solver"] == value(args, "solver")
 
 
 @hypothesis_settings("fc")
@@ -344,7 +355,7 @@ def test_exponent_numbers_without_a_dot_are_numbers(tmp_path):
     assert validate_config(yaml.safe_load(path.read_text()))["waves"]["gamma_hat"] == [0.1]
 
 
-# the ways a packing file can break the contract (jns.io.read_packing, jns.packing.check_packing)
+# the ways a packing file can break the contract (jns.io.read_packing, jns.packings.physics.check_packing)
 def _drop(name):
     return lambda ds, draw: ds.drop_vars(name)
 
@@ -487,21 +498,8 @@ def test_an_output_that_is_an_input_or_another_output_is_refused(tile, tmp_path)
     assert status == 2 and "is the same file as the input" in lines[0]
     link = tmp_path / "link.nc"
     link.symlink_to(copy)
-    wave = [
-        "wave",
-        copy,
-        "--polarization",
-        "compression",
-        "shear",
-        "--gamma-hat",
-        "0.1",
-        "--omega-hat",
-        "0.5",
-        "--tiles",
-        "2",
-        "--solver",
-        "frequency",
-    ]
+    request = "--polarization compression shear --gamma-hat 0.1 --omega-hat 0.5 --tiles 2 --solver frequency"
+    wave = ["wave", copy, *request.split()]
     assert "same file as the input" in invoke([*wave, "--out", tmp_path / "c.nc", link], tmp_path)[1][0]
     status, lines, _ = invoke([*wave, "--out", tmp_path / "w.nc", tmp_path / "w.nc"], tmp_path)
     assert status == 2 and "is the same file as the output" in lines[0]

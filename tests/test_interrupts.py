@@ -10,7 +10,7 @@ import pytest
 from conftest import interrupt_when_ready
 
 from jns.io import write_packing
-from jns.packing_generator import generate_packing
+from jns.packings.generator import generate_packing
 
 JNS = [sys.executable, "-m", "jns"]
 
@@ -49,12 +49,7 @@ def test_a_signal_during_a_lammps_wave_run_stops_it_without_output(packings, tmp
         [
             "wave",
             packings[40],
-            "--polarization",
-            "compression",
-            "--gamma-hat",
-            "0.01",
-            "--omega-hat",
-            "0.05",
+            *"--polarization compression --gamma-hat 0.01 --omega-hat 0.05".split(),
             "--out",
             out,
         ],
@@ -73,18 +68,7 @@ def test_a_signal_during_a_contour_solve_stops_it_without_output(packings, tmp_p
     out = tmp_path / "m.nc"
     # the sliced solve of the modes below omega_max = 1 takes about 25 s: 4 s is inside it
     status, stderr, _ = interrupt(
-        [
-            "modes",
-            packings[400],
-            "--gamma-hat",
-            "0.1",
-            "--method",
-            "contour",
-            "--omega-max",
-            "1.0",
-            "--out",
-            out,
-        ],
+        ["modes", packings[400], *"--gamma-hat 0.1 --method contour --omega-max 1.0".split(), "--out", out],
         signum,
         "",
         tmp_path,

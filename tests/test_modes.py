@@ -8,12 +8,14 @@ import pytest
 import xarray as xr
 from conftest import triangular_crystal
 
-import jns.modes as modes_module
+import jns.modes.solve as modes_module
 from jns.errors import JnsError
 from jns.io import write_packing
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes import Modes, backward_errors, contour_modes, dense_modes, solve_modes, stiffness_count
-from jns.packing import Packing
+from jns.modes.contour import contour_modes, stiffness_count
+from jns.modes.qep import Modes, backward_errors, dense_modes
+from jns.modes.solve import solve_modes
+from jns.packings.physics import Packing
 
 
 def matrices(packing, springs="unstressed"):

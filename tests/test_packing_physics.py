@@ -3,7 +3,7 @@
 import numpy as np
 
 from jns.contacts import Contacts, find_contacts
-from jns.packing import net_forces, packing_fraction, pressure_hat, rattler_mask, rms_overlap
+from jns.packings.physics import net_forces, packing_fraction, pressure_hat, rattler_mask, rms_overlap
 
 
 def energy(position, diameter, box):

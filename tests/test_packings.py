@@ -5,8 +5,8 @@ import pytest
 from conftest import PRESSURES, SEEDS
 
 from jns.contacts import find_contacts
-from jns.packing import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
-from jns.packing_generator import _Relaxer, generate_packing, newton_balance
+from jns.packings.generator import _Relaxer, generate_packing, newton_balance
+from jns.packings.physics import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
+from jns.analysis.physical import Sediment, crossover_frequency, pressure_hat, to_physical
 from jns.errors import JnsError
-from jns.physical import Sediment, crossover_frequency, pressure_hat, to_physical
 
 
 def test_paper_sand_gives_about_2_kHz():

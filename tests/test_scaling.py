@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.scaling import pooled_exponent, prefactor_fit
+from jns.analysis.scaling import pooled_exponent, prefactor_fit
 
 
 def test_pooled_exponent_recovers_a_shared_slope_under_different_prefactors():

@@ -7,7 +7,7 @@ from conftest import triangular_crystal
 
 from jns.cli import main
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.spectrum import damping_part, fit_line, measure_spectrum, oscillator_line, wavevectors
+from jns.modes.spectrum import damping_part, fit_line, measure_spectrum, oscillator_line, wavevectors
 
 
 @pytest.mark.parametrize("polarization", ["compression", "shear"])
@@ -88,7 +88,7 @@ def test_normal_dashpots_damp_every_mode_by_half_gamma_omega0_squared(packings):
     """Dashpots on the normal relative velocity make gamma Gamma' proportional to the unstressed
     K': every mode of a jammed packing then has beta = gamma_hat (omega^2 + beta^2) / 2 exactly
     (jns modes --dashpots normal, dense); the paper's full dashpots break the proportionality."""
-    from jns.modes import solve_modes
+    from jns.modes.solve import solve_modes
 
     packing = packings[(0.02, 1)]
     contacts = packing.contacts()
@@ -211,7 +211,7 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
     beta_1 / (Omega^2 / 2) = 1; the link and the gamma ratios of the same packing follow."""
     import pandas as pd
 
-    from jns.spectral_analysis import damping_split, gamma_ratios, link_table, rayleigh_exponent
+    from jns.analysis.spectra import damping_split, gamma_ratios, link_table, rayleigh_exponent
 
     rows = []
     omega = np.array([0.02, 0.04, 0.08, 0.16])  # below omega_c = 0.316 at P_hat = 0.1

@@ -3,18 +3,17 @@
 import numpy as np
 import pytest
 
-from jns import wave_frequency
-from jns.channel import POLARIZATIONS, tile_channel
 from jns.errors import JnsError
-from jns.fits import fit_wave
-from jns.wave_frequency import steady_state, steady_states
-from jns.wave_run import estimate_waves, plan_channel
-from jns.waves import measure
+from jns.waves import frequency as wave_frequency
+from jns.waves.channel import POLARIZATIONS, tile_channel
+from jns.waves.fits import fit_wave, measure
+from jns.waves.frequency import steady_state, steady_states
+from jns.waves.run import Settings, estimate_waves, plan_channel
 
 
 @pytest.fixture(scope="module")
 def tile_100():
-    from jns.packing_generator import generate_packing
+    from jns.packings.generator import generate_packing
 
     return generate_packing(100, 0.1, 1)
 
@@ -27,7 +26,7 @@ def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_10
     it the reflection from the fixed end changes alpha_hat by more than 5%."""
     gamma_hat, omega_hat, drive = 0.01, 0.1, 1e-3
     tiles, _ = plan_channel(
-        tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat, "unstressed")[polarization]
+        tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat)[polarization]
     )
     along = POLARIZATIONS[polarization]
     changes = {}
@@ -112,9 +111,9 @@ def test_tile_by_tile_solve_needs_three_bulk_tiles(tile_100):
 
 def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
     """--tiles auto on a packing longer than the channel it needs: one copy, cut, no Bragg index."""
-    from jns.wave_run import run_waves
+    from jns.waves.run import run_waves
 
-    results = run_waves(long_packing, ("compression", "shear"), 0.1, 1.0, solver="frequency")
+    results = run_waves(long_packing, ("compression", "shear"), 0.1, 1.0, Settings(solver="frequency"))
     for polarization, result in results.items():
         attrs = result.attrs
         assert attrs["tiles"] == 1 and attrs["aspect"] == 32
@@ -130,21 +129,18 @@ def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
 def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monkeypatch):
     """A trial fit with c_hat = omega / k far above any speed of the network (a shear fit mixed
     with compression) would ask for a channel hundreds of wavelengths long: k_hat = omega_hat."""
-    from jns import wave_run
+    from jns.waves import run as wave_run
 
     omega_hat = 0.2
     monkeypatch.setattr(
         wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 30, "alpha_hat": 0.05}, None)
     )
-    estimate = wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"]
+    estimate = wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat)["shear"]
     assert estimate.k_hat == omega_hat and estimate.alpha_hat == 0.05 and estimate.group_velocity == 1.0
     monkeypatch.setattr(
         wave_run, "measure", lambda *args, **kwargs: ({"k_hat": omega_hat / 0.5, "alpha_hat": 0.05}, None)
     )
-    assert (
-        wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat, "unstressed")["shear"].k_hat
-        == omega_hat / 0.5
-    )
+    assert wave_run.estimate_waves(tile_100, ("shear",), 0.1, omega_hat)["shear"].k_hat == omega_hat / 0.5
 
 
 @pytest.mark.parametrize("layout", ["tiled", "global"])
@@ -199,13 +195,13 @@ def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one
 def test_a_sweep_gives_the_runs_of_separate_jobs(tile_100):
     """One ChannelCache for every drive (channels cut from the longest): the same arrays and
     attributes as separate runs, wall time apart; the lowest omega_hat first."""
-    from jns.wave_run import run_sweep, run_waves
+    from jns.waves.run import run_sweep, run_waves
 
     drives = [(0.05, 0.6), (0.01, 0.2), (0.05, 0.2)]
-    swept = list(run_sweep(tile_100, ("compression", "shear"), drives, solver="frequency"))
+    swept = list(run_sweep(tile_100, ("compression", "shear"), drives, Settings(solver="frequency")))
     assert [index for index, _ in swept] == [1, 2, 0]
     for index, results in swept:
-        alone = run_waves(tile_100, ("compression", "shear"), *drives[index], solver="frequency")
+        alone = run_waves(tile_100, ("compression", "shear"), *drives[index], Settings(solver="frequency"))
         for polarization, result in results.items():
             other = alone[polarization]
             for name in ("amplitude", "phase", "n_cycles", "snapshot", "in_fit"):
@@ -219,7 +215,7 @@ def test_the_tangent_group_velocity_agrees_with_the_secant_where_dispersion_is_s
     """Compression well below omega_c in a stiff network (P_hat = 0.1, omega_hat = 0.1): the
     local slope of the fitted k (one factorisation) and the secant over +-5% (two more solves)
     agree to 0.5% (0.1% measured), and neither falls back to the phase speed."""
-    args = (tile_100, ("compression",), 0.01, 0.1, "unstressed")
+    args = (tile_100, ("compression",), 0.01, 0.1)
     tangent = estimate_waves(*args, group_velocity="tangent")["compression"]
     secant = estimate_waves(*args, group_velocity="secant")["compression"]
     assert (tangent.k_hat, tangent.alpha_hat) == (secant.k_hat, secant.alpha_hat)
@@ -240,28 +236,10 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
     write_packing(tile_100, packing, {"command": "test"})
 
     def jns_wave(gammas, omegas, outputs):
+        request = f"wave {packing} --solver frequency --polarization compression shear --gamma-hat"
+        command = [*request.split(), *gammas, "--omega-hat", *omegas, "--out", *map(str, outputs)]
         return subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "jns",
-                "wave",
-                str(packing),
-                "--solver",
-                "frequency",
-                "--polarization",
-                "compression",
-                "shear",
-                "--gamma-hat",
-                *gammas,
-                "--omega-hat",
-                *omegas,
-                "--out",
-                *map(str, outputs),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=300,
+            [sys.executable, "-m", "jns", *command], capture_output=True, text=True, timeout=300
         )
 
     swept = [tmp_path / f"sweep_{i}.nc" for i in range(4)]
@@ -284,9 +262,10 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
 
 
 def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_100, monkeypatch):
-    from jns import cli, wave_run
+    from jns import cli
     from jns.errors import JnsError
     from jns.io import write_packing
+    from jns.waves import run as wave_run
 
     packing = tmp_path / "tile.nc"
     write_packing(tile_100, packing, {"command": "test"})
@@ -301,23 +280,8 @@ def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_10
     folder = tmp_path / "out"
     folder.mkdir()
     outputs = [str(folder / f"{i}.nc") for i in range(4)]
+    request = f"wave {packing} --solver frequency --polarization compression shear"
     status = cli.main(
-        [
-            "wave",
-            str(packing),
-            "--solver",
-            "frequency",
-            "--polarization",
-            "compression",
-            "shear",
-            "--gamma-hat",
-            "0.05",
-            "0.05",
-            "--omega-hat",
-            "0.2",
-            "0.4",
-            "--out",
-            *outputs,
-        ]
+        [*request.split(), "--gamma-hat", "0.05", "0.05", "--omega-hat", "0.2", "0.4", "--out", *outputs]
     )
     assert status == 2 and not list(folder.iterdir())  # no output, no temporary file

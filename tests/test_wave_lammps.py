@@ -5,12 +5,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from jns.channel import tile_channel
 from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.wave_lammps import ChannelSystem
-from jns.wave_run import estimate_waves, plan_channel, run_wave
-from jns.waves import PROTOCOL
+from jns.waves.channel import tile_channel
+from jns.waves.lammps import ChannelSystem
+from jns.waves.protocol import PROTOCOL
+from jns.waves.run import estimate_waves, plan_channel, run_wave
 
 
 @pytest.mark.parametrize("springs", ["unstressed", "stressed"])
@@ -74,7 +74,7 @@ def test_dashpot_force_equals_minus_gamma_laplacian_velocity(packings):
 
 @pytest.fixture(scope="module")
 def tile_100():
-    from jns.packing_generator import generate_packing
+    from jns.packings.generator import generate_packing
 
     return generate_packing(100, 0.1, 1)
 
@@ -97,12 +97,7 @@ def time_step_pair(tile_100):
     = 0.1) at the default time step and at half of it, on a channel twice the --tiles auto
     length (so that the particles near the wall accumulate 20 periods and more), and its
     frequency-domain steady state."""
-    tiles = (
-        2
-        * plan_channel(
-            tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3, "unstressed")["compression"]
-        )[0]
-    )
+    tiles = 2 * plan_channel(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3)["compression"])[0]
     runs = {
         dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, protocol=replace(PROTOCOL, dt=dt))
         for dt in (PROTOCOL.dt, PROTOCOL.dt / 2)
@@ -168,8 +163,8 @@ def test_both_solvers_give_the_same_coherent_shear_wave(packings):
 
 def test_an_error_inside_the_dft_callback_stops_the_run_and_is_raised(packings, monkeypatch):
     """ctypes drops what a fix-external callback raises; drive_channel keeps it and raises it."""
-    from jns.dft import GatedDFT
-    from jns.wave_lammps import drive_channel
+    from jns.waves.dft import GatedDFT
+    from jns.waves.lammps import drive_channel
 
     calls = []
 

@@ -14,8 +14,8 @@ import time
 import numpy as np
 
 from jns.errors import JnsError
-from jns.spectrum import BROADENING
-from jns.waves import PROTOCOL
+from jns.modes.spectrum import BROADENING
+from jns.waves.protocol import PROTOCOL
 
 
 class _Parser(argparse.ArgumentParser):
@@ -29,7 +29,7 @@ def _progress(line: str) -> None:
 
 def _cmd_packing(args) -> None:
     from jns.io import check_output_paths, write_packing
-    from jns.packing_generator import generate_packing, validate_request
+    from jns.packings.generator import generate_packing, validate_request
 
     validate_request(args.n, args.p_hat, args.aspect)
     if args.seed < 0:
@@ -55,8 +55,8 @@ def _cmd_packing(args) -> None:
 def _cmd_modes(args) -> None:
     from jns.io import check_output_paths, read_packing, write_modes
     from jns.matrices import DASHPOT_MODELS
-    from jns.modes import solve_modes, validate_mode_request
-    from jns.packing import pressure_hat
+    from jns.modes.solve import solve_modes, validate_mode_request
+    from jns.packings.physics import packing_record
 
     validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
     if args.dashpots not in DASHPOT_MODELS:
@@ -74,21 +74,15 @@ def _cmd_modes(args) -> None:
         log=_progress,
         dashpots=args.dashpots,
     )
-    p_hat = pressure_hat(packing.contacts().overlap, packing.n)
     attrs = {
         "gamma_hat": args.gamma_hat,
-        "P_hat": p_hat,
-        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
-        "N": packing.attrs.get(
-            "n_generated", packing.n
-        ),  # nominal N: the packing's size before rattler removal
+        **packing_record(packing),
         "N_particles": packing.n,
         "method": method,
         "springs": args.springs,
         "dashpots": args.dashpots,
         "omega_max": args.omega_max if method == "contour" else float("inf"),
         "packing_file": str(args.packing),
-        "packing_seed": packing.attrs.get("seed", -1),
     }
     config = {
         "command": "modes",
@@ -118,8 +112,8 @@ def _tiles(value: str):
 
 def _cmd_wave(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing, write_wave
-    from jns.wave_run import run_sweep
-    from jns.waves import check_run_size, validate_wave_request
+    from jns.waves.request import check_run_size, validate_wave_request
+    from jns.waves.run import Settings, run_sweep
 
     if len(args.gamma_hat) != len(args.omega_hat):
         raise JnsError(
@@ -165,18 +159,15 @@ def _cmd_wave(args) -> None:
     done = []
     with atomic_outputs(args.out) as temporary:
         written = dict(zip(args.out, temporary))
-        for index, results in run_sweep(
-            packing,
-            args.polarization,
-            drives,
-            tiles=args.tiles,
-            springs=args.springs,
-            protocol=dataclasses.replace(PROTOCOL, dt=args.dt),
-            solver=args.solver,
-            unwrap=args.unwrap,
-            progress=_progress,
-            dashpots=args.dashpots,
-        ):
+        settings = Settings(
+            args.tiles,
+            args.springs,
+            args.dashpots,
+            args.solver,
+            args.unwrap,
+            dataclasses.replace(PROTOCOL, dt=args.dt),
+        )
+        for index, results in run_sweep(packing, args.polarization, drives, settings, progress=_progress):
             gamma_hat, omega_hat = drives[index]
             for polarization in args.polarization:
                 result, out = results[polarization], outputs[drives[index], polarization]
@@ -197,7 +188,6 @@ def _cmd_wave(args) -> None:
                 attrs = {
                     **result.attrs,
                     "packing_file": str(args.packing),
-                    "packing_seed": packing.attrs.get("seed", -1),
                 }
                 attrs.pop(
                     "wall_seconds"
@@ -228,10 +218,9 @@ def _cmd_wave(args) -> None:
 
 def _cmd_spectrum(args) -> None:
     from jns.io import check_output_paths, read_packing, write_spectrum
-    from jns.matrices import DASHPOT_MODELS, SPRING_MODELS, damping_matrix, stiffness_matrix
-    from jns.modes import spectral_norm
-    from jns.packing import pressure_hat
-    from jns.spectrum import POLARIZATIONS, measure_spectrum
+    from jns.matrices import DASHPOT_MODELS, SPRING_MODELS, damping_matrix, spectral_norm, stiffness_matrix
+    from jns.modes.spectrum import POLARIZATIONS, measure_spectrum
+    from jns.packings.physics import packing_record
 
     if not (math.isfinite(args.broadening) and 0 <= args.broadening < 0.5):
         raise JnsError(f"broadening must be in [0, 0.5), got {args.broadening}")
@@ -268,15 +257,11 @@ def _cmd_spectrum(args) -> None:
         progress=_progress,
         broadening=args.broadening,
     )
-    p_hat = pressure_hat(contacts.overlap, packing.n)
     attrs = {
         "gamma_hat": args.gamma_hat,
         "polarization": args.polarization,
-        "P_hat": p_hat,
-        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
-        "N": packing.attrs.get("n_generated", packing.n),
+        **packing_record(packing),
         "N_particles": packing.n,
-        "packing_seed": packing.attrs.get("seed", -1),
         "springs": args.springs,
         "dashpots": args.dashpots,
         "k_max": args.k_max,
@@ -302,7 +287,7 @@ def _cmd_spectrum(args) -> None:
 
 
 def _cmd_fc(args) -> None:
-    from jns.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
+    from jns.analysis.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
 
     sediment = Sediment(
         args.diameter,

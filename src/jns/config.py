@@ -104,10 +104,10 @@ def _lookup(config, path):
 def _check_runs(config: dict) -> None:
     """Every run of the config through its command's checks (its packing's too); the first
     refusal, naming the run. Wave channels must fit in the memory of any plausible node."""
-    from jns.modes import validate_mode_request
-    from jns.packing_generator import validate_request
+    from jns.modes.solve import validate_mode_request
+    from jns.packings.generator import validate_request
     from jns.plan import long_packing_runs, mode_runs, packing_runs, wave_channel, wave_omega_hat, wave_runs
-    from jns.waves import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
+    from jns.waves.request import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
 
     def packing(run):
         aspect = run.get("aspect", 1)

@@ -22,7 +22,7 @@ import xarray as xr
 
 import jns
 from jns.errors import JnsError
-from jns.packing import Packing, check_packing
+from jns.packings.physics import Packing, check_packing
 
 PROVENANCE_PACKAGES = ("lammps", "numpy", "scipy", "xarray", "netCDF4", "mpich")
 
@@ -188,7 +188,7 @@ def write_packing(packing: Packing, path: str | os.PathLike, config: dict) -> No
 
 
 def read_packing(path: str | os.PathLike) -> Packing:
-    """Read any file of the packing contract (attributes optional; :func:`jns.packing.check_packing`):
+    """Read any file of the packing contract (attributes optional; :func:`jns.packings.physics.check_packing`):
     every command refuses a broken packing with the same one-line message."""
     path = Path(path)
     if not path.is_file():
@@ -313,7 +313,7 @@ def wave_dataset(
     x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict, slabs=None
 ) -> xr.Dataset:
     """The per-run wave file: dims ``particle`` and ``component`` (x, y), and ``slab`` for the
-    coherent and diffuse fields (``slabs``, a :class:`jns.coherent.Slabs`). ``n_cycles`` is -1
+    coherent and diffuse fields (``slabs``, a :class:`jns.waves.coherent.Slabs`). ``n_cycles`` is -1
     for the frequency-domain solver (no time window)."""
     pc = ("particle", "component")
     data = {
@@ -394,8 +394,8 @@ def slab_variables(slabs) -> dict:
 
 
 def read_slabs(dataset: xr.Dataset):
-    """The :class:`jns.coherent.Slabs` of a per-run wave file (None if it has none)."""
-    from jns.coherent import Slabs
+    """The :class:`jns.waves.coherent.Slabs` of a per-run wave file (None if it has none)."""
+    from jns.waves.coherent import Slabs
 
     if not all(name in dataset for name in SLAB_VARIABLES):
         return None

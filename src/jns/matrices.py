@@ -23,7 +23,9 @@ Damping models (``dashpots``):
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as la
 import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 
 from jns.contacts import Contacts
 from jns.errors import JnsError
@@ -128,3 +130,13 @@ def translations(n_particles: int) -> np.ndarray:
     t[0::2, 0] = 1.0
     t[1::2, 1] = 1.0
     return t / np.sqrt(n_particles)
+
+
+def spectral_norm(matrix: sp.spmatrix) -> float:
+    """2-norm of a real symmetric matrix (its largest |eigenvalue|); above 400 rows by Lanczos,
+    to about 1e-5 relative and from below (a loose tolerance: tiled channels have nearly
+    degenerate top eigenvalues, on which a tight one converges slowly)."""
+    if matrix.shape[0] <= 400:
+        return float(np.abs(la.eigvalsh(matrix.toarray())).max())
+    start = np.random.default_rng(0).standard_normal(matrix.shape[0])  # seeded: the same norm every run
+    return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))

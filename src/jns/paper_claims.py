@@ -2,7 +2,7 @@
 
 Each :class:`Claim` states what the paper says (``paper``, as text), where it says it
 (``where``), and the rule that turns a measurement into a verdict (``rule``, read by
-:func:`jns.claims.verdict`):
+:func:`jns.analysis.claims.verdict`):
 
 * ``("value", v)``: a number v (an exponent, a modulus);
 * ``("interval", low, high)``: low < measured < high;

@@ -12,8 +12,9 @@ on the default study's measured run times (the ``benchmarks/`` files):
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001, 48 s for 14600 disks in a box of aspect 146);
 * modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
-  the run length from jns.waves.channel_length (the 20-wavelength cap) with the paper's moduli
-  for the wave speed (c^2 rho = 0.34 + 1.55 P^(1/2) for compression, 0.723 P^(1/2) for shear);
+  the run length from jns.waves.protocol.channel_length (the 20-wavelength cap) with the paper's moduli
+  for the wave speed (c^2 rho = B_0 + (B_1 + G_0) P^(1/2) for compression, G_0 P^(1/2) for shear,
+  the paper's moduli of jns.paper_claims);
 * a frequency-domain sweep (one job per packing, every (gamma_hat, omega_hat) of it, both
   polarizations): per (gamma_hat, omega_hat), 7e-6 s per particle of each polarization's
   channel (solve, fits and file) and of the trial channel of the estimates (10 wavelengths at
@@ -29,14 +30,14 @@ from __future__ import annotations
 import math
 from itertools import product
 
-from jns.packing import bidisperse_diameters, disk_area
-from jns.packing_generator import phi_guess
-from jns.waves import PROTOCOL, channel_length
+from jns.packings.physics import bidisperse_diameters, disk_area, phi_guess
+from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
+from jns.waves.protocol import PROTOCOL, channel_length
 
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
-SPECTRUM_FREQUENCIES = 300  # jns.spectrum.default_omegas
+SPECTRUM_FREQUENCIES = 300  # jns.modes.spectrum.default_omegas
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
 
 
@@ -142,7 +143,7 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
 
 def long_aspect(N: int, P_hat: float, length: float) -> int:
     """The aspect ratio L_x / L_y of a long packing as wide as a square tile of N disks at
-    P_hat and at least ``length`` long (the width from jns.packing_generator's guess of phi)."""
+    P_hat and at least ``length`` long (the width from jns.packings.generator's guess of phi)."""
     width = math.sqrt(N * disk_area(bidisperse_diameters(2)) / 2 / phi_guess(P_hat))
     return math.ceil(length / width)
 
@@ -261,7 +262,7 @@ def frequency_sweeps(config: dict) -> list[dict]:
 
 
 def wave_speed_guess(polarization: str, P_hat: float) -> float:
-    modulus = 0.34 + 1.55 * P_hat**0.5 if polarization == "compression" else 0.723 * P_hat**0.5
+    modulus = B0_ELLENBROEK + B1_PLUS_G0 * P_hat**0.5 if polarization == "compression" else G0 * P_hat**0.5
     return math.sqrt(modulus / NUMBER_DENSITY)
 
 
@@ -274,7 +275,7 @@ def wave_channel(run: dict) -> tuple[float, float, float]:
 
 
 def trial_particles(run: dict) -> float:
-    """The particles of a wave run's trial channel (jns.wave_run.estimate_waves: 10
+    """The particles of a wave run's trial channel (jns.waves.run.estimate_waves: 10
     wavelengths at c = 1, at least 4 tiles)."""
     tile_length = math.sqrt(run["N"] / NUMBER_DENSITY)
     length = max(10 * 2 * math.pi / wave_omega_hat(run["P_hat"], run["ratio"]), 4 * tile_length)

@@ -227,7 +227,7 @@ rule claims:
 
 rule findings:
     """The study's findings in words, written from the claims long table and the waves cube
-    (jns.findings): the headline route, the verdict counts, each claim beside the paper's
+    (jns.analysis.findings): the headline route, the verdict counts, each claim beside the paper's
     value, and the notable findings where the study measured them."""
     input:
         claims=rules.claims.output.csv,

@@ -31,7 +31,7 @@ rule wave_lammps:
 
 # The frequency domain: one job per packing, its whole sweep (every (gamma_hat, omega_hat) and
 # polarization of it) in one process, every channel cut from one contact search
-# (jns.wave_run.run_sweep). Each run still gets its own file; all of them are written when the
+# (jns.waves.run.run_sweep). Each run still gets its own file; all of them are written when the
 # last run succeeds, none if any run fails.
 for sweep in FREQUENCY_SWEEPS:
 

@@ -7,8 +7,8 @@ import xarray as xr
 from matplotlib.collections import EllipseCollection
 from matplotlib.colors import LogNorm
 
+from jns.analysis.modes import UNDERDAMPED_OMEGA
 from jns.figures import plt
-from jns.mode_analysis import UNDERDAMPED_OMEGA
 
 MARKERS = ["s", "o", ".", "*", "^", "v"]
 

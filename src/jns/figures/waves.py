@@ -1,5 +1,5 @@
 """The wave figures: Figs. 5, 6, 9 and 10 and the physical-units picture from the waves cube
-(through :mod:`jns.wave_analysis`), Figs. 7 and 8 from per-run files, and the solver
+(through :mod:`jns.analysis.waves`), Figs. 7 and 8 from per-run files, and the solver
 cross-validation."""
 
 from __future__ import annotations
@@ -9,11 +9,10 @@ import pandas as pd
 from matplotlib.colors import LogNorm
 from matplotlib.ticker import NullFormatter
 
+from jns.analysis.solvers import QUANTITIES, SOLVER_AGREEMENT
+from jns.analysis.waves import gamma_exponent, low_limit_speeds, moduli, regime, runs_at
 from jns.figures import plt
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
-from jns.solver_comparison import QUANTITIES
-from jns.wave_analysis import gamma_exponent, low_limit_speeds, moduli, regime, runs_at
-from jns.waves import SOLVER_AGREEMENT
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
 MARKERS = {"compression": "o", "shear": "^"}
@@ -81,7 +80,7 @@ def _pressure_colours(pressures):
 def wave_speed_figure(runs: pd.DataFrame):
     """Fig. 5: (a) c_hat against gamma_hat below omega_c (solid compression, dotted shear);
     (b) shear and (c) compression c^2 rho_bulk (the paper's c^2 phi F) against P_hat in the
-    low-frequency, low-damping limit, with the fitted G_0 and B_1 + G_0 (B_0 = 0.34 fixed)."""
+    low-frequency, low-damping limit, with the fitted G_0 and B_1 + G_0 (B_0 fixed at the paper's value)."""
     fig = plt.figure(figsize=(7.5, 7), layout="constrained")
     grid = fig.add_gridspec(2, 2)
     speeds, shear_ax, compression_ax = (
@@ -318,7 +317,7 @@ def particle_figure(runs: list, labels: list[str], polarization: str):
 def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "paper"):
     """Simulated compression alpha_hat(omega_hat) as attenuation (dB/m) against frequency for
     ``sediment``: omega_hat / omega_c placed on its f_c, alpha = alpha_hat / d."""
-    from jns.physical import crossover_frequency, to_physical
+    from jns.analysis.physical import crossover_frequency, to_physical
 
     fig, ax = plt.subplots(figsize=(5.5, 4.2), layout="constrained")
     sel = runs[runs.polarization == "compression"]
@@ -414,8 +413,8 @@ def coherent_field_figure(runs: pd.DataFrame):
     """The coherent field's own observables against omega / omega_c (colour: P_hat; marker:
     gamma_hat), per drive: (top) the conversion ratio, the amplitude at the wall of the coherent
     wave of the other polarization over the driven one's; (bottom) the Ioffe-Regel ratio
-    k / alpha of the driven coherent wave, with the threshold of jns.coherent."""
-    from jns.coherent import IOFFE_REGEL_THRESHOLD
+    k / alpha of the driven coherent wave, with the threshold of jns.waves.coherent."""
+    from jns.waves.coherent import IOFFE_REGEL_THRESHOLD
 
     fig, axes = plt.subplots(2, 2, figsize=(8, 6.5), sharex=True, layout="constrained", squeeze=False)
     colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}

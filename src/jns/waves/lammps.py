@@ -24,12 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
-from jns.channel import POLARIZATIONS, Channel
-from jns.dft import GatedDFT, drive_timing
 from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
 from jns.matrices import SPRING_MODELS, rest_lengths
-from jns.waves import PROTOCOL, Protocol
+from jns.waves.channel import POLARIZATIONS, Channel
+from jns.waves.dft import GatedDFT, drive_timing
+from jns.waves.protocol import PROTOCOL, Protocol
 
 BOND_K = 0.5  # = kappa / 2
 BOND_STYLES = ("jns/network", "harmonic")  # harmonic: the same springs without dashpots (benchmark baseline)
@@ -184,16 +184,16 @@ def drive_channel(
     progress_seconds: float = 10.0,
 ) -> DrivenRun:
     """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
-    (compression) or y (shear) and accumulate the gated DFT (``jns.dft``) until the wave has
+    (compression) or y (shear) and accumulate the gated DFT (``jns.waves.dft``) until the wave has
     reached the protocol's arrival fraction of the channel.
 
     The time step is the largest at most the protocol's dt that makes the drive period a whole
-    number of steps (:func:`jns.dft.drive_timing`), so the DFT projects onto omega_hat exactly;
+    number of steps (:func:`jns.waves.dft.drive_timing`), so the DFT projects onto omega_hat exactly;
     the DFT callback (``fix external pf/callback``) samples ``samples_per_period`` times a
     period. The motion gate is the protocol's trigger times ``amplitude``, and a particle's
     window opens its n_delay periods after its gates.
 
-    The run ends when the gated front (:meth:`jns.dft.GatedDFT.front`) reaches the target, or,
+    The run ends when the gated front (:meth:`jns.waves.dft.GatedDFT.front`) reaches the target, or,
     if it stalls first (the wave decays below the motion gate), when a front at its average
     speed would have; but never before a wave at ``expected_speed`` (an estimate of the group
     velocity) would have arrived: coupling to faster waves can open the gates ahead of a slow

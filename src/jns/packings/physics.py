@@ -21,6 +21,7 @@ import numpy as np
 
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
+from jns.paper_claims import PHI_J, PHI_SLOPE
 
 SMALL_DIAMETER = 1.0
 LARGE_DIAMETER = 1.4
@@ -57,6 +58,12 @@ def bidisperse_diameters(n: int) -> np.ndarray:
 
 def disk_area(diameter: np.ndarray) -> float:
     return float(np.pi / 4 * np.sum(np.asarray(diameter) ** 2))
+
+
+def phi_guess(p_hat: float) -> float:
+    """The paper's packing fraction at ``p_hat``, phi_J + (d phi / d P_hat) P_hat: only a starting
+    guess (the generator's first box, a long box's width) or a reference beside a measurement."""
+    return PHI_J + PHI_SLOPE * p_hat
 
 
 def packing_fraction(diameter: np.ndarray, box: np.ndarray) -> float:
@@ -113,6 +120,18 @@ def summary(packing: Packing) -> dict:
         "phi_without_rattlers": packing_fraction(packing.diameter, packing.box),
         "max_force": float(np.abs(np.hypot(*net_forces(contacts, n).T)).max()),
         "n_rattlers": int(rattler_mask(contacts, n).sum()),
+    }
+
+
+def packing_record(packing: Packing) -> dict:
+    """What every run file records of its packing: the measured P_hat and its target, the
+    nominal N (the size before rattler removal) and the seed (-1 if unknown)."""
+    p_hat = pressure_hat(packing.contacts().overlap, packing.n)
+    return {
+        "P_hat": p_hat,
+        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
+        "N": packing.attrs.get("n_generated", packing.n),
+        "packing_seed": packing.attrs.get("seed", -1),
     }
 
 

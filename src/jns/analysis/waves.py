@@ -16,9 +16,9 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.coherent import IOFFE_REGEL_THRESHOLD
+from jns.analysis.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
 from jns.paper_claims import B0_ELLENBROEK
-from jns.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
+from jns.waves.coherent import IOFFE_REGEL_THRESHOLD
 
 ENSEMBLE = "ensemble"  # kept_runs' method for the coherent field pooled over seeds
 ENSEMBLE_SEED = 0  # the seed label of its rows
@@ -38,7 +38,7 @@ def kept_runs(
     cube: xr.Dataset, solver: str = "lammps", channel: str = "tiled", method: str = "paper"
 ) -> pd.DataFrame:
     """One row per run of ``solver`` on ``channel`` (tiled, the paper's channels, or long) kept
-    by the quality filters of ``method`` (jns.waves.METHODS: its alpha_hat, k_hat and c_hat),
+    by the quality filters of ``method`` (jns.waves.quality.METHODS: its alpha_hat, k_hat and c_hat),
     with ``omega_over_omega_c``, ``omega_hat`` and ``modulus`` (c_hat^2 rho_bulk, the paper's
     c^2 phi F). ``method`` = ENSEMBLE: one row per cell with two seeds or more, the fits of
     their pooled coherent field (``seed`` = ENSEMBLE_SEED; the runs' other variables averaged
@@ -103,7 +103,7 @@ def low_limit_speeds(runs: pd.DataFrame, polarization: str) -> pd.DataFrame:
 
 def moduli(runs: pd.DataFrame) -> dict:
     """G_0 (shear: c^2 rho = G_0 P^(1/2)), the free shear exponent, and B_1 + G_0 (compression:
-    c^2 rho = B_0 + (B_1 + G_0) P^(1/2), B_0 = 0.34 fixed), each with its standard error."""
+    c^2 rho = B_0 + (B_1 + G_0) P^(1/2), B_0 fixed at the paper's B0_ELLENBROEK), each with its standard error."""
     shear, compression = low_limit_speeds(runs, "shear"), low_limit_speeds(runs, "compression")
     g0, g0_err = prefactor_fit(shear.P_hat, shear.modulus, 0.5)
     b1_g0, b1_g0_err = prefactor_fit(compression.P_hat, compression.modulus, 0.5, offset=B0_ELLENBROEK)
@@ -229,7 +229,7 @@ def _groups(table: pd.DataFrame, columns: list[str]) -> np.ndarray:
 
 
 def without_bragg(runs: pd.DataFrame) -> pd.DataFrame:
-    """The runs not flagged near a Bragg condition of their tiling (jns.waves.near_bragg)."""
+    """The runs not flagged near a Bragg condition of their tiling (jns.waves.quality.near_bragg)."""
     return runs[runs.near_bragg != 1] if "near_bragg" in runs else runs
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
-from jns.packing import Packing
+from jns.packings.physics import Packing
 
 # the displacement component the wall drives
 POLARIZATIONS = {"compression": 0, "shear": 1}

@@ -8,9 +8,10 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.channel import POLARIZATIONS
-from jns.coherent import measure_fields, pool_slabs
-from jns.waves import METHOD_SUFFIX, METHODS, PROTOCOL, bragg_index, near_bragg, run_filter
+from jns.waves.channel import POLARIZATIONS
+from jns.waves.coherent import measure_fields, pool_slabs
+from jns.waves.protocol import PROTOCOL
+from jns.waves.quality import METHOD_SUFFIX, METHODS, bragg_index, near_bragg, run_filter
 
 MODE_VARIABLES = ("omega_hat", "beta_hat", "backward_error", "participation_ratio")
 
@@ -63,9 +64,9 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
 
 WAVE_DIMS = ("polarization", "solver", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_over_omega_c")
 RATIO_DIGITS = 10  # omega_hat / P_hat^(1/2) rounded to this many significant digits: the config's ratio
-# the fits that every measurement method makes (jns.waves.METHODS); NaN where a method has none
+# the fits that every measurement method makes (jns.waves.quality.METHODS); NaN where a method has none
 METHOD_VARIABLES = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase")
-# the coherent field's other measurements, one per run (jns.coherent)
+# the coherent field's other measurements, one per run (jns.waves.coherent)
 FIELD_VARIABLES = (
     "conversion_ratio",
     "alpha_hat_converted",
@@ -114,11 +115,11 @@ WAVE_LABELS = {
         "1",
     ),
     "near_bragg": (
-        "1 if k_hat L_tile / pi is within jns.waves.BRAGG_BAND of a whole number >= 1, 0 if not",
+        "1 if k_hat L_tile / pi is within jns.waves.quality.BRAGG_BAND of a whole number >= 1, 0 if not",
         "1",
     ),
     "filtered": (
-        "why alpha_hat, k_hat and c_hat are NaN: '' kept, 'not run', or jns.waves.run_filter's reason",
+        "why alpha_hat, k_hat and c_hat are NaN: '' kept, 'not run', or jns.waves.quality.run_filter's reason",
         "1",
     ),
     "conversion_ratio": (
@@ -129,7 +130,7 @@ WAVE_LABELS = {
     "alpha_hat_converted": ("attenuation rate alpha d of the converted coherent wave", "1"),
     "k_hat_converted": ("wavenumber k d of the converted coherent wave", "1"),
     "ioffe_regel": (
-        "k_hat / alpha_hat of the coherent wave (Ioffe-Regel limit near jns.coherent.IOFFE_REGEL_THRESHOLD)",
+        "k_hat / alpha_hat of the coherent wave (Ioffe-Regel limit near jns.waves.coherent.IOFFE_REGEL_THRESHOLD)",
         "1",
     ),
     "coherent_fit_start": ("x0 where the coherent fit region starts", "d"),
@@ -153,7 +154,7 @@ ENSEMBLE_DIMS = tuple(dim for dim in WAVE_DIMS if dim != "seed")
 
 def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
     """The per-run attributes of wave files (``jns wave``) as one cube over ``WAVE_DIMS``, the
-    fits over ``method`` too (jns.waves.METHODS), and, given each run's slab fields ``slabs``
+    fits over ``method`` too (jns.waves.quality.METHODS), and, given each run's slab fields ``slabs``
     (:func:`jns.io.read_slabs`, None for a run without), the coherent field pooled over seeds
     and fitted (``*_ensemble``, over ``ENSEMBLE_DIMS``) where two seeds or more share a cell.
 
@@ -238,7 +239,7 @@ def frequency_ratio(attrs: dict) -> float:
 
 
 def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
-    """The coherent fit of the slab fields pooled over seeds (:func:`jns.coherent.pool_slabs`)
+    """The coherent fit of the slab fields pooled over seeds (:func:`jns.waves.coherent.pool_slabs`)
     per cell of ``ENSEMBLE_DIMS``; None when no run has slab fields."""
     groups: dict[tuple, list] = {}
     for a, fields in zip(runs, slabs):

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jns.fits import linear_fit, wave_numbers
+from jns.waves.fits import linear_fit, wave_numbers
 
 SLAB_WIDTH = 3.0  # d: the widest slab
 SLABS_PER_WAVELENGTH = 4

@@ -1,6 +1,6 @@
 """The claims table: each claim of the paper (:mod:`jns.paper_claims`) measured by jns (pure).
 
-A claim is measured by one or more *routes*: a wave solver, a fit (``jns.waves.METHODS``) and
+A claim is measured by one or more *routes*: a wave solver, a fit (``jns.waves.quality.METHODS``) and
 a subset of the runs. The *headline* route is the most trustworthy measurement jns has: the
 frequency-domain steady state (no start-up transient, no time step; LAMMPS where it is the
 only solver) with the coherent fit (the slab-mean field where the driven wave dominates, so
@@ -27,7 +27,7 @@ Verdicts (:func:`verdict`), one rule per kind of claim:
 * a measurement that could not be made (too few runs or modes): *not measured*.
 
 Every measured value is computed here from the cubes, the packing summary and
-:mod:`jns.physical`; the paper's values come from :mod:`jns.paper_claims` only.
+:mod:`jns.analysis.physical`; the paper's values come from :mod:`jns.paper_claims` only.
 """
 
 from __future__ import annotations
@@ -40,11 +40,11 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns import mode_analysis as ma
-from jns import wave_analysis as wa
+from jns.analysis import modes as ma
+from jns.analysis import waves as wa
+from jns.analysis.physical import Sediment, crossover_frequency
+from jns.analysis.scaling import ExponentFit, pooled_exponent
 from jns.paper_claims import CLAIMS, Claim
-from jns.physical import Sediment, crossover_frequency
-from jns.scaling import ExponentFit, pooled_exponent
 
 VALUE_TOLERANCES = (0.10, 0.25)
 VERDICTS = ("reproduced", "partly", "not reproduced", "inconclusive", "not measured")
@@ -361,7 +361,7 @@ def _spectral_claims(
     width's Rayleigh exponent, its share below omega_c, and the normal-dashpot control."""
     if spectra is None or not spectra.sizes:
         return {}
-    from jns import spectral_analysis as sa
+    from jns.analysis import spectra as sa
 
     table = sa.lines(spectra)
     link = sa.link_table(waves, table, modes)

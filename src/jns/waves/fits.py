@@ -1,7 +1,7 @@
 """Attenuation and wavenumber from per-particle amplitudes and phases (the paper's Appendix B).
 
 For a coherent wave u = A0 exp(-alpha x0) cos(omega t - k x0 + phi0), the DFT phases
-(``jns.dft``: u = A cos(omega t + phi)) fall as phi = phi0 - k x0, so alpha and k are minus
+(``jns.waves.dft``: u = A cos(omega t + phi)) fall as phi = phi0 - k x0, so alpha and k are minus
 the slopes of least-squares lines through ln A and the unwrapped phase against x0; both
 slopes are positive for a wave travelling and decaying towards +x. c = omega / k.
 
@@ -14,6 +14,9 @@ default, see :func:`unwrapped_phase`).
 from __future__ import annotations
 
 import numpy as np
+
+from jns.waves.channel import POLARIZATIONS
+from jns.waves.protocol import PROTOCOL, Protocol
 
 
 def linear_fit(x: np.ndarray, y: np.ndarray, weight: np.ndarray | None = None) -> tuple[float, float, float]:
@@ -115,3 +118,34 @@ def transverse_ratio(polarized: np.ndarray, other: np.ndarray, keep: np.ndarray)
     if not keep.any():
         return np.nan
     return float(np.sqrt(np.mean(other[keep] ** 2) / np.mean(polarized[keep] ** 2)))
+
+
+def measure(
+    x0: np.ndarray,
+    amplitude: np.ndarray,
+    phase: np.ndarray,
+    polarization: str,
+    omega_hat: float,
+    drive: float,
+    usable: np.ndarray | None = None,
+    unwrap: str = "slabs",
+    protocol: Protocol = PROTOCOL,
+) -> tuple[dict, np.ndarray]:
+    """The fits of Appendix B on the drive's component (the protocol's floor and fit fraction),
+    and the transverse ratio; (results, fit-region mask). ``usable`` (e.g. n_cycles >= n_min)
+    preselects the particles."""
+    along = POLARIZATIONS[polarization]
+    usable = np.ones(len(x0), bool) if usable is None else usable
+    polarized = np.where(usable, amplitude[:, along], np.nan)
+    fit = fit_wave(
+        x0,
+        polarized,
+        phase[:, along],
+        omega_hat,
+        amplitude_floor=protocol.floor * drive,
+        fit_fraction=protocol.fit_fraction,
+        unwrap=unwrap,
+    )
+    keep = fit_region(x0, polarized, protocol.floor * drive, protocol.fit_fraction)
+    fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
+    return fit, keep

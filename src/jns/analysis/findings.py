@@ -1,6 +1,6 @@
 """The study's findings in words: ``results/findings.md`` from the claims long table (pure).
 
-:func:`findings_markdown` takes the long table of :func:`jns.claims.claims_long` (as written to
+:func:`findings_markdown` takes the long table of :func:`jns.analysis.claims.claims_long` (as written to
 ``results/claims.csv``) and the waves cube and returns Markdown: the headline route, the verdict counts,
 each claim's verdict with jns' value beside the paper's, and the notable findings where the
 study measured them. A claim, route or study the config leaves out is left out of the text.
@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.claims import VERDICTS, cell, headline, summary_line
+from jns.analysis.claims import VERDICTS, cell, headline, summary_line
 from jns.paper_claims import BY_ID
 
 PAPER_ROUTE = "LAMMPS, paper fit (the paper's method)"

@@ -1,20 +1,4 @@
-"""Damped modes: the quadratic eigenvalue problem (QEP) of a contact network.
-
-    Q(lambda) v = (lambda^2 I + lambda gamma_hat Gamma' + K') v = 0,  lambda = -beta_hat + i omega_hat.
-
-K' and Gamma' are real symmetric, so eigenvalues come in conjugate pairs; a mode is reported
-once, with omega_hat > 0, and every real (overdamped) eigenvalue with omega_hat = 0. The two
-rigid translations (K' t = Gamma' t = 0) are deflated exactly: the complement of the
-translations is an invariant subspace of the QEP, and both solvers work inside it.
-
-* :func:`dense_modes`: every mode, through the companion linearisation
-  A = [[-gamma_hat Gamma', -K'], [I, 0]] of the deflated problem (LAPACK, O(N^3)).
-* :func:`contour_modes`: the modes with |omega_hat| < omega_max, by contour-integral projection
-  (block Sakurai-Sugiura Rayleigh-Ritz) in slices of the window: the quadrature of
-  (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz on a contour around each slice spans the eigenvectors
-  inside; the projected QEP gives them. Only sparse factorisations of the N_dof-sized Q(z) are
-  needed, never the doubled linearisation.
-"""
+"""Contour-integral modes (block Sakurai-Sugiura Rayleigh-Ritz, sliced); see :mod:`jns.modes.qep`."""
 
 from __future__ import annotations
 
@@ -33,111 +17,20 @@ import scipy.sparse.linalg as spla
 from threadpoolctl import threadpool_limits
 
 from jns.errors import JnsError
-from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix, translations
-from jns.packing import MIN_CONTACTS
+from jns.matrices import spectral_norm, translations
+from jns.modes.qep import (
+    Modes,
+    backward_errors,
+    check_no_extra_zero_modes,
+    one_per_pair,
+    participation_ratio,
+)
 
-BACKWARD_ERROR_LIMIT = 1e-8
 MEMORY_FRACTION = 0.5  # a contour solve refuses to plan for more than this share of the machine's memory
 REPORTED_HEIGHT = 0.8  # an upper slice reports eigenvalues up to this fraction of its ellipse's half-height
 MIN_PROBES = (
     12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
 )
-
-
-@dataclass
-class Modes:
-    """Modes of a QEP: ``eigenvalue`` lambda (complex), ``backward_error``, optional ``vectors``
-    (N_dof, n_modes), and the number of eigenvalues of the problem counted by the solver."""
-
-    eigenvalue: np.ndarray
-    backward_error: np.ndarray
-    vectors: np.ndarray | None = None
-    info: dict | None = None
-    participation_ratio: np.ndarray | None = None
-
-    @property
-    def omega_hat(self) -> np.ndarray:
-        return self.eigenvalue.imag
-
-    @property
-    def beta_hat(self) -> np.ndarray:
-        return -self.eigenvalue.real
-
-
-def participation_ratio(vectors: np.ndarray) -> np.ndarray:
-    """(sum_i |v_i|^2)^2 / (N sum_i |v_i|^4) per mode, |v_i| the displacement of particle i:
-    about 1 for an extended plane wave, about 1/N for a mode on one particle."""
-    weight = (np.abs(vectors) ** 2).reshape(vectors.shape[0] // 2, 2, vectors.shape[1]).sum(axis=1)
-    return weight.sum(axis=0) ** 2 / (weight.shape[0] * (weight**2).sum(axis=0))
-
-
-def spectral_norm(matrix: sp.spmatrix) -> float:
-    """2-norm of a real symmetric matrix (its largest |eigenvalue|); above 400 rows by Lanczos,
-    to about 1e-5 relative and from below (a loose tolerance: tiled channels have nearly
-    degenerate top eigenvalues, on which a tight one converges slowly)."""
-    if matrix.shape[0] <= 400:
-        return float(np.abs(la.eigvalsh(matrix.toarray())).max())
-    start = np.random.default_rng(0).standard_normal(matrix.shape[0])  # seeded: the same norm every run
-    return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))
-
-
-def backward_errors(
-    stiffness, damping, gamma_hat: float, eigenvalue: np.ndarray, vectors: np.ndarray, norms=None
-):
-    """||Q(lambda) v|| / ((|lambda|^2 + |lambda| gamma_hat ||Gamma'|| + ||K'||) ||v||), per column."""
-    norm_k, norm_g = norms if norms is not None else (spectral_norm(stiffness), spectral_norm(damping))
-    error = np.empty(len(eigenvalue))
-    for start in range(0, len(eigenvalue), 256):  # in chunks: a few columns of temporaries at a time
-        lam, v = eigenvalue[start : start + 256], vectors[:, start : start + 256]
-        residual = lam**2 * v + gamma_hat * lam * (damping @ v) + stiffness @ v
-        scale = np.abs(lam) ** 2 + np.abs(lam) * gamma_hat * norm_g + norm_k
-        error[start : start + 256] = np.linalg.norm(residual, axis=0) / (scale * np.linalg.norm(v, axis=0))
-    return error
-
-
-def _one_per_pair(eigenvalue: np.ndarray, vectors: np.ndarray, real_tolerance: float):
-    """Keep omega > 0 of each conjugate pair and the real eigenvalues (set exactly real)."""
-    real = np.abs(eigenvalue.imag) <= real_tolerance
-    keep = real | (eigenvalue.imag > 0)
-    eigenvalue = np.where(real, eigenvalue.real + 0j, eigenvalue)[keep]
-    vectors = vectors[:, keep]
-    vectors[:, real[keep]] = vectors[:, real[keep]].real
-    order = np.lexsort((-eigenvalue.real, eigenvalue.imag))
-    return eigenvalue[order], vectors[:, order]
-
-
-def _deflation_basis(n_dof: int) -> np.ndarray:
-    """Orthonormal basis (n_dof, n_dof - 2) of the complement of the rigid translations."""
-    return la.null_space(translations(n_dof // 2).T)
-
-
-def check_no_extra_zero_modes(reduced_stiffness_eigenvalues: np.ndarray, norm_k: float) -> None:
-    zero = int(np.sum(np.abs(reduced_stiffness_eigenvalues) <= 1e-9 * norm_k))
-    if zero:
-        raise JnsError(
-            f"K' has {zero} zero mode(s) besides the 2 rigid translations: the network is floppy "
-            "(rattlers or under-constrained particles); remove them first"
-        )
-
-
-def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True) -> Modes:
-    """Every mode of the QEP, through the companion linearisation of the deflated problem."""
-    n_dof = stiffness.shape[0]
-    basis = _deflation_basis(n_dof)
-    k_red = basis.T @ (stiffness @ basis)
-    g_red = basis.T @ (damping @ basis)
-    norm_k, norm_g = spectral_norm(stiffness), spectral_norm(damping)
-    check_no_extra_zero_modes(la.eigvalsh(k_red), norm_k)
-    m = n_dof - 2
-    companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
-    eigenvalue, z = la.eig(companion, overwrite_a=True, check_finite=False)
-    # degenerate real eigenvalues can come back as pairs with imaginary parts ~ 1e-16
-    eigenvalue, z = _one_per_pair(eigenvalue, z, real_tolerance=1e-10 * math.sqrt(norm_k))
-    vectors = basis @ z[:m]
-    vectors /= np.linalg.norm(vectors, axis=0)
-    error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, (norm_k, norm_g))
-    info = {"n_eigenvalues": 2 * m}
-    return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
 
 
 def memory_limit() -> int:
@@ -629,7 +522,7 @@ def contour_modes(
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
     if zero.any():
         check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0)
-    eigenvalue, vectors = _one_per_pair(theta, vectors, real_tolerance=1e-10 * math.sqrt(norms[0]))
+    eigenvalue, vectors = one_per_pair(theta, vectors, real_tolerance=1e-10 * math.sqrt(norms[0]))
     vectors /= np.linalg.norm(vectors, axis=0)
     # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
@@ -643,72 +536,3 @@ def contour_modes(
 
 def _no_log(line: str) -> None:
     pass
-
-
-METHODS = ("auto", "dense", "contour")
-DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
-DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
-# far beyond overdamping (the paper's largest is 0.25): the linearised QEP's backward error grows
-# about linearly in gamma_hat there (1e-10 at 100, 8e-9 at 1000 on a 40-disk packing)
-GAMMA_HAT_MAX = 100.0
-
-
-def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
-    if not gamma_hat >= 0 or not math.isfinite(gamma_hat):
-        raise JnsError(f"gamma_hat must be a finite number >= 0, got {gamma_hat!r}")
-    if gamma_hat > GAMMA_HAT_MAX:
-        raise JnsError(
-            f"gamma_hat = {gamma_hat:g} is above {GAMMA_HAT_MAX:g}, where the solvers cannot keep the "
-            f"backward error below {BACKWARD_ERROR_LIMIT:g}"
-        )
-    if not omega_max > 0 or not math.isfinite(omega_max):
-        raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
-    if method not in METHODS:
-        raise JnsError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
-    if springs not in SPRING_MODELS:
-        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
-
-
-def solve_modes(
-    packing,
-    gamma_hat: float,
-    *,
-    method: str = "auto",
-    omega_max: float = 0.1,
-    springs: str = "unstressed",
-    keep_vectors: bool = False,
-    log=None,
-    dashpots: str = "full",
-) -> tuple[Modes, str]:
-    """Damped modes of a packing; returns the modes and the method used.
-
-    Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
-    backward error above :data:`BACKWARD_ERROR_LIMIT` or not a number.
-    """
-    validate_mode_request(gamma_hat, omega_max, method, springs)
-    contacts = packing.contacts()
-    degree = contacts.degree(packing.n)
-    if (degree < MIN_CONTACTS).any():
-        raise JnsError(
-            f"packing has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} contacts "
-            "(rattlers give extra zero modes): remove them first"
-        )
-    if method == "auto":
-        method = "dense" if packing.n <= DENSE_AUTO_MAX_N else "contour"
-    if method == "dense" and packing.n > DENSE_MAX_N:
-        raise JnsError(
-            f"dense modes for N = {packing.n} need a {4 * packing.n}-square matrix: use --method contour"
-        )
-    stiffness = stiffness_matrix(contacts, packing.n, springs)
-    damping = damping_matrix(contacts, packing.n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
-    if method == "dense":
-        modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors)
-    else:
-        modes = contour_modes(stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log)
-    failed = ~(modes.backward_error <= BACKWARD_ERROR_LIMIT)  # NaN fails too
-    if failed.any():
-        raise JnsError(
-            f"{int(failed.sum())} mode(s) with backward error above {BACKWARD_ERROR_LIMIT:g} or not a number "
-            f"(worst {np.max(modes.backward_error[failed]):.2e}): no result written"
-        )
-    return modes, method

@@ -11,15 +11,17 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.waves import COHERENT_R2, SOLVER_AGREEMENT
-
 QUANTITIES = ("alpha_hat", "k_hat", "c_hat")
 CELL = ["polarization", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_hat"]
+
+# cross-validation of the solvers: the coherent regime and the agreement asked there
+COHERENT_R2 = 0.95
+SOLVER_AGREEMENT = 0.02
 
 
 def compare_solvers(cube: xr.Dataset, method: str = "paper") -> pd.DataFrame:
     """One row per cell run by both solvers: each solver's alpha_hat, k_hat and c_hat by
-    ``method`` (jns.waves.METHODS), their relative differences (frequency - lammps) / lammps,
+    ``method`` (jns.waves.quality.METHODS), their relative differences (frequency - lammps) / lammps,
     the regime and the verdict."""
     if "solver" not in cube.dims or not {"lammps", "frequency"} <= set(cube.solver.values.tolist()):
         return pd.DataFrame(columns=CELL)

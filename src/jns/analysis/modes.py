@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.scaling import ExponentFit, pooled_exponent
+from jns.analysis.scaling import ExponentFit, pooled_exponent
 
 UNDERDAMPED_OMEGA = 1e-6
 

@@ -14,26 +14,39 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from jns.channel import POLARIZATIONS, Channel, channel_plan, first_tiles, tile_channel
-from jns.coherent import Slabs, measure_fields, slab_fields, slab_width
-from jns.packing import Packing, packing_fraction, pressure_hat
-from jns.wave_frequency import steady_states
-from jns.waves import (
-    PROTOCOL,
-    Protocol,
-    bragg_index,
-    channel_length,
-    check_stability,
-    drive_amplitude,
-    measure,
-    near_bragg,
-    network_limits,
-)
+from jns.packings.physics import Packing, packing_fraction, packing_record
+from jns.waves.channel import POLARIZATIONS, Channel, channel_plan, first_tiles, tile_channel
+from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
+from jns.waves.fits import measure
+from jns.waves.frequency import steady_states
+from jns.waves.protocol import PROTOCOL, Protocol, channel_length, drive_amplitude
+from jns.waves.quality import bragg_index, near_bragg
+from jns.waves.request import check_stability, network_limits
 
 # no wave of these networks is this fast (compression: c_hat of about 1 and below); a faster
 # fitted phase speed is a failed fit (shear phases mixed with compression), whose wavelength
 # would ask for a needlessly long channel
 MAX_PHASE_SPEED = 2.0
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The choices of a wave run (``jns wave``'s options): ``tiles`` (a whole number, or "auto":
+    :func:`plan_channel`), ``springs`` and ``dashpots`` (:data:`jns.matrices.SPRING_MODELS`,
+    :data:`jns.matrices.DASHPOT_MODELS`), ``solver`` (lammps or frequency), ``unwrap``
+    (:data:`jns.waves.fits.UNWRAP_MODES`) and the ``protocol``."""
+
+    tiles: int | str = "auto"
+    springs: str = "unstressed"
+    dashpots: str = "full"
+    solver: str = "lammps"
+    unwrap: str = "slabs"
+    protocol: Protocol = PROTOCOL
+
+    @property
+    def dt(self) -> float | None:
+        """The time step of the run (None: the frequency solver takes none)."""
+        return self.protocol.dt if self.solver == "lammps" else None
 
 
 @dataclass
@@ -53,7 +66,7 @@ class ChannelCache:
     """The channels of one packing by plan (tiles, length), for the runs of a sweep.
 
     A channel of whole tiles is the first tiles of the longest one built so far
-    (:func:`jns.channel.first_tiles`: the same channel, without a contact search); the
+    (:func:`jns.waves.channel.first_tiles`: the same channel, without a contact search); the
     ``keep`` channels asked for last are kept (a sweep asks for the same trial and run
     channels at neighbouring drives), and the network's limits (two tiles) by gamma_hat.
     """
@@ -65,7 +78,7 @@ class ChannelCache:
         self.limits: dict[tuple, tuple[float, float]] = {}
 
     def check_stability(self, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
-        """:func:`jns.waves.check_stability` on two tiles: the same bulk network as any longer
+        """:func:`jns.waves.request.check_stability` on two tiles: the same bulk network as any longer
         channel (to ~1e-5)."""
         two_tiles = self.channel((2, None))
         if (gamma_hat, springs) not in self.limits:
@@ -92,15 +105,16 @@ def estimate_waves(
     polarizations,
     gamma_hat: float,
     omega_hat: float,
-    springs: str,
-    group_velocity: str = "secant",
+    settings: Settings = Settings(),
+    *,
+    group_velocity: str | None = None,
     cache: ChannelCache | None = None,
-    protocol: Protocol = PROTOCOL,
-    dashpots: str = "full",
 ) -> dict[str, WaveEstimate]:
     """k_hat and alpha_hat from a frequency-domain solve on a channel of 10 wavelengths at c = 1
-    (jns.wave_frequency), and the group velocity d omega / d k, for each of ``polarizations``
-    (one factorisation per frequency serves them all). ``group_velocity``:
+    (jns.waves.frequency), and the group velocity d omega / d k, for each of ``polarizations``
+    (one factorisation per frequency serves them all), with the settings' springs, dashpots and
+    protocol. ``group_velocity`` (default: secant for the LAMMPS solver, tangent for the
+    frequency solver):
 
     * ``secant``: 2 delta omega / (k(omega + delta omega) - k(omega - delta omega)) from two
       more solves, delta = 0.05 (smooth over the scattering regime's noisy dispersion: the
@@ -118,6 +132,8 @@ def estimate_waves(
     plan = channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4)
     trial = (cache or ChannelCache(packing)).channel(plan)
     x0 = trial.position[:, 0]
+    if group_velocity is None:
+        group_velocity = "secant" if settings.solver == "lammps" else "tangent"
     tangent = group_velocity == "tangent"
     relative_step = 1e-3 if tangent else 0.05
 
@@ -128,9 +144,9 @@ def estimate_waves(
             gamma_hat,
             omega,
             amplitude=1.0,
-            springs=springs,
+            springs=settings.springs,
             derivative=derivative,
-            dashpots=dashpots,
+            dashpots=settings.dashpots,
         )
         return states, {
             pol: measure(
@@ -141,7 +157,7 @@ def estimate_waves(
                 omega,
                 1.0,
                 x0 < state.absorber_start,
-                protocol=protocol,
+                protocol=settings.protocol,
             )[0]
             for pol, state in states.items()
         }
@@ -167,7 +183,7 @@ def estimate_waves(
                     omega_hat * (1 + sign * relative_step),
                     1.0,
                     usable=x0 < state.absorber_start,
-                    protocol=protocol,
+                    protocol=settings.protocol,
                 )[0]["k_hat"]
                 for sign in (1, -1)
             ]
@@ -192,8 +208,8 @@ def estimate_waves(
 def plan_channel(
     packing: Packing, estimate: WaveEstimate, protocol: Protocol = PROTOCOL
 ) -> tuple[int, float | None]:
-    """``--tiles auto``: a channel of :func:`jns.waves.channel_length` (whole tiles, or a long
-    packing cut to it), as (tiles, length) for :func:`jns.channel.tile_channel`."""
+    """``--tiles auto``: a channel of :func:`jns.waves.protocol.channel_length` (whole tiles, or a long
+    packing cut to it), as (tiles, length) for :func:`jns.waves.channel.tile_channel`."""
     return channel_plan(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0, protocol))
 
 
@@ -212,7 +228,7 @@ class Response:
 
 
 def lammps_response(run, protocol: Protocol) -> Response:
-    """The :class:`Response` of a :class:`jns.wave_lammps.DrivenRun`: particles with at least
+    """The :class:`Response` of a :class:`jns.waves.lammps.DrivenRun`: particles with at least
     the protocol's n_min whole periods are usable."""
     return Response(
         run.amplitude,
@@ -232,7 +248,7 @@ def lammps_response(run, protocol: Protocol) -> Response:
 
 
 def steady_state_response(state, channel: Channel) -> Response:
-    """The :class:`Response` of a :class:`jns.wave_frequency.SteadyState`: particles before the
+    """The :class:`Response` of a :class:`jns.waves.frequency.SteadyState`: particles before the
     absorber are usable."""
     return Response(
         state.amplitude,
@@ -261,15 +277,10 @@ def run_waves(
     polarizations,
     gamma_hat: float,
     omega_hat: float,
+    settings: Settings = Settings(),
     *,
-    tiles="auto",
-    springs: str = "unstressed",
-    protocol: Protocol = PROTOCOL,
-    solver: str = "lammps",
-    unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
     cache: ChannelCache | None = None,
-    dashpots: str = "full",
 ) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
     (request already validated).
@@ -278,52 +289,41 @@ def run_waves(
     shorter than compression waves), the same for both solvers. The frequency solver factorises
     each distinct channel once, for all the polarizations that share it (all of them, with a
     fixed ``tiles``). ``cache`` (a sweep's) gives the channels; the results do not depend on it.
-    ``protocol`` sets the gates, filters, channel sizing and the largest time step.
+    The settings' ``protocol`` sets the gates, filters, channel sizing and the largest time step.
     """
     start = time.perf_counter()
-    dt = protocol.dt
     cache = cache or ChannelCache(packing)
-    p_hat = pressure_hat(packing.contacts().overlap, packing.n)
-    drive = drive_amplitude(p_hat)
-    dt_stable = cache.check_stability(gamma_hat, omega_hat, dt if solver == "lammps" else None, springs)
-    estimates = estimate_waves(
-        packing,
-        polarizations,
-        gamma_hat,
-        omega_hat,
-        springs,
-        group_velocity="secant" if solver == "lammps" else "tangent",
-        cache=cache,
-        protocol=protocol,
-        dashpots=dashpots,
-    )
+    record = packing_record(packing)
+    drive = drive_amplitude(record["P_hat"])
+    dt_stable = cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
+    estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, settings, cache=cache)
     plans = {
-        pol: plan_channel(packing, estimate, protocol) if tiles == "auto" else (tiles, None)
+        pol: plan_channel(packing, estimate, settings.protocol)
+        if settings.tiles == "auto"
+        else (settings.tiles, None)
         for pol, estimate in estimates.items()
     }
     channels = {plan: cache.channel(plan) for plan in dict.fromkeys(plans.values())}
     base = {
         "gamma_hat": gamma_hat,
         "omega_hat": omega_hat,
-        "P_hat": p_hat,
-        "P_hat_target": packing.attrs.get("P_hat_target", p_hat),
+        **record,
         "drive_amplitude": drive,
-        "tiles_requested": str(tiles),
+        "tiles_requested": str(settings.tiles),
         "tile_length": float(packing.box[0]),
         "N_tile": packing.n,
         "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
-        "N": packing.attrs.get("n_generated", packing.n),
         "phi": packing_fraction(packing.diameter, packing.box),
         "number_density": packing.n / float(packing.box[0] * packing.box[1]),
-        "springs": springs,
-        "dashpots": dashpots,
-        "solver": solver,
-        "unwrap": unwrap,
+        "springs": settings.springs,
+        "dashpots": settings.dashpots,
+        "solver": settings.solver,
+        "unwrap": settings.unwrap,
         "dt_stable": dt_stable,
     }
     responses: dict[str, Response] = {}
-    if solver == "lammps":
-        from jns.wave_lammps import drive_channel
+    if settings.solver == "lammps":
+        from jns.waves.lammps import drive_channel
 
         for pol in polarizations:
             channel = channels[plans[pol]]
@@ -335,19 +335,25 @@ def run_waves(
                 gamma_hat,
                 omega_hat,
                 amplitude=drive,
-                protocol=protocol,
-                springs=springs,
+                protocol=settings.protocol,
+                springs=settings.springs,
                 expected_speed=estimates[pol].group_velocity,
                 progress=progress,
             )
-            responses[pol] = lammps_response(run, protocol)
+            responses[pol] = lammps_response(run, settings.protocol)
     else:
         for plan, channel in channels.items():
             sharing = [pol for pol in polarizations if plans[pol] == plan]
             if progress:
                 progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
             states = steady_states(
-                channel, sharing, gamma_hat, omega_hat, amplitude=drive, springs=springs, dashpots=dashpots
+                channel,
+                sharing,
+                gamma_hat,
+                omega_hat,
+                amplitude=drive,
+                springs=settings.springs,
+                dashpots=settings.dashpots,
             )
             for pol, state in states.items():
                 responses[pol] = steady_state_response(state, channel)
@@ -356,7 +362,15 @@ def run_waves(
         channel, estimate = channels[plans[pol]], estimates[pol]
         amplitude, phase, usable = response.amplitude, response.phase, response.usable
         fit, in_fit = measure(
-            channel.position[:, 0], amplitude, phase, pol, omega_hat, drive, usable, unwrap, protocol
+            channel.position[:, 0],
+            amplitude,
+            phase,
+            pol,
+            omega_hat,
+            drive,
+            usable,
+            settings.unwrap,
+            settings.protocol,
         )
         fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
@@ -366,7 +380,11 @@ def run_waves(
         fit.update(
             slab_width=slabs.width,
             **measure_fields(
-                slabs, POLARIZATIONS[pol], omega_hat, protocol.floor * drive, protocol.fit_fraction
+                slabs,
+                POLARIZATIONS[pol],
+                omega_hat,
+                settings.protocol.floor * drive,
+                settings.protocol.fit_fraction,
             ),
         )
         attrs = {
@@ -391,7 +409,7 @@ def run_waves(
 def coherent_slabs(
     x0: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, usable: np.ndarray, wavenumbers
 ) -> Slabs:
-    """The slab fields (:func:`jns.coherent.slab_fields`) of a run's per-particle amplitudes and
+    """The slab fields (:func:`jns.waves.coherent.slab_fields`) of a run's per-particle amplitudes and
     phases, in slabs fine enough for the largest finite positive of ``wavenumbers`` (the
     estimate and the per-particle fit: the shorter wavelength is the safer one)."""
     k_hat = max((k for k in wavenumbers if np.isfinite(k) and k > 0), default=np.nan)
@@ -407,14 +425,9 @@ def run_sweep(
     packing: Packing,
     polarizations,
     drives,
+    settings: Settings = Settings(),
     *,
-    tiles="auto",
-    springs: str = "unstressed",
-    protocol: Protocol = PROTOCOL,
-    solver: str = "lammps",
-    unwrap: str = "slabs",
     progress: Callable[[str], None] | None = None,
-    dashpots: str = "full",
 ) -> Iterator[tuple[int, dict[str, WaveResult]]]:
     """:func:`run_waves` for each (gamma_hat, omega_hat) of ``drives``, sharing one
     :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
@@ -422,28 +435,16 @@ def run_sweep(
     the later ones. Every drive's stability is checked before the first run."""
     cache = ChannelCache(packing)
     for gamma_hat, omega_hat in drives:
-        cache.check_stability(gamma_hat, omega_hat, protocol.dt if solver == "lammps" else None, springs)
+        cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
     for index in sorted(range(len(drives)), key=lambda i: (drives[i][1], drives[i][0])):
         yield (
             index,
-            run_waves(
-                packing,
-                polarizations,
-                *drives[index],
-                tiles=tiles,
-                springs=springs,
-                protocol=protocol,
-                solver=solver,
-                unwrap=unwrap,
-                progress=progress,
-                cache=cache,
-                dashpots=dashpots,
-            ),
+            run_waves(packing, polarizations, *drives[index], settings, progress=progress, cache=cache),
         )
 
 
 def run_wave(
     packing: Packing, polarization: str, gamma_hat: float, omega_hat: float, **options
 ) -> WaveResult:
-    """:func:`run_waves` for one polarization."""
-    return run_waves(packing, (polarization,), gamma_hat, omega_hat, **options)[polarization]
+    """:func:`run_waves` for one polarization, with ``options`` the fields of :class:`Settings`."""
+    return run_waves(packing, (polarization,), gamma_hat, omega_hat, Settings(**options))[polarization]

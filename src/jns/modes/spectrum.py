@@ -83,7 +83,7 @@ def response(
     and its derivatives dS / d gamma_hat = omega Re[y^T Gamma' x] and dS / d epsilon =
     2 omega^2 Re[y^T x], x = A^(-1) f, y = A^(-1) conj(f) (A is complex symmetric, so
     f^H A^(-1) = y^T); one factorisation per omega."""
-    from jns.wave_frequency import factorise
+    from jns.waves.frequency import factorise
 
     identity = sp.identity(stiffness.shape[0], format="csr")
     columns = forces.shape[1]

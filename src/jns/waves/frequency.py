@@ -7,7 +7,7 @@ u(t) = Re(U exp(i omega t)), and the free particles' complex amplitudes solve
     (K' - omega^2 I + i omega (gamma_hat Gamma' + H))_ff U_f = -(K' + i omega gamma_hat Gamma')_fw U_w,
 
 with U_w = -i A on the wall's drive component (A sin = Re(-i A exp(i omega t))). In the
-convention of ``jns.dft`` (u = |U| cos(omega t + arg U)) the amplitude is |U| and the phase
+convention of ``jns.waves.dft`` (u = |U| cos(omega t + arg U)) the amplitude is |U| and the phase
 arg U, so the same fits apply.
 
 H is an absorbing layer over the last part of the channel: an on-site drag eta(x) (a dashpot
@@ -31,9 +31,9 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from jns.channel import POLARIZATIONS, Channel
 from jns.errors import JnsError
 from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
+from jns.waves.channel import POLARIZATIONS, Channel
 
 
 @dataclass

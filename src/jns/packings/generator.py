@@ -4,7 +4,7 @@ search on the box size.
 Protocol (one seed gives one packing, bit for bit):
 
 1. N/2 small and N/2 large disks at uniformly random positions in a box whose packing
-   fraction is the guess phi = 0.84 + 0.86 P_target.
+   fraction is the guess :func:`jns.packings.physics.phi_guess` (the paper's phi(P_hat)).
 2. FIRE energy minimisation (``min_modify norm max``) at fixed box, down to
    max |F| <= ``NEWTON_START`` P_target, where the contact network has settled.
 3. Newton's method on the contact energy of the non-rattler particles (rattlers stay put, their
@@ -31,7 +31,7 @@ from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.lammps_session import new_lammps, template
 from jns.matrices import stiffness_matrix
-from jns.packing import (
+from jns.packings.physics import (
     LARGE_DIAMETER,
     SMALL_DIAMETER,
     Packing,
@@ -39,11 +39,13 @@ from jns.packing import (
     disk_area,
     net_forces,
     packing_fraction,
+    phi_guess,
     pressure_hat,
     rattler_mask,
     rms_overlap,
     wrap_positions,
 )
+from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first slope
 
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
@@ -52,12 +54,6 @@ RELAX_CHUNK = 5_000
 MAX_SEARCH_STEPS = 60
 NEWTON_START = 1e-4  # FIRE's max |F| / P_target where Newton's method takes over
 NEWTON_ITERATIONS = 15
-PHI_SLOPE_GUESS = 0.86  # d phi / d P_hat, only a starting guess for the secant
-
-
-def phi_guess(p_hat: float) -> float:
-    return 0.84 + PHI_SLOPE_GUESS * p_hat
-
 
 # request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); below P_HAT_MIN the
 # secant search on P_hat(phi) stalls (phi steps near float resolution); a box narrower than
@@ -228,13 +224,13 @@ def _next_phi(states: list[tuple[float, float]], target: float) -> float:
     purpose: P_hat(phi) has hysteresis (rearrangements), so only recent states describe the path.
     """
     phi, p = states[-1]
-    slope = 1.0 / PHI_SLOPE_GUESS
+    slope = 1.0 / PHI_SLOPE
     if len(states) >= 2:
         phi_before, p_before = states[-2]
         secant = (p - p_before) / (phi - phi_before)
         if secant > 0 and (p_before - target) * (p - target) < 0:
             return phi + (target - p) / secant
-        if 0.1 / PHI_SLOPE_GUESS < secant < 10.0 / PHI_SLOPE_GUESS:
+        if 0.1 / PHI_SLOPE < secant < 10.0 / PHI_SLOPE:
             slope = secant
     return phi + float(np.clip((target - p) / slope, -0.05, 0.05))
 

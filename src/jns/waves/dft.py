@@ -45,7 +45,7 @@ class GatedDFT:
     c0: float
     trigger: float
     wall: np.ndarray
-    delay_periods: int  # jns.waves.Protocol.n_delay
+    delay_periods: int  # jns.waves.protocol.Protocol.n_delay
     stride: int = 1
     eps_arrival: float = 1.2
     gate_component: int = 0

@@ -4,7 +4,7 @@
   the box is square, else both directions).
 * :func:`damping_split`: per line (k), beta_spectral = beta_0 + beta_1 gamma_hat at the
   smallest gamma_hat of the spectra (gamma_hat = 0: beta_0 measured, not extrapolated), with
-  beta_1 = d beta / d gamma_hat of the line's modes (``damping_spectral``, jns.spectrum.damping_part):
+  beta_1 = d beta / d gamma_hat of the line's modes (``damping_spectral``, jns.modes.spectrum.damping_part):
   beta_0, the width at vanishing damping, is the disorder's own scattering; beta_1 gamma_hat
   the damping's share. For normal-only dashpots every mode has beta = gamma omega_0^2 / 2, so
   beta_1 = Omega^2 / 2 for every well-defined line (no crossover); the ratio
@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.scaling import NO_FIT, ExponentFit, pooled_exponent
+from jns.analysis.scaling import NO_FIT, ExponentFit, pooled_exponent
 
 MODE_BAND = 0.1  # relative half width of the frequency band of modes around a wave's omega
 WELL_DEFINED = 0.1  # beta_0 / Omega below which a line is one excitation (the control's lines)
@@ -138,7 +138,7 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
     (the spectral k = 2 pi n / L are exactly those of a channel tiled from the packing):
     alpha_wave, alpha_spectral (full dashpots) and alpha_modes = beta_modes / v_g, with their
     ratios to alpha_wave."""
-    from jns.wave_analysis import without_bragg
+    from jns.analysis.waves import without_bragg
 
     rows = []
     full = spectral[spectral.dashpots == "full"] if "dashpots" in spectral else spectral
@@ -201,7 +201,7 @@ def gamma_ratios(waves: pd.DataFrame, split: pd.DataFrame) -> pd.DataFrame:
     (beta_0 + beta_1 g_2) / (beta_0 + beta_1 g_1), beta_0 and beta_1 interpolated at omega
     (log-log). Linear damping alone predicts g_2 / g_1. The scattering width is a property of
     the pressure's packings, not of one packing, so the packings need not be the same."""
-    from jns.wave_analysis import without_bragg
+    from jns.analysis.waves import without_bragg
 
     rows = []
     full = split[split.dashpots == "full"]

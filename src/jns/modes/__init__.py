@@ -1,0 +1,1 @@
+"""The periodic packing's own linear response: damped modes (QEP) and spectral line widths."""

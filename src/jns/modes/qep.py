@@ -1,0 +1,116 @@
+"""Damped modes: the quadratic eigenvalue problem (QEP) of a contact network.
+
+    Q(lambda) v = (lambda^2 I + lambda gamma_hat Gamma' + K') v = 0,  lambda = -beta_hat + i omega_hat.
+
+K' and Gamma' are real symmetric, so eigenvalues come in conjugate pairs; a mode is reported
+once, with omega_hat > 0, and every real (overdamped) eigenvalue with omega_hat = 0. The two
+rigid translations (K' t = Gamma' t = 0) are deflated exactly: the complement of the
+translations is an invariant subspace of the QEP, and both solvers work inside it.
+
+* :func:`dense_modes`: every mode, through the companion linearisation
+  A = [[-gamma_hat Gamma', -K'], [I, 0]] of the deflated problem (LAPACK, O(N^3)).
+* :func:`contour_modes`: the modes with |omega_hat| < omega_max, by contour-integral projection
+  (block Sakurai-Sugiura Rayleigh-Ritz) in slices of the window: the quadrature of
+  (1/2 pi i) oint zeta^m Q(z)^{-1} Y dz on a contour around each slice spans the eigenvectors
+  inside; the projected QEP gives them. Only sparse factorisations of the N_dof-sized Q(z) are
+  needed, never the doubled linearisation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as la
+
+from jns.errors import JnsError
+from jns.matrices import spectral_norm, translations
+
+BACKWARD_ERROR_LIMIT = 1e-8
+
+
+@dataclass
+class Modes:
+    """Modes of a QEP: ``eigenvalue`` lambda (complex), ``backward_error``, optional ``vectors``
+    (N_dof, n_modes), and the number of eigenvalues of the problem counted by the solver."""
+
+    eigenvalue: np.ndarray
+    backward_error: np.ndarray
+    vectors: np.ndarray | None = None
+    info: dict | None = None
+    participation_ratio: np.ndarray | None = None
+
+    @property
+    def omega_hat(self) -> np.ndarray:
+        return self.eigenvalue.imag
+
+    @property
+    def beta_hat(self) -> np.ndarray:
+        return -self.eigenvalue.real
+
+
+def participation_ratio(vectors: np.ndarray) -> np.ndarray:
+    """(sum_i |v_i|^2)^2 / (N sum_i |v_i|^4) per mode, |v_i| the displacement of particle i:
+    about 1 for an extended plane wave, about 1/N for a mode on one particle."""
+    weight = (np.abs(vectors) ** 2).reshape(vectors.shape[0] // 2, 2, vectors.shape[1]).sum(axis=1)
+    return weight.sum(axis=0) ** 2 / (weight.shape[0] * (weight**2).sum(axis=0))
+
+
+def backward_errors(
+    stiffness, damping, gamma_hat: float, eigenvalue: np.ndarray, vectors: np.ndarray, norms=None
+):
+    """||Q(lambda) v|| / ((|lambda|^2 + |lambda| gamma_hat ||Gamma'|| + ||K'||) ||v||), per column."""
+    norm_k, norm_g = norms if norms is not None else (spectral_norm(stiffness), spectral_norm(damping))
+    error = np.empty(len(eigenvalue))
+    for start in range(0, len(eigenvalue), 256):  # in chunks: a few columns of temporaries at a time
+        lam, v = eigenvalue[start : start + 256], vectors[:, start : start + 256]
+        residual = lam**2 * v + gamma_hat * lam * (damping @ v) + stiffness @ v
+        scale = np.abs(lam) ** 2 + np.abs(lam) * gamma_hat * norm_g + norm_k
+        error[start : start + 256] = np.linalg.norm(residual, axis=0) / (scale * np.linalg.norm(v, axis=0))
+    return error
+
+
+def one_per_pair(eigenvalue: np.ndarray, vectors: np.ndarray, real_tolerance: float):
+    """Keep omega > 0 of each conjugate pair and the real eigenvalues (set exactly real)."""
+    real = np.abs(eigenvalue.imag) <= real_tolerance
+    keep = real | (eigenvalue.imag > 0)
+    eigenvalue = np.where(real, eigenvalue.real + 0j, eigenvalue)[keep]
+    vectors = vectors[:, keep]
+    vectors[:, real[keep]] = vectors[:, real[keep]].real
+    order = np.lexsort((-eigenvalue.real, eigenvalue.imag))
+    return eigenvalue[order], vectors[:, order]
+
+
+def deflation_basis(n_dof: int) -> np.ndarray:
+    """Orthonormal basis (n_dof, n_dof - 2) of the complement of the rigid translations."""
+    return la.null_space(translations(n_dof // 2).T)
+
+
+def check_no_extra_zero_modes(reduced_stiffness_eigenvalues: np.ndarray, norm_k: float) -> None:
+    zero = int(np.sum(np.abs(reduced_stiffness_eigenvalues) <= 1e-9 * norm_k))
+    if zero:
+        raise JnsError(
+            f"K' has {zero} zero mode(s) besides the 2 rigid translations: the network is floppy "
+            "(rattlers or under-constrained particles); remove them first"
+        )
+
+
+def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True) -> Modes:
+    """Every mode of the QEP, through the companion linearisation of the deflated problem."""
+    n_dof = stiffness.shape[0]
+    basis = deflation_basis(n_dof)
+    k_red = basis.T @ (stiffness @ basis)
+    g_red = basis.T @ (damping @ basis)
+    norm_k, norm_g = spectral_norm(stiffness), spectral_norm(damping)
+    check_no_extra_zero_modes(la.eigvalsh(k_red), norm_k)
+    m = n_dof - 2
+    companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
+    eigenvalue, z = la.eig(companion, overwrite_a=True, check_finite=False)
+    # degenerate real eigenvalues can come back as pairs with imaginary parts ~ 1e-16
+    eigenvalue, z = one_per_pair(eigenvalue, z, real_tolerance=1e-10 * math.sqrt(norm_k))
+    vectors = basis @ z[:m]
+    vectors /= np.linalg.norm(vectors, axis=0)
+    error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, (norm_k, norm_g))
+    info = {"n_eigenvalues": 2 * m}
+    return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))

@@ -1,0 +1,81 @@
+"""Damped modes of a packing: the request checks and the choice of solver."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from jns.errors import JnsError
+from jns.matrices import SPRING_MODELS, damping_matrix, stiffness_matrix
+from jns.modes.contour import contour_modes
+from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_modes
+from jns.packings.physics import MIN_CONTACTS
+
+METHODS = ("auto", "dense", "contour")
+DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
+DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
+# far beyond overdamping (the paper's largest is 0.25): the linearised QEP's backward error grows
+# about linearly in gamma_hat there (1e-10 at 100, 8e-9 at 1000 on a 40-disk packing)
+GAMMA_HAT_MAX = 100.0
+
+
+def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
+    if not gamma_hat >= 0 or not math.isfinite(gamma_hat):
+        raise JnsError(f"gamma_hat must be a finite number >= 0, got {gamma_hat!r}")
+    if gamma_hat > GAMMA_HAT_MAX:
+        raise JnsError(
+            f"gamma_hat = {gamma_hat:g} is above {GAMMA_HAT_MAX:g}, where the solvers cannot keep the "
+            f"backward error below {BACKWARD_ERROR_LIMIT:g}"
+        )
+    if not omega_max > 0 or not math.isfinite(omega_max):
+        raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
+    if method not in METHODS:
+        raise JnsError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
+    if springs not in SPRING_MODELS:
+        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+
+
+def solve_modes(
+    packing,
+    gamma_hat: float,
+    *,
+    method: str = "auto",
+    omega_max: float = 0.1,
+    springs: str = "unstressed",
+    keep_vectors: bool = False,
+    log=None,
+    dashpots: str = "full",
+) -> tuple[Modes, str]:
+    """Damped modes of a packing; returns the modes and the method used.
+
+    Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
+    backward error above :data:`BACKWARD_ERROR_LIMIT` or not a number.
+    """
+    validate_mode_request(gamma_hat, omega_max, method, springs)
+    contacts = packing.contacts()
+    degree = contacts.degree(packing.n)
+    if (degree < MIN_CONTACTS).any():
+        raise JnsError(
+            f"packing has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} contacts "
+            "(rattlers give extra zero modes): remove them first"
+        )
+    if method == "auto":
+        method = "dense" if packing.n <= DENSE_AUTO_MAX_N else "contour"
+    if method == "dense" and packing.n > DENSE_MAX_N:
+        raise JnsError(
+            f"dense modes for N = {packing.n} need a {4 * packing.n}-square matrix: use --method contour"
+        )
+    stiffness = stiffness_matrix(contacts, packing.n, springs)
+    damping = damping_matrix(contacts, packing.n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
+    if method == "dense":
+        modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors)
+    else:
+        modes = contour_modes(stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log)
+    failed = ~(modes.backward_error <= BACKWARD_ERROR_LIMIT)  # NaN fails too
+    if failed.any():
+        raise JnsError(
+            f"{int(failed.sum())} mode(s) with backward error above {BACKWARD_ERROR_LIMIT:g} or not a number "
+            f"(worst {np.max(modes.backward_error[failed]):.2e}): no result written"
+        )
+    return modes, method

@@ -1,0 +1,126 @@
+"""Wave requests: one-line errors for what cannot make a run, the stability limit, the memory limit."""
+
+from __future__ import annotations
+
+import math
+import os
+
+from jns.errors import JnsError
+from jns.matrices import SPRING_MODELS, damping_matrix, spectral_norm, stiffness_matrix
+from jns.waves.channel import POLARIZATIONS, Channel
+from jns.waves.fits import UNWRAP_MODES
+from jns.waves.protocol import channel_length
+
+SOLVERS = ("lammps", "frequency")
+
+# a LAMMPS run whose drive period takes more steps than this (dt far below what the network
+# needs: the protocol's dt resolves it) would run for at least n_min + n_delay such periods
+MAX_PERIOD_STEPS = 10**7
+# contacts damped this hard relax 10^4 times slower than they oscillate: no wave to measure (the
+# paper's range is 0.001 to 0.25)
+GAMMA_HAT_MAX = 1e4
+BYTES_PER_CHANNEL_PARTICLE = (
+    2e3  # measured peak memory of wave runs per channel particle (jns.plan.memory_mb)
+)
+MAX_NODE_MEMORY = 2**40  # bytes: a config's runs must fit in a node this large (1 TiB)
+
+
+def max_channel_particles(memory: float | None = None) -> int:
+    """The largest channel a wave run may build in ``memory`` bytes (default: this machine's):
+    half of it at the measured memory per particle."""
+    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") if memory is None else memory
+    return int(0.5 * memory / BYTES_PER_CHANNEL_PARTICLE)
+
+
+def check_channel_particles(particles: float, memory: float | None = None) -> None:
+    """Refuse a channel of more particles than :func:`max_channel_particles` (``memory``)."""
+    limit = max_channel_particles(memory)
+    where = "this machine's memory" if memory is None else f"{memory / 2**30:.0f} GiB of memory"
+    if not particles <= limit:
+        raise JnsError(
+            f"the channel would hold about {particles:.3g} particles, more than {where} allows "
+            f"({limit:.3g}): raise omega_hat or lower the tiles"
+        )
+
+
+def check_run_size(packing, omega_hat: float, tiles) -> None:
+    """Refuse a wave run whose longest channel would not fit in memory: the trial channel of
+    10 wavelengths at c = 1 (jns.waves.run.estimate_waves, at least 4 tiles) or the run's own
+    (``tiles``, or --tiles auto's length at the fastest plausible phase speed)."""
+    from jns.waves.run import MAX_PHASE_SPEED
+
+    tile = float(packing.box[0])
+    wavelength = 2 * math.pi / omega_hat
+    run = tiles * tile if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
+    longest = max(10 * wavelength, 4 * tile, run) + tile
+    check_channel_particles(longest / tile * packing.n)
+
+
+def validate_wave_request(
+    polarization: str,
+    gamma_hat: float,
+    omega_hat: float,
+    tiles,
+    springs: str,
+    dt: float,
+    solver: str = "lammps",
+    unwrap: str = "slabs",
+) -> None:
+    """One-line errors for requests that cannot make a wave run."""
+    if polarization not in POLARIZATIONS:
+        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    if not math.isfinite(gamma_hat) or gamma_hat < 0 or gamma_hat > GAMMA_HAT_MAX:
+        raise JnsError(f"gamma_hat must be >= 0 and at most {GAMMA_HAT_MAX:g}, got {gamma_hat}")
+    if not math.isfinite(omega_hat) or omega_hat <= 0:
+        raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
+    if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 1):
+        raise JnsError(f"tiles must be an integer >= 1 or 'auto', got {tiles!r}")
+    if springs not in SPRING_MODELS:
+        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    if not math.isfinite(dt) or dt <= 0:
+        raise JnsError(f"the time step must be > 0, got {dt}")
+    if solver == "lammps" and not 2 * math.pi / omega_hat / dt <= MAX_PERIOD_STEPS:
+        raise JnsError(
+            f"a drive period of omega_hat {omega_hat} at time step {dt} takes more than "
+            f"{MAX_PERIOD_STEPS:.0e} steps: raise omega_hat or dt"
+        )
+    if unwrap not in UNWRAP_MODES:
+        raise JnsError(f"unknown unwrap mode {unwrap!r}: choose slabs or particles")
+    if solver not in SOLVERS:
+        raise JnsError(f"unknown solver {solver!r}: choose lammps or frequency")
+
+
+def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[float, float]:
+    """(omega_max, dt_stable): the network's highest frequency sqrt(lambda_max(K')) and the
+    velocity-Verlet stability limit (2 / omega_max)(sqrt(1 + xi^2) - xi) of a damped oscillator,
+    xi = gamma_hat lambda_max(Gamma') / (2 omega_max) (the central-difference bound)."""
+    omega_max = math.sqrt(spectral_norm(stiffness_matrix(channel.contacts, channel.n, springs)))
+    damping_rate = (
+        gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
+    )
+    xi = damping_rate / (2 * omega_max)
+    return omega_max, 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
+
+
+def check_stability(
+    channel: Channel,
+    gamma_hat: float,
+    omega_hat: float,
+    dt: float | None,
+    springs: str,
+    limits: tuple[float, float] | None = None,
+) -> float:
+    """Refuse a drive above the network's highest frequency or an unstable time step (``dt``
+    None: no time stepping); the stable limit of dt. ``limits``: the channel's
+    :func:`network_limits`, when known."""
+    omega_max, dt_stable = limits or network_limits(channel, gamma_hat, springs)
+    if omega_hat >= omega_max:
+        raise JnsError(
+            f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates"
+        )
+    if dt is not None and dt >= dt_stable:
+        raise JnsError(
+            f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
+            f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})"
+        )
+    return dt_stable
