@@ -166,6 +166,21 @@ def test_tile_size_spread_compares_alpha_across_tile_sizes():
     assert spread.spread.to_numpy() == pytest.approx(0.2 / 1.1)
 
 
+def test_speed_sensitivity_is_judged_in_the_low_damping_regime():
+    """c_hat 2% faster at gamma_hat 0.1 than at 0.01 on every packing below omega_c, and 50%
+    faster at gamma_hat 0.25 (outside the paper's low-damping regime, so left out); one cell 30%
+    off: the median is 2%, the largest 30%."""
+    runs = synthetic_runs()
+    runs = pd.concat([runs, runs[runs.gamma_hat == 0.1].assign(gamma_hat=0.25)], ignore_index=True)
+    runs["c_hat"] *= np.select([runs.gamma_hat == 0.1, runs.gamma_hat == 0.25], [1.02, 1.5], 1.0)
+    below = runs[(runs.polarization == "shear") & (runs.omega_over_omega_c < 1)]
+    odd = below.index[(below.gamma_hat == 0.1)][0]
+    runs.loc[odd, "c_hat"] *= 1.3 / 1.02
+    median, largest, cells = wa.speed_damping_sensitivity(runs, "shear")
+    assert cells == len(PRESSURES) * 2  # two frequencies below omega_c per pressure
+    assert median == pytest.approx(0.02 / (3.02 / 3), rel=1e-6) and largest == pytest.approx(0.3 / 1.1, rel=1e-6)
+
+
 def test_crossover_is_where_the_two_laws_meet():
     """alpha = gamma omega^2 P^(1/4) below omega_c and gamma^b omega P^(1/4) above (compression)
     meet at omega_x = gamma^(b - 1), within the 1% noise of the synthetic runs."""

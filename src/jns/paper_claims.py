@@ -29,6 +29,8 @@ PHI_SLOPE = 0.86
 G0 = 0.723
 B1_PLUS_G0 = 1.55
 B0_ELLENBROEK = 0.34  # the zero-pressure bulk modulus, held fixed (Ellenbroek et al.)
+# the paper's low-damping regime (Results, modes): each mode's beta proportional to gamma_hat
+LOW_DAMPING = 0.1
 F_C_SAND = 2030.0  # Hz, the crossover frequency of water-saturated silica sand (Discussion)
 
 
@@ -110,7 +112,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "compression.speed_vs_gamma",
-        "compression: c_hat insensitive to gamma_hat below omega_c (largest relative change)",
+        "compression: c_hat insensitive to gamma_hat <= 0.1 below omega_c (median relative change)",
         "largely insensitive",
         ("small", 0.05, 0.15),
         "Results: wave speed, Fig. 5a",
@@ -118,7 +120,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "shear.speed_vs_gamma",
-        "shear: c_hat insensitive to gamma_hat below omega_c (largest relative change)",
+        "shear: c_hat insensitive to gamma_hat <= 0.1 below omega_c (median relative change)",
         "largely insensitive",
         ("small", 0.05, 0.15),
         "Results: wave speed, Fig. 5a",

@@ -251,8 +251,9 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
     found = {}
     if route.fit != "diffuse":  # the diffuse field has no phase, so no speed
         for polarization in ("compression", "shear"):
+            median, largest, cells = wa.speed_damping_sensitivity(runs, polarization)
             found[f"{polarization}.speed_vs_gamma"] = Measurement(
-                wa.speed_damping_sensitivity(runs, polarization), np.nan, basis
+                median, np.nan, f"{basis}; median of {cells} packings x frequencies, largest {largest:.3g}"
             )
         fit = wa.moduli(runs)
         found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")

@@ -17,7 +17,7 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor_fit
-from jns.paper_claims import B0_ELLENBROEK
+from jns.paper_claims import B0_ELLENBROEK, LOW_DAMPING
 from jns.waves.coherent import IOFFE_REGEL_THRESHOLD
 
 ENSEMBLE = "ensemble"  # kept_runs' method for the coherent field pooled over seeds
@@ -145,16 +145,21 @@ def pressure_residual(runs: pd.DataFrame, polarization: str = "compression") -> 
     return pooled_exponent(sel.P_hat, scaled, _groups(sel, ["N", "seed", "gamma_hat", "omega_over_omega_c"]))
 
 
-def speed_damping_sensitivity(runs: pd.DataFrame, polarization: str) -> float:
-    """The largest relative change of c_hat over the gamma_hat values at one (N, seed, P_hat,
-    omega_hat) below omega_c: (max - min) / mean."""
+def speed_damping_sensitivity(runs: pd.DataFrame, polarization: str) -> tuple[float, float, int]:
+    """How much c_hat changes with damping in the paper's low-damping regime: on each packing
+    (N, seed, P_hat) at each omega_hat below omega_c, the relative change (max - min) / mean of
+    c_hat over the gamma_hat <= LOW_DAMPING; (the median and the largest over those cells, the
+    number of cells). The median reads "largely insensitive"; the largest shows the worst cell."""
     sel = regime(runs[runs.polarization == polarization], "below")
+    sel = sel[sel.gamma_hat <= LOW_DAMPING]
     changes = [
         (g.c_hat.max() - g.c_hat.min()) / g.c_hat.mean()
         for _, g in sel.groupby(["N", "seed", "P_hat", "omega_hat"])
         if len(g) > 1
     ]
-    return float(max(changes)) if changes else np.nan
+    if not changes:
+        return np.nan, np.nan, 0
+    return float(np.median(changes)), float(max(changes)), len(changes)
 
 
 def transverse_ratios(runs: pd.DataFrame, polarization: str) -> tuple[float, float]:
