@@ -7,13 +7,14 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis.claims import claims_long, glance_table, summary_line
+from jns.analysis.cubes import open_waves
 from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output
 spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
 long = claims_long(
-    xr.load_dataset(inputs.waves),
+    open_waves(inputs.waves),
     xr.load_dataset(inputs.modes),
     pd.read_csv(inputs.packings),
     list(params.solvers),
@@ -23,7 +24,7 @@ long = claims_long(
 )
 table = glance_table(long)
 notes = """\
-Measured from results/cubes/waves.nc, results/cubes/modes.nc and results/packings/summary.csv (jns.analysis.claims;
+Measured from results/cubes/waves/, results/cubes/modes.nc and results/packings/summary.csv (jns.analysis.claims;
 the claims and the paper's values: jns.paper_claims). Each cell: value +- one standard error where a fit gives
 one (verdict). The headline is the frequency-domain steady state (LAMMPS where it is the only solver) with the
 coherent fit: the slab-mean field where the driven wave dominates, i.e. the wave itself, free of the LAMMPS

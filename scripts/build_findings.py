@@ -4,13 +4,13 @@ results/claims.csv and the waves cube."""
 import sys
 
 import pandas as pd
-import xarray as xr
 
+from jns.analysis.cubes import open_waves
 from jns.analysis.findings import findings_markdown
 from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 long = pd.read_csv(snakemake.input.claims, keep_default_na=False, na_values=[""])
-text = findings_markdown(long, xr.load_dataset(snakemake.input.waves))
+text = findings_markdown(long, open_waves(snakemake.input.waves))
 with atomic_output(snakemake.output[0]) as tmp:
     tmp.write_text(text)

@@ -1,9 +1,11 @@
-"""Snakemake script: the attributes and slab fields of every wave file into results/cubes/waves.nc."""
+"""Snakemake script: the attributes and slab fields of every wave file into the waves cube,
+written in parts (results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.cubes.split_waves)."""
 
 import sys
 
-from jns.analysis.cubes import waves_cube
-from jns.io import cube_from_runs, read_slabs
+from jns.analysis.cubes import split_waves, waves_cube
+from jns.io import read_slabs, reduce_runs_or_exit, write_cube
+from jns.plan import scheme
 
 sys.stderr = open(snakemake.log[0], "w")
 
@@ -12,14 +14,19 @@ def reduce(runs):
     return waves_cube([attrs for attrs, _ in runs], [slabs for _, slabs in runs])
 
 
-cube = cube_from_runs(
-    snakemake.input,
-    reduce,
-    snakemake.output[0],
-    dict(snakemake.config),
-    "jns wave runs: fitted attenuation, wavenumber and speed of every run",
-    "waves cube",
-    extract=lambda run: (dict(run.attrs), read_slabs(run)),
+cube = reduce_runs_or_exit(
+    snakemake.input, reduce, "waves cube", extract=lambda run: (dict(run.attrs), read_slabs(run))
 )
+parts = {
+    scheme("waves_cube", **dict(zip(("solver", "channel", "N"), key))): part
+    for key, part in split_waves(cube).items()
+}
+if set(parts) != set(snakemake.output):
+    sys.exit(
+        f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}"
+    )
+for path, part in parts.items():
+    title = f"jns wave runs of {path}: fitted attenuation, wavenumber and speed of every run"
+    write_cube(part, path, dict(snakemake.config), title)
 kept = int((cube["filtered"] == "").sum()) if "filtered" in cube else 0
-print(f"{len(snakemake.input)} runs, {kept} kept by the quality filters", file=sys.stderr)
+print(f"{len(snakemake.input)} runs, {kept} kept by the quality filters, {len(parts)} parts", file=sys.stderr)

@@ -3,15 +3,14 @@ waves cube."""
 
 import sys
 
-import xarray as xr
-
+from jns.analysis.cubes import open_waves
 from jns.analysis.solvers import COHERENT_R2, SOLVER_AGREEMENT, compare_solvers
 from jns.analysis.tables import write_table
 from jns.figures import outputs, save
 from jns.figures.waves import solver_comparison_figure
 
 sys.stderr = open(snakemake.log[0], "w")
-table = compare_solvers(xr.load_dataset(snakemake.input.cube))
+table = compare_solvers(open_waves(snakemake.input.cube))
 notes = (
     f"rel_diff = frequency / lammps - 1. Coherent: omega_hat < omega_c = P_hat^(1/2) and every R^2 of both "
     f"solvers above {COHERENT_R2}; there the solvers must agree within {SOLVER_AGREEMENT:.0%} (verdict agree). "

@@ -5,6 +5,7 @@ import sys
 
 import xarray as xr
 
+from jns.analysis.cubes import open_waves
 from jns.analysis.spectra import damping_split, lines, link_table
 from jns.analysis.tables import write_table
 from jns.analysis.waves import kept_runs
@@ -15,7 +16,7 @@ sys.stderr = open(snakemake.log[0], "w")
 inputs, out, params = snakemake.input, snakemake.output, snakemake.params
 cube = xr.load_dataset(inputs.cube)
 table = lines(cube)
-waves = kept_runs(xr.load_dataset(inputs.waves), params.solver, method=params.fit)
+waves = kept_runs(open_waves(inputs.waves), params.solver, method=params.fit)
 link = link_table(waves, table, xr.load_dataset(inputs.modes))
 split = damping_split(table)
 save(spectrum_map_figure([xr.load_dataset(path) for path in inputs.maps]), outputs(out, "map"))

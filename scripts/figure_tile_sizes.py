@@ -3,8 +3,7 @@ Bragg frequencies marked, and the same numbers as a table."""
 
 import sys
 
-import xarray as xr
-
+from jns.analysis.cubes import open_waves
 from jns.analysis.tables import write_table
 from jns.analysis.waves import kept_runs, layout_table
 from jns.figures import outputs, save
@@ -12,7 +11,7 @@ from jns.figures.waves import tile_size_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 params = snakemake.params
-cube = xr.load_dataset(snakemake.input.cube)
+cube = open_waves(snakemake.input.cube)
 tiled, long = kept_runs(cube, params.solver, "tiled"), kept_runs(cube, params.solver, "long")
 save(tile_size_figure(tiled, params.p_hat, params.gamma_hat, long), outputs(snakemake.output, "figure"))
 table = layout_table(tiled, long, params.p_hat, params.gamma_hat)

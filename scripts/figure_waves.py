@@ -3,8 +3,7 @@ coherent field's conversion and Ioffe-Regel ratios, from the waves cube."""
 
 import sys
 
-import xarray as xr
-
+from jns.analysis.cubes import open_waves
 from jns.analysis.physical import Sediment
 from jns.analysis.waves import kept_runs
 from jns.figures import outputs, save
@@ -18,7 +17,7 @@ from jns.figures.waves import (
 
 sys.stderr = open(snakemake.log[0], "w")
 out, params = snakemake.output, snakemake.params
-cube = xr.load_dataset(snakemake.input.cube)
+cube = open_waves(snakemake.input.cube)
 runs = kept_runs(cube, params.solver, method=params.fit)
 # the paper's method on top of the headline curves, where LAMMPS ran beside the frequency domain
 overlay = kept_runs(cube, "lammps", method=params.fit) if params.solver != "lammps" else None

@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
+import xarray as xr
 
-from jns.analysis.cubes import frequency_ratio, waves_cube
+from jns.analysis.cubes import frequency_ratio, join_waves, split_waves, waves_cube
 from jns.analysis.solvers import compare_solvers
 
 # the cell of run()'s defaults in a waves cube, but for its channel and frequency
@@ -153,3 +154,25 @@ def test_long_channels_get_their_own_layout_and_no_bragg_index():
     assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
     assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)
     assert tiled.bragg_index == pytest.approx(0.1 * 11.6 / np.pi) and tiled.near_bragg == 0
+
+
+def test_the_cube_splits_into_dense_routes_and_joins_back():
+    """The frequency domain on a 2 x 2 grid of (P_hat, omega), LAMMPS on one of its cells and a
+    long channel on another frequency: the union cube is mostly 'not run', each part has no
+    empty cell, and joining the parts gives the union cube back exactly."""
+    grid = [run("frequency", P_hat=p, omega_hat=w * p**0.5) for p in (0.1, 0.02) for w in (0.5, 2.0)]
+    lammps = [run(P_hat=0.02, omega_hat=0.5 * 0.02**0.5)]
+    long = [run("frequency", omega_hat=0.7 * 0.1**0.5, aspect=146.0, N=14600, tiles=1, tile_length=1700.0)]
+    cube = waves_cube(grid + lammps + long)
+    assert (cube.filtered == "not run").mean() > 0.5
+    parts = split_waves(cube)
+    assert sorted(parts) == [
+        ("frequency", "long", 100),
+        ("frequency", "tiled", 100),
+        ("lammps", "tiled", 100),
+    ]
+    assert dict(parts["frequency", "tiled", 100].sizes)["omega_over_omega_c"] == 2
+    for part in parts.values():
+        assert (part.filtered != "not run").all()
+        assert set(part.omega_hat.dims) == {"P_hat", "omega_over_omega_c"}
+    xr.testing.assert_identical(join_waves(parts.values()), cube)

@@ -13,6 +13,8 @@ import pytest
 import xarray as xr
 from conftest import interrupt_when_ready
 
+from jns.analysis.cubes import open_waves
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -175,7 +177,18 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
                 assert run.coherent_amplitude.dims == ("slab", "component") and run.slab_count.sum() > 10
     # one frequency-domain job per packing: the tile and the long packing
     assert len(list((workflow_copy / "logs" / "waves" / "frequency").glob("*.log"))) == 2
-    waves = xr.load_dataset(workflow_copy / "results" / "cubes" / "waves.nc")
+    # the waves cube in one part per route, each over its own grid: none has a cell not run
+    parts = sorted((workflow_copy / "results" / "cubes" / "waves").glob("*.nc"))
+    assert [part.name for part in parts] == [
+        "frequency_long_N40.nc",
+        "frequency_tiled_N40.nc",
+        "lammps_long_N40.nc",
+        "lammps_tiled_N40.nc",
+    ]
+    for part in parts:
+        with xr.open_dataset(part) as cube:
+            assert (cube.filtered != "not run").all() and cube.sizes["solver"] == 1
+    waves = open_waves(parts)
     assert dict(waves.sizes) == {
         "polarization": 2,
         "solver": 2,
@@ -236,14 +249,12 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     figures = snakemake(workflow_copy, "--cores", "2", "figures", "-n")
     assert "wave_lammps" not in figures.stdout and "packing " not in figures.stdout, figures.stdout
     assert "wave_frequency" not in figures.stdout, figures.stdout
-    cubes = {
-        name: (workflow_copy / "results" / "cubes" / name).read_bytes() for name in ("waves.nc", "modes.nc")
-    }
+    cubes = {path: path.read_bytes() for path in [*parts, workflow_copy / "results" / "cubes" / "modes.nc"]}
     # a damaged run file: the cube rule names it in one line and says how to remake it
     damaged = workflow_copy / "results" / "waves" / "lammps" / "shear" / "N40_P0.1_seed1_gamma0.1_w1.0.nc"
     intact = damaged.read_bytes()
     damaged.write_bytes(intact[: len(intact) // 2])
-    result = snakemake(workflow_copy, "--cores", "1", "results/cubes/waves.nc")
+    result = snakemake(workflow_copy, "--cores", "1", "waves_cube")
     lines = [line for line in result.stderr.splitlines() if line.startswith("jns waves cube:")]
     assert result.returncode != 0 and lines == [
         f"jns waves cube: damaged file {damaged.relative_to(workflow_copy)} (unreadable: "
@@ -254,9 +265,7 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     assert snakemake(workflow_copy, "--cores", "2").returncode == 0
     assert damaged.read_bytes() == intact
     # every job again from scratch: the same cubes as the interrupted and resumed study's
-    again = snakemake(
-        workflow_copy, "--cores", "2", "--forceall", "results/cubes/waves.nc", "results/cubes/modes.nc"
-    )
+    again = snakemake(workflow_copy, "--cores", "2", "--forceall", "waves_cube", "modes_cube")
     assert again.returncode == 0, again.stderr
-    for name, content in cubes.items():
-        assert (workflow_copy / "results" / "cubes" / name).read_bytes() == content, name
+    for path, content in cubes.items():
+        assert path.read_bytes() == content, path

@@ -249,19 +249,24 @@ def reduce_runs(paths, reduce, extract=lambda run: run):
         raise
 
 
-def cube_from_runs(
-    paths, reduce, path, config: dict, title: str, label: str, extract=lambda run: run
-) -> xr.Dataset:
-    """:func:`reduce_runs` written as a cube (:func:`write_cube`); for the workflow's cube
-    scripts: a damaged input is one line, in the rule's log and on the console, and exit 1."""
+def reduce_runs_or_exit(paths, reduce, label: str, extract=lambda run: run):
+    """:func:`reduce_runs` for the workflow's cube scripts: a damaged input is one line, in the
+    rule's log and on the console, and exit 1."""
     import sys
 
     try:
-        cube = reduce_runs(paths, reduce, extract)
+        return reduce_runs(paths, reduce, extract)
     except JnsError as err:
         for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
             print(f"jns {label}: {err}", file=stream)
         raise SystemExit(1) from None
+
+
+def cube_from_runs(
+    paths, reduce, path, config: dict, title: str, label: str, extract=lambda run: run
+) -> xr.Dataset:
+    """:func:`reduce_runs_or_exit` written as a cube (:func:`write_cube`)."""
+    cube = reduce_runs_or_exit(paths, reduce, label, extract)
     write_cube(cube, path, config, title)
     return cube
 

@@ -51,6 +51,8 @@ SCHEMES = {
     "mode_vectors": "modes/vectors/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
     "wave": "waves/{solver}/{polarization}/{tile}_P{P_hat}_seed{seed}_gamma{gamma_hat}_w{ratio}",
     "spectrum": "spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
+    # the waves cube in parts, one per measurement route of the study (cubes: jns.analysis.cubes)
+    "waves_cube": "cubes/waves/{solver}_{channel}_N{N}",
 }
 SUFFIXES = {"results": ".nc", "logs": ".log", "benchmarks": ".tsv"}
 
@@ -217,6 +219,13 @@ def wave_runs(config: dict) -> list[dict]:
             if wave_omega_hat(p, r) <= limit and run not in runs:
                 runs.append(run)
     return runs
+
+
+def wave_cube_parts(config: dict) -> list[dict]:
+    """The parts of the waves cube: one per (solver, channel, N) of the config's wave runs
+    (channel: tiled, or long for a long packing), sorted."""
+    parts = {(r["solver"], "long" if r["aspect"] > 1 else "tiled", r["N"]) for r in wave_runs(config)}
+    return [dict(zip(("solver", "channel", "N"), part)) for part in sorted(parts)]
 
 
 def wave_solvers(config: dict) -> list[str]:

@@ -21,6 +21,7 @@ from jns.plan import (
     runtime_minutes,
     scheme,
     spectrum_runs,
+    wave_cube_parts,
     wave_omega_hat as omega_of,
     wave_runs,
     wave_solvers,
@@ -59,6 +60,8 @@ PICTURE_PRESSURES = {"high": PICTURE_RUNS[0]["P_hat"], "low": PICTURE_RUNS[-1]["
 
 WAVE_RUNS = wave_runs(config)
 WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
+# the waves cube, one file per route (solver, channel, N): jns.analysis.cubes.split_waves
+WAVES_CUBE = [scheme("waves_cube", **part) for part in wave_cube_parts(config)]
 
 
 def wave_omega_hat(wildcards):

@@ -15,11 +15,12 @@ rule modes_cube:
 
 
 rule waves_cube:
-    """The fits of every wave run (both solvers) in one NetCDF cube."""
+    """The fits of every wave run (both solvers) in one NetCDF cube per route (solver, channel,
+    N), each over its own grid."""
     input:
         WAVES,
     output:
-        "results/cubes/waves.nc",
+        WAVES_CUBE,
     log:
         "logs/cubes/waves.log",
     benchmark:

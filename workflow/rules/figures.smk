@@ -60,7 +60,7 @@ rule figure_waves:
     units, by the fit of waves.fit, and the coherent field's conversion and Ioffe-Regel ratios,
     from the waves cube."""
     input:
-        cube="results/cubes/waves.nc",
+        cube=WAVES_CUBE,
     output:
         speed_png=report(
             "results/figures/fig5_wave_speed.png",
@@ -117,7 +117,7 @@ rule figure_tile_sizes:
     widths of the long-channel study, with the Bragg frequencies of each tiling marked, and the
     same numbers as a table."""
     input:
-        cube="results/cubes/waves.nc",
+        cube=WAVES_CUBE,
     output:
         figure_png=report(
             "results/figures/tile_sizes.png",
@@ -173,7 +173,7 @@ rule figure_wave_particles:
 rule wave_solvers:
     """The LAMMPS / frequency-domain cross-validation: a table and a side-by-side figure."""
     input:
-        cube="results/cubes/waves.nc",
+        cube=WAVES_CUBE,
     output:
         markdown="results/tables/wave_solvers.md",
         csv="results/tables/wave_solvers.csv",
@@ -202,7 +202,7 @@ rule claims:
     """The claims table: every quantitative claim of the paper beside what jns measured, one row
     per claim (results/claims.md) and one per claim and route (results/claims.csv)."""
     input:
-        waves="results/cubes/waves.nc",
+        waves=WAVES_CUBE,
         modes="results/cubes/modes.nc",
         packings="results/packings/summary.csv",
         spectra=SPECTRA_CUBE,
@@ -231,7 +231,7 @@ rule findings:
     value, and the notable findings where the study measured them."""
     input:
         claims=rules.claims.output.csv,
-        waves="results/cubes/waves.nc",
+        waves=WAVES_CUBE,
     output:
         report(
             "results/findings.md", caption="../report/findings.rst", category="Claims"
@@ -274,7 +274,7 @@ rule figure_spectra:
     of the line widths; the table of attenuation three ways (waves, spectra, modes)."""
     input:
         cube="results/cubes/spectra.nc",
-        waves="results/cubes/waves.nc",
+        waves=WAVES_CUBE,
         modes="results/cubes/modes.nc",
         maps=SPECTRUM_MAPS,
     output:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -229,6 +230,48 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
 
 
 FILTERED_VARIABLES = ("alpha_hat", "k_hat", "c_hat")
+PART_DIMS = ("solver", "channel", "N")  # one part of the cube on disk per route (jns.plan.wave_cube_parts)
+NOT_RUN = {"filtered": "not run", "filtered_ensemble": "not run"}  # the fill of the string variables
+
+
+def split_waves(cube: xr.Dataset) -> dict[tuple, xr.Dataset]:
+    """The waves cube in parts, one per (solver, channel, N) with runs, keyed by that triple:
+    each part keeps only the coordinate values at which it has a run, so that the grid of one
+    route (the frequency domain's full grid, the LAMMPS subset, a tile-size study) is not
+    spread over the union of all the others' values. :func:`join_waves` undoes it."""
+    run = (cube.filtered != "not run").any("fit")
+    parts = {}
+    for key in itertools.product(*(cube[dim].values.tolist() for dim in PART_DIMS)):
+        where = dict(zip(PART_DIMS, ([value] for value in key)))
+        has_run = run.sel(where)
+        if not has_run.any():
+            continue
+        keep = {
+            dim: has_run.any([other for other in has_run.dims if other != dim]).values
+            for dim in has_run.dims
+            if dim not in PART_DIMS
+        }
+        parts[key] = cube.sel(where).isel(keep)
+    return parts
+
+
+def join_waves(parts) -> xr.Dataset:
+    """The union cube of parts (:func:`split_waves`): every coordinate value of any part, NaN and
+    'not run' where a part has no such cell."""
+    parts = [part.drop_vars("omega_hat") for part in parts]
+    cube = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts")
+    for name, fill in NOT_RUN.items():
+        if name in cube:
+            cube[name] = cube[name].where(cube[name].notnull(), fill).astype(str)
+    cube = cube.transpose("polarization", "solver", "fit", *WAVE_DIMS[2:]).reindex(fit=list(METHODS))
+    cube = cube.assign_coords(omega_hat=cube.omega_over_omega_c * np.sqrt(cube.P_hat))
+    _label(cube, WAVE_LABELS)
+    return cube
+
+
+def open_waves(paths) -> xr.Dataset:
+    """The waves cube from its part files (results/cubes/waves/*.nc), loaded into memory."""
+    return join_waves([xr.load_dataset(path) for path in paths])
 
 
 def frequency_ratio(attrs: dict) -> float:

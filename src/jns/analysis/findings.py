@@ -128,7 +128,7 @@ def findings_markdown(long: pd.DataFrame, waves: xr.Dataset | None = None) -> st
         solver, fit = chosen.iloc[0].solver, chosen.iloc[0].fit
         conversion = conversion_summary(waves, solver) if waves is not None else {}
         lines += [
-            f"Written from results/claims.csv and results/cubes/waves.nc. The headline measurement of "
+            f"Written from results/claims.csv and results/cubes/waves/. The headline measurement of "
             f"every wave claim is the {solver} solver with the {fit} fit; the claims table "
             "(results/claims.md) gives every other route beside it.",
             "",
