@@ -96,11 +96,11 @@ def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, 
     )
     assert local.returncode == 0, local.stderr[-3000:]
     assert jobs >= 25, f"only {jobs} jobs ran through SLURM"  # every job but the local target rule
-    for cube in ("modes", "waves"):
-        through_slurm = xr.load_dataset(routes["slurm"] / "results" / "cubes" / f"{cube}.nc")
-        xr.testing.assert_identical(
-            through_slurm, xr.load_dataset(routes["local"] / "results" / "cubes" / f"{cube}.nc")
-        )
+    cubes = sorted((routes["local"] / "results" / "cubes").glob("**/*.nc"))
+    assert len(cubes) >= 6  # modes, spectra and the parts of the waves cube
+    for local_cube in cubes:
+        through_slurm = xr.load_dataset(routes["slurm"] / local_cube.relative_to(routes["local"]))
+        xr.testing.assert_identical(through_slurm, xr.load_dataset(local_cube))
     assert (routes["slurm"] / "results" / "claims.md").read_text() == (
         routes["local"] / "results" / "claims.md"
     ).read_text()
