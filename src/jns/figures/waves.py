@@ -7,10 +7,18 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
+from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 
 from jns.analysis.solvers import QUANTITIES, SOLVER_AGREEMENT
-from jns.analysis.waves import gamma_exponent, low_limit_speeds, moduli, regime, runs_at
+from jns.analysis.waves import (
+    gamma_exponent,
+    low_limit_speeds,
+    moduli,
+    pressure_residual,
+    regime,
+    runs_at,
+)
 from jns.figures import plt
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 
@@ -77,11 +85,35 @@ def _pressure_colours(pressures):
     return {p: plt.cm.turbo(0.1 + 0.85 * norm(p)) for p in pressures}
 
 
+def _key(fig, colours: dict, markers: dict | None = None, extra: list | None = None, title: str = "") -> None:
+    """One legend outside the axes, right of ``fig``: colour for P_hat, marker for gamma_hat,
+    then ``extra`` handles (what open markers, grey lines, guides are)."""
+    handles = [Line2D([], [], color=c, lw=2, label=rf"$\hat P$ = {p:g}") for p, c in sorted(colours.items())]
+    handles += [
+        Line2D([], [], color="0.3", marker=m, ls="none", label=rf"$\hat\gamma$ = {g:g}")
+        for g, m in sorted((markers or {}).items())
+    ]
+    fig.legend(
+        handles=handles + list(extra or []),
+        loc="outside right upper",
+        fontsize=7,
+        frameon=False,
+        title=title or None,
+        title_fontsize=7,
+    )
+
+
+def _damping_markers(gammas) -> dict:
+    """One marker per gamma_hat (filled; open markers mean LAMMPS on the wave figures)."""
+    return dict(zip(sorted(gammas), "os^vD*phX"))
+
+
 def wave_speed_figure(runs: pd.DataFrame):
-    """Fig. 5: (a) c_hat against gamma_hat below omega_c (solid compression, dotted shear);
-    (b) shear and (c) compression c^2 rho_bulk (the paper's c^2 phi F) against P_hat in the
-    low-frequency, low-damping limit, with the fitted G_0 and B_1 + G_0 (B_0 fixed at the paper's value)."""
-    fig = plt.figure(figsize=(7.5, 7), layout="constrained")
+    """Fig. 5: (a) c_hat against gamma_hat below omega_c (solid compression, dotted shear; one
+    curve per P_hat and omega_hat, colour P_hat); (b) shear and (c) compression c^2 rho_bulk
+    (the paper's c^2 phi F) against P_hat in the low-frequency, low-damping limit, with the
+    fitted G_0 and B_1 + G_0 (B_0 fixed at the paper's value)."""
+    fig = plt.figure(figsize=(8, 6.5), layout="constrained")
     grid = fig.add_gridspec(2, 2)
     speeds, shear_ax, compression_ax = (
         fig.add_subplot(grid[0, :]),
@@ -89,7 +121,7 @@ def wave_speed_figure(runs: pd.DataFrame):
         fig.add_subplot(grid[1, 1]),
     )
     colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}
-    for (polarization, p_hat, omega_hat), curve in regime(runs, "below").groupby(
+    for (polarization, p_hat, _), curve in regime(runs, "below").groupby(
         ["polarization", "P_hat", "omega_hat"]
     ):
         curve = curve.groupby("gamma_hat").c_hat.mean()
@@ -98,15 +130,26 @@ def wave_speed_figure(runs: pd.DataFrame):
             curve.values,
             POLARIZATION_STYLE[polarization],
             marker="o",
-            ms=3,
+            ms=2,
+            lw=0.8,
             color=colours[p_hat],
-            label=f"{polarization}, P = {p_hat:g}, w = {omega_hat:.3g}",
         )
     speeds.set_xscale("log")
+    speeds.set_yscale("log")
     speeds.set_xlabel(r"$\hat\gamma$")
     speeds.set_ylabel(r"$\hat c$")
-    speeds.set_title(r"(a) wave speed below $\hat\omega_c$", fontsize=9, loc="left")
-    speeds.legend(fontsize=6, ncol=2, frameon=False)
+    speeds.set_title(
+        r"(a) wave speed below $\hat\omega_c$, every $\hat\omega < \hat\omega_c$ (seed means)",
+        fontsize=9,
+        loc="left",
+    )
+    styles = [
+        Line2D([], [], color="0.3", ls=style, label=polarization)
+        for polarization, style in POLARIZATION_STYLE.items()
+    ]
+    speeds.legend(handles=styles, fontsize=7, frameon=False, loc="lower left")
+    if colours:
+        _key(fig, colours)
     fit = moduli(runs)
     p_line = np.geomspace(runs.P_hat.min(), runs.P_hat.max(), 50) if not runs.empty else np.array([])
     for ax, polarization in ((shear_ax, "shear"), (compression_ax, "compression")):
@@ -142,6 +185,12 @@ def _seed_means(runs: pd.DataFrame, by: list[str], value: str) -> pd.DataFrame:
     return table.reset_index()
 
 
+def _positive(values) -> np.ndarray:
+    """``values`` with the non-positive ones (a fit of a growing amplitude) as NaN: log axes."""
+    values = np.asarray(values, dtype=float)
+    return np.where(values > 0, values, np.nan)
+
+
 def _errorbars(ax, x, mean, sem, **style) -> None:
     """Seed means with their standard errors (bars only where there are two seeds or more), on
     log axes: means that are not positive (a fit of a growing amplitude) are left out."""
@@ -158,138 +207,230 @@ def _errorbars(ax, x, mean, sem, **style) -> None:
     )
 
 
-def _legends(ax, colours: dict, markers: dict, overlay: bool) -> None:
-    """Two compact legends: colour for P_hat, marker for gamma_hat (and what open markers are)."""
-    from matplotlib.lines import Line2D
-
-    pressure = [Line2D([], [], color=c, lw=2, label=f"$\\hat P$ = {p:g}") for p, c in sorted(colours.items())]
-    damping = [
-        Line2D([], [], color="0.3", marker=m, ls="none", label=f"$\\hat\\gamma$ = {g:g}")
-        for g, m in sorted(markers.items())
-    ]
-    if overlay:
-        damping.append(Line2D([], [], color="0.3", marker="o", mfc="none", ls="none", label="LAMMPS (open)"))
-    first = ax.legend(handles=pressure, fontsize=6, frameon=False, loc="upper left")
-    ax.add_artist(first)
-    ax.legend(handles=damping, fontsize=6, frameon=False, loc="lower right")
+def _overlay_means(overlay: pd.DataFrame | None, polarization: str, by: list[str]) -> pd.DataFrame:
+    """The LAMMPS runs of ``polarization``, averaged over seeds per ``by`` (empty without them)."""
+    if overlay is None or overlay.empty:
+        return pd.DataFrame(columns=[*by, "alpha_hat"])
+    return overlay[overlay.polarization == polarization].groupby(by).alpha_hat.mean().reset_index()
 
 
 def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.DataFrame | None = None):
-    """Fig. 6: alpha_hat against gamma_hat at the P_hat nearest ``p_hat``, one curve per
-    omega / omega_c (colour: omega; filled below omega_c, open above), seed means with their
-    standard errors, for compression (a) and shear (b); ``overlay`` (LAMMPS runs) as crosses;
-    the dashed line has slope 1."""
-    fig, axes = plt.subplots(2, 1, figsize=(5, 7), layout="constrained")
+    """Fig. 6 as the paper draws it: alpha_hat against gamma_hat at the P_hat nearest ``p_hat``
+    (the paper's 0.02; the other pressures are Figs. 9 and 10), one curve per omega / omega_c,
+    compression (a) and shear (b). Blue filled, below omega_c; red open, above (darker and
+    larger: higher omega, the paper's larger symbols); seed means with their standard errors;
+    ``overlay`` (the LAMMPS runs, first seed) as black-edged crosses in the curve's colour, on
+    top. The dashed guide has slope 1 (alpha proportional to gamma), under the lowest curve."""
+    fig, axes = plt.subplots(2, 1, figsize=(5.8, 7.4), layout="constrained")
     chosen = runs.P_hat.iloc[np.argmin(np.abs(np.log(runs.P_hat / p_hat)))] if not runs.empty else p_hat
+    sel = runs[runs.P_hat == chosen]
+    ratios = sorted(set(sel.omega_over_omega_c))
+    below, above = [r for r in ratios if r < 1], [r for r in ratios if r >= 1]
+    colours = dict(zip(below, plt.cm.Blues(np.linspace(0.35, 0.95, max(len(below), 1)))))
+    colours |= dict(zip(above, plt.cm.Reds(np.linspace(0.35, 0.95, max(len(above), 1)))))
+    sizes = dict(zip(ratios, np.linspace(2.5, 6, max(len(ratios), 1))))
     for ax, polarization, label in zip(axes, ("compression", "shear"), "ab"):
-        sel = runs[(runs.polarization == polarization) & (runs.P_hat == chosen)]
-        ratios = sorted(set(sel.omega_over_omega_c))
-        colours = dict(zip(ratios, plt.cm.viridis(np.linspace(0, 0.9, max(len(ratios), 1)))))
+        at = sel[sel.polarization == polarization]
+        on_top = _overlay_means(overlay, polarization, ["P_hat", "omega_over_omega_c", "gamma_hat"])
+        on_top = on_top[on_top.P_hat == chosen]
         for ratio in ratios:
-            curve = _seed_means(sel[sel.omega_over_omega_c == ratio], ["gamma_hat"], "alpha_hat")
+            curve = _seed_means(at[at.omega_over_omega_c == ratio], ["gamma_hat"], "alpha_hat")
             _errorbars(
                 ax,
                 curve.gamma_hat,
                 curve["mean"],
                 curve["sem"],
                 fmt="-o",
-                ms=3,
+                ms=sizes[ratio],
+                lw=1,
                 color=colours[ratio],
-                mfc=None if ratio < 1 else "none",
-                label=rf"{ratio:.3g} $\hat\omega_c$",
+                mfc=colours[ratio] if ratio < 1 else "white",
             )
-            if overlay is not None:
-                on_top = overlay[
-                    (overlay.polarization == polarization)
-                    & (overlay.P_hat == chosen)
-                    & np.isclose(overlay.omega_over_omega_c, ratio)
-                ]
-                on_top = on_top.groupby("gamma_hat").alpha_hat.mean()
-                ax.plot(on_top.index, on_top.values, "x", ms=6, color=colours[ratio])
-        if not sel.empty:
-            gammas = np.array(sorted(set(sel.gamma_hat)))
-            ax.loglog(gammas, sel.alpha_hat.max() * gammas / gammas.max(), "k--", lw=0.7, label="slope 1")
+            lammps = on_top[np.isclose(on_top.omega_over_omega_c, ratio)]
+            ax.plot(
+                lammps.gamma_hat,
+                _positive(lammps.alpha_hat),
+                "X",
+                ms=7,
+                mec="k",
+                mew=0.6,
+                color=colours[ratio],
+                zorder=5,
+            )
+        lowest = _seed_means(
+            at[at.omega_over_omega_c == min(ratios, default=np.nan)], ["gamma_hat"], "alpha_hat"
+        )
+        if not lowest.empty:
+            gammas = lowest.gamma_hat.to_numpy()
+            ax.loglog(gammas, 0.3 * lowest["mean"].iloc[0] * gammas / gammas[0], "k--", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(r"$\hat\gamma$")
         ax.set_ylabel(r"$\hat\alpha$")
-        lammps = "; crosses: LAMMPS" if overlay is not None and not overlay.empty else ""
-        ax.set_title(f"({label}) {polarization}, $\\hat P$ = {chosen:g}{lammps}", fontsize=9, loc="left")
-        ax.legend(fontsize=6, frameon=False, ncol=2)
+        ax.set_title(f"({label}) {polarization}, $\\hat P$ = {chosen:g}", fontsize=9, loc="left")
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=colours[r],
+            marker="o",
+            ms=sizes[r],
+            mfc=colours[r] if r < 1 else "white",
+            label=f"{r:g}",
+        )
+        for r in ratios
+    ]
+    handles += [
+        Line2D([], [], color="0.5", marker="X", mec="k", mew=0.6, ms=7, ls="none", label="LAMMPS"),
+        Line2D([], [], color="k", ls="--", lw=0.8, label="slope 1"),
+    ]
+    fig.legend(
+        handles=handles,
+        loc="outside right upper",
+        fontsize=7,
+        frameon=False,
+        title=r"$\hat\omega / \hat\omega_c$",
+        title_fontsize=8,
+    )
     return fig
+
+
+# the paper's reference slopes of Figs. 9 and 10: (below omega_c, above omega_c)
+COLLAPSE_SLOPES = {"shear": ((2,), (1 / 3, 1)), "compression": ((2,), (1,))}
 
 
 def attenuation_collapse_figure(
     runs: pd.DataFrame, polarization: str, pressure_power: float = 0.0, overlay: pd.DataFrame | None = None
 ):
-    """Figs. 9 (shear) and 10 (compression): top alpha_hat / gamma_hat against omega / omega_c;
-    bottom alpha_hat / (gamma_hat^e P_hat^``pressure_power``) with e the gamma_hat exponent
-    fitted above omega_c (printed with its standard error). Colour: P_hat; marker: gamma_hat;
-    lines: seed means of ``runs`` with their standard errors; open markers: ``overlay`` (the
-    LAMMPS runs), on top."""
+    """Figs. 9 (shear) and 10 (compression), the paper's two normalizations against
+    omega / omega_c: top alpha_hat / gamma_hat, bottom alpha_hat / (gamma_hat^e
+    P_hat^``pressure_power``), e the gamma_hat exponent fitted above omega_c
+    (:func:`jns.analysis.waves.gamma_exponent`: the paper's a for shear, b for compression),
+    printed with its standard error. One column per gamma_hat: the 42 curves of every (P_hat,
+    gamma_hat) in one panel hide one another, and a normalization by gamma_hat is judged by
+    comparing dampings, so each panel draws its gamma_hat in colour (P_hat, red high to blue
+    low; marker: gamma_hat; seed means with their standard errors; open markers on top: the
+    ``overlay``, LAMMPS, runs) over every other gamma_hat's curves in grey, on shared axes: a
+    collapse is the colour lying on the grey. Guides: the paper's slopes, 2 below omega_c and
+    above it 1 (and 1/3, the paper's bracket, for shear)."""
     sel = runs[runs.polarization == polarization]
     fit = gamma_exponent(runs, polarization, "above")
     exponent = fit.exponent if np.isfinite(fit.exponent) else 1.0
-    fig, axes = plt.subplots(2, 1, figsize=(5.5, 7.5), sharex=True, layout="constrained")
+    gammas = sorted(set(sel.gamma_hat)) or [np.nan]
     colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
-    markers = dict(zip(sorted(set(sel.gamma_hat)), "os^vD*phX"))
-    scale = [lambda c, g, p: 1 / g, lambda c, g, p: 1 / (g**exponent * p**pressure_power)]
-    for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
-        curve = _seed_means(group, ["omega_over_omega_c"], "alpha_hat")
-        style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=3.5, lw=0.8)
-        for ax, factor in zip(axes, scale):
-            f = factor(None, gamma_hat, p_hat)
-            _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
-        if overlay is not None:
-            on_top = (
-                overlay[
-                    (overlay.polarization == polarization)
-                    & (overlay.P_hat == p_hat)
-                    & (overlay.gamma_hat == gamma_hat)
-                ]
-                .groupby("omega_over_omega_c")
-                .alpha_hat.mean()
-            )
-            for ax, factor in zip(axes, scale):
+    markers = _damping_markers(gammas)
+    fig, axes = plt.subplots(
+        2,
+        len(gammas),
+        figsize=(2.2 * len(gammas) + 1.4, 5.8),
+        sharex=True,
+        sharey="row",
+        squeeze=False,
+        layout="constrained",
+    )
+    scales = (lambda g, p: 1 / g, lambda g, p: 1 / (g**exponent * p**pressure_power))
+    curves = {
+        key: _seed_means(group, ["omega_over_omega_c"], "alpha_hat")
+        for key, group in sel.groupby(["P_hat", "gamma_hat"])
+    }
+    on_top = _overlay_means(overlay, polarization, ["P_hat", "gamma_hat", "omega_over_omega_c"])
+    for row, scale in enumerate(scales):
+        for column, gamma_hat in enumerate(gammas):
+            ax = axes[row, column]
+            for (p, g), curve in curves.items():
+                if g != gamma_hat:
+                    ax.plot(
+                        curve.omega_over_omega_c,
+                        _positive(scale(g, p) * curve["mean"]),
+                        color="0.82",
+                        lw=0.6,
+                        zorder=1,
+                    )
+            for (p, g), curve in curves.items():
+                if g == gamma_hat:
+                    f = scale(g, p)
+                    style = dict(marker=markers[g], color=colours[p], ms=3.5, lw=0.9, zorder=3)
+                    _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
+            lammps = on_top[on_top.gamma_hat == gamma_hat]
+            for p, points in lammps.groupby("P_hat"):
                 ax.plot(
-                    on_top.index,
-                    factor(None, gamma_hat, p_hat) * on_top.values,
+                    points.omega_over_omega_c,
+                    _positive(scale(gamma_hat, p) * points.alpha_hat),
                     ls="none",
                     marker=markers[gamma_hat],
                     mfc="none",
-                    ms=7,
-                    mew=0.9,
-                    color=colours[p_hat],
+                    ms=8,
+                    mew=1.1,
+                    color=colours[p],
+                    zorder=4,
                 )
-    for ax in axes:
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.axvline(1, color="k", ls="--", lw=0.7)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.axvline(1, color="k", ls="--", lw=0.7)
+            if row == 0:
+                ax.set_title(rf"$\hat\gamma$ = {gamma_hat:g}", fontsize=9)
         if not sel.empty:
-            _slope_guides(ax, sel.omega_over_omega_c.min(), sel.omega_over_omega_c.max())
+            _slope_guides(axes[row], polarization, sel.omega_over_omega_c.min(), sel.omega_over_omega_c.max())
     name = "a" if polarization == "shear" else "b"
     pressure = rf" \hat P^{{{pressure_power:g}}}" if pressure_power else ""
-    axes[0].set_ylabel(r"$\hat\alpha / \hat\gamma$")
-    axes[1].set_ylabel(rf"$\hat\alpha / (\hat\gamma^{{{name}}}{pressure})$")
-    axes[1].set_xlabel(r"$\hat\omega / \hat\omega_c$")
-    axes[0].set_title(f"{polarization}", fontsize=9, loc="left")
-    axes[1].set_title(
-        f"{name} = {fit} (gamma_hat exponent above omega_c, {fit.n_groups} groups)", fontsize=8, loc="left"
+    axes[0, 0].set_ylabel(r"$\hat\alpha / \hat\gamma$")
+    axes[1, 0].set_ylabel(rf"$\hat\alpha / (\hat\gamma^{{{name}}}{pressure})$")
+    for ax in axes[1]:
+        ax.set_xlabel(r"$\hat\omega / \hat\omega_c$")
+    residual = ""
+    if pressure_power:
+        residual = (
+            f"; $\\hat P^{{{pressure_power:g}}}$ the paper's, the $\\hat P$ exponent left in "
+            rf"$\hat\alpha / (\hat\gamma \hat\omega^2)$ below $\hat\omega_c$: {pressure_residual(runs, polarization)}"
+        )
+    fig.suptitle(
+        f"{polarization}: {name} = {fit} (the $\\hat\\gamma$ exponent above $\\hat\\omega_c$, "
+        f"{fit.n_groups} (seed, $\\hat P$, $\\hat\\omega$) groups){residual}",
+        fontsize=9,
     )
     if colours:
-        _legends(axes[0], colours, markers, overlay is not None and not overlay.empty)
+        extra = [
+            Line2D([], [], color="0.3", marker="o", mfc="none", ms=8, ls="none", label="LAMMPS (open)"),
+            Line2D([], [], color="0.82", lw=1.5, label=r"other $\hat\gamma$"),
+            Line2D([], [], color="k", lw=0.8, label="paper's slopes"),
+        ]
+        _key(fig, colours, markers, extra)
     return fig
 
 
-def _slope_guides(ax, low: float, high: float) -> None:
-    """Reference slopes 2 (below omega_c) and 1 (above)."""
-    y0 = np.nanmedian([line.get_ydata()[0] for line in ax.get_lines() if len(line.get_ydata())] or [1.0])
-    if low < 1:
-        x = np.array([low, 1.0])
-        ax.loglog(x, y0 * (x / low) ** 2, color="0.5", lw=0.7, label="slope 2")
-    if high > 1:
-        x = np.array([1.0, high])
-        ax.loglog(x, y0 * (1 / low) ** 2 * x, color="0.5", ls="-.", lw=0.7, label="slope 1")
+def _slope_guides(axes, polarization: str, low: float, high: float) -> None:
+    """The paper's reference slopes (COLLAPSE_SLOPES) in every panel of a row, below omega_c
+    through the median of the row's lowest-frequency points / 3, above it from omega_c at the
+    median of the row's points there times 3 (under and over the data)."""
+    points = np.concatenate(
+        [
+            np.column_stack(line.get_data())
+            for ax in axes
+            for line in ax.get_lines()
+            if len(line.get_xdata()) and line.get_color() != "0.82"
+        ]
+        or [np.zeros((0, 2))]
+    )
+    points = points[np.isfinite(points).all(axis=1) & (points[:, 1] > 0)] if points.size else points
+    if not len(points):
+        return
+    start = np.nanmedian(points[np.isclose(points[:, 0], low), 1]) / 3
+    at_crossover = points[np.isclose(points[:, 0], 1.0), 1]
+    middle = 3 * np.nanmedian(at_crossover) if at_crossover.size else start * (1 / low) ** 2 * 9
+    below, above = COLLAPSE_SLOPES[polarization]
+    for ax in axes:
+        for slope in below:
+            if low < 1:
+                x = np.array([low, 1.0])
+                ax.plot(x, start * (x / low) ** slope, color="k", lw=0.8)
+        for slope in above:
+            if high > 1:
+                x = np.array([1.0, high])
+                ax.plot(x, middle * x**slope, color="k", lw=0.8)
+    axes[0].text(np.sqrt(low), start * (np.sqrt(low) / low) ** below[0] / 2, f"{below[0]:g}", fontsize=7)
+    for slope in above:
+        label = "1/3" if np.isclose(slope, 1 / 3) else f"{slope:g}"
+        axes[0].text(high, middle * high**slope, label, fontsize=7, ha="right", va="bottom")
 
 
 def particle_figure(runs: list, labels: list[str], polarization: str):
@@ -315,34 +456,46 @@ def particle_figure(runs: list, labels: list[str], polarization: str):
 
 
 def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "paper"):
-    """Simulated compression alpha_hat(omega_hat) as attenuation (dB/m) against frequency for
-    ``sediment``: omega_hat / omega_c placed on its f_c, alpha = alpha_hat / d."""
-    from jns.analysis.physical import crossover_frequency, to_physical
+    """Simulated compression alpha_hat as attenuation (dB/m) against frequency for
+    ``sediment``: omega_hat / omega_c placed on its f_c, alpha = alpha_hat / d. In colour (marker:
+    gamma_hat, seed means with their standard errors) the simulated P_hat nearest the
+    sediment's own; every other (P_hat, gamma_hat) in grey, to show the spread."""
+    from jns.analysis.physical import crossover_frequency, pressure_hat, to_physical
 
-    fig, ax = plt.subplots(figsize=(5.5, 4.2), layout="constrained")
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), layout="constrained")
     sel = runs[runs.polarization == "compression"]
+    markers = _damping_markers(set(sel.gamma_hat))
+    own = pressure_hat(sediment, prefactor)
+    nearest = sel.P_hat.iloc[np.argmin(np.abs(np.log(sel.P_hat / own)))] if not sel.empty else np.nan
     colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
-    for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
-        curve = curve.groupby("omega_over_omega_c").alpha_hat.mean()
-        frequency, alpha = to_physical(curve.index.to_numpy(), curve.to_numpy(), sediment, prefactor)
-        ax.loglog(
-            frequency,
-            20 / np.log(10) * alpha,
-            "-o",
-            ms=3,
-            color=colours[p_hat],
-            label=rf"$\hat P$ = {p_hat:g}, $\hat\gamma$ = {gamma_hat:g}",
+    decibels = 20 / np.log(10)
+    for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
+        curve = _seed_means(group, ["omega_over_omega_c"], "alpha_hat")
+        frequency, alpha = to_physical(
+            curve.omega_over_omega_c.to_numpy(), curve["mean"].to_numpy(), sediment, prefactor
         )
+        if p_hat != nearest:
+            ax.plot(frequency, _positive(decibels * alpha), color="0.82", lw=0.6, zorder=1)
+            continue
+        _, error = to_physical(
+            curve.omega_over_omega_c.to_numpy(), curve["sem"].to_numpy(), sediment, prefactor
+        )
+        style = dict(marker=markers[gamma_hat], ms=3.5, lw=0.9, color=colours[p_hat], zorder=3)
+        _errorbars(ax, frequency, decibels * alpha, decibels * error, **style)
     f_c = crossover_frequency(sediment, prefactor)
     ax.axvline(f_c, color="k", ls="--", lw=0.7)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("attenuation (dB/m)")
     ax.set_title(
         f"compression, for d = {sediment.diameter * 1e6:g} um, c = {sediment.wave_speed:g} m/s, "
-        f"h = {sediment.depth:g} m: f_c = {f_c / 1e3:.3g} kHz",
+        f"h = {sediment.depth:g} m ($\\hat P$ = {own:.2g}):\nf_c = {f_c / 1e3:.3g} kHz (dashed)",
         fontsize=8,
     )
-    ax.legend(fontsize=6, frameon=False)
+    if colours:
+        grey = Line2D([], [], color="0.82", lw=1.5, label=r"other $\hat P$")
+        _key(fig, {nearest: colours[nearest]}, markers, [grey])
     return fig
 
 
@@ -409,31 +562,43 @@ def tile_size_figure(
     return fig
 
 
+CONVERSION_AXIS = (1e-4, 1e2)  # the conversion ratio's axis; means beyond it are counted in the title
+
+
 def coherent_field_figure(runs: pd.DataFrame):
     """The coherent field's own observables against omega / omega_c (colour: P_hat; marker:
-    gamma_hat), per drive: (top) the conversion ratio, the amplitude at the wall of the coherent
-    wave of the other polarization over the driven one's; (bottom) the Ioffe-Regel ratio
-    k / alpha of the driven coherent wave, with the threshold of jns.waves.coherent."""
+    gamma_hat; seed means), per drive: (top) the conversion ratio, the amplitude at the wall of
+    the coherent wave of the other polarization over the driven one's, on CONVERSION_AXIS (the
+    means beyond it counted in the panel's title, not dropped silently); (bottom) the
+    Ioffe-Regel ratio k / alpha of the driven coherent wave, with the threshold of
+    jns.waves.coherent."""
     from jns.waves.coherent import IOFFE_REGEL_THRESHOLD
 
-    fig, axes = plt.subplots(2, 2, figsize=(8, 6.5), sharex=True, layout="constrained", squeeze=False)
+    fig, axes = plt.subplots(2, 2, figsize=(8.5, 6.5), sharex=True, layout="constrained", squeeze=False)
     colours = _pressure_colours(set(runs.P_hat)) if not runs.empty else {}
-    markers = dict(zip(sorted(set(runs.gamma_hat)), "os^vD*"))
+    markers = _damping_markers(set(runs.gamma_hat))
     for column, polarization in enumerate(("compression", "shear")):
         sel = runs[runs.polarization == polarization]
+        beyond, largest = 0, np.nan
         for (p_hat, gamma_hat), curve in sel.groupby(["P_hat", "gamma_hat"]):
             curve = curve.groupby("omega_over_omega_c")[["conversion_ratio", "ioffe_regel"]].mean()
-            style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=4, lw=0.8)
-            label = rf"P = {p_hat:g}, $\gamma$ = {gamma_hat:g}"
-            axes[0, column].loglog(curve.index, curve.conversion_ratio, **style, label=label)
-            axes[1, column].loglog(curve.index, curve.ioffe_regel, **style)
-        axes[0, column].set_title(f"{polarization} drive", fontsize=9, loc="left")
-        axes[0, column].set_ylabel("converted / driven coherent amplitude at the wall")
+            style = dict(marker=markers[gamma_hat], color=colours[p_hat], ms=3, lw=0.6)
+            axes[0, column].plot(curve.index, _positive(curve.conversion_ratio), **style)
+            axes[1, column].plot(curve.index, _positive(curve.ioffe_regel), **style)
+            out = curve.conversion_ratio[curve.conversion_ratio > CONVERSION_AXIS[1]]
+            if len(out):
+                beyond, largest = beyond + len(out), np.fmax(largest, out.max())
+        note = f"; {beyond} means above the axis (up to {largest:.1g})" if beyond else ""
+        axes[0, column].set_title(f"{polarization} drive{note}", fontsize=8, loc="left")
+        axes[0, column].set_ylim(*CONVERSION_AXIS)
+        axes[0, column].set_ylabel("converted / driven coherent amplitude at the wall", fontsize=8)
         axes[1, column].axhline(IOFFE_REGEL_THRESHOLD, color="k", ls=":", lw=0.8)
-        axes[1, column].set_ylabel(r"Ioffe-Regel ratio $k / \alpha$ (coherent)")
+        axes[1, column].set_ylabel(r"Ioffe-Regel ratio $k / \alpha$ (coherent)", fontsize=8)
         axes[1, column].set_xlabel(r"$\hat\omega / \hat\omega_c$")
         for ax in axes[:, column]:
+            ax.set_xscale("log")
+            ax.set_yscale("log")
             ax.axvline(1, color="k", ls="--", lw=0.7)
-    if not runs.empty:
-        axes[0, 0].legend(fontsize=6, frameon=False)
+    if colours:
+        _key(fig, colours, markers)
     return fig
