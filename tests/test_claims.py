@@ -178,7 +178,9 @@ def test_speed_sensitivity_is_judged_in_the_low_damping_regime():
     runs.loc[odd, "c_hat"] *= 1.3 / 1.02
     median, largest, cells = wa.speed_damping_sensitivity(runs, "shear")
     assert cells == len(PRESSURES) * 2  # two frequencies below omega_c per pressure
-    assert median == pytest.approx(0.02 / (3.02 / 3), rel=1e-6) and largest == pytest.approx(0.3 / 1.1, rel=1e-6)
+    assert median == pytest.approx(0.02 / (3.02 / 3), rel=1e-6) and largest == pytest.approx(
+        0.3 / 1.1, rel=1e-6
+    )
 
 
 def test_crossover_is_where_the_two_laws_meet():
