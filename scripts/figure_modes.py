@@ -10,5 +10,8 @@ from jns.figures.modes import gamma_panels_figure, spectrum_figure
 sys.stderr = open(snakemake.log[0], "w")
 cube = xr.load_dataset(snakemake.input.cube)
 params = snakemake.params
-save(spectrum_figure(cube, params.gamma_hat, params.pressures), outputs(snakemake.output, "spectrum"))
+save(
+    spectrum_figure(cube, params.gamma_hat, params.pressures, params.picture),
+    outputs(snakemake.output, "spectrum"),
+)
 save(gamma_panels_figure(cube), outputs(snakemake.output, "gamma_panels"))

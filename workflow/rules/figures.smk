@@ -1,6 +1,8 @@
 rule figure_modes:
-    """Fig. 3(a) (beta/gamma against omega at the smallest gamma_hat, highest and lowest P_hat)
-    and Fig. 4 (one column per gamma_hat, against omega and omega / omega_c)."""
+    """Fig. 3(a) (beta/gamma against omega at the smallest gamma_hat, highest and lowest P_hat as
+    the paper: the plane-wave branch against the scattering plateau, with the modes of
+    Fig. 3(b-e) labelled) and Fig. 4 (every P_hat, one column per gamma_hat, against omega and
+    omega / omega_c)."""
     input:
         cube="results/cubes/modes.nc",
     output:
@@ -25,6 +27,7 @@ rule figure_modes:
     params:
         gamma_hat=PICTURE_RUN["gamma_hat"],
         pressures=[PICTURE_PRESSURES["high"], PICTURE_PRESSURES["low"]],
+        picture={key: PICTURE_RUN[key] for key in ("N", "seed")},
     script:
         "../../scripts/figure_modes.py"
 
@@ -55,10 +58,13 @@ rule figure_mode_pictures:
 
 
 rule figure_waves:
-    """Figs. 5 (wave speeds and moduli), 6 (alpha against gamma at P_hat near 0.02), 9 and 10
-    (attenuation collapses, shear and compression) and the sediment's attenuation in physical
-    units, by the fit of waves.fit, and the coherent field's conversion and Ioffe-Regel ratios,
-    from the waves cube."""
+    """Figs. 5 (wave speeds and moduli), 6 (alpha against gamma at P_hat near 0.02, as the
+    paper), 9 and 10 (the attenuation collapses, shear and compression: the paper's two
+    normalizations with the fitted a and b, one column per gamma_hat over the other dampings in
+    grey, since 42 curves in one panel hide one another and a damping normalization is judged
+    between dampings) and the sediment's attenuation in physical units, by the fit of
+    waves.fit, with the LAMMPS runs on top; and the coherent field's conversion and Ioffe-Regel
+    ratios, from the waves cube."""
     input:
         cube="results/cubes/waves.nc",
     output:

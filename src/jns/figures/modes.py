@@ -6,11 +6,19 @@ import numpy as np
 import xarray as xr
 from matplotlib.collections import EllipseCollection
 from matplotlib.colors import LogNorm
+from matplotlib.lines import Line2D
 
 from jns.analysis.modes import UNDERDAMPED_OMEGA
 from jns.figures import plt
 
 MARKERS = ["s", "o", ".", "*", "^", "v"]
+# Fig. 3(b-e): (label, packing: the highest or lowest P_hat, choose_mode's kind)
+PICTURES = (
+    ("b", "high", "lowest", "plane-wave-like"),
+    ("c", "low", "transition", "near the transition"),
+    ("d", "low", "scattering", "scattering"),
+    ("e", "low", "lowest", "plane-wave-like"),
+)
 
 
 def _selection(cube: xr.Dataset, **values) -> xr.Dataset:
@@ -25,15 +33,24 @@ def _underdamped(sel: xr.Dataset):
     return sel.omega_hat.values[keep], sel.beta_hat.values[keep]
 
 
-def spectrum_figure(cube: xr.Dataset, gamma_hat: float, pressures: list[float]):
-    """Fig. 3(a): beta_hat / gamma_hat against omega_hat, log-log, one colour per P_hat, one
-    marker per N; dashed verticals at omega_c = P_hat^(1/2)."""
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
-    colours = plt.cm.coolwarm(np.linspace(1, 0, len(pressures))) if len(pressures) > 1 else ["C3"]
+def spectrum_figure(cube: xr.Dataset, gamma_hat: float, pressures: list[float], picture: dict | None = None):
+    """Fig. 3(a): beta_hat / gamma_hat against omega_hat, log-log, at the highest and lowest
+    P_hat (``pressures``, as the paper: two pressures, the contrast of a plane-wave branch and a
+    scattering plateau; every P_hat is Fig. 4), one colour per P_hat, one marker per N; dashed
+    verticals at omega_c = P_hat^(1/2); the slope-2 guide under the plane-wave branch. Given
+    ``picture`` (the N and seed of the pictured runs), the modes drawn in Fig. 3(b-e) are
+    labelled (PICTURES, chosen as the pictures choose them)."""
+    fig, ax = plt.subplots(figsize=(6, 4.4), layout="constrained")
+    colours = dict(
+        zip(pressures, plt.cm.coolwarm(np.linspace(1, 0, len(pressures))) if len(pressures) > 1 else ["C3"])
+    )
     sizes = sorted(set(int(n) for n in cube.N.values))
-    for colour, p_hat in zip(colours, pressures):
+    lowest = []  # (omega, beta / gamma) of the lowest mode of each N at the highest P_hat
+    for p_hat, colour in colours.items():
         for marker, n in zip(MARKERS, sizes):
             omega, beta = _underdamped(_selection(cube, P_hat=p_hat, gamma_hat=gamma_hat, N=n))
+            if len(omega) and p_hat == pressures[0]:
+                lowest.append((omega.min(), beta[np.argmin(omega)] / gamma_hat))
             if len(omega):
                 ax.loglog(
                     omega,
@@ -43,29 +60,64 @@ def spectrum_figure(cube: xr.Dataset, gamma_hat: float, pressures: list[float]):
                     color=colour,
                     mfc="none" if marker == "o" else colour,
                     ls="none",
-                    label=f"P = {p_hat:g}, N = {n}",
+                    label=f"$\\hat P$ = {p_hat:g}, N = {n}",
+                    rasterized=True,
                 )
         ax.axvline(np.sqrt(p_hat), color=colour, ls="--", lw=0.8)
-    omega_ref = np.array([1e-2, 1e-1])
-    ax.loglog(omega_ref, 2 * omega_ref**2 / omega_ref[-1] ** 2 * 0.05, "k-", lw=0.8, label="slope 2")
+    if lowest:
+        omega_0, ratio_0 = min(lowest)
+        omega_ref = np.array([omega_0, 10 * omega_0])
+        ax.loglog(omega_ref, ratio_0 / 3 * (omega_ref / omega_0) ** 2, "k-", lw=0.8, label="slope 2")
+    if picture is not None:
+        _label_pictured(ax, cube, gamma_hat, dict(zip(("high", "low"), pressures)), picture)
     ax.set_xlabel(r"$\hat\omega_i$")
     ax.set_ylabel(r"$\hat\beta_i / \hat\gamma$")
     ax.set_title(
         rf"damped modes, $\hat\gamma$ = {gamma_hat:g} (dashed: $\hat\omega_c = \hat P^{{1/2}}$)", fontsize=9
     )
-    ax.legend(fontsize=7, frameon=False)
+    ax.legend(fontsize=7, frameon=False, loc="lower right")
     return fig
 
 
+def _label_pictured(ax, cube: xr.Dataset, gamma_hat: float, pressures: dict, picture: dict) -> None:
+    """Ring and letter the modes of Fig. 3(b-e) on Fig. 3(a)."""
+    for letter, which, kind, _ in PICTURES:
+        p_hat = pressures[which]
+        run = _selection(cube, P_hat=p_hat, gamma_hat=gamma_hat, N=picture["N"], seed=picture["seed"])
+        if not run.sizes["mode"]:
+            continue
+        index = choose_mode(run, kind, p_hat)
+        omega, beta = float(run.omega_hat[index]), float(run.beta_hat[index]) / gamma_hat
+        ax.plot(omega, beta, "o", ms=9, mfc="none", mec="k", mew=0.8)
+        below = letter == "c"  # (c) and (e) sit close together at low P_hat
+        ax.annotate(
+            f"({letter})",
+            (omega, beta),
+            xytext=(8, -8) if below else (-6, 6),
+            textcoords="offset points",
+            ha="left" if below else "right",
+            va="top" if below else "bottom",
+            fontsize=8,
+            bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8),
+        )
+
+
 def gamma_panels_figure(cube: xr.Dataset):
-    """Fig. 4: one column per gamma_hat; top beta/gamma against omega, bottom against
-    omega / omega_c; colour P_hat (blue low, red high), marker N."""
+    """Fig. 4: one column per gamma_hat (every P_hat of the cube in each); top beta/gamma
+    against omega, bottom against omega / omega_c, on the same axes along a row; colour P_hat
+    (blue low, red high, the colour bar), marker N (the legend)."""
     gammas = sorted(set(float(g) for g in cube.gamma_hat.values))
     pressures = sorted(set(float(p) for p in cube.P_hat.values))
     sizes = sorted(set(int(n) for n in cube.N.values))
     norm = LogNorm(min(pressures), max(pressures)) if len(pressures) > 1 else None
     fig, axes = plt.subplots(
-        2, len(gammas), figsize=(3.2 * len(gammas), 6.4), squeeze=False, sharey="row", layout="constrained"
+        2,
+        len(gammas),
+        figsize=(3.2 * len(gammas), 6.4),
+        squeeze=False,
+        sharex="row",
+        sharey="row",
+        layout="constrained",
     )
     for column, gamma_hat in enumerate(gammas):
         for p_hat in pressures:
@@ -82,6 +134,7 @@ def gamma_panels_figure(cube: xr.Dataset):
                         ls="none",
                         mfc="none" if marker == "o" else colour,
                         alpha=0.7,
+                        rasterized=True,
                     )
         axes[0, column].set_title(rf"$\hat\gamma$ = {gamma_hat:g}")
         axes[0, column].set_xlabel(r"$\hat\omega_i$")
@@ -92,8 +145,11 @@ def gamma_panels_figure(cube: xr.Dataset):
     if norm:
         mappable = plt.cm.ScalarMappable(norm=norm, cmap="coolwarm")
         fig.colorbar(mappable, ax=axes, label=r"$\hat P$", shrink=0.6)
-    marker_note = ", ".join(f"{m} N = {n}" for m, n in zip(MARKERS[1:], sizes))
-    fig.suptitle(f"damped modes over contact damping (markers: {marker_note})", fontsize=9)
+    handles = [
+        Line2D([], [], marker=m, color="0.3", mfc="none" if m == "o" else "0.3", ls="none", label=f"N = {n}")
+        for m, n in zip(MARKERS[1:], sizes)
+    ]
+    fig.legend(handles=handles, loc="outside upper center", ncol=len(handles), fontsize=8, frameon=False)
     return fig
 
 

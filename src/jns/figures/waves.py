@@ -297,6 +297,7 @@ def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.
 
 # the paper's reference slopes of Figs. 9 and 10: (below omega_c, above omega_c)
 COLLAPSE_SLOPES = {"shear": ((2,), (1 / 3, 1)), "compression": ((2,), (1,))}
+CONTEXT = "0.82"  # the grey of the other dampings' curves
 
 
 def attenuation_collapse_figure(
@@ -342,7 +343,7 @@ def attenuation_collapse_figure(
                     ax.plot(
                         curve.omega_over_omega_c,
                         _positive(scale(g, p) * curve["mean"]),
-                        color="0.82",
+                        color=CONTEXT,
                         lw=0.6,
                         zorder=1,
                     )
@@ -379,9 +380,12 @@ def attenuation_collapse_figure(
         ax.set_xlabel(r"$\hat\omega / \hat\omega_c$")
     residual = ""
     if pressure_power:
+        left = pressure_residual(runs, polarization)
+        # at fixed omega / omega_c, omega_hat^2 = (omega / omega_c)^2 P_hat adds 1 to the exponent
         residual = (
-            f"; $\\hat P^{{{pressure_power:g}}}$ the paper's, the $\\hat P$ exponent left in "
-            rf"$\hat\alpha / (\hat\gamma \hat\omega^2)$ below $\hat\omega_c$: {pressure_residual(runs, polarization)}"
+            f"\n$\\hat P^{{{pressure_power:g}}}$ as the paper; measured: $\\hat P$ exponent of "
+            rf"$\hat\alpha / (\hat\gamma \hat\omega^2)$ below $\hat\omega_c$ {left}, i.e. "
+            rf"$\hat P^{{{left.exponent + 1:.2f}}}$ at fixed $\hat\omega / \hat\omega_c$"
         )
     fig.suptitle(
         f"{polarization}: {name} = {fit} (the $\\hat\\gamma$ exponent above $\\hat\\omega_c$, "
@@ -391,7 +395,7 @@ def attenuation_collapse_figure(
     if colours:
         extra = [
             Line2D([], [], color="0.3", marker="o", mfc="none", ms=8, ls="none", label="LAMMPS (open)"),
-            Line2D([], [], color="0.82", lw=1.5, label=r"other $\hat\gamma$"),
+            Line2D([], [], color=CONTEXT, lw=1.5, label=r"other $\hat\gamma$"),
             Line2D([], [], color="k", lw=0.8, label="paper's slopes"),
         ]
         _key(fig, colours, markers, extra)
@@ -399,45 +403,40 @@ def attenuation_collapse_figure(
 
 
 def _slope_guides(axes, polarization: str, low: float, high: float) -> None:
-    """The paper's reference slopes (COLLAPSE_SLOPES) in every panel of a row, below omega_c
-    through the median of the row's lowest-frequency points / 3, above it from omega_c at the
-    median of the row's points there times 3 (under and over the data)."""
-    points = np.concatenate(
-        [
-            np.column_stack(line.get_data())
-            for ax in axes
-            for line in ax.get_lines()
-            if len(line.get_xdata()) and line.get_color() != "0.82"
-        ]
-        or [np.zeros((0, 2))]
-    )
-    points = points[np.isfinite(points).all(axis=1) & (points[:, 1] > 0)] if points.size else points
-    if not len(points):
-        return
-    start = np.nanmedian(points[np.isclose(points[:, 0], low), 1]) / 3
-    at_crossover = points[np.isclose(points[:, 0], 1.0), 1]
-    middle = 3 * np.nanmedian(at_crossover) if at_crossover.size else start * (1 / low) ** 2 * 9
+    """The paper's reference slopes (COLLAPSE_SLOPES) in each panel of a row, placed by the
+    panel's own (coloured) data: below omega_c through a third of the median of its
+    lowest-frequency points, above omega_c from three times the median of its points there."""
     below, above = COLLAPSE_SLOPES[polarization]
-    for ax in axes:
-        for slope in below:
-            if low < 1:
-                x = np.array([low, 1.0])
-                ax.plot(x, start * (x / low) ** slope, color="k", lw=0.8)
-        for slope in above:
-            if high > 1:
-                x = np.array([1.0, high])
-                ax.plot(x, middle * x**slope, color="k", lw=0.8)
-    axes[0].text(np.sqrt(low), start * (np.sqrt(low) / low) ** below[0] / 2, f"{below[0]:g}", fontsize=7)
-    for slope in above:
-        label = "1/3" if np.isclose(slope, 1 / 3) else f"{slope:g}"
-        axes[0].text(high, middle * high**slope, label, fontsize=7, ha="right", va="bottom")
+    for column, ax in enumerate(axes):
+        lines = [line for line in ax.get_lines() if line.get_color() != CONTEXT and len(line.get_xdata())]
+        if not lines:
+            continue
+        points = np.concatenate([np.column_stack(line.get_data()).astype(float) for line in lines])
+        points = points[np.isfinite(points).all(axis=1) & (points[:, 1] > 0)]
+        at_low, at_crossover = (points[np.isclose(points[:, 0], x), 1] for x in (low, 1.0))
+        start = np.median(at_low) / 3 if at_low.size else np.nan
+        middle = 3 * np.median(at_crossover) if at_crossover.size else np.nan
+        for slope in below if low < 1 else ():
+            x = np.array([low, 1.0])
+            ax.plot(x, start * (x / low) ** slope, color="k", lw=0.8)
+        for slope in above if high > 1 else ():
+            x = np.array([1.0, high])
+            ax.plot(x, middle * x**slope, color="k", lw=0.8)
+        if column == 0:
+            ax.text(np.sqrt(low), start * (np.sqrt(low) / low) ** below[0] / 2, f"{below[0]:g}", fontsize=7)
+            for slope in above:
+                label = "1/3" if np.isclose(slope, 1 / 3) else f"{slope:g}"
+                ax.text(high, middle * high**slope, label, fontsize=7, ha="right", va="bottom")
 
 
 def particle_figure(runs: list, labels: list[str], polarization: str):
     """Figs. 7 (compression) and 8 (shear): one column per run (below and above omega_c);
-    rows: the last-step snapshot, the DFT amplitudes (log) and the wrapped phases against x0,
-    x components blue, y orange."""
-    fig, axes = plt.subplots(3, len(runs), figsize=(4 * len(runs), 8), squeeze=False, layout="constrained")
+    rows: the last-step snapshot (the whole channel), the DFT amplitudes (log) and the wrapped
+    phases against x0 (the particles the DFT recorded), on one x axis per column; x components
+    blue, y orange."""
+    fig, axes = plt.subplots(
+        3, len(runs), figsize=(4 * len(runs), 8), squeeze=False, sharex="col", layout="constrained"
+    )
     for column, (run, label) in enumerate(zip(runs, labels)):
         x0 = run.x0.values
         for component, colour in (("x", "C0"), ("y", "C1")):
@@ -475,7 +474,7 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
             curve.omega_over_omega_c.to_numpy(), curve["mean"].to_numpy(), sediment, prefactor
         )
         if p_hat != nearest:
-            ax.plot(frequency, _positive(decibels * alpha), color="0.82", lw=0.6, zorder=1)
+            ax.plot(frequency, _positive(decibels * alpha), color=CONTEXT, lw=0.6, zorder=1)
             continue
         _, error = to_physical(
             curve.omega_over_omega_c.to_numpy(), curve["sem"].to_numpy(), sediment, prefactor
@@ -494,7 +493,7 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
         fontsize=8,
     )
     if colours:
-        grey = Line2D([], [], color="0.82", lw=1.5, label=r"other $\hat P$")
+        grey = Line2D([], [], color=CONTEXT, lw=1.5, label=r"other $\hat P$")
         _key(fig, {nearest: colours[nearest]}, markers, [grey])
     return fig
 

@@ -1,0 +1,98 @@
+"""The wave figures draw what the analysis measures: the fitted exponents, the normalizations,
+the LAMMPS overlay and the values off an axis, on a synthetic runs table of known laws."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from jns.analysis.waves import gamma_exponent
+from jns.figures import plt
+from jns.figures.waves import (
+    CONTEXT,
+    attenuation_collapse_figure,
+    attenuation_vs_damping_figure,
+    coherent_field_figure,
+)
+
+PRESSURES, GAMMAS, RATIOS = (0.1, 0.02, 0.005), (0.001, 0.01, 0.1), (0.2, 0.5, 2.0, 4.0)
+A = 0.4  # the gamma_hat exponent above omega_c
+
+
+def runs_table(seeds=(1, 2)) -> pd.DataFrame:
+    """alpha = gamma (omega / omega_c)^2 below omega_c and gamma^A omega / omega_c above, with 1%
+    noise per seed; conversion ratio 0.1, and 1e30 at one cell."""
+    rng = np.random.default_rng(1)
+    rows = []
+    for polarization in ("compression", "shear"):
+        for p_hat in PRESSURES:
+            for gamma_hat in GAMMAS:
+                for ratio in RATIOS:
+                    for seed in seeds:
+                        alpha = gamma_hat * ratio**2 if ratio < 1 else gamma_hat**A * ratio
+                        rows.append(
+                            {
+                                "polarization": polarization,
+                                "N": 400,
+                                "seed": seed,
+                                "P_hat": p_hat,
+                                "gamma_hat": gamma_hat,
+                                "omega_over_omega_c": ratio,
+                                "omega_hat": ratio * p_hat**0.5,
+                                "alpha_hat": alpha * np.exp(0.01 * rng.standard_normal()),
+                                "conversion_ratio": 1e30
+                                if (p_hat, gamma_hat, ratio) == (0.1, 0.1, 4.0)
+                                else 0.1,
+                                "ioffe_regel": 10.0,
+                            }
+                        )
+    return pd.DataFrame(rows)
+
+
+def data_lines(ax):
+    """The (x, y) of the coloured curves of a panel (no grey context, guides or error caps)."""
+    return [
+        line.get_data()
+        for line in ax.get_lines()
+        if line.get_color() not in (CONTEXT, "k") and line.get_marker() not in ("None", "", "_", None)
+    ]
+
+
+def test_collapse_figure_has_a_column_per_damping_the_fitted_exponent_and_the_collapse():
+    runs = runs_table()
+    fig = attenuation_collapse_figure(runs, "shear")
+    axes = np.array(fig.axes).reshape(2, len(GAMMAS))
+    fit = gamma_exponent(runs, "shear", "above")
+    assert fit.exponent == pytest.approx(A, abs=0.02)
+    assert f"a = {fit}" in fig._suptitle.get_text()
+    assert all(ax.get_legend() is None for ax in fig.axes) and len(fig.legends) == 1  # no legend on the data
+    # bottom row: alpha / gamma^a above omega_c is the same curve in every damping's panel
+    at_two = [y[list(x).index(2.0)] for ax in axes[1] for x, y in data_lines(ax) if 2.0 in list(x)]
+    assert len(at_two) == len(GAMMAS) * len(PRESSURES)
+    assert np.ptp(np.log(at_two)) < 0.05
+    # top row: alpha / gamma below omega_c collapses; above it spreads by gamma^(a - 1)
+    at_half = [y[list(x).index(0.5)] for ax in axes[0] for x, y in data_lines(ax)]
+    assert np.ptp(np.log(at_half)) < 0.05
+    plt.close(fig)
+
+
+def test_damping_figure_draws_the_lammps_runs_on_top_at_the_chosen_pressure():
+    runs = runs_table()
+    overlay = runs_table(seeds=(1,)).assign(alpha_hat=lambda t: 2 * t.alpha_hat)
+    fig = attenuation_vs_damping_figure(runs, 0.03, overlay)
+    assert fig.axes[0].get_title(loc="left") == r"(a) compression, $\hat P$ = 0.02"
+    crosses = [line for line in fig.axes[0].get_lines() if line.get_marker() == "X" and len(line.get_xdata())]
+    expected = overlay[(overlay.polarization == "compression") & (overlay.P_hat == 0.02)]
+    assert sum(len(line.get_xdata()) for line in crosses) == len(expected)
+    drawn = np.sort(np.concatenate([line.get_ydata() for line in crosses]))
+    assert drawn == pytest.approx(np.sort(expected.alpha_hat.to_numpy()))
+    plt.close(fig)
+
+
+def test_coherent_field_counts_the_means_off_its_axis():
+    runs = runs_table()
+    runs.loc[runs.polarization == "shear", "conversion_ratio"] = 0.1
+    fig = coherent_field_figure(runs)
+    compression, shear = fig.axes[0], fig.axes[1]  # the top row
+    assert compression.get_title(loc="left") == "compression drive; 1 means above the axis (up to 1e+30)"
+    assert shear.get_title(loc="left") == "shear drive"
+    plt.close(fig)
