@@ -123,7 +123,7 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
                 lw=0.8,
                 label=r"$\propto\Omega^3$",
             )
-            scattering.legend(fontsize=5.5, frameon=False)
+            scattering.legend(fontsize=6.5, frameon=False)
         scattering.set_xlabel(r"$\Omega$ (dashed: $\hat\omega_c$)")
         scattering.set_ylabel(r"$\beta_0$ (scattering width, $\hat\gamma \to 0$)")
         for ax in (top, bottom):
@@ -136,7 +136,9 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
         bottom.set_ylabel(r"$\beta_1 / (\Omega^2 / 2)$, $\beta_1 = d\beta / d\hat\gamma$")
         bottom.set_xlabel(r"$\Omega / \hat\omega_c$")
         if len(sel):
-            top.legend(fontsize=5.5, frameon=False, ncol=2)
+            top.legend(fontsize=6.5, frameon=False, ncol=2)
         if len(split):
-            bottom.legend(fontsize=5.5, frameon=False, ncol=2)
+            low, high = bottom.get_ylim()
+            bottom.set_ylim(low, high * 10)  # a free decade on top for the legend, off the curves
+            bottom.legend(fontsize=6.5, frameon=False, ncol=2, loc="upper center")
     return fig
