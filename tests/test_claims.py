@@ -90,6 +90,10 @@ def test_exponents_and_moduli_of_known_laws_are_recovered():
     assert wa.gamma_exponent(runs, "shear", "above").exponent == pytest.approx(0.5, abs=0.03)
     assert wa.gamma_exponent(runs, "compression", "above").exponent == pytest.approx(0.1, abs=0.03)
     assert wa.pressure_residual(runs).exponent == pytest.approx(0.25, abs=0.03)
+    # alpha = gamma omega^2 P^(1/4) is alpha = gamma (omega / omega_c)^2 P^(5/4) at fixed omega / omega_c
+    assert wa.pressure_residual(runs, frequency="omega_over_omega_c").exponent == pytest.approx(
+        1.25, abs=0.03
+    )
     fit = wa.moduli(runs)
     assert fit["G0"] == pytest.approx(0.7) and fit["B1_plus_G0"] == pytest.approx(1.5)
     assert fit["shear_exponent"].exponent == pytest.approx(0.5)

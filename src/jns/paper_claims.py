@@ -234,7 +234,15 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "compression.pressure_residual",
-        "compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c",
+        "compression: exponent of P_hat in alpha / (gamma omega^2) below omega_c (the text's alpha ~ gamma omega^2 P^(1/4))",
+        "1/4",
+        ("value", 0.25),
+        "Results: attenuation vs frequency; Discussion",
+        "waves",
+    ),
+    Claim(
+        "compression.pressure_residual_figure",
+        "compression: exponent of P_hat in alpha / (gamma (omega / omega_c)^2) below omega_c (Fig. 10's collapse against omega / omega_c)",
         "1/4",
         ("value", 0.25),
         "Results: attenuation vs frequency, Fig. 10",

@@ -279,6 +279,9 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
             f"{basis}; {spread}{len(ratios)} (N, seed, P_hat, gamma_hat)",
         )
     found["compression.pressure_residual"] = _replicated(wa.pressure_residual, runs, basis)
+    found["compression.pressure_residual_figure"] = _replicated(
+        lambda chosen: wa.pressure_residual(chosen, frequency="omega_over_omega_c"), runs, basis
+    )
     a, b = wa.gamma_exponent(runs, "shear", "above"), wa.gamma_exponent(runs, "compression", "above")
     found["b_minus_a"] = Measurement(b.exponent - a.exponent, math.hypot(b.stderr, a.stderr), basis)
     if route.fit == "paper":  # per-particle amplitudes

@@ -135,13 +135,18 @@ def omega_exponent(runs: pd.DataFrame, polarization: str, which: str) -> Exponen
     return pooled_exponent(sel.omega_hat, sel.alpha_hat, _groups(sel, ["N", "seed", "P_hat", "gamma_hat"]))
 
 
-def pressure_residual(runs: pd.DataFrame, polarization: str = "compression") -> ExponentFit:
-    """The exponent of P_hat left in alpha_hat / (gamma_hat omega_hat^2) below omega_c (the
-    paper: 1/4 for compression), pooled over every (N, seed, gamma_hat, omega_over_omega_c)."""
+def pressure_residual(
+    runs: pd.DataFrame, polarization: str = "compression", frequency: str = "omega_hat"
+) -> ExponentFit:
+    """The exponent of P_hat left in alpha_hat / (gamma_hat x^2) below omega_c, pooled over
+    every (N, seed, gamma_hat, omega_over_omega_c). The paper reads both ways: its text has
+    alpha ~ gamma omega^2 P^(1/4) (x = ``omega_hat``), its Fig. 10 collapses alpha / (gamma
+    P^(1/4)) against omega / omega_c (x = ``omega_over_omega_c``); at fixed omega / omega_c the
+    second exponent is the first plus 1."""
     sel = regime(runs[runs.polarization == polarization], "below")
     if sel.empty:
         return NO_FIT
-    scaled = sel.alpha_hat / (sel.gamma_hat * sel.omega_hat**2)
+    scaled = sel.alpha_hat / (sel.gamma_hat * sel[frequency] ** 2)
     return pooled_exponent(sel.P_hat, scaled, _groups(sel, ["N", "seed", "gamma_hat", "omega_over_omega_c"]))
 
 

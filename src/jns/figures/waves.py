@@ -381,11 +381,11 @@ def attenuation_collapse_figure(
     residual = ""
     if pressure_power:
         left = pressure_residual(runs, polarization)
-        # at fixed omega / omega_c, omega_hat^2 = (omega / omega_c)^2 P_hat adds 1 to the exponent
+        at_ratio = pressure_residual(runs, polarization, frequency="omega_over_omega_c")
         residual = (
             f"\n$\\hat P^{{{pressure_power:g}}}$ as the paper; measured: $\\hat P$ exponent of "
             rf"$\hat\alpha / (\hat\gamma \hat\omega^2)$ below $\hat\omega_c$ {left}, i.e. "
-            rf"$\hat P^{{{left.exponent + 1:.2f}}}$ at fixed $\hat\omega / \hat\omega_c$"
+            rf"$\hat P^{{{at_ratio.exponent:.2f}}}$ at fixed $\hat\omega / \hat\omega_c$"
         )
     fig.suptitle(
         f"{polarization}: {name} = {fit} (the $\\hat\\gamma$ exponent above $\\hat\\omega_c$, "
