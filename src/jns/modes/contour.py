@@ -7,11 +7,13 @@ import multiprocessing
 import os
 import time
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import scipy.linalg as la
+import scipy.linalg.blas as blas
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from threadpoolctl import threadpool_limits
@@ -46,19 +48,20 @@ def memory_limit() -> int:
     return int(MEMORY_FRACTION * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
 
 
-def stiffness_count(stiffness, omega_squared: float) -> int:
+def stiffness_count(stiffness, omega_squared: float, permc_spec: str = "MMD_AT_PLUS_A") -> int:
     """The number of eigenvalues of K' below ``omega_squared`` (Sylvester's law of inertia).
 
-    K' - omega^2 I is factorised with a symmetric ordering and diagonal pivots, so that
-    P (K' - omega^2 I) P^T = L D L^T with U = D L^T: the count is that of negative diagonal
-    entries of U. A shift on an eigenvalue (a zero pivot) is nudged up by 1e-12 relative.
+    K' - omega^2 I is factorised with a symmetric ordering (``permc_spec``: "NATURAL" for a K'
+    already in a fill-reducing order) and diagonal pivots, so that P (K' - omega^2 I) P^T =
+    L D L^T with U = D L^T: the count is that of negative diagonal entries of U. A shift on an
+    eigenvalue (a zero pivot) is nudged up by 1e-12 relative.
     """
     identity = sp.identity(stiffness.shape[0], format="csc")
     for shift in (omega_squared, omega_squared + 1e-12 * max(abs(omega_squared), 1e-300)):
         with threadpool_limits(1):  # SuperLU's supernodes are small: see :func:`contour_modes`
             lu = spla.splu(
                 (stiffness - shift * identity).tocsc(),
-                permc_spec="MMD_AT_PLUS_A",
+                permc_spec=permc_spec,
                 diag_pivot_thresh=0.0,
                 options={"SymmetricMode": True},
             )
@@ -160,8 +163,25 @@ class Rectangle:
         return np.concatenate(nodes), np.concatenate(weights)
 
 
+def fill_reducing_order(stiffness, norm_k: float) -> np.ndarray:
+    """A symmetric fill-reducing order of the pattern of every Q(z) (that of K' and the
+    diagonal; Gamma''s is inside K''s): SuperLU's minimum degree on A^T + A, from one real
+    factorisation of the positive definite K' + ||K'|| I. Computed once, it saves every
+    factorisation of the solve its own ordering (a fifth of its time)."""
+    identity = sp.identity(stiffness.shape[0], format="csc")
+    with threadpool_limits(1):
+        lu = spla.splu(
+            (stiffness + norm_k * identity).tocsc(),
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
+    return np.argsort(lu.perm_c)
+
+
 def _factorise_node(z, stiffness, damping, gamma_hat):
-    """The sparse LU of Q(z) = z^2 I + z gamma_hat Gamma' + K' (CSC matrices).
+    """The sparse LU of Q(z) = z^2 I + z gamma_hat Gamma' + K' (CSC matrices, already in the
+    :func:`fill_reducing_order`).
 
     Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
     pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD.
@@ -169,33 +189,48 @@ def _factorise_node(z, stiffness, damping, gamma_hat):
     matrix = (
         z * z * sp.identity(stiffness.shape[0], format="csc") + (z * gamma_hat) * damping + stiffness
     ).tocsc()
-    return spla.splu(
-        matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.01, options={"SymmetricMode": True}
-    )
+    return spla.splu(matrix, permc_spec="NATURAL", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
 
 
-def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate):
+def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate, clock):
     """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated), its
     columns ordered probe by probe. Each node is factorised (``factorise(z)``) when it is used
-    and dropped after: the memory is that of one factor."""
+    and dropped after: the memory is that of one factor. ``clock(phase)`` charges the CPU time
+    since its last call to ``phase``."""
     n, n_probes = probes.shape
-    moments = np.zeros((n_probes * n, n_moments))
     complex_probes = np.asfortranarray(probes.astype(complex))
     powers = np.arange(n_moments)
+    moments = None
     for z, w in zip(nodes, weights):
-        solved = np.asfortranarray(factorise(z).solve(complex_probes))
+        lu = factorise(z)
+        clock("factorise")
+        solved = np.asfortranarray(lu.solve(complex_probes))
+        del lu
+        clock("solve")
+        if moments is None:  # allocated after the first factor passed the memory check
+            moments = np.zeros((n_moments, n_probes * n), order="F")
         # 2 Re(c X) = 2 (Re c Re X - Im c Im X): one product with the (Re X, Im X) pairs of the
-        # solution, read in place (column-major complex is (Re, Im) interleaved per entry)
+        # solution, read in place (column-major complex is (Re, Im) interleaved per entry),
+        # added into the moments by BLAS (no temporary of their size)
         coefficient = 2.0 * w * ((z - center) / radius) ** powers
-        moments += solved.T.view(np.float64).reshape(n_probes * n, 2) @ np.stack(
-            [coefficient.real, -coefficient.imag]
+        pairs = solved.T.view(np.float64).reshape(n_probes * n, 2)
+        moments = blas.dgemm(
+            1.0,
+            np.stack([coefficient.real, -coefficient.imag], axis=1),
+            pairs.T,
+            beta=1.0,
+            c=moments,
+            overwrite_c=True,
         )
-    moments = moments.reshape(n_probes, n, n_moments).transpose(1, 0, 2).reshape(n, n_probes * n_moments)
+        clock("moments")
+    moments = moments.T.reshape(n_probes, n, n_moments).transpose(1, 0, 2).reshape(n, n_probes * n_moments)
     return deflate(moments)
 
 
 def _orthonormal_basis(block: np.ndarray, rank_tolerance: float = 1e-12) -> np.ndarray:
-    """An orthonormal basis of the numerically significant span of ``block`` (thin SVD)."""
+    """An orthonormal basis of the numerically significant span of ``block`` (thin SVD: the
+    eigenvectors' accuracy lives in directions down to 1e-12 of the largest, below the reach of
+    a Gram matrix)."""
     u, sigma, _ = la.svd(block / np.linalg.norm(block, axis=0), full_matrices=False, check_finite=False)
     return u[:, sigma > rank_tolerance * sigma[0]]
 
@@ -273,7 +308,18 @@ def _factor_bytes(factor) -> int:
 
 
 def _solve_slice(
-    stiffness, damping, gamma_hat, piece: Slice, norms, *, n_moments, tolerance, seed, memory, log
+    stiffness,
+    damping,
+    gamma_hat,
+    piece: Slice,
+    norms,
+    translation,
+    *,
+    n_moments,
+    tolerance,
+    seed,
+    memory,
+    log,
 ):
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
     omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
@@ -281,11 +327,20 @@ def _solve_slice(
     outside the contour needs about as many columns again as the eigenvalues inside) and grows
     by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the contour and the count of
     converged eigenvalues in the band equals the undamped problem's there, or the previous,
-    smaller block's."""
+    smaller block's. ``translation`` is the orthonormal basis of the rigid translations (in the
+    matrices' order)."""
     n_dof = stiffness.shape[0]
     cpu_start = time.process_time()
+    phases = dict.fromkeys(("factorise", "solve", "moments", "basis", "projection", "eig", "errors"), 0.0)
+    last = [cpu_start]
+
+    def clock(phase):
+        now = time.process_time()
+        phases[phase] += now - last[0]
+        last[0] = now
+
     rng = np.random.default_rng(seed)
-    t = translations(n_dof // 2)
+    t = translation
 
     def deflate(block):
         return block - t @ (t.T @ block)
@@ -320,15 +375,20 @@ def _solve_slice(
         moments = np.hstack(
             [
                 moments,
-                _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate),
+                _filtered_moments(
+                    factorise, nodes, weights, center, radius, probes, n_moments, deflate, clock
+                ),
             ]
         )
         basis = _orthonormal_basis(moments)
+        clock("basis")
         r = basis.shape[1]
         k_red = basis.T @ (stiffness @ basis)
         g_red = basis.T @ (damping @ basis)
+        clock("projection")
         companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
         theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
+        clock("eig")
         if not np.all(np.isfinite(theta)):
             raise JnsError(
                 f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
@@ -340,8 +400,10 @@ def _solve_slice(
             & (theta.imag <= piece.high)
             & ((theta.imag >= piece.low) if piece.low > 0 else True)
         )
-        theta, vectors = theta[in_band], basis @ z[:r, in_band]
+        theta, y = theta[in_band], z[:r, in_band]
+        vectors = basis @ y.real + 1j * (basis @ y.imag)  # real products: no complex copy of the basis
         error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
+        clock("errors")
         # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
         # without an eigenpair of the full problem behind them are told apart by their error
         converged = error <= tolerance
@@ -373,6 +435,7 @@ def _solve_slice(
         "estimate": piece.band_estimate,
         "worst": worst,
         "cpu_seconds": time.process_time() - cpu_start,
+        "phase_cpu_seconds": phases,
     }
     return theta, vectors, summary
 
@@ -460,57 +523,78 @@ def contour_modes(
     norms = (spectral_norm(stiffness), spectral_norm(damping))
     if not math.isfinite(gamma_hat * norms[1]):
         raise JnsError(f"gamma_hat = {gamma_hat:g} times ||Gamma'|| overflows")
-    counts: dict[float, int] = {}
-
-    def count(omega_squared):
-        if omega_squared not in counts:
-            counts[omega_squared] = stiffness_count(stiffness, omega_squared)
-        return counts[omega_squared]
-
-    # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
-    negative = count(-1e-9 * norms[0])
-    mu = (
-        float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
-        if negative
-        else 0.0
-    )
-    if slice_edges is None:
-        n_slices = max(1, round((count(omega_max**2) - 2) / modes_per_slice))
-        slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
-    slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
-    slices = _plan_slices(
-        gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes, count
-    )
-    workers = max(1, min(workers, len(slices)))
-    # the memory plan before anything large is allocated: the factors' size from one node
-    z = slices[0].contour.quadrature()[0][0]
-    probe = _factorise_node(z, stiffness.tocsc(), damping.tocsc(), gamma_hat)
-    for piece in slices:
-        _check_memory(
-            n_dof,
-            n_moments * _initial_probes(piece, n_moments, n_dof),
-            _factor_bytes(probe),
-            memory_limit() // workers,
-        )
-    del probe
-    progress(f"{len(slices)} slice(s), {count(omega_max**2) - 2} undamped modes below omega_max")
-
-    options = {"n_moments": n_moments, "tolerance": tolerance, "memory": memory_limit() // workers}
-    jobs = [(stiffness, damping, gamma_hat, piece, norms) for piece in slices]
-    seeds = [[seed, j] for j in range(len(slices))]
-    if workers == 1:
-        results = [_solve_slice(*job, seed=s, log=progress, **options) for job, s in zip(jobs, seeds)]
-    else:
-        with ProcessPoolExecutor(
+    # the whole solve in one fill-reducing order: each factorisation skips its own ordering
+    order = fill_reducing_order(stiffness, norms[0])
+    ordered_k, ordered_g = stiffness[order][:, order].tocsc(), damping[order][:, order].tocsc()
+    translation = translations(n_dof // 2)[order]
+    count_in_order = partial(stiffness_count, ordered_k, permc_spec="NATURAL")
+    pool = (
+        ProcessPoolExecutor(
             workers,
             mp_context=multiprocessing.get_context("fork"),
             initializer=threadpool_limits,
             initargs=(1,),
-        ) as pool:
-            futures = [
-                pool.submit(_solve_slice, *job, seed=s, log=_no_log, **options) for job, s in zip(jobs, seeds)
-            ]
-            results = [f.result() for f in futures]
+        )
+        if workers > 1
+        else _InProcess()
+    )
+    with pool:
+        counts: dict[float, int] = {}
+        # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
+        window = [-1e-9 * norms[0], omega_max**2]
+        counts.update(zip(window, pool.map(count_in_order, window)))
+        negative, n_undamped = counts[window[0]], counts[window[1]] - 2
+        mu = (
+            float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
+            if negative
+            else 0.0
+        )
+        if slice_edges is None:
+            n_slices = max(1, round(n_undamped / modes_per_slice))
+            slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
+        slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
+        plan = (gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes)
+        shifts: list[float] = []
+        _plan_slices(*plan, lambda shift: shifts.append(shift) or 0)  # the counts the plan asks for
+        shifts = [shift for shift in dict.fromkeys(shifts) if shift not in counts]
+        # the memory plan before anything large is allocated: the factors' size from one node
+        z = _plan_slices(*plan, lambda shift: 0)[0].contour.quadrature()[0][0]
+        factor = pool.submit(_factor_bytes_at, z, ordered_k, ordered_g, gamma_hat)
+        counts.update(zip(shifts, pool.map(count_in_order, shifts)))
+        slices = _plan_slices(*plan, counts.__getitem__)
+        workers = max(1, min(workers, len(slices)))
+        for piece in slices:
+            _check_memory(
+                n_dof,
+                n_moments * _initial_probes(piece, n_moments, n_dof),
+                factor.result(),
+                memory_limit() // workers,
+            )
+        progress(f"{len(slices)} slice(s), {n_undamped} undamped modes below omega_max")
+
+        options = {"n_moments": n_moments, "tolerance": tolerance, "memory": memory_limit() // workers}
+        if workers > 1:
+            options["log"] = _no_log
+        else:
+            options["log"] = progress
+        # the costliest slices first (nodes times eigenvalues), so that no worker waits long at the end
+        futures = {}
+        for j in sorted(
+            range(len(slices)), key=lambda j: -len(slices[j].contour.quadrature()[0]) * slices[j].estimate
+        ):
+            futures[j] = pool.submit(
+                _solve_slice,
+                ordered_k,
+                ordered_g,
+                gamma_hat,
+                slices[j],
+                norms,
+                translation,
+                seed=[seed, j],
+                **options,
+            )
+        results = [futures[j].result() for j in range(len(slices))]
+    if workers > 1:
         for _, _, summary in results:
             progress(
                 f"omega in [{summary['low']:.4g}, {summary['high']:.4g}]: subspace {summary['subspace']}, "
@@ -518,6 +602,7 @@ def contour_modes(
                 f"{summary['cpu_seconds']:.1f} CPU s"
             )
     theta, vectors = _merge_slices(results, match_tolerance=1e-7)
+    vectors = vectors[np.argsort(order)]  # back to the particles' order
 
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
     if zero.any():
@@ -528,7 +613,7 @@ def contour_modes(
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
     info = {
         "n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0)),
-        "n_undamped_inside": 2 * (count(omega_max**2) - 2),
+        "n_undamped_inside": 2 * n_undamped,
         "slices": [s for _, _, s in results],
     }
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
@@ -536,3 +621,25 @@ def contour_modes(
 
 def _no_log(line: str) -> None:
     pass
+
+
+def _factor_bytes_at(z, stiffness, damping, gamma_hat) -> int:
+    return _factor_bytes(_factorise_node(z, stiffness, damping, gamma_hat))
+
+
+class _InProcess:
+    """The executor interface of a worker pool, run in this process."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc_info):
+        return False
+
+    def map(self, function, *iterables):
+        return list(map(function, *iterables))
+
+    def submit(self, function, *args, **kwargs):
+        future = Future()
+        future.set_result(function(*args, **kwargs))
+        return future
