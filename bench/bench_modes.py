@@ -10,7 +10,10 @@
 
 Each case runs in its own process so that its peak memory (ru_maxrss) is its own. The N = 16000
 packing (about 2 minutes to make) is cached in the temporary folder, keyed by N, P_hat and seed.
-Usage: python bench/bench_modes.py [--quick]   (--quick skips N = 16000)
+Each line also gives the case's CPU seconds (its processes', workers included): on a busy
+machine the fairer comparison.
+Usage: python bench/bench_modes.py [--quick | --contour-only]   (--quick skips N = 16000,
+--contour-only runs N = 16000 alone)
 """
 
 import argparse
@@ -61,8 +64,9 @@ else:  # ARPACK shift-invert on K' for the undamped modes below omega = 0.1 (k =
 if method != "arpack":
     out.update(modes=len(modes.eigenvalue), worst=float(modes.backward_error.max()),
                eigenvalues=modes.info.get("n_eigenvalues_inside", modes.info.get("n_eigenvalues")))
-usage = [resource.getrusage(who).ru_maxrss / 2**20 for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
-out["peak_gb"] = usage[0] + usage[1]  # the contour's worker processes count too
+usage = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
+out["peak_gb"] = sum(u.ru_maxrss for u in usage) / 2**20  # the contour's worker processes count too
+out["cpu_seconds"] = sum(u.ru_utime + u.ru_stime for u in usage)  # a busy machine's fairer measure
 print(json.dumps(out))
 """
 
@@ -80,12 +84,14 @@ def run(n, method, *extra):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="skip N = 16000")
+    cases = parser.add_mutually_exclusive_group()
+    cases.add_argument("--quick", action="store_true", help="skip N = 16000")
+    cases.add_argument("--contour-only", action="store_true", help="only N = 16000 (contour and ARPACK)")
     args = parser.parse_args()
     print(
         f"{'N':>6} {'method':>8} {'seconds':>8} {'peak GB':>8} {'modes':>6} {'eigenvalues':>11} {'worst err':>9}  ratios"
     )
-    for n in (400, 1000):
+    for n in () if args.contour_only else (400, 1000):
         r = run(n, "dense")
         print(
             f"{n:6d} {'dense':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
@@ -98,13 +104,14 @@ def main() -> None:
     r = run(16000, "contour")
     print(
         f"{16000:6d} {'contour':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
-        f"{r['worst']:9.1e}  t / 60 s {r['seconds'] / 60:.2f}, peak / 3 GB {r['peak_gb'] / 3:.2f} (targets <= 1)",
+        f"{r['worst']:9.1e}  t / 60 s {r['seconds'] / 60:.2f}, peak / 3 GB {r['peak_gb'] / 3:.2f} (targets <= 1); "
+        f"{r['cpu_seconds']:.0f} CPU s",
         flush=True,
     )
     a = run(16000, "arpack", r["modes"])
     print(
         f"{16000:6d} {'ARPACK':>8} {a['seconds']:8.1f} {a['peak_gb']:8.2f} {a['modes']:6d} {'':>11} {'':>9}  "
-        f"ARPACK / contour {a['seconds'] / r['seconds']:.2f} (target >= 1)",
+        f"ARPACK / contour {a['seconds'] / r['seconds']:.2f} (target >= 1); {a['cpu_seconds']:.0f} CPU s",
         flush=True,
     )
 
