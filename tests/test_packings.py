@@ -5,7 +5,7 @@ import pytest
 from conftest import PRESSURES, SEEDS
 
 from jns.contacts import find_contacts
-from jns.packings.generator import _Relaxer, generate_packing, newton_balance
+from jns.packings.generator import _Relaxer, generate_packing, initial_positions, newton_balance
 from jns.packings.physics import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
 
 
@@ -103,3 +103,25 @@ def test_newton_balance_returns_a_perturbed_packing_to_its_minimum(packings):
     drift -= drift.mean(axis=0)  # a rigid translation is free (one disk is pinned, not this one)
     assert np.abs(drift).max() < 1e-8
     assert not newton_balance(shaken, packing.diameter, packing.box, 1e-30)[1]  # below rounding: no claim
+
+
+def test_a_long_box_starts_stratified_and_one_cell_is_a_plain_uniform_draw():
+    """Every cell along x holds its share of small and large disks; one cell is NumPy's own draw."""
+    n, box, cells = 400, np.array([80.0, 4.0]), 20
+    plain = initial_positions(np.random.default_rng(3), n, box)
+    np.testing.assert_array_equal(plain, np.random.default_rng(3).uniform(0.0, box, size=(n, 2)))
+    position = initial_positions(np.random.default_rng(3), n, box, cells)
+    assert ((position >= 0) & (position < box)).all()
+    cell = (position[:, 0] // (box[0] / cells)).astype(int)
+    diameter = bidisperse_diameters(n)
+    for size in (1.0, 1.4):
+        np.testing.assert_array_equal(
+            np.bincount(cell[diameter == size], minlength=cells), np.full(cells, 10)
+        )
+
+
+def test_newton_balance_claims_no_balance_without_a_contact_network():
+    """Disks apart from each other (a box decompressed past jamming) are all rattlers: no packing."""
+    diameter = bidisperse_diameters(10)
+    position = np.stack([np.arange(10) * 3.0 + 1.0, np.full(10, 2.0)], axis=1)
+    assert not newton_balance(position, diameter, np.array([30.0, 4.0]), 1e-12)[1]

@@ -4,16 +4,24 @@ search on the box size.
 Protocol (one seed gives one packing, bit for bit):
 
 1. N/2 small and N/2 large disks at uniformly random positions in a box whose packing
-   fraction is the guess :func:`jns.packings.physics.phi_guess` (the paper's phi(P_hat)).
+   fraction is the guess :func:`jns.packings.physics.phi_guess` (the paper's phi(P_hat)); a
+   long box is split into int(aspect) equal cells along x, each holding its share of both
+   sizes (:func:`initial_positions`), so that it starts without density fluctuations longer
+   than a cell, which FIRE would have to even out along the whole box.
 2. FIRE energy minimisation (``min_modify norm max``) at fixed box, down to
-   max |F| <= ``NEWTON_START`` P_target, where the contact network has settled.
-3. Newton's method on the contact energy of the non-rattler particles (rattlers stay put, their
-   contacts ignored) takes them to max |F| <= force_tolerance, computed from the wrapped
-   positions that the packing returns. It needs the stiffness to be positive definite and the
-   energy to fall; where they are not, FIRE goes on to a ten times smaller force first.
-4. P_hat is measured over the non-rattlers; the box is rescaled affinely and steps 2-3 repeat,
-   the packing fraction chosen by a secant step on P_hat(phi), until |P_hat - P_target| is
-   within ``search_tolerance``. The rattlers are then deleted: the rest is already balanced.
+   max |F| <= ``NEWTON_START`` P_target, where the contact network has settled. FIRE runs in
+   chunks (to stop early below the target, step 4); each chunk restarts FIRE from rest, so
+   chunks double in length, to let the slow modes of a long box keep their momentum.
+3. Newton's method on the contact energy of the non-rattler particles (rattlers carried along
+   with their neighbours, their contacts ignored) takes them to max |F| <= force_tolerance,
+   computed from the wrapped positions that the packing returns. It needs the stiffness to be
+   positive definite and the energy to fall; where they are not, FIRE goes on from Newton's
+   last state to a ten times smaller force first.
+4. P_hat is measured over the non-rattlers; the box is rescaled affinely, the packing fraction
+   chosen by a secant step on P_hat(phi), until |P_hat - P_target| is within
+   ``search_tolerance``. A balanced state rescaled goes to Newton's method directly (step 3),
+   and to FIRE (step 2) only if that fails. The rattlers are then deleted: the rest is already
+   balanced.
 
 FIRE alone relaxes a long box slowly (its soft, long-wavelength modes); Newton's sparse solve
 treats every wavelength alike.
@@ -26,6 +34,7 @@ from collections.abc import Callable
 
 import numpy as np
 import scipy.sparse.linalg as sla
+from scipy.spatial import cKDTree
 
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
@@ -50,10 +59,11 @@ from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first sl
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
 MAX_FIRE_STEPS = 20_000_000  # in all, over the whole search
-RELAX_CHUNK = 5_000
+RELAX_CHUNK = 5_000  # FIRE steps of the first chunk of a search step; each next one twice as long
 MAX_SEARCH_STEPS = 60
 NEWTON_START = 1e-4  # FIRE's max |F| / P_target where Newton's method takes over
 NEWTON_ITERATIONS = 15
+CAGE = 3  # a rattler moves with the mean Newton step of its CAGE nearest non-rattlers
 
 # request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); below P_HAT_MIN the
 # secant search on P_hat(phi) stalls (phi steps near float resolution); a box narrower than
@@ -76,6 +86,16 @@ def validate_request(n: int, p_hat: float, aspect: float = 1.0) -> None:
             f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
             f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** 2:.3g})"
         )
+
+
+def initial_positions(rng: np.random.Generator, n: int, box: np.ndarray, cells: int = 1) -> np.ndarray:
+    """Uniform random positions of n disks (n/2 small then n/2 large) in ``box``, stratified
+    along x: ``cells`` equal cells, disk k in cell k mod cells, so each cell holds its share of
+    both sizes (one cell: plain uniform positions)."""
+    width = box[0] / cells
+    position = rng.uniform(0.0, (width, box[1]), size=(n, 2))
+    position[:, 0] += (np.arange(n) % cells) * width
+    return position
 
 
 def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
@@ -178,12 +198,18 @@ def newton_balance(
 
     Each iteration solves K' u = F with K' the stressed stiffness of the non-rattler contacts
     (one particle pinned against the rigid translations) and halves u until the energy falls.
-    Rattlers do not move. Returns (position, converged); not converged when K' is not positive
-    definite (negative LDL^T pivots), the energy cannot fall, or the iterations run out.
+    Each rattler moves with the mean step of its ``CAGE`` nearest non-rattlers: in a long box
+    the step holds a long transverse wave of amplitude up to a few tenths of d, which would
+    otherwise drive the cages into their rattlers. Returns (position, converged), position the
+    last of the iterations (the lowest energy reached); not converged when every particle is a
+    rattler, K' is not positive definite (negative LDL^T pivots), the energy cannot fall, or
+    the iterations run out.
     """
     n = len(diameter)
     for _ in range(NEWTON_ITERATIONS):
         rattler, contacts = backbone(position, diameter, box)
+        if rattler.all():  # no contact network left (decompressed past jamming): nothing balanced
+            return position, False
         force = net_forces(contacts, n)
         if np.hypot(*force.T).max() <= force_tolerance:
             return position, True
@@ -200,6 +226,7 @@ def newton_balance(
             return position, False
         step = np.zeros(2 * n)
         step[free] = lu.solve(force.ravel()[free])
+        _carry_rattlers(step.reshape(n, 2), position, rattler, box)
         energy = 0.5 * np.sum(contacts.overlap**2)
         moving = ~rattler
         for _ in range(10):
@@ -214,6 +241,15 @@ def newton_balance(
             return position, False
         position = wrap_positions(trial, box)
     return position, False
+
+
+def _carry_rattlers(step: np.ndarray, position: np.ndarray, rattler: np.ndarray, box: np.ndarray) -> None:
+    """Set the step (n, 2) of every rattler to the mean step of its ``CAGE`` nearest non-rattlers."""
+    if not rattler.any() or rattler.all():
+        return
+    k = min(CAGE, int((~rattler).sum()))
+    cage = cKDTree(position[~rattler], boxsize=box).query(position[rattler], k=k)[1]
+    step[rattler] = step[~rattler][cage.reshape(len(cage), -1)].mean(axis=1)
 
 
 def _next_phi(states: list[tuple[float, float]], target: float) -> float:
@@ -259,33 +295,37 @@ def generate_packing(
     total_area = disk_area(diameter)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
     box = box_for(total_area, phi, aspect)
-    system = _Relaxer(rng.uniform(0.0, box, size=(n, 2)), diameter, box)
+    system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
     states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
     newton_runs = 0
+    balanced = False
     try:
         for step in range(MAX_SEARCH_STEPS):
             tolerance = max(NEWTON_START * p_hat, force_tolerance)
+            chunk = RELAX_CHUNK
+            newton_first = balanced  # a balanced state, rescaled a little, is within Newton's reach
             while True:  # relax in chunks; a state already below target can only relax further down
-                converged = system.relax(tolerance, RELAX_CHUNK)
-                position = system.positions()
+                if newton_first:
+                    converged = True
+                else:
+                    converged = system.relax(tolerance, chunk)
+                    chunk *= 2
                 live_diameter = diameter[system.alive]
                 balanced = False
+                position = system.positions()
                 if converged:
                     newton_runs += 1
-                    balanced_position, balanced = newton_balance(
-                        position, live_diameter, box, force_tolerance
-                    )
-                    if balanced:
-                        position = balanced_position
+                    position, balanced = newton_balance(position, live_diameter, box, force_tolerance)
+                    system.place(position)  # balanced or not, FIRE goes on from Newton's lower energy
                 rattler, contacts = backbone(position, live_diameter, box)
                 p_now = pressure_hat(contacts.overlap, int((~rattler).sum()))
                 if balanced:
-                    system.place(position)
                     break
                 if p_now < (1 - search_tolerance) * p_hat or (converged and tolerance <= force_tolerance):
                     break  # below target (only falls further), or no balance here: on to another box
-                if converged:  # outside Newton's reach (a rearrangement under way): FIRE closer
+                if converged and not newton_first:  # outside Newton's reach (a rearrangement): FIRE closer
                     tolerance = max(0.1 * tolerance, force_tolerance)
+                newton_first = False
             log(
                 f"step {step:2d}: phi {phi:.6f}  P_hat {p_now:.6g}{'' if balanced else ' (not balanced)'}  "
                 f"rattlers {int(rattler.sum())}  FIRE steps {system.fire_steps}  Newton runs {newton_runs}  "
