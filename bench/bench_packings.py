@@ -1,11 +1,13 @@
-"""Benchmark: wall time of `generate_packing` on one core, against its targets.
+"""Benchmark: time of `generate_packing` on one core, against its targets.
 
 Square boxes: N = 400 under 5 s, N = 1600 under 20 s, N = 16000 under 300 s; one row per
-(N, P_hat) with the time, the ratio to the target (below 1 meets it) and the FIRE step count.
+(N, P_hat) with the wall and CPU time, the ratio of the wall time to the target (below 1 meets
+it) and the FIRE step count.
 Long boxes (the default study's long_channels packings, N x aspect disks at P_hat = 0.02):
 each beside a square packing of as many disks at the same P_hat, run one after the other,
-with the per-disk time ratio long / square (target at most 2) and the long box's time against
-120 s for the 29200-disk one.
+with the per-disk CPU time ratio long / square (target at most 2) and the long box's CPU time
+against 120 s for the 29200-disk one. CPU seconds (one thread) are what a loaded machine
+does not inflate.
 Usage: python bench/bench_packings.py [--quick] [--long-only]
 (--quick skips N = 16000 and the 29200-disk pair; --long-only runs only the long-box pairs)
 """
@@ -28,9 +30,10 @@ LONG_TARGET_SECONDS = {29200: 120.0}
 
 
 def timed(n: int, p_hat: float, seed: int, aspect: float = 1.0):
-    start = time.perf_counter()
+    """(wall s, CPU s, packing)."""
+    start, cpu = time.perf_counter(), time.process_time()
     packing = generate_packing(n, p_hat, seed, aspect=aspect)
-    return time.perf_counter() - start, packing
+    return time.perf_counter() - start, time.process_time() - cpu, packing
 
 
 def main() -> None:
@@ -41,33 +44,35 @@ def main() -> None:
     args = parser.parse_args()
     if not args.long_only:
         print(
-            f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'target':>7} {'ratio':>6} {'FIRE steps':>10} {'N kept':>7}"
+            f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'CPU s':>7} {'target':>7} {'ratio':>6} {'FIRE steps':>10} "
+            f"{'N kept':>7}"
         )
         for n, p_hat in CASES + ([] if args.quick else BIG):
-            seconds, packing = timed(n, p_hat, args.seed)
+            seconds, cpu, packing = timed(n, p_hat, args.seed)
             target = TARGET_SECONDS[n]
             print(
-                f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {target:7.0f} {seconds / target:6.3f} "
+                f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {cpu:7.2f} {target:7.0f} {seconds / target:6.3f} "
                 f"{packing.attrs['fire_steps']:10d} {packing.n:7d}",
                 flush=True,
             )
     print(
         f"\nlong boxes at P_hat = {LONG_P_HAT}, each beside a square box of as many disks "
-        f"(per-disk time ratio long / square, target <= {LONG_TARGET_RATIO:g})"
+        f"(per-disk CPU time ratio long / square, target <= {LONG_TARGET_RATIO:g})"
     )
     print(
-        f"{'box':>10} {'disks':>6} {'long s':>7} {'FIRE':>6} {'square s':>8} {'FIRE':>6} {'ratio':>6} {'long / target s':>16}"
+        f"{'box':>10} {'disks':>6} {'long s':>7} {'CPU s':>6} {'FIRE':>6} {'square s':>8} {'CPU s':>6} "
+        f"{'FIRE':>6} {'ratio':>6} {'long CPU / target s':>20}"
     )
     for width, aspect in LONG[:1] if args.quick else LONG:
         n = width * aspect
-        long_seconds, long_packing = timed(n, LONG_P_HAT, args.seed, float(aspect))
-        square_seconds, square_packing = timed(n, LONG_P_HAT, args.seed)
+        long_seconds, long_cpu, long_packing = timed(n, LONG_P_HAT, args.seed, float(aspect))
+        square_seconds, square_cpu, square_packing = timed(n, LONG_P_HAT, args.seed)
         target = LONG_TARGET_SECONDS.get(n)
-        against = f"{long_seconds / target:6.3f} of {target:.0f}" if target else "-"
+        against = f"{long_cpu / target:6.3f} of {target:.0f}" if target else "-"
         print(
-            f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_packing.attrs['fire_steps']:6d} "
-            f"{square_seconds:8.1f} {square_packing.attrs['fire_steps']:6d} {long_seconds / square_seconds:6.2f} "
-            f"{against:>16}",
+            f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_cpu:6.1f} "
+            f"{long_packing.attrs['fire_steps']:6d} {square_seconds:8.1f} {square_cpu:6.1f} "
+            f"{square_packing.attrs['fire_steps']:6d} {long_cpu / square_cpu:6.2f} {against:>20}",
             flush=True,
         )
 

@@ -7,9 +7,10 @@ groups the frequency-domain runs into their jobs, one per packing. ``estimate_se
 cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
 on the default study's measured run times (the ``benchmarks/`` files):
 
-* packing: 1 + 4e-6 n^1.5 (P_hat / 0.1)^-0.6 aspect^0.2 s, n = N x aspect disks (FIRE then
+* packing: 1 + 4e-6 n^1.5 (P_hat / 0.1)^-0.6 aspect^0.15 s, n = N x aspect disks (FIRE then
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
-  3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001, 48 s for 14600 disks in a box of aspect 146);
+  3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
+  box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
 * modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.protocol.channel_length (the 20-wavelength cap) with the paper's moduli
@@ -308,7 +309,7 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     n = run["N"]
     if stage == "packing":
         aspect = run.get("aspect", 1)
-        return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.2
+        return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.15
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
     if stage == "spectrum":
