@@ -3,7 +3,7 @@ written in parts (results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.c
 
 import sys
 
-from jns.analysis.cubes import split_waves, waves_cube
+from jns.analysis.cubes import PART_DIMS, split_waves, waves_cube
 from jns.io import read_slabs, reduce_runs_or_exit, write_cube
 from jns.plan import scheme
 
@@ -17,10 +17,7 @@ def reduce(runs):
 cube = reduce_runs_or_exit(
     snakemake.input, reduce, "waves cube", extract=lambda run: (dict(run.attrs), read_slabs(run))
 )
-parts = {
-    scheme("waves_cube", **dict(zip(("solver", "channel", "N"), key))): part
-    for key, part in split_waves(cube).items()
-}
+parts = {scheme("waves_cube", **dict(zip(PART_DIMS, key))): part for key, part in split_waves(cube).items()}
 if set(parts) != set(snakemake.output):
     sys.exit(
         f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}"

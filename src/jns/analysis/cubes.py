@@ -216,15 +216,21 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
     cube = xr.Dataset.from_dataframe(table.set_index(list(WAVE_DIMS)))
     by_method = pd.DataFrame.from_records(fits).set_index(["fit", *WAVE_DIMS])
     cube = xr.merge([cube, xr.Dataset.from_dataframe(by_method)], join="outer", compat="no_conflicts")
-    cube = cube.reindex(fit=list(METHODS))
-    cube = cube.transpose("polarization", "solver", "fit", *WAVE_DIMS[2:])
-    cube["filtered"] = cube["filtered"].fillna("not run").astype(str)
-    cube = cube.assign_coords(omega_hat=cube.omega_over_omega_c * np.sqrt(cube.P_hat))
     if slabs is not None:
         ensemble = ensemble_fits(runs, slabs)
         if ensemble is not None:
             cube = xr.merge([cube, ensemble], join="outer", compat="no_conflicts")
-            cube["filtered_ensemble"] = cube["filtered_ensemble"].fillna("not run").astype(str)
+    return _finished(cube)
+
+
+def _finished(cube: xr.Dataset) -> xr.Dataset:
+    """The waves cube's layout: fits in METHODS order, dims in a fixed order, 'not run' in the
+    empty cells of the string variables, the ``omega_hat`` coordinate, labels."""
+    cube = cube.transpose("polarization", "solver", "fit", *WAVE_DIMS[2:]).reindex(fit=list(METHODS))
+    for name, fill in NOT_RUN.items():
+        if name in cube:
+            cube[name] = cube[name].where(cube[name].notnull(), fill).astype(str)
+    cube = cube.assign_coords(omega_hat=cube.omega_over_omega_c * np.sqrt(cube.P_hat))
     _label(cube, WAVE_LABELS)
     return cube
 
@@ -259,14 +265,7 @@ def join_waves(parts) -> xr.Dataset:
     """The union cube of parts (:func:`split_waves`): every coordinate value of any part, NaN and
     'not run' where a part has no such cell."""
     parts = [part.drop_vars("omega_hat") for part in parts]
-    cube = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts")
-    for name, fill in NOT_RUN.items():
-        if name in cube:
-            cube[name] = cube[name].where(cube[name].notnull(), fill).astype(str)
-    cube = cube.transpose("polarization", "solver", "fit", *WAVE_DIMS[2:]).reindex(fit=list(METHODS))
-    cube = cube.assign_coords(omega_hat=cube.omega_over_omega_c * np.sqrt(cube.P_hat))
-    _label(cube, WAVE_LABELS)
-    return cube
+    return _finished(xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts"))
 
 
 def open_waves(paths) -> xr.Dataset:
