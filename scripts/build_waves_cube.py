@@ -18,10 +18,13 @@ cube = reduce_runs_or_exit(
     snakemake.input, reduce, "waves cube", extract=lambda run: (dict(run.attrs), read_slabs(run))
 )
 parts = {scheme("waves_cube", **dict(zip(PART_DIMS, key))): part for key, part in split_waves(cube).items()}
-if set(parts) != set(snakemake.output):
-    sys.exit(
-        f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}"
-    )
+if set(parts) != set(snakemake.output):  # the runs and jns.plan.wave_cube_parts disagree
+    for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
+        print(
+            f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}",
+            file=stream,
+        )
+    sys.exit(1)
 for path, part in parts.items():
     title = f"jns wave runs of {path}: fitted attenuation, wavenumber and speed of every run"
     write_cube(part, path, dict(snakemake.config), title)

@@ -18,6 +18,9 @@ def without_commit(ds: xr.Dataset) -> xr.Dataset:
     return ds
 
 
+if len(sys.argv) != 3 or not all(Path(arg).is_dir() for arg in sys.argv[1:]):
+    print("usage: compare_results.py RESULTS_A RESULTS_B (two results folders)", file=sys.stderr)
+    sys.exit(2)
 a, b = (Path(arg) for arg in sys.argv[1:3])
 if files(a) != files(b):
     sys.exit(f"the trees hold different files: {sorted(set(files(a)) ^ set(files(b)))}")
