@@ -12,7 +12,7 @@ import jns.modes.solve as modes_module
 from jns.errors import JnsError
 from jns.io import write_packing
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes.contour import contour_modes, stiffness_count
+from jns.modes.contour import Ellipse, contour_modes, filter_values, filtered_band, stiffness_count
 from jns.modes.qep import Modes, backward_errors, dense_modes
 from jns.modes.solve import solve_modes
 from jns.packings.physics import Packing
@@ -237,3 +237,12 @@ def test_a_nan_backward_error_is_a_failure(packings, monkeypatch):
     )
     with pytest.raises(JnsError, match="1 mode.s. with backward error above 1e-08 or not a number"):
         solve_modes(packings[(0.1, 1)], 0.01, method="dense")
+
+
+def test_the_contour_filter_is_one_inside_and_its_tail_widens_with_the_threshold():
+    ellipse = Ellipse(complex(-0.001, 0.06), 0.005, 0.015, 32)
+    assert abs(filter_values(ellipse, np.array([ellipse.center]))[0] - 1) < 1e-4
+    assert filter_values(ellipse, np.array([0.2j]))[0] < 1e-10
+    band, reach = (0.05, 0.07), ((0.0, -0.002), 0.3)
+    loose, tight = (filtered_band(ellipse, band, reach, t) for t in (1e-4, 1e-12))
+    assert tight[0] < loose[0] < band[0] and band[1] < loose[1] < tight[1] < ellipse.top + 0.1

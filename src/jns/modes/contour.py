@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import multiprocessing
 import os
@@ -33,6 +34,10 @@ REPORTED_HEIGHT = 0.8  # an upper slice reports eigenvalues up to this fraction 
 MIN_PROBES = (
     12  # block size at least the multiplicity of a degenerate eigenvalue (12 in a triangular crystal)
 )
+# an upper slice's ellipse is this much narrower than tall (unless the damping asks for more):
+# for eigenvalues along a line, a flat ellipse's filter falls faster outside it per node
+ELLIPSE_ASPECT = 0.3
+COLUMN_MARGIN = 1.15  # filtered columns per eigenvector the filter resolves (tail included)
 
 
 def memory_limit() -> int:
@@ -111,6 +116,9 @@ class Ellipse:
         return z, dz / (1j * n_nodes)
 
 
+_gauss_legendre = functools.lru_cache(maxsize=16)(np.polynomial.legendre.leggauss)  # O(n^2) in its count
+
+
 @dataclass(frozen=True)
 class Rectangle:
     """The lowest slice's contour: Re z in [left, right], |Im z| <= half_height, traversed
@@ -154,13 +162,40 @@ class Rectangle:
         nodes, weights = [], []
         for start, end in zip(corners[:3], corners[1:]):  # right side, top, left side
             count = max(self.nodes_per_side, 2 * math.ceil(0.5 * abs(end - start) / self.max_spacing))
-            t, w = np.polynomial.legendre.leggauss(count)
+            t, w = _gauss_legendre(count)
             z = 0.5 * (start + end) + 0.5 * (end - start) * t
             dz = 0.5 * (end - start) * w
             upper = z.imag > 0
             nodes.append(z[upper])
             weights.append(dz[upper] / (2j * np.pi))
         return np.concatenate(nodes), np.concatenate(weights)
+
+
+def filter_values(contour: Ellipse | Rectangle, x: np.ndarray) -> np.ndarray:
+    """|f(x)| of the discretised filter f(x) = (1/2 pi i) oint dz / (z - x) on the contour and its
+    mirror image (about 1 inside, small outside): the weight a filtered probe gives an
+    eigenvector with eigenvalue x."""
+    z, w = contour.quadrature()
+    x = np.asarray(x)[..., None]
+    return np.abs(np.sum(w / (z - x) + np.conj(w) / (np.conj(z) - x), axis=-1))
+
+
+@functools.lru_cache(maxsize=64)  # a solve plans its slices more than once
+def filtered_band(contour: Ellipse | Rectangle, band, reach, threshold: float) -> tuple[float, float]:
+    """The omega interval (from 0 up to ``reach``) of eigenvalues lambda = x + i omega, x in
+    ``reach``'s real parts, whose filter weight is at least ``threshold`` times the smallest in
+    the band [low, high]: the eigenvectors a filtered subspace resolves to that threshold, the
+    contour's own and those of its tail outside. Arguments are hashable (tuples)."""
+    low, high = band
+    real_parts, omega_top = reach
+    omega = np.linspace(0.0, omega_top, 2001)
+    weight = np.zeros_like(omega)
+    for x in real_parts:
+        for chunk in np.array_split(np.arange(len(omega)), 20):  # no temporaries of nodes x 2001
+            weight[chunk] = np.maximum(weight[chunk], filter_values(contour, x + 1j * omega[chunk]))
+    in_band = (omega >= low) & (omega <= high)
+    kept = omega[weight >= threshold * weight[in_band].min()]
+    return float(kept.min()), float(kept.max())
 
 
 def fill_reducing_order(stiffness, norm_k: float) -> np.ndarray:
@@ -247,15 +282,17 @@ class Slice:
     contour: Ellipse | Rectangle
     estimate: int
     band_estimate: int
+    filtered_estimate: int = 0  # eigenvalues (2 per mode) whose filter weight the subspace must resolve
 
 
-def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes, count):
+def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes, tolerance, count):
     """Slices of the window between the ``edges``: each reports ``overlap`` of its neighbours'
     heights beyond its edges. The lowest one is filtered on a rectangle (as tall as 1.15 times
     its band, 2 n_nodes Gauss-Legendre nodes on its upper half); the others, whose complex
     eigenvalues have Re lambda = -gamma v* Gamma' v / 2 in [-gamma ||Gamma'|| / 2, 0] for the
     unit eigenvector v, on an ellipse of ``n_nodes`` with its tips 1 / REPORTED_HEIGHT beyond
-    their bands."""
+    their bands, ELLIPSE_ASPECT as wide as tall or wide enough for the damping. Each slice's
+    ``filtered_estimate`` counts the eigenvalues of :func:`filtered_band` at ``tolerance``."""
     edges = [0.0, *edges, omega_max]
     slices = []
     for j in range(len(edges) - 1):
@@ -276,17 +313,25 @@ def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes,
         else:
             hx, hy = 0.25 * gamma_hat * norm_g, 0.5 * (high - low)
             b = hy / REPORTED_HEIGHT
-            contour = Ellipse(complex(-hx, 0.5 * (high + low)), max(2.5 * hx, 0.6 * b), b, n_nodes)
+            contour = Ellipse(complex(-hx, 0.5 * (high + low)), max(2.5 * hx, ELLIPSE_ASPECT * b), b, n_nodes)
         bottom = 0.0 if j == 0 else contour.center.imag - contour.b
         estimate = 2 * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else 2))
         band_estimate = count(high**2) - (count(low**2) if low > 0 else 2)
-        slices.append(Slice(low, high, contour, max(estimate, 0), max(band_estimate, 0)))
+        real_parts = tuple(-0.5 * gamma_hat * norm_g * np.linspace(0.0, 1.0, 3))
+        tail = filtered_band(contour, (low, high), (real_parts, 4 * contour.top), tolerance)
+        filtered = 2 * (count(tail[1] ** 2) - (count(tail[0] ** 2) if tail[0] > 0 else 2))
+        slices.append(
+            Slice(low, high, contour, max(estimate, 0), max(band_estimate, 0), max(filtered, estimate, 0))
+        )
     return slices
 
 
 def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
+    """Enough probes for COLUMN_MARGIN times the filtered estimate (the eigenvectors the subspace must
+    resolve, tail included), divided among the moments."""
     return min(
-        max(MIN_PROBES, math.ceil(2.2 * piece.estimate / n_moments) + 2), math.ceil((n_dof - 2) / n_moments)
+        max(MIN_PROBES, math.ceil(COLUMN_MARGIN * piece.filtered_estimate / n_moments) + 2),
+        math.ceil((n_dof - 2) / n_moments),
     )
 
 
@@ -323,8 +368,8 @@ def _solve_slice(
 ):
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
     omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
-    block starts at 2.2 times the estimate (divided among the moments: the filter's tail
-    outside the contour needs about as many columns again as the eigenvalues inside) and grows
+    block starts at :func:`_initial_probes` (the filter's tail outside the contour needs
+    columns too: its eigenvectors reach the in-band ones at the tolerance) and grows
     by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the contour and the count of
     converged eigenvalues in the band equals the undamped problem's there, or the previous,
     smaller block's. ``translation`` is the orthonormal basis of the rigid translations (in the
@@ -433,6 +478,7 @@ def _solve_slice(
         "in_contour": in_contour,
         "found": found,
         "estimate": piece.band_estimate,
+        "filtered_estimate": piece.filtered_estimate,
         "worst": worst,
         "cpu_seconds": time.process_time() - cpu_start,
         "phase_cpu_seconds": phases,
@@ -553,7 +599,16 @@ def contour_modes(
             n_slices = max(1, round(n_undamped / modes_per_slice))
             slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
         slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
-        plan = (gamma_hat, norms[1], math.sqrt(max(0.0, -mu)), omega_max, slice_edges, overlap, n_nodes)
+        plan = (
+            gamma_hat,
+            norms[1],
+            math.sqrt(max(0.0, -mu)),
+            omega_max,
+            slice_edges,
+            overlap,
+            n_nodes,
+            tolerance,
+        )
         shifts: list[float] = []
         _plan_slices(*plan, lambda shift: shifts.append(shift) or 0)  # the counts the plan asks for
         shifts = [shift for shift in dict.fromkeys(shifts) if shift not in counts]
