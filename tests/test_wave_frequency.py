@@ -171,11 +171,10 @@ def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(t
 
 
 def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one_lu(tile_100):
-    from jns.matrices import damping_blocks, stiffness_blocks
-
     channel = tile_channel(tile_100, 12)
     omega_hat = 0.3
-    blocks = stiffness_blocks(channel.contacts) + 0.05j * omega_hat * damping_blocks(channel.contacts)
+    stiffness, damping = wave_frequency.contact_matrices(channel, "unstressed", "full")
+    contact_part = stiffness + 0.05j * omega_hat * damping
     x0, length = channel.position[:, 0], float(channel.box[0])
     diagonal = (
         1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2)
@@ -187,8 +186,8 @@ def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one
     source = rng.standard_normal((2 * channel.n, 2)) + 1j * rng.standard_normal((2 * channel.n, 2))
     prescribed = np.zeros_like(source)
     prescribed[np.flatnonzero(np.repeat(channel.wall, 2))[::2], 0] = -1e-3j
-    whole = wave_frequency.GlobalSolver(channel, blocks, diagonal).solve(prescribed, source)
-    tiled = wave_frequency.TiledSolver(channel, blocks, diagonal, bulk).solve(prescribed, source)
+    whole = wave_frequency.GlobalSolver(channel, contact_part, diagonal).solve(prescribed, source)
+    tiled = wave_frequency.TiledSolver(channel, contact_part, diagonal, bulk).solve(prescribed, source)
     assert np.linalg.norm(tiled - whole) <= 1e-10 * np.linalg.norm(whole)
 
 

@@ -17,6 +17,7 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
+import netCDF4
 import numpy as np
 import xarray as xr
 
@@ -154,8 +155,7 @@ def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
     encoding = {name: {"_FillValue": None} for name in dataset.variables if dataset[name].dtype.kind == "f"}
     with atomic_output(path) as tmp:
         dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
-        with xr.open_dataset(tmp, engine="netcdf4") as written:  # read back before it replaces anything
-            written.load()
+        with netCDF4.Dataset(tmp) as written:  # read back before it replaces anything
             if set(written.variables) != set(dataset.variables):
                 raise RuntimeError(f"{path}: the file written lacks variables of the dataset")
 

@@ -13,7 +13,7 @@ x, so no Bragg reflection of a tiling (:func:`channel_plan` chooses between the 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -37,6 +37,9 @@ class Channel:
     contacts: Contacts
     wall: np.ndarray
     fixed: np.ndarray
+    # assembled contact matrices by model (jns.waves.frequency.contact_matrices): a sweep's
+    # drives on one channel assemble them once
+    matrices: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:

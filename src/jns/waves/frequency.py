@@ -32,7 +32,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
-from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
+from jns.matrices import assemble, damping_blocks, stiffness_blocks
 from jns.waves.channel import POLARIZATIONS, Channel
 
 
@@ -96,8 +96,8 @@ def steady_states(
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    dashpots = damping_blocks(channel.contacts, dashpots)  # Gamma' (full: the paper's)
-    blocks = stiffness_blocks(channel.contacts, springs) + 1j * omega_hat * gamma_hat * dashpots
+    stiffness, damping = contact_matrices(channel, springs, dashpots)  # K', Gamma' (full: the paper's)
+    contact_part = stiffness + (1j * omega_hat * gamma_hat) * damping
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
     diagonal = 1j * omega_hat * drag - omega_hat**2
     wall_dof = np.repeat(channel.wall, 2)
@@ -109,16 +109,17 @@ def steady_states(
     bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
     if layout == "tiled" and not bulk:
         raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
-    solver = TiledSolver(channel, blocks, diagonal, bulk) if bulk else GlobalSolver(channel, blocks, diagonal)
+    solver = (
+        TiledSolver(channel, contact_part, diagonal, bulk)
+        if bulk
+        else GlobalSolver(channel, contact_part, diagonal)
+    )
     displacement = solver.solve(prescribed)
     slope = None
     if derivative:
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
-        change = (
-            1j * gamma_hat * blocks_times(channel.contacts, dashpots, displacement)
-            + d_diagonal[:, None] * displacement
-        )
+        change = 1j * gamma_hat * (damping @ displacement) + d_diagonal[:, None] * displacement
         slope = solver.solve(np.zeros_like(prescribed), -change)
     return {
         polarization: SteadyState(
@@ -129,6 +130,18 @@ def steady_states(
         )
         for column, polarization in enumerate(polarizations)
     }
+
+
+def contact_matrices(channel: Channel, springs: str, dashpots: str) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """K' and Gamma' of ``channel`` (2N x 2N, one sparsity pattern), assembled once per model
+    and kept on the channel."""
+    if (springs, dashpots) not in channel.matrices:
+        contacts = channel.contacts
+        channel.matrices[springs, dashpots] = (
+            assemble(contacts, stiffness_blocks(contacts, springs), channel.n),
+            assemble(contacts, damping_blocks(contacts, dashpots), channel.n),
+        )
+    return channel.matrices[springs, dashpots]
 
 
 def factorise(matrix: sp.spmatrix):
@@ -144,11 +157,11 @@ def factorise(matrix: sp.spmatrix):
 
 
 class GlobalSolver:
-    """One sparse LU of the channel's dynamical matrix assemble(blocks) + diag(diagonal) on its
-    free degrees of freedom."""
+    """One sparse LU of the channel's dynamical matrix ``contact_part`` + diag(diagonal) on its
+    free degrees of freedom (``contact_part``: the contacts' K' + i omega gamma_hat Gamma')."""
 
-    def __init__(self, channel: Channel, blocks: np.ndarray, diagonal: np.ndarray):
-        self.dynamic = assemble(channel.contacts, blocks, channel.n) + sp.diags(diagonal)
+    def __init__(self, channel: Channel, contact_part: sp.csr_matrix, diagonal: np.ndarray):
+        self.dynamic = contact_part + sp.diags(diagonal)
         self.free = np.repeat(channel.free, 2)
         self.lu = factorise(self.dynamic[self.free][:, self.free])
 
@@ -207,15 +220,11 @@ class TiledSolver:
     right-hand side reuses it.
     """
 
-    def __init__(self, channel: Channel, blocks: np.ndarray, diagonal: np.ndarray, bulk_tiles: int):
+    def __init__(self, channel: Channel, contact_part: sp.csr_matrix, diagonal: np.ndarray, bulk_tiles: int):
         tiles, bulk = channel.tiles, bulk_tiles
         self.bulk, self.n = bulk, channel.n
         self.m = m = 2 * (channel.n // tiles)
-        tile_i, tile_j = channel.contacts.i // (m // 2), channel.contacts.j // (m // 2)
         self.free = free = np.repeat(channel.free, 2)
-
-        def assembled(touching: np.ndarray) -> sp.csr_matrix:
-            return assemble(channel.contacts.subset(touching), blocks[touching], channel.n).tocsr()
 
         def diagonal_block(assembled_matrix: sp.csr_matrix, start: int, stop: int) -> sp.csr_matrix:
             """The block of tiles start..stop-1, its diagonal shift added, prescribed rows and
@@ -225,8 +234,8 @@ class TiledSolver:
             keep = sp.diags(free[rows].astype(float))
             return (keep @ block @ keep + sp.diags((~free[rows]).astype(float))).tocsr()
 
-        # tiles 0, 1 and 2 with every contact touching them: A_0, the bulk A = A_1, C = A_12
-        near = assembled((tile_i <= 2) | (tile_j <= 2))
+        # tiles 0, 1 and 2: A_0, the bulk A = A_1, C = A_12
+        near = contact_part[: 3 * m].tocsr()
         self.wall_block = near[:m][:, :m] + sp.diags(diagonal[:m])
         coupling = near[m : 2 * m][:, 2 * m : 3 * m]
         pattern = coupling.tocoo()
@@ -251,7 +260,7 @@ class TiledSolver:
             edge_inverse = g_rr + g_rl @ self.kernels[t] @ g_lr  # W_t = (S_t^{-1})_RR
             update = coupling_rl.T @ edge_inverse @ coupling_rl
         # the tail: S = A_tail - P_L E P_L^T, one sparse LU
-        tail_matrix = diagonal_block(assembled((tile_i >= bulk) | (tile_j >= bulk)), bulk, tiles)
+        tail_matrix = diagonal_block(contact_part, bulk, tiles)
         rows, cols = np.meshgrid(left, left, indexing="ij")
         size = tail_matrix.shape[0]
         tail_matrix = tail_matrix - sp.coo_matrix(
