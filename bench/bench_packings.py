@@ -7,8 +7,10 @@ Long boxes (the default study's long_channels packings, N x aspect disks at P_ha
 each beside a square packing of as many disks at the same P_hat, run one after the other,
 with the per-disk CPU time ratio long / square (target at most 2) and the long box's CPU time
 against 120 s for the 29200-disk one. CPU seconds (one thread) are what a loaded machine
-does not inflate.
-Usage: python bench/bench_packings.py [--quick] [--long-only]
+does not inflate. One seed's trajectory decides much of its cost (an avalanche in the last
+search step can double it), so several seeds (``--seed 1 2 3``) give a row each and, per box,
+the ratio of the CPU times summed over them.
+Usage: python bench/bench_packings.py [--quick] [--long-only] [--seed S ...]
 (--quick skips N = 16000 and the 29200-disk pair; --long-only runs only the long-box pairs)
 """
 
@@ -40,41 +42,52 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="skip N = 16000 and the 29200-disk pair")
     parser.add_argument("--long-only", action="store_true", help="only the long-box pairs")
-    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--seed", type=int, nargs="+", default=[1], help="one row per seed")
     args = parser.parse_args()
     if not args.long_only:
         print(
             f"{'N':>6} {'P_hat':>7} {'seconds':>8} {'CPU s':>7} {'target':>7} {'ratio':>6} {'FIRE steps':>10} "
-            f"{'N kept':>7}"
+            f"{'N kept':>7} {'seed':>4}"
         )
         for n, p_hat in CASES + ([] if args.quick else BIG):
-            seconds, cpu, packing = timed(n, p_hat, args.seed)
-            target = TARGET_SECONDS[n]
-            print(
-                f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {cpu:7.2f} {target:7.0f} {seconds / target:6.3f} "
-                f"{packing.attrs['fire_steps']:10d} {packing.n:7d}",
-                flush=True,
-            )
+            for seed in args.seed:
+                seconds, cpu, packing = timed(n, p_hat, seed)
+                target = TARGET_SECONDS[n]
+                print(
+                    f"{n:6d} {p_hat:7.3g} {seconds:8.2f} {cpu:7.2f} {target:7.0f} {seconds / target:6.3f} "
+                    f"{packing.attrs['fire_steps']:10d} {packing.n:7d} {seed:4d}",
+                    flush=True,
+                )
     print(
         f"\nlong boxes at P_hat = {LONG_P_HAT}, each beside a square box of as many disks "
         f"(per-disk CPU time ratio long / square, target <= {LONG_TARGET_RATIO:g})"
     )
     print(
         f"{'box':>10} {'disks':>6} {'long s':>7} {'CPU s':>6} {'FIRE':>6} {'square s':>8} {'CPU s':>6} "
-        f"{'FIRE':>6} {'ratio':>6} {'long CPU / target s':>20}"
+        f"{'FIRE':>6} {'ratio':>6} {'long CPU / target s':>20} {'seed':>4}"
     )
     for width, aspect in LONG[:1] if args.quick else LONG:
         n = width * aspect
-        long_seconds, long_cpu, long_packing = timed(n, LONG_P_HAT, args.seed, float(aspect))
-        square_seconds, square_cpu, square_packing = timed(n, LONG_P_HAT, args.seed)
         target = LONG_TARGET_SECONDS.get(n)
-        against = f"{long_cpu / target:6.3f} of {target:.0f}" if target else "-"
-        print(
-            f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_cpu:6.1f} "
-            f"{long_packing.attrs['fire_steps']:6d} {square_seconds:8.1f} {square_cpu:6.1f} "
-            f"{square_packing.attrs['fire_steps']:6d} {long_cpu / square_cpu:6.2f} {against:>20}",
-            flush=True,
-        )
+        sums = [0.0, 0.0]
+        for seed in args.seed:
+            long_seconds, long_cpu, long_packing = timed(n, LONG_P_HAT, seed, float(aspect))
+            square_seconds, square_cpu, square_packing = timed(n, LONG_P_HAT, seed)
+            sums[0] += long_cpu
+            sums[1] += square_cpu
+            against = f"{long_cpu / target:6.3f} of {target:.0f}" if target else "-"
+            print(
+                f"{f'N{width}_A{aspect}':>10} {n:6d} {long_seconds:7.1f} {long_cpu:6.1f} "
+                f"{long_packing.attrs['fire_steps']:6d} {square_seconds:8.1f} {square_cpu:6.1f} "
+                f"{square_packing.attrs['fire_steps']:6d} {long_cpu / square_cpu:6.2f} {against:>20} {seed:4d}",
+                flush=True,
+            )
+        if len(args.seed) > 1:
+            print(
+                f"{f'N{width}_A{aspect}':>10} {n:6d} summed over seeds: CPU {sums[0]:.1f} / {sums[1]:.1f} s, "
+                f"ratio {sums[0] / sums[1]:.2f}",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":
