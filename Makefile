@@ -28,6 +28,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_modes.py
 	$(BIN)/python bench/bench_waves.py
 	$(BIN)/python bench/bench_wave_sweep.py
+	$(BIN)/python bench/bench_frequency_grid.py
 
 # formatting and lint of the code and the rules (make test runs it first)
 lint: $(STAMP)

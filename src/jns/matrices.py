@@ -36,16 +36,16 @@ DASHPOT_MODELS = ("full", "normal")
 
 def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr_matrix:
     """The symmetric 2N x 2N matrix with contact blocks ``blocks`` (n_contacts, 2, 2)."""
-    i, j = contacts.i, contacts.j
-    a, b = np.meshgrid(np.arange(2), np.arange(2), indexing="ij")
-    rows, cols, vals = [], [], []
-    for p, q, sign in ((i, i, 1.0), (j, j, 1.0), (i, j, -1.0), (j, i, -1.0)):
-        rows.append((2 * p[:, None, None] + a).ravel())
-        cols.append((2 * q[:, None, None] + b).ravel())
-        vals.append((sign * blocks).ravel())
+    i, j = contacts.i.astype(np.int32), contacts.j.astype(np.int32)
+    # each contact's blocks at (i, i), (j, j) (+B) and (i, j), (j, i) (-B), 2 x 2 entries each
+    shape = (4, len(i), 2, 2)
+    xy = np.arange(2, dtype=np.int32)
+    rows = np.broadcast_to(2 * np.stack([i, j, i, j])[:, :, None, None] + xy[:, None], shape)
+    cols = np.broadcast_to(2 * np.stack([i, j, j, i])[:, :, None, None] + xy[None, :], shape)
+    signs = np.array([1.0, 1.0, -1.0, -1.0])[:, None, None, None]
     n_dof = 2 * n_particles
     matrix = sp.coo_matrix(
-        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_dof, n_dof)
+        ((signs * blocks[None]).ravel(), (rows.ravel(), cols.ravel())), shape=(n_dof, n_dof)
     )
     return matrix.tocsr()
 

@@ -137,9 +137,13 @@ def contact_matrices(channel: Channel, springs: str, dashpots: str) -> tuple[sp.
     and kept on the channel."""
     if (springs, dashpots) not in channel.matrices:
         contacts = channel.contacts
-        channel.matrices[springs, dashpots] = (
-            assemble(contacts, stiffness_blocks(contacts, springs), channel.n),
-            assemble(contacts, damping_blocks(contacts, dashpots), channel.n),
+        # one assembly of K' + i Gamma': the parts sum separately, exactly as two assemblies would
+        both = assemble(
+            contacts, stiffness_blocks(contacts, springs) + 1j * damping_blocks(contacts, dashpots), channel.n
+        )
+        channel.matrices[springs, dashpots] = tuple(
+            sp.csr_matrix((part, both.indices, both.indptr), shape=both.shape)
+            for part in (both.data.real, both.data.imag)
         )
     return channel.matrices[springs, dashpots]
 
