@@ -174,10 +174,14 @@ class Rectangle:
 def filter_values(contour: Ellipse | Rectangle, x: np.ndarray) -> np.ndarray:
     """|f(x)| of the discretised filter f(x) = (1/2 pi i) oint dz / (z - x) on the contour and its
     mirror image (about 1 inside, small outside): the weight a filtered probe gives an
-    eigenvector with eigenvalue x."""
+    eigenvector with eigenvalue x (a 1-d array)."""
     z, w = contour.quadrature()
-    x = np.asarray(x)[..., None]
-    return np.abs(np.sum(w / (z - x) + np.conj(w) / (np.conj(z) - x), axis=-1))
+    x = np.asarray(x)
+    weight = np.empty(x.shape)
+    for chunk in np.array_split(np.arange(len(x)), max(1, len(x) // 100)):  # no nodes x len(x) temporaries
+        xc = x[chunk, None]
+        weight[chunk] = np.abs(np.sum(w / (z - xc) + np.conj(w) / (np.conj(z) - xc), axis=-1))
+    return weight
 
 
 @functools.lru_cache(maxsize=64)  # a solve plans its slices more than once
@@ -189,10 +193,7 @@ def filtered_band(contour: Ellipse | Rectangle, band, reach, threshold: float) -
     low, high = band
     real_parts, omega_top = reach
     omega = np.linspace(0.0, omega_top, 2001)
-    weight = np.zeros_like(omega)
-    for x in real_parts:
-        for chunk in np.array_split(np.arange(len(omega)), 20):  # no temporaries of nodes x 2001
-            weight[chunk] = np.maximum(weight[chunk], filter_values(contour, x + 1j * omega[chunk]))
+    weight = np.max([filter_values(contour, x + 1j * omega) for x in real_parts], axis=0)
     in_band = (omega >= low) & (omega <= high)
     kept = omega[weight >= threshold * weight[in_band].min()]
     return float(kept.min()), float(kept.max())
