@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 from conftest import triangular_crystal
 
 from jns.matrices import (
@@ -9,6 +11,7 @@ from jns.matrices import (
     blocks_times,
     damping_blocks,
     damping_matrix,
+    nested_dissection_order,
     rest_lengths,
     spring_forces,
     stiffness_blocks,
@@ -101,3 +104,16 @@ def test_blocks_times_is_the_assembled_matrix_times_u(packings, model):
     for field in (u, u + 1j * rng.standard_normal(u.shape)):
         expected = assemble(contacts, blocks, packing.n) @ field
         assert np.allclose(blocks_times(contacts, blocks, field), expected, rtol=0, atol=1e-12)
+
+
+def test_nested_dissection_order_permutes_whole_particles_and_cuts_the_fill(packings):
+    stiffness = stiffness_matrix(packings[(0.02, 1)].contacts(), packings[(0.02, 1)].n)
+    order = nested_dissection_order(stiffness)
+    assert np.array_equal(np.sort(order), np.arange(stiffness.shape[0]))
+    assert np.array_equal(order[1::2], order[0::2] + 1) and np.all(order[0::2] % 2 == 0)
+    shifted = (stiffness + sp.identity(stiffness.shape[0])).tocsc()
+
+    def fill(matrix):
+        return spla.splu(matrix, permc_spec="NATURAL", diag_pivot_thresh=0.0).nnz
+
+    assert fill(shifted[order][:, order].tocsc()) < 0.5 * fill(shifted)  # the particles' own order

@@ -12,7 +12,14 @@ import jns.modes.solve as modes_module
 from jns.errors import JnsError
 from jns.io import write_packing
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes.contour import Ellipse, contour_modes, filter_values, filtered_band, stiffness_count
+from jns.modes.contour import (
+    Ellipse,
+    contour_modes,
+    default_slice_edges,
+    filter_values,
+    filtered_band,
+    stiffness_count,
+)
 from jns.modes.qep import Modes, backward_errors, dense_modes
 from jns.modes.solve import solve_modes
 from jns.packings.physics import Packing
@@ -246,3 +253,13 @@ def test_the_contour_filter_is_one_inside_and_its_tail_widens_with_the_threshold
     band, reach = (0.05, 0.07), ((0.0, -0.002), 0.3)
     loose, tight = (filtered_band(ellipse, band, reach, t) for t in (1e-4, 1e-12))
     assert tight[0] < loose[0] < band[0] and band[1] < loose[1] < tight[1] < ellipse.top + 0.1
+    # scaled by the backward error a tail eigenvector could leave (small near the band): narrower
+    scaled = filtered_band(ellipse, band, reach, 1e-12, (5.0, 1e-3 * 8.0))
+    assert tight[0] < scaled[0] < band[0] and band[1] < scaled[1] < tight[1]
+
+
+def test_the_lowest_default_slice_holds_half_the_modes_of_the_others():
+    edges = np.concatenate([[0.0], default_slice_edges(0.1, 490, 120), [0.1]])
+    debye_counts = np.diff(490 * (edges / 0.1) ** 2)  # N(omega) ~ omega^2
+    np.testing.assert_allclose(debye_counts, [70, 140, 140, 140])
+    assert len(default_slice_edges(0.1, 40, 120)) == 0

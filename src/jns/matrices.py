@@ -23,6 +23,7 @@ Damping models (``dashpots``):
 from __future__ import annotations
 
 import numpy as np
+import pymetis
 import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -140,3 +141,24 @@ def spectral_norm(matrix: sp.spmatrix) -> float:
         return float(np.abs(la.eigvalsh(matrix.toarray())).max())
     start = np.random.default_rng(0).standard_normal(matrix.shape[0])  # seeded: the same norm every run
     return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))
+
+
+def nested_dissection_order(matrix: sp.spmatrix) -> np.ndarray:
+    """A symmetric fill-reducing order of a 2N x 2N matrix in the particles' order (the pattern
+    of K', Gamma' or their combinations): METIS's nested dissection of the particles' graph
+    (an edge where a 2 x 2 block off the diagonal is not zero), each particle's x and y kept
+    together. ``matrix[order][:, order]`` is the reordered matrix. On the contact networks of
+    2-d packings its factors have a few per cent fewer entries than SuperLU's minimum degree
+    and factorise and solve about a quarter faster (bench/bench_modes.py)."""
+    pattern = matrix.tocoo()
+    n_particles = matrix.shape[0] // 2
+    off = pattern.row // 2 != pattern.col // 2
+    graph = sp.csr_matrix(
+        (np.ones(int(off.sum()), dtype=np.int8), (pattern.row[off] // 2, pattern.col[off] // 2)),
+        shape=(n_particles, n_particles),
+    )
+    graph = (graph + graph.T).tocsr()  # symmetric, duplicates summed
+    graph.sort_indices()
+    particles, _ = pymetis.nested_dissection(pymetis.CSRAdjacency(graph.indptr, graph.indices))
+    particles = np.asarray(particles, dtype=np.int64)  # row i of the reordered matrix is particles[i]
+    return np.stack([2 * particles, 2 * particles + 1], axis=1).ravel()

@@ -20,7 +20,7 @@ import scipy.sparse.linalg as spla
 from threadpoolctl import threadpool_limits
 
 from jns.errors import JnsError
-from jns.matrices import spectral_norm, translations
+from jns.matrices import nested_dissection_order, spectral_norm, translations
 from jns.modes.qep import (
     Modes,
     backward_errors,
@@ -37,7 +37,10 @@ MIN_PROBES = (
 # an upper slice's ellipse is this much narrower than tall (unless the damping asks for more):
 # for eigenvalues along a line, a flat ellipse's filter falls faster outside it per node
 ELLIPSE_ASPECT = 0.3
-COLUMN_MARGIN = 1.15  # filtered columns per eigenvector the filter resolves (tail included)
+# the filter's tail is resolved to this much below the backward error it could leave
+TAIL_MARGIN = 100.0
+COLUMN_MARGIN = 1.15
+REFINEMENTS = 2  # rounds of inverse iteration for the few Ritz pairs a filter pass leaves short  # filtered columns per eigenvector the filter resolves (tail included)
 
 
 def memory_limit() -> int:
@@ -78,8 +81,10 @@ def stiffness_count(stiffness, omega_squared: float, permc_spec: str = "MMD_AT_P
 
 @dataclass(frozen=True)
 class Ellipse:
-    """A contour: |(Re z - Re c) / a|^2 + |(Im z - Im c) / b|^2 = 1, with its mirror image in
-    the real axis (the same ellipse when c is real), traversed counterclockwise."""
+    """A contour: |(Re z - Re c) / a|^2 + |(Im z - Im c) / b|^2 = 1, traversed counterclockwise.
+    One whose centre c is real is its own mirror image in the real axis (``symmetric``): it is
+    filtered in real arithmetic on its upper half. Any other is filtered alone, in complex
+    arithmetic: its mirror image holds only the conjugates of its eigenvalues."""
 
     center: complex
     a: float
@@ -99,14 +104,14 @@ class Ellipse:
         return self.center.imag + self.b
 
     def contains(self, z: np.ndarray) -> np.ndarray:
-        """z inside the ellipse or its mirror image."""
+        """z inside the ellipse."""
         c = self.center
-        return ((z.real - c.real) / self.a) ** 2 + ((np.abs(z.imag) - c.imag) / self.b) ** 2 < 1
+        return ((z.real - c.real) / self.a) ** 2 + ((z.imag - c.imag) / self.b) ** 2 < 1
 
     def quadrature(self):
         """Trapezoidal nodes and weights of (1/2 pi i) oint f dz on the ellipse (``n_nodes`` of
-        them; only the upper half when it is its own mirror image). For f(conj z) = conj f(z)
-        the integral over the ellipse and its mirror image is 2 Re of the sum."""
+        them; only the upper half when it is symmetric: for f(conj z) = conj f(z) the integral
+        is then 2 Re of the sum)."""
         n_nodes = self.n_nodes
         theta = 2 * np.pi * (np.arange(n_nodes) + 0.5) / n_nodes
         if self.symmetric:
@@ -129,6 +134,7 @@ class Rectangle:
     half_height: float
     nodes_per_side: int
     max_spacing: float
+    symmetric = True  # its own mirror image: filtered in real arithmetic on its upper half
 
     @property
     def center(self) -> complex:
@@ -172,52 +178,53 @@ class Rectangle:
 
 
 def filter_values(contour: Ellipse | Rectangle, x: np.ndarray) -> np.ndarray:
-    """|f(x)| of the discretised filter f(x) = (1/2 pi i) oint dz / (z - x) on the contour and its
-    mirror image (about 1 inside, small outside): the weight a filtered probe gives an
-    eigenvector with eigenvalue x (a 1-d array)."""
+    """|f(x)| of the discretised filter f(x) = (1/2 pi i) oint dz / (z - x) on the contour
+    (about 1 inside, small outside): the weight a filtered probe gives an eigenvector with
+    eigenvalue x (a 1-d array)."""
     z, w = contour.quadrature()
     x = np.asarray(x)
     weight = np.empty(x.shape)
     for chunk in np.array_split(np.arange(len(x)), max(1, len(x) // 100)):  # no nodes x len(x) temporaries
         xc = x[chunk, None]
-        weight[chunk] = np.abs(np.sum(w / (z - xc) + np.conj(w) / (np.conj(z) - xc), axis=-1))
+        f = w / (z - xc)
+        if contour.symmetric:  # the nodes of the lower half, mirror images of the upper
+            f = f + np.conj(w) / (np.conj(z) - xc)
+        weight[chunk] = np.abs(np.sum(f, axis=-1))
     return weight
 
 
 @functools.lru_cache(maxsize=64)  # a solve plans its slices more than once
-def filtered_band(contour: Ellipse | Rectangle, band, reach, threshold: float) -> tuple[float, float]:
+def filtered_band(
+    contour: Ellipse | Rectangle, band, reach, threshold: float, norms=None
+) -> tuple[float, float]:
     """The omega interval (from 0 up to ``reach``) of eigenvalues lambda = x + i omega, x in
     ``reach``'s real parts, whose filter weight is at least ``threshold`` times the smallest in
     the band [low, high]: the eigenvectors a filtered subspace resolves to that threshold, the
-    contour's own and those of its tail outside. Arguments are hashable (tuples)."""
+    contour's own and those of its tail outside. Arguments are hashable (tuples).
+
+    With ``norms`` = (||K'||, gamma_hat ||Gamma'||) the weight is scaled by the backward error
+    a unit eigenvector v_j of the tail leaves on an eigenpair (lambda_i, v_i) of the band when
+    it is mixed into v_i: ||Q(lambda_i) v_j|| / ||K'|| <= (|omega_j^2 - omega_i^2| + omega_i
+    gamma_hat ||Gamma'||) / ||K'||, at the band's nearer edge. The tail close to the band,
+    whose weight is largest, then counts only as far as it can spoil the tolerance.
+    """
     low, high = band
     real_parts, omega_top = reach
     omega = np.linspace(0.0, omega_top, 2001)
     weight = np.max([filter_values(contour, x + 1j * omega) for x in real_parts], axis=0)
     in_band = (omega >= low) & (omega <= high)
-    kept = omega[weight >= threshold * weight[in_band].min()]
+    weight = weight / weight[in_band].min()
+    if norms is not None:
+        norm_k, damping = norms
+        spread = np.minimum(np.abs(omega**2 - low**2), np.abs(omega**2 - high**2)) + high * damping
+        weight = np.where(in_band, np.inf, weight * spread / norm_k)
+    kept = omega[weight >= threshold]
     return float(kept.min()), float(kept.max())
 
 
-def fill_reducing_order(stiffness, norm_k: float) -> np.ndarray:
-    """A symmetric fill-reducing order of the pattern of every Q(z) (that of K' and the
-    diagonal; Gamma''s is inside K''s): SuperLU's minimum degree on A^T + A, from one real
-    factorisation of the positive definite K' + ||K'|| I. Computed once, it saves every
-    factorisation of the solve its own ordering (a fifth of its time)."""
-    identity = sp.identity(stiffness.shape[0], format="csc")
-    with threadpool_limits(1):
-        lu = spla.splu(
-            (stiffness + norm_k * identity).tocsc(),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
-    return np.argsort(lu.perm_c)
-
-
 def _factorise_node(z, stiffness, damping, gamma_hat):
-    """The sparse LU of Q(z) = z^2 I + z gamma_hat Gamma' + K' (CSC matrices, already in the
-    :func:`fill_reducing_order`).
+    """The sparse LU of Q(z) = z^2 I + z gamma_hat Gamma' + K' (CSC matrices, already in a
+    fill-reducing order: :func:`jns.matrices.nested_dissection_order`).
 
     Q(z) is complex symmetric: a symmetric fill-reducing ordering with (threshold) diagonal
     pivots keeps the factors about 3 times sparser than SuperLU's default COLAMD.
@@ -228,11 +235,12 @@ def _factorise_node(z, stiffness, damping, gamma_hat):
     return spla.splu(matrix, permc_spec="NATURAL", diag_pivot_thresh=0.01, options={"SymmetricMode": True})
 
 
-def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate, clock):
-    """S = [S_0 ... S_{M-1}], S_m = 2 Re sum_k w_k zeta_k^m Q(z_k)^{-1} Y (real, deflated), its
-    columns ordered probe by probe. Each node is factorised (``factorise(z)``) when it is used
-    and dropped after: the memory is that of one factor. ``clock(phase)`` charges the CPU time
-    since its last call to ``phase``."""
+def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_moments, deflate, clock, real):
+    """S = [S_0 ... S_{M-1}], S_m = sum_k w_k zeta_k^m Q(z_k)^{-1} Y (deflated), its columns
+    ordered probe by probe; with ``real`` (a symmetric contour, nodes on its upper half) 2 Re of
+    that sum, the integral over the whole contour. Each node is factorised (``factorise(z)``)
+    when it is used and dropped after: the memory is that of one factor. ``clock(phase)``
+    charges the CPU time since its last call to ``phase``."""
     n, n_probes = probes.shape
     complex_probes = np.asfortranarray(probes.astype(complex))
     powers = np.arange(n_moments)
@@ -244,20 +252,30 @@ def _filtered_moments(factorise, nodes, weights, center, radius, probes, n_momen
         del lu
         clock("solve")
         if moments is None:  # allocated after the first factor passed the memory check
-            moments = np.zeros((n_moments, n_probes * n), order="F")
-        # 2 Re(c X) = 2 (Re c Re X - Im c Im X): one product with the (Re X, Im X) pairs of the
-        # solution, read in place (column-major complex is (Re, Im) interleaved per entry),
-        # added into the moments by BLAS (no temporary of their size)
-        coefficient = 2.0 * w * ((z - center) / radius) ** powers
-        pairs = solved.T.view(np.float64).reshape(n_probes * n, 2)
-        moments = blas.dgemm(
-            1.0,
-            np.stack([coefficient.real, -coefficient.imag], axis=1),
-            pairs.T,
-            beta=1.0,
-            c=moments,
-            overwrite_c=True,
-        )
+            moments = np.zeros((n_moments, n_probes * n), dtype=float if real else complex, order="F")
+        # added into the moments by BLAS, the solution read in place (no temporary of their size)
+        coefficient = w * ((z - center) / radius) ** powers
+        if real:
+            # 2 Re(c X) = 2 (Re c Re X - Im c Im X): one product with the (Re X, Im X) pairs of
+            # the solution (column-major complex is (Re, Im) interleaved per entry)
+            pairs = solved.T.view(np.float64).reshape(n_probes * n, 2)
+            moments = blas.dgemm(
+                1.0,
+                2.0 * np.stack([coefficient.real, -coefficient.imag], axis=1),
+                pairs.T,
+                beta=1.0,
+                c=moments,
+                overwrite_c=True,
+            )
+        else:
+            moments = blas.zgemm(
+                1.0,
+                coefficient[:, None],
+                solved.T.reshape(1, n_probes * n),
+                beta=1.0,
+                c=moments,
+                overwrite_c=True,
+            )
         clock("moments")
     moments = moments.T.reshape(n_probes, n, n_moments).transpose(1, 0, 2).reshape(n, n_probes * n_moments)
     return deflate(moments)
@@ -275,18 +293,20 @@ def _orthonormal_basis(block: np.ndarray, rank_tolerance: float = 1e-12) -> np.n
 class Slice:
     """Eigenvalues reported by one slice: omega in [low, high] (all real ones too when low is
     0), filtered through ``contour``; ``estimate`` is the eigenvalue count of the undamped
-    problem inside the contour and its mirror image (2 per mode), ``band_estimate`` its mode
-    count in [low, high]."""
+    problem inside the contour (with its mirror image when it is symmetric: 2 per mode),
+    ``band_estimate`` its mode count in [low, high]."""
 
     low: float
     high: float
     contour: Ellipse | Rectangle
     estimate: int
     band_estimate: int
-    filtered_estimate: int = 0  # eigenvalues (2 per mode) whose filter weight the subspace must resolve
+    filtered_estimate: int = (
+        0  # eigenvalues (counted as ``estimate``) whose filter weight the subspace must resolve
+    )
 
 
-def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes, tolerance, count):
+def _plan_slices(gamma_hat, norms, mu_root, omega_max, edges, overlap, n_nodes, tolerance, count):
     """Slices of the window between the ``edges``: each reports ``overlap`` of its neighbours'
     heights beyond its edges. The lowest one is filtered on a rectangle (as tall as 1.15 times
     its band, 2 n_nodes Gauss-Legendre nodes on its upper half); the others, whose complex
@@ -294,6 +314,7 @@ def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes,
     unit eigenvector v, on an ellipse of ``n_nodes`` with its tips 1 / REPORTED_HEIGHT beyond
     their bands, ELLIPSE_ASPECT as wide as tall or wide enough for the damping. Each slice's
     ``filtered_estimate`` counts the eigenvalues of :func:`filtered_band` at ``tolerance``."""
+    norm_g = norms[1]
     edges = [0.0, *edges, omega_max]
     slices = []
     for j in range(len(edges) - 1):
@@ -316,11 +337,19 @@ def _plan_slices(gamma_hat, norm_g, mu_root, omega_max, edges, overlap, n_nodes,
             b = hy / REPORTED_HEIGHT
             contour = Ellipse(complex(-hx, 0.5 * (high + low)), max(2.5 * hx, ELLIPSE_ASPECT * b), b, n_nodes)
         bottom = 0.0 if j == 0 else contour.center.imag - contour.b
-        estimate = 2 * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else 2))
+        # a symmetric contour filters each mode's eigenvalue and its conjugate, another one only
+        per_mode = 2 if contour.symmetric else 1
+        estimate = per_mode * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else 2))
         band_estimate = count(high**2) - (count(low**2) if low > 0 else 2)
         real_parts = tuple(-0.5 * gamma_hat * norm_g * np.linspace(0.0, 1.0, 3))
-        tail = filtered_band(contour, (low, high), (real_parts, 4 * contour.top), tolerance)
-        filtered = 2 * (count(tail[1] ** 2) - (count(tail[0] ** 2) if tail[0] > 0 else 2))
+        tail = filtered_band(
+            contour,
+            (low, high),
+            (real_parts, 4 * contour.top),
+            tolerance / TAIL_MARGIN,
+            (norms[0], gamma_hat * norm_g),
+        )
+        filtered = per_mode * (count(tail[1] ** 2) - (count(tail[0] ** 2) if tail[0] > 0 else 2))
         slices.append(
             Slice(low, high, contour, max(estimate, 0), max(band_estimate, 0), max(filtered, estimate, 0))
         )
@@ -336,11 +365,11 @@ def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
     )
 
 
-def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) -> None:
+def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int, real: bool = True) -> None:
     """Refuse (JnsError) a slice whose filter would need more than ``memory`` bytes: one factor,
-    its moments, their basis and vectors (n x r, 8 bytes, about 4 copies) and the projected
-    companion matrix with its eigenvectors (2r square, complex, about 3 copies)."""
-    need = factor_bytes + 32 * n_dof * n_columns + 3 * 16 * (2 * n_columns) ** 2
+    its moments, their basis and vectors (n x r, 8 bytes, 16 unless ``real``, about 4 copies)
+    and the projected companion matrix with its eigenvectors (2r square, complex, about 3 copies)."""
+    need = factor_bytes + (32 if real else 64) * n_dof * n_columns + 3 * 16 * (2 * n_columns) ** 2
     if need > memory:
         raise JnsError(
             f"the contour solve needs about {need / 2**30:.2g} GiB for {n_columns} filter columns, "
@@ -351,6 +380,72 @@ def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int) 
 
 def _factor_bytes(factor) -> int:
     return 20 * factor.nnz  # complex values and int32 indices of the stored factors
+
+
+def _adjoint(basis):
+    return basis.T.conj() if np.iscomplexobj(basis) else basis.T  # no copy of a real one
+
+
+def _project(matrix, basis):
+    """basis^H matrix basis."""
+    return _adjoint(basis) @ (matrix @ basis)
+
+
+def _ritz_pairs(basis, k_red, g_red, gamma_hat, piece: Slice, norms, clock):
+    """Rayleigh-Ritz on the projected QEP: the Ritz values in the slice's band (omega >= 0),
+    their vectors, and the count of Ritz values in its contour."""
+    r = basis.shape[1]
+    companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
+    theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
+    clock("eig")
+    if not np.all(np.isfinite(theta)):
+        raise JnsError(
+            f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
+            "gamma_hat is too large for the solver"
+        )
+    in_contour = int(piece.contour.contains(theta).sum())
+    in_band = (
+        (theta.imag >= -1e-10 * math.sqrt(norms[0]))
+        & (theta.imag <= piece.high)
+        & ((theta.imag >= piece.low) if piece.low > 0 else True)
+    )
+    theta, y = theta[in_band], z[:r, in_band]
+    if np.iscomplexobj(basis):
+        vectors = basis @ y
+    else:  # real products: no complex copy of the basis
+        vectors = basis @ y.real + 1j * (basis @ y.imag)
+    return theta, vectors, in_contour
+
+
+def _inverse_iteration(factorise, stiffness, damping, gamma_hat, theta, vectors):
+    """Q(theta)^{-1} Q'(theta) v for each Ritz pair (theta, v), Q'(z) = 2 z I + gamma_hat Gamma':
+    one step of inverse iteration, which multiplies the eigenvector's share of v by about
+    1 / |theta - lambda|."""
+    steps = np.empty_like(vectors)
+    for j, (lam, v) in enumerate(zip(theta, vectors.T)):
+        steps[:, j] = factorise(lam).solve(2 * lam * v + gamma_hat * (damping @ v))
+    return steps
+
+
+def _extend_basis(basis, reduced, extra, matrices, complex_basis):
+    """The orthonormal basis with ``extra``'s directions outside it added (their real and
+    imaginary parts for a real basis), and the projected matrices extended to match."""
+    extra = extra[:, np.isfinite(extra).all(axis=0)]  # a step from an exact eigenvalue: none
+    if not complex_basis:
+        extra = np.hstack([extra.real, extra.imag])
+    norm = np.linalg.norm(extra, axis=0)
+    for _ in range(2):  # classical Gram-Schmidt, twice: orthogonal to working precision
+        extra = extra - basis @ (_adjoint(basis) @ extra)
+    keep = np.linalg.norm(extra, axis=0) > 1e-12 * norm
+    if not keep.any():
+        return basis, reduced
+    extra = _orthonormal_basis(extra[:, keep])
+    extended = []
+    for matrix, red in zip(matrices, reduced):
+        product = matrix @ extra
+        side = _adjoint(basis) @ product
+        extended.append(np.block([[red, side], [_adjoint(side), _adjoint(extra) @ product]]))
+    return np.hstack([basis, extra]), extended
 
 
 def _solve_slice(
@@ -377,7 +472,9 @@ def _solve_slice(
     matrices' order)."""
     n_dof = stiffness.shape[0]
     cpu_start = time.process_time()
-    phases = dict.fromkeys(("factorise", "solve", "moments", "basis", "projection", "eig", "errors"), 0.0)
+    phases = dict.fromkeys(
+        ("factorise", "solve", "moments", "basis", "projection", "eig", "errors", "refine"), 0.0
+    )
     last = [cpu_start]
 
     def clock(phase):
@@ -392,9 +489,10 @@ def _solve_slice(
         return block - t @ (t.T @ block)
 
     def check_memory(n_columns, factor_bytes):
-        _check_memory(n_dof, n_columns, factor_bytes, memory)
+        _check_memory(n_dof, n_columns, factor_bytes, memory, piece.contour.symmetric)
 
     contour = piece.contour
+    complex_basis = not contour.symmetric
     nodes, weights = contour.quadrature()
     n_probes = _initial_probes(piece, n_moments, n_dof)
     stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
@@ -414,7 +512,7 @@ def _solve_slice(
         f"about {piece.estimate} eigenvalues in the contour"
     )
 
-    moments = np.empty((n_dof, 0))
+    moments = np.empty((n_dof, 0), dtype=complex if complex_basis else float)
     new_probes, previous = n_probes, None
     while True:
         probes = deflate(rng.standard_normal((n_dof, new_probes)))
@@ -422,44 +520,52 @@ def _solve_slice(
             [
                 moments,
                 _filtered_moments(
-                    factorise, nodes, weights, center, radius, probes, n_moments, deflate, clock
+                    factorise,
+                    nodes,
+                    weights,
+                    center,
+                    radius,
+                    probes,
+                    n_moments,
+                    deflate,
+                    clock,
+                    not complex_basis,
                 ),
             ]
         )
         basis = _orthonormal_basis(moments)
         clock("basis")
-        r = basis.shape[1]
-        k_red = basis.T @ (stiffness @ basis)
-        g_red = basis.T @ (damping @ basis)
+        reduced = [_project(matrix, basis) for matrix in (stiffness, damping)]
         clock("projection")
-        companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(r), np.zeros((r, r))]])
-        theta, z = la.eig(companion, overwrite_a=True, check_finite=False)
-        clock("eig")
-        if not np.all(np.isfinite(theta)):
-            raise JnsError(
-                f"the projected eigenproblem at gamma_hat = {gamma_hat:g} is not finite: "
-                "gamma_hat is too large for the solver"
+        for refinement in range(REFINEMENTS + 1):
+            r = basis.shape[1]
+            theta, vectors, in_contour = _ritz_pairs(basis, *reduced, gamma_hat, piece, norms, clock)
+            errors = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
+            clock("errors")
+            # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
+            # without an eigenpair of the full problem behind them are told apart by their error
+            converged = errors <= tolerance
+            found = int(converged.sum())
+            log(
+                f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, "
+                f"subspace {r}: {in_contour} in the contour, {found} converged in the band "
+                f"({len(theta) - found} not)"
             )
-        in_contour = int(contour.contains(theta).sum())
-        in_band = (
-            (theta.imag >= -1e-10 * math.sqrt(norms[0]))
-            & (theta.imag <= piece.high)
-            & ((theta.imag >= piece.low) if piece.low > 0 else True)
-        )
-        theta, y = theta[in_band], z[:r, in_band]
-        vectors = basis @ y.real + 1j * (basis @ y.imag)  # real products: no complex copy of the basis
-        error = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
-        clock("errors")
-        # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
-        # without an eigenpair of the full problem behind them are told apart by their error
-        converged = error <= tolerance
-        theta, vectors, error = theta[converged], vectors[:, converged], error[converged]
+            # a few pairs short of the count, close to converging: one inverse-iteration vector
+            # each, added to the subspace (a factorisation apiece instead of a new filter pass)
+            near = ~converged & (errors <= 1e-4)
+            short = piece.band_estimate - found
+            if not 0 < short <= max(4, 0.05 * piece.band_estimate) or refinement == REFINEMENTS:
+                break
+            extra = _inverse_iteration(
+                factorise, stiffness, damping, gamma_hat, theta[near], vectors[:, near]
+            )
+            basis, reduced = _extend_basis(
+                basis, reduced, deflate(extra), (stiffness, damping), complex_basis
+            )
+            clock("refine")
+        theta, vectors, error = theta[converged], vectors[:, converged], errors[converged]
         worst = float(error.max()) if len(error) else 0.0
-        found = len(theta)
-        log(
-            f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, subspace {r}: "
-            f"{in_contour} in the contour, {found} converged in the band ({int(in_band.sum()) - found} not)"
-        )
         # done when the count is that of the undamped problem, or stays when the block grows
         good = r >= 1.25 * in_contour
         if (
@@ -548,12 +654,14 @@ def contour_modes(
 ) -> Modes:
     """The modes with |omega_hat| < omega_max, by contour-integral projection in slices.
 
-    The window is cut at ``slice_edges`` (default: about ``modes_per_slice`` undamped modes per
-    slice, with a 2-d Debye solid's N(omega) ~ omega^2) and each slice is filtered on its own
-    contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node factorised once per probe
-    block and dropped after its solve (a slice holds one factor at a time). Mode
-    counts come from the inertia of K' - omega^2 I (:func:`stiffness_count`). Neighbouring slices overlap by ``overlap`` of
-    their heights and must agree on the eigenvalues there (:func:`_merge_slices`). With
+    The window is cut at ``slice_edges`` (default: :func:`default_slice_edges`) and each slice
+    is filtered on its own contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node
+    factorised once per probe block and dropped after its solve (a slice holds one factor at a
+    time). The lowest slice, symmetric about the real axis, works in real arithmetic; the
+    others filter their upper half-plane alone, in complex arithmetic, with half the columns.
+    Mode counts come from the inertia of K' - omega^2 I (:func:`stiffness_count`). Neighbouring
+    slices overlap by ``overlap`` of their heights and must agree on the eigenvalues there
+    (:func:`_merge_slices`). With
     ``workers`` > 1 the slices are solved in that many processes; the result does not depend
     on it (each slice has its own seeded probes). Each process uses one BLAS thread: SuperLU's
     supernodes are small, and threads on them cost several times more than one (10 times on a
@@ -571,7 +679,7 @@ def contour_modes(
     if not math.isfinite(gamma_hat * norms[1]):
         raise JnsError(f"gamma_hat = {gamma_hat:g} times ||Gamma'|| overflows")
     # the whole solve in one fill-reducing order: each factorisation skips its own ordering
-    order = fill_reducing_order(stiffness, norms[0])
+    order = nested_dissection_order(stiffness)
     ordered_k, ordered_g = stiffness[order][:, order].tocsc(), damping[order][:, order].tocsc()
     translation = translations(n_dof // 2)[order]
     count_in_order = partial(stiffness_count, ordered_k, permc_spec="NATURAL")
@@ -597,12 +705,11 @@ def contour_modes(
             else 0.0
         )
         if slice_edges is None:
-            n_slices = max(1, round(n_undamped / modes_per_slice))
-            slice_edges = omega_max * np.sqrt(np.arange(1, n_slices) / n_slices)
+            slice_edges = default_slice_edges(omega_max, n_undamped, modes_per_slice)
         slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
         plan = (
             gamma_hat,
-            norms[1],
+            norms,
             math.sqrt(max(0.0, -mu)),
             omega_max,
             slice_edges,
@@ -625,6 +732,7 @@ def contour_modes(
                 n_moments * _initial_probes(piece, n_moments, n_dof),
                 factor.result(),
                 memory_limit() // workers,
+                piece.contour.symmetric,
             )
         progress(f"{len(slices)} slice(s), {n_undamped} undamped modes below omega_max")
 
@@ -633,10 +741,12 @@ def contour_modes(
             options["log"] = _no_log
         else:
             options["log"] = progress
-        # the costliest slices first (nodes times eigenvalues), so that no worker waits long at the end
+        # the costliest slices first (nodes times filtered eigenvalues: the solves), so that no
+        # worker waits long at the end
         futures = {}
         for j in sorted(
-            range(len(slices)), key=lambda j: -len(slices[j].contour.quadrature()[0]) * slices[j].estimate
+            range(len(slices)),
+            key=lambda j: -len(slices[j].contour.quadrature()[0]) * slices[j].filtered_estimate,
         ):
             futures[j] = pool.submit(
                 _solve_slice,
@@ -673,6 +783,14 @@ def contour_modes(
         "slices": [s for _, _, s in results],
     }
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
+
+
+def default_slice_edges(omega_max: float, n_modes: int, modes_per_slice: int) -> np.ndarray:
+    """Edges of about ``modes_per_slice`` of the ``n_modes`` modes below ``omega_max`` per
+    slice, half as many in the lowest (its real arithmetic filters each mode's two eigenvalues),
+    placed by a 2-d Debye solid's count N(omega) ~ omega^2."""
+    n_slices = max(1, round(n_modes / modes_per_slice))
+    return omega_max * np.sqrt((np.arange(1, n_slices) - 0.5) / (n_slices - 0.5))
 
 
 def _no_log(line: str) -> None:
