@@ -5,15 +5,21 @@ import sys
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 import xarray as xr
 from conftest import triangular_crystal
 
 import jns.modes.solve as modes_module
 from jns.errors import JnsError
 from jns.io import write_packing
-from jns.matrices import damping_matrix, stiffness_matrix
+from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
 from jns.modes.contour import (
     Ellipse,
+    Slice,
+    _extend_basis,
+    _inverse_iteration,
+    _ritz_pairs,
     contour_modes,
     default_slice_edges,
     filter_values,
@@ -263,3 +269,36 @@ def test_the_lowest_default_slice_holds_half_the_modes_of_the_others():
     debye_counts = np.diff(490 * (edges / 0.1) ** 2)  # N(omega) ~ omega^2
     np.testing.assert_allclose(debye_counts, [70, 140, 140, 140])
     assert len(default_slice_edges(0.1, 40, 120)) == 0
+
+
+def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvector(packings):
+    """A subspace with nine exact eigenvectors and a tenth spoilt at 1e-6 leaves that pair
+    unconverged; one inverse-iteration vector added to it converges it to the tolerance."""
+    stiffness, damping = matrices(packings[(0.02, 1)])
+    gamma_hat, norms = 0.01, (spectral_norm(stiffness), spectral_norm(damping))
+    dense = dense_modes(stiffness, damping, gamma_hat)
+    chosen = np.flatnonzero(dense.omega_hat > 0)[20:30]
+    target = dense.eigenvalue[chosen[-1]]
+    vectors = dense.vectors[:, chosen].copy()
+    vectors[:, -1] += 1e-6 * np.random.default_rng(1).standard_normal(vectors.shape[0])
+    basis = np.linalg.qr(vectors)[0]
+    reduced = [basis.T.conj() @ (m @ basis) for m in (stiffness, damping)]
+    piece = Slice(0.0, 10.0, Ellipse(0j, 10.0, 10.0, 32), 0, 0)
+    identity = sp.identity(stiffness.shape[0], format="csc")
+
+    def factorise(z):
+        return spla.splu((z * z * identity + z * gamma_hat * damping + stiffness).tocsc())
+
+    def worst_error_near_target(basis, reduced):
+        theta, v, _ = _ritz_pairs(basis, *reduced, gamma_hat, piece, norms, lambda phase: None)
+        nearest = np.argmin(np.abs(theta - target))
+        error = backward_errors(stiffness, damping, gamma_hat, theta[[nearest]], v[:, [nearest]], norms)[0]
+        return theta[nearest], v[:, nearest], error
+
+    theta, v, before = worst_error_near_target(basis, reduced)
+    assert before > 1e-9
+    step = _inverse_iteration(factorise, stiffness, damping, gamma_hat, theta[None], v[:, None])
+    basis, reduced = _extend_basis(basis, reduced, step, (stiffness, damping), complex_basis=True)
+    assert basis.shape[1] == 11 and np.allclose(basis.T.conj() @ basis, np.eye(11), atol=1e-12)
+    theta, _, after = worst_error_near_target(basis, reduced)
+    assert after <= 1e-10 and abs(theta - target) <= 1e-9 * abs(target)

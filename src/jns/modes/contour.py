@@ -465,11 +465,13 @@ def _solve_slice(
     """Rayleigh-Ritz on the filtered subspace of one slice; the eigenvalues in its band with
     omega >= 0 and backward error <= ``tolerance``, their vectors and a summary. The probe
     block starts at :func:`_initial_probes` (the filter's tail outside the contour needs
-    columns too: its eigenvectors reach the in-band ones at the tolerance) and grows
-    by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the contour and the count of
-    converged eigenvalues in the band equals the undamped problem's there, or the previous,
-    smaller block's. ``translation`` is the orthonormal basis of the rigid translations (in the
-    matrices' order)."""
+    columns too: its eigenvectors reach the in-band ones at the tolerance). A pass a few
+    converged eigenvalues short of the undamped problem's count in the band adds one
+    inverse-iteration vector per unconverged Ritz pair (up to REFINEMENTS rounds); otherwise
+    the block grows by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the
+    contour and the count of converged eigenvalues in the band equals the undamped problem's
+    there, or the previous, smaller block's. ``translation`` is the orthonormal basis of the
+    rigid translations (in the matrices' order)."""
     n_dof = stiffness.shape[0]
     cpu_start = time.process_time()
     phases = dict.fromkeys(
@@ -555,7 +557,10 @@ def _solve_slice(
             # each, added to the subspace (a factorisation apiece instead of a new filter pass)
             near = ~converged & (errors <= 1e-4)
             short = piece.band_estimate - found
-            if not 0 < short <= max(4, 0.05 * piece.band_estimate) or refinement == REFINEMENTS:
+            if (
+                not (0 < short <= max(4, 0.05 * piece.band_estimate) and near.any())
+                or refinement == REFINEMENTS
+            ):
                 break
             extra = _inverse_iteration(
                 factorise, stiffness, damping, gamma_hat, theta[near], vectors[:, near]
