@@ -298,7 +298,7 @@ def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvec
     theta, v, before = worst_error_near_target(basis, reduced)
     assert before > 1e-9
     step = _inverse_iteration(factorise, stiffness, damping, gamma_hat, theta[None], v[:, None])
-    basis, reduced = _extend_basis(basis, reduced, step, (stiffness, damping), complex_basis=True)
+    basis, reduced = _extend_basis(basis, reduced, step, (stiffness, damping))
     assert basis.shape[1] == 11 and np.allclose(basis.T.conj() @ basis, np.eye(11), atol=1e-12)
     theta, _, after = worst_error_near_target(basis, reduced)
     assert after <= 1e-10 and abs(theta - target) <= 1e-9 * abs(target)

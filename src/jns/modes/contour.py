@@ -427,11 +427,11 @@ def _inverse_iteration(factorise, stiffness, damping, gamma_hat, theta, vectors)
     return steps
 
 
-def _extend_basis(basis, reduced, extra, matrices, complex_basis):
+def _extend_basis(basis, reduced, extra, matrices):
     """The orthonormal basis with ``extra``'s directions outside it added (their real and
     imaginary parts for a real basis), and the projected matrices extended to match."""
     extra = extra[:, np.isfinite(extra).all(axis=0)]  # a step from an exact eigenvalue: none
-    if not complex_basis:
+    if not np.iscomplexobj(basis):
         extra = np.hstack([extra.real, extra.imag])
     norm = np.linalg.norm(extra, axis=0)
     for _ in range(2):  # classical Gram-Schmidt, twice: orthogonal to working precision
@@ -565,9 +565,7 @@ def _solve_slice(
             extra = _inverse_iteration(
                 factorise, stiffness, damping, gamma_hat, theta[near], vectors[:, near]
             )
-            basis, reduced = _extend_basis(
-                basis, reduced, deflate(extra), (stiffness, damping), complex_basis
-            )
+            basis, reduced = _extend_basis(basis, reduced, deflate(extra), (stiffness, damping))
             clock("refine")
         theta, vectors, error = theta[converged], vectors[:, converged], errors[converged]
         worst = float(error.max()) if len(error) else 0.0
