@@ -7,9 +7,12 @@ gamma_hat = 0.1, omega_hat = 0.1 (0.7 omega_c). Side by side in one process, on 
 1. the full run (bond_style jns/network with dashpots, fix move drive, DFT callback) until
    the wave arrives, and the same step count with bond_style harmonic alone (same springs,
    fix nve on every atom, no drive, no callback). Target: throughput ratio >= 0.8.
+   The two alternate ``REPEATS`` times and each keeps its fastest (the least disturbed by
+   the machine; every time is printed).
 2. the frequency-domain steady state of the same channel, and of 2x and 4x its length, and
    both polarizations from one factorisation. Targets: at least 100 times faster than the
-   LAMMPS run; time linear in the length.
+   LAMMPS run; time linear in the length. Each solve is the fastest of ``REPEATS``, its
+   contact matrices assembled anew every time (as a run's would be).
 
 Usage: python bench/bench_waves.py
 """
@@ -24,10 +27,12 @@ import numpy as np
 
 from jns.packings.generator import generate_packing
 from jns.waves.channel import tile_channel
-from jns.waves.frequency import GlobalSolver, steady_state, steady_states
+from jns.waves.frequency import GlobalSolver, steady_states
 from jns.waves.lammps import ChannelSystem, drive_channel
 
 P_HAT, GAMMA_HAT, OMEGA_HAT, TILES = 0.02, 0.1, 0.1, 40
+AMPLITUDE = P_HAT / 100
+REPEATS = 3
 
 
 def bonds_only(channel, steps: int, dt: float) -> float:
@@ -40,20 +45,42 @@ def bonds_only(channel, steps: int, dt: float) -> float:
     return time.perf_counter() - start
 
 
+def fastest(channel, polarizations, **options) -> float:
+    """The fastest of ``REPEATS`` frequency-domain solves of ``channel`` at the benchmark's drive,
+    the channel's assembled matrices dropped before each."""
+    times = []
+    for _ in range(REPEATS):
+        channel.matrices.clear()
+        start = time.perf_counter()
+        steady_states(channel, polarizations, GAMMA_HAT, OMEGA_HAT, amplitude=AMPLITUDE, **options)
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def _seconds(times) -> str:
+    return ", ".join(f"{t:.2f}" for t in times)
+
+
 def main() -> None:
     packing = generate_packing(400, P_HAT, 1)
     channel = tile_channel(packing, TILES)
-    amplitude = P_HAT / 100
     print(f"channel: {channel.n} particles, {len(channel.contacts)} bonds, length {channel.box[0]:.0f}")
 
-    run = drive_channel(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
-    alone = bonds_only(channel, run.steps, run.dt)
+    runs, alone_times = [], []
+    for _ in range(REPEATS):
+        runs.append(drive_channel(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=AMPLITUDE))
+        alone_times.append(bonds_only(channel, runs[-1].steps, runs[-1].dt))
+    run = min(runs, key=lambda r: r.seconds)
+    alone = min(alone_times)
     full_rate, alone_rate = channel.n * run.steps / run.seconds, channel.n * run.steps / alone
     print(
-        f"LAMMPS, {run.steps} steps (dt {run.dt:.4f}, DFT every {run.stride} steps, arrival: {run.arrival}):"
+        f"LAMMPS, {run.steps} steps (dt {run.dt:.4f}, DFT every {run.stride} steps, arrival: {run.arrival}),"
+        f" fastest of {REPEATS} runs each, alternating:"
     )
-    print(f"  full jns run  {run.seconds:8.2f} s  {full_rate:.3g} atom-steps/s")
-    print(f"  bonds alone   {alone:8.2f} s  {alone_rate:.3g} atom-steps/s")
+    print(
+        f"  full jns run  {run.seconds:8.2f} s  {full_rate:.3g} atom-steps/s  (runs: {_seconds(r.seconds for r in runs)})"
+    )
+    print(f"  bonds alone   {alone:8.2f} s  {alone_rate:.3g} atom-steps/s  (runs: {_seconds(alone_times)})")
     print(f"  throughput ratio full / bonds alone: {full_rate / alone_rate:.3f} (target >= 0.8)")
 
     print(
@@ -62,24 +89,18 @@ def main() -> None:
     seconds = {}
     for factor in (1, 2, 4):
         longer = channel if factor == 1 else tile_channel(packing, factor * TILES)
-        start = time.perf_counter()
-        steady_state(longer, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
-        seconds[factor] = time.perf_counter() - start
+        seconds[factor] = fastest(longer, ("compression",))
         print(
             f"  {factor}x length ({longer.n:6d} particles): {seconds[factor]:7.3f} s"
             f"  (per unit length: {seconds[factor] / factor / seconds[1]:.2f} of 1x)"
         )
     # the whole-channel LU that the tile-by-tile elimination replaces, on the same system
-    start = time.perf_counter()
-    steady_state(channel, "compression", GAMMA_HAT, OMEGA_HAT, amplitude=amplitude, layout="global")
-    whole = time.perf_counter() - start
+    whole = fastest(channel, ("compression",), layout="global")
     print(
         f"  one LU of the whole channel ({GlobalSolver.__name__}): {whole:.3f} s, "
         f"{run.seconds / whole:.0f} times faster than LAMMPS"
     )
-    start = time.perf_counter()
-    steady_states(channel, ("compression", "shear"), GAMMA_HAT, OMEGA_HAT, amplitude=amplitude)
-    both = time.perf_counter() - start
+    both = fastest(channel, ("compression", "shear"))
     print(f"  both polarizations, one factorisation: {both:.3f} s ({both / 2:.3f} s per polarization)")
     print(
         f"  speed ratio LAMMPS / frequency domain at 1x: {run.seconds / seconds[1]:.0f} for one polarization,"

@@ -187,8 +187,23 @@ def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one
     prescribed = np.zeros_like(source)
     prescribed[np.flatnonzero(np.repeat(channel.wall, 2))[::2], 0] = -1e-3j
     whole = wave_frequency.GlobalSolver(channel, contact_part, diagonal).solve(prescribed, source)
-    tiled = wave_frequency.TiledSolver(channel, contact_part, diagonal, bulk).solve(prescribed, source)
+    m = 2 * (channel.n // channel.tiles)
+    near, tail = contact_part[: 3 * m][:, : 3 * m], contact_part[bulk * m :][:, bulk * m :]
+    tiled = wave_frequency.TiledSolver(channel, near, tail, diagonal, bulk).solve(prescribed, source)
     assert np.linalg.norm(tiled - whole) <= 1e-10 * np.linalg.norm(whole)
+
+
+def test_a_range_of_particles_gets_the_rows_and_columns_of_the_whole_channels_matrices(tile_100):
+    """The block of particles start..stop-1, assembled from the contacts that touch them only,
+    is that block of the whole assembly (diagonal entries summed over every contact)."""
+    channel = tile_channel(tile_100, 6)
+    whole = wave_frequency.contact_matrices(channel, "unstressed", "full")
+    for start, stop in ((0, 300), (200, 450), (350, channel.n)):
+        part = wave_frequency.contact_matrices(channel, "unstressed", "full", (start, stop))
+        for block, full in zip(part, whole):
+            reference = full[2 * start : 2 * stop][:, 2 * start : 2 * stop]
+            assert abs(block - reference).max() <= 1e-14 * abs(full).max()
+            assert block.nnz == reference.nnz
 
 
 def test_a_sweep_gives_the_runs_of_separate_jobs(tile_100):

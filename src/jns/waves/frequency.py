@@ -32,7 +32,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
-from jns.matrices import assemble, damping_blocks, stiffness_blocks
+from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
 from jns.waves.channel import POLARIZATIONS, Channel
 
 
@@ -96,8 +96,7 @@ def steady_states(
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    stiffness, damping = contact_matrices(channel, springs, dashpots)  # K', Gamma' (full: the paper's)
-    contact_part = stiffness + (1j * omega_hat * gamma_hat) * damping
+    contact_factor = 1j * omega_hat * gamma_hat  # the contact part is K' + i omega gamma_hat Gamma'
     drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
     diagonal = 1j * omega_hat * drag - omega_hat**2
     wall_dof = np.repeat(channel.wall, 2)
@@ -109,17 +108,24 @@ def steady_states(
     bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
     if layout == "tiled" and not bulk:
         raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
-    solver = (
-        TiledSolver(channel, contact_part, diagonal, bulk)
-        if bulk
-        else GlobalSolver(channel, contact_part, diagonal)
-    )
+    if bulk:
+        # only the first three tiles and the tail enter: the rest is the first bulk tile's copies
+        per_tile = n // channel.tiles
+        near, tail = (
+            contact_part(*contact_matrices(channel, springs, dashpots, particles), contact_factor)
+            for particles in ((0, 3 * per_tile), (bulk * per_tile, n))
+        )
+        solver = TiledSolver(channel, near, tail, diagonal, bulk)
+    else:
+        whole = contact_part(*contact_matrices(channel, springs, dashpots), contact_factor)
+        solver = GlobalSolver(channel, whole, diagonal)
     displacement = solver.solve(prescribed)
     slope = None
     if derivative:
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
-        change = 1j * gamma_hat * (damping @ displacement) + d_diagonal[:, None] * displacement
+        damped = blocks_times(channel.contacts, damping_blocks(channel.contacts, dashpots), displacement)
+        change = 1j * gamma_hat * damped + d_diagonal[:, None] * displacement
         slope = solver.solve(np.zeros_like(prescribed), -change)
     return {
         polarization: SteadyState(
@@ -132,20 +138,47 @@ def steady_states(
     }
 
 
-def contact_matrices(channel: Channel, springs: str, dashpots: str) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-    """K' and Gamma' of ``channel`` (2N x 2N, one sparsity pattern), assembled once per model
-    and kept on the channel."""
-    if (springs, dashpots) not in channel.matrices:
+def contact_matrices(
+    channel: Channel, springs: str, dashpots: str, particles: tuple[int, int] | None = None
+) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """K' and Gamma' of ``channel`` (one sparsity pattern), assembled once per model and kept on
+    the channel: the whole 2N x 2N matrices, or their rows and columns of the particles
+    ``particles`` = (start, stop) only, from the contacts that touch them."""
+    start, stop = particles or (0, channel.n)
+    key = (springs, dashpots, start, stop)
+    if key not in channel.matrices:
         contacts = channel.contacts
+        if (start, stop) != (0, channel.n):
+            inside = lambda index: (index >= start) & (index < stop)  # noqa: E731
+            contacts = contacts.subset(inside(contacts.i) | inside(contacts.j))
         # one assembly of K' + i Gamma': the parts sum separately, exactly as two assemblies would
         both = assemble(
             contacts, stiffness_blocks(contacts, springs) + 1j * damping_blocks(contacts, dashpots), channel.n
         )
-        channel.matrices[springs, dashpots] = tuple(
+        if (start, stop) != (0, channel.n):
+            both = both[2 * start : 2 * stop][:, 2 * start : 2 * stop]
+        channel.matrices[key] = tuple(
             sp.csr_matrix((part, both.indices, both.indptr), shape=both.shape)
             for part in (both.data.real, both.data.imag)
         )
-    return channel.matrices[springs, dashpots]
+    return channel.matrices[key]
+
+
+def contact_part(stiffness: sp.csr_matrix, damping: sp.csr_matrix, factor: complex) -> sp.csr_matrix:
+    """K' + ``factor`` Gamma' of :func:`contact_matrices`' pair (one pattern: no sparse addition)."""
+    return sp.csr_matrix(
+        (stiffness.data + factor * damping.data, stiffness.indices, stiffness.indptr), stiffness.shape
+    )
+
+
+def prescribed_identity(block: sp.csr_matrix, shift: np.ndarray, free: np.ndarray) -> sp.csr_matrix:
+    """``block`` + diag(``shift``) on the free degrees of freedom, with the prescribed ones' rows
+    and columns replaced by the identity's."""
+    rows = np.repeat(np.arange(block.shape[0]), np.diff(block.indptr))
+    keep = free[rows] & free[block.indices]
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(rows[keep], minlength=block.shape[0]))])
+    masked = sp.csr_matrix((block.data[keep], block.indices[keep], indptr), block.shape)
+    return (masked + sp.diags(np.where(free, shift, 1))).tocsr()
 
 
 def factorise(matrix: sp.spmatrix):
@@ -224,29 +257,34 @@ class TiledSolver:
     right-hand side reuses it.
     """
 
-    def __init__(self, channel: Channel, contact_part: sp.csr_matrix, diagonal: np.ndarray, bulk_tiles: int):
+    def __init__(
+        self,
+        channel: Channel,
+        near: sp.csr_matrix,
+        tail: sp.csr_matrix,
+        diagonal: np.ndarray,
+        bulk_tiles: int,
+    ):
+        """``near`` and ``tail``: the contact part (K' + i omega gamma_hat Gamma') on the rows and
+        columns of tiles 0..2 and of tiles b..T-1 (b = ``bulk_tiles``)."""
         tiles, bulk = channel.tiles, bulk_tiles
         self.bulk, self.n = bulk, channel.n
         self.m = m = 2 * (channel.n // tiles)
         self.free = free = np.repeat(channel.free, 2)
 
-        def diagonal_block(assembled_matrix: sp.csr_matrix, start: int, stop: int) -> sp.csr_matrix:
-            """The block of tiles start..stop-1, its diagonal shift added, prescribed rows and
-            columns replaced by the identity's."""
+        def diagonal_block(start: int, stop: int) -> sp.csr_matrix:
+            """Tiles start..stop-1 (within tiles 0..2) of ``near``, with their shift and prescribed rows."""
             rows = slice(m * start, m * stop)
-            block = assembled_matrix[rows][:, rows] + sp.diags(diagonal[rows])
-            keep = sp.diags(free[rows].astype(float))
-            return (keep @ block @ keep + sp.diags((~free[rows]).astype(float))).tocsr()
+            return prescribed_identity(near[rows][:, rows], diagonal[rows], free[rows])
 
         # tiles 0, 1 and 2: A_0, the bulk A = A_1, C = A_12
-        near = contact_part[: 3 * m].tocsr()
         self.wall_block = near[:m][:, :m] + sp.diags(diagonal[:m])
         coupling = near[m : 2 * m][:, 2 * m : 3 * m]
         pattern = coupling.tocoo()
         self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
         self.coupling_rl = coupling_rl = coupling[right][:, left].toarray()
-        self.first = first = factorise(diagonal_block(near, 0, 1))
-        self.bulk_lu = bulk_lu = factorise(diagonal_block(near, 1, 2))
+        self.first = first = factorise(diagonal_block(0, 1))
+        self.bulk_lu = bulk_lu = factorise(diagonal_block(1, 2))
         edges = np.zeros((m, len(left) + len(right)), dtype=complex)
         edges[left, np.arange(len(left))] = 1
         edges[right, len(left) + np.arange(len(right))] = 1
@@ -264,11 +302,12 @@ class TiledSolver:
             edge_inverse = g_rr + g_rl @ self.kernels[t] @ g_lr  # W_t = (S_t^{-1})_RR
             update = coupling_rl.T @ edge_inverse @ coupling_rl
         # the tail: S = A_tail - P_L E P_L^T, one sparse LU
-        tail_matrix = diagonal_block(contact_part, bulk, tiles)
-        rows, cols = np.meshgrid(left, left, indexing="ij")
+        rows = slice(m * bulk, None)
+        tail_matrix = prescribed_identity(tail, diagonal[rows], free[rows])
+        left_rows, left_cols = np.meshgrid(left, left, indexing="ij")
         size = tail_matrix.shape[0]
         tail_matrix = tail_matrix - sp.coo_matrix(
-            (update.ravel(), (rows.ravel(), cols.ravel())), shape=(size, size)
+            (update.ravel(), (left_rows.ravel(), left_cols.ravel())), shape=(size, size)
         )
         self.tail_lu = factorise(tail_matrix)
 
