@@ -226,14 +226,20 @@ def damaged_file(path, reason: str) -> str:
     return f"damaged file {path} ({reason}): delete it and rerun snakemake, which remakes it"
 
 
-def reduce_runs(paths, reduce, extract=lambda run: run):
-    """``reduce`` of ``extract`` of each per-run file of ``paths`` (read in full, one at a time),
-    or a one-line JnsError naming the damaged one: unreadable (truncated, not NetCDF) or
-    lacking what ``reduce`` needs."""
+def in_full(run: xr.Dataset) -> xr.Dataset:
+    """A run file's whole dataset, in memory (the default of :func:`reduce_runs`' ``extract``)."""
+    return run.load()
+
+
+def reduce_runs(paths, reduce, extract=in_full):
+    """``reduce`` of ``extract`` of each per-run file of ``paths`` (one at a time, open while
+    ``extract`` reads what it needs from it: by default all of it), or a one-line JnsError
+    naming the damaged one: unreadable (truncated, not NetCDF) or lacking what ``reduce`` needs."""
     runs = []
     for path in paths:
         try:
-            runs.append(extract(xr.load_dataset(path, engine="netcdf4")))
+            with xr.open_dataset(path, engine="netcdf4") as run:
+                runs.append(extract(run))
         except (OSError, ValueError, RuntimeError) as err:
             raise JnsError(damaged_file(path, f"unreadable: {str(err).splitlines()[0]}")) from None
     try:
@@ -249,7 +255,7 @@ def reduce_runs(paths, reduce, extract=lambda run: run):
         raise
 
 
-def reduce_runs_or_exit(paths, reduce, label: str, extract=lambda run: run):
+def reduce_runs_or_exit(paths, reduce, label: str, extract=in_full):
     """:func:`reduce_runs` for the workflow's cube scripts: a damaged input is one line, in the
     rule's log and on the console, and exit 1."""
     import sys
@@ -263,7 +269,7 @@ def reduce_runs_or_exit(paths, reduce, label: str, extract=lambda run: run):
 
 
 def cube_from_runs(
-    paths, reduce, path, config: dict, title: str, label: str, extract=lambda run: run
+    paths, reduce, path, config: dict, title: str, label: str, extract=in_full
 ) -> xr.Dataset:
     """:func:`reduce_runs_or_exit` written as a cube (:func:`write_cube`)."""
     cube = reduce_runs_or_exit(paths, reduce, label, extract)
