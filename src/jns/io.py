@@ -268,9 +268,7 @@ def reduce_runs_or_exit(paths, reduce, label: str, extract=in_full):
         raise SystemExit(1) from None
 
 
-def cube_from_runs(
-    paths, reduce, path, config: dict, title: str, label: str, extract=in_full
-) -> xr.Dataset:
+def cube_from_runs(paths, reduce, path, config: dict, title: str, label: str, extract=in_full) -> xr.Dataset:
     """:func:`reduce_runs_or_exit` written as a cube (:func:`write_cube`)."""
     cube = reduce_runs_or_exit(paths, reduce, label, extract)
     write_cube(cube, path, config, title)
