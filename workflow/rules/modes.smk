@@ -8,13 +8,14 @@ rule modes:
         scheme("modes", "logs"),
     benchmark:
         scheme("modes", "benchmarks")
-    # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short
-    # jobs: the two-core contour runs early, the one-core jobs fill both cores at the end
+    # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short jobs
     priority: 5
     conda:
         ENV
-    # dense LAPACK runs are best one per core; the contour solver uses both
-    threads: lambda wildcards: 1 if int(wildcards.N) <= 500 else 2
+    # one core each: dense LAPACK runs are best one per core, and `jns modes` solves the contour's
+    # slices in one process with one BLAS thread (jns.modes.contour), so two jobs side by side
+    # use both cores
+    threads: 1
     resources:
         mem_mb=job_memory("modes"),
         runtime=job_runtime("modes"),
