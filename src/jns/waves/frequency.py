@@ -149,8 +149,8 @@ def contact_matrices(
     if key not in channel.matrices:
         contacts = channel.contacts
         if (start, stop) != (0, channel.n):
-            inside = lambda index: (index >= start) & (index < stop)  # noqa: E731
-            contacts = contacts.subset(inside(contacts.i) | inside(contacts.j))
+            i, j = contacts.i, contacts.j
+            contacts = contacts.subset(((i >= start) & (i < stop)) | ((j >= start) & (j < stop)))
         # one assembly of K' + i Gamma': the parts sum separately, exactly as two assemblies would
         both = assemble(
             contacts, stiffness_blocks(contacts, springs) + 1j * damping_blocks(contacts, dashpots), channel.n
