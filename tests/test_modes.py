@@ -5,8 +5,6 @@ import sys
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 import xarray as xr
 from conftest import triangular_crystal
 
@@ -18,7 +16,9 @@ from jns.modes.contour import (
     Ellipse,
     Slice,
     _extend_basis,
+    _factorise_node,
     _inverse_iteration,
+    _project,
     _ritz_pairs,
     contour_modes,
     default_slice_edges,
@@ -282,12 +282,12 @@ def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvec
     vectors = dense.vectors[:, chosen].copy()
     vectors[:, -1] += 1e-6 * np.random.default_rng(1).standard_normal(vectors.shape[0])
     basis = np.linalg.qr(vectors)[0]
-    reduced = [basis.T.conj() @ (m @ basis) for m in (stiffness, damping)]
+    reduced = [_project(m, basis) for m in (stiffness, damping)]
     piece = Slice(0.0, 10.0, Ellipse(0j, 10.0, 10.0, 32), 0, 0)
-    identity = sp.identity(stiffness.shape[0], format="csc")
+    stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
 
     def factorise(z):
-        return spla.splu((z * z * identity + z * gamma_hat * damping + stiffness).tocsc())
+        return _factorise_node(z, stiffness_csc, damping_csc, gamma_hat)
 
     def worst_error_near_target(basis, reduced):
         theta, v, _ = _ritz_pairs(basis, *reduced, gamma_hat, piece, norms, lambda phase: None)

@@ -147,15 +147,15 @@ def contact_matrices(
     start, stop = particles or (0, channel.n)
     key = (springs, dashpots, start, stop)
     if key not in channel.matrices:
-        contacts = channel.contacts
-        if (start, stop) != (0, channel.n):
+        contacts, whole = channel.contacts, (start, stop) == (0, channel.n)
+        if not whole:
             i, j = contacts.i, contacts.j
             contacts = contacts.subset(((i >= start) & (i < stop)) | ((j >= start) & (j < stop)))
         # one assembly of K' + i Gamma': the parts sum separately, exactly as two assemblies would
         both = assemble(
             contacts, stiffness_blocks(contacts, springs) + 1j * damping_blocks(contacts, dashpots), channel.n
         )
-        if (start, stop) != (0, channel.n):
+        if not whole:
             both = both[2 * start : 2 * stop][:, 2 * start : 2 * stop]
         channel.matrices[key] = tuple(
             sp.csr_matrix((part, both.indices, both.indptr), shape=both.shape)
