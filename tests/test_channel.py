@@ -83,3 +83,24 @@ def test_channels_longer_than_the_packing_are_whole_tiles(packings, long_packing
     assert channel_plan(long_packing, 1.2 * long_packing.box[0]) == (2, None)
     with pytest.raises(JnsError, match="cannot be cut"):
         tile_channel(long_packing, 1, 1.2 * long_packing.box[0])
+
+
+@pytest.mark.parametrize("tiles", [1, 2, 5])
+def test_tiled_contacts_are_exactly_those_of_a_search_over_the_channel(packings, tiles):
+    """The channel's contacts come from the packing's own pairs repeated tile by tile; they are
+    the contacts a k-d tree search over the whole channel finds, bit for bit and in order,
+    also for small random boxes where a disk touches several images of another."""
+    from jns.contacts import find_contacts
+    from jns.packings.physics import Packing
+
+    rng = np.random.default_rng(tiles)
+    small = []
+    for n, side_x, side_y in ((30, 6.0, 6.0), (12, 3.1, 4.3), (4, 2.2, 2.9)):
+        box = np.array([side_x, side_y])
+        small.append(Packing(rng.uniform(0, 1, (n, 2)) * box, rng.choice([1.0, 1.4], n), box))
+    for packing in [packings[(0.02, 1)], packings[(0.1, 2)], *small]:
+        channel = tile_channel(packing, tiles)
+        searched = find_contacts(channel.position, channel.diameter, channel.box, periodic=(False, True))
+        assert len(searched) > 0
+        for field in ("i", "j", "shift", "separation", "distance", "overlap"):
+            np.testing.assert_array_equal(getattr(channel.contacts, field), getattr(searched, field))

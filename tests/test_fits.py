@@ -65,3 +65,24 @@ def test_slab_unwrapping_survives_a_phase_scatter_that_breaks_particle_unwrappin
     particles = fit_wave(x0, amplitude, phase, 0.15, 0.0, fit_fraction=1.0, unwrap="particles")
     assert slabs["k_hat"] == pytest.approx(k, rel=0.01)
     assert abs(particles["k_hat"] - k) > 0.1 * k
+
+
+def test_linear_fit_is_numpy_least_squares():
+    """Slope, intercept and R^2 against np.polyfit (weights: inverse variances, polyfit's w
+    their square roots), and an exact line."""
+    from jns.waves.fits import linear_fit
+
+    rng = np.random.default_rng(3)
+    x = rng.uniform(0, 300, 500)
+    y = 0.4 - 0.013 * x + 0.2 * rng.standard_normal(500)
+    weight = rng.uniform(0.5, 2.0, 500)
+    for w in (None, weight):
+        slope, intercept, r2 = linear_fit(x, y, w)
+        ones = np.ones_like(x) if w is None else w
+        expected = np.polyfit(x, y, 1, w=np.sqrt(ones))
+        np.testing.assert_allclose([slope, intercept], expected, rtol=1e-10)
+        residual = y - np.polyval(expected, x)
+        mean = np.sum(ones * y) / np.sum(ones)
+        assert r2 == pytest.approx(1 - np.sum(ones * residual**2) / np.sum(ones * (y - mean) ** 2), rel=1e-10)
+    assert linear_fit(x, 2.0 - 0.5 * x) == pytest.approx((-0.5, 2.0, 1.0), rel=1e-12)
+    assert np.isnan(linear_fit(np.full(5, 3.0), np.arange(5.0))[0])

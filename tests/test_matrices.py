@@ -11,6 +11,7 @@ from jns.matrices import (
     blocks_times,
     damping_blocks,
     damping_matrix,
+    damping_times,
     nested_dissection_order,
     rest_lengths,
     spring_forces,
@@ -104,6 +105,8 @@ def test_blocks_times_is_the_assembled_matrix_times_u(packings, model):
     for field in (u, u + 1j * rng.standard_normal(u.shape)):
         expected = assemble(contacts, blocks, packing.n) @ field
         assert np.allclose(blocks_times(contacts, blocks, field), expected, rtol=0, atol=1e-12)
+        if model != "stressed":
+            assert np.allclose(damping_times(contacts, field, model), expected, rtol=0, atol=1e-12)
 
 
 def test_nested_dissection_order_permutes_whole_particles_and_cuts_the_fill(packings):

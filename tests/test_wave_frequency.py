@@ -299,3 +299,29 @@ def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_10
         [*request.split(), "--gamma-hat", "0.05", "0.05", "--omega-hat", "0.2", "0.4", "--out", *outputs]
     )
     assert status == 2 and not list(folder.iterdir())  # no output, no temporary file
+
+
+def test_channels_of_one_drive_share_their_first_tiles_elimination_with_the_same_numbers(tile_100):
+    """A longer channel extends the shared elimination, a shorter one reuses it, and either
+    solves to the bits of its own elimination (the derivative too); another drive makes a new
+    one."""
+    from jns.waves.channel import first_tiles
+
+    longest = tile_channel(tile_100, 14)
+    shared = wave_frequency.SharedEliminations()
+    options = dict(amplitude=1e-3, derivative=True, layout="tiled")
+    kept = None
+    for tiles in (9, 14, 6):
+        channel = first_tiles(longest, tiles)
+        alone = steady_states(channel, ("compression", "shear"), 0.05, 0.3, **options)
+        together = steady_states(channel, ("compression", "shear"), 0.05, 0.3, shared=shared, **options)
+        kept = kept or shared.latest
+        assert shared.latest is kept
+        for polarization in ("compression", "shear"):
+            for name in ("displacement", "derivative"):
+                assert np.array_equal(
+                    getattr(alone[polarization], name), getattr(together[polarization], name)
+                )
+    assert len(kept.kernels) >= 8  # extended for the 14-tile channel
+    steady_states(longest, ("compression",), 0.05, 0.35, shared=shared, **options)
+    assert shared.latest is not kept

@@ -74,6 +74,14 @@ def find_contacts(
     diameter = np.asarray(diameter, dtype=float)
     box = np.asarray(box, dtype=float)
     reach = float(diameter.max()) if len(diameter) else 0.0
+    return touching(position, diameter, *candidate_pairs(position, box, reach, periodic))
+
+
+def candidate_pairs(
+    position: np.ndarray, box: np.ndarray, reach: float, periodic: tuple[bool, bool]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every (i, j, shift) with x_j + shift within ``reach`` of x_i (a k-d tree): shifts in the
+    upper half plane of :func:`_image_shifts`, i < j without a shift, i == j a self-image."""
     tree = cKDTree(position)
     parts = []
     for shift in _image_shifts(box, reach, periodic):
@@ -81,13 +89,17 @@ def find_contacts(
             pairs = tree.query_pairs(reach, output_type="ndarray")
             i, j = pairs[:, 0], pairs[:, 1]
         else:
-            # pairs (i, j) with x_j + shift within reach of x_i; i == j is a self-image contact
             sdm = tree.sparse_distance_matrix(cKDTree(position + shift), reach, output_type="ndarray")
             i, j = sdm["i"], sdm["j"]
         parts.append((i.astype(np.int64), j.astype(np.int64), np.broadcast_to(shift, (len(i), 2))))
-    i = np.concatenate([p[0] for p in parts])
-    j = np.concatenate([p[1] for p in parts])
-    shift = np.concatenate([p[2] for p in parts])
+    return tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
+
+
+def touching(
+    position: np.ndarray, diameter: np.ndarray, i: np.ndarray, j: np.ndarray, shift: np.ndarray
+) -> Contacts:
+    """The :class:`Contacts` among candidate pairs (i, j, shift) (:func:`candidate_pairs`): those
+    that overlap, sorted by (i, j, shift)."""
     separation = position[j] + shift - position[i]
     distance = np.hypot(separation[:, 0], separation[:, 1])
     overlap = 0.5 * (diameter[i] + diameter[j]) - distance

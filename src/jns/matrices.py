@@ -82,26 +82,31 @@ def damping_matrix(contacts: Contacts, n_particles: int, dashpots: str = "full")
     return assemble(contacts, damping_blocks(contacts, dashpots), n_particles)
 
 
-def blocks_times(contacts: Contacts, blocks: np.ndarray, u: np.ndarray) -> np.ndarray:
+def damping_times(contacts: Contacts, u: np.ndarray, dashpots: str = "full") -> np.ndarray:
+    """Gamma' u (:func:`damping_matrix`) for u (2N, k), without assembling the matrix."""
+    return blocks_times(contacts, None if dashpots == "full" else damping_blocks(contacts, dashpots), u)
+
+
+def blocks_times(contacts: Contacts, blocks: np.ndarray | None, u: np.ndarray) -> np.ndarray:
     """``assemble(contacts, blocks, N) @ u`` for u (2N, k), without assembling the matrix: each
-    contact adds B (u_i - u_j) to particle i and subtracts it from j."""
-    n = u.shape[0] // 2
-    per_particle = u.reshape(n, 2, -1)
-    pair = np.einsum("cab,cbk->cak", blocks, per_particle[contacts.i] - per_particle[contacts.j])
-    pair = pair.reshape(len(contacts), -1)
-    out = np.zeros((n, pair.shape[1]), dtype=pair.dtype)
-    for column in range(pair.shape[1]):
-        # bincount sums real weights: a complex product is summed part by part
-        parts = (
-            ((pair[:, column].real, 1.0), (pair[:, column].imag, 1j))
-            if np.iscomplexobj(pair)
-            else ((pair[:, column], 1.0),)
-        )
-        for part, unit in parts:
-            out[:, column] += unit * (
-                np.bincount(contacts.i, part, minlength=n) - np.bincount(contacts.j, part, minlength=n)
-            )
-    return out.reshape(u.shape)
+    contact adds B (u_i - u_j) to particle i and subtracts it from j (``blocks`` None: every
+    B the identity)."""
+    n, m = u.shape[0] // 2, len(contacts)
+    # the signed incidence matrix: row c is +1 at particle i and -1 at particle j
+    incidence = sp.csr_matrix(
+        (
+            np.tile([1.0, -1.0], m),
+            np.stack([contacts.i, contacts.j], axis=1).ravel(),
+            np.arange(0, 2 * m + 1, 2),
+        ),
+        shape=(m, n),
+    )
+    difference = (incidence @ u.reshape(n, -1)).reshape(m, 2, -1)  # u_i - u_j per contact
+    if blocks is None:
+        pair = difference
+    else:
+        pair = blocks[:, :, 0, None] * difference[:, None, 0] + blocks[:, :, 1, None] * difference[:, None, 1]
+    return (incidence.T @ pair.reshape(m, -1)).reshape(u.shape)
 
 
 def rest_lengths(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:

@@ -40,7 +40,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import least_squares
 
 from jns.errors import JnsError
 
@@ -158,6 +157,8 @@ def fit_line(omegas: np.ndarray, spectrum: np.ndarray, broadening: float = 0.0) 
     def residual(log_params):
         amplitude, omega_0, whole = np.exp(log_params)
         return (oscillator_line(x, amplitude, omega_0, whole - broadening * omega_0, broadening) - y) / scale
+
+    from scipy.optimize import least_squares  # here: every jns command imports this module's defaults
 
     try:
         fitted = least_squares(residual, start, method="lm", xtol=1e-14, ftol=1e-14, max_nfev=2000)

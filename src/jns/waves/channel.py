@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from jns.contacts import Contacts, find_contacts
+from jns.contacts import Contacts, candidate_pairs, find_contacts, touching
 from jns.errors import JnsError
 from jns.packings.physics import Packing
 
@@ -68,14 +68,35 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     inside = position[:, 0] < length
     position, diameter = position[inside], diameter[inside]
     box = np.array([length, packing.box[1]])
-    return _with_ends(
-        position,
-        diameter,
-        box,
-        int(tiles),
-        tile_length,
-        find_contacts(position, diameter, box, periodic=(False, True)),
+    if inside.all():
+        contacts = touching(position, diameter, *tiled_pairs(packing, tiles))
+    else:
+        contacts = find_contacts(position, diameter, box, periodic=(False, True))
+    return _with_ends(position, diameter, box, int(tiles), tile_length, contacts)
+
+
+def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The candidate pairs of the channel of ``tiles`` whole copies of ``packing`` in the form of
+    :func:`jns.contacts.candidate_pairs` with ``periodic=(False, True)`` (y shifts >= 0, i < j
+    without a shift), from the packing's own pairs repeated tile by tile: no search over the
+    channel. The reach has a margin over the channel's (the largest diameter), so the
+    contacts :func:`jns.contacts.touching` keeps are exactly those of a search."""
+    n, (side_x, side_y) = packing.n, packing.box
+    reach = float(packing.diameter.max()) * (1 + 1e-9)
+    i, j, shift = candidate_pairs(packing.position, packing.box, reach, (True, True))
+    across, up = (
+        np.rint(shift[:, 0] / side_x).astype(np.int64),
+        np.rint(shift[:, 1] / side_y).astype(np.int64),
     )
+    tile = np.arange(tiles)[:, None]
+    other = tile + across  # the tile of j's image
+    inside = (other >= 0) & (other < tiles)
+    first, second = (i + n * tile)[inside], (j + n * other)[inside]
+    up = np.broadcast_to(up, inside.shape)[inside]
+    swap = (up < 0) | ((up == 0) & (first > second))  # x_i - s near x_j: the pair (j, i) with shift -s
+    first, second = np.where(swap, second, first), np.where(swap, first, second)
+    up = np.abs(up)
+    return first, second, np.stack([np.zeros(len(up)), up * side_y], axis=1)
 
 
 def first_tiles(channel: Channel, tiles: int) -> Channel:
@@ -87,7 +108,8 @@ def first_tiles(channel: Channel, tiles: int) -> Channel:
             f"cannot take {tiles} tiles of a channel of {channel.tiles} tiles of length {channel.box[0]:.4g}"
         )
     n = channel.n // channel.tiles * tiles
-    contacts = channel.contacts.subset((channel.contacts.i < n) & (channel.contacts.j < n))
+    head = np.searchsorted(channel.contacts.i, n)  # sorted by i: the first particles' contacts lead
+    contacts = channel.contacts.subset(np.flatnonzero(channel.contacts.j[:head] < n))
     box = np.array([tiles * channel.tile_length, channel.box[1]])
     return _with_ends(
         channel.position[:n], channel.diameter[:n], box, int(tiles), channel.tile_length, contacts

@@ -21,17 +21,18 @@ from jns.waves.protocol import PROTOCOL, Protocol
 
 def linear_fit(x: np.ndarray, y: np.ndarray, weight: np.ndarray | None = None) -> tuple[float, float, float]:
     """Least-squares slope, intercept and coefficient of determination R^2 of y against x,
-    each point weighted by ``weight`` (inverse variances; default: all equal)."""
-    if weight is None:
-        slope, intercept = np.polyfit(x, y, 1)
-        weight = np.ones_like(y)
-    else:
-        slope, intercept = np.polyfit(x, y, 1, w=np.sqrt(weight))  # polyfit weights multiply residuals
-    residual = y - (slope * x + intercept)
-    mean = np.sum(weight * y) / np.sum(weight)
-    total = np.sum(weight * (y - mean) ** 2)
+    each point weighted by ``weight`` (inverse variances; default: all equal). The slope is
+    NaN where all x are equal."""
+    weight = np.ones_like(y) if weight is None else weight
+    total_weight = np.sum(weight)
+    x_mean, y_mean = np.sum(weight * x) / total_weight, np.sum(weight * y) / total_weight
+    dx, dy = x - x_mean, y - y_mean
+    spread = np.sum(weight * dx**2)
+    slope = np.sum(weight * dx * dy) / spread if spread > 0 else np.nan
+    residual = dy - slope * dx
+    total = np.sum(weight * dy**2)
     r2 = 1.0 - np.sum(weight * residual**2) / total if total > 0 else 1.0
-    return float(slope), float(intercept), float(r2)
+    return float(slope), float(y_mean - slope * x_mean), float(r2)
 
 
 UNWRAP_MODES = ("slabs", "particles")
@@ -93,9 +94,18 @@ def fit_wave(
     if keep.sum() < 3:
         return {**nan, "n_fit": int(keep.sum())}
     slope_a, _, r2_a = linear_fit(x0[keep], np.log(amplitude[keep]))
-    x_sorted, phi = unwrapped_phase(x0[keep], phase[keep], amplitude[keep], unwrap)
-    slope_p, _, r2_p = linear_fit(x_sorted, phi)
+    slope_p, r2_p = phase_fit(x0[keep], phase[keep], amplitude[keep], unwrap)
     return {**wave_numbers(slope_a, slope_p, r2_a, r2_p, omega), "n_fit": int(keep.sum())}
+
+
+def phase_fit(
+    x0: np.ndarray, phase: np.ndarray, amplitude: np.ndarray, unwrap: str = "slabs"
+) -> tuple[float, float]:
+    """Slope and R^2 of the unwrapped phase (:func:`unwrapped_phase`) against x0, over the
+    particles given (the fit region): minus k_hat."""
+    x_sorted, phi = unwrapped_phase(x0, phase, amplitude, unwrap)
+    slope, _, r2 = linear_fit(x_sorted, phi)
+    return slope, r2
 
 
 def wave_numbers(
@@ -149,3 +159,19 @@ def measure(
     keep = fit_region(x0, polarized, protocol.floor * drive, protocol.fit_fraction)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
     return fit, keep
+
+
+def measured_k(
+    x0: np.ndarray,
+    amplitude: np.ndarray,
+    phase: np.ndarray,
+    keep: np.ndarray,
+    polarization: str,
+    unwrap: str = "slabs",
+) -> float:
+    """The k_hat of :func:`measure` alone, over its fit region ``keep`` (NaN with fewer than 3
+    particles): the fit of other phases with the same amplitudes."""
+    if keep.sum() < 3:
+        return np.nan
+    along = POLARIZATIONS[polarization]
+    return -phase_fit(x0[keep], phase[keep, along], amplitude[keep, along], unwrap)[0]

@@ -32,7 +32,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
-from jns.matrices import assemble, blocks_times, damping_blocks, stiffness_blocks
+from jns.matrices import assemble, damping_blocks, damping_times, stiffness_blocks
 from jns.waves.channel import POLARIZATIONS, Channel
 
 
@@ -76,6 +76,7 @@ def steady_states(
     derivative: bool = False,
     layout: str = "auto",
     dashpots: str = "full",
+    shared: SharedEliminations | None = None,
 ) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
     ``polarizations``: one factorisation serves them all (only the right-hand side differs).
@@ -89,7 +90,8 @@ def steady_states(
     one of them (``tiled`` on a channel without 3 bulk tiles is an error). With ``derivative``, also dU / d omega_hat (the absorber moving
     with omega_hat when ``eta_max`` is its default) from the same factorisation: the solution
     of D(omega) U' = -(dD / d omega) U with U' = 0 on the wall and the fixed end, D the
-    dynamical matrix.
+    dynamical matrix. ``shared``: a :class:`SharedEliminations` that the tile-by-tile solves of
+    successive calls on channels of one tiling at one drive share (the same U).
     """
     n = channel.n
     length = float(channel.box[0])
@@ -115,7 +117,7 @@ def steady_states(
             contact_part(*contact_matrices(channel, springs, dashpots, particles), contact_factor)
             for particles in ((0, 3 * per_tile), (bulk * per_tile, n))
         )
-        solver = TiledSolver(channel, near, tail, diagonal, bulk)
+        solver = TiledSolver(channel, near, tail, diagonal, bulk, shared)
     else:
         whole = contact_part(*contact_matrices(channel, springs, dashpots), contact_factor)
         solver = GlobalSolver(channel, whole, diagonal)
@@ -124,7 +126,7 @@ def steady_states(
     if derivative:
         # dD / d omega: i gamma_hat Gamma' on the contacts, -2 omega + i d(omega eta) / d omega on the diagonal
         d_diagonal = (2j if scaled else 1j) * drag - 2 * omega_hat
-        damped = blocks_times(channel.contacts, damping_blocks(channel.contacts, dashpots), displacement)
+        damped = damping_times(channel.contacts, displacement, dashpots)
         change = 1j * gamma_hat * damped + d_diagonal[:, None] * displacement
         slope = solver.solve(np.zeros_like(prescribed), -change)
     return {
@@ -264,46 +266,26 @@ class TiledSolver:
         tail: sp.csr_matrix,
         diagonal: np.ndarray,
         bulk_tiles: int,
+        shared: SharedEliminations | None = None,
     ):
         """``near`` and ``tail``: the contact part (K' + i omega gamma_hat Gamma') on the rows and
-        columns of tiles 0..2 and of tiles b..T-1 (b = ``bulk_tiles``)."""
+        columns of tiles 0..2 and of tiles b..T-1 (b = ``bulk_tiles``). ``shared``: where the
+        elimination of tiles 0..b-1 is kept for the next channel of the same tiling and drive."""
         tiles, bulk = channel.tiles, bulk_tiles
         self.bulk, self.n = bulk, channel.n
         self.m = m = 2 * (channel.n // tiles)
         self.free = free = np.repeat(channel.free, 2)
-
-        def diagonal_block(start: int, stop: int) -> sp.csr_matrix:
-            """Tiles start..stop-1 (within tiles 0..2) of ``near``, with their shift and prescribed rows."""
-            rows = slice(m * start, m * stop)
-            return prescribed_identity(near[rows][:, rows], diagonal[rows], free[rows])
-
-        # tiles 0, 1 and 2: A_0, the bulk A = A_1, C = A_12
+        inputs = (near, diagonal[: 2 * m], free[: 2 * m])
+        if shared is None:
+            self.bulk_part = BulkElimination(*inputs)
+        else:
+            self.bulk_part = shared.elimination(*inputs)
+        update = self.bulk_part.extend(bulk)
         self.wall_block = near[:m][:, :m] + sp.diags(diagonal[:m])
-        coupling = near[m : 2 * m][:, 2 * m : 3 * m]
-        pattern = coupling.tocoo()
-        self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
-        self.coupling_rl = coupling_rl = coupling[right][:, left].toarray()
-        self.first = first = factorise(diagonal_block(0, 1))
-        self.bulk_lu = bulk_lu = factorise(diagonal_block(1, 2))
-        edges = np.zeros((m, len(left) + len(right)), dtype=complex)
-        edges[left, np.arange(len(left))] = 1
-        edges[right, len(left) + np.arange(len(right))] = 1
-        self.right_edges = edges[:, len(left) :]
-        z = bulk_lu.solve(edges)  # A^{-1} [P_L P_R]
-        self.z_left, self.z_right = z_left, z_right = z[:, : len(left)], z[:, len(left) :]
-        self.g_ll, self.g_rl, self.g_lr = g_ll, g_rl, g_lr = z_left[left], z_left[right], z_right[left]
-        g_rr = z_right[right]
-        # forward: the update E_t that tile t receives, and its kernel E_t (I - G_LL E_t)^{-1}
-        edge_inverse = first.solve(self.right_edges)[right]  # W_0 = (S_0^{-1})_RR
-        update = coupling_rl.T @ edge_inverse @ coupling_rl
-        self.kernels = {}
-        for t in range(1, bulk):
-            self.kernels[t] = np.linalg.solve((np.eye(len(left)) - g_ll @ update).T, update.T).T
-            edge_inverse = g_rr + g_rl @ self.kernels[t] @ g_lr  # W_t = (S_t^{-1})_RR
-            update = coupling_rl.T @ edge_inverse @ coupling_rl
         # the tail: S = A_tail - P_L E P_L^T, one sparse LU
         rows = slice(m * bulk, None)
         tail_matrix = prescribed_identity(tail, diagonal[rows], free[rows])
+        left = self.bulk_part.left
         left_rows, left_cols = np.meshgrid(left, left, indexing="ij")
         size = tail_matrix.shape[0]
         tail_matrix = tail_matrix - sp.coo_matrix(
@@ -314,14 +296,9 @@ class TiledSolver:
     def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
         """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
         ``prescribed`` (2N, k) on the wall (tile 0) and 0 on the fixed end."""
-        m, bulk, free, left, right = self.m, self.bulk, self.free, self.left, self.right
-        coupling_rl, g_ll, g_rl, g_lr, kernels = (
-            self.coupling_rl,
-            self.g_ll,
-            self.g_rl,
-            self.g_lr,
-            self.kernels,
-        )
+        m, bulk, free, part = self.m, self.bulk, self.free, self.bulk_part
+        left, right, coupling_rl, kernels = part.left, part.right, part.coupling_rl, part.kernels
+        g_ll, g_rl, g_lr = part.g_ll, part.g_rl, part.g_lr
         k = prescribed.shape[1]
         if source is not None:
             source = np.where(free[:, None], source, 0)
@@ -330,7 +307,7 @@ class TiledSolver:
         if source is not None:
             rhs = rhs + source[:m]
         rhs[~free[:m]] = prescribed[:m][~free[:m]]
-        q_first = self.first.solve(np.ascontiguousarray(rhs))
+        q_first = part.first.solve(np.ascontiguousarray(rhs))
         # forward: the reduced right-hand side P_L^T r_t that tile t receives; with a source,
         # y_t = A^{-1} s_t adds to each bulk tile's solution
         reduced = -coupling_rl.T @ q_first[right]
@@ -339,7 +316,7 @@ class TiledSolver:
             stacked = (
                 source[m : m * bulk].reshape(bulk - 1, m, k).transpose(1, 0, 2).reshape(m, (bulk - 1) * k)
             )
-            own = self.bulk_lu.solve(np.ascontiguousarray(stacked)).reshape(m, bulk - 1, k).transpose(1, 0, 2)
+            own = part.bulk_lu.solve(np.ascontiguousarray(stacked)).reshape(m, bulk - 1, k).transpose(1, 0, 2)
         for t in range(1, bulk):
             if source is None:
                 sigmas[t] = reduced + kernels[t] @ (g_ll @ reduced)  # S_t^{-1} P_L rho = Z_L sigma
@@ -360,13 +337,89 @@ class TiledSolver:
         next_left = tail_solution[left]
         for t in range(bulk - 1, 0, -1):
             pushed = coupling_rl @ next_left
-            x = self.z_left @ (sigmas[t] - kernels[t] @ (g_lr @ pushed)) - self.z_right @ pushed
+            x = part.z_left @ (sigmas[t] - kernels[t] @ (g_lr @ pushed)) - part.z_right @ pushed
             if source is not None:
                 x += own[t - 1]
             solution[m * t : m * (t + 1)] = x
             next_left = x[left]
-        solution[:m] = q_first - self.first.solve(self.right_edges @ (coupling_rl @ next_left))
+        solution[:m] = q_first - part.first.solve(part.right_edges @ (coupling_rl @ next_left))
         return solution
+
+
+class BulkElimination:
+    """The part of :class:`TiledSolver`'s elimination that tiles 0..2 alone decide: the LUs of
+    A_0 and of the bulk A, Z = A^{-1} [P_L P_R], and the updates E_t and kernels of bulk tiles
+    t = 1, 2, ... (:meth:`extend`). Tiles 0..b-1 of any channel of the same tiling and drive
+    are eliminated exactly alike, so the channels of one drive (a run's trial and run channels)
+    can share one (:class:`SharedEliminations`): the same numbers as eliminating each alone.
+
+    ``near``: the contact part on tiles 0..2; ``diagonal`` and ``free``: those of tiles 0 and 1.
+    """
+
+    def __init__(self, near: sp.csr_matrix, diagonal: np.ndarray, free: np.ndarray):
+        self.inputs = (near, diagonal, free)
+        m = len(diagonal) // 2
+
+        def diagonal_block(start: int, stop: int) -> sp.csr_matrix:
+            """Tiles start..stop-1 of ``near``, with their shift and prescribed rows."""
+            rows = slice(m * start, m * stop)
+            return prescribed_identity(near[rows][:, rows], diagonal[rows], free[rows])
+
+        coupling = near[m : 2 * m][:, 2 * m : 3 * m]  # C = A_12
+        pattern = coupling.tocoo()
+        self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
+        self.coupling_rl = coupling[right][:, left].toarray()
+        self.first = factorise(diagonal_block(0, 1))
+        self.bulk_lu = factorise(diagonal_block(1, 2))
+        edges = np.zeros((m, len(left) + len(right)), dtype=complex)
+        edges[left, np.arange(len(left))] = 1
+        edges[right, len(left) + np.arange(len(right))] = 1
+        self.right_edges = edges[:, len(left) :]
+        z = self.bulk_lu.solve(edges)
+        self.z_left, self.z_right = z_left, z_right = z[:, : len(left)], z[:, len(left) :]
+        self.g_ll, self.g_rl, self.g_lr = z_left[left], z_left[right], z_right[left]
+        self.g_rr = z_right[right]
+        edge_inverse = self.first.solve(self.right_edges)[right]  # W_0 = (S_0^{-1})_RR
+        # updates[t]: the E_t that tile t receives; kernels[t]: E_t (I - G_LL E_t)^{-1}
+        self.updates = {1: self.coupling_rl.T @ edge_inverse @ self.coupling_rl}
+        self.kernels: dict[int, np.ndarray] = {}
+
+    def extend(self, bulk: int) -> np.ndarray:
+        """The kernels of tiles 1..``bulk``-1 (computed once), and the update E_bulk of the tile
+        after them."""
+        eye = np.eye(len(self.left))
+        for t in range(len(self.kernels) + 1, bulk):
+            update = self.updates[t]
+            self.kernels[t] = np.linalg.solve((eye - self.g_ll @ update).T, update.T).T
+            edge_inverse = self.g_rr + self.g_rl @ self.kernels[t] @ self.g_lr  # W_t = (S_t^{-1})_RR
+            self.updates[t + 1] = self.coupling_rl.T @ edge_inverse @ self.coupling_rl
+        return self.updates[bulk]
+
+    def matches(self, near: sp.csr_matrix, diagonal: np.ndarray, free: np.ndarray) -> bool:
+        """Whether the elimination is that of these inputs (the same numbers)."""
+        own_near, own_diagonal, own_free = self.inputs
+        return (
+            own_near.shape == near.shape
+            and all(
+                np.array_equal(getattr(own_near, a), getattr(near, a)) for a in ("indptr", "indices", "data")
+            )
+            and np.array_equal(own_diagonal, diagonal)
+            and np.array_equal(own_free, free)
+        )
+
+
+class SharedEliminations:
+    """The latest :class:`BulkElimination`, for the next :class:`TiledSolver` of the same
+    tiling and drive (``steady_states(..., shared=)``); another one replaces it, so memory
+    stays that of one drive."""
+
+    def __init__(self):
+        self.latest: BulkElimination | None = None
+
+    def elimination(self, near: sp.csr_matrix, diagonal: np.ndarray, free: np.ndarray) -> BulkElimination:
+        if self.latest is None or not self.latest.matches(near, diagonal, free):
+            self.latest = BulkElimination(near, diagonal, free)
+        return self.latest
 
 
 def steady_state(

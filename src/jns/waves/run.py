@@ -17,8 +17,8 @@ import numpy as np
 from jns.packings.physics import Packing, packing_fraction, packing_record
 from jns.waves.channel import POLARIZATIONS, Channel, channel_plan, first_tiles, tile_channel
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
-from jns.waves.fits import measure
-from jns.waves.frequency import steady_states
+from jns.waves.fits import measure, measured_k
+from jns.waves.frequency import SharedEliminations, steady_states
 from jns.waves.protocol import PROTOCOL, Protocol, channel_length, drive_amplitude
 from jns.waves.quality import bragg_index, near_bragg
 from jns.waves.request import check_stability, network_limits
@@ -68,7 +68,10 @@ class ChannelCache:
     A channel of whole tiles is the first tiles of the longest one built so far
     (:func:`jns.waves.channel.first_tiles`: the same channel, without a contact search); the
     ``keep`` channels asked for last are kept (a sweep asks for the same trial and run
-    channels at neighbouring drives), and the network's limits (two tiles) by gamma_hat.
+    channels at neighbouring drives), the network's limits (two tiles) by gamma_hat and the
+    packing's record (:func:`jns.packings.physics.packing_record`). The
+    frequency solves of one drive share the elimination of their channels' common first tiles
+    (``eliminations``: :class:`jns.waves.frequency.SharedEliminations`).
     """
 
     def __init__(self, packing: Packing, keep: int = 4):
@@ -76,6 +79,8 @@ class ChannelCache:
         self.longest: Channel | None = None
         self.recent: dict[tuple, Channel] = {}
         self.limits: dict[tuple, tuple[float, float]] = {}
+        self.eliminations = SharedEliminations()
+        self.record = packing_record(packing)
 
     def check_stability(self, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
         """:func:`jns.waves.request.check_stability` on two tiles: the same bulk network as any longer
@@ -130,7 +135,8 @@ def estimate_waves(
     regime) to c.
     """
     plan = channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4)
-    trial = (cache or ChannelCache(packing)).channel(plan)
+    cache = cache or ChannelCache(packing)
+    trial = cache.channel(plan)
     x0 = trial.position[:, 0]
     if group_velocity is None:
         group_velocity = "secant" if settings.solver == "lammps" else "tangent"
@@ -147,8 +153,9 @@ def estimate_waves(
             springs=settings.springs,
             derivative=derivative,
             dashpots=settings.dashpots,
+            shared=cache.eliminations,
         )
-        return states, {
+        fits = {
             pol: measure(
                 x0,
                 state.amplitude,
@@ -158,11 +165,16 @@ def estimate_waves(
                 1.0,
                 x0 < state.absorber_start,
                 protocol=settings.protocol,
-            )[0]
+            )
             for pol, state in states.items()
         }
+        return (
+            states,
+            {pol: fit for pol, (fit, _) in fits.items()},
+            {pol: keep for pol, (_, keep) in fits.items()},
+        )
 
-    states, at = fits_at(omega_hat, derivative=tangent)
+    states, at, regions = fits_at(omega_hat, derivative=tangent)
     if tangent:
         k_shifted = {}
         for pol, state in states.items():
@@ -174,17 +186,15 @@ def estimate_waves(
                     where=state.displacement != 0,
                 )
             )  # d phi / d omega
+            # the shifted fits keep the amplitudes at omega, and so its fit region
             k_shifted[pol] = [
-                measure(
+                measured_k(
                     x0,
                     state.amplitude,
                     state.phase + sign * relative_step * omega_hat * slope,
+                    regions[pol],
                     pol,
-                    omega_hat * (1 + sign * relative_step),
-                    1.0,
-                    usable=x0 < state.absorber_start,
-                    protocol=settings.protocol,
-                )[0]["k_hat"]
+                )
                 for sign in (1, -1)
             ]
     else:
@@ -293,7 +303,7 @@ def run_waves(
     """
     start = time.perf_counter()
     cache = cache or ChannelCache(packing)
-    record = packing_record(packing)
+    record = cache.record
     drive = drive_amplitude(record["P_hat"])
     dt_stable = cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
     estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, settings, cache=cache)
@@ -354,6 +364,7 @@ def run_waves(
                 amplitude=drive,
                 springs=settings.springs,
                 dashpots=settings.dashpots,
+                shared=cache.eliminations,
             )
             for pol, state in states.items():
                 responses[pol] = steady_state_response(state, channel)
