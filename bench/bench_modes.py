@@ -1,7 +1,8 @@
 """Benchmark: damped-mode solvers, wall time and peak memory, one packing each.
 
-* Dense, N = 400 and 1000 (every mode), against LAPACK's own ``eig`` (with eigenvectors) on a
-  the same real companion matrix, timed in the same process: target ratio <= 1.2.
+* Dense, N = 400 and 1000 (every mode), against LAPACK's own ``eig`` (with eigenvectors) on
+  the same real companion matrix, timed in the same process, alternating ``DENSE_REPEATS``
+  times, each the fastest of its runs: target ratio <= 1.2.
 * Contour, N = 16000 with omega_max = 0.1 (the paper's Fig. 3(a): gamma_hat = 0.001,
   P_hat = 0.005), on 2 worker processes, against one ARPACK shift-invert call for the undamped
   modes in the same window (``eigsh`` on K', sigma just below 0, k = the mode count + 20), run
@@ -44,15 +45,18 @@ contacts = packing.contacts()
 k, g = stiffness_matrix(contacts, packing.n), damping_matrix(contacts, packing.n)
 out = {}
 start = time.perf_counter()
-if method == "dense":
-    modes = dense_modes(k, g, gamma_hat, keep_vectors=False)
-    out["seconds"] = time.perf_counter() - start
+if method == "dense":  # alternating, each the fastest of its runs (the machine is noisy)
+    out["seconds"] = out["reference_seconds"] = float("inf")
     basis = deflation_basis(k.shape[0])  # the same real companion matrix as dense_modes'
     k_red, g_red, m = basis.T @ (k @ basis), basis.T @ (g @ basis), basis.shape[1]
-    companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
-    start = time.perf_counter()
-    la.eig(companion, overwrite_a=True, check_finite=False)
-    out["reference_seconds"] = time.perf_counter() - start
+    for _ in range(int(sys.argv[6])):
+        start = time.perf_counter()
+        modes = dense_modes(k, g, gamma_hat, keep_vectors=False)
+        out["seconds"] = min(out["seconds"], time.perf_counter() - start)
+        companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
+        start = time.perf_counter()
+        la.eig(companion, overwrite_a=True, check_finite=False)
+        out["reference_seconds"] = min(out["reference_seconds"], time.perf_counter() - start)
 elif method == "contour":
     modes = contour_modes(k, g, gamma_hat, 0.1, keep_vectors=False, workers=2)
     out["seconds"] = time.perf_counter() - start
@@ -69,6 +73,9 @@ out["peak_gb"] = sum(u.ru_maxrss for u in usage) / 2**20  # the contour's worker
 out["cpu_seconds"] = sum(u.ru_utime + u.ru_stime for u in usage)  # a busy machine's fairer measure
 print(json.dumps(out))
 """
+
+
+DENSE_REPEATS = 2  # dense and LAPACK alternate, each keeps its fastest
 
 
 def run(n, method, *extra):
@@ -92,7 +99,7 @@ def main() -> None:
         f"{'N':>6} {'method':>8} {'seconds':>8} {'peak GB':>8} {'modes':>6} {'eigenvalues':>11} {'worst err':>9}  ratios"
     )
     for n in () if args.contour_only else (400, 1000):
-        r = run(n, "dense")
+        r = run(n, "dense", DENSE_REPEATS)
         print(
             f"{n:6d} {'dense':>8} {r['seconds']:8.1f} {r['peak_gb']:8.2f} {r['modes']:6d} {r['eigenvalues']:11d} "
             f"{r['worst']:9.1e}  dense / LAPACK eig {r['seconds'] / r['reference_seconds']:.2f} "

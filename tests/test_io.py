@@ -121,3 +121,70 @@ def test_near_duplicates_and_rattlers_are_refused_by_the_reader(tmp_path):
     )
     with pytest.raises(JnsError, match="2 particle.s. with fewer than 3 contacts"):
         read_packing(path)
+
+
+def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
+    """Packing, wave (with slab fields) and modes (with vectors) files, written by netCDF4 itself,
+    read back identical to xarray's own writing of the same dataset; a cube-like dataset (a
+    non-dimension coordinate) goes through xarray and keeps its coordinate."""
+    from types import SimpleNamespace
+
+    from jns.io import _is_flat, _netcdf_attr, modes_dataset, packing_dataset, wave_dataset, write_dataset
+    from jns.waves.coherent import Slabs
+
+    packing = packings[(0.02, 1)]
+    n, rng = packing.n, np.random.default_rng(0)
+    slabs = Slabs(
+        1.5,
+        rng.random(7),
+        np.arange(7),
+        rng.random((7, 2)) * np.exp(1j * rng.random((7, 2))),
+        rng.random((7, 2)),
+    )
+    attrs = {"alpha_hat": 0.01, "near_bragg": True, "tiles": 3, "polarization": "shear", "k_hat": np.nan}
+    modes = SimpleNamespace(
+        eigenvalue=rng.random(4) + 1j,
+        omega_hat=rng.random(4),
+        beta_hat=rng.random(4),
+        backward_error=rng.random(4),
+        participation_ratio=rng.random(4),
+        vectors=rng.random((2 * n, 4)) + 1j * rng.random((2 * n, 4)),
+    )
+    datasets = {
+        "packing": packing_dataset(packing, {"command": "packing"}),
+        "wave": wave_dataset(
+            rng.random(n),
+            rng.random(n),
+            rng.random((n, 2)),
+            rng.random((n, 2)),
+            np.full(n, -1),
+            rng.random((n, 2)),
+            rng.random(n) > 0.5,
+            attrs,
+            {"command": "wave"},
+            slabs=slabs,
+        ),
+        "modes": modes_dataset(modes, {"gamma_hat": 0.1}, {"command": "modes"}, n),
+        "cube": xr.Dataset(
+            {"alpha_hat": (("P_hat", "omega"), rng.random((2, 3)))},
+            coords={
+                "P_hat": [0.01, 0.1],
+                "omega": [1, 2, 3],
+                "omega_hat": (("P_hat", "omega"), rng.random((2, 3))),
+            },
+            attrs={"title": "cube"},
+        ),
+    }
+    for name, dataset in datasets.items():
+        assert _is_flat(dataset) == (name != "cube")
+        ours, theirs = tmp_path / f"{name}.nc", tmp_path / f"{name}_xarray.nc"
+        write_dataset(dataset, ours)
+        reference = dataset.copy()
+        reference.attrs = {k: _netcdf_attr(v) for k, v in dataset.attrs.items()}
+        encoding = {v: {"_FillValue": None} for v in dataset.variables if dataset[v].dtype.kind == "f"}
+        reference.to_netcdf(theirs, format="NETCDF4", engine="netcdf4", encoding=encoding)
+        with xr.open_dataset(ours) as a, xr.open_dataset(theirs) as b:
+            xr.testing.assert_identical(a.load(), b.load())
+            assert list(a.attrs) == list(b.attrs)
+    with xr.open_dataset(tmp_path / "cube.nc") as cube:
+        assert "omega_hat" in cube.coords

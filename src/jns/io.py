@@ -149,15 +149,47 @@ def _netcdf_attr(value):
 
 
 def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
-    """Write ``dataset`` as NetCDF4 atomically, without fill values on the data variables."""
-    dataset = dataset.copy()
-    dataset.attrs = {k: _netcdf_attr(v) for k, v in dataset.attrs.items()}
-    encoding = {name: {"_FillValue": None} for name in dataset.variables if dataset[name].dtype.kind == "f"}
+    """Write ``dataset`` as NetCDF4 atomically, without fill values on the data variables.
+
+    A flat dataset (:func:`_is_flat`: every per-run file) is written with netCDF4 itself, the
+    file xarray would write (read back identical, tested) at half its cost; any other (the
+    cubes) by xarray."""
+    attrs = {k: _netcdf_attr(v) for k, v in dataset.attrs.items()}
     with atomic_output(path) as tmp:
-        dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
+        if _is_flat(dataset):
+            _write_flat(dataset, attrs, tmp)
+        else:
+            dataset = dataset.copy()
+            dataset.attrs = attrs
+            encoding = {
+                name: {"_FillValue": None} for name in dataset.variables if dataset[name].dtype.kind == "f"
+            }
+            dataset.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
         with netCDF4.Dataset(tmp) as written:  # read back before it replaces anything
             if set(written.variables) != set(dataset.variables):
                 raise RuntimeError(f"{path}: the file written lacks variables of the dataset")
+
+
+def _is_flat(dataset: xr.Dataset) -> bool:
+    """Numbers and strings on named dimensions of nonzero size, with dimension coordinates only."""
+    return (
+        all(name in dataset.dims for name in dataset.coords)
+        and all(variable.dtype.kind in "fiuU" for variable in dataset.variables.values())
+        and all(size > 0 for size in dataset.sizes.values())
+    )
+
+
+def _write_flat(dataset: xr.Dataset, attrs: dict, path: Path) -> None:
+    with netCDF4.Dataset(path, "w", format="NETCDF4") as nc:
+        for dim, size in dataset.sizes.items():
+            nc.createDimension(dim, size)
+        for name, variable in dataset.variables.items():
+            values = variable.values
+            strings = values.dtype.kind == "U"  # variable-length strings, as xarray writes them
+            written = nc.createVariable(name, str if strings else values.dtype, variable.dims)
+            written.setncatts(variable.attrs)
+            written[...] = values.astype(object) if strings else values
+        nc.setncatts(attrs)
 
 
 def write_cube(cube: xr.Dataset, path: str | os.PathLike, config: dict, title: str) -> None:
