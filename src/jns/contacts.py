@@ -103,7 +103,7 @@ def touching(
     separation = position[j] + shift - position[i]
     distance = np.hypot(separation[:, 0], separation[:, 1])
     overlap = 0.5 * (diameter[i] + diameter[j]) - distance
-    touching = overlap > 0
-    order = np.lexsort((shift[touching, 1], shift[touching, 0], j[touching], i[touching]))
-    keep = np.flatnonzero(touching)[order]
+    overlapping = overlap > 0
+    order = np.lexsort((shift[overlapping, 1], shift[overlapping, 0], j[overlapping], i[overlapping]))
+    keep = np.flatnonzero(overlapping)[order]
     return Contacts(i[keep], j[keep], shift[keep], separation[keep], distance[keep], overlap[keep])

@@ -2,7 +2,8 @@
 
 Both solvers share the channel, the springs, the dashpots and the fits; only the source of the
 per-particle amplitudes and phases differs. A sweep of one packing (:func:`run_sweep`) builds
-its channels from one contact search (:class:`ChannelCache`).
+its channels as the first tiles of the longest, and shares each drive's elimination of them
+(:class:`ChannelCache`).
 """
 
 from __future__ import annotations
