@@ -151,9 +151,9 @@ def _netcdf_attr(value):
 def write_dataset(dataset: xr.Dataset, path: str | os.PathLike) -> None:
     """Write ``dataset`` as NetCDF4 atomically, without fill values on the data variables.
 
-    A flat dataset (:func:`_is_flat`: every per-run file) is written with netCDF4 itself, the
-    file xarray would write (read back identical, tested) at half its cost; any other (the
-    cubes) by xarray."""
+    A flat dataset (:func:`_is_flat`: the packing, wave and modes files) is written with netCDF4
+    itself, the file xarray would write (read back identical, tested) at about half its cost;
+    any other (spectrum files and cubes: non-dimension coordinates) by xarray."""
     attrs = {k: _netcdf_attr(v) for k, v in dataset.attrs.items()}
     with atomic_output(path) as tmp:
         if _is_flat(dataset):
