@@ -156,7 +156,7 @@ def estimate_waves(
             dashpots=settings.dashpots,
             shared=cache.eliminations,
         )
-        fits = {
+        return states, {  # (fit, fit region) by polarization
             pol: measure(
                 x0,
                 state.amplitude,
@@ -169,13 +169,8 @@ def estimate_waves(
             )
             for pol, state in states.items()
         }
-        return (
-            states,
-            {pol: fit for pol, (fit, _) in fits.items()},
-            {pol: keep for pol, (_, keep) in fits.items()},
-        )
 
-    states, at, regions = fits_at(omega_hat, derivative=tangent)
+    states, at = fits_at(omega_hat, derivative=tangent)
     if tangent:
         k_shifted = {}
         for pol, state in states.items():
@@ -193,17 +188,17 @@ def estimate_waves(
                     x0,
                     state.amplitude,
                     state.phase + sign * relative_step * omega_hat * slope,
-                    regions[pol],
+                    at[pol][1],
                     pol,
                 )
                 for sign in (1, -1)
             ]
     else:
         up, down = (fits_at(omega_hat * factor)[1] for factor in (1 + relative_step, 1 - relative_step))
-        k_shifted = {pol: [up[pol]["k_hat"], down[pol]["k_hat"]] for pol in polarizations}
+        k_shifted = {pol: [up[pol][0]["k_hat"], down[pol][0]["k_hat"]] for pol in polarizations}
     estimates = {}
     for pol in polarizations:
-        fit = at[pol]
+        fit = at[pol][0]
         plausible = np.isfinite(fit["k_hat"]) and fit["k_hat"] * MAX_PHASE_SPEED > omega_hat
         k_hat = fit["k_hat"] if plausible else omega_hat
         alpha_hat = fit["alpha_hat"] if np.isfinite(fit["alpha_hat"]) and fit["alpha_hat"] > 0 else 0.0
