@@ -65,14 +65,15 @@ tile_sizes:
 long_channels:
   # the untiled route: the waves on channels cut from one packing in a long periodic box as
   # wide as the square tile of N disks (N x aspect disks, aspect = length / width): no tiling,
-  # so no Bragg reflections of a tile period; length (d) at least the longest channel of the
-  # study. One packing per (N, P_hat, seed), the whole frequency grid at these gamma_hat
-  # (a part of the paper's grid: the whole grid, three seeds, costs more than the rest of the
-  # study; `jns plan` prints it)
+  # so no Bragg reflections of a tile period. Runs only where the channel fits in one copy of
+  # the long packing (the shortest waves: above omega_c at every P_hat, below it at the higher
+  # P_hat); a fit reaching past the first copy is filtered. One packing per (N, P_hat, seed);
+  # the packings' cost grows as about length^2, so the default makes one seed 850 d long
+  # (config/paper.yaml: three seeds, 1700 d; `jns plan` prints both)
   N: [400]
-  length: 1700
-  P_hat: [0.1, 0.02]
-  gamma_hat: [0.01, 0.1]
+  length: 850
+  P_hat: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
+  gamma_hat: [0.001, 0.01, 0.1]
   seeds: [1]
 zero_damping:
   # the scattering without damping: these gamma_hat (below the waves' grid) on the waves'

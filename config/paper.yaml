@@ -27,3 +27,10 @@ waves:
   unwrap: slabs
   fit: paper
   solvers: [lammps, frequency]
+long_channels:
+  # the untiled route at the paper's every P_hat, three seeds, 1700 d long (config/README.md)
+  N: [400]
+  length: 1700
+  P_hat: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
+  gamma_hat: [0.001, 0.01, 0.1]
+  seeds: [1, 2, 3]

@@ -169,6 +169,28 @@ def test_long_channels_get_their_own_layout_and_no_bragg_index():
     assert tiled.bragg_index == pytest.approx(0.1 * 11.6 / np.pi) and tiled.near_bragg == 0
 
 
+def test_a_fit_past_the_first_copy_of_a_long_packing_is_filtered_as_tiled():
+    """A long packing (1700 d) tiled 3 times to make a long channel: fits ending inside its first
+    copy measure the untiled packing and stay; those reaching past it measure a tiling of period
+    1700 d and are filtered, by method; on a tiled channel the same ends are no reason."""
+    long = {"aspect": 146.0, "N": 14600, "tiles": 3, "tile_length": 1700.0}
+    runs = [
+        run(omega_hat=0.1, fit_end=1650.0, **long),
+        run(omega_hat=0.2, fit_end=1750.0, **long),
+        run(omega_hat=0.3, fit_end=1750.0, **(long | {"tiles": 1})),  # cut: one copy, shorter
+        run(omega_hat=0.4, fit_end=1750.0, tile_length=11.6),
+    ]
+    cube = waves_cube(runs)
+    long_cell = CELL | {"channel": "long", "N": 100}
+    filtered = cube.filtered.sel(long_cell)
+    assert filtered.sel(omega_over_omega_c=ratio(0.1, 0.1)) == ""
+    assert filtered.sel(omega_over_omega_c=ratio(0.2, 0.1)) == "past one copy"
+    assert np.isnan(cube.alpha_hat.sel(long_cell).sel(omega_over_omega_c=ratio(0.2, 0.1)))
+    assert filtered.sel(omega_over_omega_c=ratio(0.3, 0.1)) == ""
+    tiled_cell = CELL | {"channel": "tiled", "omega_over_omega_c": ratio(0.4, 0.1)}
+    assert cube.filtered.sel(tiled_cell) == ""
+
+
 def test_the_cube_splits_into_dense_routes_and_joins_back():
     """The frequency domain on a 2 x 2 grid of (P_hat, omega), LAMMPS on one of its cells and a
     long channel on another frequency: the union cube is mostly 'not run', each part has no

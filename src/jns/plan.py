@@ -178,7 +178,8 @@ def wave_runs(config: dict) -> list[dict]:
     wave grid (tiled channels: aspect 1), of its tile-size study (``tile_sizes``: the same
     polarizations, ratios and solvers at one P_hat and gamma_hat, for each tile size N and
     seed), of its untiled route (``long_channels``: the same at its P_hat, gamma_hat and seeds,
-    on long packings as wide as the N-disk tiles), of its scattering without damping
+    on long packings as wide as the N-disk tiles, where the channel fits in one copy:
+    :func:`fits_untiled`), of its scattering without damping
     (``zero_damping``: its gamma_hat on the waves' tiles and on the untiled route's long packings
     of its P_hat and seeds, in the frequency domain), and of the optional time-domain subset (``waves.lammps_subset``:
     LAMMPS on the waves' tiles, polarizations and first seed at its own P_hat, gamma_hat and
@@ -240,9 +241,18 @@ def wave_runs(config: dict) -> list[dict]:
                 "ratio": r,
                 "aspect": aspect,
             }
-            if wave_omega_hat(p, r) <= limit and run not in runs:
+            if wave_omega_hat(p, r) <= limit and fits_untiled(run) and run not in runs:
                 runs.append(run)
     return runs
+
+
+def fits_untiled(run: dict) -> bool:
+    """Whether a wave run's channel at the 20-wavelength cap (:func:`wave_channel`) fits in one
+    copy of its long packing (true on square tiles): the untiled route runs only where it is
+    untiled. The cap with the paper's wave speeds falls short of the measured channels, so a
+    run kept may still need copies; its fits are then filtered (jns.waves.quality.run_filter)."""
+    aspect = run.get("aspect", 1)
+    return aspect == 1 or wave_channel(run)[0] <= aspect * tile_side(run["N"], run["P_hat"])
 
 
 def wave_cube_parts(config: dict) -> list[dict]:

@@ -323,6 +323,10 @@ def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
             attrs = {
                 **measured,
                 "arrival": "step limit" if any(a.get("arrival") == "step limit" for a, _ in members) else "",
+                # the shortest of the seeds' tiles, the most copies: past one copy of any seed's
+                "aspect": float(members[0][0].get("aspect", 1.0)),
+                "tiles": max(int(a["tiles"]) for a, _ in members),
+                "tile_length": min(float(a.get("tile_length", np.inf)) for a, _ in members),
             }
             reason = run_filter(attrs, "coherent")
             if reason:

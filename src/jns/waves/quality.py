@@ -17,13 +17,17 @@ METHODS = ("paper", "coherent", "diffuse")
 # count of what was fitted (particles, or slabs: jns.waves.coherent)
 METHOD_SUFFIX = {"paper": "", "coherent": "_coherent", "diffuse": "_diffuse"}
 METHOD_COUNT = {"paper": "n_fit", "coherent": "n_slabs_coherent", "diffuse": "n_slabs_diffuse"}
+# and the far end of its fit region along the channel (d)
+METHOD_END = {"paper": "fit_end", "coherent": "coherent_fit_end", "diffuse": "diffuse_fit_end"}
 
 
 def run_filter(attrs: dict, method: str = "paper") -> str:
     """Why a run's alpha_hat, k_hat and c_hat by ``method`` are unusable ('' if usable): the
     fit failed (fewer than 3 particles or slabs in its region), the wavenumber is not positive
     (no wave travels away from the wall; the diffuse field has none), the run ended at its step
-    limit before the wave arrived, or the run has no such measurement (an older file)."""
+    limit before the wave arrived, the run has no such measurement (an older file), or the run
+    is on a long packing tiled to reach the channel's length and the fit region reaches past its
+    first copy (that fit measures a tiling of period L_tile, not the untiled packing)."""
     suffix, count = METHOD_SUFFIX[method], METHOD_COUNT[method]
     if count not in attrs:
         return "not measured"
@@ -34,7 +38,17 @@ def run_filter(attrs: dict, method: str = "paper") -> str:
         return "k_hat <= 0"
     if attrs.get("arrival") == "step limit":
         return "step limit"
+    if past_first_copy(attrs, method):
+        return "past one copy"
     return ""
+
+
+def past_first_copy(attrs: dict, method: str = "paper") -> bool:
+    """Whether a run on a long packing (aspect > 1) tiled to reach the channel's length has the
+    fit region of ``method`` past the first copy of the packing."""
+    end = float(attrs.get(METHOD_END[method], np.nan))
+    tiled_long = float(attrs.get("aspect", 1.0)) > 1 and int(attrs.get("tiles", 1)) > 1
+    return bool(tiled_long and end > float(attrs["tile_length"]))
 
 
 def bragg_index(k_hat: float, tile_length: float, tiles: int) -> float:

@@ -379,6 +379,9 @@ def run_waves(
             settings.unwrap,
             settings.protocol,
         )
+        # where the per-particle fit region ends: on a long packing tiled to reach the channel's
+        # length, a region past one copy measures a tiling (jns.waves.quality.run_filter)
+        fit["fit_end"] = float(channel.position[in_fit, 0].max()) if in_fit.any() else math.nan
         fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
         slabs = coherent_slabs(
