@@ -86,3 +86,22 @@ def test_linear_fit_is_numpy_least_squares():
         assert r2 == pytest.approx(1 - np.sum(ones * residual**2) / np.sum(ones * (y - mean) ** 2), rel=1e-10)
     assert linear_fit(x, 2.0 - 0.5 * x) == pytest.approx((-0.5, 2.0, 1.0), rel=1e-12)
     assert np.isnan(linear_fit(np.full(5, 3.0), np.arange(5.0))[0])
+
+
+def test_measure_reports_the_particle_unwrapped_phase_r2_beside_the_slab_fit():
+    """The paper's phase coherence (phases unwrapped particle by particle): 1 for a clean wave,
+    far below the slab-unwrapped R^2 once neighbours' phases scatter by a radian."""
+    from jns.waves.fits import measure
+
+    rng = np.random.default_rng(4)
+    x0 = rng.uniform(0, 200, 4000)
+    amplitude = np.zeros((x0.size, 2))
+    amplitude[:, 0] = 1e-3
+    results = {}
+    for scatter in (0.0, 1.0):
+        phase = np.zeros((x0.size, 2))
+        phase[:, 0] = -0.3 * x0 + rng.normal(0, scatter, x0.size) if scatter else -0.3 * x0
+        results[scatter], _ = measure(x0, amplitude, phase, "compression", 0.15, drive=1e-3)
+    assert results[0.0]["r2_phase_particles"] == pytest.approx(1.0, abs=1e-12)
+    noisy = results[1.0]
+    assert noisy["r2_phase"] > 0.5 and noisy["r2_phase_particles"] < noisy["r2_phase"] - 0.2

@@ -442,10 +442,16 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
     )
     if route.fit == "paper":  # per-particle amplitudes and phases
         for polarization in ("compression", "shear"):
-            for name, column in (("transverse_ratio", "transverse_ratio"), ("phase_coherence", "r2_phase")):
+            # the phase coherence as Figs. 7-8 draw it: phases unwrapped particle by particle
+            phase = (
+                "r2_phase_particles"
+                if low.get("r2_phase_particles", pd.Series()).notna().any()
+                else "r2_phase"
+            )
+            for name, column in (("transverse_ratio", "transverse_ratio"), ("phase_coherence", phase)):
                 below, above = wa.regime_medians(low, polarization, column)
                 found[f"{polarization}.{name}"] = Measurement(
-                    above, np.nan, f"{basis}; median below {below:.3g}", extra=below
+                    above, np.nan, f"{basis}; {column}; median below {below:.3g}", extra=below
                 )
     if route.field == "coherent":
         frequencies = wa.ioffe_regel_frequencies(runs)

@@ -70,6 +70,8 @@ RATIO_DIGITS = 10  # omega_hat / P_hat^(1/2) rounded to this many significant di
 METHOD_VARIABLES = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase")
 # the coherent field's other measurements, one per run (jns.waves.coherent)
 FIELD_VARIABLES = (
+    "r2_phase_particles",
+    "fit_end",
     "conversion_ratio",
     "alpha_hat_converted",
     "k_hat_converted",
@@ -104,6 +106,11 @@ WAVE_LABELS = {
     "r2_amplitude": ("R^2 of the ln(amplitude) fit", "1"),
     "r2_phase": ("R^2 of the unwrapped-phase fit", "1"),
     "transverse_ratio": ("rms amplitude across the drive over that along it, in the fit region", "1"),
+    "r2_phase_particles": (
+        "R^2 of the phase fit (paper method) with the phases unwrapped particle by particle, as Appendix B reads",
+        "1",
+    ),
+    "fit_end": ("far end along x of the per-particle fit region (paper method)", "d"),
     "n_fit": ("particles in the fit region (NaN: not run)", "1"),
     "tiles": ("tiles along the channel (NaN: not run)", "1"),
     "aspect": ("aspect ratio L_x / L_y of the packing (1: a square tile)", "1"),

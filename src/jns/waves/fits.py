@@ -158,6 +158,12 @@ def measure(
     )
     keep = fit_region(x0, polarized, protocol.floor * drive, protocol.fit_fraction)
     fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
+    # the paper's phase coherence (Figs. 7-8): R^2 of the phases unwrapped particle by particle
+    fit["r2_phase_particles"] = (
+        phase_fit(x0[keep], phase[keep, along], polarized[keep], "particles")[1]
+        if keep.sum() >= 3
+        else np.nan
+    )
     return fit, keep
 
 
