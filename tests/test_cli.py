@@ -95,6 +95,29 @@ def test_modes_command_writes_the_modes_file(tmp_path, packing_file):
         np.testing.assert_allclose(norms, 1.0, rtol=1e-10)
 
 
+def test_modes_of_several_dampings_in_one_process_give_the_single_runs_files(tmp_path, packing_file):
+    """The workflow's batch (one job per packing): each file byte-identical to its own run; a
+    mismatch of dampings and outputs, or one bad damping, refused before any solve, no file."""
+    batch = [tmp_path / "a.nc", tmp_path / "b.nc"]
+    result = run("modes", str(packing_file), "--gamma-hat", "0.05", "0.2", "--out", *map(str, batch))
+    assert result.returncode == 0, result.stderr
+    for gamma_hat, out in zip(("0.05", "0.2"), batch):
+        single = tmp_path / f"single{gamma_hat}.nc"
+        assert run("modes", str(packing_file), "--gamma-hat", gamma_hat, "--out", str(single)).returncode == 0
+        assert single.read_bytes() == out.read_bytes()
+    for args in (["0.05", "0.2", "--out", "c.nc"], ["0.05", "-1", "--out", "c.nc", "d.nc"]):
+        result = run(
+            "modes",
+            str(packing_file),
+            "--gamma-hat",
+            *args[:2],
+            *args[2:3],
+            *(str(tmp_path / a) for a in args[3:]),
+        )
+        assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "c.nc").exists() and not (tmp_path / "d.nc").exists()
+
+
 @pytest.mark.parametrize(
     "args, message",
     [

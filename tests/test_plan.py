@@ -107,19 +107,22 @@ def test_long_channels_run_on_packings_as_wide_as_their_tiles():
     ratios, solvers, polarizations = (
         len(config["waves"][key]) for key in ("omega_over_omega_c", "solvers", "polarizations")
     )
-    # only where the channel fits in one copy of the long packing: the lowest ratios (the longest
-    # waves) are left out, and fewer of them in the narrower box's longer copy
+    # only the drives where a channel (the shear one: the slower wave) fits in one copy of the
+    # long packing: the lowest ratios (the longest waves) are left out
     assert 0 < len(long) < 2 * ratios * solvers * polarizations
+    grid = config["waves"]["omega_over_omega_c"]
     for n, aspect in ((100, 146), (400, 73)):
-        for pol in config["waves"]["polarizations"]:
-            kept = sorted(r["ratio"] for r in long if r["N"] == n and r["polarization"] == pol)
-            grid = config["waves"]["omega_over_omega_c"]
-            assert kept == [r for r in grid if r >= kept[0]] and kept[0] > min(grid)
-            length = aspect * tile_side(n, 0.02)
-            first = {"polarization": pol, "P_hat": 0.02, "N": n}
-            assert wave_channel(first | {"ratio": kept[0]})[0] <= length
-            left_out = max(r for r in grid if r < kept[0])
-            assert wave_channel(first | {"ratio": left_out})[0] > length
+        kept = {
+            pol: sorted(r["ratio"] for r in long if r["N"] == n and r["polarization"] == pol)
+            for pol in ("compression", "shear")
+        }
+        assert kept["compression"] == kept["shear"]
+        first = kept["shear"][0]
+        assert kept["shear"] == [r for r in grid if r >= first] and first > min(grid)
+        length, shear = aspect * tile_side(n, 0.02), {"polarization": "shear", "P_hat": 0.02, "N": n}
+        assert wave_channel(shear | {"ratio": first})[0] <= length
+        assert wave_channel(shear | {"ratio": max(r for r in grid if r < first)})[0] > length
+        assert wave_channel(shear | {"ratio": first, "polarization": "compression"})[0] > length
     assert {(run["N"], run["aspect"], run["gamma_hat"]) for run in long} == {
         (100, 146, 0.05),
         (400, 73, 0.05),

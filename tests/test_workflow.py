@@ -145,7 +145,9 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
         for row in plan(validate_config(load_config(ROOT / "config" / "paper.yaml")))
     }
     assert counts["packing"] == planned["packing"]
-    assert counts["modes"] == planned["modes"] and counts["mode_vectors"] == planned["modes (vectors)"]
+    # one modes rule per packing (modes_of_<packing>), one job each
+    assert sum(n for rule, n in counts.items() if rule.startswith("modes_of_")) == planned["modes"]
+    assert counts["mode_vectors"] == planned["modes (vectors)"]
     assert counts["wave_lammps"] == planned["wave (lammps)"]
     # one frequency-domain rule per packing (wave_frequency_<packing>), one job each
     assert (

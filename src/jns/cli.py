@@ -73,54 +73,69 @@ def _cmd_packing(args) -> None:
 
 
 def _cmd_modes(args) -> None:
-    from jns.io import check_output_paths, read_packing, write_modes
+    from jns.io import atomic_outputs, check_output_paths, read_packing, write_modes
     from jns.matrices import DASHPOT_MODELS
     from jns.modes.solve import solve_modes, validate_mode_request
     from jns.packings.physics import packing_record
 
-    validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
+    if len(args.out) != len(args.gamma_hat) or len(set(args.gamma_hat)) != len(args.gamma_hat):
+        raise JnsError(
+            f"give distinct --gamma-hat values and one --out for each: {len(args.gamma_hat)} gamma_hat, "
+            f"{len(args.out)} output(s)"
+        )
+    for gamma_hat in args.gamma_hat:
+        validate_mode_request(gamma_hat, args.omega_max, args.method, args.springs)
     if args.dashpots not in DASHPOT_MODELS:
         raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
-    check_output_paths([args.out], [args.packing])
+    check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
-    start = time.perf_counter()
-    modes, method = in_child(
-        solve_modes,
-        packing,
-        args.gamma_hat,
-        method=args.method,
-        omega_max=args.omega_max,
-        springs=args.springs,
-        keep_vectors=args.vectors,
-        log=_progress,
-        dashpots=args.dashpots,
-    )
-    attrs = {
-        "gamma_hat": args.gamma_hat,
-        **packing_record(packing),
-        "N_particles": packing.n,
-        "method": method,
-        "springs": args.springs,
-        "dashpots": args.dashpots,
-        # the window solved (a contour run, or its dense fallback); infinite for a dense run
-        "omega_max": (modes.info or {}).get("omega_max", float("inf")),
-        "packing_file": str(args.packing),
-    }
-    config = {
-        "command": "modes",
-        "packing": str(args.packing),
-        "gamma_hat": args.gamma_hat,
-        "method": args.method,
-        "omega_max": args.omega_max,
-        "springs": args.springs,
-        "vectors": args.vectors,
-        "dashpots": args.dashpots,
-    }
-    write_modes(modes, args.out, attrs, config, packing.n)
-    _progress(
-        f"wrote {args.out}: {len(modes.eigenvalue)} modes ({method}), worst backward error "
-        f"{modes.backward_error.max() if len(modes.eigenvalue) else 0:.2e}, {time.perf_counter() - start:.1f} s"
-    )
+    done = []
+    # every output or none: a failed solve leaves no file of the batch
+    with atomic_outputs(args.out) as temporary:
+        for gamma_hat, out, written in zip(args.gamma_hat, args.out, temporary):
+            start = time.perf_counter()
+            modes, method = in_child(
+                solve_modes,
+                packing,
+                gamma_hat,
+                method=args.method,
+                omega_max=args.omega_max,
+                springs=args.springs,
+                keep_vectors=args.vectors,
+                log=_progress,
+                dashpots=args.dashpots,
+            )
+            attrs = {
+                "gamma_hat": gamma_hat,
+                **packing_record(packing),
+                "N_particles": packing.n,
+                "method": method,
+                "springs": args.springs,
+                "dashpots": args.dashpots,
+                # the window solved (a contour run, or its dense fallback); infinite for a dense run
+                "omega_max": (modes.info or {}).get("omega_max", float("inf")),
+                "packing_file": str(args.packing),
+            }
+            config = {
+                "command": "modes",
+                "packing": str(args.packing),
+                "gamma_hat": gamma_hat,
+                "method": args.method,
+                "omega_max": args.omega_max,
+                "springs": args.springs,
+                "vectors": args.vectors,
+                "dashpots": args.dashpots,
+            }
+            write_modes(modes, written, attrs, config, packing.n)
+            worst = modes.backward_error.max() if len(modes.eigenvalue) else 0
+            summary = (
+                f"{len(modes.eigenvalue)} modes ({method}), worst backward error {worst:.2e}, "
+                f"{time.perf_counter() - start:.1f} s"
+            )
+            _progress(f"gamma_hat {gamma_hat:g}: {summary}")
+            done.append(f"wrote {out}: {summary}")
+    for line in done:
+        _progress(line)
 
 
 def _tiles(value: str):
@@ -399,7 +414,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     m = sub.add_parser("modes", help="damped modes of a packing (quadratic eigenvalue problem)")
     m.add_argument("packing", help="packing NetCDF file (position, diameter, box)")
-    m.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
+    m.add_argument(
+        "--gamma-hat",
+        type=float,
+        required=True,
+        nargs="+",
+        help="dimensionless contact damping, >= 0; several: one solve and one --out each",
+    )
     m.add_argument(
         "--method", default="auto", help="dense | contour | auto (dense up to N = 500); default auto"
     )
@@ -413,7 +434,7 @@ def build_parser() -> argparse.ArgumentParser:
         default="full",
         help="full (relative velocity, the paper's) | normal (normal relative velocity only: the control)",
     )
-    m.add_argument("--out", required=True, help="output NetCDF file")
+    m.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per --gamma-hat")
     m.set_defaults(func=_cmd_modes)
 
     w = sub.add_parser("wave", help="drive a wave into a channel tiled from a packing; fit alpha, k and c")

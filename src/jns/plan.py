@@ -11,7 +11,8 @@ on the default study's measured run times (the ``benchmarks/`` files):
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
   box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
-* modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
+* modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1), per
+  gamma_hat, plus start-up per job (one per packing);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.protocol.channel_length (the 20-wavelength cap) with the paper's moduli
   for the wave speed (c^2 rho = B_0 + (B_1 + G_0) P^(1/2) for compression, G_0 P^(1/2) for shear,
@@ -135,6 +136,18 @@ def mode_runs(config: dict) -> list[dict]:
     return runs
 
 
+def mode_batches(config: dict) -> list[dict]:
+    """The modes jobs: one per packing (N, P_hat, seed), with ``runs`` its runs of
+    :func:`mode_runs` (one ``jns modes`` process solves every gamma_hat of a packing)."""
+    batches: dict[tuple, dict] = {}
+    for run in mode_runs(config):
+        key = (run["N"], run["P_hat"], run["seed"])
+        batches.setdefault(key, {"N": key[0], "P_hat": key[1], "seed": key[2], "runs": []})["runs"].append(
+            run
+        )
+    return list(batches.values())
+
+
 def picture_runs(config: dict) -> list[dict]:
     """The dense runs with eigenvectors for the mode pictures (Fig. 3(b-e)): the smallest modes
     N, its first seed and smallest gamma_hat, at the highest then the lowest packings P_hat."""
@@ -247,12 +260,15 @@ def wave_runs(config: dict) -> list[dict]:
 
 
 def fits_untiled(run: dict) -> bool:
-    """Whether a wave run's channel at the 20-wavelength cap (:func:`wave_channel`) fits in one
-    copy of its long packing (true on square tiles): the untiled route runs only where it is
-    untiled. The cap with the paper's wave speeds falls short of the measured channels, so a
-    run kept may still need copies; its fits are then filtered (jns.waves.quality.run_filter)."""
+    """Whether a wave run's drive has the channel of one polarization at least, at the
+    20-wavelength cap (:func:`wave_channel`), in one copy of its long packing (true on square
+    tiles): the untiled route runs only where it is untiled. Both polarizations of a drive run
+    together (one job, one channel); a run whose channel needs copies (the other polarization,
+    or a channel longer than the cap with the paper's wave speeds) has its fits filtered where
+    they reach past the first copy (jns.waves.quality.run_filter)."""
     aspect = run.get("aspect", 1)
-    return aspect == 1 or wave_channel(run)[0] <= aspect * tile_side(run["N"], run["P_hat"])
+    shortest = min(wave_channel({**run, "polarization": pol})[0] for pol in ("compression", "shear"))
+    return aspect == 1 or shortest <= aspect * tile_side(run["N"], run["P_hat"])
 
 
 def wave_cube_parts(config: dict) -> list[dict]:
@@ -375,6 +391,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.15
     if stage == "modes":
         return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
+    if stage == "modes_batch":
+        return START_UP_SECONDS + sum(estimate_seconds("modes", r, config) for r in run["runs"])
     if stage == "spectrum":
         return spectrum_run_cost(run, config)[0]
     if stage == "wave_sweep":
@@ -391,7 +409,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
 
 
 def plan(config: dict) -> list[dict]:
-    """Per stage: jobs and estimated core-hours (one frequency job per packing: its whole sweep)."""
+    """Per stage: jobs and estimated core-hours (one modes job and one frequency job per packing:
+    every gamma_hat of its modes, its whole sweep)."""
     waves = wave_runs(config)
     # every packing a job reads: the config's own, the modes' and the wave tiles'
     spectra = spectrum_runs(config)
@@ -401,7 +420,7 @@ def plan(config: dict) -> list[dict]:
     }
     stages = {
         "packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
-        "modes": mode_runs(config),
+        "modes": mode_batches(config),
         "modes (vectors)": picture_runs(config),
         "spectrum": spectra,
     }
@@ -409,7 +428,7 @@ def plan(config: dict) -> list[dict]:
     stages["wave (frequency)"] = frequency_sweeps(config)
     kinds = {
         "packing": "packing",
-        "modes": "modes",
+        "modes": "modes_batch",
         "modes (vectors)": "modes",
         "spectrum": "spectrum",
         "wave (lammps)": "wave",

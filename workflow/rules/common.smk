@@ -12,6 +12,7 @@ from jns.plan import (
     fmt,
     frequency_sweeps,
     memory_mb,
+    mode_batches,
     mode_runs,
     packing_path,
     packing_runs,
@@ -50,6 +51,29 @@ if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
 MODES = [run_path("modes", modes) for modes in mode_runs(config)]
 
 
+def rule_name(prefix, name):
+    """A per-packing rule's name: ``prefix``_``name`` as a Python identifier."""
+    return f"{prefix}_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}"
+
+
+def mode_job(batch):
+    """A modes job (one per packing): its rule name, packing, outputs and --gamma-hat list."""
+    packing = packing_path(batch["N"], batch["P_hat"], batch["seed"])
+    name = Path(packing).stem
+    return {
+        "rule": rule_name("modes_of", name),
+        "name": name,
+        "packing": packing,
+        "outputs": [run_path("modes", run) for run in batch["runs"]],
+        "gamma_hat": " ".join(fmt(run["gamma_hat"]) for run in batch["runs"]),
+        "mem_mb": memory_mb("modes", batch),
+        "runtime": runtime_minutes("modes_batch", batch, config),
+    }
+
+
+MODE_BATCHES = [mode_job(batch) for batch in mode_batches(config)]
+
+
 SPECTRA = [run_path("spectrum", run) for run in spectrum_runs(config)]
 
 # Fig. 3(b-e): modes with eigenvectors at the smallest N and gamma_hat, highest and lowest P_hat
@@ -82,7 +106,7 @@ def sweep_job(sweep):
         (g, r, pol) for g, r in sweep["drives"] for pol in polarizations
     }  # every polarization of every pair
     return {
-        "rule": f"wave_frequency_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}",
+        "rule": rule_name("wave_frequency", name),
         "name": name,
         "packing": packing,
         "outputs": [

@@ -1,31 +1,37 @@
-rule modes:
-    """Damped modes of one packing at one gamma_hat (dense up to N = 500, contour above)."""
-    input:
-        scheme("packing", tile="N{N}"),
-    output:
-        scheme("modes"),
-    log:
-        scheme("modes", "logs"),
-    benchmark:
-        scheme("modes", "benchmarks")
-    # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short jobs
-    priority: 5
-    conda:
-        ENV
-    # one core each: dense LAPACK runs are best one per core, and `jns modes` solves the contour's
-    # slices in one process with one BLAS thread (jns.modes.contour), so two jobs side by side
-    # use both cores
-    threads: 1
-    resources:
-        mem_mb=job_memory("modes"),
-        runtime=job_runtime("modes"),
-    params:
-        omega_max=config["modes"]["omega_max"],
-        springs=config["modes"]["springs"],
-    shell:
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
-        "jns modes {input} --gamma-hat {wildcards.gamma_hat} --method auto --omega-max {params.omega_max} "
-        "--springs {params.springs} --out {output} 2> {log}"
+# One job per packing: every gamma_hat of its modes in one process (dense up to N = 500,
+# contour above); all of its files are written when the last solve succeeds, none if one fails.
+for batch in MODE_BATCHES:
+
+    rule:
+        name:
+            batch["rule"]
+        input:
+            batch["packing"],
+        output:
+            batch["outputs"],
+        log:
+            f"logs/modes/{batch['name']}.log",
+        benchmark:
+            f"benchmarks/modes/{batch['name']}.tsv"
+        # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short jobs
+        priority: 5
+        conda:
+            ENV
+        # one core each: dense LAPACK runs are best one per core, and `jns modes` solves the contour's
+        # slices in one process with one BLAS thread (jns.modes.contour), so two jobs side by side
+        # use both cores
+        threads: 1
+        resources:
+            mem_mb=batch["mem_mb"],
+            runtime=batch["runtime"],
+        params:
+            gamma_hat=batch["gamma_hat"],
+            omega_max=config["modes"]["omega_max"],
+            springs=config["modes"]["springs"],
+        shell:
+            "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
+            "jns modes {input} --gamma-hat {params.gamma_hat} --method auto --omega-max {params.omega_max} "
+            "--springs {params.springs} --out {output} 2> {log}"
 
 
 rule mode_vectors:
