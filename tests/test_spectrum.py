@@ -41,6 +41,30 @@ def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization, gamma_hat)
     assert found.broadening == 0.03 and (found.table("r2")[0, :3] > 1 - 1e-12).all()
 
 
+def test_both_polarizations_from_one_factorisation_are_each_ones_own():
+    """The workflow's spectrum job solves both polarizations at once (one factorisation per
+    frequency): each equals its own solve, response and lines."""
+    from jns.modes.spectrum import measure_spectra
+
+    crystal = triangular_crystal(rows=6, cols=6, spacing=0.98)
+    contacts = crystal.contacts()
+    args = (
+        stiffness_matrix(contacts, crystal.n),
+        damping_matrix(contacts, crystal.n),
+        crystal.position,
+        crystal.box,
+        0.05,
+    )
+    omegas = np.linspace(0.05, 2.5, 400)
+    both = measure_spectra(*args, ["compression", "shear"], 3.0, omegas)
+    for polarization in ("compression", "shear"):
+        alone = measure_spectrum(*args, polarization, 3.0, omegas)
+        np.testing.assert_allclose(both[polarization].spectrum, alone.spectrum, rtol=1e-10, atol=1e-14)
+        for name in ("omega", "beta", "damping"):
+            np.testing.assert_allclose(both[polarization].table(name), alone.table(name), rtol=1e-8)
+    assert not np.allclose(both["compression"].table("omega")[0, :3], both["shear"].table("omega")[0, :3])
+
+
 def test_line_fit_recovers_a_sampled_oscillator_and_flags_unresolved_lines():
     omegas = np.geomspace(0.1, 1.0, 300)
     line = fit_line(omegas, oscillator_line(omegas, 2.0, 0.4, 0.01))

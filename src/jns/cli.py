@@ -254,30 +254,38 @@ def _cmd_wave(args) -> None:
 
 
 def _cmd_spectrum(args) -> None:
-    from jns.io import check_output_paths, read_packing, write_spectrum
+    from jns.io import atomic_outputs, check_output_paths, read_packing, write_spectrum
     from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
     from jns.modes.spectrum import (
         FREQUENCIES,
         check_frequencies,
         check_spectrum_size,
-        measure_spectrum,
+        measure_spectra,
         validate_spectrum_request,
     )
     from jns.packings.physics import packing_record
 
-    validate_spectrum_request(
-        args.gamma_hat,
-        args.polarization,
-        args.k_max,
-        args.omega,
-        args.springs,
-        args.dashpots,
-        args.broadening,
-    )
-    check_output_paths([args.out], [args.packing])
+    if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
+        raise JnsError(
+            f"give distinct polarizations and one --out for each: {' '.join(args.polarization)}, "
+            f"{len(args.out)} output(s)"
+        )
+    for polarization in args.polarization:
+        validate_spectrum_request(
+            args.gamma_hat,
+            polarization,
+            args.k_max,
+            args.omega,
+            args.springs,
+            args.dashpots,
+            args.broadening,
+        )
+    check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
     frequencies = FREQUENCIES if args.omega is None else len(args.omega)
-    seconds = check_spectrum_size(packing.n, packing.box, args.k_max, frequencies)
+    seconds = check_spectrum_size(
+        packing.n, packing.box, args.k_max, frequencies, polarizations=len(args.polarization)
+    )
     if seconds > 60:
         _progress(f"spectrum: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     start = time.perf_counter()
@@ -287,7 +295,7 @@ def _cmd_spectrum(args) -> None:
     omega_top = math.sqrt(spectral_norm(stiffness))
     if args.omega is not None:
         check_frequencies(args.omega, omega_top)
-    result = measure_spectrum(
+    results = measure_spectra(
         stiffness,
         damping,
         packing.position,
@@ -300,33 +308,38 @@ def _cmd_spectrum(args) -> None:
         progress=_progress,
         broadening=args.broadening,
     )
-    attrs = {
-        "gamma_hat": args.gamma_hat,
-        "polarization": args.polarization,
-        **packing_record(packing),
-        "N_particles": packing.n,
-        "springs": args.springs,
-        "dashpots": args.dashpots,
-        "k_max": args.k_max,
-        "broadening": args.broadening,
-        "packing_file": str(args.packing),
-    }
-    config = {
-        "command": "spectrum",
-        "packing": str(args.packing),
-        "gamma_hat": args.gamma_hat,
-        "polarization": args.polarization,
-        "k_max": args.k_max,
-        "omega": args.omega,
-        "springs": args.springs,
-        "dashpots": args.dashpots,
-        "broadening": args.broadening,
-    }
-    write_spectrum(result, args.out, attrs, config)
-    _progress(
-        f"wrote {args.out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
-        f"{time.perf_counter() - start:.1f} s"
-    )
+    # every output or none
+    with atomic_outputs(args.out) as temporary:
+        for polarization, written in zip(args.polarization, temporary):
+            attrs = {
+                "gamma_hat": args.gamma_hat,
+                "polarization": polarization,
+                **packing_record(packing),
+                "N_particles": packing.n,
+                "springs": args.springs,
+                "dashpots": args.dashpots,
+                "k_max": args.k_max,
+                "broadening": args.broadening,
+                "packing_file": str(args.packing),
+            }
+            config = {
+                "command": "spectrum",
+                "packing": str(args.packing),
+                "gamma_hat": args.gamma_hat,
+                "polarization": polarization,
+                "k_max": args.k_max,
+                "omega": args.omega,
+                "springs": args.springs,
+                "dashpots": args.dashpots,
+                "broadening": args.broadening,
+            }
+            write_spectrum(results[polarization], written, attrs, config)
+    for polarization, out in zip(args.polarization, args.out):
+        result = results[polarization]
+        _progress(
+            f"wrote {out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
+            f"{time.perf_counter() - start:.1f} s"
+        )
 
 
 def _cmd_import(args) -> None:
@@ -496,7 +509,12 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("spectrum", help="line widths of a periodic packing's response to plane-wave forces")
     s.add_argument("packing", help="packing NetCDF file (periodic)")
     s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
-    s.add_argument("--polarization", required=True, help="compression (along k) | shear (across k)")
+    s.add_argument(
+        "--polarization",
+        required=True,
+        nargs="+",
+        help="compression (along k) | shear (across k), or both (one factorisation per frequency)",
+    )
     s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
     s.add_argument(
         "--omega",
@@ -515,7 +533,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=BROADENING,
         help=f"epsilon: every mode's line widened by epsilon omega, taken out of the fit (default {BROADENING})",
     )
-    s.add_argument("--out", required=True, help="output NetCDF file")
+    s.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per --polarization")
     s.set_defaults(func=_cmd_spectrum)
 
     im = sub.add_parser(

@@ -302,6 +302,17 @@ def spectrum_runs(config: dict) -> list[dict]:
     ]
 
 
+def spectrum_jobs(config: dict) -> list[dict]:
+    """The spectrum jobs: :func:`spectrum_runs` without the polarization (one ``jns spectrum``
+    process solves every polarization of a packing, damping and dashpot model)."""
+    jobs = []
+    for run in spectrum_runs(config):
+        job = {key: value for key, value in run.items() if key != "polarization"}
+        if job not in jobs:
+            jobs.append(job)
+    return jobs
+
+
 def frequency_sweeps(config: dict) -> list[dict]:
     """The frequency-domain jobs: one per packing (N, P_hat, seed, aspect), with ``runs`` its
     wave runs (of :func:`wave_runs`, every polarization) and ``drives`` their distinct
@@ -370,12 +381,13 @@ def spectrum_cost(n_particles: int, wavevectors: int, lines: int, frequencies: i
 
 
 def spectrum_run_cost(run: dict, config: dict) -> tuple[float, float]:
-    """:func:`spectrum_cost` of a spectrum run of a config (the default 300 frequencies; the
-    box of a square tile, x, y and their average fitted)."""
+    """:func:`spectrum_cost` of a spectrum job of a config (:func:`spectrum_jobs`: every
+    polarization; the default 300 frequencies; the box of a square tile, x, y and their
+    average fitted)."""
     side = tile_side(run["N"], run["P_hat"])
-    return spectrum_cost(
-        run["N"], *spectrum_size((side, side), config["spectra"]["k_max"]), SPECTRUM_FREQUENCIES
-    )
+    wavevectors, lines = spectrum_size((side, side), config["spectra"]["k_max"])
+    polarizations = len(config["spectra"]["polarizations"])
+    return spectrum_cost(run["N"], wavevectors * polarizations, lines * polarizations, SPECTRUM_FREQUENCIES)
 
 
 def runtime_minutes(stage: str, run: dict, config: dict, safety: float = 3.0) -> int:
@@ -422,7 +434,7 @@ def plan(config: dict) -> list[dict]:
         "packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
         "modes": mode_batches(config),
         "modes (vectors)": picture_runs(config),
-        "spectrum": spectra,
+        "spectrum": spectrum_jobs(config),
     }
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
     stages["wave (frequency)"] = frequency_sweeps(config)

@@ -254,7 +254,9 @@ rule findings:
         "../../scripts/build_findings.py"
 
 
-# the map: the highest and lowest P_hat at the smallest gamma_hat, compression (first seed and N)
+# the map: the highest and lowest P_hat of the spectra at the smallest gamma_hat, compression
+# (first seed and N)
+SPECTRA_PRESSURES = config.get("spectra", {}).get("P_hat", config["packings"]["P_hat"])
 SPECTRUM_MAPS = (
     [
         run_path(
@@ -268,9 +270,7 @@ SPECTRUM_MAPS = (
                 "dashpots": config["spectra"]["dashpots"][0],
             },
         )
-        for p in dict.fromkeys(
-            [max(config["packings"]["P_hat"]), min(config["packings"]["P_hat"])]
-        )
+        for p in dict.fromkeys([max(SPECTRA_PRESSURES), min(SPECTRA_PRESSURES)])
     ]
     if SPECTRA
     else []

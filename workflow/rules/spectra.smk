@@ -1,13 +1,18 @@
 rule spectrum:
-    """Line widths of one packing's response to plane-wave forces at one gamma_hat."""
+    """Line widths of one packing's response to plane-wave forces at one gamma_hat, every
+    polarization from one factorisation per frequency."""
     input:
         scheme("packing", tile="N{N}"),
     output:
-        scheme("spectrum"),
+        expand(
+            scheme("spectrum"),
+            polarization=config.get("spectra", {}).get("polarizations", []),
+            allow_missing=True,
+        ),
     log:
-        scheme("spectrum", "logs"),
+        scheme("spectrum", "logs", polarization="all"),
     benchmark:
-        scheme("spectrum", "benchmarks")
+        scheme("spectrum", "benchmarks", polarization="all")
     conda:
         ENV
     threads: 1
@@ -18,7 +23,8 @@ rule spectrum:
         k_max=config.get("spectra", {}).get("k_max", 1.0),
         broadening=config.get("spectra", {}).get("broadening", 0.03),
         springs=config["modes"]["springs"],
+        polarizations=" ".join(config.get("spectra", {}).get("polarizations", [])),
     shell:
         "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-        "jns spectrum {input} --gamma-hat {wildcards.gamma_hat} --polarization {wildcards.polarization} "
+        "jns spectrum {input} --gamma-hat {wildcards.gamma_hat} --polarization {params.polarizations} "
         "--k-max {params.k_max} --broadening {params.broadening} --springs {params.springs} --dashpots {wildcards.dashpots} --out {output} 2> {log}"

@@ -102,16 +102,20 @@ def spectrum_size(box, k_max: float) -> tuple[int, int]:
     return sum(counts), sum(counts) + (max(counts) if _square(box) else 0)
 
 
-def check_spectrum_size(n_particles: int, box, k_max: float, frequencies: int, memory=None) -> float:
-    """Refuse a spectrum without a wavevector below ``k_max`` in ``box``, or one that would not
-    fit in half of ``memory`` bytes (default: this machine's); its estimated seconds
-    (jns.plan.spectrum_cost), before anything is allocated."""
+def check_spectrum_size(
+    n_particles: int, box, k_max: float, frequencies: int, memory=None, polarizations: int = 1
+) -> float:
+    """Refuse a spectrum without a wavevector below ``k_max`` in ``box``, or one (of
+    ``polarizations`` sharing its factorisations) that would not fit in half of ``memory``
+    bytes (default: this machine's); its estimated seconds (jns.plan.spectrum_cost), before
+    anything is allocated."""
     from jns.plan import spectrum_cost
     from jns.waves.request import machine_memory
 
     wavevectors, lines = spectrum_size(box, k_max)
     if wavevectors < 1:
         raise JnsError(f"no wavevector fits in the box below k_max {k_max:g}: raise it above 2 pi / L")
+    wavevectors, lines = wavevectors * polarizations, lines * polarizations
     seconds, needed = spectrum_cost(n_particles, wavevectors, lines, frequencies)
     where = "this machine's memory" if memory is None else f"{memory / 2**30:.0f} GiB of memory"
     limit = 0.5 * (machine_memory() if memory is None else memory)
@@ -348,13 +352,54 @@ def measure_spectrum(
 ) -> Spectrum:
     """The spectrum of every allowed k up to ``k_max`` along x and y, and its fitted lines
     (``omegas`` default: :func:`default_omegas`), every mode widened by ``broadening``."""
-    if polarization not in POLARIZATIONS:
-        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    return measure_spectra(
+        stiffness,
+        damping,
+        position,
+        box,
+        gamma_hat,
+        [polarization],
+        k_max,
+        omegas,
+        omega_top,
+        progress,
+        broadening,
+    )[polarization]
+
+
+def measure_spectra(
+    stiffness: sp.spmatrix,
+    damping: sp.spmatrix,
+    position: np.ndarray,
+    box: np.ndarray,
+    gamma_hat: float,
+    polarizations: list[str],
+    k_max: float,
+    omegas: np.ndarray | None = None,
+    omega_top: float = np.inf,
+    progress: Callable[[str], None] | None = None,
+    broadening: float = BROADENING,
+) -> dict[str, Spectrum]:
+    """:func:`measure_spectrum` of each of ``polarizations``, from one factorisation per frequency."""
+    for polarization in polarizations:
+        if polarization not in POLARIZATIONS:
+            raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
     ks = wavevectors(box, k_max)
     every = np.concatenate(list(ks.values()))
     omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))
-    forces = np.concatenate([plane_waves(position, ks[d], d, polarization) for d in DIRECTIONS], axis=1)
+    forces = np.concatenate(
+        [plane_waves(position, ks[d], d, pol) for pol in polarizations for d in DIRECTIONS], axis=1
+    )
     full = response(stiffness, damping, gamma_hat, omegas, forces, progress, broadening)
+    columns = len(every)
+    return {
+        pol: _spectrum(ks, box, omegas, full[:, :, i * columns : (i + 1) * columns], broadening)
+        for i, pol in enumerate(polarizations)
+    }
+
+
+def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, broadening: float) -> Spectrum:
+    """The :class:`Spectrum` of one polarization's responses ``full`` (3, omegas, k along x then y)."""
     width = max(len(k) for k in ks.values())
     directions = list(DIRECTIONS)
     k = np.full((2, width), np.nan)
