@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from jns.plan import estimate_seconds, frequency_sweeps, plan, tile_side, wave_channel, wave_runs
+from jns.plan import estimate_seconds, plan, tile_side, wave_channel, wave_runs, wave_sweeps
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -37,7 +37,8 @@ def test_paper_grid_is_far_larger_than_the_default():
 def test_a_frequency_sweep_holds_every_run_of_its_packing_once():
     config = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
     config["waves"].update(N=[400], seeds=[1, 2, 3], solvers=["frequency"])
-    sweeps = frequency_sweeps(config)
+    config.pop("long_channels")
+    sweeps = wave_sweeps(config, "frequency")
     assert len(sweeps) == 7 * 3  # P_hat x seeds
     runs = [run for sweep in sweeps for run in sweep["runs"]]
     assert sorted(map(str, runs)) == sorted(map(str, wave_runs(config)))
@@ -52,6 +53,19 @@ def test_a_frequency_sweep_holds_every_run_of_its_packing_once():
     # the low-P_hat sweeps cost most (longest wavelengths): longest first in the workflow
     cost = {sweep["P_hat"]: estimate_seconds("wave_sweep", sweep, config) for sweep in sweeps}
     assert cost[0.001] > cost[0.02] > cost[0.1] > 0
+
+
+def test_a_lammps_sweep_holds_the_runs_of_one_packing_and_damping_and_costs_their_sum():
+    config = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    config["waves"].update(N=[400], seeds=[1], solvers=["lammps"])
+    config.pop("long_channels")
+    sweeps = wave_sweeps(config, "lammps")
+    assert len(sweeps) == 7 * 6  # P_hat x gamma_hat
+    assert sorted(map(str, [r for s in sweeps for r in s["runs"]])) == sorted(map(str, wave_runs(config)))
+    for sweep in sweeps:
+        assert len({(r["P_hat"], r["gamma_hat"]) for r in sweep["runs"]}) == 1
+        alone = sum(estimate_seconds("wave", run, config) for run in sweep["runs"])
+        assert estimate_seconds("wave_sweep", sweep, config) < alone  # one start-up, not one per run
 
 
 def test_plan_command_prints_jobs_and_core_hours_or_one_line_errors(tmp_path):

@@ -148,12 +148,11 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
     # one modes rule per packing (modes_of_<packing>), one job each
     assert sum(n for rule, n in counts.items() if rule.startswith("modes_of_")) == planned["modes"]
     assert counts["mode_vectors"] == planned["modes (vectors)"]
-    assert counts["wave_lammps"] == planned["wave (lammps)"]
-    # one frequency-domain rule per packing (wave_frequency_<packing>), one job each
-    assert (
-        sum(n for rule, n in counts.items() if rule.startswith("wave_frequency"))
-        == planned["wave (frequency)"]
-    )
+    # one wave rule per packing in the frequency domain (wave_frequency_<packing>) and per
+    # packing and gamma_hat in LAMMPS (wave_lammps_<packing>_gamma<g>), one job each
+    for solver in ("lammps", "frequency"):
+        jobs = sum(n for rule, n in counts.items() if rule.startswith(f"wave_{solver}_"))
+        assert jobs == planned[f"wave ({solver})"]
     assert counts.get("spectrum", 0) == planned["spectrum"]
 
 

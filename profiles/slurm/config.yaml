@@ -22,4 +22,3 @@ default-resources:
   runtime: 15
 set-threads:
   packing: 1
-  wave_lammps: 1

@@ -2,9 +2,9 @@
 
 ``packing_runs``, ``long_packing_runs``, ``mode_runs`` and ``wave_runs`` enumerate the config's
 runs as dicts of wildcards, and ``SCHEMES`` (with :func:`run_path`) names their files: the one
-definition of the file names for the workflow's rules and ``studies/``; ``frequency_sweeps``
-groups the frequency-domain runs into their jobs, one per packing. ``estimate_seconds`` is a rough
-cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
+definition of the file names for the workflow's rules and ``studies/``; ``mode_batches``,
+``spectrum_jobs`` and ``wave_sweeps`` group the runs into their jobs. ``estimate_seconds`` is a
+rough cost model of one run on one core of the development machine (2 cores, x86-64), calibrated
 on the default study's measured run times (the ``benchmarks/`` files):
 
 * packing: 1 + 4e-6 n^1.5 (P_hat / 0.1)^-0.6 aspect^0.15 s, n = N x aspect disks (FIRE then
@@ -313,17 +313,25 @@ def spectrum_jobs(config: dict) -> list[dict]:
     return jobs
 
 
-def frequency_sweeps(config: dict) -> list[dict]:
-    """The frequency-domain jobs: one per packing (N, P_hat, seed, aspect), with ``runs`` its
-    wave runs (of :func:`wave_runs`, every polarization) and ``drives`` their distinct
-    (gamma_hat, ratio) pairs, in the order of :func:`wave_runs`."""
-    sweeps = {}
+def wave_sweeps(config: dict, solver: str = "frequency") -> list[dict]:
+    """The wave jobs of ``solver``: in the frequency domain one per packing (N, P_hat, seed,
+    aspect), in LAMMPS one per packing and gamma_hat (its runs take minutes each: a cluster runs
+    those jobs side by side), with ``runs`` their wave runs (of :func:`wave_runs`, every
+    polarization) and ``drives`` their distinct (gamma_hat, ratio) pairs, in the order of
+    :func:`wave_runs`."""
+    sweeps: dict[tuple, dict] = {}
     for run in wave_runs(config):
-        if run["solver"] == "frequency":
+        if run["solver"] == solver:
             key = (run["N"], run["P_hat"], run["seed"], run["aspect"])
+            key += (run["gamma_hat"],) if solver == "lammps" else ()
             sweep = sweeps.setdefault(
                 key,
-                {"N": key[0], "P_hat": key[1], "seed": key[2], "aspect": key[3], "runs": [], "drives": []},
+                {
+                    "solver": solver,
+                    **dict(zip(("N", "P_hat", "seed", "aspect"), key)),
+                    "runs": [],
+                    "drives": [],
+                },
             )
             sweep["runs"].append(run)
             if (run["gamma_hat"], run["ratio"]) not in sweep["drives"]:
@@ -407,6 +415,10 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return START_UP_SECONDS + sum(estimate_seconds("modes", r, config) for r in run["runs"])
     if stage == "spectrum":
         return spectrum_run_cost(run, config)[0]
+    if stage == "wave_sweep" and run["solver"] == "lammps":  # its runs one after the other
+        return START_UP_SECONDS + sum(
+            estimate_seconds("wave", w, config) - START_UP_SECONDS for w in run["runs"]
+        )
     if stage == "wave_sweep":
         trials = {drive: 0.0 for drive in run["drives"]}
         for wave in run["runs"]:
@@ -436,14 +448,14 @@ def plan(config: dict) -> list[dict]:
         "modes (vectors)": picture_runs(config),
         "spectrum": spectrum_jobs(config),
     }
-    stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
-    stages["wave (frequency)"] = frequency_sweeps(config)
+    stages["wave (lammps)"] = wave_sweeps(config, "lammps")
+    stages["wave (frequency)"] = wave_sweeps(config, "frequency")
     kinds = {
         "packing": "packing",
         "modes": "modes_batch",
         "modes (vectors)": "modes",
         "spectrum": "spectrum",
-        "wave (lammps)": "wave",
+        "wave (lammps)": "wave_sweep",
         "wave (frequency)": "wave_sweep",
     }
     rows = []

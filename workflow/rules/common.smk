@@ -10,7 +10,6 @@ from snakemake_interface_executor_plugins.settings import DeploymentMethod
 from jns.plan import (
     estimate_seconds,
     fmt,
-    frequency_sweeps,
     memory_mb,
     mode_batches,
     mode_runs,
@@ -26,6 +25,7 @@ from jns.plan import (
     wave_omega_hat as omega_of,
     wave_runs,
     wave_solvers,
+    wave_sweeps,
 )
 
 
@@ -88,16 +88,14 @@ WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
 WAVES_CUBE = [scheme("waves_cube", **part) for part in wave_cube_parts(config)]
 
 
-def wave_omega_hat(wildcards):
-    return omega_of(wildcards.P_hat, wildcards.ratio)
-
-
 def sweep_job(sweep):
-    """A frequency-domain sweep's job (one per packing): its rule name, packing, outputs (for
-    each (gamma_hat, ratio) pair one file per polarization, the order `jns wave --out` takes),
-    and its --gamma-hat and --omega-hat lists."""
+    """A wave sweep's job (jns.plan.wave_sweeps: one per packing, and per gamma_hat in LAMMPS):
+    its rule name, packing, outputs (for each (gamma_hat, ratio) pair one file per polarization,
+    the order `jns wave --out` takes), and its --gamma-hat and --omega-hat lists."""
     packing = packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"])
     name = Path(packing).stem
+    if sweep["solver"] == "lammps":
+        name += f"_gamma{fmt(sweep['runs'][0]['gamma_hat'])}"
     polarizations = config["waves"]["polarizations"]
     runs = {
         (run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]
@@ -106,15 +104,15 @@ def sweep_job(sweep):
         (g, r, pol) for g, r in sweep["drives"] for pol in polarizations
     }  # every polarization of every pair
     return {
-        "rule": rule_name("wave_frequency", name),
-        "name": name,
+        "rule": rule_name(f"wave_{sweep['solver']}", name),
+        "name": f"{sweep['solver']}/{name}",
+        "solver": sweep["solver"],
         "packing": packing,
         "outputs": [
             run_path(
                 "wave",
                 {
                     **sweep,
-                    "solver": "frequency",
                     "polarization": pol,
                     "gamma_hat": g,
                     "ratio": r,
@@ -133,10 +131,14 @@ def sweep_job(sweep):
     }
 
 
-FREQUENCY_SWEEPS = [sweep_job(sweep) for sweep in frequency_sweeps(config)]
+WAVE_SWEEPS = [
+    sweep_job(sweep)
+    for solver in ("frequency", "lammps")
+    for sweep in wave_sweeps(config, solver)
+]
 # the longest sweeps first (priorities 0-9, below the packings'), so that two cores finish together
-_longest = max((job["estimate"] for job in FREQUENCY_SWEEPS), default=1)
-for job in FREQUENCY_SWEEPS:
+_longest = max((job["estimate"] for job in WAVE_SWEEPS), default=1)
+for job in WAVE_SWEEPS:
     job["priority"] = round(9 * job["estimate"] / _longest)
 
 
@@ -188,32 +190,20 @@ PARTICLE_RUNS = {
 
 
 def job_run(stage, wildcards):
-    """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
+    """A job's wildcards as the run dict of jns.plan (numbers parsed): N, aspect, P_hat."""
     n, aspect = (
         parse_tile(wildcards.tile)
         if "tile" in wildcards.keys()
         else (int(wildcards.N), 1)
     )
-    run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
-    if stage == "spectrum":
-        return run
-    if stage == "wave_lammps":
-        run.update(
-            polarization=wildcards.polarization,
-            ratio=float(wildcards.ratio),
-            solver="lammps",
-        )
-    return run
+    return {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
 
 
 def job_memory(stage):
     """The rule's memory request (MB), from jns.plan's measured scalings."""
-    return lambda wildcards: memory_mb(
-        "wave" if stage.startswith("wave") else stage, job_run(stage, wildcards), config
-    )
+    return lambda wildcards: memory_mb(stage, job_run(stage, wildcards), config)
 
 
 def job_runtime(stage):
     """The rule's time limit (minutes): three times jns.plan's estimate, at least 10."""
-    kind = "wave" if stage.startswith("wave") else stage
-    return lambda wildcards: runtime_minutes(kind, job_run(stage, wildcards), config)
+    return lambda wildcards: runtime_minutes(stage, job_run(stage, wildcards), config)
