@@ -42,7 +42,6 @@ from jns.packings.physics import bidisperse_diameters, disk_area, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 from jns.waves.protocol import PROTOCOL, channel_length
 
-NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
@@ -163,9 +162,15 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
     return float(ratio) * float(P_hat) ** 0.5
 
 
+def number_density(P_hat: float) -> float:
+    """Disks per d^2 of a bidisperse packing at P_hat: jns.packings.generator's guess of phi over
+    the mean disk area (about 0.72 near jamming)."""
+    return phi_guess(P_hat) / (disk_area(bidisperse_diameters(2)) / 2)
+
+
 def tile_side(N: int, P_hat: float) -> float:
-    """The side of a square tile of N disks at P_hat (from jns.packings.generator's guess of phi)."""
-    return math.sqrt(N * disk_area(bidisperse_diameters(2)) / 2 / phi_guess(P_hat))
+    """The side of a square tile of N disks at P_hat (:func:`number_density`)."""
+    return math.sqrt(N / number_density(P_hat))
 
 
 def long_aspect(N: int, P_hat: float, length: float) -> int:
@@ -340,8 +345,9 @@ def wave_sweeps(config: dict, solver: str = "frequency") -> list[dict]:
 
 
 def wave_speed_guess(polarization: str, P_hat: float) -> float:
+    """c = (M / rho)^(1/2) with the paper's moduli M and rho = :func:`number_density`."""
     modulus = B0_ELLENBROEK + B1_PLUS_G0 * P_hat**0.5 if polarization == "compression" else G0 * P_hat**0.5
-    return math.sqrt(modulus / NUMBER_DENSITY)
+    return math.sqrt(modulus / number_density(P_hat))
 
 
 def wave_channel(run: dict) -> tuple[float, float, float]:
@@ -349,15 +355,16 @@ def wave_channel(run: dict) -> tuple[float, float, float]:
     speed = wave_speed_guess(run["polarization"], run["P_hat"])
     wavelength = 2 * math.pi * speed / wave_omega_hat(run["P_hat"], run["ratio"])
     length = channel_length(wavelength, 0.0, 1.0)  # no decay known beforehand: the wavelength cap
-    return length, length * math.sqrt(run["N"] / NUMBER_DENSITY) * NUMBER_DENSITY, speed
+    width, density = tile_side(run["N"], run["P_hat"]), number_density(run["P_hat"])
+    return length, length * width * density, speed
 
 
 def trial_particles(run: dict) -> float:
     """The particles of a wave run's trial channel (jns.waves.run.estimate_waves: 10
     wavelengths at c = 1, at least 4 tiles)."""
-    tile_length = math.sqrt(run["N"] / NUMBER_DENSITY)
+    tile_length = tile_side(run["N"], run["P_hat"])
     length = max(10 * 2 * math.pi / wave_omega_hat(run["P_hat"], run["ratio"]), 4 * tile_length)
-    return length * tile_length * NUMBER_DENSITY
+    return length * tile_length * number_density(run["P_hat"])
 
 
 def memory_mb(stage: str, run: dict, config: dict | None = None) -> int:
