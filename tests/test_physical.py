@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from jns.analysis.physical import Sediment, crossover_frequency, pressure_hat, to_physical
+from jns.analysis.physical import Sediment, crossover_frequency, sediment_p_hat, to_physical
 from jns.errors import JnsError
 
 
@@ -19,7 +19,7 @@ def test_hertz_prefactor_solves_the_stated_hertz_law():
     e_star = sand.young_modulus / (2 * (1 - sand.poisson_ratio**2))
     # (4/3) E* (d/2)^(1/2) delta^(3/2) = sigma_0 d^2, solved for delta
     delta = (stress * sand.diameter**2 / (4 / 3 * e_star * math.sqrt(sand.diameter / 2))) ** (2 / 3)
-    assert pressure_hat(sand, "hertz") == pytest.approx(delta / sand.diameter, rel=1e-12)
+    assert sediment_p_hat(sand, "hertz") == pytest.approx(delta / sand.diameter, rel=1e-12)
 
 
 def test_scalings_with_depth_and_grain_size():

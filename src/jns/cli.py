@@ -362,7 +362,13 @@ def _cmd_import(args) -> None:
 
 
 def _cmd_fc(args) -> None:
-    from jns.analysis.physical import PREFACTORS, Sediment, crossover_frequency, frequency_unit, pressure_hat
+    from jns.analysis.physical import (
+        PREFACTORS,
+        Sediment,
+        crossover_frequency,
+        frequency_unit,
+        sediment_p_hat,
+    )
 
     sediment = Sediment(
         args.diameter,
@@ -373,7 +379,7 @@ def _cmd_fc(args) -> None:
         args.depth,
     )
     f_c = crossover_frequency(sediment, args.prefactor)
-    p_hat = pressure_hat(sediment, args.prefactor)
+    p_hat = sediment_p_hat(sediment, args.prefactor)
     if not (0 < p_hat <= 0.5 and math.isfinite(f_c) and f_c > 0):
         raise JnsError(
             f"this sediment's P_hat = {p_hat:.3g} is outside (0, 0.5]: the contact law of the paper "

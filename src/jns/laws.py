@@ -8,3 +8,10 @@ import numpy as np
 def omega_c(p_hat):
     """The paper's crossover frequency omega_c = P_hat^(1/2)."""
     return np.sqrt(p_hat)
+
+
+def wave_modulus(polarization: str, p_hat, g0: float, b1_plus_g0: float, b0: float):
+    """The paper's moduli c^2 phi F (Fig. 5): G_0 P_hat^(1/2) for shear, B_0 + (B_1 + G_0)
+    P_hat^(1/2) for compression."""
+    root = np.sqrt(p_hat)
+    return g0 * root if polarization == "shear" else b0 + b1_plus_g0 * root

@@ -36,6 +36,7 @@ from __future__ import annotations
 import math
 from itertools import product
 
+from jns.laws import wave_modulus
 from jns.modes.spectrum import FREQUENCIES as SPECTRUM_FREQUENCIES
 from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, disk_area, phi_guess
@@ -346,7 +347,7 @@ def wave_sweeps(config: dict, solver: str = "frequency") -> list[dict]:
 
 def wave_speed_guess(polarization: str, P_hat: float) -> float:
     """c = (M / rho)^(1/2) with the paper's moduli M and rho = :func:`number_density`."""
-    modulus = B0_ELLENBROEK + B1_PLUS_G0 * P_hat**0.5 if polarization == "compression" else G0 * P_hat**0.5
+    modulus = wave_modulus(polarization, P_hat, G0, B1_PLUS_G0, B0_ELLENBROEK)
     return math.sqrt(modulus / number_density(P_hat))
 
 

@@ -43,7 +43,7 @@ class Sediment:
             raise JnsError(f"Poisson ratio must be in (-1, 0.5), got {self.poisson_ratio}")
 
 
-def pressure_hat(sediment: Sediment, prefactor: str = "paper") -> float:
+def sediment_p_hat(sediment: Sediment, prefactor: str = "paper") -> float:
     """P_hat = (C (1 - nu^2) delta_rho g h / E)^(2/3)."""
     sediment.check()
     if prefactor not in PREFACTORS:
@@ -61,7 +61,7 @@ def frequency_unit(sediment: Sediment) -> float:
 
 def crossover_frequency(sediment: Sediment, prefactor: str = "paper") -> float:
     """f_c = P_hat^(1/2) c / (2 pi d) in Hz."""
-    return math.sqrt(pressure_hat(sediment, prefactor)) * frequency_unit(sediment)
+    return math.sqrt(sediment_p_hat(sediment, prefactor)) * frequency_unit(sediment)
 
 
 def to_physical(omega_over_omega_c, alpha_hat, sediment: Sediment, prefactor: str = "paper"):

@@ -20,6 +20,7 @@ from jns.analysis.waves import (
     runs_at,
 )
 from jns.figures import plt
+from jns.laws import wave_modulus
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
@@ -158,7 +159,7 @@ def wave_speed_figure(runs: pd.DataFrame):
         ax.set_xlabel(r"$\hat P$")
         ax.set_ylabel(r"$\hat c^2 \phi F$ ($= \hat c^2 N d^2 / L^2$)")
     if np.isfinite(fit["G0"]):
-        shear_ax.loglog(p_line, fit["G0"] * p_line**0.5, "k-", lw=0.8)
+        shear_ax.loglog(p_line, wave_modulus("shear", p_line, fit["G0"], np.nan, np.nan), "k-", lw=0.8)
     shear_ax.set_title(
         f"(b) shear: $G_0$ = {fit['G0']:.3g} $\\pm$ {fit['G0_err']:.2g}\n"
         f"free exponent {fit['shear_exponent']} (paper: $G_0$ = {G0})",
@@ -166,7 +167,8 @@ def wave_speed_figure(runs: pd.DataFrame):
         loc="left",
     )
     if np.isfinite(fit["B1_plus_G0"]):
-        compression_ax.loglog(p_line, B0_ELLENBROEK + fit["B1_plus_G0"] * p_line**0.5, "k-", lw=0.8)
+        modulus = wave_modulus("compression", p_line, np.nan, fit["B1_plus_G0"], B0_ELLENBROEK)
+        compression_ax.loglog(p_line, modulus, "k-", lw=0.8)
     compression_ax.set_title(
         f"(c) compression, $B_0$ = {B0_ELLENBROEK} fixed:\n$B_1 + G_0$ = {fit['B1_plus_G0']:.3g} "
         f"$\\pm$ {fit['B1_plus_G0_err']:.2g} (paper: {B1_PLUS_G0})",
@@ -464,13 +466,13 @@ def physical_attenuation_figure(runs: pd.DataFrame, sediment, prefactor: str = "
     as a bar over its band) and jns' prediction at the gamma_hat matched to the measurement below
     f_c (:func:`jns.analysis.sediment.compare`, dash-dotted)."""
     from jns.analysis import sediment as sd
-    from jns.analysis.physical import DB_PER_NEPER, crossover_frequency, pressure_hat, to_physical
+    from jns.analysis.physical import DB_PER_NEPER, crossover_frequency, sediment_p_hat, to_physical
     from jns.analysis.sediment_data import REFERENCES
 
     fig, ax = plt.subplots(figsize=(6.5, 4.2), layout="constrained")
     sel = runs[runs.polarization == "compression"]
     markers = _damping_markers(set(sel.gamma_hat))
-    own = pressure_hat(sediment, prefactor)
+    own = sediment_p_hat(sediment, prefactor)
     curves = sd.prediction_curves(runs, sediment, prefactor)
     nearest = sd.nearest_pressure(sel.P_hat, sediment, prefactor)
     colours = _pressure_colours(set(sel.P_hat)) if not sel.empty else {}
