@@ -692,11 +692,37 @@ def test_seeds_beyond_64_bits_are_refused_by_the_command_and_the_config(tmp_path
         (("spectra", "k_max"), 0.1, "no wavevector fits in the box"),
         (("waves", "omega_over_omega_c"), [1e9], "the highest frequency any disk network can have"),
         (("waves", "gamma_hat"), [1e3], "is above 100"),
+        # above the planned band top (1.9, at P_hat 0.1: ratio 6.01), below sqrt(20)
+        (("waves", "omega_over_omega_c"), [6.1], "omega_hat 1.929 is at or above 1.9, below which every"),
+        (("waves", "gamma_hat"), [5.0], "time step 0.05 may be unstable at gamma_hat 5.0"),
     ],
 )
 def test_the_config_runs_every_command_check(path, value, message):
     with pytest.raises(JnsError, match=message.replace("(", r"\(").replace("]", r"\]").replace("+", r"\+")):
         validate_config(replaced(TINY, path, value))
+
+
+# the extremes of the two-tile channels of 3169 packings of jns packing (N 10 to 400, P_hat 1e-5
+# to 0.5, either spring model): the lowest and highest highest frequency, the largest ||Gamma'||;
+# and the lowest frequency below which a quarter of a packing's modes lie (N 40 to 400)
+LOWEST_TOP, HIGHEST_TOP, LARGEST_DAMPING, LOWEST_QUARTER = 1.99, 2.53, 10.07, 0.71
+
+
+def test_the_planned_band_top_is_below_the_lowest_measured():
+    """The 10-disk packing of the lowest band top measured (1.99: a near-square network, every
+    particle of its two-tile channel with 4 contacts) is above the planned floor; its drives at
+    the floor run, at the planned stable time step too."""
+    from jns.waves.channel import tile_channel
+    from jns.waves.request import BAND_TOP_FLOOR, check_drive, network_limits, planned_limits
+
+    channel = tile_channel(generate_packing(10, 0.001, 179), 2)
+    for springs in ("unstressed", "stressed"):
+        for gamma_hat in (0.0, 0.25, 100.0):
+            top, dt_stable = network_limits(channel, gamma_hat, springs)
+            assert LOWEST_TOP - 0.01 < top < HIGHEST_TOP and top > BAND_TOP_FLOOR
+            planned = planned_limits(gamma_hat)
+            assert planned[1] <= dt_stable
+            check_drive(gamma_hat, 0.999 * planned[0], 0.999 * planned[1], (top, dt_stable))
 
 
 def test_a_spectrum_without_damping_needs_broadening_in_the_config_too():

@@ -157,11 +157,17 @@ def _check_runs(config: dict) -> None:
         packing_runs,
         spectrum_runs,
         tile_side,
-        wave_channel,
         wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.request import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
+    from jns.waves.request import (
+        MAX_NODE_MEMORY,
+        channel_particles,
+        check_channel_particles,
+        check_drive,
+        planned_limits,
+        validate_wave_request,
+    )
 
     def packing(run):
         aspect = run.get("aspect", 1)
@@ -182,17 +188,23 @@ def _check_runs(config: dict) -> None:
 
     def wave(run):
         packing(run)
+        omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
         validate_wave_request(
             run["polarization"],
             run["gamma_hat"],
-            wave_omega_hat(run["P_hat"], run["ratio"]),
+            omega_hat,
             c["tiles"],
             c["springs"],
             c["dt"],
             run["solver"],
             c["unwrap"],
         )
-        check_channel_particles(wave_channel(run)[1], MAX_NODE_MEMORY)
+        # the job's stability check, on the limits of every packing (this one does not exist yet)
+        dt = c["dt"] if run["solver"] == "lammps" else None
+        check_drive(run["gamma_hat"], omega_hat, dt, planned_limits(run["gamma_hat"]), planned=True)
+        aspect = run.get("aspect", 1)
+        tile = (run["N"] * aspect, aspect * tile_side(run["N"], run["P_hat"]))
+        check_channel_particles(channel_particles(*tile, omega_hat, c["tiles"]), MAX_NODE_MEMORY)
 
     checks += [("waves", run, wave) for run in wave_runs(config)]
     spectra = config.get("spectra") or {}

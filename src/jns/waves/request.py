@@ -20,6 +20,11 @@ MAX_PERIOD_STEPS = 10**7
 # most the contact graph's Laplacian, pre-stress only lowers it), z_max < 10 contacts for these
 # disk sizes (measured tops 2.3 to 2.5); below it, the channel's own top is checked (check_stability)
 OMEGA_HAT_MAX = math.sqrt(2 * 10)
+# below every highest frequency of the networks jns packing makes, for a drive planned before
+# its packing exists: the two-tile channels of 3169 packings (N 10 to 400, P_hat 1e-5 to 0.5,
+# up to 700 seeds, either spring model) measured 1.99 (2 of 710 at N = 10, P_hat 0.001) to
+# 2.52, 2.15 or more from N = 20 and 2.28 from N = 100 (small tiles have more cut contacts)
+BAND_TOP_FLOOR = 1.9
 BYTES_PER_CHANNEL_PARTICLE = (
     2e3  # measured peak memory of wave runs per channel particle (jns.plan.memory_mb)
 )
@@ -49,17 +54,23 @@ def check_channel_particles(particles: float, memory: float | None = None) -> No
         )
 
 
-def check_run_size(packing, omega_hat: float, tiles) -> None:
-    """Refuse a wave run whose longest channel would not fit in memory: the trial channel of
-    10 wavelengths at c = 1 (jns.waves.run.estimate_waves, at least 4 tiles) or the run's own
-    (``tiles``, or --tiles auto's length at the fastest plausible phase speed)."""
+def channel_particles(n_tile: float, tile_length: float, omega_hat: float, tiles) -> float:
+    """The particles of the longest channel a wave run may build from a tile of ``n_tile``
+    particles and length ``tile_length``: the trial channel of 10 wavelengths at c = 1
+    (jns.waves.run.estimate_waves, at least 4 tiles) or the run's own (``tiles``, or --tiles
+    auto's length at the fastest plausible phase speed), one tile more for the rounding."""
     from jns.waves.run import MAX_PHASE_SPEED
 
-    tile = float(packing.box[0])
     wavelength = 2 * math.pi / omega_hat
-    run = tiles * tile if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
-    longest = max(10 * wavelength, 4 * tile, run) + tile
-    check_channel_particles(longest / tile * packing.n)
+    run = tiles * tile_length if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
+    longest = max(10 * wavelength, 4 * tile_length, run) + tile_length
+    return longest / tile_length * n_tile
+
+
+def check_run_size(packing, omega_hat: float, tiles) -> None:
+    """Refuse a wave run whose longest channel (:func:`channel_particles`) would not fit in
+    this machine's memory."""
+    check_channel_particles(channel_particles(packing.n, float(packing.box[0]), omega_hat, tiles))
 
 
 def validate_wave_request(
@@ -100,16 +111,60 @@ def validate_wave_request(
         raise JnsError(f"unknown solver {solver!r}: choose lammps or frequency")
 
 
+def stable_time_step(omega_max: float, damping_rate: float) -> float:
+    """The velocity-Verlet stability limit (2 / omega_max)(sqrt(1 + xi^2) - xi) of a damped
+    oscillator of highest frequency ``omega_max``, xi = ``damping_rate`` / (2 omega_max) (the
+    central-difference bound; damping_rate = gamma_hat lambda_max(Gamma'))."""
+    xi = damping_rate / (2 * omega_max)
+    return 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
+
+
 def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[float, float]:
     """(omega_max, dt_stable): the network's highest frequency sqrt(lambda_max(K')) and the
-    velocity-Verlet stability limit (2 / omega_max)(sqrt(1 + xi^2) - xi) of a damped oscillator,
-    xi = gamma_hat lambda_max(Gamma') / (2 omega_max) (the central-difference bound)."""
+    :func:`stable_time_step` of its damping."""
     omega_max = math.sqrt(spectral_norm(stiffness_matrix(channel.contacts, channel.n, springs)))
     damping_rate = (
         gamma_hat * spectral_norm(damping_matrix(channel.contacts, channel.n)) if gamma_hat > 0 else 0.0
     )
-    xi = damping_rate / (2 * omega_max)
-    return omega_max, 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
+    return omega_max, stable_time_step(omega_max, damping_rate)
+
+
+def planned_limits(gamma_hat: float) -> tuple[float, float]:
+    """(omega_max, dt_stable) that hold for every packing jns packing makes, before it exists:
+    :data:`BAND_TOP_FLOOR` for the highest frequency (a drive below it propagates), and the
+    stable time step of the fastest and most damped disk network (lambda_max of K' and of
+    Gamma' at most OMEGA_HAT_MAX^2: the contact graph's Laplacian bound)."""
+    return BAND_TOP_FLOOR, stable_time_step(OMEGA_HAT_MAX, gamma_hat * OMEGA_HAT_MAX**2)
+
+
+def check_drive(
+    gamma_hat: float, omega_hat: float, dt: float | None, limits: tuple[float, float], planned: bool = False
+) -> float:
+    """Refuse a drive at or above the highest frequency, or an unstable time step (``dt`` None:
+    no time stepping), of ``limits`` (:func:`network_limits` of a channel, or ``planned``:
+    :func:`planned_limits`, before the packing exists); the stable limit of dt."""
+    omega_max, dt_stable = limits
+    if omega_hat >= omega_max:
+        if planned:
+            raise JnsError(
+                f"omega_hat {omega_hat:.4g} is at or above {omega_max:g}, below which every packing of "
+                "jns packing propagates waves (BAND_TOP_FLOOR: the packing's own highest frequency, "
+                "known once it exists, lies above): lower the ratio or set waves.omega_hat_max"
+            )
+        raise JnsError(
+            f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates"
+        )
+    if dt is not None and dt >= dt_stable:
+        if planned:
+            raise JnsError(
+                f"time step {dt} may be unstable at gamma_hat {gamma_hat}: below {dt_stable:.4g} it is "
+                f"stable on every disk network (highest frequency at most {OMEGA_HAT_MAX:.3g})"
+            )
+        raise JnsError(
+            f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
+            f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})"
+        )
+    return dt_stable
 
 
 def check_stability(
@@ -120,17 +175,6 @@ def check_stability(
     springs: str,
     limits: tuple[float, float] | None = None,
 ) -> float:
-    """Refuse a drive above the network's highest frequency or an unstable time step (``dt``
-    None: no time stepping); the stable limit of dt. ``limits``: the channel's
-    :func:`network_limits`, when known."""
-    omega_max, dt_stable = limits or network_limits(channel, gamma_hat, springs)
-    if omega_hat >= omega_max:
-        raise JnsError(
-            f"omega_hat {omega_hat} is above the network's highest frequency {omega_max:.4g}: no wave propagates"
-        )
-    if dt is not None and dt >= dt_stable:
-        raise JnsError(
-            f"time step {dt} is unstable for this network: it must be below {dt_stable:.4g} "
-            f"(highest frequency {omega_max:.4g}, gamma_hat {gamma_hat})"
-        )
-    return dt_stable
+    """:func:`check_drive` on ``channel``'s limits (``limits``: its :func:`network_limits`, when
+    known)."""
+    return check_drive(gamma_hat, omega_hat, dt, limits or network_limits(channel, gamma_hat, springs))
