@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import copy
 import errno
 import io
 import os
@@ -42,6 +43,7 @@ CASES = {
     "plan": 100,
     "damaged": 50,
     "yaml": 150,
+    "planned": 100,
 }
 
 
@@ -281,6 +283,46 @@ def test_the_spectrum_memory_estimate_refuses_before_allocating():
         check_spectrum_size(10**6, (1054.0, 1054.0), 2 * np.pi, 300, memory=2**30)
 
 
+def test_modes_that_cannot_fit_are_refused_before_solving(tile, tmp_path, monkeypatch):
+    """The dense solve's memory (jns.plan.modes_cost, jns plan's estimate too) against the limit:
+    one line, nothing written, before the packing's matrices are built."""
+    import jns.modes.solve
+
+    monkeypatch.setenv("JNS_MEMORY_GIB", "1e-4")
+    monkeypatch.setattr(jns.modes.solve, "solve_modes", None)  # never reached
+    status, lines, _ = invoke(["modes", tile, "--gamma-hat", "0.1", "--out", tmp_path / "m.nc"], tmp_path)
+    assert status == 2 and "dense modes for N = 40 need about 0.00091 GiB, above the limit of" in lines[0]
+
+
+def test_a_long_solve_prints_the_plan_s_estimate_first(tile, monkeypatch):
+    import jns.plan
+
+    monkeypatch.setattr(jns.plan, "modes_cost", lambda *args: (150.0, 0.0))
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), tempfile.TemporaryDirectory() as folder:
+        assert main(["modes", str(tile), "--gamma-hat", "0.1", "--out", f"{folder}/m.nc"]) == 0
+    assert err.getvalue().splitlines()[0] == "modes: about 2 minutes (jns.plan's estimate)"
+
+
+def test_the_plan_and_the_commands_share_one_cost_estimate():
+    """jns plan's modes memory and time are the command's own estimate (jns.plan.modes_cost):
+    the pictures' dense solve at N = 1600 needs its companion matrix, above the measured peak."""
+    from jns.modes.qep import dense_bytes
+    from jns.modes.solve import check_modes_size
+    from jns.plan import estimate_seconds, memory_mb
+
+    config = {"modes": {"omega_max": 0.1}}
+    run = {"N": 1600, "P_hat": 0.1}
+    assert (
+        memory_mb("mode_vectors", run, config) >= dense_bytes(3200) / 2**20 > memory_mb("modes", run, config)
+    )
+    for stage, method in (("mode_vectors", "dense"), ("modes", "auto")):
+        seconds = check_modes_size(1600, method, 0.1, stage == "mode_vectors", memory=2**40)
+        assert estimate_seconds(stage, run, config) == seconds
+    with pytest.raises(JnsError, match="dense up to N = 3000"):
+        check_modes_size(3002, "dense", 0.1)
+
+
 @hypothesis_settings("wave")
 @given(
     args=options(
@@ -377,7 +419,7 @@ LEAVES = list(config_leaves(TINY))
 
 
 def replaced(config, path, value):
-    config = yaml.safe_load(yaml.safe_dump(config))
+    config = copy.deepcopy(config)
     target = config
     for key in path[:-1]:
         target = target[key]
@@ -695,6 +737,7 @@ def test_seeds_beyond_64_bits_are_refused_by_the_command_and_the_config(tmp_path
         # above the planned band top (1.9, at P_hat 0.1: ratio 6.01), below sqrt(20)
         (("waves", "omega_over_omega_c"), [6.1], "omega_hat 1.929 is at or above 1.9, below which every"),
         (("waves", "gamma_hat"), [5.0], "time step 0.05 may be unstable at gamma_hat 5.0"),
+        (("modes", "N"), [4000], "omega_max 0.6 may hold more than 0.25 of the modes"),
     ],
 )
 def test_the_config_runs_every_command_check(path, value, message):
@@ -702,10 +745,113 @@ def test_the_config_runs_every_command_check(path, value, message):
         validate_config(replaced(TINY, path, value))
 
 
+def test_the_config_refuses_a_picture_run_beyond_the_dense_solver():
+    config = replaced(TINY, ("modes", "N"), [4000])
+    config["modes"]["omega_max"] = 0.1
+    with pytest.raises(JnsError, match="need a 16000-square matrix .* the mode pictures solve the smallest"):
+        validate_config(config)
+
+
 # the extremes of the two-tile channels of 3169 packings of jns packing (N 10 to 400, P_hat 1e-5
 # to 0.5, either spring model): the lowest and highest highest frequency, the largest ||Gamma'||;
 # and the lowest frequency below which a quarter of a packing's modes lie (N 40 to 400)
 LOWEST_TOP, HIGHEST_TOP, LARGEST_DAMPING, LOWEST_QUARTER = 1.99, 2.53, 10.07, 0.71
+
+# hostile but valid-looking values of the config keys whose runs a job could refuse
+PLANNED = {
+    ("packings", "N"): [[10], [40], [1600], [20000]],
+    ("packings", "P_hat"): [[1e-5], [0.1], [0.5], [1e-3, 0.5]],
+    ("modes", "N"): [[10], [40], [502], [3000], [3002], [9000, 40]],
+    ("modes", "omega_max"): [1e-6, 0.01, 0.1, 0.59, 0.6, 2.0, 100.0],
+    ("modes", "gamma_hat"): [[0], [1e-300], [100]],
+    ("modes", "springs"): ["stressed"],
+    ("modes", "large"): [{"N": [16000], "P_hat": [0.001], "gamma_hat": [0.001]}],
+    ("waves", "N"): [[10], [12], [1600]],
+    ("waves", "P_hat"): [[1e-5], [0.001], [0.5]],
+    ("waves", "gamma_hat"): [[0], [0.25], [1.9], [2.0], [5.0], [100]],
+    ("waves", "omega_over_omega_c"): [[1e-3], [0.1], [2.6], [2.7], [6.0], [10.0], [1e4]],
+    ("waves", "omega_hat_max"): [1.9, 2.0, 2.4, 4.4, 1e9],
+    ("waves", "tiles"): [2, 1000, "auto"],
+    ("waves", "dt"): [1e-4, 0.05, 0.3, 1.0],
+    ("waves", "springs"): ["stressed"],
+    ("waves", "solvers"): [["frequency"], ["lammps"]],
+    ("waves", "lammps_subset"): [{"P_hat": [0.5], "gamma_hat": [3.0], "omega_over_omega_c": [2.7]}],
+    ("long_channels", "length"): [1e-3, 60, 1e4, 1e7],
+    ("long_channels", "N"): [[10], [1600]],
+    ("zero_damping", "P_hat"): [[1e-5], [0.5]],
+    ("spectra", "k_max"): [1e-3, 0.1, 2.5, 2 * np.pi, 7.0],
+    ("spectra", "broadening"): [0, 1e-300, 0.03, 0.49],
+    ("spectra", "gamma_hat"): [[0], [0, 100]],
+    ("spectra", "N"): [[10], [9000]],
+}
+
+
+def job_checks(config):
+    """Every planned run of ``config`` through the checks its job makes, with the packings'
+    measured extremes for what only a packing tells (its band top, damping, mode count)."""
+    from jns.modes.contour import MEMORY_FRACTION
+    from jns.modes.solve import DENSE_MAX_N, check_modes_size, resolved_method, validate_mode_request
+    from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
+    from jns.packings.generator import validate_request
+    from jns.plan import (
+        long_packing_runs,
+        mode_runs,
+        packing_runs,
+        picture_runs,
+        spectrum_runs,
+        tile_side,
+        wave_omega_hat,
+        wave_runs,
+    )
+    from jns.waves.request import (
+        MAX_NODE_MEMORY,
+        channel_particles,
+        check_channel_particles,
+        check_drive,
+        stable_time_step,
+        validate_wave_request,
+    )
+
+    for run in packing_runs(config) + long_packing_runs(config):
+        validate_request(run["N"] * run["aspect"], run["P_hat"], float(run["aspect"]), run["seed"])
+    m = config["modes"]
+    for run, method, vectors in [(r, "auto", False) for r in mode_runs(config)] + [
+        (r, "dense", True) for r in picture_runs(config)
+    ]:
+        validate_request(run["N"], run["P_hat"], 1.0, run["seed"])
+        validate_mode_request(run["gamma_hat"], m["omega_max"], method, m["springs"])
+        check_modes_size(run["N"], method, m["omega_max"], vectors, MEMORY_FRACTION * MAX_NODE_MEMORY)
+        if resolved_method(run["N"], method) == "contour" and run["N"] > DENSE_MAX_N:
+            assert m["omega_max"] < LOWEST_QUARTER  # no dense fallback needed
+    w = config["waves"]
+    for run in wave_runs(config):
+        omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
+        args = (run["polarization"], run["gamma_hat"], omega_hat, w["tiles"], w["springs"], w["dt"])
+        validate_wave_request(*args, run["solver"], w["unwrap"])
+        worst = LOWEST_TOP, stable_time_step(HIGHEST_TOP, run["gamma_hat"] * LARGEST_DAMPING)
+        check_drive(run["gamma_hat"], omega_hat, w["dt"] if run["solver"] == "lammps" else None, worst)
+        tile = (run["N"] * run["aspect"], run["aspect"] * tile_side(run["N"], run["P_hat"]))
+        check_channel_particles(channel_particles(*tile, omega_hat, w["tiles"]), MAX_NODE_MEMORY)
+    s = config.get("spectra") or {}
+    for run in spectrum_runs(config):
+        args = (run["gamma_hat"], run["polarization"], s["k_max"], None, m["springs"], run["dashpots"])
+        validate_spectrum_request(*args, s.get("broadening", BROADENING))
+        side = tile_side(run["N"], run["P_hat"])
+        check_spectrum_size(run["N"], (side, side), s["k_max"], FREQUENCIES, MAX_NODE_MEMORY)
+
+
+@hypothesis_settings("planned")
+@given(changes=st.lists(st.sampled_from(sorted(PLANNED, key=str)), min_size=1, max_size=4), data=st.data())
+def test_every_run_of_an_accepted_config_passes_its_job_checks(changes, data):
+    """What jns plan accepts, every job starts: no request check of a planned run refuses it."""
+    config = TINY
+    for path in changes:
+        config = replaced(config, path, data.draw(st.sampled_from(PLANNED[path])))
+    try:
+        config = validate_config(config)
+    except JnsError:
+        return
+    job_checks(config)
 
 
 def test_the_planned_band_top_is_below_the_lowest_measured():

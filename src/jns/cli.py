@@ -75,7 +75,7 @@ def _cmd_packing(args) -> None:
 def _cmd_modes(args) -> None:
     from jns.io import check_output_paths, read_packing, write_modes
     from jns.matrices import DASHPOT_MODELS
-    from jns.modes.solve import solve_modes, validate_mode_request
+    from jns.modes.solve import check_modes_size, solve_modes, validate_mode_request
     from jns.packings.physics import packing_record
 
     validate_mode_request(args.gamma_hat, args.omega_max, args.method, args.springs)
@@ -83,6 +83,9 @@ def _cmd_modes(args) -> None:
         raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
     check_output_paths([args.out], [args.packing])
     packing = read_packing(args.packing)
+    seconds = check_modes_size(packing.n, args.method, args.omega_max, args.vectors)
+    if seconds > 60:
+        _progress(f"modes: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     start = time.perf_counter()
     modes, method = in_child(
         solve_modes,

@@ -148,13 +148,15 @@ def _lookup(config, path):
 def _check_runs(config: dict) -> None:
     """Every run of the config through its command's checks (its packing's too); the first
     refusal, naming the run. Wave channels must fit in the memory of any plausible node."""
-    from jns.modes.solve import validate_mode_request
+    from jns.modes.contour import MEMORY_FRACTION
+    from jns.modes.solve import check_modes_size, validate_mode_request
     from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
     from jns.packings.generator import validate_request
     from jns.plan import (
         long_packing_runs,
         mode_runs,
         packing_runs,
+        picture_runs,
         spectrum_runs,
         tile_side,
         wave_omega_hat,
@@ -177,14 +179,14 @@ def _check_runs(config: dict) -> None:
     checks = [("packings", run, packing) for run in packing_runs(config)]
     checks += [("long_channels", run, packing) for run in long_packing_runs(config)]
     checks += [("modes", run, packing) for run in mode_runs(config)]
-    checks += [
-        (
-            "modes",
-            run,
-            lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]),
-        )
-        for run in mode_runs(config)
-    ]
+
+    def modes(run, method="auto", vectors=False):
+        validate_mode_request(run["gamma_hat"], m["omega_max"], method, m["springs"])
+        memory = MEMORY_FRACTION * MAX_NODE_MEMORY
+        check_modes_size(run["N"], method, m["omega_max"], vectors, memory, planned=True)
+
+    checks += [("modes", run, modes) for run in mode_runs(config)]
+    checks += [("modes", run, lambda run: modes(run, "dense", True)) for run in picture_runs(config)]
 
     def wave(run):
         packing(run)

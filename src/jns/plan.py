@@ -11,7 +11,11 @@ on the default study's measured run times (the ``benchmarks/`` files):
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
   box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
-* modes: dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max = 0.1);
+* modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max
+  = 0.1) plus 2e-5 N s per mode in the window (measured: 1.2 s for 5 modes and 7.5 s for 187 at
+  N = 1600); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
+  factor (300 N log2 N bytes: measured 2.3 and 3.1 kB per particle at N = 400 and 1600) and its
+  eigenvectors (jns.modes.qep.vector_bytes);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
   the run length from jns.waves.protocol.channel_length (the 20-wavelength cap) with the paper's moduli
   for the wave speed (c^2 rho = B_0 + (B_1 + G_0) P^(1/2) for compression, G_0 P^(1/2) for shear,
@@ -40,12 +44,14 @@ from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, disk_area, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 from jns.waves.protocol import PROTOCOL, channel_length
+from jns.waves.request import BYTES_PER_CHANNEL_PARTICLE
 
 NUMBER_DENSITY = 0.9  # disks per d^2 near jamming (bidisperse 1 : 1.4)
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
 SPECTRUM_FIT_SECONDS = 0.045
+CONTOUR_SECONDS_PER_PARTICLE = 0.03
 
 
 # --- file names: one scheme per stage, for the workflow's rules, its inputs and studies/ ---
@@ -320,15 +326,43 @@ def memory_mb(stage: str, run: dict, config: dict | None = None) -> int:
     frequency sweep: its largest run's, plus the longest channel it keeps)."""
     if stage == "packing":
         return 500 + run["N"] * run.get("aspect", 1) // 10
-    if stage == "modes":
-        return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
+    if stage in ("modes", "mode_vectors"):  # the measured peaks, or the solve's own estimate if higher
+        measured = 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
+        return max(measured, 500 + int(mode_run_cost(stage, run, config)[1] / 2**20))
     if stage == "spectrum":
         return 500 + run["N"] // 4 + int(spectrum_run_cost(run, config)[1] / 2**20)
     if stage == "wave_sweep":
         return max(memory_mb("wave", wave) for wave in run["runs"]) + int(
-            1e-3 * max(max(wave_channel(wave)[1], trial_particles(wave)) for wave in run["runs"])
+            0.5e-6
+            * BYTES_PER_CHANNEL_PARTICLE
+            * max(max(wave_channel(wave)[1], trial_particles(wave)) for wave in run["runs"])
         )
-    return int(500 + 2e-3 * wave_channel(run)[1])  # about 2 kB per channel particle
+    return int(500 + 1e-6 * BYTES_PER_CHANNEL_PARTICLE * wave_channel(run)[1])  # mem_mb: 1e6 bytes
+
+
+def modes_cost(
+    n_particles: int, method: str, n_modes: float, keep_vectors: bool = False
+) -> tuple[float, float]:
+    """(seconds on one core, peak bytes) of a ``method`` (dense or contour) modes solve of
+    ``n_particles`` with ``n_modes`` modes in its window (module docstring)."""
+    from jns.modes.qep import dense_bytes, vector_bytes
+
+    n = n_particles
+    if method == "dense":
+        return 1.5e-9 * (2 * n) ** 3, float(dense_bytes(2 * n))
+    seconds = CONTOUR_SECONDS_PER_PARTICLE * n + 2e-5 * n * n_modes
+    return seconds, 300.0 * n * math.log2(n) + vector_bytes(2 * n, n_modes, keep_vectors)
+
+
+def mode_run_cost(stage: str, run: dict, config: dict) -> tuple[float, float]:
+    """:func:`modes_cost` of a modes run of a config (``mode_vectors``: the pictures' dense
+    solve), at its window's estimated share of the modes (jns.modes.solve.window_share)."""
+    from jns.modes.solve import resolved_method, window_share
+
+    n = run["N"]
+    method = "dense" if stage == "mode_vectors" else resolved_method(n, "auto")
+    share = window_share(config["modes"]["omega_max"]) if method == "contour" else 1.0
+    return modes_cost(n, method, share * 2 * n, stage == "mode_vectors")
 
 
 def spectrum_cost(n_particles: int, wavevectors: int, lines: int, frequencies: int) -> tuple[float, float]:
@@ -363,8 +397,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     if stage == "packing":
         aspect = run.get("aspect", 1)
         return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.15
-    if stage == "modes":
-        return 1.5e-9 * (2 * n) ** 3 if n <= 500 else 0.03 * n
+    if stage in ("modes", "mode_vectors"):
+        return mode_run_cost(stage, run, config)[0]
     if stage == "spectrum":
         return spectrum_run_cost(run, config)[0]
     if stage == "wave_sweep":
@@ -400,7 +434,7 @@ def plan(config: dict) -> list[dict]:
     kinds = {
         "packing": "packing",
         "modes": "modes",
-        "modes (vectors)": "modes",
+        "modes (vectors)": "mode_vectors",
         "spectrum": "spectrum",
         "wave (lammps)": "wave",
         "wave (frequency)": "wave_sweep",

@@ -42,8 +42,8 @@ rule mode_vectors:
         ENV
     threads: 1
     resources:
-        mem_mb=job_memory("modes"),
-        runtime=job_runtime("modes"),
+        mem_mb=job_memory("mode_vectors"),
+        runtime=job_runtime("mode_vectors"),
     params:
         springs=config["modes"]["springs"],
     shell:

@@ -27,6 +27,7 @@ from jns.modes.qep import (
     check_no_extra_zero_modes,
     one_per_pair,
     participation_ratio,
+    vector_bytes,
 )
 
 MEMORY_FRACTION = 0.5  # a modes solve refuses to plan for more than this share of the machine's memory
@@ -397,10 +398,9 @@ def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int, 
 
 
 def _check_vectors_memory(n_dof: int, n_modes: int, keep_vectors: bool) -> None:
-    """Refuse (JnsError) a window whose eigenvectors (n_dof x 2 n_modes complex: overdamped modes
-    have two; every slice's and the merged set, and written ones as real and imaginary parts)
-    would not fit in :func:`memory_limit`."""
-    need = 16 * n_dof * 2 * n_modes * (3 if keep_vectors else 2)
+    """Refuse (JnsError) a window whose eigenvectors (:func:`jns.modes.qep.vector_bytes`) would
+    not fit in :func:`memory_limit`."""
+    need = vector_bytes(n_dof, n_modes, keep_vectors)
     if need > memory_limit():
         raise JnsError(
             f"the {n_modes} modes below omega_max need about {need / 2**30:.2g} GiB for their "

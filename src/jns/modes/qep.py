@@ -102,6 +102,13 @@ def dense_bytes(n_dof: int) -> int:
     return 40 * (2 * (n_dof - 2)) ** 2
 
 
+def vector_bytes(n_dof: int, n_modes: float, keep_vectors: bool) -> float:
+    """Bytes of the eigenvectors of ``n_modes`` modes: n_dof x 2 n_modes complex (overdamped
+    modes have two), a contour solve's slices' and their merged set, and with ``keep_vectors``
+    the written real and imaginary parts."""
+    return 16 * n_dof * 2 * n_modes * (3 if keep_vectors else 2)
+
+
 def in_window(modes: Modes, omega_max: float) -> Modes:
     """The modes with omega_hat < ``omega_max`` (the contour solver's window)."""
     keep = modes.omega_hat < omega_max

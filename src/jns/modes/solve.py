@@ -8,13 +8,29 @@ import numpy as np
 
 from jns.errors import JnsError
 from jns.matrices import SPRING_MODELS, check_gamma_hat, damping_matrix, stiffness_matrix
-from jns.modes.contour import ContourIncomplete, contour_modes, memory_limit
+from jns.modes.contour import WINDOW_SHARE, ContourIncomplete, contour_modes, memory_limit
 from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_bytes, dense_modes, in_window
 from jns.packings.physics import MIN_CONTACTS
 
 METHODS = ("auto", "dense", "contour")
 DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
 DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
+# a contour window below this frequency holds less than WINDOW_SHARE of the modes of every
+# measured packing (that share's top frequency: 0.71 to 1.34 at N 40 to 400, P_hat 1e-4 to 0.5,
+# either spring model), and the share below omega is at most WINDOW_SHARE omega / this (the
+# low-frequency density of states is flat at most: at P_hat 1e-4 it is, higher it rises)
+CONTOUR_OMEGA_FLOOR = 0.6
+
+
+def resolved_method(n: int, method: str) -> str:
+    """The solver --method ``method`` uses on ``n`` particles (auto: dense up to DENSE_AUTO_MAX_N)."""
+    return method if method != "auto" else "dense" if n <= DENSE_AUTO_MAX_N else "contour"
+
+
+def window_share(omega_max: float) -> float:
+    """An upper estimate, before the packing exists, of the share of a packing's modes below
+    ``omega_max`` (:data:`CONTOUR_OMEGA_FLOOR`)."""
+    return min(1.0, WINDOW_SHARE * omega_max / CONTOUR_OMEGA_FLOOR)
 
 
 def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
@@ -25,6 +41,39 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
         raise JnsError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
     if springs not in SPRING_MODELS:
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+
+
+def check_modes_size(
+    n: int, method: str, omega_max: float, keep_vectors: bool = False, memory=None, planned=False
+) -> float:
+    """Refuse a modes solve of ``n`` particles that cannot run in ``memory`` bytes (default:
+    :func:`memory_limit`): a dense one beyond DENSE_MAX_N or the memory, and, ``planned`` (a
+    config's run, before its packing exists), a contour window that may hold more than
+    WINDOW_SHARE of the modes (:func:`window_share`) where the dense fallback cannot run, or whose
+    estimated memory does not fit (a solve on a packing counts its modes and refuses by the count);
+    its estimated seconds (:func:`jns.plan.modes_cost`), before anything is allocated."""
+    from jns.plan import modes_cost
+
+    method = resolved_method(n, method)
+    if method == "dense" and (reason := _dense_out_of_reach(n, memory)):
+        hint = "the mode pictures solve the smallest modes.N densely" if planned else "use --method contour"
+        raise JnsError(f"{reason}: {hint}")
+    n_modes = window_share(omega_max) * 2 * n if method == "contour" else 2 * n
+    seconds, need = modes_cost(n, method, n_modes, keep_vectors)
+    if planned and method == "contour":
+        if window_share(omega_max) >= WINDOW_SHARE and (reason := _dense_out_of_reach(n, memory)):
+            raise JnsError(
+                f"omega_max {omega_max:g} may hold more than {WINDOW_SHARE:g} of the modes (below "
+                f"{CONTOUR_OMEGA_FLOOR:g} it holds less in every packing), beyond the contour solver, and "
+                f"{reason}: lower omega_max"
+            )
+        limit = memory_limit() if memory is None else memory
+        if need > limit:
+            raise JnsError(
+                f"the contour solve of N = {n} below omega_max {omega_max:g} may need about "
+                f"{need / 2**30:.3g} GiB, above {limit / 2**30:.3g} GiB: lower omega_max"
+            )
+    return seconds
 
 
 def solve_modes(
@@ -54,8 +103,7 @@ def solve_modes(
             f"packing has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} contacts "
             "(rattlers give extra zero modes): remove them first"
         )
-    if method == "auto":
-        method = "dense" if packing.n <= DENSE_AUTO_MAX_N else "contour"
+    method = resolved_method(packing.n, method)
     if method == "dense" and (reason := _dense_out_of_reach(packing.n)):
         raise JnsError(f"{reason}: use --method contour")
     stiffness = stiffness_matrix(contacts, packing.n, springs)
@@ -89,13 +137,16 @@ def solve_modes(
     return modes, method
 
 
-def _dense_out_of_reach(n: int) -> str:
-    """Why the dense solver cannot take N = ``n`` particles ("" if it can)."""
+def _dense_out_of_reach(n: int, memory=None) -> str:
+    """Why the dense solver cannot take N = ``n`` particles in ``memory`` bytes (default:
+    :func:`memory_limit`), "" if it can."""
     if n > DENSE_MAX_N:
         return f"dense modes for N = {n} need a {4 * n}-square matrix (dense up to N = {DENSE_MAX_N})"
-    if dense_bytes(2 * n) > memory_limit():
+    limit = memory_limit() if memory is None else memory
+    if dense_bytes(2 * n) > limit:
+        where = "the limit of" if memory is None else "the"
         return (
-            f"dense modes for N = {n} need about {dense_bytes(2 * n) / 2**30:.2g} GiB, above the limit of "
-            f"{memory_limit() / 2**30:.2g} GiB (JNS_MEMORY_GIB)"
+            f"dense modes for N = {n} need about {dense_bytes(2 * n) / 2**30:.2g} GiB, above {where} "
+            f"{limit / 2**30:.2g} GiB{' (JNS_MEMORY_GIB)' if memory is None else ''}"
         )
     return ""
