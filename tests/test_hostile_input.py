@@ -304,6 +304,25 @@ def test_a_long_solve_prints_the_plan_s_estimate_first(tile, monkeypatch):
     assert err.getvalue().splitlines()[0] == "modes: about 2 minutes (jns.plan's estimate)"
 
 
+def test_a_long_wave_run_prints_the_plan_s_estimate_first(tile, monkeypatch):
+    """jns wave's estimate is jns plan's (jns.plan.estimate_seconds of its runs)."""
+    import jns.plan
+    import jns.waves.run
+
+    estimates = []
+    monkeypatch.setattr(jns.plan, "estimate_seconds", lambda *args: estimates.append(args) or 100.0)
+    monkeypatch.setattr(jns.waves.run, "run_sweep", lambda *args, **kwargs: iter(()))
+    err = io.StringIO()
+    request = "--polarization shear compression --gamma-hat 0.1 --omega-hat 0.5 --solver lammps"
+    with contextlib.redirect_stderr(err), tempfile.TemporaryDirectory() as folder:
+        main(["wave", str(tile), *request.split(), "--out", f"{folder}/s.nc", f"{folder}/c.nc"])
+    assert err.getvalue().splitlines()[0] == "wave: about 3 minutes (jns.plan's estimate)"
+    assert [(stage, run["polarization"]) for stage, run, _ in estimates] == [
+        ("wave", "shear"),
+        ("wave", "compression"),
+    ]
+
+
 def test_the_plan_and_the_commands_share_one_cost_estimate():
     """jns plan's modes memory and time are the command's own estimate (jns.plan.modes_cost):
     the pictures' dense solve at N = 1600 needs its companion matrix, above the measured peak."""

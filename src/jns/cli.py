@@ -179,6 +179,15 @@ def _cmd_wave(args) -> None:
     packing = read_packing(args.packing)
     for _, omega_hat in drives:
         check_run_size(packing, omega_hat, args.tiles)
+    from jns.packings.physics import packing_record
+    from jns.plan import wave_command_seconds
+
+    wide = packing.n * float(packing.box[1] / packing.box[0])  # a long packing: its width's square
+    p_hat = packing_record(packing)["P_hat"]
+    if p_hat > 0:  # else no network: the stability check refuses it
+        seconds = wave_command_seconds(wide, p_hat, drives, args.polarization, args.solver, args.dt)
+        if seconds > 60:
+            _progress(f"wave: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     outputs = dict(zip(runs, args.out))
     # every output or none: a failed run leaves no file of the sweep
     done = []

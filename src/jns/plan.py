@@ -414,6 +414,29 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
 
 
+def wave_command_seconds(n_wide: float, P_hat: float, drives, polarizations, solver: str, dt: float) -> float:
+    """The estimated seconds of ``jns wave`` on a packing as wide as a square of ``n_wide``
+    disks at ``P_hat``: its (gamma_hat, omega_hat) ``drives`` along each of ``polarizations``,
+    one LAMMPS run each or one frequency sweep (:func:`estimate_seconds`)."""
+    ratio = {omega_hat: omega_hat / P_hat**0.5 for _, omega_hat in drives}
+    runs = [
+        {
+            "solver": solver,
+            "polarization": pol,
+            "N": n_wide,
+            "P_hat": P_hat,
+            "gamma_hat": g,
+            "ratio": ratio[w],
+        }
+        for g, w in drives
+        for pol in polarizations
+    ]
+    if solver == "lammps":
+        return sum(estimate_seconds("wave", run, {"waves": {"dt": dt}}) for run in runs)
+    sweep = {"runs": runs, "drives": [(g, ratio[w]) for g, w in drives], "N": n_wide}
+    return estimate_seconds("wave_sweep", sweep, {})
+
+
 def plan(config: dict) -> list[dict]:
     """Per stage: jobs and estimated core-hours (one frequency job per packing: its whole sweep)."""
     waves = wave_runs(config)
