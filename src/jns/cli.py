@@ -75,7 +75,7 @@ def _cmd_packing(args) -> None:
 def _cmd_modes(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing, write_modes
     from jns.matrices import DASHPOT_MODELS
-    from jns.modes.solve import solve_modes, validate_mode_request
+    from jns.modes.solve import check_modes_size, solve_modes, validate_mode_request
     from jns.packings.physics import packing_record
 
     if len(args.out) != len(args.gamma_hat) or len(set(args.gamma_hat)) != len(args.gamma_hat):
@@ -89,6 +89,10 @@ def _cmd_modes(args) -> None:
         raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
+    # each solve's memory checked (one at a time), their time summed
+    seconds = len(args.gamma_hat) * check_modes_size(packing.n, args.method, args.omega_max, args.vectors)
+    if seconds > 60:
+        _progress(f"modes: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     done = []
     # every output or none: a failed solve leaves no file of the batch
     with atomic_outputs(args.out) as temporary:
@@ -191,6 +195,15 @@ def _cmd_wave(args) -> None:
     packing = read_packing(args.packing)
     for _, omega_hat in drives:
         check_run_size(packing, omega_hat, args.tiles)
+    from jns.packings.physics import packing_record
+    from jns.plan import wave_command_seconds
+
+    wide = packing.n * float(packing.box[1] / packing.box[0])  # a long packing: its width's square
+    p_hat = packing_record(packing)["P_hat"]
+    if p_hat > 0:  # else no network: the stability check refuses it
+        seconds = wave_command_seconds(wide, p_hat, drives, args.polarization, args.solver, args.dt)
+        if seconds > 60:
+            _progress(f"wave: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     outputs = dict(zip(runs, args.out))
     # every output or none: a failed run leaves no file of the sweep
     done = []

@@ -148,20 +148,28 @@ def _lookup(config, path):
 def _check_runs(config: dict) -> None:
     """Every run of the config through its command's checks (its packing's too); the first
     refusal, naming the run. Wave channels must fit in the memory of any plausible node."""
-    from jns.modes.solve import validate_mode_request
+    from jns.modes.contour import MEMORY_FRACTION
+    from jns.modes.solve import check_modes_size, validate_mode_request
     from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
     from jns.packings.generator import validate_request
     from jns.plan import (
         long_packing_runs,
         mode_runs,
         packing_runs,
+        picture_runs,
         spectrum_runs,
         tile_side,
-        wave_channel,
         wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.request import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
+    from jns.waves.request import (
+        MAX_NODE_MEMORY,
+        channel_particles,
+        check_channel_particles,
+        check_drive,
+        planned_limits,
+        validate_wave_request,
+    )
 
     def packing(run):
         aspect = run.get("aspect", 1)
@@ -171,28 +179,34 @@ def _check_runs(config: dict) -> None:
     checks = [("packings", run, packing) for run in packing_runs(config)]
     checks += [("long_channels", run, packing) for run in long_packing_runs(config)]
     checks += [("modes", run, packing) for run in mode_runs(config)]
-    checks += [
-        (
-            "modes",
-            run,
-            lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]),
-        )
-        for run in mode_runs(config)
-    ]
+
+    def modes(run, method="auto", vectors=False):
+        validate_mode_request(run["gamma_hat"], m["omega_max"], method, m["springs"])
+        memory = MEMORY_FRACTION * MAX_NODE_MEMORY
+        check_modes_size(run["N"], method, m["omega_max"], vectors, memory, planned=True)
+
+    checks += [("modes", run, modes) for run in mode_runs(config)]
+    checks += [("modes", run, lambda run: modes(run, "dense", True)) for run in picture_runs(config)]
 
     def wave(run):
         packing(run)
+        omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
         validate_wave_request(
             run["polarization"],
             run["gamma_hat"],
-            wave_omega_hat(run["P_hat"], run["ratio"]),
+            omega_hat,
             c["tiles"],
             c["springs"],
             c["dt"],
             run["solver"],
             c["unwrap"],
         )
-        check_channel_particles(wave_channel(run)[1], MAX_NODE_MEMORY)
+        # the job's stability check, on the limits of every packing (this one does not exist yet)
+        dt = c["dt"] if run["solver"] == "lammps" else None
+        check_drive(run["gamma_hat"], omega_hat, dt, planned_limits(run["gamma_hat"]), planned=True)
+        aspect = run.get("aspect", 1)
+        tile = (run["N"] * aspect, aspect * tile_side(run["N"], run["P_hat"]))
+        check_channel_particles(channel_particles(*tile, omega_hat, c["tiles"]), MAX_NODE_MEMORY)
 
     checks += [("waves", run, wave) for run in wave_runs(config)]
     spectra = config.get("spectra") or {}

@@ -66,7 +66,7 @@ def mode_job(batch):
         "packing": packing,
         "outputs": [run_path("modes", run) for run in batch["runs"]],
         "gamma_hat": " ".join(fmt(run["gamma_hat"]) for run in batch["runs"]),
-        "mem_mb": memory_mb("modes", batch),
+        "mem_mb": memory_mb("modes", batch, config),
         "runtime": runtime_minutes("modes_batch", batch, config),
     }
 
