@@ -238,22 +238,28 @@ def test_the_tangent_group_velocity_agrees_with_the_secant_where_dispersion_is_s
     assert tangent.group_velocity == pytest.approx(secant.group_velocity, rel=0.005)
 
 
-def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
+def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100, capsys):
     """`jns wave` with several (gamma_hat, omega_hat) pairs: the files of separate calls, byte
     for byte; a pair that fails (above the band edge) leaves no file of the sweep."""
     import subprocess
     import sys
 
+    from jns import cli
     from jns.io import write_packing
 
     packing = tmp_path / "tile.nc"
     write_packing(tile_100, packing, {"command": "test"})
 
-    def jns_wave(gammas, omegas, outputs):
+    def command(gammas, omegas, outputs):
         request = f"wave {packing} --solver frequency --polarization compression shear --gamma-hat"
-        command = [*request.split(), *gammas, "--omega-hat", *omegas, "--out", *map(str, outputs)]
+        return [*request.split(), *gammas, "--omega-hat", *omegas, "--out", *map(str, outputs)]
+
+    def jns_wave(gammas, omegas, outputs):
         return subprocess.run(
-            [sys.executable, "-m", "jns", *command], capture_output=True, text=True, timeout=300
+            [sys.executable, "-m", "jns", *command(gammas, omegas, outputs)],
+            capture_output=True,
+            text=True,
+            timeout=300,
         )
 
     swept = [tmp_path / f"sweep_{i}.nc" for i in range(4)]
@@ -261,7 +267,7 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
     assert result.returncode == 0, result.stderr
     for pair, (gamma, omega) in enumerate((("0.05", "0.4"), ("0.01", "0.2"))):
         alone = [tmp_path / f"alone_{pair}_{pol}.nc" for pol in ("c", "s")]
-        assert jns_wave([gamma], [omega], alone).returncode == 0
+        assert cli.main(command([gamma], [omega], alone)) == 0  # in-process: the sweep's process is apart
         assert [path.read_bytes() for path in alone] == [
             path.read_bytes() for path in swept[2 * pair : 2 * pair + 2]
         ]
@@ -271,8 +277,9 @@ def test_a_sweep_command_writes_every_run_file_or_none(tmp_path, tile_100):
     assert result.returncode == 2 and "above the network's highest frequency" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1, result.stderr
     assert not list(failed[0].parent.iterdir())
-    mismatched = jns_wave(["0.05", "0.01"], ["0.4"], swept[:2])
-    assert mismatched.returncode == 2 and "one --gamma-hat per --omega-hat" in mismatched.stderr
+    capsys.readouterr()
+    assert cli.main(command(["0.05", "0.01"], ["0.4"], swept[:2])) == 2
+    assert "one --gamma-hat per --omega-hat" in capsys.readouterr().err
 
 
 def test_a_sweep_that_fails_after_its_first_run_writes_nothing(tmp_path, tile_100, monkeypatch):
