@@ -179,6 +179,8 @@ def atomic_output(path: str | os.PathLike):
             os.unlink(tmp)
         if isinstance(err, OSError) and err.errno in WRITE_ERRNOS:
             raise JnsError(_unwritable(path, err)) from None
+        if isinstance(err, JnsError) and str(tmp) in str(err):  # a write into the temporary (atomic_outputs)
+            raise JnsError(str(err).replace(str(tmp), str(path))) from None
         raise
 
 
