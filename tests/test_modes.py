@@ -36,6 +36,20 @@ def matrices(packing, springs="unstressed"):
     return stiffness_matrix(contacts, packing.n, springs), damping_matrix(contacts, packing.n)
 
 
+@pytest.fixture(scope="module")
+def dense(packings):
+    """``dense(p_hat, seed, gamma_hat)``: the dense modes (with vectors) of a session packing,
+    each solved once for the module (an N = 400 dense solve is its costliest step)."""
+    solved = {}
+
+    def modes(p_hat, seed, gamma_hat):
+        if (p_hat, seed, gamma_hat) not in solved:
+            solved[p_hat, seed, gamma_hat] = dense_modes(*matrices(packings[(p_hat, seed)]), gamma_hat)
+        return solved[p_hat, seed, gamma_hat]
+
+    return modes
+
+
 def crystal_eigenvalues(rows, cols, spacing, gamma_hat):
     """Bloch theory of the unstressed triangular crystal: for each wavevector k the QEP reduces to
     lambda^2 + lambda gamma g(k) + mu(k) = 0, mu the eigenvalues of D(k) = sum_d (1 - cos k.d) n n^T,
@@ -68,17 +82,17 @@ def test_dense_modes_of_a_crystal_match_bloch_theory(gamma_hat):
     assert modes.backward_error.max() < 1e-12
 
 
-def test_undamped_frequencies_are_square_roots_of_stiffness_eigenvalues(packings):
-    stiffness, damping = matrices(packings[(0.02, 1)])
-    modes = dense_modes(stiffness, damping, 0.0)
+def test_undamped_frequencies_are_square_roots_of_stiffness_eigenvalues(packings, dense):
+    stiffness, _ = matrices(packings[(0.02, 1)])
+    modes = dense(0.02, 1, 0.0)
     mu = np.linalg.eigvalsh(stiffness.toarray())[2:]
     np.testing.assert_allclose(np.sort(modes.omega_hat), np.sqrt(mu), rtol=1e-9, atol=1e-12)
     assert np.abs(modes.beta_hat).max() < 1e-10
 
 
-def test_one_entry_per_pair_and_every_overdamped_mode(packings):
-    packing = packings[(0.005, 2)]
-    modes = dense_modes(*matrices(packing), 0.25)
+def test_one_entry_per_pair_and_every_overdamped_mode(packings, dense):
+    packing = packings[(0.005, 1)]
+    modes = dense(0.005, 1, 0.25)
     real = modes.omega_hat == 0
     assert real.sum() > 0  # strong damping makes overdamped modes
     assert 2 * (~real).sum() + real.sum() == 2 * (2 * packing.n - 2)
@@ -88,11 +102,11 @@ def test_one_entry_per_pair_and_every_overdamped_mode(packings):
 @pytest.mark.parametrize(
     "p_hat, gamma_hat, omega_max", [(0.005, 0.001, 0.1), (0.1, 0.001, 0.3), (0.005, 0.25, 0.3)]
 )
-def test_contour_returns_exactly_the_dense_eigenvalues_inside(packings, p_hat, gamma_hat, omega_max):
+def test_contour_returns_exactly_the_dense_eigenvalues_inside(packings, dense, p_hat, gamma_hat, omega_max):
     stiffness, damping = matrices(packings[(p_hat, 1)])
-    dense = dense_modes(stiffness, damping, gamma_hat, keep_vectors=False)
+    reference = dense(p_hat, 1, gamma_hat)
     contour = contour_modes(stiffness, damping, gamma_hat, omega_max)
-    inside = dense.eigenvalue[dense.omega_hat < omega_max]
+    inside = reference.eigenvalue[reference.omega_hat < omega_max]
     assert len(inside) >= 10
     assert len(contour.eigenvalue) == len(inside)
     for lam in inside:
@@ -100,10 +114,10 @@ def test_contour_returns_exactly_the_dense_eigenvalues_inside(packings, p_hat, g
     assert contour.backward_error.max() <= 1e-8
 
 
-def test_low_damping_matches_first_order_perturbation_theory(packings):
-    stiffness, damping = matrices(packings[(0.02, 3)])
+def test_low_damping_matches_first_order_perturbation_theory(packings, dense):
+    stiffness, damping = matrices(packings[(0.1, 1)])
     gamma_hat = 0.001
-    modes = dense_modes(stiffness, damping, gamma_hat)
+    modes = dense(0.1, 1, gamma_hat)
     mu, v = np.linalg.eigh(stiffness.toarray())
     mu, v = mu[2:], v[:, 2:]
     predicted = 0.5 * gamma_hat * np.einsum("ij,ij->j", v, damping @ v)
@@ -113,9 +127,9 @@ def test_low_damping_matches_first_order_perturbation_theory(packings):
     assert 0.1 < np.median(modes.beta_hat / gamma_hat) < 10  # beta / gamma is O(1): not a trivial match
 
 
-def test_backward_error_detects_a_wrong_eigenvalue(packings):
-    stiffness, damping = matrices(packings[(0.1, 2)])
-    modes = dense_modes(stiffness, damping, 0.01)
+def test_backward_error_detects_a_wrong_eigenvalue(packings, dense):
+    stiffness, damping = matrices(packings[(0.02, 1)])
+    modes = dense(0.02, 1, 0.01)
     exact = backward_errors(stiffness, damping, 0.01, modes.eigenvalue[:5], modes.vectors[:, :5])
     wrong = backward_errors(stiffness, damping, 0.01, modes.eigenvalue[:5] + 1e-4, modes.vectors[:, :5])
     assert exact.max() < 1e-12 and wrong.min() > 1e-7
@@ -174,11 +188,11 @@ def test_contour_slices_keep_degenerate_eigenvalues_that_sit_on_their_edges():
     assert modes.backward_error.max() <= 1e-10
 
 
-def test_sliced_contour_matches_dense_and_does_not_depend_on_the_workers(packings):
-    stiffness, damping = matrices(packings[(0.005, 3)])
-    dense = dense_modes(stiffness, damping, 0.001, keep_vectors=False)
+def test_sliced_contour_matches_dense_and_does_not_depend_on_the_workers(packings, dense):
+    stiffness, damping = matrices(packings[(0.005, 1)])
     sliced = contour_modes(stiffness, damping, 0.001, 0.2, modes_per_slice=12, keep_vectors=False)
-    inside = dense.eigenvalue[dense.omega_hat < 0.2]
+    reference = dense(0.005, 1, 0.001)
+    inside = reference.eigenvalue[reference.omega_hat < 0.2]
     assert len(sliced.info["slices"]) >= 3 and len(sliced.eigenvalue) == len(inside)
     for lam in inside:
         assert np.min(np.abs(sliced.eigenvalue - lam)) <= 1e-9 * abs(lam)
@@ -271,15 +285,15 @@ def test_the_lowest_default_slice_holds_half_the_modes_of_the_others():
     assert len(default_slice_edges(0.1, 40, 120)) == 0
 
 
-def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvector(packings):
+def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvector(packings, dense):
     """A subspace with nine exact eigenvectors and a tenth spoilt at 1e-6 leaves that pair
     unconverged; one inverse-iteration vector added to it converges it to the tolerance."""
     stiffness, damping = matrices(packings[(0.02, 1)])
     gamma_hat, norms = 0.01, (spectral_norm(stiffness), spectral_norm(damping))
-    dense = dense_modes(stiffness, damping, gamma_hat)
-    chosen = np.flatnonzero(dense.omega_hat > 0)[20:30]
-    target = dense.eigenvalue[chosen[-1]]
-    vectors = dense.vectors[:, chosen].copy()
+    modes = dense(0.02, 1, gamma_hat)
+    chosen = np.flatnonzero(modes.omega_hat > 0)[20:30]
+    target = modes.eigenvalue[chosen[-1]]
+    vectors = modes.vectors[:, chosen].copy()
     vectors[:, -1] += 1e-6 * np.random.default_rng(1).standard_normal(vectors.shape[0])
     basis = np.linalg.qr(vectors)[0]
     reduced = [_project(m, basis) for m in (stiffness, damping)]
