@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import shutil
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -59,13 +62,50 @@ def tiny_config() -> str:
     return TINY_CONFIG
 
 
-@pytest.fixture
-def workflow_copy(tmp_path):
-    """The workflow files in a scratch folder, so a test can rewrite config/config.yaml."""
+def copy_workflow(folder: Path) -> Path:
+    """The workflow files in ``folder``, so a test can rewrite config/config.yaml."""
+    folder.mkdir(exist_ok=True)
     for name in ("Snakefile", "workflow", "config", "scripts", "profiles"):
         source = ROOT / name
-        (shutil.copytree if source.is_dir() else shutil.copy)(source, tmp_path / name)
-    return tmp_path
+        (shutil.copytree if source.is_dir() else shutil.copy)(source, folder / name)
+    return folder
+
+
+@pytest.fixture
+def workflow_copy(tmp_path):
+    return copy_workflow(tmp_path)
+
+
+def snakemake(workdir, *args, timeout=600):
+    """Snakemake with the venv's interpreter and a PATH without the venv's bin/: the rules
+    must not depend on an activated environment."""
+    env = {
+        **os.environ,
+        "PATH": os.pathsep.join(
+            p
+            for p in os.environ["PATH"].split(os.pathsep)
+            if Path(p).resolve() != Path(sys.executable).resolve().parent
+        ),
+    }
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", *args],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+    )
+
+
+@pytest.fixture(scope="session")
+def clean_tiny_study(tmp_path_factory) -> Path:
+    """The tiny study run once, uninterrupted, on 2 cores: the reference that the interrupted
+    and resumed study and the SLURM route must reproduce (one run of it for both)."""
+    folder = copy_workflow(tmp_path_factory.mktemp("clean_tiny_study"))
+    (folder / "config" / "config.yaml").write_text(TINY_CONFIG)
+    result = snakemake(folder, "--cores", "2", timeout=1200)
+    assert result.returncode == 0, result.stderr[-3000:]
+    return folder
 
 
 def interrupt_when_ready(process, ready: str, delay: float, send) -> tuple[str, float]:

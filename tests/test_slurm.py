@@ -1,6 +1,6 @@
 """The workflow on a real SLURM cluster: a one-node cluster on loopback (tests/cluster/), the
 tiny study through the SLURM executor and the profile of profiles/slurm, and the same study
-run locally: both routes give identical cubes.
+run locally (the session's clean run): both routes give identical cubes.
 
 Needs root (the script installs Debian's slurm-wlm and munge when missing, and the cluster's
 config must be /etc/slurm/slurm.conf); skipped otherwise, or with JNS_SKIP_SLURM=1.
@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 import xarray as xr
+from conftest import copy_workflow
 
 ROOT = Path(__file__).resolve().parents[1]
 CLUSTER = ROOT / "tests" / "cluster"
@@ -57,16 +58,11 @@ def completed_jobs(state: Path) -> int:
     )
 
 
-def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, tiny_config):
-    routes = {}
-    for route in ("slurm", "local"):
-        folder = tmp_path / route
-        folder.mkdir()
-        for name in ("Snakefile", "workflow", "config", "scripts", "profiles"):
-            source = ROOT / name
-            (shutil.copytree if source.is_dir() else shutil.copy)(source, folder / name)
-        (folder / "config" / "config.yaml").write_text(tiny_config)
-        routes[route] = folder
+def test_tiny_study_through_slurm_equals_the_local_run(
+    slurm_cluster, tmp_path, tiny_config, clean_tiny_study
+):
+    routes = {"slurm": copy_workflow(tmp_path / "slurm"), "local": clean_tiny_study}
+    (routes["slurm"] / "config" / "config.yaml").write_text(tiny_config)
     before = completed_jobs(slurm_cluster)
     start = time.monotonic()
     args = [
@@ -87,14 +83,6 @@ def test_tiny_study_through_slurm_equals_the_local_run(slurm_cluster, tmp_path, 
     seconds = time.monotonic() - start
     assert slurm.returncode == 0, slurm.stdout[-3000:] + slurm.stderr[-3000:]
     jobs = completed_jobs(slurm_cluster) - before
-    local = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "2"],
-        cwd=routes["local"],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert local.returncode == 0, local.stderr[-3000:]
     assert jobs >= 25, f"only {jobs} jobs ran through SLURM"  # every job but the local target rule
     cubes = sorted((routes["local"] / "results" / "cubes").glob("**/*.nc"))
     assert len(cubes) >= 6  # modes, spectra and the parts of the waves cube

@@ -11,32 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-from conftest import interrupt_when_ready
+from conftest import interrupt_when_ready, snakemake
 
 from jns.analysis.cubes import open_waves
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def snakemake(workdir, *args, timeout=600):
-    """Snakemake with the venv's interpreter and a PATH without the venv's bin/: the rules
-    must not depend on an activated environment."""
-    env = {
-        **os.environ,
-        "PATH": os.pathsep.join(
-            p
-            for p in os.environ["PATH"].split(os.pathsep)
-            if Path(p).resolve() != Path(sys.executable).resolve().parent
-        ),
-    }
-    return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args],
-        cwd=workdir,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        env=env,
-    )
 
 
 def test_lint_is_clean():
@@ -172,9 +151,9 @@ def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
     return process.returncode, stderr
 
 
-def test_tiny_study_end_to_end(workflow_copy, tiny_config):
+def test_tiny_study_end_to_end(workflow_copy, tiny_config, clean_tiny_study):
     """The tiny study, interrupted by Ctrl-C during a LAMMPS wave run and resumed; its cubes
-    equal a clean rerun's byte for byte; a damaged run file is named in one line."""
+    equal a clean run's byte for byte; a damaged run file is named in one line."""
     (workflow_copy / "config" / "config.yaml").write_text(tiny_config)
     status, stderr = interrupted_snakemake(workflow_copy, "--cores", "2")
     assert status != 0, stderr
@@ -306,8 +285,6 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     damaged.unlink()
     assert snakemake(workflow_copy, "--cores", "2").returncode == 0
     assert damaged.read_bytes() == intact
-    # every job again from scratch: the same cubes as the interrupted and resumed study's
-    again = snakemake(workflow_copy, "--cores", "2", "--forceall", "waves_cube", "modes_cube")
-    assert again.returncode == 0, again.stderr
+    # every job from scratch (in another folder): the same cubes as the interrupted and resumed study's
     for path, content in cubes.items():
-        assert path.read_bytes() == content, path
+        assert (clean_tiny_study / path.relative_to(workflow_copy)).read_bytes() == content, path
