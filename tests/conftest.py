@@ -11,9 +11,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from threadpoolctl import threadpool_limits
 
 from jns.packings.generator import generate_packing
 from jns.packings.physics import Packing
+
+# One BLAS thread here and in the commands the tests start, as in the workflow's jobs: a dense
+# N = 400 solve takes 5 s on one thread and 25 s on two when the other core is busy.
+for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_name] = "1"
+threadpool_limits(1)
 
 PRESSURES = (0.1, 0.02, 0.005)
 SEEDS = (1, 2, 3)

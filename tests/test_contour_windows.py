@@ -14,7 +14,6 @@ import xarray as xr
 from conftest import triangular_crystal
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from threadpoolctl import threadpool_limits
 
 import jns.modes.solve as solve_module
 from jns.cli import main
@@ -33,14 +32,6 @@ from jns.packings.generator import generate_packing
 
 GAMMAS = (0.0, 0.01, 0.25)
 EDGE = 1e-8  # relative: an eigenvalue this close to omega_max may fall on either side of it
-
-
-@pytest.fixture(autouse=True, scope="module")
-def one_thread():
-    """One BLAS thread, as in the workflow: the dense solves of small problems are several times
-    slower with two threads on a busy 2-core machine."""
-    with threadpool_limits(1):
-        yield
 
 
 @pytest.fixture(scope="module")
