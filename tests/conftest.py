@@ -57,7 +57,7 @@ modes: {N: [40, 60], seeds: [1], gamma_hat: [0.01, 0.2], omega_max: 0.6, springs
 waves: {N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
         omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
         solvers: [lammps, frequency]}
-long_channels: {N: [40], length: 60, P_hat: [0.1], gamma_hat: [0.1], seeds: [1]}
+long_channels: {N: [40], length: 220, P_hat: [0.1], gamma_hat: [0.1], seeds: [1]}
 zero_damping: {gamma_hat: [0], P_hat: [0.1], seeds: [1]}
 spectra: {N: [40], seeds: [1], gamma_hat: [0, 0.1], polarizations: [compression], k_max: 2.5,
           dashpots: [full, normal]}

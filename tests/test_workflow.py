@@ -220,9 +220,10 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config, clean_tiny_study):
         "omega_over_omega_c": 1,
         "fit": 3,
     }
-    # the long channel: 40 x 9 disks in a box 9 squares of 40 disks long (60 d / 7.1 d, rounded up)
+    # the long channel: 40 x 32 disks in a box 32 squares of 40 disks long (220 d / 7.1 d, rounded
+    # up), long enough for the shear channel at omega_c (jns.plan.fits_untiled)
     long = waves.sel(channel="long", N=40, seed=1, P_hat=0.1, gamma_hat=0.1)
-    assert (long.aspect == 9).all() and (long.filtered != "not run").all()
+    assert (long.aspect == 32).all() and (long.filtered != "not run").all()
     with open(workflow_copy / "results" / "tables" / "tile_sizes.csv") as table:
         assert {"tiles N = 40", "long N = 40"} <= set(next(csv.reader(table)))
     assert (
