@@ -324,3 +324,81 @@ def test_the_command_imports_and_refuses_through_its_own_process(tmp_path, origi
     assert bad.returncode == 2
     assert bad.stderr == f"jns import: error: source file not found: {missing}\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["p.nc", "packing.data"]
+
+
+def test_a_studys_declarations_are_checked_and_index_the_packing(tmp_path, original, capsys):
+    """--sha256, --n and --p-hat check the source against a config; --p-hat and --seed become
+    the P_hat_nominal and seed that the run files record (the study's index of the packing)."""
+    from jns.packings.physics import packing_record
+
+    source, out = tmp_path / "tile.mat", tmp_path / "p.nc"
+    scipy.io.savemat(source, authors_layout(original))
+    digest = hashlib.sha256(source.read_bytes()).hexdigest()
+    measured = import_packing(read_source(source)).attrs["P_hat"]
+    declared = ["--sha256", digest.upper(), "--n", str(original.n), "--seed", "7"]
+    assert main(["import", str(source), *declared, "--p-hat", f"{measured:.3g}", "--out", str(out)]) == 0
+    packing = read_packing(out)
+    assert packing.attrs["P_hat_nominal"] == float(f"{measured:.3g}") and packing.attrs["seed"] == 7
+    record = packing_record(packing)
+    assert record["P_hat_target"] == float(f"{measured:.3g}") and record["packing_seed"] == 7
+    assert (
+        record["packing_origin"] == "imported" and packing_record(original)["packing_origin"] == "generated"
+    )
+    out.unlink()
+    capsys.readouterr()
+    refused = {
+        "sha256": (["--sha256", "0" * 64], f"sha256 {digest}, but {'0' * 64} is pinned"),
+        "sha256 form": (["--sha256", "abc"], "a sha256 is 64 hexadecimal digits, got 'abc'"),
+        "N": (["--n", "61"], f"has {original.n} disks, but N = 61 is given (--n)"),
+        "P_hat": (["--p-hat", f"{1.02 * measured:.4g}"], "more than 1% apart"),
+        "P_hat range": (["--p-hat", "nan"], "--p-hat must be in (0, 0.5], got nan"),
+        "seed": (["--seed", "-1"], "--seed must be >= 0"),
+    }
+    for name, (options, message) in refused.items():
+        assert main(["import", str(source), *options, "--out", str(out)]) == 2, name
+        err = capsys.readouterr().err
+        assert err.startswith("jns import: error: ") and message in err and err.count("\n") == 1, (name, err)
+        assert not out.exists()
+
+
+def test_fetch_writes_a_file_only_when_its_checksum_matches(tmp_path, monkeypatch, capsys):
+    """file:// URLs stand for the network; JNS_IMPORT_DIR replaces it by a folder of the files."""
+    monkeypatch.delenv("JNS_IMPORT_DIR", raising=False)
+    served = tmp_path / "served" / "tile.mat"
+    served.parent.mkdir()
+    served.write_bytes(b"MATLAB bytes" * 100)
+    digest = hashlib.sha256(served.read_bytes()).hexdigest()
+    url, out = served.as_uri(), tmp_path / "got" / "tile.mat"
+    out.parent.mkdir()
+    assert main(["fetch", url, "--sha256", digest, "--out", str(out)]) == 0
+    assert out.read_bytes() == served.read_bytes() and f"from {url}" in capsys.readouterr().err
+    out.unlink()
+    cases = [
+        (
+            [url, "--sha256", "1" * 64],
+            f"{url}: sha256 {digest}, but {'1' * 64} is pinned: not the pinned file",
+        ),
+        ([url + ".gone", "--sha256", digest], f"cannot download {url}.gone ("),
+        (
+            ["http://127.0.0.1:9/tile.mat", "--sha256", digest],
+            "offline? set JNS_IMPORT_DIR to a folder holding tile.mat",
+        ),
+        ([str(served), "--sha256", digest], "is not a URL (https://, http:// or file://)"),
+        ([url, "--sha256", "xyz"], "a sha256 is 64 hexadecimal digits"),
+    ]
+    for args, message in cases:
+        assert main(["fetch", *args, "--out", str(out)]) == 2, args
+        err = capsys.readouterr().err
+        assert err.startswith("jns fetch: error: ") and message in err and err.count("\n") == 1, err
+        assert list(out.parent.iterdir()) == []
+    # a local copy of the files: no network; still checked
+    monkeypatch.setenv("JNS_IMPORT_DIR", str(served.parent))
+    remote = "https://example.invalid/some/commit/tile.mat"
+    assert main(["fetch", remote, "--sha256", digest, "--out", str(out)]) == 0
+    assert out.read_bytes() == served.read_bytes() and f"from {served}" in capsys.readouterr().err
+    out.unlink()
+    assert main(["fetch", remote, "--sha256", "2" * 64, "--out", str(out)]) == 2
+    assert main(["fetch", remote.replace("tile", "other"), "--sha256", digest, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert "but 2222" in err[0] and f"{served.parent / 'other.mat'} not found: JNS_IMPORT_DIR=" in err[1]
+    assert list(out.parent.iterdir()) == []

@@ -316,12 +316,24 @@ def _cmd_spectrum(args) -> None:
 
 def _cmd_import(args) -> None:
     from jns.io import check_output_paths, write_packing
-    from jns.packings.sources import import_packing, read_source
+    from jns.packings.sources import check_sha256, declare, import_packing, read_source
 
     check_output_paths([args.out], [args.source])
+    if args.sha256 is not None:
+        check_sha256(args.source, args.sha256)
     source = read_source(args.source, args.format, args.box)
     packing = import_packing(source)
-    config = {"command": "import", "source": str(args.source), "format": source.format, "box": args.box}
+    declare(packing, args.n, args.p_hat, args.seed)
+    config = {
+        "command": "import",
+        "source": str(args.source),
+        "format": source.format,
+        "box": args.box,
+        "sha256": args.sha256,
+        "N": args.n,
+        "P_hat": args.p_hat,
+        "seed": args.seed,
+    }
     write_packing(packing, args.out, config)
     a = packing.attrs
     own = f", the source's own pressure {a['source_pressure']:.6g}" if "source_pressure" in a else ""
@@ -331,6 +343,18 @@ def _cmd_import(args) -> None:
         f"(with rattlers {a['source_P_hat']:.6g}{own}), phi {a['phi']:.4f}, z {a['z_mean']:.3f}, "
         f"diameters {packing.diameter.min():g} to {packing.diameter.max():g} d"
     )
+
+
+def _cmd_fetch(args) -> None:
+    from jns.io import check_output_paths
+    from jns.packings.sources import LOCAL_COPIES, fetch, is_url
+
+    if not is_url(args.url):
+        raise JnsError(f"{args.url!r} is not a URL (https://, http:// or file://)")
+    check_output_paths([args.out])
+    start = time.perf_counter()
+    origin = fetch(args.url, args.sha256, args.out, os.environ.get(LOCAL_COPIES) or None)
+    _progress(f"wrote {args.out}: from {origin}, sha256 checked, {time.perf_counter() - start:.1f} s")
 
 
 def _cmd_fc(args) -> None:
@@ -515,8 +539,35 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="a table's periodic box (else its '# box LX LY' line)",
     )
+    im.add_argument("--sha256", default=None, help="refuse the source unless its sha256 is this (hex)")
+    im.add_argument(
+        "--n",
+        type=int,
+        default=None,
+        help="refuse the source unless it has this many disks (rattlers included)",
+    )
+    im.add_argument(
+        "--p-hat",
+        type=float,
+        default=None,
+        help="the P_hat a study indexes the packing by (omega_c = P_hat^(1/2)); refused unless within 1%% "
+        "of the measured one",
+    )
+    im.add_argument(
+        "--seed", type=int, default=None, help="the source's own seed or replicate number, recorded"
+    )
     im.add_argument("--out", required=True, help="output NetCDF packing file")
     im.set_defaults(func=_cmd_import)
+
+    fe = sub.add_parser(
+        "fetch", help="download a file (an imported packing's source), written only if its sha256 matches"
+    )
+    fe.add_argument("url", help="https://, http:// or file:// URL")
+    fe.add_argument("--sha256", required=True, help="the file's sha256 (hex)")
+    fe.add_argument(
+        "--out", required=True, help="where to write it (with $JNS_IMPORT_DIR set: copied from that folder)"
+    )
+    fe.set_defaults(func=_cmd_fetch)
 
     f = sub.add_parser(
         "fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)"

@@ -16,12 +16,23 @@ contract, with what it measured and where it came from in ``attrs``. Formats
 * ``table``: rows ``x y diameter`` (commas or whitespace), ``#`` comments, an optional first
   line of those column names, the box from ``--box`` or a comment line ``# box LX LY``;
   the box is [0, LX) x [0, LY).
+
+A study's config names its imported files by path or URL with a sha256 (``imported_packings``,
+docs/methods.md): :func:`fetch` copies or downloads one, checked against its checksum, and
+:func:`declare` checks the packing against what the config says of it (N, P_hat) and records
+the P_hat and seed the study indexes it by.
 """
 
 from __future__ import annotations
 
 import hashlib
+import http.client
+import math
 import re
+import shutil
+import urllib.error
+import urllib.parse
+import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -52,6 +63,12 @@ LAMMPS_COLUMNS = {
 LAMMPS_READ = ("id", "diameter", "x", "y", "z")
 TABLE_COLUMNS = ("x", "y", "diameter")
 _TABLE_BOX = re.compile(r"#\s*box\s+(\S+)\s+(\S+)\s*$", re.IGNORECASE)
+# a config's P_hat of an imported file is its measured P_hat to about three digits
+P_HAT_TOLERANCE = 0.01
+DOWNLOAD_TIMEOUT = 60.0  # seconds without a byte before a download is given up
+MAX_DOWNLOAD_BYTES = 2**30  # a packing of a million disks is about 50 MB
+SHA256 = re.compile(r"[0-9a-fA-F]{64}")
+LOCAL_COPIES = "JNS_IMPORT_DIR"  # environment variable: a folder of the files, used instead of the network
 
 
 @dataclass
@@ -78,6 +95,71 @@ def sha256(path: Path) -> str:
         for block in iter(lambda: stream.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
+
+
+def pinned_sha256(expected: str) -> str:
+    """``expected`` in lower case, or JnsError unless it is a sha256 (64 hexadecimal digits)."""
+    if not SHA256.fullmatch(str(expected)):
+        raise JnsError(f"a sha256 is 64 hexadecimal digits, got {expected!r}")
+    return str(expected).lower()
+
+
+def check_sha256(path, expected: str) -> None:
+    """JnsError (one line) unless the file ``path`` has the sha256 ``expected`` (hex)."""
+    expected, found = pinned_sha256(expected), sha256(Path(path))
+    if found != expected:
+        raise JnsError(f"{path}: sha256 {found}, but {expected} is pinned: not the pinned file")
+
+
+def is_url(location: str) -> bool:
+    return urllib.parse.urlsplit(str(location)).scheme.lower() in ("http", "https", "file")
+
+
+def url_name(url: str) -> str:
+    """The file name at the end of a URL's path (the name a local copy must have)."""
+    return Path(urllib.parse.unquote(urllib.parse.urlsplit(url).path)).name
+
+
+def fetch(url: str, expected: str, out, directory=None) -> str:
+    """Download ``url`` (http, https or file) to ``out``, written only if its sha256 is
+    ``expected``; with ``directory``, copy the file of the URL's name from there instead (no
+    network). Where the bytes came from; JnsError (one line) when unreachable or different."""
+    from jns.io import atomic_output
+
+    expected, name = pinned_sha256(expected), url_name(url)
+    if directory:
+        local = Path(directory) / name
+        if not local.is_file():
+            raise JnsError(
+                f"{local} not found: {LOCAL_COPIES}={directory} must hold the file {name} of {url}"
+            )
+        check_sha256(local, expected)
+        with atomic_output(out) as tmp:
+            shutil.copyfile(local, tmp)
+        return str(local)
+    with atomic_output(out) as tmp:
+        digest, size = hashlib.sha256(), 0
+        try:
+            with urllib.request.urlopen(url, timeout=DOWNLOAD_TIMEOUT) as response, tmp.open("wb") as stream:
+                for block in iter(lambda: response.read(1 << 20), b""):
+                    size += len(block)
+                    if size > MAX_DOWNLOAD_BYTES:
+                        raise JnsError(f"{url}: larger than {MAX_DOWNLOAD_BYTES >> 20} MB, not a packing")
+                    digest.update(block)
+                    stream.write(block)
+        except JnsError:
+            raise
+        except (urllib.error.URLError, http.client.HTTPException, OSError, ValueError) as err:
+            reason = getattr(err, "reason", None) or err
+            raise JnsError(
+                f"cannot download {url} ({_first_line(reason) if isinstance(reason, Exception) else reason}): "
+                f"offline? set {LOCAL_COPIES} to a folder holding {name}"
+            ) from None
+        if digest.hexdigest() != expected:
+            raise JnsError(
+                f"{url}: sha256 {digest.hexdigest()}, but {expected} is pinned: not the pinned file"
+            )
+    return url
 
 
 def detect_format(path: Path) -> str:
@@ -366,3 +448,29 @@ def import_packing(source: Source) -> Packing:
         **source.attrs,
     }
     return Packing(position=kept_position, diameter=diameter[keep], box=box, attrs=attrs)
+
+
+def declare(
+    packing: Packing, n: int | None = None, p_hat: float | None = None, seed: int | None = None
+) -> None:
+    """Check an imported packing against what a study's config says of it and record how the
+    study indexes it (JnsError, one line): ``n`` disks in the source (before rattler removal),
+    a measured P_hat within P_HAT_TOLERANCE of ``p_hat``, which becomes its ``P_hat_nominal``
+    (its omega_c = P_hat_nominal^(1/2), as a generated packing's is its target's), and ``seed``,
+    the source's own replicate number."""
+    a = packing.attrs
+    if p_hat is not None and not (math.isfinite(p_hat) and 0 < p_hat <= 0.5):
+        raise JnsError(f"--p-hat must be in (0, 0.5], got {p_hat}")
+    if seed is not None and seed < 0:
+        raise JnsError(f"--seed must be >= 0, got {seed}")
+    if n is not None and a["n_generated"] != n:
+        raise JnsError(f"{a['source_path']} has {a['n_generated']} disks, but N = {n} is given (--n)")
+    if p_hat is not None:
+        if abs(a["P_hat"] - p_hat) > P_HAT_TOLERANCE * p_hat:
+            raise JnsError(
+                f"{a['source_path']}: measured P_hat {a['P_hat']:.6g} (rattlers removed), but {p_hat:g} is "
+                f"given (--p-hat): more than {P_HAT_TOLERANCE:.0%} apart (give {a['P_hat']:.3g})"
+            )
+        a["P_hat_nominal"] = float(p_hat)
+    if seed is not None:
+        a["seed"] = int(seed)
