@@ -177,3 +177,98 @@ def test_file_names_follow_the_one_scheme_per_stage():
     )
     for n, aspect in ((40, 1), (100, 146)):
         assert parse_tile(tile_name(n, aspect)) == (n, aspect)
+
+
+def test_the_papers_packings_config_validates_and_plans_without_the_network():
+    """config/authors.yaml: the authors' seven tiles at the default study's wave grid, frequency
+    domain, pinned by commit and sha256; planned from the config alone (no file is read)."""
+    from jns.config import load_config, validate_config
+    from jns.plan import imported_files, imported_wave_runs, run_path
+
+    config = validate_config(load_config(ROOT / "config" / "authors.yaml"))
+    default = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    files = imported_files(config)
+    assert len(files) == 7 and all(f["N"] == 400 and len(f["sha256"]) == 64 for f in files)
+    assert all(
+        f["url"].startswith("https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca742")
+        and f["url"].endswith(f"/in/2d_tile_20by20/tiles/{f['label']}.mat")
+        for f in files
+    )
+    grid = ("polarizations", "gamma_hat", "omega_over_omega_c", "omega_hat_max", "tiles", "dt", "unwrap")
+    assert all(config["waves"][key] == default["waves"][key] for key in grid)
+    runs = imported_wave_runs(config)
+    assert {run["solver"] for run in runs} == {"frequency"}
+    # the drives: ratio x P_hat^(1/2) of each file's declared P_hat, up to omega_hat_max
+    top = [run for run in runs if run["P_hat"] == 0.217]
+    assert max(run["ratio"] for run in top) == 3.0  # 5 x 0.466 = 2.33 > 2
+    assert run_path("wave", top[0]) == (
+        "results/waves/frequency/compression/imported/2D_N400_P0.1_Width20_Seed1_gamma0.001_w0.1.nc"
+    )
+    rows = {row["stage"]: row for row in plan(config)}
+    assert rows["import"]["jobs"] == 7 and rows["wave (frequency, imported)"]["jobs"] == 7
+    assert rows["modes (imported)"]["jobs"] == 7 * 6 and rows["wave (frequency)"]["jobs"] == 7 * 3
+    assert 0 < rows["wave (frequency, imported)"]["core_hours"] < rows["wave (frequency)"]["core_hours"]
+    result = subprocess.run(
+        [sys.executable, "-m", "jns", "plan", str(ROOT / "config" / "authors.yaml")],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 0 and "wave (frequency, imported)" in result.stdout, result.stderr
+
+
+def test_imported_files_are_named_apart_and_refused_when_ambiguous():
+    from jns.config import validate_config
+    from jns.errors import JnsError
+    from jns.plan import imported_mode_runs, imported_spectrum_runs, run_path
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    one = {"label": "mine", "path": "data/mine.csv", "sha256": "a" * 64, "N": 401, "P_hat": 0.02}
+    config["imported_packings"] = {"stages": ["modes", "spectra"], "files": [one]}
+    validate_config(config)
+    (modes, *_), (spectrum, *_) = imported_mode_runs(config), imported_spectrum_runs(config)
+    assert run_path("packing", modes) == "results/packings/imported/mine.nc"
+    assert run_path("modes", modes, "logs") == "logs/modes/imported/mine_gamma0.001.log"
+    assert run_path("spectrum", spectrum) == "results/spectra/full/compression/imported/mine_gamma0.nc"
+    assert modes["seed"] == -1 and modes["P_hat"] == 0.02
+    stages = {row["stage"]: row["jobs"] for row in plan(config)}
+    assert stages["modes (imported)"] == 6 and stages["spectrum (imported)"] == 3 * 2 * 2
+    refused = {
+        "label twice": ([one, {**one, "P_hat": 0.03}], "files.1: the label 'mine' is also file 0's"),
+        "cell twice": (
+            [one, {**one, "label": "other"}],
+            "files.1: N 401, P_hat 0.02 and seed -1 are also file 0's: give the replicates distinct seeds",
+        ),
+        "url and path": ([{**one, "url": "https://example.org/mine.csv"}], "files.0: "),
+        "no place": ([{k: v for k, v in one.items() if k != "path"}], "files.0: "),
+        "bad url": ([{**one, "path": None} | {"url": "ftp://x/y"}], "files.0"),
+        "bad label": ([{**one, "label": "../up"}], "files.0.label: '../up' does not match"),
+        "bad sha256": ([{**one, "sha256": "abc"}], "files.0.sha256: 'abc' does not match"),
+        "P_hat": ([{**one, "P_hat": 0.9}], "files.0.P_hat: 0.9 is greater than the maximum of 0.5"),
+    }
+    for name, (files, message) in refused.items():
+        files = [{k: v for k, v in f.items() if v is not None} for f in files]
+        bad = {**config, "imported_packings": {"stages": ["modes"], "files": files}}
+        try:
+            validate_config(bad)
+        except JnsError as err:
+            assert str(err).startswith("imported_packings.") and message in str(err), (name, err)
+        else:
+            raise AssertionError(f"{name}: accepted")
+    no_spectra = {key: value for key, value in config.items() if key != "spectra"}
+    try:
+        validate_config(no_spectra)
+    except JnsError as err:
+        assert (
+            str(err)
+            == "imported_packings.stages: spectra needs the spectra section (its gamma_hat, k_max, ...)"
+        )
+    else:
+        raise AssertionError("spectra without their section: accepted")
+    # a run's request checked as the command would: so soft a packing that no node holds its channel
+    config["imported_packings"] = {"stages": ["waves"], "files": [{**one, "P_hat": 1e-9}]}
+    try:
+        validate_config(config)
+    except JnsError as err:
+        assert str(err).startswith("imported_packings (run solver frequency") and "label mine" in str(err)
+    else:
+        raise AssertionError("a drive above the band: accepted")

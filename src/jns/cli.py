@@ -398,9 +398,10 @@ def _cmd_plan(args) -> None:
     rows = plan(config)
     jobs, hours = sum(r["jobs"] for r in rows), sum(r["core_hours"] for r in rows)
     print(f"{args.config}: {jobs} simulation jobs, about {hours:.3g} core-hours (estimates; jns.plan)")
-    print(f"{'stage':<18} {'jobs':>6} {'core-hours':>11} {'longest job (h)':>16}")
+    width = max(18, *(len(r["stage"]) for r in rows))
+    print(f"{'stage':<{width}} {'jobs':>6} {'core-hours':>11} {'longest job (h)':>16}")
     for r in rows:
-        print(f"{r['stage']:<18} {r['jobs']:>6} {r['core_hours']:>11.3g} {r['longest_hours']:>16.3g}")
+        print(f"{r['stage']:<{width}} {r['jobs']:>6} {r['core_hours']:>11.3g} {r['longest_hours']:>16.3g}")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -135,8 +135,33 @@ def validate_config(config: dict) -> dict:
     error = next(_validator().iter_errors(config), None)  # the first, in the schema's order
     if error is not None:
         raise JnsError(f"{_where(error.absolute_path)}: {error.message}")
+    _check_imported(config)
     _check_runs(config)
     return config
+
+
+def _check_imported(config: dict) -> None:
+    """The imported files: labels and (N, P_hat, seed) unique (each names its files and its
+    cells of the cubes), and the sections of their stages present."""
+    c = config.get("imported_packings")
+    if not c:
+        return
+    labels, cells = {}, {}
+    for k, f in enumerate(c["files"]):
+        where = f"imported_packings.files.{k}"
+        if f["label"] in labels:
+            raise JnsError(f"{where}: the label {f['label']!r} is also file {labels[f['label']]}'s")
+        cell = (f["N"], f["P_hat"], f.get("seed", -1))
+        if cell in cells:
+            raise JnsError(
+                f"{where}: N {cell[0]}, P_hat {cell[1]:g} and seed {cell[2]} are also file {cells[cell]}'s: "
+                "give the replicates distinct seeds"
+            )
+        labels[f["label"]], cells[cell] = k, k
+    if "spectra" in c["stages"] and not config.get("spectra"):
+        raise JnsError(
+            "imported_packings.stages: spectra needs the spectra section (its gamma_hat, k_max, ...)"
+        )
 
 
 def _lookup(config, path):
@@ -152,6 +177,9 @@ def _check_runs(config: dict) -> None:
     from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
     from jns.packings.generator import validate_request
     from jns.plan import (
+        imported_mode_runs,
+        imported_spectrum_runs,
+        imported_wave_runs,
         long_packing_runs,
         mode_runs,
         packing_runs,
@@ -164,6 +192,8 @@ def _check_runs(config: dict) -> None:
     from jns.waves.request import MAX_NODE_MEMORY, check_channel_particles, validate_wave_request
 
     def packing(run):
+        if "label" in run:  # an imported file: jns import checks it against its declarations
+            return
         aspect = run.get("aspect", 1)
         validate_request(run["N"] * aspect, run["P_hat"], float(aspect), run["seed"])
 
@@ -173,11 +203,11 @@ def _check_runs(config: dict) -> None:
     checks += [("modes", run, packing) for run in mode_runs(config)]
     checks += [
         (
-            "modes",
+            "modes" if "label" not in run else "imported_packings",
             run,
             lambda run: validate_mode_request(run["gamma_hat"], m["omega_max"], "auto", m["springs"]),
         )
-        for run in mode_runs(config)
+        for run in mode_runs(config) + imported_mode_runs(config)
     ]
 
     def wave(run):
@@ -195,6 +225,7 @@ def _check_runs(config: dict) -> None:
         check_channel_particles(wave_channel(run)[1], MAX_NODE_MEMORY)
 
     checks += [("waves", run, wave) for run in wave_runs(config)]
+    checks += [("imported_packings", run, wave) for run in imported_wave_runs(config)]
     spectra = config.get("spectra") or {}
 
     def spectrum(run):
@@ -214,6 +245,7 @@ def _check_runs(config: dict) -> None:
         check_spectrum_size(run["N"], (side, side), k_max, FREQUENCIES, MAX_NODE_MEMORY)
 
     checks += [("spectra", run, spectrum) for run in spectrum_runs(config)]
+    checks += [("imported_packings", run, spectrum) for run in imported_spectrum_runs(config)]
     for section, run, check in checks:
         try:
             check(run)

@@ -251,5 +251,36 @@ properties:
         description: "full (the paper's relative-velocity dashpots) and/or normal (the control)"
     required: [N, seeds, gamma_hat, polarizations, k_max, dashpots]
     additionalProperties: false
+  imported_packings:
+    type: object
+    description: studies on packings from elsewhere (optional) - each file, by URL or local path with its sha256, imported (jns import, its declared N and P_hat checked) and run through the stages named, at those sections' grids, into cubes of their own
+    properties:
+      name: {type: string, minLength: 1, maxLength: 60, description: "their route's name in the claims table (default: imported packings)"}
+      stages:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [modes, waves, spectra]}
+      files:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          properties:
+            label: {type: string, pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]{0,79}$", description: "the file's name in the study's file names"}
+            url: {type: string, pattern: "^(https?|file)://[^\\s]+$", description: "downloaded at run time (jns fetch; JNS_IMPORT_DIR: a local folder instead)"}
+            path: {type: string, minLength: 1, description: "a local file (relative to the workflow's folder)"}
+            sha256: {type: string, pattern: "^[0-9a-fA-F]{64}$"}
+            format: {enum: [matlab, lammps, table]}
+            N: {type: integer, minimum: 3, description: "disks in the file, rattlers included"}
+            P_hat: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "its measured P_hat (rattlers removed) to 1%: the study's index and omega_c"}
+            seed: {type: integer, minimum: 0, description: "the source's own seed or replicate number (default: none, -1)"}
+          required: [label, sha256, N, P_hat]
+          oneOf:
+            - {required: [url], not: {required: [path]}}
+            - {required: [path], not: {required: [url]}}
+          additionalProperties: false
+    required: [stages, files]
+    additionalProperties: false
 required: [packings, modes, waves]
 additionalProperties: false

@@ -25,7 +25,10 @@ on the default study's measured run times (the ``benchmarks/`` files):
   (1e-3 + 1.5e-5 N) s (about 2 s in all at N = 400) and a solve of 1e-8 N s per wavevector, then
   0.045 s per fitted line (measured: 13 s for the 336 lines of k_max = 100 at N = 40), plus
   start-up; its memory, the plane waves and their solutions (192 N bytes per wavevector), the
-  spectra (100 bytes per wavevector and frequency) and the factorisation (2 kB per particle).
+  spectra (100 bytes per wavevector and frequency) and the factorisation (2 kB per particle);
+* an import (``jns import`` of a config's file, ``imported_packings``): 1 + 1e-5 N s (measured:
+  1.1 s of CPU at N = 400); the imported packings' modes, waves and spectra cost as a
+  generated packing's of their declared N and P_hat.
 
 Estimates are for planning (core-hours to within a factor of about two), never results.
 """
@@ -60,6 +63,14 @@ SCHEMES = {
     "spectrum": "spectra/{dashpots}/{polarization}/N{N}_P{P_hat}_seed{seed}_gamma{gamma_hat}",
     # the waves cube in parts, one per measurement route of the study (cubes: jns.analysis.cubes)
     "waves_cube": "cubes/waves/{solver}_{channel}_N{N}",
+    # imported packings (imported_packings), by their config label: names no generated file
+    # has ({tile} is N<digits>), and cubes of their own
+    "imported_source": "packings/imported/sources/{label}/{name}",
+    "imported_packing": "packings/imported/{label}",
+    "imported_modes": "modes/imported/{label}_gamma{gamma_hat}",
+    "imported_wave": "waves/{solver}/{polarization}/imported/{label}_gamma{gamma_hat}_w{ratio}",
+    "imported_spectrum": "spectra/{dashpots}/{polarization}/imported/{label}_gamma{gamma_hat}",
+    "imported_cube": "cubes/imported/{kind}",
 }
 SUFFIXES = {"results": ".nc", "logs": ".log", "benchmarks": ".tsv"}
 
@@ -93,8 +104,11 @@ def parse_tile(tile: str) -> tuple[int, int]:
 
 def run_path(stage: str, run: dict, root: str = "results") -> str:
     """The file of one run (a dict of this module's run functions) of ``stage`` below ``root``:
-    its N and aspect make the {tile}, keys the scheme lacks are ignored."""
+    its N and aspect make the {tile}, keys the scheme lacks are ignored; a run with a ``label``
+    (an imported packing's) is named by the stage's ``imported_`` scheme."""
     fields = dict(run)
+    if "label" in fields:
+        stage = f"imported_{stage}"
     aspect = fields.pop("aspect", 1)
     if "{tile}" in SCHEMES[stage]:
         fields["tile"] = tile_name(fields.pop("N"), aspect)
@@ -276,18 +290,81 @@ def spectrum_runs(config: dict) -> list[dict]:
     ]
 
 
+def imported_files(config: dict) -> list[dict]:
+    """The files of the optional ``imported_packings`` section, in the config's order."""
+    c = config.get("imported_packings")
+    return [dict(f) for f in c["files"]] if c else []
+
+
+def imported_packing_runs(config: dict) -> list[dict]:
+    """One run per imported file: its ``label``, and the N, P_hat and seed (-1 if none) the
+    config declares of it (``jns import`` checks them) and the study indexes it by."""
+    return [
+        {"label": f["label"], "N": f["N"], "P_hat": f["P_hat"], "seed": f.get("seed", -1), "aspect": 1}
+        for f in imported_files(config)
+    ]
+
+
+def _imported_stage(config: dict, stage: str) -> list[dict]:
+    c = config.get("imported_packings")
+    return imported_packing_runs(config) if c and stage in c["stages"] else []
+
+
+def imported_mode_runs(config: dict) -> list[dict]:
+    """The modes of every imported packing at every modes.gamma_hat (stage ``modes``)."""
+    return [
+        {**packing, "gamma_hat": g}
+        for packing in _imported_stage(config, "modes")
+        for g in config["modes"]["gamma_hat"]
+    ]
+
+
+def imported_wave_runs(config: dict) -> list[dict]:
+    """The waves' grid on every imported packing (stage ``waves``): waves.solvers,
+    polarizations, gamma_hat and omega_over_omega_c, omega_c = P_hat^(1/2) of its declared
+    P_hat, without drive frequencies above ``waves.omega_hat_max``; the tiled channel of the
+    packing as its box is (its aspect is its own)."""
+    c = config["waves"]
+    limit = c.get("omega_hat_max", math.inf)
+    return [
+        {"solver": solver, "polarization": pol, **packing, "gamma_hat": g, "ratio": r}
+        for solver, pol, packing, g, r in product(
+            c["solvers"],
+            c["polarizations"],
+            _imported_stage(config, "waves"),
+            c["gamma_hat"],
+            c["omega_over_omega_c"],
+        )
+        if wave_omega_hat(packing["P_hat"], r) <= limit
+    ]
+
+
+def imported_spectrum_runs(config: dict) -> list[dict]:
+    """The spectra of every imported packing (stage ``spectra``) at the spectra section's
+    gamma_hat, polarizations and dashpots."""
+    c = config.get("spectra") or {}
+    return [
+        {**packing, "gamma_hat": g, "polarization": pol, "dashpots": d}
+        for packing, g, pol, d in product(
+            _imported_stage(config, "spectra"),
+            c.get("gamma_hat", []),
+            c.get("polarizations", []),
+            c.get("dashpots", []),
+        )
+    ]
+
+
 def frequency_sweeps(config: dict) -> list[dict]:
-    """The frequency-domain jobs: one per packing (N, P_hat, seed, aspect), with ``runs`` its
-    wave runs (of :func:`wave_runs`, every polarization) and ``drives`` their distinct
-    (gamma_hat, ratio) pairs, in the order of :func:`wave_runs`."""
+    """The frequency-domain jobs: one per packing (N, P_hat, seed, aspect; an imported one's
+    ``label`` too), with ``runs`` its wave runs (of :func:`wave_runs`, then
+    :func:`imported_wave_runs`, every polarization) and ``drives`` their distinct
+    (gamma_hat, ratio) pairs, in the order of the runs."""
     sweeps = {}
-    for run in wave_runs(config):
+    for run in wave_runs(config) + imported_wave_runs(config):
         if run["solver"] == "frequency":
-            key = (run["N"], run["P_hat"], run["seed"], run["aspect"])
-            sweep = sweeps.setdefault(
-                key,
-                {"N": key[0], "P_hat": key[1], "seed": key[2], "aspect": key[3], "runs": [], "drives": []},
-            )
+            key = (run["N"], run["P_hat"], run["seed"], run["aspect"], run.get("label"))
+            packing = {name: run[name] for name in ("N", "P_hat", "seed", "aspect", "label") if name in run}
+            sweep = sweeps.setdefault(key, {**packing, "runs": [], "drives": []})
             sweep["runs"].append(run)
             if (run["gamma_hat"], run["ratio"]) not in sweep["drives"]:
                 sweep["drives"].append((run["gamma_hat"], run["ratio"]))
@@ -318,7 +395,7 @@ def trial_particles(run: dict) -> float:
 def memory_mb(stage: str, run: dict, config: dict | None = None) -> int:
     """A job's memory request: the measured peaks of the default study, scaled with size (a
     frequency sweep: its largest run's, plus the longest channel it keeps)."""
-    if stage == "packing":
+    if stage in ("packing", "import"):
         return 500 + run["N"] * run.get("aspect", 1) // 10
     if stage == "modes":
         return 1000 if run["N"] <= 500 else 1000 + run["N"] // 4
@@ -360,6 +437,8 @@ def runtime_minutes(stage: str, run: dict, config: dict, safety: float = 3.0) ->
 def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     """One run's estimated seconds on one core (module docstring)."""
     n = run["N"]
+    if stage == "import":
+        return 1.0 + 1e-5 * n
     if stage == "packing":
         aspect = run.get("aspect", 1)
         return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.15
@@ -396,7 +475,15 @@ def plan(config: dict) -> list[dict]:
         "spectrum": spectra,
     }
     stages["wave (lammps)"] = [w for w in waves if w["solver"] == "lammps"]
-    stages["wave (frequency)"] = frequency_sweeps(config)
+    sweeps = frequency_sweeps(config)
+    stages["wave (frequency)"] = [sweep for sweep in sweeps if "label" not in sweep]
+    if config.get("imported_packings"):  # their own rows: what the imported part of a study costs
+        imported = imported_wave_runs(config)
+        stages["import"] = imported_packing_runs(config)
+        stages["modes (imported)"] = imported_mode_runs(config)
+        stages["spectrum (imported)"] = imported_spectrum_runs(config)
+        stages["wave (lammps, imported)"] = [w for w in imported if w["solver"] == "lammps"]
+        stages["wave (frequency, imported)"] = [sweep for sweep in sweeps if "label" in sweep]
     kinds = {
         "packing": "packing",
         "modes": "modes",
@@ -404,6 +491,11 @@ def plan(config: dict) -> list[dict]:
         "spectrum": "spectrum",
         "wave (lammps)": "wave",
         "wave (frequency)": "wave_sweep",
+        "import": "import",
+        "modes (imported)": "modes",
+        "spectrum (imported)": "spectrum",
+        "wave (lammps, imported)": "wave",
+        "wave (frequency, imported)": "wave_sweep",
     }
     rows = []
     for stage, runs in stages.items():
