@@ -35,6 +35,7 @@ include: "workflow/rules/modes.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/spectra.smk"
 include: "workflow/rules/cubes.smk"
+include: "workflow/rules/imported.smk"
 include: "workflow/rules/figures.smk"
 
 
@@ -46,6 +47,8 @@ wildcard_constraints:
     polarization="compression|shear",
     dashpots="full|normal",
     ratio=r"[0-9.e+-]+",
+    label=IMPORTED_LABELS,
+    name=r"[^/]+",
 
 
 rule all:
@@ -56,3 +59,4 @@ rule all:
         rules.waves_cube.output,
         SPECTRA_CUBE,
         rules.figures.input,
+        rules.imported.input,

@@ -41,43 +41,43 @@ imported_packings:
   files:
     - label: 2D_N400_P0.001_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.001_Width20_Seed1.mat
-      sha256: 9a0c606e27be056364bd78639a772083028f2a7c6c55121be7326455acc0e638
+      sha256: "9a0c606e27be056364bd78639a772083028f2a7c6c55121be7326455acc0e638"
       N: 400
       P_hat: 0.00121
       seed: 1
     - label: 2D_N400_P0.005_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.005_Width20_Seed1.mat
-      sha256: 2ebd7dd8e65349604d99d23f13a8a44b1ac7443661c626445f44f0efdddd06b2
+      sha256: "2ebd7dd8e65349604d99d23f13a8a44b1ac7443661c626445f44f0efdddd06b2"
       N: 400
       P_hat: 0.00609
       seed: 1
     - label: 2D_N400_P0.01_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.01_Width20_Seed1.mat
-      sha256: f03bc6a1079e29cf0db1d3425d198fb3e3e04e8a6e6c9371208f6566db9cc1cd
+      sha256: "f03bc6a1079e29cf0db1d3425d198fb3e3e04e8a6e6c9371208f6566db9cc1cd"
       N: 400
       P_hat: 0.0131
       seed: 1
     - label: 2D_N400_P0.025_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.025_Width20_Seed1.mat
-      sha256: 6299fb65cf06636970c70e3f381c8566271507f52071a2da069fc753e50f7973
+      sha256: "6299fb65cf06636970c70e3f381c8566271507f52071a2da069fc753e50f7973"
       N: 400
       P_hat: 0.0422
       seed: 1
     - label: 2D_N400_P0.05_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.05_Width20_Seed1.mat
-      sha256: 57f1ead3b0b4cd80786f9c46784e6741757b2a2406ca4c4d2704f57da06a83e0
+      sha256: "57f1ead3b0b4cd80786f9c46784e6741757b2a2406ca4c4d2704f57da06a83e0"
       N: 400
       P_hat: 0.0984
       seed: 1
     - label: 2D_N400_P0.075_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.075_Width20_Seed1.mat
-      sha256: 8ad78d1f9b0ccc151298a451c1c496822972cb5f12b843efd8054986e2adbc7c
+      sha256: "8ad78d1f9b0ccc151298a451c1c496822972cb5f12b843efd8054986e2adbc7c"
       N: 400
       P_hat: 0.161
       seed: 1
     - label: 2D_N400_P0.1_Width20_Seed1
       url: https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca7423f376b9d05318b9140453ed1356ec5c5e/in/2d_tile_20by20/tiles/2D_N400_P0.1_Width20_Seed1.mat
-      sha256: 3cea839929d570accd04215a437d1ce9bdf0c33c34c96cb693572fa614448215
+      sha256: "3cea839929d570accd04215a437d1ce9bdf0c33c34c96cb693572fa614448215"
       N: 400
       P_hat: 0.217
       seed: 1

@@ -14,6 +14,7 @@ from jns.io import atomic_output
 sys.stderr = open(snakemake.log[0], "w")
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output
 spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
+imported = open_waves(inputs.imported) if inputs.imported else None
 long = claims_long(
     open_waves(inputs.waves),
     xr.load_dataset(inputs.modes),
@@ -23,6 +24,8 @@ long = claims_long(
     dict(params.long_channels),
     spectra,
     dict(params.zero_damping),
+    imported,
+    params.imported_name,
 )
 with atomic_output(output.csv) as tmp:
     long.to_csv(tmp, index=False)

@@ -11,7 +11,8 @@ cube = cube_from_runs(
     modes_cube,
     snakemake.output[0],
     dict(snakemake.config),
-    "jns damped modes: every mode of every (packing, gamma_hat) run",
+    "jns damped modes: every mode of every (packing, gamma_hat) run"
+    + (" of the imported packings" if snakemake.params.get("packings") == "imported" else ""),
     "modes cube",
 )
 print(f"{cube.sizes.get('mode', 0)} modes from {len(snakemake.input)} runs", file=sys.stderr)

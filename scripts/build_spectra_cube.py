@@ -11,7 +11,8 @@ cube_from_runs(
     spectra_cube,
     snakemake.output[0],
     dict(snakemake.config),
-    "jns spectra: fitted line centres, widths and attenuations of every spectrum",
+    "jns spectra: fitted line centres, widths and attenuations of every spectrum"
+    + (" of the imported packings" if snakemake.params.get("packings") == "imported" else ""),
     "spectra cube",
 )
 print(f"{len(snakemake.input)} spectra", file=sys.stderr)

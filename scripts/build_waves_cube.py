@@ -1,5 +1,6 @@
 """Snakemake script: the attributes and slab fields of every wave file into the waves cube,
-written in parts (results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.cubes.split_waves)."""
+written in parts (results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.cubes.split_waves);
+the imported packings' in one file (results/cubes/imported/waves.nc)."""
 
 import sys
 
@@ -17,16 +18,26 @@ def reduce(runs):
 cube = reduce_runs_or_exit(
     snakemake.input, reduce, "waves cube", extract=lambda run: (dict(run.attrs), read_slabs(run))
 )
-parts = {scheme("waves_cube", **dict(zip(PART_DIMS, key))): part for key, part in split_waves(cube).items()}
-if set(parts) != set(snakemake.output):  # the runs and jns.plan.wave_cube_parts disagree
-    for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
-        print(
-            f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}",
-            file=stream,
-        )
-    sys.exit(1)
-for path, part in parts.items():
-    title = f"jns wave runs of {path}: fitted attenuation, wavenumber and speed of every run"
-    write_cube(part, path, dict(snakemake.config), title)
-kept = int((cube["filtered"] == "").sum()) if "filtered" in cube else 0
-print(f"{len(snakemake.input)} runs, {kept} kept by the quality filters, {len(parts)} parts", file=sys.stderr)
+if snakemake.params.get("packings") == "imported":  # the imported packings' cube: one file
+    title = "jns wave runs of the imported packings: fitted attenuation, wavenumber and speed of every run"
+    write_cube(cube, snakemake.output[0], dict(snakemake.config), title)
+    print(f"{len(snakemake.input)} runs of imported packings", file=sys.stderr)
+else:
+    parts = {
+        scheme("waves_cube", **dict(zip(PART_DIMS, key))): part for key, part in split_waves(cube).items()
+    }
+    if set(parts) != set(snakemake.output):  # the runs and jns.plan.wave_cube_parts disagree
+        for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
+            print(
+                f"jns waves cube: the runs make the parts {sorted(parts)}, the workflow expects {list(snakemake.output)}",
+                file=stream,
+            )
+        sys.exit(1)
+    for path, part in parts.items():
+        title = f"jns wave runs of {path}: fitted attenuation, wavenumber and speed of every run"
+        write_cube(part, path, dict(snakemake.config), title)
+    kept = int((cube["filtered"] == "").sum()) if "filtered" in cube else 0
+    print(
+        f"{len(snakemake.input)} runs, {kept} kept by the quality filters, {len(parts)} parts",
+        file=sys.stderr,
+    )

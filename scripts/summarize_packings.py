@@ -5,7 +5,7 @@ import sys
 
 from jns.errors import JnsError
 from jns.io import atomic_output, damaged_file, read_packing
-from jns.packings.physics import phi_guess, summary
+from jns.packings.physics import packing_record, phi_guess, summary
 
 sys.stderr = open(snakemake.log[0], "w")
 
@@ -23,6 +23,7 @@ COLUMNS = [
     "rms_overlap",
     "n_rattlers_removed",
     "max_force",
+    "source_pressure",
 ]
 
 with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as out:
@@ -42,7 +43,8 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
             {
                 "file": path,
                 "N": packing.n,
-                "P_hat_target": packing.attrs.get("P_hat_target", ""),
+                # an imported packing's: the P_hat and seed its study indexes it by
+                "P_hat_target": packing_record(packing)["P_hat_target"],
                 "seed": packing.attrs.get("seed", ""),
                 "P_hat": f"{measured['P_hat']:.6g}",
                 "phi": f"{phi:.5f}",
@@ -53,5 +55,7 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
                 "rms_overlap": f"{measured['rms_overlap']:.6g}",
                 "n_rattlers_removed": packing.attrs.get("n_rattlers_removed", ""),
                 "max_force": f"{measured['max_force']:.3g}",
+                # an imported file's own pressure (the authors' P: rattlers included)
+                "source_pressure": packing.attrs.get("source_pressure", ""),
             }
         )

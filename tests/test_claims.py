@@ -87,6 +87,19 @@ def all_fits(records: pd.DataFrame, coherent_scale: float = 1.0) -> pd.DataFrame
     )
 
 
+def one_mode() -> xr.Dataset:
+    """A modes cube of one mode (the tests of wave claims need a modes cube, not its claims)."""
+    return xr.Dataset(
+        {"omega_hat": ("mode", [0.1]), "beta_hat": ("mode", [1e-5])},
+        coords={
+            "P_hat": ("mode", [0.1]),
+            "gamma_hat": ("mode", [0.001]),
+            "N": ("mode", [400]),
+            "seed": ("mode", [1]),
+        },
+    )
+
+
 def by_route(long: pd.DataFrame, route: str = "headline") -> pd.DataFrame:
     return long[long.route == route].set_index("id")
 
@@ -366,15 +379,7 @@ def test_long_channels_are_compared_with_the_tiles_of_their_width():
     )
     both = xr.concat([cube, long], dim="channel")
     assert wa.kept_runs(both, channel="long").N.unique().tolist() == [100, 400]
-    modes = xr.Dataset(
-        {"omega_hat": ("mode", [0.1]), "beta_hat": ("mode", [1e-5])},
-        coords={
-            "P_hat": ("mode", [0.1]),
-            "gamma_hat": ("mode", [0.001]),
-            "N": ("mode", [400]),
-            "seed": ("mode", [1]),
-        },
-    )
+    modes = one_mode()
     study = {"N": [100, 400], "P_hat": 0.02, "gamma_hat": 0.03, "seeds": [1]}
     long_table = claims_long(
         both,
@@ -599,3 +604,31 @@ def test_speed_across_omega_c_compares_the_typical_speeds_of_both_sides():
     median, largest, cells = wa.speed_frequency_change(runs, "shear")
     assert cells == len(PRESSURES) * len(GAMMAS)
     assert median == pytest.approx(0.1) and largest == pytest.approx(0.1)  # a median per side
+
+
+def test_the_imported_packings_are_a_route_of_the_headline_rules_beside_jns_packings():
+    """Imported packings' cube, other laws (a = 0.7): the route "the paper's packings" measures
+    the headline's wave claims on it, a column beside the headline's, which stays jns' own."""
+    runs = synthetic_runs(a=0.5)
+    mine = synthetic_runs(a=0.7)
+    # the authors' tiles: measured pressures, one per file, seed 1; frequency domain like the headline
+    imported = runs_to_cube(
+        mine.assign(P_hat=mine.P_hat * 1.2, omega_hat=mine.omega_hat * 1.2**0.5)
+    ).assign_coords(solver=["frequency"])
+    modes = one_mode()
+    packings = pd.DataFrame({"P_hat": [0.1], "phi": [0.9]})
+    cube = runs_to_cube(runs).assign_coords(solver=["frequency"])
+    name = "the paper's packings"
+    long = claims_long(cube, modes, packings, ["frequency"], imported=imported, imported_name=name)
+    headline, theirs = by_route(long), by_route(long, name)
+    assert headline.loc["shear.alpha_gamma.above", "value"] == pytest.approx(0.5, abs=0.03)
+    assert theirs.loc["shear.alpha_gamma.above", "value"] == pytest.approx(0.7, abs=0.03)
+    assert name in theirs.loc["shear.alpha_gamma.above", "basis"]
+    # the paper's wave claims only, by the headline's rules: no packing, mode, tiling or coherent rows
+    assert set(theirs.index) <= {c.id for c in CLAIMS if c.stage == "waves" and c.section != "jns"}
+    assert set(theirs.solver) == {"frequency"} and set(theirs.fit) == {"paper"}
+    glance = glance_table(long, "paper").set_index("id")
+    assert glance.loc["shear.alpha_gamma.above", name].startswith("0.7")
+    assert glance.loc["shear.alpha_gamma.above", "headline"].startswith("0.5")
+    # without an imported cube, no such route
+    assert name not in set(claims_long(cube, modes, packings, ["frequency"]).route)

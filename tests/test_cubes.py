@@ -169,6 +169,23 @@ def test_long_channels_get_their_own_layout_and_no_bragg_index():
     assert tiled.bragg_index == pytest.approx(0.1 * 11.6 / np.pi) and tiled.near_bragg == 0
 
 
+def test_an_imported_tile_higher_than_wide_keeps_its_n_and_no_cube_mixes_origins(tmp_path):
+    """The authors' tiles are 20 d by 27.8 d: aspect 0.72, a tile of its own N, not a long
+    packing; a cube of generated and imported runs is refused, naming one of each."""
+    imported = run(aspect=20 / 27.8, N=400, packing_origin="imported", packing_seed=-1)
+    cube = waves_cube([imported])
+    assert cube.channel.values.tolist() == ["tiled"] and cube.N.values.tolist() == [400]
+    assert cube.seed.values.tolist() == [-1]
+    paths = [tmp_path / name for name in ("jns.nc", "mine.nc")]
+    for path, attrs in zip(paths, [run(packing_origin="generated"), imported]):
+        xr.Dataset(attrs=attrs).to_netcdf(path)
+    with pytest.raises(JnsError) as refused:
+        reduce_runs(paths, waves_cube, extract=lambda ds: dict(ds.attrs))
+    assert str(refused.value).startswith(
+        f"{paths[0]} and {paths[1]}: a cube of generated packings and imported"
+    )
+
+
 def test_the_cube_splits_into_dense_routes_and_joins_back():
     """The frequency domain on a 2 x 2 grid of (P_hat, omega), LAMMPS on one of its cells and a
     long channel on another frequency: the union cube is mostly 'not run', each part has no

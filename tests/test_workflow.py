@@ -311,3 +311,122 @@ def test_tiny_study_end_to_end(workflow_copy, tiny_config):
     assert again.returncode == 0, again.stderr
     for path, content in cubes.items():
         assert path.read_bytes() == content, path
+
+
+IMPORTED_STUDY = """
+packings: {{N: [40], P_hat: [0.1], seeds: [1]}}
+modes: {{N: [40], seeds: [1], gamma_hat: [0.1], omega_max: 0.6, springs: unstressed}}
+waves: {{N: [40], P_hat: [0.1], seeds: [1], polarizations: [compression, shear], gamma_hat: [0.1],
+        omega_over_omega_c: [1.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
+        solvers: [frequency]}}
+imported_packings:
+  name: their packings
+  stages: [modes, waves]
+  files:
+    - {{label: mine, path: data/mine.txt, sha256: "{mine_sha}", N: {mine_n}, P_hat: {mine_p}, seed: 2}}
+    - {{label: tile, url: "{url}", sha256: "{tile_sha}", N: {tile_n}, P_hat: {tile_p}}}
+"""
+
+
+def test_a_study_on_imported_packings_runs_apart_from_the_generated_ones(workflow_copy, monkeypatch):
+    """Two packings from elsewhere, a table by path and a MATLAB file by (file://) URL, through
+    the modes and the frequency-domain waves beside one generated packing: their own files and
+    cubes, their route in the claims table; a checksum or a P_hat that differs is one line."""
+    import hashlib
+
+    import scipy.io
+
+    from jns.packings.generator import generate_packing
+    from jns.packings.sources import import_packing, read_source
+
+    monkeypatch.delenv("JNS_IMPORT_DIR", raising=False)
+    mine, tile = generate_packing(40, 0.05, 2), generate_packing(40, 0.02, 3)
+    table = workflow_copy / "data" / "mine.txt"
+    table.parent.mkdir()
+    rows = [f"{x!r} {y!r} {d!r}" for (x, y), d in zip(mine.position.tolist(), mine.diameter.tolist())]
+    table.write_text(f"# box {float(mine.box[0])!r} {float(mine.box[1])!r}\n" + "\n".join(rows) + "\n")
+    served = workflow_copy.parent / "served" / "tile.mat"  # outside the workflow: "the network"
+    served.parent.mkdir()
+    xy = tile.position.T[:, None, :]
+    scipy.io.savemat(
+        served,
+        {
+            "x": xy[0],
+            "y": xy[1],
+            "Dn": tile.diameter[None],
+            "Lx": tile.box[0],
+            "Ly": tile.box[1],
+            "P": 0.0199,
+        },
+    )
+    declared = {
+        name: float(f"{import_packing(read_source(path)).attrs['P_hat']:.3g}")
+        for name, path in (("mine", table), ("tile", served))
+    }
+    digest = {
+        name: hashlib.sha256(path.read_bytes()).hexdigest()
+        for name, path in (("mine", table), ("tile", served))
+    }
+    study = dict(
+        mine_n=mine.n,
+        tile_n=tile.n,
+        mine_sha=digest["mine"],
+        mine_p=declared["mine"],
+        url=served.as_uri(),
+        tile_sha=digest["tile"],
+        tile_p=declared["tile"],
+    )
+    config = workflow_copy / "config" / "config.yaml"
+    config.write_text(IMPORTED_STUDY.format(**study))
+    result = snakemake(workflow_copy, "--cores", "2", "claims", "imported")
+    assert result.returncode == 0, result.stderr
+    results = workflow_copy / "results"
+    assert (
+        results / "packings" / "imported" / "sources" / "tile" / "tile.mat"
+    ).read_bytes() == served.read_bytes()
+    with xr.open_dataset(results / "packings" / "imported" / "mine.nc") as packing:
+        assert packing.attrs["P_hat_nominal"] == declared["mine"] and packing.attrs["seed"] == 2
+        assert packing.attrs["source_sha256"] == digest["mine"]
+    waves = xr.load_dataset(results / "cubes" / "imported" / "waves.nc")
+    assert waves.P_hat.values.tolist() == sorted(declared.values()) and waves.seed.values.tolist() == [-1, 2]
+    assert waves.N.values.tolist() == sorted({mine.n, tile.n}) and waves.channel.values.tolist() == ["tiled"]
+    assert int((waves.filtered.sel(fit="paper") != "not run").sum()) == 2 * 2  # files x polarizations
+    assert "imported packings" in waves.attrs["title"] and {"long_name", "units"} <= set(waves.P_hat.attrs)
+    modes = xr.load_dataset(results / "cubes" / "imported" / "modes.nc")
+    assert sorted(set(modes.P_hat.values.tolist())) == sorted(declared.values())
+    # the generated packing's cubes hold it alone; its files and the imported ones apart
+    generated = open_waves(sorted((results / "cubes" / "waves").glob("*.nc")))
+    assert generated.P_hat.values.tolist() == [0.1] and generated.seed.values.tolist() == [1]
+    assert set(xr.load_dataset(results / "cubes" / "modes.nc").P_hat.values.tolist()) == {0.1}
+    assert sorted(
+        path.name for path in (results / "waves" / "frequency" / "shear" / "imported").iterdir()
+    ) == [
+        "mine_gamma0.1_w1.0.nc",
+        "tile_gamma0.1_w1.0.nc",
+    ]
+    with open(results / "packings" / "imported" / "summary.csv") as summary:
+        rows = {Path(row["file"]).stem: row for row in csv.DictReader(summary)}
+    assert (
+        float(rows["tile"]["P_hat_target"]) == declared["tile"]
+        and rows["tile"]["source_pressure"] == "0.0199"
+    )
+    assert rows["mine"]["seed"] == "2" and rows["tile"]["seed"] == ""
+    claims = (results / "claims.md").read_text().splitlines()
+    header = next(line for line in claims if line.startswith("| id"))  # the paper's claims' table
+    assert "their packings" in [column.strip() for column in header.split("|")]
+    # what the config says of a file, wrong: one line each on the console, nothing written
+    (results / "packings" / "imported" / "sources" / "tile" / "tile.mat").unlink()
+    (results / "packings" / "imported" / "mine.nc").unlink()
+    config.write_text(
+        IMPORTED_STUDY.format(**{**study, "tile_sha": "0" * 64, "mine_p": 2 * declared["mine"]})
+    )
+    result = snakemake(workflow_copy, "--cores", "1", "--keep-going", "imported")
+    assert result.returncode != 0
+    lines = [line for line in result.stderr.splitlines() if line.startswith("jns ")]
+    assert sorted(lines) == [
+        f"jns fetch: error: {served.as_uri()}: sha256 {digest['tile']}, but {'0' * 64} is pinned: not the pinned file",
+        f"jns import: error: data/mine.txt: measured P_hat {import_packing(read_source(table)).attrs['P_hat']:.6g} "
+        f"(rattlers removed), but {2 * declared['mine']:g} is given (--p-hat): more than 1% apart (give {declared['mine']:.3g})",
+    ], result.stderr
+    assert not (results / "packings" / "imported" / "sources" / "tile" / "tile.mat").exists()
+    assert not (results / "packings" / "imported" / "mine.nc").exists()

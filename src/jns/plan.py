@@ -79,7 +79,9 @@ def scheme(stage: str, root: str = "results", **fixed) -> str:
     """The file pattern of ``stage`` below ``root`` (``results``, ``logs``, ``benchmarks``), with
     the wildcards in ``fixed`` filled in (numbers as in file names, :func:`fmt`): every
     wildcard filled gives one run's path."""
-    pattern = f"{root}/{SCHEMES[stage]}{SUFFIXES[root]}"
+    # a downloaded source keeps its own name (its format may show in its suffix)
+    suffix = "" if (stage, root) == ("imported_source", "results") else SUFFIXES[root]
+    pattern = f"{root}/{SCHEMES[stage]}{suffix}"
     for key, value in fixed.items():
         pattern = pattern.replace(f"{{{key}}}", fmt(value))
     return pattern

@@ -1,16 +1,23 @@
 # Helpers shared by all the workflow files: output paths built from the config's runs (one
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
+import re
 import shlex
 import sys
 from pathlib import Path
 
 from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
+from jns.packings.sources import url_name
 from jns.plan import (
     estimate_seconds,
     fmt,
     frequency_sweeps,
+    imported_files,
+    imported_mode_runs,
+    imported_packing_runs,
+    imported_spectrum_runs,
+    imported_wave_runs,
     memory_mb,
     mode_runs,
     packing_path,
@@ -35,6 +42,27 @@ def packing_shape(tile):
 
 
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
+
+# imported packings (imported_packings) by label: their runs' files and cubes, apart from the
+# generated packings' (jns.plan: the imported_* schemes)
+IMPORTED = {f["label"]: f for f in imported_files(config)}
+# the label wildcard: the config's labels only ((?!) matches nothing)
+IMPORTED_LABELS = "|".join(re.escape(label) for label in IMPORTED) or "(?!)"
+IMPORTED_PACKINGS = [run_path("packing", run) for run in imported_packing_runs(config)]
+IMPORTED_MODES = [run_path("modes", run) for run in imported_mode_runs(config)]
+IMPORTED_WAVES = [run_path("wave", run) for run in imported_wave_runs(config)]
+IMPORTED_SPECTRA = [run_path("spectrum", run) for run in imported_spectrum_runs(config)]
+IMPORTED_CUBES = {
+    kind: scheme("imported_cube", kind=kind)
+    for kind, runs in (
+        ("modes", IMPORTED_MODES),
+        ("waves", IMPORTED_WAVES),
+        ("spectra", IMPORTED_SPECTRA),
+    )
+    if runs
+}
+IMPORTED_WAVES_CUBE = [IMPORTED_CUBES["waves"]] if "waves" in IMPORTED_CUBES else []
+IMPORTED_SUMMARY = ["results/packings/imported/summary.csv"] if IMPORTED else []
 
 
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
@@ -64,16 +92,43 @@ WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
 WAVES_CUBE = [scheme("waves_cube", **part) for part in wave_cube_parts(config)]
 
 
+def imported_source(wildcards):
+    """The file an imported packing is read from: its path, or its download."""
+    f = IMPORTED[wildcards.label]
+    if "path" in f:
+        return f["path"]
+    return scheme("imported_source", label=f["label"], name=url_name(f["url"]))
+
+
+def import_options(wildcards):
+    """`jns import`'s checks of a file against its config entry, and its index (P_hat, seed)."""
+    f = IMPORTED[wildcards.label]
+    options = ["--sha256", f["sha256"], "--n", f["N"], "--p-hat", fmt(f["P_hat"])]
+    options += ["--seed", f["seed"]] if "seed" in f else []
+    options += ["--format", f["format"]] if "format" in f else []
+    return " ".join(shlex.quote(str(option)) for option in options)
+
+
+def job_p_hat(wildcards) -> float:
+    """The P_hat of a job's packing: its wildcard, or an imported file's declared P_hat."""
+    if "label" in wildcards.keys():
+        return IMPORTED[wildcards.label]["P_hat"]
+    return float(wildcards.P_hat)
+
+
 def wave_omega_hat(wildcards):
-    return omega_of(wildcards.P_hat, wildcards.ratio)
+    return omega_of(job_p_hat(wildcards), wildcards.ratio)
 
 
 def sweep_job(sweep):
     """A frequency-domain sweep's job (one per packing): its rule name, packing, outputs (for
     each (gamma_hat, ratio) pair one file per polarization, the order `jns wave --out` takes),
     and its --gamma-hat and --omega-hat lists."""
-    packing = packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"])
-    name = Path(packing).stem
+    packing = run_path("packing", sweep)
+    stem = sweep.get("label") or Path(packing).stem
+    # an imported packing's rule name and logs kept apart, since a label may be any packing's name
+    kind = "imported_" if "label" in sweep else ""
+    name = f"imported/{stem}" if kind else stem
     polarizations = config["waves"]["polarizations"]
     runs = {
         (run["gamma_hat"], run["ratio"], run["polarization"]) for run in sweep["runs"]
@@ -82,7 +137,7 @@ def sweep_job(sweep):
         (g, r, pol) for g, r in sweep["drives"] for pol in polarizations
     }  # every polarization of every pair
     return {
-        "rule": f"wave_frequency_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}",
+        "rule": f"wave_frequency_{kind}{stem.replace('.', 'p').replace('-', 'm').replace('+', '')}",
         "name": name,
         "packing": packing,
         "outputs": [
@@ -165,12 +220,13 @@ PARTICLE_RUNS = {
 
 def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed)."""
-    n, aspect = (
-        parse_tile(wildcards.tile)
-        if "tile" in wildcards.keys()
-        else (int(wildcards.N), 1)
-    )
-    run = {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
+    if "label" in wildcards.keys():  # an imported packing: its declared N
+        n, aspect = IMPORTED[wildcards.label]["N"], 1
+    elif "tile" in wildcards.keys():
+        n, aspect = parse_tile(wildcards.tile)
+    else:
+        n, aspect = int(wildcards.N), 1
+    run = {"N": n, "aspect": aspect, "P_hat": job_p_hat(wildcards)}
     if stage == "spectrum":
         return run
     if stage == "wave_lammps":

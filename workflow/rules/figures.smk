@@ -213,6 +213,7 @@ rule claims:
         modes="results/cubes/modes.nc",
         packings="results/packings/summary.csv",
         spectra=SPECTRA_CUBE,
+        imported=IMPORTED_WAVES_CUBE,
     output:
         markdown="results/claims.md",
         csv=report(
@@ -229,6 +230,9 @@ rule claims:
         tile_sizes=config.get("tile_sizes", {}),
         long_channels=config.get("long_channels", {}),
         zero_damping=config.get("zero_damping", {}),
+        imported_name=config.get("imported_packings", {}).get(
+            "name", "imported packings"
+        ),
     script:
         "../../scripts/build_claims.py"
 

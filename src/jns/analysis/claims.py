@@ -10,7 +10,8 @@ are its own method (LAMMPS, per-particle fits), the headline without the runs fl
 Bragg condition of their tiling, and the headline over every gamma_hat and omega_hat of the
 study (the regimes widened). The coherent (slab-mean) and diffuse fits measure other
 quantities: their rows are jns' own findings (``coherent.<id>``, ``diffuse.<id>``), with, for
-the coherent field and several seeds, the field pooled over the seeds beside each seed's.
+the coherent field and several seeds, the field pooled over the seeds beside each seed's. A study that
+imports packings adds the headline's route on their own cube (the wave claims only).
 
 Verdicts (:func:`verdict`), one rule per kind of claim, tolerances absolute and given with the
 claim (sigma: the standard error, seeds as replicates where there are several):
@@ -215,7 +216,8 @@ class Route:
     (``all``, or ``no_bragg``: without the runs flagged near a Bragg condition), in the
     ``regime`` of the paper (``paper``: gamma_hat <= LOW_DAMPING, the exponents above omega_c
     below omega_hat = SCATTERING_TOP) or of the whole study (``wide``), on the ``channel``s
-    tiled from the packings (the paper's) or cut from one long packing (``long``: untiled)."""
+    tiled from the packings (the paper's) or cut from one long packing (``long``: untiled), of
+    the ``packings`` jns generated or of those the config imports (``imported``: their own cube)."""
 
     name: str
     solver: str
@@ -223,6 +225,7 @@ class Route:
     subset: str = "all"
     regime: str = "paper"
     channel: str = "tiled"
+    packings: str = "jns"
 
     @property
     def field(self) -> str:
@@ -230,9 +233,16 @@ class Route:
         return "coherent" if self.fit == wa.ENSEMBLE else self.fit
 
 
-def routes(solvers, seeds: int = 1, untiled: bool = False) -> list[Route]:
+def routes(
+    solvers,
+    seeds: int = 1,
+    untiled: bool = False,
+    imported: str | None = None,
+    imported_channel: str = "tiled",
+) -> list[Route]:
     """The headline route first, then every other the config's ``solvers`` (with two ``seeds``
-    or more, the seed-pooled coherent field; with ``untiled`` channels, the untiled route) allow."""
+    or more, the seed-pooled coherent field; with ``untiled`` channels, the untiled route;
+    with ``imported`` packings, the headline's rules on them, a route of that name) allow."""
     solvers = list(solvers)
     main = "frequency" if "frequency" in solvers else "lammps"
     lammps = "lammps" in solvers and main != "lammps"
@@ -243,6 +253,8 @@ def routes(solvers, seeds: int = 1, untiled: bool = False) -> list[Route]:
     found.append(Route("headline, every gamma_hat and omega_hat", main, "paper", regime="wide"))
     if untiled:
         found.append(Route("untiled (one long packing)", main, "paper", channel="long"))
+    if imported:
+        found.append(Route(imported, main, "paper", channel=imported_channel, packings="imported"))
     found.append(Route(f"{main}, coherent fit", main, "coherent"))
     if untiled:
         found.append(Route("untiled, coherent fit", main, "coherent", channel="long"))
@@ -375,6 +387,7 @@ def _crossover_claims(low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
 def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
     """The wave claims measured on ``runs`` (kept by the route's fit), by their paper ids."""
     basis = f"{route.solver}, {route.fit} fit" + ("" if route.regime == "paper" else ", every gamma_hat")
+    basis += f", {route.name}" if route.packings == "imported" else ""
     low = runs if route.regime == "wide" else runs[runs.gamma_hat <= LOW_DAMPING * (1 + 1e-9)]
     top = np.inf if route.regime == "wide" else SCATTERING_TOP
     fits = low[(low.omega_over_omega_c < 1) | (low.omega_hat < top)]  # the exponents' regimes
@@ -709,12 +722,16 @@ def claims_long(
     long_channels: dict | None = None,
     spectra: xr.Dataset | None = None,
     zero_damping: dict | None = None,
+    imported: xr.Dataset | None = None,
+    imported_name: str = "imported packings",
 ) -> pd.DataFrame:
     """Every (claim, route) measurement: id, section, route, solver, fit, value, uncertainty,
     verdict, basis. The paper's claims are measured by the routes of its per-particle fit only;
     claims of the packings, modes and sediment have the headline route only; jns' coherent and
     diffuse twins, the routes of their fit; the spectral findings, the headline solver's
-    coherent route. The runs at the ``zero_damping`` study's gamma_hat enter its own rows only."""
+    coherent route. The runs at the ``zero_damping`` study's gamma_hat enter its own rows only.
+    ``imported``, the imported packings' waves cube: the headline's wave claims measured on it,
+    the route ``imported_name``."""
     rows = []
 
     def add(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> None:
@@ -737,22 +754,27 @@ def claims_long(
     seeds = waves.sizes.get("seed", 1) if waves.sizes else 1
     kept: dict[tuple, pd.DataFrame] = {}  # routes of the same solver and fit share their runs
 
-    def runs_of(solver: str, channel: str, fit: str) -> pd.DataFrame:
-        if (solver, channel, fit) not in kept:
-            kept[solver, channel, fit] = wa.kept_runs(waves, solver, channel, fit)
-        return kept[solver, channel, fit]
+    def runs_of(solver: str, channel: str, fit: str, packings: str = "jns") -> pd.DataFrame:
+        if (solver, channel, fit, packings) not in kept:
+            cube = waves if packings == "jns" else imported
+            kept[solver, channel, fit, packings] = wa.kept_runs(cube, solver, channel, fit)
+        return kept[solver, channel, fit, packings]
 
     untiled = "channel" in waves.dims and "long" in waves.channel.values
-    all_routes = routes(solvers, seeds, untiled)
+    has_imported = imported is not None and "channel" in imported.dims
+    # the imported packings' tiles (square or not), else their long packings
+    imported_channel = "tiled" if not has_imported or "tiled" in imported.channel.values else "long"
+    all_routes = routes(solvers, seeds, untiled, imported_name if has_imported else None, imported_channel)
     spectral_route = next(r for r in all_routes if r.fit == "coherent")
     undamped = list(zero_damping["gamma_hat"]) if zero_damping else []
     for route in all_routes:
-        every = runs_of(route.solver, route.channel, route.fit)
+        every = runs_of(route.solver, route.channel, route.fit, route.packings)
         if route.subset == "no_bragg":
             every = wa.without_bragg(every)
         runs = wa.without_dampings(every, undamped)
         found = _wave_claims(runs, route) if len(runs) else {}
-        if route.channel == "tiled" and route.regime == "paper":
+        # the tiling and zero-damping studies are of jns' packings (an imported route: the wave claims)
+        if route.packings == "jns" and route.channel == "tiled" and route.regime == "paper":
             long = runs_of(route.solver, "long", route.fit)
             found.update(_tiling_claims(runs, wa.without_dampings(long, undamped), tile_sizes, long_channels))
             if undamped and route.fit != wa.ENSEMBLE:
@@ -847,7 +869,8 @@ step) with the paper's per-particle fit (Appendix B), on the tiled channels, gam
 low-damping regime) and, for the exponents above omega_c, omega_c < omega_hat < 1; with several seeds, each
 seed is a replicate and the uncertainty is the larger of the fit's standard error and the seeds' scatter.
 Beside it: the paper's own method (LAMMPS, per-particle fits), the headline without the runs near a Bragg
-condition of their tiling, and the headline over every gamma_hat and omega_hat of the study. Each cell:
+condition of their tiling, the headline over every gamma_hat and omega_hat of the study, and, when the study
+imports packings, the headline's rules on those (its wave claims; the column named after them). Each cell:
 value +- one standard error where a fit gives one (verdict). Verdicts: tolerances are absolute, given with
 each claim (jns.paper_claims; an exponent stated as a simple fraction is reproduced within 0.1, partly
 within 0.25); a value whose 2-sigma band is wider than its tolerance is inconclusive when the band reaches

@@ -1,0 +1,143 @@
+# Studies on imported packings (config imported_packings): each file downloaded (a URL) or read
+# (a path), imported with what the config declares of it checked, then run through the stages
+# the config names by the generated packings' own rules (`use rule`), under file names and into
+# cubes of their own (jns.plan's imported_* schemes). The frequency-domain sweeps of imported
+# packings are among FREQUENCY_SWEEPS (waves.smk).
+
+
+rule fetch_packing:
+    """An imported packing's file from its URL (with JNS_IMPORT_DIR set: from that folder),
+    written only if its sha256 is the config's."""
+    output:
+        scheme("imported_source"),
+    log:
+        scheme("imported_source", "logs"),
+    benchmark:
+        scheme("imported_source", "benchmarks")
+    conda:
+        ENV
+    threads: 1
+    params:
+        url=lambda wildcards: shlex.quote(IMPORTED[wildcards.label]["url"]),
+        sha256=lambda wildcards: IMPORTED[wildcards.label]["sha256"],
+    # a refusal (offline, a checksum that differs) on the console too: it is the config's to fix
+    shell:
+        "jns fetch {params.url} --sha256 {params.sha256} --out {output} 2> {log} "
+        "|| {{ cat {log} >&2; exit 2; }}"
+
+
+rule import_packing:
+    """An imported packing: its rattlers removed, its N, P_hat and sha256 checked against the
+    config, its P_hat and seed recorded as the study's index of it."""
+    input:
+        imported_source,
+    output:
+        scheme("imported_packing"),
+    log:
+        scheme("imported_packing", "logs"),
+    benchmark:
+        scheme("imported_packing", "benchmarks")
+    priority: 10
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=job_memory("import"),
+        runtime=job_runtime("import"),
+    params:
+        options=import_options,
+    shell:
+        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
+        "jns import {input:q} {params.options} --out {output} 2> {log} "
+        "|| {{ cat {log} >&2; exit 2; }}"
+
+
+use rule packing_summary as imported_packing_summary with:
+    input:
+        IMPORTED_PACKINGS,
+    output:
+        IMPORTED_SUMMARY,
+    log:
+        "logs/packings/imported/summary.log",
+    benchmark:
+        "benchmarks/packings/imported/summary.tsv"
+
+
+use rule modes as imported_modes with:
+    input:
+        scheme("imported_packing"),
+    output:
+        scheme("imported_modes"),
+    log:
+        scheme("imported_modes", "logs"),
+    benchmark:
+        scheme("imported_modes", "benchmarks")
+
+
+use rule wave_lammps as imported_wave_lammps with:
+    input:
+        scheme("imported_packing"),
+    output:
+        scheme("imported_wave", solver="lammps"),
+    log:
+        scheme("imported_wave", "logs", solver="lammps"),
+    benchmark:
+        scheme("imported_wave", "benchmarks", solver="lammps")
+
+
+use rule spectrum as imported_spectrum with:
+    input:
+        scheme("imported_packing"),
+    output:
+        scheme("imported_spectrum"),
+    log:
+        scheme("imported_spectrum", "logs"),
+    benchmark:
+        scheme("imported_spectrum", "benchmarks")
+
+
+# their cubes: one file each (the waves' too: one grid, the waves' own, so no parts to keep apart)
+use rule modes_cube as imported_modes_cube with:
+    input:
+        IMPORTED_MODES,
+    output:
+        scheme("imported_cube", kind="modes"),
+    log:
+        "logs/cubes/imported/modes.log",
+    benchmark:
+        "benchmarks/cubes/imported/modes.tsv"
+    params:
+        packings="imported",
+
+
+use rule waves_cube as imported_waves_cube with:
+    input:
+        IMPORTED_WAVES,
+    output:
+        scheme("imported_cube", kind="waves"),
+    log:
+        "logs/cubes/imported/waves.log",
+    benchmark:
+        "benchmarks/cubes/imported/waves.tsv"
+    params:
+        packings="imported",
+
+
+use rule spectra_cube as imported_spectra_cube with:
+    input:
+        IMPORTED_SPECTRA,
+    output:
+        scheme("imported_cube", kind="spectra"),
+    log:
+        "logs/cubes/imported/spectra.log",
+    benchmark:
+        "benchmarks/cubes/imported/spectra.tsv"
+    params:
+        packings="imported",
+
+
+rule imported:
+    """The imported packings' summary and cubes."""
+    input:
+        IMPORTED_SUMMARY,
+        list(IMPORTED_CUBES.values()),
