@@ -155,6 +155,46 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
     assert counts.get("spectrum", 0) == planned["spectrum"]
 
 
+def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
+    """config/authors.yaml with every stage and both solvers on its imported tiles: the
+    workflow's dry run (no network: nothing runs) makes the jobs `jns plan` counts."""
+    import yaml
+
+    from jns.config import validate_config
+    from jns.plan import plan
+
+    config = yaml.safe_load((ROOT / "config" / "authors.yaml").read_text())
+    config["waves"]["solvers"] = ["lammps", "frequency"]
+    config["spectra"] = {
+        "N": [400],
+        "seeds": [1],
+        "gamma_hat": [0.01],
+        "polarizations": ["shear"],
+        "k_max": 1.0,
+        "dashpots": ["full"],
+    }
+    config["imported_packings"]["stages"] = ["modes", "waves", "spectra"]
+    (workflow_copy / "every_stage.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(
+        workflow_copy, "-n", "--quiet", "rules", "--configfile", "every_stage.yaml", timeout=300
+    )
+    assert result.returncode == 0, result.stderr
+    counts = job_counts(result.stdout + result.stderr)
+    planned = {row["stage"]: row["jobs"] for row in plan(validate_config(config))}
+    assert counts["fetch_packing"] == counts["import_packing"] == planned["import"] == 7
+    assert counts["imported_modes"] == planned["modes (imported)"]
+    assert counts["imported_spectrum"] == planned["spectrum (imported)"] == 7
+    assert counts["imported_wave_lammps"] == planned["wave (lammps, imported)"] > 0
+    assert (
+        sum(n for rule, n in counts.items() if rule.startswith("wave_frequency_imported_"))
+        == planned["wave (frequency, imported)"]
+        == 7
+    )
+    assert (
+        counts["imported_waves_cube"] == counts["imported_modes_cube"] == counts["imported_spectra_cube"] == 1
+    )
+
+
 def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
     """Snakemake stopped by Ctrl-C (SIGINT to its whole process group, jobs too) ``delay``
     seconds after ``ready`` appears on its stderr; (exit status, stderr)."""
