@@ -135,8 +135,33 @@ def validate_config(config: dict) -> dict:
     error = next(_validator().iter_errors(config), None)  # the first, in the schema's order
     if error is not None:
         raise JnsError(f"{_where(error.absolute_path)}: {error.message}")
+    _check_imported(config)
     _check_runs(config)
     return config
+
+
+def _check_imported(config: dict) -> None:
+    """The imported files: labels and (N, P_hat, seed) unique (each names its files and its
+    cells of the cubes), and the sections of their stages present."""
+    c = config.get("imported_packings")
+    if not c:
+        return
+    labels, cells = {}, {}
+    for k, f in enumerate(c["files"]):
+        where = f"imported_packings.files.{k}"
+        if f["label"] in labels:
+            raise JnsError(f"{where}: the label {f['label']!r} is also file {labels[f['label']]}'s")
+        cell = (f["N"], f["P_hat"], f.get("seed", -1))
+        if cell in cells:
+            raise JnsError(
+                f"{where}: N {cell[0]}, P_hat {cell[1]:g} and seed {cell[2]} are also file {cells[cell]}'s: "
+                "give the replicates distinct seeds"
+            )
+        labels[f["label"]], cells[cell] = k, k
+    if "spectra" in c["stages"] and not config.get("spectra"):
+        raise JnsError(
+            "imported_packings.stages: spectra needs the spectra section (its gamma_hat, k_max, ...)"
+        )
 
 
 def _lookup(config, path):
@@ -153,6 +178,9 @@ def _check_runs(config: dict) -> None:
     from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
     from jns.packings.generator import validate_request
     from jns.plan import (
+        imported_mode_runs,
+        imported_spectrum_runs,
+        imported_wave_runs,
         long_packing_runs,
         mode_runs,
         packing_runs,
@@ -172,6 +200,8 @@ def _check_runs(config: dict) -> None:
     )
 
     def packing(run):
+        if "label" in run:  # an imported file: jns import checks it against its declarations
+            return
         aspect = run.get("aspect", 1)
         validate_request(run["N"] * aspect, run["P_hat"], float(aspect), run["seed"])
 
@@ -186,6 +216,7 @@ def _check_runs(config: dict) -> None:
         check_modes_size(run["N"], method, m["omega_max"], vectors, memory, planned=True)
 
     checks += [("modes", run, modes) for run in mode_runs(config)]
+    checks += [("imported_packings", run, modes) for run in imported_mode_runs(config)]
     checks += [("modes", run, lambda run: modes(run, "dense", True)) for run in picture_runs(config)]
 
     def wave(run):
@@ -209,6 +240,7 @@ def _check_runs(config: dict) -> None:
         check_channel_particles(channel_particles(*tile, omega_hat, c["tiles"]), MAX_NODE_MEMORY)
 
     checks += [("waves", run, wave) for run in wave_runs(config)]
+    checks += [("imported_packings", run, wave) for run in imported_wave_runs(config)]
     spectra = config.get("spectra") or {}
 
     def spectrum(run):
@@ -228,6 +260,7 @@ def _check_runs(config: dict) -> None:
         check_spectrum_size(run["N"], (side, side), k_max, FREQUENCIES, MAX_NODE_MEMORY)
 
     checks += [("spectra", run, spectrum) for run in spectrum_runs(config)]
+    checks += [("imported_packings", run, spectrum) for run in imported_spectrum_runs(config)]
     for section, run, check in checks:
         try:
             check(run)

@@ -1,15 +1,22 @@
 # Helpers shared by all the workflow files: output paths built from the config's runs (one
 # definition of the runs, jns.plan, shared with `jns plan`).
 import math
+import re
 import shlex
 import sys
 from pathlib import Path
 
 from snakemake_interface_executor_plugins.settings import DeploymentMethod
 
+from jns.packings.sources import url_name
 from jns.plan import (
     estimate_seconds,
     fmt,
+    imported_files,
+    imported_mode_runs,
+    imported_packing_runs,
+    imported_spectrum_runs,
+    imported_wave_runs,
     memory_mb,
     mode_batches,
     mode_runs,
@@ -37,6 +44,27 @@ def packing_shape(tile):
 
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
+# imported packings (imported_packings) by label: their runs' files and cubes, apart from the
+# generated packings' (jns.plan: the imported_* schemes)
+IMPORTED = {f["label"]: f for f in imported_files(config)}
+# the label wildcard: the config's labels only ((?!) matches nothing)
+IMPORTED_LABELS = "|".join(re.escape(label) for label in IMPORTED) or "(?!)"
+IMPORTED_PACKINGS = [run_path("packing", run) for run in imported_packing_runs(config)]
+IMPORTED_MODES = [run_path("modes", run) for run in imported_mode_runs(config)]
+IMPORTED_WAVES = [run_path("wave", run) for run in imported_wave_runs(config)]
+IMPORTED_SPECTRA = [run_path("spectrum", run) for run in imported_spectrum_runs(config)]
+IMPORTED_CUBES = {
+    kind: scheme("imported_cube", kind=kind)
+    for kind, runs in (
+        ("modes", IMPORTED_MODES),
+        ("waves", IMPORTED_WAVES),
+        ("spectra", IMPORTED_SPECTRA),
+    )
+    if runs
+}
+IMPORTED_WAVES_CUBE = [IMPORTED_CUBES["waves"]] if "waves" in IMPORTED_CUBES else []
+IMPORTED_SUMMARY = ["results/packings/imported/summary.csv"] if IMPORTED else []
+
 
 # the software of every rule (see workflow/envs/jns.yaml; the default run uses .venv)
 ENV = "../envs/jns.yaml"
@@ -51,19 +79,27 @@ if DeploymentMethod.CONDA not in workflow.deployment_settings.deployment_method:
 MODES = [run_path("modes", modes) for modes in mode_runs(config)]
 
 
+def job_name(packing_job):
+    """A packing's name in rule names and logs: its file's stem, or imported/<label> (a label may
+    be any generated packing's name)."""
+    if "label" in packing_job:
+        return f"imported/{packing_job['label']}"
+    return Path(run_path("packing", packing_job)).stem
+
+
 def rule_name(prefix, name):
     """A per-packing rule's name: ``prefix``_``name`` as a Python identifier."""
-    return f"{prefix}_{name.replace('.', 'p').replace('-', 'm').replace('+', '')}"
+    name = re.sub(r"\W", "_", name.replace(".", "p").replace("-", "m").replace("+", ""))
+    return f"{prefix}_{name}"
 
 
 def mode_job(batch):
     """A modes job (one per packing): its rule name, packing, outputs and --gamma-hat list."""
-    packing = packing_path(batch["N"], batch["P_hat"], batch["seed"])
-    name = Path(packing).stem
+    name = job_name(batch)
     return {
         "rule": rule_name("modes_of", name),
         "name": name,
-        "packing": packing,
+        "packing": run_path("packing", {"aspect": 1, **batch}),
         "outputs": [run_path("modes", run) for run in batch["runs"]],
         "gamma_hat": " ".join(fmt(run["gamma_hat"]) for run in batch["runs"]),
         "mem_mb": memory_mb("modes", batch, config),
@@ -71,7 +107,10 @@ def mode_job(batch):
     }
 
 
-MODE_BATCHES = [mode_job(batch) for batch in mode_batches(config)]
+MODE_BATCHES = [
+    mode_job(batch)
+    for batch in mode_batches(mode_runs(config) + imported_mode_runs(config))
+]
 
 
 SPECTRA = [run_path("spectrum", run) for run in spectrum_runs(config)]
@@ -88,12 +127,36 @@ WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
 WAVES_CUBE = [scheme("waves_cube", **part) for part in wave_cube_parts(config)]
 
 
+def imported_source(wildcards):
+    """The file an imported packing is read from: its path, or its download."""
+    f = IMPORTED[wildcards.label]
+    if "path" in f:
+        return f["path"]
+    return scheme("imported_source", label=f["label"], name=url_name(f["url"]))
+
+
+def import_options(wildcards):
+    """`jns import`'s checks of a file against its config entry, and its index (P_hat, seed)."""
+    f = IMPORTED[wildcards.label]
+    options = ["--sha256", f["sha256"], "--n", f["N"], "--p-hat", fmt(f["P_hat"])]
+    options += ["--seed", f["seed"]] if "seed" in f else []
+    options += ["--format", f["format"]] if "format" in f else []
+    return " ".join(shlex.quote(str(option)) for option in options)
+
+
+def job_p_hat(wildcards) -> float:
+    """The P_hat of a job's packing: its wildcard, or an imported file's declared P_hat."""
+    if "label" in wildcards.keys():
+        return IMPORTED[wildcards.label]["P_hat"]
+    return float(wildcards.P_hat)
+
+
 def sweep_job(sweep):
     """A wave sweep's job (jns.plan.wave_sweeps: one per packing, and per gamma_hat in LAMMPS):
     its rule name, packing, outputs (for each (gamma_hat, ratio) pair one file per polarization,
     the order `jns wave --out` takes), and its --gamma-hat and --omega-hat lists."""
-    packing = packing_path(sweep["N"], sweep["P_hat"], sweep["seed"], sweep["aspect"])
-    name = Path(packing).stem
+    packing = run_path("packing", sweep)
+    name = job_name(sweep)
     if sweep["solver"] == "lammps":
         name += f"_gamma{fmt(sweep['runs'][0]['gamma_hat'])}"
     polarizations = config["waves"]["polarizations"]
@@ -134,7 +197,7 @@ def sweep_job(sweep):
 WAVE_SWEEPS = [
     sweep_job(sweep)
     for solver in ("frequency", "lammps")
-    for sweep in wave_sweeps(config, solver)
+    for sweep in wave_sweeps(wave_runs(config) + imported_wave_runs(config), solver)
 ]
 # the longest sweeps first (priorities 0-9, below the packings'), so that two cores finish together
 _longest = max((job["estimate"] for job in WAVE_SWEEPS), default=1)
@@ -191,12 +254,13 @@ PARTICLE_RUNS = {
 
 def job_run(stage, wildcards):
     """A job's wildcards as the run dict of jns.plan (numbers parsed): N, aspect, P_hat."""
-    n, aspect = (
-        parse_tile(wildcards.tile)
-        if "tile" in wildcards.keys()
-        else (int(wildcards.N), 1)
-    )
-    return {"N": n, "aspect": aspect, "P_hat": float(wildcards.P_hat)}
+    if "label" in wildcards.keys():  # an imported packing: its declared N
+        n, aspect = IMPORTED[wildcards.label]["N"], 1
+    elif "tile" in wildcards.keys():
+        n, aspect = parse_tile(wildcards.tile)
+    else:
+        n, aspect = int(wildcards.N), 1
+    return {"N": n, "aspect": aspect, "P_hat": job_p_hat(wildcards)}
 
 
 def job_memory(stage):
