@@ -1,5 +1,5 @@
 # Two entry points, each creating .venv/ at the repository root when it is missing:
-#   make reproduce   run the study on config/config.yaml (snakemake --cores 2 --scheduler greedy)
+#   make reproduce   run the study on config/config.yaml (snakemake --cores 2)
 #   make test        run the test suite
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -15,10 +15,9 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps -e ".[test]"
 	touch $(STAMP)
 
-# the greedy scheduler: Snakemake's default ILP one solves a linear program at each of the
-# study's ~300 scheduling rounds, which on 2 cores costs more CPU than it saves
+# Snakemake's scheduling options: the workflow profile profiles/default/config.yaml
 reproduce: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --scheduler greedy
+	$(BIN)/snakemake --cores $(CORES)
 
 test: $(STAMP) lint
 	$(BIN)/pytest

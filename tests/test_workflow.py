@@ -162,6 +162,7 @@ def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
     counts = job_counts(result.stdout + result.stderr)
     planned = {row["stage"]: row["jobs"] for row in plan(validate_config(config))}
     assert counts["fetch_packing"] == counts["import_packing"] == planned["import"] == 7
+
     # one modes job and one frequency-domain sweep per imported packing, in LAMMPS one per
     # packing and gamma_hat, under rule names of their own
     def jobs(prefix):
