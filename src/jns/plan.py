@@ -11,9 +11,9 @@ on the default study's measured run times (the ``benchmarks/`` files):
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
   box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
-* modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s; contour 0.03 N s (band-limited, omega_max
+* modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s; contour 7e-4 N s (band-limited, omega_max
   = 0.1) plus 2e-5 N s per mode in the window (measured: 1.2 s for 5 modes and 7.5 s for 187 at
-  N = 1600); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
+  N = 1600; 10.7 s for 38 modes and 37 s for 456 at N = 9000); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
   factor (300 N log2 N bytes: measured 2.3 and 3.1 kB per particle at N = 400 and 1600) and its
   eigenvectors (jns.modes.qep.vector_bytes); per gamma_hat, plus start-up per job (one per
   packing: every gamma_hat of its modes);
@@ -55,7 +55,7 @@ ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
 SPECTRUM_FIT_SECONDS = 0.045
-CONTOUR_SECONDS_PER_PARTICLE = 0.03
+CONTOUR_SECONDS_PER_PARTICLE = 7e-4
 
 
 # --- file names: one scheme per stage, for the workflow's rules, its inputs and studies/ ---
