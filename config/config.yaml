@@ -68,14 +68,13 @@ long_channels:
   # so no Bragg reflections of a tile period. Runs only where the channel fits in one copy of
   # the long packing (the shortest waves: above omega_c at every P_hat, below it at the higher
   # P_hat); a fit reaching past the first copy is filtered. One packing per (N, P_hat, seed);
-  # the packings' cost grows as about length^2, so the default makes them 500 d long, which
-  # leaves out only the lowest frequency of each pressure that 850 d would fit
-  # (config/paper.yaml: 1700 d; `jns plan` prints both)
+  # the packings' cost grows as about length^2, so the default makes one seed 850 d long
+  # (config/paper.yaml: three seeds, 1700 d; `jns plan` prints both)
   N: [400]
-  length: 500
+  length: 850
   P_hat: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
   gamma_hat: [0.001, 0.01, 0.1]
-  seeds: [1, 2, 3]
+  seeds: [1]
 zero_damping:
   # the scattering without damping: these gamma_hat (below the waves' grid) on the waves'
   # tiles and, where the untiled route has the packing, on its long packings
