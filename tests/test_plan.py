@@ -235,7 +235,8 @@ def test_the_papers_packings_config_validates_and_plans_without_the_network():
     )
     rows = {row["stage"]: row for row in plan(config)}
     assert rows["import"]["jobs"] == 7 and rows["wave (frequency, imported)"]["jobs"] == 7
-    assert rows["modes (imported)"]["jobs"] == 7 * 6 and rows["wave (frequency)"]["jobs"] == 7 * 3
+    # one modes job per imported packing (its six gamma_hat in one process)
+    assert rows["modes (imported)"]["jobs"] == 7 and rows["wave (frequency)"]["jobs"] == 7 * 3
     assert 0 < rows["wave (frequency, imported)"]["core_hours"] < rows["wave (frequency)"]["core_hours"]
     result = subprocess.run(
         [sys.executable, "-m", "jns", "plan", str(ROOT / "config" / "authors.yaml")],
@@ -260,7 +261,9 @@ def test_imported_files_are_named_apart_and_refused_when_ambiguous():
     assert run_path("spectrum", spectrum) == "results/spectra/full/compression/imported/mine_gamma0.nc"
     assert modes["seed"] == -1 and modes["P_hat"] == 0.02
     stages = {row["stage"]: row["jobs"] for row in plan(config)}
-    assert stages["modes (imported)"] == 6 and stages["spectrum (imported)"] == 3 * 2 * 2
+    # one modes job (every gamma_hat), one spectrum job per gamma_hat and dashpot model (both
+    # polarizations in one process)
+    assert stages["modes (imported)"] == 1 and stages["spectrum (imported)"] == 3 * 2
     refused = {
         "label twice": ([one, {**one, "P_hat": 0.03}], "files.1: the label 'mine' is also file 0's"),
         "cell twice": (
