@@ -5,8 +5,16 @@ import pytest
 from conftest import PRESSURES, SEEDS
 
 from jns.contacts import find_contacts
-from jns.packings.generator import _Relaxer, generate_packing, initial_positions, newton_balance
+from jns.packings.generator import (
+    MAX_ATTEMPTS,
+    _next_phi,
+    _Relaxer,
+    generate_packing,
+    initial_positions,
+    newton_balance,
+)
 from jns.packings.physics import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
+from jns.paper_claims import PHI_SLOPE
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
@@ -125,3 +133,26 @@ def test_newton_balance_claims_no_balance_without_a_contact_network():
     diameter = bidisperse_diameters(10)
     position = np.stack([np.arange(10) * 3.0 + 1.0, np.full(10, 2.0)], axis=1)
     assert not newton_balance(position, diameter, np.array([30.0, 4.0]), 1e-12)[1]
+
+
+def test_a_stalled_search_starts_again_from_new_positions_deterministically():
+    """N = 40 at P_hat = 1e-5, seed 2: the first search compresses an unjammed start by too
+    little to reach the target in its steps; a search from the generator's next positions
+    does, the same packing each time."""
+    lines = []
+    first = generate_packing(40, 1e-5, 2, log=lines.append)
+    again = generate_packing(40, 1e-5, 2)
+    assert first.attrs["search_attempts"] > 1
+    assert sum(line.startswith(f"search 1 of at most {MAX_ATTEMPTS} stalled: ") for line in lines) == 1
+    np.testing.assert_array_equal(first.position, again.position)
+    np.testing.assert_array_equal(first.box, again.box)
+    assert first.attrs == again.attrs
+    measured = summary(first)
+    assert measured["max_force"] <= 1e-12 and measured["n_rattlers"] == 0
+    assert abs(measured["P_hat"] - 1e-5) <= 0.0025e-5
+
+
+def test_the_next_phi_from_two_states_at_one_phi_is_the_guess_slope_s():
+    """Two states at the same phi (no secant) step by the guess slope, not a division by zero."""
+    step = _next_phi([(0.84, 2e-5), (0.84, 3e-5)], 1e-5) - 0.84
+    assert step == pytest.approx((1e-5 - 3e-5) * PHI_SLOPE)

@@ -22,6 +22,13 @@ Protocol (one seed gives one packing, bit for bit):
    ``search_tolerance``. A balanced state rescaled goes to Newton's method directly (step 3),
    and to FIRE (step 2) only if that fails. The rattlers are then deleted: the rest is already
    balanced.
+5. A search stalls when its ``MAX_SEARCH_STEPS`` steps are spent or a balanced state's next
+   phi equals its own (the step below round-off: P_hat(phi) jumps across the window at a
+   rearrangement, most often at low P_hat and small N). It then starts again at step 1 from
+   the next positions drawn from the same generator, at most ``MAX_ATTEMPTS`` searches in
+   all; the file records ``search_attempts``, and its ``fire_steps``, ``newton_runs`` and
+   ``search_steps`` count every search. The first search is the whole protocol whenever it
+   succeeds, so a packing that one search makes is the same with or without the restarts.
 
 FIRE alone relaxes a long box slowly (its soft, long-wavelength modes); Newton's sparse solve
 treats every wavelength alike.
@@ -60,14 +67,17 @@ FIRE_DT = 0.05
 FIRE_TMAX = 10.0
 MAX_FIRE_STEPS = 20_000_000  # in all, over the whole search
 RELAX_CHUNK = 5_000  # FIRE steps of the first chunk of a search step; each next one twice as long
-MAX_SEARCH_STEPS = 60
+MAX_SEARCH_STEPS = 60  # of one search
+MAX_ATTEMPTS = 20  # searches from new random positions, when one stalls
 NEWTON_START = 1e-4  # FIRE's max |F| / P_target where Newton's method takes over
 NEWTON_ITERATIONS = 15
 CAGE = 3  # a rattler moves with the mean Newton step of its CAGE nearest non-rattlers
 
-# request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); below P_HAT_MIN the
-# secant search on P_hat(phi) stalls (phi steps near float resolution); a box narrower than
-# MIN_WIDTH large disks lets disks touch their own periodic images
+# request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); P_HAT_MIN is the
+# lowest P_hat measured to complete for every seed tried (N = 40 to 400, with the restarts of
+# step 5; below it the overlaps near the float resolution of the positions in the largest
+# boxes, jns.packings.physics.MAX_BOX_SIDE); a box narrower than MIN_WIDTH large disks lets
+# disks touch their own periodic images
 MAX_DISKS = 10**6
 P_HAT_MIN = 1e-5
 MIN_WIDTH = 2 * LARGE_DIAMETER
@@ -264,7 +274,7 @@ def _next_phi(states: list[tuple[float, float]], target: float) -> float:
     """
     phi, p = states[-1]
     slope = 1.0 / PHI_SLOPE
-    if len(states) >= 2:
+    if len(states) >= 2 and states[-2][0] != phi:
         phi_before, p_before = states[-2]
         secant = (p - p_before) / (phi - phi_before)
         if secant > 0 and (p_before - target) * (p - target) < 0:
@@ -288,65 +298,28 @@ def generate_packing(
     ``search_tolerance`` (relative) of ``p_hat``, in a periodic box with L_x = ``aspect`` L_y
     (1: square; a long box gives channels cut from one packing, without a tiling's period).
 
-    Deterministic for a given (n, p_hat, seed, aspect). ``log`` receives one line per search step.
+    Deterministic for a given (n, p_hat, seed, aspect): a search that stalls (module docstring,
+    step 5) starts again from the next random positions of the same generator, at most
+    ``MAX_ATTEMPTS`` times. ``log`` receives one line per search step.
     """
     validate_request(n, p_hat, aspect, seed)
     log = log or (lambda line: None)
-    start = time.perf_counter()
     rng = np.random.default_rng(seed)
     diameter = bidisperse_diameters(n)
-    total_area = disk_area(diameter)  # rattlers still count in phi after their removal
-    phi = phi_guess(p_hat)
-    box = box_for(total_area, phi, aspect)
-    system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
-    states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
-    newton_runs = 0
-    balanced = False
-    try:
-        for step in range(MAX_SEARCH_STEPS):
-            tolerance = max(NEWTON_START * p_hat, force_tolerance)
-            chunk = RELAX_CHUNK
-            newton_first = balanced  # a balanced state, rescaled a little, is within Newton's reach
-            while True:  # relax in chunks; a state already below target can only relax further down
-                if newton_first:
-                    converged = True
-                else:
-                    converged = system.relax(tolerance, chunk)
-                    chunk *= 2
-                live_diameter = diameter[system.alive]
-                balanced = False
-                position = system.positions()
-                if converged:
-                    newton_runs += 1
-                    position, balanced = newton_balance(position, live_diameter, box, force_tolerance)
-                    system.place(position)  # balanced or not, FIRE goes on from Newton's lower energy
-                rattler, contacts = backbone(position, live_diameter, box)
-                p_now = pressure_hat(contacts.overlap, int((~rattler).sum()))
-                if balanced:
-                    break
-                if p_now < (1 - search_tolerance) * p_hat or (converged and tolerance <= force_tolerance):
-                    break  # below target (only falls further), or no balance here: on to another box
-                if converged and not newton_first:  # outside Newton's reach (a rearrangement): FIRE closer
-                    tolerance = max(0.1 * tolerance, force_tolerance)
-                newton_first = False
-            log(
-                f"step {step:2d}: phi {phi:.6f}  P_hat {p_now:.6g}{'' if balanced else ' (not balanced)'}  "
-                f"rattlers {int(rattler.sum())}  FIRE steps {system.fire_steps}  Newton runs {newton_runs}  "
-                f"{time.perf_counter() - start:.1f} s"
+    work = {"start": time.perf_counter(), "fire_steps": 0, "newton_runs": 0, "search_steps": 0}
+    for attempt in range(1, MAX_ATTEMPTS + 1):
+        try:
+            position, live_diameter, box, p_now, rattler = _search(
+                rng, diameter, p_hat, aspect, search_tolerance, force_tolerance, log, work
             )
-            if balanced and abs(p_now - p_hat) <= search_tolerance * p_hat:
-                break
-            states.append((phi, p_now))
-            phi = _next_phi(states, p_hat)
-            box = box_for(total_area, phi, aspect)
-            system.rescale(box)
-        else:
-            raise JnsError(
-                f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} after {MAX_SEARCH_STEPS} "
-                "search steps: try another seed or a higher P_hat"
-            )
-    finally:
-        system.close()
+            break
+        except _Stalled as why:
+            log(f"search {attempt} of at most {MAX_ATTEMPTS} stalled: {why}")
+    else:
+        raise JnsError(
+            f"no packing within {search_tolerance:.2%} of P_hat = {p_hat} in {MAX_ATTEMPTS} searches from "
+            f"random positions ({MAX_SEARCH_STEPS} steps each): try another seed or a higher P_hat"
+        )
 
     # the non-rattlers are balanced among themselves: deleting the rattlers leaves them so
     n_removed = int(rattler.sum())
@@ -360,7 +333,7 @@ def generate_packing(
         "P_hat": p_now,
         "P_hat_target": float(p_hat),
         "rms_overlap": rms_overlap(contacts.overlap),
-        "phi": total_area / float(box[0] * box[1]),
+        "phi": disk_area(diameter) / float(box[0] * box[1]),
         "phi_without_rattlers": packing_fraction(live_diameter, box),
         "z_mean": z_mean,
         "seed": int(seed),
@@ -368,8 +341,82 @@ def generate_packing(
         "aspect": float(aspect),
         "n_rattlers_removed": n_removed,
         "max_force": max_force,
-        "fire_steps": system.fire_steps,
-        "newton_runs": newton_runs,
-        "search_steps": step + 1,
+        "fire_steps": work["fire_steps"],
+        "newton_runs": work["newton_runs"],
+        "search_steps": work["search_steps"],
+        "search_attempts": attempt,
     }
     return Packing(position=position, diameter=live_diameter, box=box, attrs=attrs)
+
+
+class _Stalled(Exception):
+    """A search that cannot reach its target from where it started (module docstring, step 5)."""
+
+
+def _search(
+    rng: np.random.Generator,
+    diameter: np.ndarray,
+    p_hat: float,
+    aspect: float,
+    search_tolerance: float,
+    force_tolerance: float,
+    log: Callable[[str], None],
+    work: dict,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray]:
+    """One search (module docstring, steps 1-4) from the next random positions of ``rng``:
+    (positions, diameters of the living particles, box, P_hat, rattler mask), or _Stalled.
+    ``work`` sums the FIRE steps, Newton runs and search steps of every search."""
+    n = len(diameter)
+    total_area = disk_area(diameter)  # rattlers still count in phi after their removal
+    phi = phi_guess(p_hat)
+    box = box_for(total_area, phi, aspect)
+    system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
+    states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
+    balanced = False
+    try:
+        for step in range(MAX_SEARCH_STEPS):
+            work["search_steps"] += 1
+            tolerance = max(NEWTON_START * p_hat, force_tolerance)
+            chunk = RELAX_CHUNK
+            newton_first = balanced  # a balanced state, rescaled a little, is within Newton's reach
+            while True:  # relax in chunks; a state already below target can only relax further down
+                if newton_first:
+                    converged = True
+                else:
+                    converged = system.relax(tolerance, chunk)
+                    chunk *= 2
+                live_diameter = diameter[system.alive]
+                balanced = False
+                position = system.positions()
+                if converged:
+                    work["newton_runs"] += 1
+                    position, balanced = newton_balance(position, live_diameter, box, force_tolerance)
+                    system.place(position)  # balanced or not, FIRE goes on from Newton's lower energy
+                rattler, contacts = backbone(position, live_diameter, box)
+                p_now = pressure_hat(contacts.overlap, int((~rattler).sum()))
+                if balanced:
+                    break
+                if p_now < (1 - search_tolerance) * p_hat or (converged and tolerance <= force_tolerance):
+                    break  # below target (only falls further), or no balance here: on to another box
+                if converged and not newton_first:  # outside Newton's reach (a rearrangement): FIRE closer
+                    tolerance = max(0.1 * tolerance, force_tolerance)
+                newton_first = False
+            log(
+                f"step {step:2d}: phi {phi:.6f}  P_hat {p_now:.6g}{'' if balanced else ' (not balanced)'}  "
+                f"rattlers {int(rattler.sum())}  FIRE steps {work['fire_steps'] + system.fire_steps}  "
+                f"Newton runs {work['newton_runs']}  {time.perf_counter() - work['start']:.1f} s"
+            )
+            if balanced and abs(p_now - p_hat) <= search_tolerance * p_hat:
+                return position, live_diameter, box, p_now, rattler
+            states.append((phi, p_now))
+            phi_before, phi = phi, _next_phi(states, p_hat)
+            if balanced and phi == phi_before:  # the same box, the same balanced state: no way on
+                raise _Stalled(f"P_hat {p_now:.6g} at phi {phi!r}, whose next step is below round-off")
+            box = box_for(total_area, phi, aspect)
+            system.rescale(box)
+        raise _Stalled(
+            f"no P_hat within {search_tolerance:.2%} of {p_hat} after {MAX_SEARCH_STEPS} search steps"
+        )
+    finally:
+        work["fire_steps"] += system.fire_steps
+        system.close()
