@@ -5,8 +5,9 @@ import pytest
 from conftest import PRESSURES, SEEDS
 
 from jns.contacts import find_contacts
+from jns.laws import particle_measure
 from jns.packings.generator import _Relaxer, generate_packing, initial_positions, newton_balance
-from jns.packings.physics import MIN_CONTACTS, bidisperse_diameters, disk_area, net_forces, summary
+from jns.packings.physics import bidisperse_diameters, fewest_contacts, net_forces, summary
 
 
 def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
@@ -15,7 +16,7 @@ def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
     rng = np.random.default_rng(5)
     n = 60
     diameter = bidisperse_diameters(n)
-    side = float(np.sqrt(disk_area(diameter) / 0.9))
+    side = float(np.sqrt(particle_measure(diameter, 2) / 0.9))
     box = np.array([1.5 * side, side / 1.5])  # a rectangular box: the long-tile path too
     position = rng.uniform(0, box, (n, 2))
     system = _Relaxer(position, diameter, box)
@@ -38,7 +39,7 @@ def test_packings_are_jammed_at_the_target(packings, p_hat):
         assert measured["max_force"] <= 1e-12
         assert abs(measured["P_hat"] - p_hat) <= 0.01 * p_hat
         assert measured["n_rattlers"] == 0
-        assert packing.contacts().degree(packing.n).min() >= MIN_CONTACTS
+        assert packing.contacts().degree(packing.n).min() >= fewest_contacts(2)
         assert np.isclose(packing.attrs["P_hat"], measured["P_hat"], rtol=1e-9)
         assert np.all((packing.position >= 0) & (packing.position < packing.box))
         assert packing.n + packing.attrs["n_rattlers_removed"] == 400
@@ -56,8 +57,8 @@ def test_phi_counts_removed_rattlers(packings):
     packing = packings[(0.005, 1)]
     assert packing.attrs["n_rattlers_removed"] > 0
     box_area = np.prod(packing.box)
-    assert np.isclose(packing.attrs["phi_without_rattlers"], disk_area(packing.diameter) / box_area)
-    assert np.isclose(packing.attrs["phi"], disk_area(bidisperse_diameters(400)) / box_area)
+    assert np.isclose(packing.attrs["phi_without_rattlers"], particle_measure(packing.diameter, 2) / box_area)
+    assert np.isclose(packing.attrs["phi"], particle_measure(bidisperse_diameters(400), 2) / box_area)
 
 
 def test_same_seed_same_packing_other_seed_other_packing(packings):

@@ -1,23 +1,26 @@
-"""Contacts of a disk packing: the one definition every stage uses.
+"""Contacts of a packing of disks (2D) or spheres (3D): the one definition every stage uses.
 
-Two disks i, j are in contact when their centre distance, taken over the periodic images of
-the box, is below the contact diameter (D_i + D_j)/2. Every contact is reported once, with
-the image shift of j, so the same pair can appear more than once in a small box (a disk
-touching two images of another, or an image of itself).
+Two particles i, j are in contact when their centre distance, taken over the periodic images
+of the space (:mod:`jns.space`), is below the contact diameter (D_i + D_j)/2. Every contact is
+reported once, with the image shift of j, so the same pair can appear more than once in a
+small box (a particle touching two images of another, or an image of itself). The dimension
+is the box's number of sides.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import product
 
 import numpy as np
 from scipy.spatial import cKDTree
 
+from jns.space import Space, as_space, norm
+
 
 @dataclass(frozen=True)
 class Contacts:
-    """Contact list of a packing; arrays of length ``n_contacts`` (``separation`` is (n, 2)).
+    """Contact list of a packing; arrays of length ``n_contacts`` (``shift`` and ``separation``
+    are (n_contacts, dim)).
 
     ``separation[c] = x[j] + shift[c] - x[i]``, ``distance = |separation|``,
     ``overlap = (D_i + D_j)/2 - distance > 0``.
@@ -34,8 +37,13 @@ class Contacts:
         return len(self.i)
 
     @property
+    def dim(self) -> int:
+        """The spatial dimension (the number of components of a separation)."""
+        return self.separation.shape[1]
+
+    @property
     def normal(self) -> np.ndarray:
-        """Unit vectors from i to j, shape (n_contacts, 2)."""
+        """Unit vectors from i to j, shape (n_contacts, dim)."""
         return self.separation / self.distance[:, None]
 
     def degree(self, n_particles: int) -> np.ndarray:
@@ -49,49 +57,41 @@ class Contacts:
         )
 
 
-def _image_shifts(box: np.ndarray, reach: float, periodic: tuple[bool, bool]) -> list[np.ndarray]:
-    """Image shifts s = (a Lx, b Ly) with (a, b) in the lexicographic upper half plane (plus 0)."""
-    n_images = [int(np.ceil(reach / side)) if p else 0 for side, p in zip(box, periodic)]
-    shifts = []
-    for a, b in product(range(-n_images[0], n_images[0] + 1), range(-n_images[1], n_images[1] + 1)):
-        if (a, b) >= (0, 0):
-            shifts.append(np.array([a * box[0], b * box[1]], dtype=float))
-    return shifts
-
-
 def find_contacts(
     position: np.ndarray,
     diameter: np.ndarray,
-    box: np.ndarray,
-    periodic: tuple[bool, bool] = (True, True),
+    box: np.ndarray | Space,
+    periodic: tuple[bool, ...] | None = None,
 ) -> Contacts:
-    """All contacts of disks at ``position`` (N, 2) with ``diameter`` (N,) in a box of sides ``box``.
+    """All contacts of particles at ``position`` (N, dim) with ``diameter`` (N,) in ``box``: a
+    :class:`jns.space.Space`, or its sides (dim,) with ``periodic`` (default: every axis).
 
     Periodic directions wrap with the box side; a non-periodic direction has no images.
-    Contacts are sorted by (i, j) so the result does not depend on the tree traversal.
+    Contacts are sorted by (i, j, shift) so the result does not depend on the tree traversal.
     """
     position = np.asarray(position, dtype=float)
     diameter = np.asarray(diameter, dtype=float)
-    box = np.asarray(box, dtype=float)
+    space = as_space(box, periodic)
     reach = float(diameter.max()) if len(diameter) else 0.0
-    return touching(position, diameter, *candidate_pairs(position, box, reach, periodic))
+    return touching(position, diameter, *candidate_pairs(position, space, reach))
 
 
 def candidate_pairs(
-    position: np.ndarray, box: np.ndarray, reach: float, periodic: tuple[bool, bool]
+    position: np.ndarray, space: Space, reach: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every (i, j, shift) with x_j + shift within ``reach`` of x_i (a k-d tree): shifts in the
-    upper half plane of :func:`_image_shifts`, i < j without a shift, i == j a self-image."""
+    upper half space of :meth:`jns.space.Space.image_shifts`, i < j without a shift, i == j a
+    self-image."""
     tree = cKDTree(position)
     parts = []
-    for shift in _image_shifts(box, reach, periodic):
+    for shift in space.image_shifts(reach):
         if not shift.any():
             pairs = tree.query_pairs(reach, output_type="ndarray")
             i, j = pairs[:, 0], pairs[:, 1]
         else:
             sdm = tree.sparse_distance_matrix(cKDTree(position + shift), reach, output_type="ndarray")
             i, j = sdm["i"], sdm["j"]
-        parts.append((i.astype(np.int64), j.astype(np.int64), np.broadcast_to(shift, (len(i), 2))))
+        parts.append((i.astype(np.int64), j.astype(np.int64), np.broadcast_to(shift, (len(i), space.dim))))
     return tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
 
 
@@ -101,9 +101,10 @@ def touching(
     """The :class:`Contacts` among candidate pairs (i, j, shift) (:func:`candidate_pairs`): those
     that overlap, sorted by (i, j, shift)."""
     separation = position[j] + shift - position[i]
-    distance = np.hypot(separation[:, 0], separation[:, 1])
+    distance = norm(separation)
     overlap = 0.5 * (diameter[i] + diameter[j]) - distance
     overlapping = overlap > 0
-    order = np.lexsort((shift[overlapping, 1], shift[overlapping, 0], j[overlapping], i[overlapping]))
+    # the last key leads: by i, then j, then the shift's axes in order
+    order = np.lexsort((*shift[overlapping].T[::-1], j[overlapping], i[overlapping]))
     keep = np.flatnonzero(overlapping)[order]
     return Contacts(i[keep], j[keep], shift[keep], separation[keep], distance[keep], overlap[keep])

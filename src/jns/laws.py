@@ -15,3 +15,14 @@ def wave_modulus(polarization: str, p_hat, g0: float, b1_plus_g0: float, b0: flo
     P_hat^(1/2) for compression."""
     root = np.sqrt(p_hat)
     return g0 * root if polarization == "shear" else b0 + b1_plus_g0 * root
+
+
+def particle_measure(diameter, dim: int) -> float:
+    """The total area of disks (dim 2, pi D^2 / 4 each) or volume of spheres (dim 3, pi D^3 / 6
+    each) of diameters ``diameter``."""
+    diameter = np.asarray(diameter)
+    if dim == 2:
+        return float(np.pi / 4 * np.sum(diameter**2))
+    if dim == 3:
+        return float(np.pi / 6 * np.sum(diameter**3))
+    raise ValueError(f"dim must be 2 or 3, got {dim!r}")

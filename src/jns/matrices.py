@@ -1,7 +1,8 @@
 """The linear dynamics of a contact network: stiffness K' and damping Gamma' (kappa = gamma = 1).
 
-Degrees of freedom are ordered particle by particle, (x_0, y_0, x_1, y_1, ...). Every contact
-c = (i, j) with unit normal n (from i to j) adds a 2x2 block B_c as
+Degrees of freedom are ordered particle by particle, dof = dim i + axis ((x_0, y_0, x_1, y_1,
+...) in 2D; :mod:`jns.space`), the dimension that of the contacts' separations. Every contact
+c = (i, j) with unit normal n (from i to j) adds a dim x dim block B_c as
 
     K'[ii] += B, K'[jj] += B, K'[ij] -= B, K'[ji] -= B,
 
@@ -13,7 +14,7 @@ so that -K' u is the linearised force. Spring models:
 
 Damping models (``dashpots``):
 
-* ``full`` (the paper's): dashpots on the full relative velocity, B = I, so Gamma' = L (x) I_2
+* ``full`` (the paper's): dashpots on the full relative velocity, B = I, so Gamma' = L (x) I_dim
   with L the graph Laplacian of the contact network (a contact with a disk's own image adds
   nothing).
 * ``normal``: dashpots on the normal relative velocity only, B = n n^T: then Gamma' equals the
@@ -32,6 +33,7 @@ import scipy.sparse.linalg as spla
 
 from jns.contacts import Contacts
 from jns.errors import JnsError
+from jns.space import dof, norm
 
 SPRING_MODELS = ("unstressed", "stressed")
 DASHPOT_MODELS = ("full", "normal")
@@ -55,15 +57,16 @@ def check_gamma_hat(gamma_hat) -> None:
 
 
 def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr_matrix:
-    """The symmetric 2N x 2N matrix with contact blocks ``blocks`` (n_contacts, 2, 2)."""
+    """The symmetric dim N x dim N matrix with contact blocks ``blocks`` (n_contacts, dim, dim)."""
     i, j = contacts.i.astype(np.int32), contacts.j.astype(np.int32)
-    # each contact's blocks at (i, i), (j, j) (+B) and (i, j), (j, i) (-B), 2 x 2 entries each
-    shape = (4, len(i), 2, 2)
-    xy = np.arange(2, dtype=np.int32)
-    rows = np.broadcast_to(2 * np.stack([i, j, i, j])[:, :, None, None] + xy[:, None], shape)
-    cols = np.broadcast_to(2 * np.stack([i, j, j, i])[:, :, None, None] + xy[None, :], shape)
+    dim = blocks.shape[-1]
+    # each contact's blocks at (i, i), (j, j) (+B) and (i, j), (j, i) (-B), dim x dim entries each
+    shape = (4, len(i), dim, dim)
+    axis = np.arange(dim, dtype=np.int32)
+    rows = np.broadcast_to(dof(np.stack([i, j, i, j])[:, :, None, None], axis[:, None], dim), shape)
+    cols = np.broadcast_to(dof(np.stack([i, j, j, i])[:, :, None, None], axis[None, :], dim), shape)
     signs = np.array([1.0, 1.0, -1.0, -1.0])[:, None, None, None]
-    n_dof = 2 * n_particles
+    n_dof = dim * n_particles
     matrix = sp.coo_matrix(
         ((signs * blocks[None]).ravel(), (rows.ravel(), cols.ravel())), shape=(n_dof, n_dof)
     )
@@ -71,6 +74,8 @@ def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr
 
 
 def stiffness_blocks(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
+    """The spring block of each contact (n_contacts, dim, dim): n n^T (``unstressed``), or with
+    the pre-stress term - (f / r)(I - n n^T) (``stressed``)."""
     if springs not in SPRING_MODELS:
         raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
     n = contacts.normal
@@ -78,7 +83,7 @@ def stiffness_blocks(contacts: Contacts, springs: str = "unstressed") -> np.ndar
     if springs == "unstressed":
         return nn
     tension = (contacts.overlap / contacts.distance)[:, None, None]
-    return nn - tension * (np.eye(2) - nn)
+    return nn - tension * (np.eye(contacts.dim) - nn)
 
 
 def stiffness_matrix(contacts: Contacts, n_particles: int, springs: str = "unstressed") -> sp.csr_matrix:
@@ -93,24 +98,25 @@ def damping_blocks(contacts: Contacts, dashpots: str = "full") -> np.ndarray:
     if dashpots == "normal":
         n = contacts.normal
         return n[:, :, None] * n[:, None, :]
-    return np.broadcast_to(np.eye(2), (len(contacts), 2, 2))
+    return np.broadcast_to(np.eye(contacts.dim), (len(contacts), contacts.dim, contacts.dim))
 
 
 def damping_matrix(contacts: Contacts, n_particles: int, dashpots: str = "full") -> sp.csr_matrix:
-    """Gamma' (units of gamma): -Gamma' v is the dashpot force of velocities v (``full``: L (x) I_2)."""
+    """Gamma' (units of gamma): -Gamma' v is the dashpot force of velocities v (``full``: L (x) I_dim)."""
     return assemble(contacts, damping_blocks(contacts, dashpots), n_particles)
 
 
 def damping_times(contacts: Contacts, u: np.ndarray, dashpots: str = "full") -> np.ndarray:
-    """Gamma' u (:func:`damping_matrix`) for u (2N, k), without assembling the matrix."""
+    """Gamma' u (:func:`damping_matrix`) for u (dim N, k), without assembling the matrix."""
     return blocks_times(contacts, None if dashpots == "full" else damping_blocks(contacts, dashpots), u)
 
 
 def blocks_times(contacts: Contacts, blocks: np.ndarray | None, u: np.ndarray) -> np.ndarray:
-    """``assemble(contacts, blocks, N) @ u`` for u (2N, k), without assembling the matrix: each
+    """``assemble(contacts, blocks, N) @ u`` for u (dim N, k), without assembling the matrix: each
     contact adds B (u_i - u_j) to particle i and subtracts it from j (``blocks`` None: every
     B the identity)."""
-    n, m = u.shape[0] // 2, len(contacts)
+    dim = contacts.dim
+    n, m = u.shape[0] // dim, len(contacts)
     # the signed incidence matrix: row c is +1 at particle i and -1 at particle j
     incidence = sp.csr_matrix(
         (
@@ -120,11 +126,13 @@ def blocks_times(contacts: Contacts, blocks: np.ndarray | None, u: np.ndarray) -
         ),
         shape=(m, n),
     )
-    difference = (incidence @ u.reshape(n, -1)).reshape(m, 2, -1)  # u_i - u_j per contact
+    difference = (incidence @ u.reshape(n, -1)).reshape(m, dim, -1)  # u_i - u_j per contact
     if blocks is None:
         pair = difference
-    else:
-        pair = blocks[:, :, 0, None] * difference[:, None, 0] + blocks[:, :, 1, None] * difference[:, None, 1]
+    else:  # sum_b B[:, :, b] (u_i - u_j)_b, term by term in the order of the axes
+        pair = blocks[:, :, 0, None] * difference[:, None, 0]
+        for b in range(1, dim):
+            pair = pair + blocks[:, :, b, None] * difference[:, None, b]
     return (incidence.T @ pair.reshape(m, -1)).reshape(u.shape)
 
 
@@ -136,12 +144,12 @@ def rest_lengths(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
 
 
 def spring_forces(position: np.ndarray, contacts: Contacts, rest_length: np.ndarray) -> np.ndarray:
-    """Forces (N, 2) of linear springs on the contacts (fixed list and image shifts) at ``position``.
+    """Forces (N, dim) of linear springs on the contacts (fixed list and image shifts) at ``position``.
 
     F_i = sum_j kappa (r_ij - r0_ij) n_ij: the nonlinear forces whose Jacobian is -K'.
     """
     separation = position[contacts.j] + contacts.shift - position[contacts.i]
-    distance = np.hypot(separation[:, 0], separation[:, 1])
+    distance = norm(separation)
     pair = ((distance - rest_length) / distance)[:, None] * separation  # force on i, toward j if stretched
     force = np.zeros_like(position, dtype=float)
     np.add.at(force, contacts.i, pair)
@@ -149,11 +157,11 @@ def spring_forces(position: np.ndarray, contacts: Contacts, rest_length: np.ndar
     return force
 
 
-def translations(n_particles: int) -> np.ndarray:
-    """Orthonormal rigid translations of N particles, (2N, 2)."""
-    t = np.zeros((2 * n_particles, 2))
-    t[0::2, 0] = 1.0
-    t[1::2, 1] = 1.0
+def translations(n_particles: int, dim: int = 2) -> np.ndarray:
+    """Orthonormal rigid translations of N particles in ``dim`` dimensions, (dim N, dim)."""
+    t = np.zeros((dim * n_particles, dim))
+    for axis in range(dim):
+        t[axis::dim, axis] = 1.0
     return t / np.sqrt(n_particles)
 
 
@@ -167,22 +175,23 @@ def spectral_norm(matrix: sp.spmatrix) -> float:
     return float(abs(spla.eigsh(matrix, k=1, which="LM", return_eigenvectors=False, tol=1e-4, v0=start)[0]))
 
 
-def nested_dissection_order(matrix: sp.spmatrix) -> np.ndarray:
-    """A symmetric fill-reducing order of a 2N x 2N matrix in the particles' order (the pattern
-    of K', Gamma' or their combinations): METIS's nested dissection of the particles' graph
-    (an edge where a 2 x 2 block off the diagonal is not zero), each particle's x and y kept
-    together. ``matrix[order][:, order]`` is the reordered matrix. On the contact networks of
-    2-d packings its factors have a few per cent fewer entries than SuperLU's minimum degree
-    and factorise and solve about a quarter faster (bench/bench_modes.py)."""
+def nested_dissection_order(matrix: sp.spmatrix, dim: int = 2) -> np.ndarray:
+    """A symmetric fill-reducing order of a dim N x dim N matrix in the particles' order (the
+    pattern of K', Gamma' or their combinations): METIS's nested dissection of the particles'
+    graph (an edge where a dim x dim block off the diagonal is not zero), each particle's
+    components kept together. ``matrix[order][:, order]`` is the reordered matrix. On the contact
+    networks of 2-d packings its factors have a few per cent fewer entries than SuperLU's
+    minimum degree and factorise and solve about a quarter faster (bench/bench_modes.py)."""
     pattern = matrix.tocoo()
-    n_particles = matrix.shape[0] // 2
-    off = pattern.row // 2 != pattern.col // 2
+    n_particles = matrix.shape[0] // dim
+    row, col = pattern.row // dim, pattern.col // dim
+    off = row != col
     graph = sp.csr_matrix(
-        (np.ones(int(off.sum()), dtype=np.int8), (pattern.row[off] // 2, pattern.col[off] // 2)),
+        (np.ones(int(off.sum()), dtype=np.int8), (row[off], col[off])),
         shape=(n_particles, n_particles),
     )
     graph = (graph + graph.T).tocsr()  # symmetric, duplicates summed
     graph.sort_indices()
     particles, _ = pymetis.nested_dissection(pymetis.CSRAdjacency(graph.indptr, graph.indices))
     particles = np.asarray(particles, dtype=np.int64)  # row i of the reordered matrix is particles[i]
-    return np.stack([2 * particles, 2 * particles + 1], axis=1).ravel()
+    return dof(particles[:, None], np.arange(dim), dim).ravel()

@@ -43,10 +43,10 @@ from __future__ import annotations
 import math
 from itertools import product
 
-from jns.laws import wave_modulus
+from jns.laws import particle_measure, wave_modulus
 from jns.modes.spectrum import FREQUENCIES as SPECTRUM_FREQUENCIES
 from jns.modes.spectrum import spectrum_size
-from jns.packings.physics import bidisperse_diameters, disk_area, phi_guess
+from jns.packings.physics import bidisperse_diameters, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 from jns.waves.protocol import PROTOCOL, channel_length
 from jns.waves.request import BYTES_PER_CHANNEL_PARTICLE
@@ -188,7 +188,7 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
 def number_density(P_hat: float) -> float:
     """Disks per d^2 of a bidisperse packing at P_hat: jns.packings.generator's guess of phi over
     the mean disk area (about 0.72 near jamming)."""
-    return phi_guess(P_hat) / (disk_area(bidisperse_diameters(2)) / 2)
+    return phi_guess(P_hat) / (particle_measure(bidisperse_diameters(2), 2) / 2)
 
 
 def tile_side(N: int, P_hat: float) -> float:

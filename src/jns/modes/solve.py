@@ -10,7 +10,7 @@ from jns.errors import JnsError
 from jns.matrices import SPRING_MODELS, check_gamma_hat, damping_matrix, stiffness_matrix
 from jns.modes.contour import WINDOW_SHARE, ContourIncomplete, contour_modes, memory_limit
 from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_bytes, dense_modes, in_window
-from jns.packings.physics import MIN_CONTACTS
+from jns.packings.physics import check_no_rattlers
 
 METHODS = ("auto", "dense", "contour")
 DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
@@ -97,12 +97,7 @@ def solve_modes(
     """
     validate_mode_request(gamma_hat, omega_max, method, springs)
     contacts = packing.contacts()
-    degree = contacts.degree(packing.n)
-    if (degree < MIN_CONTACTS).any():
-        raise JnsError(
-            f"packing has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} contacts "
-            "(rattlers give extra zero modes): remove them first"
-        )
+    check_no_rattlers(contacts, packing.n, "packing", "rattlers give extra zero modes")
     method = resolved_method(packing.n, method)
     if method == "dense" and (reason := _dense_out_of_reach(packing.n)):
         raise JnsError(f"{reason}: use --method contour")

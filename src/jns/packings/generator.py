@@ -39,13 +39,13 @@ from scipy.spatial import cKDTree
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.lammps_session import new_lammps, template
+from jns.laws import particle_measure
 from jns.matrices import stiffness_matrix
 from jns.packings.physics import (
     LARGE_DIAMETER,
     SMALL_DIAMETER,
     Packing,
     bidisperse_diameters,
-    disk_area,
     net_forces,
     packing_fraction,
     phi_guess,
@@ -55,6 +55,7 @@ from jns.packings.physics import (
     wrap_positions,
 )
 from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first slope
+from jns.space import norm
 
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
@@ -83,7 +84,7 @@ def validate_request(n: int, p_hat: float, aspect: float = 1.0, seed: int = 0) -
         raise JnsError(f"P_hat must lie in [{P_HAT_MIN:g}, 0.5], got {p_hat!r}")
     if not (np.isfinite(aspect) and aspect >= 1.0):
         raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
-    width = box_for(disk_area(bidisperse_diameters(n)), phi_guess(p_hat), aspect)[1]
+    width = box_for(particle_measure(bidisperse_diameters(n), 2), phi_guess(p_hat), aspect)[1]
     if width < MIN_WIDTH:
         raise JnsError(
             f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
@@ -214,7 +215,7 @@ def newton_balance(
         if rattler.all():  # no contact network left (decompressed past jamming): nothing balanced
             return position, False
         force = net_forces(contacts, n)
-        if np.hypot(*force.T).max() <= force_tolerance:
+        if norm(force).max() <= force_tolerance:
             return position, True
         free = np.repeat(~rattler, 2)
         free[2 * np.argmin(rattler) + np.arange(2)] = False  # the pin: first non-rattler
@@ -295,7 +296,7 @@ def generate_packing(
     start = time.perf_counter()
     rng = np.random.default_rng(seed)
     diameter = bidisperse_diameters(n)
-    total_area = disk_area(diameter)  # rattlers still count in phi after their removal
+    total_area = particle_measure(diameter, 2)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
     box = box_for(total_area, phi, aspect)
     system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
@@ -352,7 +353,7 @@ def generate_packing(
     n_removed = int(rattler.sum())
     position, live_diameter = position[~rattler], live_diameter[~rattler]
     contacts = find_contacts(position, live_diameter, box)
-    max_force = float(np.hypot(*net_forces(contacts, len(live_diameter)).T).max())
+    max_force = float(norm(net_forces(contacts, len(live_diameter))).max())
     if max_force > force_tolerance:  # recomputed from the rounded, wrapped positions of the file
         raise RuntimeError(f"packing not force-balanced: max |F| = {max_force:.3g} > {force_tolerance:g}")
     z_mean = 2.0 * len(contacts) / len(live_diameter)

@@ -1,14 +1,15 @@
-"""Pure physics of a static disk packing: pressure, packing fraction, rattlers, forces.
+"""Pure physics of a static packing of disks (2D) or spheres (3D): pressure, packing fraction,
+rattlers, forces. The dimension is that of the arrays (positions (N, dim), box (dim,)).
 
 Conventions (d = m = kappa = 1):
 
 * Contact energy (kappa/2) delta^2 per contact, delta = (D_i + D_j)/2 - r_ij > 0.
 * ``P_hat = sqrt(2 U_bar / (kappa d^2))`` with ``U_bar = (1/N) sum_i sum_{j in c(i)} (kappa/2) delta_ij^2``:
   each contact counted once for each of its two particles, so ``P_hat = sqrt(z) * rms(delta)``.
-* A rattler has fewer than ``MIN_CONTACTS = 3`` contacts (d + 1 in 2D).
+* A rattler has fewer than :func:`fewest_contacts` = dim + 1 contacts (3 in 2D, 4 in 3D).
 
-The packing contract (:func:`check_packing`, applied by every reader): finite positive box
-sides longer than the largest disk, finite positive diameters, finite positions within one
+The packing contract (:func:`check_packing`, applied by every reader): 2 or 3 box sides, finite
+positive box sides longer than the largest particle, finite positive diameters, finite positions within one
 box length of the box (wrapped into it), no two centres closer than ``MIN_SEPARATION`` of
 their contact distance, and no rattler.
 """
@@ -21,11 +22,12 @@ import numpy as np
 
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
+from jns.laws import particle_measure
 from jns.paper_claims import PHI_J, PHI_SLOPE
+from jns.space import DIMENSIONS, norm
 
 SMALL_DIAMETER = 1.0
 LARGE_DIAMETER = 1.4
-MIN_CONTACTS = 3
 # positions in a box this long are resolved to 2e-10 d in float64, well below the smallest
 # overlaps (about P_hat d, P_hat >= 1e-5); the largest packings (1e6 disks) are 1e3 d wide
 MAX_BOX_SIDE = 1e6
@@ -36,9 +38,9 @@ MIN_SEPARATION = 0.5
 
 @dataclass
 class Packing:
-    """Disks in a periodic box: the content of a packing file.
+    """Disks (or spheres) in a periodic box: the content of a packing file.
 
-    ``position`` (N, 2) wrapped into [0, box), ``diameter`` (N,), ``box`` (2,); ``attrs`` informs only.
+    ``position`` (N, dim) wrapped into [0, box), ``diameter`` (N,), ``box`` (dim,); ``attrs`` informs only.
     """
 
     position: np.ndarray
@@ -59,10 +61,6 @@ def bidisperse_diameters(n: int) -> np.ndarray:
     return np.where(np.arange(n) < n // 2, SMALL_DIAMETER, LARGE_DIAMETER)
 
 
-def disk_area(diameter: np.ndarray) -> float:
-    return float(np.pi / 4 * np.sum(np.asarray(diameter) ** 2))
-
-
 def phi_guess(p_hat: float) -> float:
     """The paper's packing fraction at ``p_hat``, phi_J + (d phi / d P_hat) P_hat: only a starting
     guess (the generator's first box, a long box's width) or a reference beside a measurement."""
@@ -70,7 +68,14 @@ def phi_guess(p_hat: float) -> float:
 
 
 def packing_fraction(diameter: np.ndarray, box: np.ndarray) -> float:
-    return disk_area(diameter) / float(np.prod(box))
+    """phi: the particles' area (volume) over the box's, the dimension the box's sides'."""
+    return particle_measure(diameter, len(box)) / float(np.prod(box))
+
+
+def fewest_contacts(dim: int) -> int:
+    """dim + 1: the fewest contacts of a particle that is not a rattler (frictionless disks need 3
+    to be held in place, spheres 4)."""
+    return dim + 1
 
 
 def pressure_hat(overlap: np.ndarray, n_particles: int) -> float:
@@ -84,9 +89,12 @@ def rms_overlap(overlap: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.asarray(overlap) ** 2))) if len(overlap) else 0.0
 
 
-def rattler_passes(contacts: Contacts, n_particles: int, min_contacts: int = MIN_CONTACTS) -> np.ndarray:
+def rattler_passes(contacts: Contacts, n_particles: int, min_contacts: int | None = None) -> np.ndarray:
     """The pass (1, 2, ...) of iterative removal of particles with fewer than ``min_contacts``
-    in which each particle goes, 0 for those kept: pass k removes those left short by pass k - 1."""
+    (default :func:`fewest_contacts` of the contacts' dimension) in which each particle goes, 0
+    for those kept: pass k removes those left short by pass k - 1."""
+    if min_contacts is None:
+        min_contacts = fewest_contacts(contacts.dim)
     removed = np.zeros(n_particles, dtype=np.int64)
     i, j = contacts.i, contacts.j
     for step in range(1, n_particles + 1):
@@ -99,15 +107,15 @@ def rattler_passes(contacts: Contacts, n_particles: int, min_contacts: int = MIN
     return removed
 
 
-def rattler_mask(contacts: Contacts, n_particles: int, min_contacts: int = MIN_CONTACTS) -> np.ndarray:
+def rattler_mask(contacts: Contacts, n_particles: int, min_contacts: int | None = None) -> np.ndarray:
     """Particles left with fewer than ``min_contacts`` after iteratively removing such particles."""
     return rattler_passes(contacts, n_particles, min_contacts) > 0
 
 
 def net_forces(contacts: Contacts, n_particles: int) -> np.ndarray:
-    """Net harmonic contact force on every particle, (N, 2): F_i = -sum_j kappa delta_ij n_ij."""
+    """Net harmonic contact force on every particle, (N, dim): F_i = -sum_j kappa delta_ij n_ij."""
     pair_force = contacts.overlap[:, None] * contacts.normal  # force on j from i
-    force = np.zeros((n_particles, 2))
+    force = np.zeros((n_particles, contacts.dim))
     np.add.at(force, contacts.j, pair_force)
     np.add.at(force, contacts.i, -pair_force)
     return force
@@ -128,7 +136,7 @@ def summary(packing: Packing) -> dict:
         "rms_overlap": rms_overlap(contacts.overlap),
         "z_mean": 2.0 * len(contacts) / n,
         "phi_without_rattlers": packing_fraction(packing.diameter, packing.box),
-        "max_force": float(np.abs(np.hypot(*net_forces(contacts, n).T)).max()),
+        "max_force": float(norm(net_forces(contacts, n)).max()),
         "n_rattlers": int(rattler_mask(contacts, n).sum()),
     }
 
@@ -160,14 +168,15 @@ def check_packing(
     ``allow_rattlers`` checks all but the last rule (a source before its rattlers are removed)."""
     position, diameter, box = (np.asarray(a, dtype=float) for a in (position, diameter, box))
     if (
-        position.ndim != 2
-        or position.shape[1:] != (2,)
+        box.ndim != 1
+        or len(box) not in DIMENSIONS
+        or position.ndim != 2
+        or position.shape[1:] != box.shape
         or diameter.shape != (len(position),)
-        or box.shape != (2,)
     ):
         raise JnsError(
-            f"{name}: position must be (N, 2), diameter (N,) and box (2,), got {position.shape}, "
-            f"{diameter.shape} and {box.shape}"
+            f"{name}: position must be (N, dim), diameter (N,) and box (dim,), dim 2 or 3, got "
+            f"{position.shape}, {diameter.shape} and {box.shape}"
         )
     if len(diameter) == 0:
         raise JnsError(f"{name} has no particles")
@@ -191,10 +200,17 @@ def check_packing(
             f"{name}: particles {contacts.i[k]} and {contacts.j[k]} are {contacts.distance[k]:.3g} apart, "
             f"closer than {MIN_SEPARATION:g} of their contact distance (duplicated particles?)"
         )
-    degree = contacts.degree(len(diameter))
-    if not allow_rattlers and (degree < MIN_CONTACTS).any():
-        raise JnsError(
-            f"{name} has {int((degree < MIN_CONTACTS).sum())} particle(s) with fewer than {MIN_CONTACTS} "
-            "contacts (rattlers: floppy modes, no stress): remove them first"
-        )
+    if not allow_rattlers:
+        check_no_rattlers(contacts, len(diameter), name, "rattlers: floppy modes, no stress")
     return position
+
+
+def check_no_rattlers(contacts: Contacts, n_particles: int, name: str, why: str) -> None:
+    """Refuse (JnsError starting with ``name``, ``why`` in brackets) particles with fewer than
+    :func:`fewest_contacts` contacts."""
+    fewest = fewest_contacts(contacts.dim)
+    short = int((contacts.degree(n_particles) < fewest).sum())
+    if short:
+        raise JnsError(
+            f"{name} has {short} particle(s) with fewer than {fewest} contacts ({why}): remove them first"
+        )

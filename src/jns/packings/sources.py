@@ -49,6 +49,7 @@ from jns.packings.physics import (
     rattler_passes,
     rms_overlap,
 )
+from jns.space import norm
 
 FORMATS = ("matlab", "lammps", "table")
 # the authors' variables: required, then optional ones recorded as source attributes
@@ -435,7 +436,7 @@ def import_packing(source: Source) -> Packing:
         "phi": packing_fraction(diameter, box),
         "phi_without_rattlers": packing_fraction(diameter[keep], box),
         "z_mean": 2.0 * len(kept) / n,
-        "max_force": float(np.hypot(*net_forces(kept, n).T).max()),
+        "max_force": float(norm(net_forces(kept, n)).max()),
         "n_generated": len(diameter),
         "n_rattlers_removed": int((~keep).sum()),
         "rattler_passes": int(passes.max()),

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from jns import space
 from jns.contacts import Contacts, candidate_pairs, find_contacts, touching
 from jns.errors import JnsError
 from jns.packings.physics import Packing
@@ -71,19 +72,19 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     if inside.all():
         contacts = touching(position, diameter, *tiled_pairs(packing, tiles))
     else:
-        contacts = find_contacts(position, diameter, box, periodic=(False, True))
+        contacts = find_contacts(position, diameter, space.channel(box))
     return _with_ends(position, diameter, box, int(tiles), tile_length, contacts)
 
 
 def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The candidate pairs of the channel of ``tiles`` whole copies of ``packing`` in the form of
-    :func:`jns.contacts.candidate_pairs` with ``periodic=(False, True)`` (y shifts >= 0, i < j
+    :func:`jns.contacts.candidate_pairs` in :func:`jns.space.channel` (y shifts >= 0, i < j
     without a shift), from the packing's own pairs repeated tile by tile: no search over the
     channel. The reach has a margin over the channel's (the largest diameter), so the
     contacts :func:`jns.contacts.touching` keeps are exactly those of a search."""
     n, (side_x, side_y) = packing.n, packing.box
     reach = float(packing.diameter.max()) * (1 + 1e-9)
-    i, j, shift = candidate_pairs(packing.position, packing.box, reach, (True, True))
+    i, j, shift = candidate_pairs(packing.position, space.periodic(packing.box), reach)
     across, up = (
         np.rint(shift[:, 0] / side_x).astype(np.int64),
         np.rint(shift[:, 1] / side_y).astype(np.int64),
