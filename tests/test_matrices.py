@@ -1,11 +1,17 @@
-"""K' and Gamma' of a contact network: Jacobians, symmetry, zero modes, relative velocities."""
+"""K' and Gamma' of a contact network: Jacobians, symmetry, zero modes, relative velocities, and
+the Bloch spectrum of cubic crystals in 2D and 3D."""
+
+from itertools import product
 
 import numpy as np
 import pytest
+import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from conftest import triangular_crystal
+from conftest import cubic_crystal, triangular_crystal
+from scipy.optimize import linear_sum_assignment
 
+from jns.contacts import find_contacts
 from jns.matrices import (
     assemble,
     blocks_times,
@@ -17,16 +23,17 @@ from jns.matrices import (
     spring_forces,
     stiffness_blocks,
     stiffness_matrix,
+    translations,
 )
 
 
 def finite_difference_jacobian(position, contacts, rest_length, h=1e-6):
-    n = len(position)
-    jac = np.zeros((2 * n, 2 * n))
-    for k in range(2 * n):
+    n, dim = position.shape
+    jac = np.zeros((dim * n, dim * n))
+    for k in range(dim * n):
         plus, minus = position.copy(), position.copy()
-        plus[k // 2, k % 2] += h
-        minus[k // 2, k % 2] -= h
+        plus[k // dim, k % dim] += h
+        minus[k // dim, k % dim] -= h
         jac[:, k] = (
             spring_forces(plus, contacts, rest_length) - spring_forces(minus, contacts, rest_length)
         ).ravel() / (2 * h)
@@ -120,3 +127,139 @@ def test_nested_dissection_order_permutes_whole_particles_and_cuts_the_fill(pack
         return spla.splu(matrix, permc_spec="NATURAL", diag_pivot_thresh=0.0).nnz
 
     assert fill(shifted[order][:, order].tocsc()) < 0.5 * fill(shifted)  # the particles' own order
+
+
+@pytest.mark.parametrize("springs", ["unstressed", "stressed"])
+def test_stiffness_of_spheres_is_minus_the_force_jacobian(springs):
+    """3D: a jittered cubic lattice of spheres 1 and 1.4 in a periodic box, contacts through
+    images along every axis."""
+    rng = np.random.default_rng(7)
+    lattice = cubic_crystal(cells=3, dim=3)
+    position = lattice.position + rng.uniform(-0.1, 0.1, lattice.position.shape)
+    contacts = find_contacts(position, rng.choice([1.0, 1.4], lattice.n), lattice.box)
+    assert np.abs(contacts.shift).sum(axis=0).min() > 0  # images along x, y and z
+    n = lattice.n
+    k = stiffness_matrix(contacts, n, springs)
+    assert k.shape == (3 * n, 3 * n) and abs(k - k.T).max() < 1e-15
+    jac = finite_difference_jacobian(position, contacts, rest_lengths(contacts, springs))
+    np.testing.assert_allclose(k.toarray(), -jac, atol=1e-7)
+    for matrix in (k, damping_matrix(contacts, n), damping_matrix(contacts, n, "normal")):
+        assert np.abs(matrix @ translations(n, 3)).max() < 1e-12  # rigid translations cost nothing
+    u = rng.standard_normal((3 * n, 2))
+    np.testing.assert_allclose(
+        blocks_times(contacts, stiffness_blocks(contacts, springs), u), k @ u, atol=1e-12
+    )
+    np.testing.assert_allclose(damping_times(contacts, u), damping_matrix(contacts, n) @ u, atol=1e-12)
+    whole = nested_dissection_order(k, dim=3).reshape(n, 3)  # each particle's x, y, z together
+    assert np.array_equal(np.sort(whole[:, 0]), 3 * np.arange(n)) and np.all(
+        whole - whole[:, :1] == [0, 1, 2]
+    )
+
+
+def bloch_waves(crystal, dim):
+    """Every plane wave e_b exp(i k.x) of a crystal of ``cells``^dim particles (k on the
+    reciprocal lattice of the box, e_b a unit vector): the wavevector, axis b and field (dim N,)."""
+    cells = round(crystal.n ** (1 / dim))
+    for m in product(range(cells), repeat=dim):
+        k = 2 * np.pi * np.array(m) / crystal.box
+        phase = np.exp(1j * crystal.position @ k)
+        for axis in range(dim):
+            field = np.zeros((crystal.n, dim), dtype=complex)
+            field[:, axis] = phase
+            yield k, axis, field.ravel()
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_cubic_crystal_matrices_are_diagonal_on_every_plane_wave(dim):
+    """A square (2D) or simple cubic (3D) crystal, spacing a, nearest-neighbour springs (kappa =
+    m = 1): K'(k) = diag_b 4 sin^2(k_b a / 2); full dashpots: Gamma'(k) = sum_b 4 sin^2(k_b a /
+    2) I; normal dashpots: Gamma' = K'. Every plane wave along an axis (a complete basis) is an
+    eigenvector of all three."""
+    a = 0.98
+    crystal = cubic_crystal(cells=4, dim=dim, spacing=a)
+    contacts = crystal.contacts()
+    stiffness = stiffness_matrix(contacts, crystal.n)
+    full, normal = damping_matrix(contacts, crystal.n), damping_matrix(contacts, crystal.n, "normal")
+    for k, axis, u in bloch_waves(crystal, dim):
+        branch = 4 * np.sin(k * a / 2) ** 2  # omega_b^2(k), b = 0 .. dim - 1
+        np.testing.assert_allclose(stiffness @ u, branch[axis] * u, atol=1e-12)
+        np.testing.assert_allclose(full @ u, branch.sum() * u, atol=1e-12)
+        np.testing.assert_allclose(normal @ u, branch[axis] * u, atol=1e-12)
+
+
+SQ2, SQ3 = np.sqrt(2), np.sqrt(3)
+
+
+@pytest.mark.parametrize(
+    "direction, polarizations, branches",
+    [
+        # [100]: omega_L = 2 sin(q a / 2); no transverse stiffness (central forces, cubic lattice)
+        ((1, 0, 0), [(1, 0, 0), (0, 1, 0), (0, 0, 1)], [lambda x: 2 * np.sin(x / 2), 0, 0]),
+        # [110]: L and the in-plane T at 2 sin(q a / (2 sqrt 2)), the out-of-plane T at 0
+        (
+            (1, 1, 0),
+            [(1 / SQ2, 1 / SQ2, 0), (1 / SQ2, -1 / SQ2, 0), (0, 0, 1)],
+            [lambda x: 2 * np.sin(x / (2 * SQ2))] * 2 + [0],
+        ),
+        # [111]: all three at 2 sin(q a / (2 sqrt 3))
+        ((1, 1, 1), [(1, 1, 1), (1, -1, 0), (1, 1, -2)], [lambda x: 2 * np.sin(x / (2 * SQ3))] * 3),
+    ],
+)
+def test_simple_cubic_phonon_branches_along_high_symmetry_directions(direction, polarizations, branches):
+    """omega(q) of the 3D simple cubic crystal along [100], [110] and [111] (q = |k|), for the
+    longitudinal and transverse polarizations: each plane wave e exp(i k.x) satisfies K' u =
+    omega^2 u (a split of L and T on [110] or [111] would show coupling the blocks must not have)."""
+    a = 0.98
+    crystal = cubic_crystal(cells=4, dim=3, spacing=a)
+    stiffness = stiffness_matrix(crystal.contacts(), crystal.n)
+    for m in range(4):
+        k = 2 * np.pi * m / crystal.box[0] * np.array(direction, dtype=float)
+        q = np.linalg.norm(k)
+        phase = np.exp(1j * crystal.position @ k)
+        for e, branch in zip(polarizations, branches):
+            u = np.outer(phase, np.array(e) / np.linalg.norm(e)).ravel()
+            omega = branch(q * a) if callable(branch) else branch
+            np.testing.assert_allclose(stiffness @ u, omega**2 * u, atol=1e-12)
+
+
+def qep_eigenvalues(stiffness, damping, gamma_hat, dim):
+    """Every eigenvalue s of s^2 u + gamma_hat s Gamma' u + K' u = 0 (m = 1) off the rigid
+    translations, from the companion matrix of the deflated problem."""
+    basis = la.null_space(translations(stiffness.shape[0] // dim, dim).T)
+    k, g = (basis.T @ (matrix @ basis) for matrix in (stiffness, damping))
+    m = len(k)
+    return la.eigvals(np.block([[-gamma_hat * g, -k], [np.eye(m), np.zeros((m, m))]]))
+
+
+@pytest.mark.parametrize("gamma_hat", [0.05, 1.5])
+def test_simple_cubic_damped_modes_decay_at_the_analytic_rates(gamma_hat):
+    """3D simple cubic crystal: each plane wave (k, b) is a pair of QEP eigenvalues, the roots of
+    s^2 + gamma_hat g s + omega_b^2 = 0 with g = sum_b omega_b^2 (full dashpots) or g = omega_b^2
+    (normal dashpots, Gamma' = K': every underdamped mode decays at beta = gamma_hat omega^2 / 2)."""
+    a = 0.98
+    crystal = cubic_crystal(cells=4, dim=3, spacing=a)
+    contacts = crystal.contacts()
+    stiffness = stiffness_matrix(contacts, crystal.n)
+    for dashpots in ("full", "normal"):
+        got = qep_eigenvalues(stiffness, damping_matrix(contacts, crystal.n, dashpots), gamma_hat, 3)
+        expected = []
+        for k, axis, _ in bloch_waves(crystal, 3):
+            if not k.any():
+                continue  # the rigid translations, deflated
+            branch = 4 * np.sin(k * a / 2) ** 2
+            g = branch.sum() if dashpots == "full" else branch[axis]
+            expected.extend(np.roots([1.0, gamma_hat * g, branch[axis]]))
+        expected = np.array(expected, dtype=complex)
+        assert len(got) == len(expected)
+        rows, cols = linear_sum_assignment(np.abs(got[:, None] - expected[None, :]))
+        # the floppy modes of normal dashpots (omega_b = g = 0) are double zeros with one
+        # eigenvector (a Jordan block): computed to sqrt(eps), the others to round-off
+        tolerance = np.where(expected[cols] == 0, 1e-6, 1e-9)
+        assert np.all(np.abs(got[rows] - expected[cols]) < tolerance)
+        if dashpots == "normal":
+            underdamped = got[got.imag > 1e-6]  # not the perturbed double zeros
+            # omega_b is 0, sqrt 2 or 2 on this lattice: underdamped below omega = 2 / gamma_hat
+            assert (len(underdamped) > 0) == (gamma_hat < 2 / np.sqrt(2))
+            np.testing.assert_allclose(
+                -underdamped.real, gamma_hat * np.abs(underdamped) ** 2 / 2, atol=1e-10
+            )

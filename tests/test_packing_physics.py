@@ -1,9 +1,23 @@
-"""Pure packing physics: the P_hat convention, rattlers, and forces as the energy gradient."""
+"""Pure packing physics: the P_hat convention, rattlers, and forces as the energy gradient, for
+disks (2D) and spheres (3D)."""
 
 import numpy as np
+import pytest
+from conftest import cubic_crystal
 
 from jns.contacts import Contacts, find_contacts
-from jns.packings.physics import net_forces, packing_fraction, pressure_hat, rattler_mask, rms_overlap
+from jns.errors import JnsError
+from jns.packings.physics import (
+    check_packing,
+    fewest_contacts,
+    net_forces,
+    packing_fraction,
+    pressure_hat,
+    rattler_mask,
+    rms_overlap,
+)
+
+BOXES = {2: np.array([8.0, 8.0]), 3: np.array([4.0, 4.0, 4.0])}
 
 
 def energy(position, diameter, box):
@@ -11,10 +25,11 @@ def energy(position, diameter, box):
     return 0.5 * np.sum(find_contacts(position, diameter, box).overlap ** 2)
 
 
-def test_p_hat_is_sqrt_z_times_rms_overlap_and_sqrt_2_ubar():
+@pytest.mark.parametrize("dim", [2, 3])
+def test_p_hat_is_sqrt_z_times_rms_overlap_and_sqrt_2_ubar(dim):
     rng = np.random.default_rng(0)
-    box = np.array([8.0, 8.0])
-    position = rng.uniform(0, 8, (60, 2))
+    box = BOXES[dim]
+    position = rng.uniform(0, 1, (60, dim)) * box
     diameter = rng.choice([1.0, 1.4], 60)
     c = find_contacts(position, diameter, box)
     n = len(diameter)
@@ -28,16 +43,18 @@ def test_p_hat_is_sqrt_z_times_rms_overlap_and_sqrt_2_ubar():
     assert np.isclose(pressure_hat(c.overlap, n), np.sqrt(z) * rms_overlap(c.overlap), rtol=1e-12)
 
 
-def test_forces_are_minus_the_energy_gradient():
+@pytest.mark.parametrize("dim, box", [(2, (7.0, 6.0)), (3, (3.5, 3.0, 3.2))])
+def test_forces_are_minus_the_energy_gradient(dim, box):
     rng = np.random.default_rng(1)
-    box = np.array([7.0, 6.0])
-    position = rng.uniform(0, 1, (40, 2)) * box
+    box = np.array(box)
+    position = rng.uniform(0, 1, (40, dim)) * box
     diameter = rng.choice([1.0, 1.4], 40)
     force = net_forces(find_contacts(position, diameter, box), 40)
+    assert force.shape == (40, dim)
     h = 1e-6
     numeric = np.zeros_like(force)
     for k in range(40):
-        for a in range(2):
+        for a in range(dim):
             plus, minus = position.copy(), position.copy()
             plus[k, a] += h
             minus[k, a] -= h
@@ -46,11 +63,11 @@ def test_forces_are_minus_the_energy_gradient():
     assert np.abs(force).max() > 0.01  # the configuration is genuinely stressed
 
 
-def _contacts(pairs):
+def _contacts(pairs, dim=2):
     pairs = np.array(pairs)
     z = np.zeros(len(pairs))
     return Contacts(
-        pairs[:, 0], pairs[:, 1], np.zeros((len(pairs), 2)), np.ones((len(pairs), 2)), z + 1, z + 0.1
+        pairs[:, 0], pairs[:, 1], np.zeros((len(pairs), dim)), np.ones((len(pairs), dim)), z + 1, z + 0.1
     )
 
 
@@ -60,5 +77,33 @@ def test_rattler_removal_is_iterative():
     np.testing.assert_array_equal(rattler_mask(c, 7), [False, False, False, False, True, True, True])
 
 
+def test_a_sphere_needs_four_contacts():
+    """The same 4-clique in 3D: three contacts each hold a disk, not a sphere (fewer than dim + 1)."""
+    assert (fewest_contacts(2), fewest_contacts(3)) == (3, 4)
+    clique = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+    assert not rattler_mask(_contacts(clique, dim=2), 4).any()
+    assert rattler_mask(_contacts(clique, dim=3), 4).all()
+    five = [(i, j) for i in range(5) for j in range(i + 1, 5)]  # a 5-clique: 4 contacts each
+    assert not rattler_mask(_contacts(five, dim=3), 5).any()
+
+
 def test_packing_fraction_of_a_known_box():
     assert np.isclose(packing_fraction(np.array([1.0, 1.4]), np.array([2.0, 1.0])), np.pi / 4 * 2.96 / 2)
+    # spheres: pi D^3 / 6 each
+    assert np.isclose(
+        packing_fraction(np.array([1.0, 1.4]), np.array([2.0, 1.0, 3.0])), np.pi / 6 * (1 + 1.4**3) / 6
+    )
+
+
+def test_the_packing_contract_holds_in_3d():
+    """A compressed simple cubic crystal (6 contacts each) passes, wrapped into its box; a small
+    sphere at a cell's centre (no contacts) is a rattler by the 3D rule (fewer than 4)."""
+    crystal = cubic_crystal(cells=3, dim=3, diameter=1.02)
+    wrapped = check_packing(crystal.position + crystal.box, crystal.diameter, crystal.box)
+    np.testing.assert_allclose(wrapped, crystal.position, atol=1e-12)
+    position = np.vstack([crystal.position, crystal.position[:1] + 0.5])
+    diameter = np.append(crystal.diameter, 0.5)
+    with pytest.raises(JnsError, match=r"has 1 particle\(s\) with fewer than 4 contacts"):
+        check_packing(position, diameter, crystal.box)
+    with pytest.raises(JnsError, match=r"position must be \(N, dim\)"):
+        check_packing(crystal.position[:, :2], crystal.diameter, crystal.box)
