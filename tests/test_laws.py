@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jns.laws import omega_c, wave_modulus
+from jns.laws import box_for, number_density, omega_c, particle_measure, wave_modulus
 
 
 def test_omega_c_is_the_square_root_of_the_pressure():
@@ -16,3 +16,17 @@ def test_the_moduli_are_the_paper_laws_and_vanish_or_stay_finite_at_jamming():
     # at P_hat -> 0 the shear modulus vanishes, the bulk one keeps B_0
     assert wave_modulus("shear", 0.0, 0.7, 1.5, 0.3) == 0.0
     assert wave_modulus("compression", 0.0, 0.7, 1.5, 0.3) == 0.3
+
+
+def test_the_measure_of_disks_and_spheres():
+    assert particle_measure([1.0, 2.0], 2) == pytest.approx(np.pi / 4 * 5)
+    assert particle_measure([1.0, 2.0], 3) == pytest.approx(np.pi / 6 * 9)
+    with pytest.raises(ValueError, match="dim must be 2 or 3"):
+        particle_measure([1.0], 4)
+
+
+def test_the_box_holds_its_disks_at_phi_and_the_density_is_phi_over_the_mean_measure():
+    box = box_for(10.0, 0.8, 4.0)
+    assert box[0] == pytest.approx(4 * box[1]) and box.prod() == pytest.approx(10.0 / 0.8)
+    # N particles of mean measure a in that box: N / V = phi / a
+    assert number_density(0.8, 10.0 / 7) == pytest.approx(7 / box.prod())

@@ -26,3 +26,15 @@ def particle_measure(diameter, dim: int) -> float:
     if dim == 3:
         return float(np.pi / 6 * np.sum(diameter**3))
     raise ValueError(f"dim must be 2 or 3, got {dim!r}")
+
+
+def box_for(measure: float, phi: float, aspect: float) -> np.ndarray:
+    """The 2D periodic box (L_x, L_y), L_x = ``aspect`` L_y, holding disks of total area
+    ``measure`` at packing fraction ``phi``: L_x L_y = measure / phi."""
+    side_y = float(np.sqrt(measure / (phi * aspect)))
+    return np.array([aspect * side_y, side_y])
+
+
+def number_density(phi: float, mean_measure: float) -> float:
+    """Particles per unit area (volume), N / V = phi / (mean particle area or volume)."""
+    return phi / mean_measure

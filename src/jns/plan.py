@@ -43,7 +43,8 @@ from __future__ import annotations
 import math
 from itertools import product
 
-from jns.laws import particle_measure, wave_modulus
+from jns import laws
+from jns.laws import wave_modulus
 from jns.modes.spectrum import FREQUENCIES as SPECTRUM_FREQUENCIES
 from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, phi_guess
@@ -181,19 +182,25 @@ def picture_runs(config: dict) -> list[dict]:
 
 
 def wave_omega_hat(P_hat: float, ratio: float) -> float:
-    """omega_hat = ratio omega_c, omega_c = P_hat^(1/2) (the tile's target P_hat)."""
-    return float(ratio) * float(P_hat) ** 0.5
+    """omega_hat = ratio omega_c (:func:`jns.laws.omega_c` of the tile's target P_hat)."""
+    return float(ratio) * float(laws.omega_c(float(P_hat)))
+
+
+def mean_disk_area() -> float:
+    """The mean area of a bidisperse disk (half small, half large)."""
+    return laws.particle_measure(bidisperse_diameters(2), 2) / 2
 
 
 def number_density(P_hat: float) -> float:
     """Disks per d^2 of a bidisperse packing at P_hat: jns.packings.generator's guess of phi over
     the mean disk area (about 0.72 near jamming)."""
-    return phi_guess(P_hat) / (particle_measure(bidisperse_diameters(2), 2) / 2)
+    return laws.number_density(phi_guess(P_hat), mean_disk_area())
 
 
 def tile_side(N: int, P_hat: float) -> float:
-    """The side of a square tile of N disks at P_hat (:func:`number_density`)."""
-    return math.sqrt(N / number_density(P_hat))
+    """The side of a square tile of N disks at P_hat: the generator's first box
+    (:func:`jns.laws.box_for` at its guess of phi)."""
+    return float(laws.box_for(N * mean_disk_area(), phi_guess(P_hat), 1.0)[1])
 
 
 def long_aspect(N: int, P_hat: float, length: float) -> int:
@@ -553,7 +560,7 @@ def wave_command_seconds(n_wide: float, P_hat: float, drives, polarizations, sol
     """The estimated seconds of ``jns wave`` on a packing as wide as a square of ``n_wide``
     disks at ``P_hat``: its (gamma_hat, omega_hat) ``drives`` along each of ``polarizations``,
     one LAMMPS run each or one frequency sweep (:func:`estimate_seconds`)."""
-    ratio = {omega_hat: omega_hat / P_hat**0.5 for _, omega_hat in drives}
+    ratio = {omega_hat: omega_hat / laws.omega_c(P_hat) for _, omega_hat in drives}
     runs = [
         {
             "solver": solver,

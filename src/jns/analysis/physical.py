@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass
 
 from jns.errors import JnsError
+from jns.laws import omega_c
 
 PREFACTORS = {"paper": 0.75, "hertz": 3 / math.sqrt(2)}
 GRAVITY = 9.81  # m/s^2
@@ -61,7 +62,7 @@ def frequency_unit(sediment: Sediment) -> float:
 
 def crossover_frequency(sediment: Sediment, prefactor: str = "paper") -> float:
     """f_c = P_hat^(1/2) c / (2 pi d) in Hz."""
-    return math.sqrt(sediment_p_hat(sediment, prefactor)) * frequency_unit(sediment)
+    return float(omega_c(sediment_p_hat(sediment, prefactor))) * frequency_unit(sediment)
 
 
 def to_physical(omega_over_omega_c, alpha_hat, sediment: Sediment, prefactor: str = "paper"):

@@ -88,7 +88,7 @@ def damping_split(table: pd.DataFrame) -> pd.DataFrame:
                 "k_hat": float(first.k_hat),
                 "gamma_hat": float(first.gamma_hat),
                 "omega_spectral": omega,
-                "omega_over_omega_c": omega / np.sqrt(key[4]),
+                "omega_over_omega_c": omega / laws.omega_c(key[4]),
                 "beta_0": beta_0,
                 "beta_1": beta_1,
                 "relative_width": beta_0 / omega,

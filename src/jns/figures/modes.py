@@ -10,6 +10,7 @@ from matplotlib.lines import Line2D
 
 from jns.analysis.modes import UNDERDAMPED_OMEGA
 from jns.figures import plt
+from jns.laws import omega_c
 
 MARKERS = ["s", "o", ".", "*", "^", "v"]
 # Fig. 3(b-e): (label, packing: the highest or lowest P_hat, choose_mode's kind)
@@ -63,7 +64,7 @@ def spectrum_figure(cube: xr.Dataset, gamma_hat: float, pressures: list[float], 
                     label=f"$\\hat P$ = {p_hat:g}, N = {n}",
                     rasterized=True,
                 )
-        ax.axvline(np.sqrt(p_hat), color=colour, ls="--", lw=0.8)
+        ax.axvline(omega_c(p_hat), color=colour, ls="--", lw=0.8)
     if lowest:
         omega_0, ratio_0 = min(lowest)
         omega_ref = np.array([omega_0, 10 * omega_0])
@@ -124,7 +125,7 @@ def gamma_panels_figure(cube: xr.Dataset):
             colour = plt.cm.coolwarm(norm(p_hat)) if norm else "C3"
             for marker, n in zip(MARKERS[1:], sizes):
                 omega, beta = _underdamped(_selection(cube, P_hat=p_hat, gamma_hat=gamma_hat, N=n))
-                for row, x in ((0, omega), (1, omega / np.sqrt(p_hat))):
+                for row, x in ((0, omega), (1, omega / omega_c(p_hat))):
                     axes[row, column].loglog(
                         x,
                         beta / gamma_hat,
@@ -158,7 +159,7 @@ def choose_mode(modes: xr.Dataset, kind: str, p_hat: float) -> int:
     nearest omega_c) or ``scattering`` (omega nearest the geometric mean of omega_c and 1)."""
     omega = modes.omega_hat.values
     candidates = np.flatnonzero(omega > UNDERDAMPED_OMEGA)  # no zero or overdamped modes
-    target = {"lowest": 0.0, "transition": np.sqrt(p_hat), "scattering": p_hat**0.25}[kind]
+    target = {"lowest": 0.0, "transition": omega_c(p_hat), "scattering": np.sqrt(omega_c(p_hat))}[kind]
     return int(candidates[np.argmin(np.abs(omega[candidates] - target))])
 
 

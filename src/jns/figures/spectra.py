@@ -8,6 +8,7 @@ import xarray as xr
 
 from jns.figures import plt
 from jns.figures.waves import _pressure_colours
+from jns.laws import omega_c
 
 
 def spectrum_map_figure(runs: list[xr.Dataset]):
@@ -111,8 +112,7 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
                 color=colours.get(p_hat, "k"),
                 label=f"P = {p_hat:g}",
             )
-            omega_c = np.sqrt(p_hat)
-            scattering.axvline(omega_c, color=colours.get(p_hat, "k"), ls="--", lw=0.6)
+            scattering.axvline(omega_c(p_hat), color=colours.get(p_hat, "k"), ls="--", lw=0.6)
         if len(width):
             anchor = width.loc[width.omega_spectral.idxmin()]
             guide = np.geomspace(width.omega_spectral.min(), width.omega_spectral.max(), 10)

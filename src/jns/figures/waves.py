@@ -20,7 +20,7 @@ from jns.analysis.waves import (
     runs_at,
 )
 from jns.figures import plt
-from jns.laws import wave_modulus
+from jns.laws import omega_c, wave_modulus
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 
 LABELS = {"alpha_hat": r"$\hat\alpha$", "k_hat": r"$\hat k$", "c_hat": r"$\hat c$"}
@@ -558,7 +558,7 @@ def tile_size_figure(
     fig, axes = plt.subplots(
         len(polarizations), 1, figsize=(5.5, 3.6 * len(polarizations)), squeeze=False, layout="constrained"
     )
-    omega_c = np.sqrt(p_hat)
+    crossover = omega_c(p_hat)
     for ax, polarization in zip(axes[:, 0], polarizations):
         at = sel[sel.polarization == polarization]
         for n, curve in at.groupby("N"):
@@ -579,7 +579,7 @@ def tile_size_figure(
             speed, length = np.nanmedian(curve.c_hat), np.nanmedian(curve.tile_length)
             low, high = at.omega_over_omega_c.min(), at.omega_over_omega_c.max()
             for m in (1, 2, 3):
-                ratio = m * np.pi * speed / length / omega_c
+                ratio = m * np.pi * speed / length / crossover
                 if low / 1.5 <= ratio <= high * 1.5:
                     ax.axvline(ratio, color=colour, ls=":", lw=0.8)
         for n, curve in long_sel[long_sel.polarization == polarization].groupby("N"):

@@ -39,7 +39,7 @@ from scipy.spatial import cKDTree
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.lammps_session import new_lammps, template
-from jns.laws import particle_measure
+from jns.laws import box_for, particle_measure
 from jns.matrices import stiffness_matrix
 from jns.packings.physics import (
     LARGE_DIAMETER,
@@ -100,12 +100,6 @@ def initial_positions(rng: np.random.Generator, n: int, box: np.ndarray, cells: 
     position = rng.uniform(0.0, (width, box[1]), size=(n, 2))
     position[:, 0] += (np.arange(n) % cells) * width
     return position
-
-
-def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
-    """The periodic box (L_x, L_y), L_x = aspect L_y, holding ``total_area`` of disks at ``phi``."""
-    side_y = float(np.sqrt(total_area / (phi * aspect)))
-    return np.array([aspect * side_y, side_y])
 
 
 class _Relaxer:
