@@ -6,7 +6,8 @@ import pytest
 from conftest import triangular_crystal
 from scipy.optimize import newton
 
-from jns.waves.channel import POLARIZATIONS, tile_channel
+from jns.space import POLARIZATIONS
+from jns.waves.channel import tile_channel
 from jns.waves.coherent import (
     dominance_region,
     measure_fields,

@@ -56,3 +56,10 @@ def test_as_space_passes_a_space_and_refuses_a_second_periodicity():
     assert space.as_space(np.array([2.0, 2.0])).periodic == (True, True)
     with pytest.raises(JnsError, match="given with periodic"):
         space.as_space(channel, (True, True))
+
+
+def test_the_polarizations_are_the_axes_a_wave_along_x_moves():
+    assert space.POLARIZATIONS == {"compression": 0, "shear": 1}
+    space.check_polarization("shear")
+    with pytest.raises(JnsError, match="unknown polarization 'bend': choose compression or shear"):
+        space.check_polarization("bend")

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from jns.errors import JnsError
+from jns.space import POLARIZATIONS
 from jns.waves import frequency as wave_frequency
-from jns.waves.channel import POLARIZATIONS, tile_channel
+from jns.waves.channel import tile_channel
 from jns.waves.fits import fit_wave, measure
 from jns.waves.frequency import steady_state, steady_states
 from jns.waves.run import Settings, estimate_waves, plan_channel

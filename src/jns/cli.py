@@ -74,7 +74,7 @@ def _cmd_packing(args) -> None:
 
 def _cmd_modes(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing, write_modes
-    from jns.matrices import DASHPOT_MODELS
+    from jns.matrices import check_dashpots
     from jns.modes.solve import check_modes_size, solve_modes, validate_mode_request
     from jns.packings.physics import packing_record
 
@@ -85,8 +85,7 @@ def _cmd_modes(args) -> None:
         )
     for gamma_hat in args.gamma_hat:
         validate_mode_request(gamma_hat, args.omega_max, args.method, args.springs)
-    if args.dashpots not in DASHPOT_MODELS:
-        raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+    check_dashpots(args.dashpots)
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
     # each solve's memory checked (one at a time), their time summed
@@ -183,10 +182,9 @@ def _cmd_wave(args) -> None:
                 args.solver,
                 args.unwrap,
             )
-    from jns.matrices import DASHPOT_MODELS
+    from jns.matrices import check_dashpots
 
-    if args.dashpots not in DASHPOT_MODELS:
-        raise JnsError(f"unknown dashpot model {args.dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+    check_dashpots(args.dashpots)
     if args.dashpots != "full" and args.solver == "lammps":
         raise JnsError(
             "--dashpots normal needs --solver frequency: the LAMMPS bond style has the full dashpots"

@@ -56,6 +56,18 @@ def check_gamma_hat(gamma_hat) -> None:
         )
 
 
+def check_springs(springs) -> None:
+    """Refuse a spring model not in SPRING_MODELS."""
+    if springs not in SPRING_MODELS:
+        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+
+
+def check_dashpots(dashpots) -> None:
+    """Refuse a dashpot model not in DASHPOT_MODELS."""
+    if dashpots not in DASHPOT_MODELS:
+        raise JnsError(f"unknown dashpot model {dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+
+
 def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr_matrix:
     """The symmetric dim N x dim N matrix with contact blocks ``blocks`` (n_contacts, dim, dim)."""
     i, j = contacts.i.astype(np.int32), contacts.j.astype(np.int32)
@@ -76,8 +88,7 @@ def assemble(contacts: Contacts, blocks: np.ndarray, n_particles: int) -> sp.csr
 def stiffness_blocks(contacts: Contacts, springs: str = "unstressed") -> np.ndarray:
     """The spring block of each contact (n_contacts, dim, dim): n n^T (``unstressed``), or with
     the pre-stress term - (f / r)(I - n n^T) (``stressed``)."""
-    if springs not in SPRING_MODELS:
-        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    check_springs(springs)
     n = contacts.normal
     nn = n[:, :, None] * n[:, None, :]
     if springs == "unstressed":
@@ -93,8 +104,7 @@ def stiffness_matrix(contacts: Contacts, n_particles: int, springs: str = "unstr
 
 def damping_blocks(contacts: Contacts, dashpots: str = "full") -> np.ndarray:
     """The dashpot block of each contact: I (``full``) or n n^T (``normal``)."""
-    if dashpots not in DASHPOT_MODELS:
-        raise JnsError(f"unknown dashpot model {dashpots!r}: choose one of {', '.join(DASHPOT_MODELS)}")
+    check_dashpots(dashpots)
     if dashpots == "normal":
         n = contacts.normal
         return n[:, :, None] * n[:, None, :]

@@ -6,7 +6,8 @@ run through the same code. A periodic axis wraps with its side; a non-periodic o
 channel's propagation axis) has no images.
 
 Degrees of freedom are ordered particle by particle, ``dof = dim * i + axis``
-((x_0, y_0, x_1, y_1, ...) in 2D, (x_0, y_0, z_0, ...) in 3D).
+((x_0, y_0, x_1, y_1, ...) in 2D, (x_0, y_0, z_0, ...) in 3D). A wave along x (axis 0) is
+polarized along the axis :data:`POLARIZATIONS` names.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from jns.errors import JnsError
 
 DIMENSIONS = (2, 3)
 AXES = "xyz"
+# the displacement axis of each polarization of a wave along x (axis 0)
+POLARIZATIONS = {"compression": 0, "shear": 1}
 
 
 @dataclass(frozen=True, eq=False)
@@ -83,6 +86,12 @@ def as_space(box, periodic_axes=None) -> Space:
             )
         return box
     return periodic(box) if periodic_axes is None else Space(box, tuple(periodic_axes))
+
+
+def check_polarization(polarization) -> None:
+    """Refuse a polarization not in POLARIZATIONS."""
+    if polarization not in POLARIZATIONS:
+        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
 
 
 def dof(particle, axis, dim: int):

@@ -10,7 +10,7 @@ import xarray as xr
 
 from jns import laws
 from jns.errors import SharedCell
-from jns.waves.channel import POLARIZATIONS
+from jns.space import POLARIZATIONS
 from jns.waves.coherent import measure_fields, pool_slabs
 from jns.waves.protocol import PROTOCOL
 from jns.waves.quality import METHOD_SUFFIX, METHODS, bragg_index, near_bragg, run_filter

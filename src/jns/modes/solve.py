@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from jns.errors import JnsError
-from jns.matrices import SPRING_MODELS, check_gamma_hat, damping_matrix, stiffness_matrix
+from jns.matrices import check_gamma_hat, check_springs, damping_matrix, stiffness_matrix
 from jns.modes.contour import WINDOW_SHARE, ContourIncomplete, contour_modes, memory_limit
 from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_bytes, dense_modes, in_window
 from jns.packings.physics import check_no_rattlers
@@ -39,8 +39,7 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
         raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
     if method not in METHODS:
         raise JnsError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
-    if springs not in SPRING_MODELS:
-        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    check_springs(springs)
 
 
 def check_modes_size(

@@ -42,8 +42,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from jns.errors import JnsError
+from jns.space import check_polarization
 
-POLARIZATIONS = ("compression", "shear")
 DIRECTIONS = ("x", "y")
 WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half width at half maximum
 BROADENING = 0.03  # default epsilon: every mode's line widened by epsilon omega (above the grid's 1.7% steps)
@@ -67,23 +67,20 @@ def validate_spectrum_request(
 ) -> None:
     """One-line errors for requests that cannot make a spectrum (the CLI's and the config's)."""
     # here, not above: every jns command imports this module, most without the matrices
-    from jns.matrices import DASHPOT_MODELS, SPRING_MODELS, check_gamma_hat
+    from jns.matrices import check_dashpots, check_gamma_hat, check_springs
 
     check_gamma_hat(gamma_hat)
     if not (math.isfinite(broadening) and 0 <= broadening < BROADENING_MAX):
         raise JnsError(f"broadening must be in [0, {BROADENING_MAX:g}), got {broadening}")
     if gamma_hat == 0 and broadening == 0:
         raise JnsError("gamma_hat = 0 needs broadening > 0 (else the spectrum is a sum of delta peaks)")
-    if polarization not in POLARIZATIONS:
-        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    check_polarization(polarization)
     if not (math.isfinite(k_max) and 0 < k_max <= K_MAX):
         raise JnsError(f"k_max must be in (0, 2 pi] (no wave shorter than one disk diameter), got {k_max}")
     if omegas is not None and not all(math.isfinite(w) and w > 0 for w in omegas):
         raise JnsError("every --omega must be a finite number > 0")
-    if springs not in SPRING_MODELS or dashpots not in DASHPOT_MODELS:
-        raise JnsError(
-            f"choose springs from {', '.join(SPRING_MODELS)} and dashpots from {', '.join(DASHPOT_MODELS)}"
-        )
+    check_springs(springs)
+    check_dashpots(dashpots)
 
 
 def wavevector_counts(box, k_max: float) -> list[int]:
@@ -382,8 +379,7 @@ def measure_spectra(
 ) -> dict[str, Spectrum]:
     """:func:`measure_spectrum` of each of ``polarizations``, from one factorisation per frequency."""
     for polarization in polarizations:
-        if polarization not in POLARIZATIONS:
-            raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+        check_polarization(polarization)
     ks = wavevectors(box, k_max)
     every = np.concatenate(list(ks.values()))
     omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))

@@ -22,9 +22,6 @@ from jns.contacts import Contacts, candidate_pairs, find_contacts, touching
 from jns.errors import JnsError
 from jns.packings.physics import Packing
 
-# the displacement component the wall drives
-POLARIZATIONS = {"compression": 0, "shear": 1}
-
 
 @dataclass
 class Channel:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from jns.waves.channel import POLARIZATIONS
+from jns.space import POLARIZATIONS
 from jns.waves.protocol import PROTOCOL, Protocol
 
 

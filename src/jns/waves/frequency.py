@@ -33,7 +33,8 @@ import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
 from jns.matrices import assemble, damping_blocks, damping_times, stiffness_blocks
-from jns.waves.channel import POLARIZATIONS, Channel
+from jns.space import POLARIZATIONS
+from jns.waves.channel import Channel
 
 
 @dataclass

@@ -24,10 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
-from jns.matrices import SPRING_MODELS, rest_lengths
-from jns.waves.channel import POLARIZATIONS, Channel
+from jns.matrices import check_springs, rest_lengths
+from jns.space import POLARIZATIONS
+from jns.waves.channel import Channel
 from jns.waves.dft import GatedDFT, drive_timing
 from jns.waves.protocol import PROTOCOL, Protocol
 
@@ -84,8 +84,7 @@ class ChannelSystem:
         bond_style: str = "jns/network",
         threads: int = 1,
     ):
-        if springs not in SPRING_MODELS:
-            raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+        check_springs(springs)
         if bond_style not in BOND_STYLES or (bond_style == "harmonic" and gamma_hat != 0):
             raise ValueError(f"bond style {bond_style!r} with gamma_hat {gamma_hat}")
         self.channel = channel

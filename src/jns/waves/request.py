@@ -6,8 +6,9 @@ import math
 import os
 
 from jns.errors import JnsError
-from jns.matrices import SPRING_MODELS, check_gamma_hat, damping_matrix, spectral_norm, stiffness_matrix
-from jns.waves.channel import POLARIZATIONS, Channel
+from jns.matrices import check_gamma_hat, check_springs, damping_matrix, spectral_norm, stiffness_matrix
+from jns.space import check_polarization
+from jns.waves.channel import Channel
 from jns.waves.fits import UNWRAP_MODES
 from jns.waves.protocol import channel_length
 
@@ -84,8 +85,7 @@ def validate_wave_request(
     unwrap: str = "slabs",
 ) -> None:
     """One-line errors for requests that cannot make a wave run."""
-    if polarization not in POLARIZATIONS:
-        raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
+    check_polarization(polarization)
     check_gamma_hat(gamma_hat)
     if not math.isfinite(omega_hat) or omega_hat <= 0:
         raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
@@ -96,8 +96,7 @@ def validate_wave_request(
         )
     if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 1):
         raise JnsError(f"tiles must be an integer >= 1 or 'auto', got {tiles!r}")
-    if springs not in SPRING_MODELS:
-        raise JnsError(f"unknown spring model {springs!r}: choose one of {', '.join(SPRING_MODELS)}")
+    check_springs(springs)
     if not math.isfinite(dt) or dt <= 0:
         raise JnsError(f"the time step must be > 0, got {dt}")
     if solver == "lammps" and not 2 * math.pi / omega_hat / dt <= MAX_PERIOD_STEPS:

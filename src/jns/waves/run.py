@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from jns.packings.physics import Packing, packing_fraction, packing_record
-from jns.waves.channel import POLARIZATIONS, Channel, channel_plan, first_tiles, tile_channel
+from jns.space import POLARIZATIONS
+from jns.waves.channel import Channel, channel_plan, first_tiles, tile_channel
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
 from jns.waves.frequency import SharedEliminations, steady_states
