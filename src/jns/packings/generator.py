@@ -46,13 +46,13 @@ from scipy.spatial import cKDTree
 from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.lammps_session import new_lammps, template
+from jns.laws import box_for, particle_measure
 from jns.matrices import stiffness_matrix
 from jns.packings.physics import (
     LARGE_DIAMETER,
     SMALL_DIAMETER,
     Packing,
     bidisperse_diameters,
-    disk_area,
     net_forces,
     packing_fraction,
     phi_guess,
@@ -62,6 +62,7 @@ from jns.packings.physics import (
     wrap_positions,
 )
 from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first slope
+from jns.space import norm
 
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
@@ -93,7 +94,7 @@ def validate_request(n: int, p_hat: float, aspect: float = 1.0, seed: int = 0) -
         raise JnsError(f"P_hat must lie in [{P_HAT_MIN:g}, 0.5], got {p_hat!r}")
     if not (np.isfinite(aspect) and aspect >= 1.0):
         raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
-    width = box_for(disk_area(bidisperse_diameters(n)), phi_guess(p_hat), aspect)[1]
+    width = box_for(particle_measure(bidisperse_diameters(n), 2), phi_guess(p_hat), aspect)[1]
     if width < MIN_WIDTH:
         raise JnsError(
             f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
@@ -109,12 +110,6 @@ def initial_positions(rng: np.random.Generator, n: int, box: np.ndarray, cells: 
     position = rng.uniform(0.0, (width, box[1]), size=(n, 2))
     position[:, 0] += (np.arange(n) % cells) * width
     return position
-
-
-def box_for(total_area: float, phi: float, aspect: float) -> np.ndarray:
-    """The periodic box (L_x, L_y), L_x = aspect L_y, holding ``total_area`` of disks at ``phi``."""
-    side_y = float(np.sqrt(total_area / (phi * aspect)))
-    return np.array([aspect * side_y, side_y])
 
 
 class _Relaxer:
@@ -224,7 +219,7 @@ def newton_balance(
         if rattler.all():  # no contact network left (decompressed past jamming): nothing balanced
             return position, False
         force = net_forces(contacts, n)
-        if np.hypot(*force.T).max() <= force_tolerance:
+        if norm(force).max() <= force_tolerance:
             return position, True
         free = np.repeat(~rattler, 2)
         free[2 * np.argmin(rattler) + np.arange(2)] = False  # the pin: first non-rattler
@@ -325,7 +320,7 @@ def generate_packing(
     n_removed = int(rattler.sum())
     position, live_diameter = position[~rattler], live_diameter[~rattler]
     contacts = find_contacts(position, live_diameter, box)
-    max_force = float(np.hypot(*net_forces(contacts, len(live_diameter)).T).max())
+    max_force = float(norm(net_forces(contacts, len(live_diameter))).max())
     if max_force > force_tolerance:  # recomputed from the rounded, wrapped positions of the file
         raise RuntimeError(f"packing not force-balanced: max |F| = {max_force:.3g} > {force_tolerance:g}")
     z_mean = 2.0 * len(contacts) / len(live_diameter)
@@ -333,7 +328,7 @@ def generate_packing(
         "P_hat": p_now,
         "P_hat_target": float(p_hat),
         "rms_overlap": rms_overlap(contacts.overlap),
-        "phi": disk_area(diameter) / float(box[0] * box[1]),
+        "phi": particle_measure(diameter, 2) / float(box[0] * box[1]),
         "phi_without_rattlers": packing_fraction(live_diameter, box),
         "z_mean": z_mean,
         "seed": int(seed),
@@ -367,7 +362,7 @@ def _search(
     (positions, diameters of the living particles, box, P_hat, rattler mask), or _Stalled.
     ``work`` sums the FIRE steps, Newton runs and search steps of every search."""
     n = len(diameter)
-    total_area = disk_area(diameter)  # rattlers still count in phi after their removal
+    total_area = particle_measure(diameter, 2)  # rattlers still count in phi after their removal
     phi = phi_guess(p_hat)
     box = box_for(total_area, phi, aspect)
     system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
