@@ -1,5 +1,5 @@
 # Two entry points, each creating .venv/ at the repository root when it is missing:
-#   make reproduce   run the study on config/config.yaml (snakemake --cores 2)
+#   make reproduce   run the study on config/config.yaml (snakemake --cores 2 ...)
 #   make test        run the test suite
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -15,9 +15,13 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps -e ".[test]"
 	touch $(STAMP)
 
-# Snakemake's scheduling options: the workflow profile profiles/default/config.yaml
+# The greedy scheduler: Snakemake's default ILP one solves a linear program at each scheduling
+# round, which on 2 cores costs more CPU than it saves. The job rate limit checked every 10 s:
+# with Snakemake's default (100/1s) every finished job starts one more chain of once-a-second
+# rechecks, each stat-ing the inputs of every ready job (the cubes' thousands); by the end of the
+# default study about 100 rounds a second took a quarter of both cores (13 of 75 CPU minutes).
 reproduce: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/snakemake --cores $(CORES) --scheduler greedy --max-jobs-per-timespan 1000/10s
 
 test: $(STAMP) lint
 	$(BIN)/pytest

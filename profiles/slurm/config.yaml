@@ -11,6 +11,9 @@ retries: 1                     # one resubmission after a node failure or a time
 rerun-incomplete: true
 keep-going: true               # one failed run does not stop the sweep
 printshellcmds: true
+# rechecks of the queue every 10 s, not every second: at Snakemake's default (100/1s) each
+# finished job starts one more chain of rechecks (see the Makefile)
+max-jobs-per-timespan: "1000/10s"
 # Per-job requests: the simulation rules size theirs from jns.plan (mem_mb: the measured peaks
 # of the default study scaled with size; runtime: three times the estimate, at least
 # 10 minutes; see workflow/rules/common.smk). Everything else is small (under 300 MB and

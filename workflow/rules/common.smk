@@ -80,8 +80,8 @@ MODES = [run_path("modes", modes) for modes in mode_runs(config)]
 
 
 def job_name(packing_job):
-    """A packing's name in rule names and logs: its file's stem, or imported/<label> (a label may
-    be any generated packing's name)."""
+    """A packing's name in the names of its jobs and logs (its file's stem, or imported/<label>,
+    since a label may be any generated packing's name)."""
     if "label" in packing_job:
         return f"imported/{packing_job['label']}"
     return Path(run_path("packing", packing_job)).stem
