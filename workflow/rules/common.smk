@@ -99,7 +99,7 @@ def mode_job(batch):
     return {
         "rule": rule_name("modes_of", name),
         "name": name,
-        "packing": run_path("packing", {"aspect": 1, **batch}),
+        "packing": run_path("packing", batch),
         "outputs": [run_path("modes", run) for run in batch["runs"]],
         "gamma_hat": " ".join(fmt(run["gamma_hat"]) for run in batch["runs"]),
         "mem_mb": memory_mb("modes", batch, config),
