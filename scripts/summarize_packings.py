@@ -24,7 +24,14 @@ COLUMNS = [
     "n_rattlers_removed",
     "max_force",
     "source_pressure",
+    "source_P_hat",
 ]
+
+
+def _g(value):
+    """A number to six digits, or '' as it is."""
+    return f"{value:.6g}" if value != "" else ""
+
 
 with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as out:
     writer = csv.DictWriter(out, fieldnames=COLUMNS)
@@ -57,5 +64,7 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
                 "max_force": f"{measured['max_force']:.3g}",
                 # an imported file's own pressure (the authors' P: rattlers included)
                 "source_pressure": packing.attrs.get("source_pressure", ""),
+                # and jns' P_hat of the file as it is (its rattlers and their contacts kept)
+                "source_P_hat": _g(packing.attrs.get("source_P_hat", "")),
             }
         )

@@ -129,3 +129,78 @@ def test_a_collapsed_log_axis_is_spread_over_a_decade(tmp_path):
     ax.text(1, 0.14, "2")
     save(fig, [tmp_path / "f.png"])
     assert ax.get_ylim() == pytest.approx((0.8510409005476017 / 10**0.5, 0.8510409005476018 * 10**0.5))
+
+
+def modes_table(pressures, seeds, n=20, gammas=(0.01, 0.1)):
+    """A synthetic modes cube: 2n modes per (P_hat, seed, gamma_hat), beta = gamma omega^2,
+    two of them zero modes."""
+    import xarray as xr
+
+    pieces = []
+    for p_hat in pressures:
+        for seed in seeds:
+            for gamma_hat in gammas:
+                omega = np.concatenate([[0.0, 0.0], np.geomspace(0.01, 2.0, 2 * n - 2)])
+                pieces.append(
+                    xr.Dataset(
+                        {"omega_hat": ("mode", omega), "beta_hat": ("mode", gamma_hat * omega**2)},
+                        coords={
+                            name: ("mode", np.full(2 * n, value))
+                            for name, value in (
+                                ("P_hat", p_hat),
+                                ("gamma_hat", gamma_hat),
+                                ("N", n),
+                                ("N_particles", n),
+                                ("seed", seed),
+                            )
+                        },
+                    )
+                )
+    return xr.concat(pieces, dim="mode")
+
+
+def test_the_imported_packings_figure_sets_each_beside_jns_nearest_pressure(tmp_path):
+    """Summaries and modes cubes of both kinds: the descriptor row, then one column per imported
+    packing with jns' packings at the nearest P_hat; without modes, the descriptor row alone."""
+    from jns.figures import save
+    from jns.figures.imported import cumulative_states, nearest_pressure, packings_figure
+
+    assert nearest_pressure(0.00121, (0.001, 0.002, 0.1)) == 0.001
+    assert nearest_pressure(0.217, (0.001, 0.1)) == 0.1 and np.isnan(nearest_pressure(0.1, ()))
+    omega, fraction = cumulative_states(np.array([0.3, 0.0, 0.1, 0.2]), 2)
+    assert omega.tolist() == [0.1, 0.2, 0.3] and fraction.tolist() == [0.25, 0.5, 0.75]
+
+    generated = pd.DataFrame(
+        {"P_hat": [0.001, 0.01, 0.1], "phi": [0.84, 0.85, 0.88], "z_mean": [4.1, 4.4, 5.2], "N": 20}
+    )
+    imported = pd.DataFrame(
+        {
+            "P_hat": [0.0012, 0.2],
+            "phi": [0.84, 0.9],
+            "z_mean": [4.1, 5.5],
+            "N": 20,
+            "source_pressure": [0.0011, 0.2],
+        }
+    )
+    fig = packings_figure(
+        generated,
+        imported,
+        modes_table((0.001, 0.01, 0.1), (1, 2)),
+        modes_table((0.0012, 0.2), (1,)),
+        name="their packings",
+    )
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert titles == [r"$\hat P$ = 0.0012 (jns: 0.001)", r"$\hat P$ = 0.2 (jns: 0.1)"]
+    spectrum = next(ax for ax in fig.axes if ax.get_title().startswith(r"$\hat P$ = 0.0012"))
+    lines = [line for line in spectrum.get_lines() if line.get_marker() not in ("None", "", None)]
+    assert len(lines) == 3  # two jns seeds and the imported packing, zero modes left out
+    assert all(len(line.get_xdata()) == 38 for line in lines)
+    assert [text.get_text() for text in spectrum.get_legend().get_texts()] == [
+        r"jns, $\hat P$ = 0.001",
+        r"their packings, $\hat P$ = 0.0012",
+    ]
+    save(fig, [tmp_path / "f.png", tmp_path / "f.pdf"])
+    assert (tmp_path / "f.png").stat().st_size > 0 and (tmp_path / "f.pdf").stat().st_size > 0
+    alone = packings_figure(generated, imported.drop(columns="source_pressure"))
+    assert len(alone.axes) == 3 and alone.axes[2].texts[0].get_text() == "no source pressure"
+    plt.close(alone)

@@ -332,3 +332,4 @@ rule figures:
         rules.claims.output,
         rules.findings.output,
         SPECTRA_FIGURES,
+        IMPORTED_FIGURE,

@@ -123,3 +123,35 @@ rule imported:
     input:
         IMPORTED_SUMMARY,
         list(IMPORTED_CUBES.values()),
+
+
+rule figure_imported_packings:
+    """The imported packings beside jns' own: phi, z and their own pressure against P_hat, and
+    (with the modes stage) each one's damped modes and density of states beside jns' packings
+    at the nearest P_hat."""
+    input:
+        packings="results/packings/summary.csv",
+        imported_packings=IMPORTED_SUMMARY,
+        modes="results/cubes/modes.nc",
+        imported_modes=IMPORTED_CUBES.get("modes", []),
+    output:
+        png=report(
+            "results/figures/imported_packings.png",
+            caption="../report/imported_packings.rst",
+            category="Imported packings",
+        ),
+        pdf="results/figures/imported_packings.pdf",
+    log:
+        "logs/figures/imported_packings.log",
+    benchmark:
+        "benchmarks/figures/imported_packings.tsv"
+    conda:
+        ENV
+    params:
+        name=config.get("imported_packings", {}).get("name", "imported packings"),
+    script:
+        "../../scripts/figure_imported_packings.py"
+
+
+# in the figures (figures.smk) when the config has imported packings
+IMPORTED_FIGURE = rules.figure_imported_packings.output if IMPORTED else []
