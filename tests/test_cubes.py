@@ -228,3 +228,26 @@ def test_the_cube_splits_into_dense_routes_and_joins_back():
         assert (part.filtered != "not run").all()
         assert set(part.omega_hat.dims) == {"P_hat", "omega_over_omega_c"}
     xr.testing.assert_identical(join_waves(parts.values()), cube)
+
+
+def test_a_long_packing_made_of_copies_of_a_block_repeats_at_the_block():
+    """An imported long packing (2000 d) made of copies of a 100 d block (x_period), cut to a
+    channel of 600 d: a fit past the first block measures a tiling and is filtered; its Bragg
+    index is k x_period / pi; one inside it stays."""
+    import math
+
+    block = {"aspect": 36.0, "N": 80000, "tiles": 1, "tile_length": 2000.0, "x_period": 100.0}
+    block |= {"channel_length": 600.0}
+    runs = [
+        run(omega_hat=0.1, fit_end=90.0, k_hat=math.pi / 100 * 1.5, **block),
+        run(omega_hat=0.2, fit_end=150.0, **block),
+    ]
+    cube = waves_cube(runs)
+    cell = CELL | {"channel": "long", "N": round(80000 / 36)}
+    filtered = cube.filtered.sel(cell)
+    assert filtered.sel(omega_over_omega_c=ratio(0.1, 0.1)) == ""
+    assert filtered.sel(omega_over_omega_c=ratio(0.2, 0.1)) == "past one copy"
+    run_cell = {key: value for key, value in cell.items() if key != "fit"}  # per run, not per fit
+    assert float(cube.bragg_index.sel(run_cell).sel(omega_over_omega_c=ratio(0.1, 0.1))) == pytest.approx(1.5)
+    assert float(cube.x_period.sel(run_cell).sel(omega_over_omega_c=ratio(0.1, 0.1))) == 100.0
+    assert {"long_name", "units"} <= set(cube.x_period.attrs)

@@ -402,3 +402,47 @@ def test_fetch_writes_a_file_only_when_its_checksum_matches(tmp_path, monkeypatc
     err = capsys.readouterr().err.splitlines()
     assert "but 2222" in err[0] and f"{served.parent / 'other.mat'} not found: JNS_IMPORT_DIR=" in err[1]
     assert list(out.parent.iterdir()) == []
+
+
+def test_a_source_made_of_copies_of_a_block_records_the_blocks_period(tmp_path, original, capsys):
+    """The authors' long channels are copies of one block along x: a jns packing copied 5 times
+    (rattler-free; the copies' x shifted by multiples of its length, in the authors' layout) imports
+    with x_period its length and x_copies 5; the packing itself, and one disk moved, are no tiling."""
+    from jns.packings.sources import x_period
+
+    copies = 5
+    block = Packing(
+        position=np.concatenate([original.position + [k * original.box[0], 0.0] for k in range(copies)]),
+        diameter=np.tile(original.diameter, copies),
+        box=original.box * [copies, 1],
+        attrs={"P_hat": original.attrs["P_hat"]},
+    )
+    source = tmp_path / "channel.mat"
+    scipy.io.savemat(source, authors_layout(block))
+    out = tmp_path / "channel.nc"
+    aspect = float(block.box[0] / block.box[1])
+    p_hat = f"{import_packing(read_source(source)).attrs['P_hat']:.3g}"
+    study = ["--p-hat", p_hat, "--aspect", f"{aspect:.4g}", "--x-period", f"{original.box[0]:.4g}"]
+    assert main(["import", str(source), *study, "--out", str(out)]) == 0
+    a = read_packing(out).attrs
+    assert a["x_copies"] == copies and a["x_period"] == pytest.approx(original.box[0], rel=1e-12)
+    out.unlink()
+    # a study declares a long box's aspect, and its declared shape is checked
+    for options, message in (
+        (["--p-hat", p_hat], f"a long box (L_x / L_y = {aspect:.4g}): declare its aspect (--aspect)"),
+        (study[:2] + ["--aspect", f"{1.1 * aspect:.4g}"], "its L_x / L_y is"),
+        (study[:4] + ["--x-period", f"{block.box[0]:.6g}"], "its repeat length along x is"),
+    ):
+        capsys.readouterr()
+        assert main(["import", str(source), *options, "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("jns import: error: ") and message in err and err.count("\n") == 1, err
+        assert not out.exists()
+    assert x_period(original.position, original.diameter, original.box) == (float(original.box[0]), 1)
+    moved = block.position.copy()
+    moved[7, 1] += 1e-3
+    assert x_period(moved, block.diameter, block.box) == (float(block.box[0]), 1)
+    # a copy of another size is no copy either
+    sizes = block.diameter.copy()
+    sizes[original.n + 3] = 1.0 if sizes[3] != 1.0 else 1.4
+    assert x_period(block.position, sizes, block.box)[1] == 1

@@ -209,23 +209,29 @@ def test_file_names_follow_the_one_scheme_per_stage():
 
 
 def test_the_papers_packings_config_validates_and_plans_without_the_network():
-    """config/authors.yaml: the authors' seven tiles at the default study's wave grid, frequency
-    domain, pinned by commit and sha256; planned from the config alone (no file is read)."""
+    """config/authors.yaml: the authors' seven tiles and their 35 long channels (copies of a
+    100 d block, their waves only) at the default study's wave grid, frequency domain, pinned by
+    commit and sha256; planned from the config alone (no file is read)."""
     from jns.config import load_config, validate_config
     from jns.plan import imported_files, imported_wave_runs, run_path
 
     config = validate_config(load_config(ROOT / "config" / "authors.yaml"))
     default = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    files = imported_files(config)
-    assert len(files) == 7 and all(f["N"] == 400 and len(f["sha256"]) == 64 for f in files)
+    files = [f for f in imported_files(config) if f["N"] == 400]
+    channels = [f for f in imported_files(config) if f["N"] == 80000]
+    assert len(files) == 7 and len(channels) == 35 and len(imported_files(config)) == 42
+    assert all(len(f["sha256"]) == 64 for f in files + channels)
     assert all(
         f["url"].startswith("https://raw.githubusercontent.com/ColtonKawamura/GranMA/a0ca742")
-        and f["url"].endswith(f"/in/2d_tile_20by20/tiles/{f['label']}.mat")
-        for f in files
+        and f["url"].endswith(f"/in/{folder}/{f['label']}.mat")
+        for folder, group in (("2d_tile_20by20/tiles", files), ("2d_tiled_2000by40", channels))
+        for f in group
     )
+    assert all(f["stages"] == ["waves"] and f["x_period"] == 100 and f["aspect"] > 30 for f in channels)
+    assert sorted({f["seed"] for f in channels}) == [1, 2, 3, 4, 5]
     grid = ("polarizations", "gamma_hat", "omega_over_omega_c", "omega_hat_max", "tiles", "dt", "unwrap")
     assert all(config["waves"][key] == default["waves"][key] for key in grid)
-    runs = imported_wave_runs(config)
+    runs = [run for run in imported_wave_runs(config) if run["N"] == 400]
     assert {run["solver"] for run in runs} == {"frequency"}
     # the drives: ratio x P_hat^(1/2) of each file's declared P_hat, up to omega_hat_max
     top = [run for run in runs if run["P_hat"] == 0.217]
@@ -233,10 +239,14 @@ def test_the_papers_packings_config_validates_and_plans_without_the_network():
     assert run_path("wave", top[0]) == (
         "results/waves/frequency/compression/imported/2D_N400_P0.1_Width20_Seed1_gamma0.001_w0.1.nc"
     )
+    # the channels: only drives whose channel fits in one 100 d block, all above omega_c (none
+    # on the five softest, P_hat about 1.8e-4)
+    long = [run for run in imported_wave_runs(config) if run["label"] in {f["label"] for f in channels}]
+    assert all(run["aspect"] > 30 and run["x_period"] == 100 and run["ratio"] >= 2 for run in long)
+    assert len({run["label"] for run in long}) == 30 and min(run["P_hat"] for run in long) > 5e-4
     rows = {row["stage"]: row for row in plan(config)}
-    assert rows["import"]["jobs"] == 7 and rows["wave (frequency, imported)"]["jobs"] == 7
-    assert rows["modes (imported)"]["jobs"] == 7 * 6 and rows["wave (frequency)"]["jobs"] == 7 * 3
-    assert 0 < rows["wave (frequency, imported)"]["core_hours"] < rows["wave (frequency)"]["core_hours"]
+    assert rows["import"]["jobs"] == 42 and rows["wave (frequency, imported)"]["jobs"] == 7 + 30
+    assert rows["modes (imported)"]["jobs"] == 7 and rows["wave (frequency)"]["jobs"] == 7 * 3
     result = subprocess.run(
         [sys.executable, "-m", "jns", "plan", str(ROOT / "config" / "authors.yaml")],
         capture_output=True,
@@ -260,7 +270,8 @@ def test_imported_files_are_named_apart_and_refused_when_ambiguous():
     assert run_path("spectrum", spectrum) == "results/spectra/full/compression/imported/mine_gamma0.nc"
     assert modes["seed"] == -1 and modes["P_hat"] == 0.02
     stages = {row["stage"]: row["jobs"] for row in plan(config)}
-    assert stages["modes (imported)"] == 6 and stages["spectrum (imported)"] == 3 * 2 * 2
+    # one modes job per packing (every gamma_hat), one spectrum job per damping and dashpot model
+    assert stages["modes (imported)"] == 1 and stages["spectrum (imported)"] == 3 * 2
     refused = {
         "label twice": ([one, {**one, "P_hat": 0.03}], "files.1: the label 'mine' is also file 0's"),
         "cell twice": (
@@ -301,3 +312,46 @@ def test_imported_files_are_named_apart_and_refused_when_ambiguous():
         assert str(err).startswith("imported_packings (run solver frequency") and "label mine" in str(err)
     else:
         raise AssertionError("a drive above the band: accepted")
+
+
+def test_an_imported_long_packing_runs_as_the_untiled_route_within_one_copy_of_its_block():
+    """A long imported file (80000 disks, aspect 36, copies of a 100 d block): its waves only, as
+    the untiled route's, N per square of its width, the drives whose channel fits in one block;
+    without x_period, in its whole box (more drives); a block without a long box is refused."""
+    from jns.config import validate_config
+    from jns.errors import JnsError
+    from jns.plan import fits_untiled, imported_mode_runs, imported_wave_runs
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    channel = {"label": "channel", "path": "c.mat", "sha256": "a" * 64, "N": 80000, "P_hat": 0.02, "seed": 1}
+    channel |= {"aspect": 36.2, "x_period": 100.0, "stages": ["waves"]}
+    tile = {"label": "tile", "path": "t.mat", "sha256": "b" * 64, "N": 400, "P_hat": 0.02, "seed": 1}
+    config["imported_packings"] = {"stages": ["modes", "waves"], "files": [channel, tile]}
+    validate_config(config)
+    assert {run["label"] for run in imported_mode_runs(config)} == {"tile"}
+    runs = imported_wave_runs(config)
+    long = [run for run in runs if run["label"] == "channel"]
+    assert long and all(run["N"] == 80000 / 36.2 and run["aspect"] == 36.2 for run in long)
+    width = tile_side(long[0]["N"], 0.02)
+    assert 50 < width < 60 and all(fits_untiled(run) for run in long)
+    assert all(
+        min(wave_channel({**run, "polarization": p})[0] for p in ("compression", "shear")) <= 100
+        for run in long
+    )
+    tiles = [run for run in runs if run["label"] == "tile"]
+    assert len(tiles) > len(long) and all(run["aspect"] == 1 and run["N"] == 400 for run in tiles)
+    whole = {**channel}
+    del whole["x_period"]
+    config["imported_packings"]["files"] = [whole, tile]
+    assert len([run for run in imported_wave_runs(config) if run["label"] == "channel"]) > len(long)
+    for bad, message in (
+        ({**channel, "aspect": 0.7}, "files.0.x_period: a repeat length is for a long packing"),
+        ({**channel, "stages": ["spectra"]}, "files.0.stages: spectra is not among imported_packings.stages"),
+    ):
+        config["imported_packings"]["files"] = [bad, tile]
+        try:
+            validate_config(config)
+        except JnsError as err:
+            assert str(err).startswith("imported_packings.") and message in str(err), err
+        else:
+            raise AssertionError(f"{bad}: accepted")

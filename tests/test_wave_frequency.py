@@ -126,6 +126,37 @@ def test_a_long_packing_is_cut_to_the_planned_length(long_packing):
     assert results["compression"].attrs["r2_phase"] > 0.99
 
 
+def test_a_long_packing_of_copies_of_a_block_repeats_at_the_block(tile_100):
+    """Twelve copies of a tile along x, with its x_period recorded (as jns import records it): the
+    channel cut from it is the same as without the record, but it repeats at the block's length
+    (its Bragg index k L_block / pi, its stability checked on two blocks) and a fit past the first
+    block is filtered."""
+    from jns.packings.physics import Packing
+    from jns.waves.quality import run_filter
+    from jns.waves.run import ChannelCache, run_waves
+
+    copies, side = 12, float(tile_100.box[0])
+    position = np.concatenate([tile_100.position + [k * side, 0.0] for k in range(copies)])
+    shape = dict(
+        position=position, diameter=np.tile(tile_100.diameter, copies), box=tile_100.box * [copies, 1]
+    )
+    plain, block = Packing(**shape), Packing(**shape, attrs={"x_period": side})
+    cache = ChannelCache(block)
+    cache.check_stability(0.1, 1.0, None, "unstressed")
+    assert cache.channel((1, 2 * side)).n == 2 * tile_100.n  # two blocks, not two copies of it all
+    settings = Settings(solver="frequency")
+    ours, theirs = (run_waves(p, ("compression",), 0.1, 1.0, settings)["compression"] for p in (block, plain))
+    np.testing.assert_array_equal(ours.amplitude, theirs.amplitude)
+    assert ours.attrs["dt_stable"] == pytest.approx(theirs.attrs["dt_stable"], rel=1e-4)
+    a = ours.attrs
+    assert a["x_period"] == side and theirs.attrs["x_period"] == copies * side
+    assert a["tiles"] == 1 and side < a["channel_length"] < copies * side
+    assert a["bragg_index"] == pytest.approx(a["k_hat"] * side / np.pi) and np.isnan(
+        theirs.attrs["bragg_index"]
+    )
+    assert (run_filter(a) == "past one copy") == (a["fit_end"] > side) and run_filter(theirs.attrs) == ""
+
+
 def test_an_implausibly_fast_fitted_wave_falls_back_to_unit_speed(tile_100, monkeypatch):
     """A trial fit with c_hat = omega / k far above any speed of the network (a shear fit mixed
     with compression) would ask for a channel hundreds of wavelengths long: k_hat = omega_hat."""

@@ -136,8 +136,8 @@ def test_configfile_is_that_config_alone_and_agrees_with_jns_plan(workflow_copy)
 
 
 def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
-    """config/authors.yaml with every stage and both solvers on its imported tiles: the
-    workflow's dry run (no network: nothing runs) makes the jobs `jns plan` counts."""
+    """config/authors.yaml with every stage and both solvers on its imported tiles (its channels:
+    the waves): the workflow's dry run (no network: nothing runs) makes the jobs `jns plan` counts."""
     import yaml
 
     from jns.config import validate_config
@@ -154,6 +154,9 @@ def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
         "dashpots": ["full"],
     }
     config["imported_packings"]["stages"] = ["modes", "waves", "spectra"]
+    # the tiles and one long channel (all 35 make a DAG too large for the test's time)
+    files = config["imported_packings"]["files"]
+    config["imported_packings"]["files"] = [f for f in files if f["N"] == 400] + [files[-1]]
     (workflow_copy / "every_stage.yaml").write_text(yaml.safe_dump(config))
     result = snakemake(
         workflow_copy, "-n", "--quiet", "rules", "--configfile", "every_stage.yaml", timeout=300
@@ -161,7 +164,8 @@ def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
     assert result.returncode == 0, result.stderr
     counts = job_counts(result.stdout + result.stderr)
     planned = {row["stage"]: row["jobs"] for row in plan(validate_config(config))}
-    assert counts["fetch_packing"] == counts["import_packing"] == planned["import"] == 7
+    # the seven tiles and the long channel (waves only: its own stages)
+    assert counts["fetch_packing"] == counts["import_packing"] == planned["import"] == 7 + 1
 
     # one modes job and one frequency-domain sweep per imported packing, in LAMMPS one per
     # packing and gamma_hat, under rule names of their own
@@ -171,7 +175,7 @@ def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
     assert jobs("modes_of_imported_") == planned["modes (imported)"] == 7
     assert counts["imported_spectrum"] == planned["spectrum (imported)"] == 7
     assert jobs("wave_lammps_imported_") == planned["wave (lammps, imported)"] > 0
-    assert jobs("wave_frequency_imported_") == planned["wave (frequency, imported)"] == 7
+    assert jobs("wave_frequency_imported_") == planned["wave (frequency, imported)"] == 7 + 1
     assert (
         counts["imported_waves_cube"] == counts["imported_modes_cube"] == counts["imported_spectra_cube"] == 1
     )

@@ -364,7 +364,7 @@ def _cmd_import(args) -> None:
         check_sha256(args.source, args.sha256)
     source = read_source(args.source, args.format, args.box)
     packing = import_packing(source)
-    declare(packing, args.n, args.p_hat, args.seed)
+    declare(packing, args.n, args.p_hat, args.seed, args.aspect, args.x_period)
     config = {
         "command": "import",
         "source": str(args.source),
@@ -374,6 +374,8 @@ def _cmd_import(args) -> None:
         "N": args.n,
         "P_hat": args.p_hat,
         "seed": args.seed,
+        "aspect": args.aspect,
+        "x_period": args.x_period,
     }
     write_packing(packing, args.out, config)
     a = packing.attrs
@@ -383,6 +385,11 @@ def _cmd_import(args) -> None:
         f"{a['n_rattlers_removed']} rattlers in {a['rattler_passes']} passes), P_hat {a['P_hat']:.6g} "
         f"(with rattlers {a['source_P_hat']:.6g}{own}), phi {a['phi']:.4f}, z {a['z_mean']:.3f}, "
         f"diameters {packing.diameter.min():g} to {packing.diameter.max():g} d"
+        + (
+            f", {a['x_copies']} copies of a block {a['x_period']:.6g} d long along x"
+            if a["x_copies"] > 1
+            else ""
+        )
     )
 
 
@@ -614,6 +621,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     im.add_argument(
         "--seed", type=int, default=None, help="the source's own seed or replicate number, recorded"
+    )
+    im.add_argument(
+        "--aspect",
+        type=float,
+        default=None,
+        help="refuse the source unless its box's L_x / L_y is within 1%% of this (a study's long packing)",
+    )
+    im.add_argument(
+        "--x-period",
+        type=float,
+        default=None,
+        help="refuse the source unless its repeat length along x (the block it is copies of; else L_x) is "
+        "within 1%% of this",
     )
     im.add_argument("--out", required=True, help="output NetCDF packing file")
     im.set_defaults(func=_cmd_import)

@@ -158,6 +158,13 @@ def _check_imported(config: dict) -> None:
                 "give the replicates distinct seeds"
             )
         labels[f["label"]], cells[cell] = k, k
+        extra = set(f.get("stages", [])) - set(c["stages"])
+        if extra:
+            raise JnsError(
+                f"{where}.stages: {', '.join(sorted(extra))} is not among imported_packings.stages"
+            )
+        if f.get("x_period") is not None and f.get("aspect", 1) <= 1:
+            raise JnsError(f"{where}.x_period: a repeat length is for a long packing (aspect above 1)")
     if "spectra" in c["stages"] and not config.get("spectra"):
         raise JnsError(
             "imported_packings.stages: spectra needs the spectra section (its gamma_hat, k_max, ...)"

@@ -275,6 +275,14 @@ properties:
             N: {type: integer, minimum: 3, description: "disks in the file, rattlers included"}
             P_hat: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "its measured P_hat (rattlers removed) to 1%: the study's index and omega_c"}
             seed: {type: integer, minimum: 0, description: "the source's own seed or replicate number (default: none, -1)"}
+            aspect: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "its box's L_x / L_y to 1% (checked); needed for a long box (above 1): its waves run as the untiled route's, on channels cut from it"}
+            x_period: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: "its repeat length along x to 1% (checked; default L_x): a file made of copies of one block along x repeats at the block"}
+            stages:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {enum: [modes, waves, spectra]}
+              description: "this file's stages, among the section's (default: the section's)"
           required: [label, sha256, N, P_hat]
           oneOf:
             - {required: [url], not: {required: [path]}}

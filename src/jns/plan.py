@@ -293,10 +293,14 @@ def fits_untiled(run: dict) -> bool:
     tiles): the untiled route runs only where it is untiled. Both polarizations of a drive run
     together (one job, one channel); a run whose channel needs copies (the other polarization,
     or a channel longer than the cap with the paper's wave speeds) has its fits filtered where
-    they reach past the first copy (jns.waves.quality.run_filter)."""
+    they reach past the first copy (jns.waves.quality.run_filter). One copy is the packing's
+    length, or for a packing made of copies of a block (an imported one:
+    jns.packings.sources.x_period) the block's, ``x_period``."""
     aspect = run.get("aspect", 1)
+    if aspect <= 1:
+        return True
     shortest = min(wave_channel({**run, "polarization": pol})[0] for pol in ("compression", "shear"))
-    return aspect == 1 or shortest <= aspect * tile_side(run["N"], run["P_hat"])
+    return shortest <= run.get("x_period", aspect * tile_side(run["N"], run["P_hat"]))
 
 
 def wave_cube_parts(config: dict) -> list[dict]:
@@ -346,8 +350,29 @@ def imported_packing_runs(config: dict) -> list[dict]:
 
 
 def _imported_stage(config: dict, stage: str) -> list[dict]:
+    """The imported packings whose stages (a file's own ``stages``, else the section's) include
+    ``stage``."""
     c = config.get("imported_packings")
-    return imported_packing_runs(config) if c and stage in c["stages"] else []
+    if not c:
+        return []
+    return [
+        run
+        for run, f in zip(imported_packing_runs(config), imported_files(config))
+        if stage in f.get("stages", c["stages"])
+    ]
+
+
+def imported_wave_packing(packing: dict, f: dict) -> dict:
+    """An imported packing's shape in its wave runs: as its run (:func:`imported_packing_runs`:
+    its own N, tiled from the packing as its box is), or for a long one (``aspect`` above 1, as
+    declared) the untiled route's, N per square of its width (N / aspect), its aspect and, when
+    it is made of copies of a block, the block's length ``x_period`` (one copy:
+    :func:`fits_untiled`)."""
+    aspect = f.get("aspect", 1)
+    if aspect <= 1:
+        return packing
+    long = {**packing, "N": f["N"] / aspect, "aspect": aspect}
+    return {**long, "x_period": f["x_period"]} if "x_period" in f else long
 
 
 def imported_mode_runs(config: dict) -> list[dict]:
@@ -363,20 +388,20 @@ def imported_wave_runs(config: dict) -> list[dict]:
     """The waves' grid on every imported packing (stage ``waves``): waves.solvers,
     polarizations, gamma_hat and omega_over_omega_c, omega_c = P_hat^(1/2) of its declared
     P_hat, without drive frequencies above ``waves.omega_hat_max``; the tiled channel of the
-    packing as its box is (its aspect is its own)."""
+    packing as its box is (its aspect is its own), or on a long packing (a declared ``aspect``
+    above 1: :func:`imported_wave_packing`) as the untiled route's, the drives whose channel fits
+    in one copy of it (:func:`fits_untiled`)."""
     c = config["waves"]
     limit = c.get("omega_hat_max", math.inf)
-    return [
+    files = {f["label"]: f for f in imported_files(config)}
+    packings = [imported_wave_packing(run, files[run["label"]]) for run in _imported_stage(config, "waves")]
+    runs = [
         {"solver": solver, "polarization": pol, **packing, "gamma_hat": g, "ratio": r}
         for solver, pol, packing, g, r in product(
-            c["solvers"],
-            c["polarizations"],
-            _imported_stage(config, "waves"),
-            c["gamma_hat"],
-            c["omega_over_omega_c"],
+            c["solvers"], c["polarizations"], packings, c["gamma_hat"], c["omega_over_omega_c"]
         )
-        if wave_omega_hat(packing["P_hat"], r) <= limit
     ]
+    return [run for run in runs if wave_omega_hat(run["P_hat"], run["ratio"]) <= limit and fits_untiled(run)]
 
 
 def imported_spectrum_runs(config: dict) -> list[dict]:

@@ -136,11 +136,14 @@ def imported_source(wildcards):
 
 
 def import_options(wildcards):
-    """`jns import`'s checks of a file against its config entry, and its index (P_hat, seed)."""
+    """`jns import`'s checks of a file against its config entry (N, P_hat, sha256, a long box's
+    aspect and repeat length), and its index (P_hat, seed)."""
     f = IMPORTED[wildcards.label]
     options = ["--sha256", f["sha256"], "--n", f["N"], "--p-hat", fmt(f["P_hat"])]
     options += ["--seed", f["seed"]] if "seed" in f else []
     options += ["--format", f["format"]] if "format" in f else []
+    options += ["--aspect", fmt(f["aspect"])] if "aspect" in f else []
+    options += ["--x-period", fmt(f["x_period"])] if "x_period" in f else []
     return " ".join(shlex.quote(str(option)) for option in options)
 
 

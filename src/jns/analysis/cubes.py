@@ -144,12 +144,17 @@ WAVE_LABELS = {
     "phi": ("packing fraction of the tile (rattlers removed)", "1"),
     "number_density": ("disks per unit area N / L^2 of the tile: rho_bulk in units of m / d^2", "d^-2"),
     "tile_length": ("length L_tile of the channel's periodic tile", "d"),
+    "x_period": (
+        "length along x after which the channel repeats: its tile's, or the block an imported packing is "
+        "made of copies of (jns.packings.sources.x_period)",
+        "d",
+    ),
     "bragg_index": (
-        "k_hat L_tile / pi (paper method): a whole number m >= 1 is a Bragg condition of the tiling",
+        "k_hat x_period / pi (paper method): a whole number m >= 1 is a Bragg condition of the tiling",
         "1",
     ),
     "near_bragg": (
-        "1 if k_hat L_tile / pi is within jns.waves.quality.BRAGG_BAND of a whole number >= 1, 0 if not",
+        "1 if k_hat x_period / pi is within jns.waves.quality.BRAGG_BAND of a whole number >= 1, 0 if not",
         "1",
     ),
     "filtered": (
@@ -212,22 +217,24 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
             "gamma_hat": float(a["gamma_hat"]),
             "omega_over_omega_c": frequency_ratio(a),
         }
+        # the length along x after which the channel repeats (older files: its tile's)
+        period = float(a.get("x_period", a.get("tile_length", np.nan)))
+        channel_length = float(
+            a.get("channel_length", float(a["tiles"]) * float(a.get("tile_length", np.nan)))
+        )
         record = {
             **cell,
             "transverse_ratio": a["transverse_ratio"],
             "n_fit": float(a["n_fit"]),
             "tiles": float(a["tiles"]),
             "aspect": aspect,
-            "channel_length": float(
-                a.get("channel_length", float(a["tiles"]) * float(a.get("tile_length", np.nan)))
-            ),
+            "channel_length": channel_length,
             "P_hat_measured": float(a["P_hat"]),
             "phi": float(a.get("phi", np.nan)),
             "number_density": float(a.get("number_density", np.nan)),
             "tile_length": float(a.get("tile_length", np.nan)),
-            "bragg_index": bragg_index(
-                float(a["k_hat"]), float(a.get("tile_length", np.nan)), int(a["tiles"])
-            ),
+            "x_period": period,
+            "bragg_index": bragg_index(float(a["k_hat"]), period, channel_length / period),
             **{name: float(a.get(name, np.nan)) for name in FIELD_VARIABLES},
         }
         record["near_bragg"] = (
@@ -359,6 +366,7 @@ def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
                 "aspect": float(members[0][0].get("aspect", 1.0)),
                 "tiles": max(int(a["tiles"]) for a, _ in members),
                 "tile_length": min(float(a.get("tile_length", np.inf)) for a, _ in members),
+                "x_period": min(float(a.get("x_period", a.get("tile_length", np.inf))) for a, _ in members),
             }
             reason = run_filter(attrs, "coherent")
             if reason:

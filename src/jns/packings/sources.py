@@ -65,10 +65,14 @@ TABLE_COLUMNS = ("x", "y", "diameter")
 _TABLE_BOX = re.compile(r"#\s*box\s+(\S+)\s+(\S+)\s*$", re.IGNORECASE)
 # a config's P_hat of an imported file is its measured P_hat to about three digits
 P_HAT_TOLERANCE = 0.01
+# and its box's aspect L_x / L_y and its repeat length along x, to 1%
+SHAPE_TOLERANCE = 0.01
 DOWNLOAD_TIMEOUT = 60.0  # seconds without a byte before a download is given up
 MAX_DOWNLOAD_BYTES = 2**30  # a packing of a million disks is about 50 MB
 SHA256 = re.compile(r"[0-9a-fA-F]{64}")
 LOCAL_COPIES = "JNS_IMPORT_DIR"  # environment variable: a folder of the files, used instead of the network
+# a packing tiled along x: every disk's copy within this (d) of its centre shifted by the period
+PERIOD_TOLERANCE = 1e-6
 
 
 @dataclass
@@ -415,7 +419,8 @@ def import_packing(source: Source) -> Packing:
     phi_without_rattlers, z_mean, max_force, n_generated, n_rattlers_removed), the removal
     (rattler_passes, rattlers_per_pass) and the source (source_path, source_format,
     source_sha256, source_removed: the ids removed, source_P_hat: jns' P_hat of the source
-    as it is, rattlers included, and what the file says of itself: source_pressure, ...).
+    as it is, rattlers included, and what the file says of itself: source_pressure, ...), and
+    its repeat length along x (x_period, x_copies: :func:`x_period`).
     """
     name = f"source {source.path or 'packing'}"
     box = np.asarray(source.box, dtype=float)
@@ -447,18 +452,100 @@ def import_packing(source: Source) -> Packing:
         "source_P_hat": pressure_hat(contacts.overlap, len(diameter)),
         **source.attrs,
     }
+    # a source tiled along x (the authors' long channels): its own repeat length, the waves' period
+    attrs["x_period"], attrs["x_copies"] = x_period(kept_position, diameter[keep], box)
     return Packing(position=kept_position, diameter=diameter[keep], box=box, attrs=attrs)
 
 
+def x_period(
+    position: np.ndarray, diameter: np.ndarray, box: np.ndarray, tolerance: float = PERIOD_TOLERANCE
+) -> tuple[float, int]:
+    """The shortest repeat length along x of a packing made of copies of one block along x.
+
+    A packing is a tiling of period L_x / c when shifting every disk by L_x / c along x
+    (periodically) lands it on a disk of the same diameter, one disk on each: the authors' long
+    channels are 20 copies of a 100 d block, so their repeat length is 100 d, not their box's
+    2000 d. ``c`` divides the number of disks (each disk has c - 1 copies); the largest c that
+    passes is returned (a packing that is no tiling: c = 1, the box length).
+
+    Parameters
+    ----------
+    position : ndarray, shape (N, 2)
+        Disk centres, inside the box [0, L_x) x [0, L_y).
+    diameter : ndarray, shape (N,)
+        Disk diameters.
+    box : ndarray, shape (2,)
+        The periodic box (L_x, L_y).
+    tolerance : float
+        How far (d) a copy's centre may be from the shifted centre.
+
+    Returns
+    -------
+    period : float
+        L_x / copies, in d.
+    copies : int
+        Copies of the block along x (1: not tiled).
+    """
+    from scipy.spatial import cKDTree
+
+    box = np.asarray(box, dtype=float)
+    position = np.mod(np.asarray(position, dtype=float), box)
+    position[position >= box] = 0.0  # np.mod of a tiny negative value can round to the box side
+    diameter = np.asarray(diameter, dtype=float)
+    n = len(position)
+    tree = cKDTree(position, boxsize=box)
+
+    def repeats(copies: int, sample: slice = slice(None)) -> bool:
+        shifted = np.mod(position[sample] + [box[0] / copies, 0.0], box)
+        shifted[shifted >= box] = 0.0
+        distance, index = tree.query(shifted, distance_upper_bound=tolerance)
+        found = np.isfinite(distance)
+        if not found.all():
+            return False
+        return bool(np.array_equal(diameter[index], diameter[sample]) and len(np.unique(index)) == len(index))
+
+    for copies in sorted((c for c in range(2, n + 1) if n % c == 0), reverse=True):
+        if repeats(copies, slice(0, 16)) and repeats(copies):  # a few disks first: most c fail at once
+            return float(box[0]) / copies, copies
+    return float(box[0]), 1
+
+
 def declare(
-    packing: Packing, n: int | None = None, p_hat: float | None = None, seed: int | None = None
+    packing: Packing,
+    n: int | None = None,
+    p_hat: float | None = None,
+    seed: int | None = None,
+    aspect: float | None = None,
+    period: float | None = None,
 ) -> None:
     """Check an imported packing against what a study's config says of it and record how the
     study indexes it (JnsError, one line): ``n`` disks in the source (before rattler removal),
     a measured P_hat within P_HAT_TOLERANCE of ``p_hat``, which becomes its ``P_hat_nominal``
     (its omega_c = P_hat_nominal^(1/2), as a generated packing's is its target's), and ``seed``,
-    the source's own replicate number."""
+    the source's own replicate number; ``aspect``, its box's L_x / L_y, and ``period``, its
+    repeat length along x (``x_period``), each within SHAPE_TOLERANCE. A study's packing (``p_hat``
+    given) whose box is long (L_x / L_y above 1 + SHAPE_TOLERANCE) must declare its aspect: a
+    long packing's waves are planned as the untiled route's, on channels cut from it."""
     a = packing.attrs
+    box_aspect = float(packing.box[0] / packing.box[1])
+    for given, measured, option, what in (
+        (aspect, box_aspect, "--aspect", "L_x / L_y"),
+        (period, a.get("x_period", float(packing.box[0])), "--x-period", "repeat length along x"),
+    ):
+        if given is None:
+            continue
+        if not (math.isfinite(given) and given > 0):
+            raise JnsError(f"{option} must be positive, got {given}")
+        if abs(measured - given) > SHAPE_TOLERANCE * given:
+            raise JnsError(
+                f"{a['source_path']}: its {what} is {measured:.6g}, but {given:g} is given ({option}): "
+                f"more than {SHAPE_TOLERANCE:.0%} apart"
+            )
+    if p_hat is not None and aspect is None and box_aspect > 1 + SHAPE_TOLERANCE:
+        raise JnsError(
+            f"{a['source_path']}: a long box (L_x / L_y = {box_aspect:.4g}): declare its aspect (--aspect), "
+            "so that the study plans its waves on channels cut from it"
+        )
     if p_hat is not None and not (math.isfinite(p_hat) and 0 < p_hat <= 0.5):
         raise JnsError(f"--p-hat must be in (0, 0.5], got {p_hat}")
     if seed is not None and seed < 0:

@@ -126,6 +126,13 @@ def _with_ends(position, diameter, box, tiles, tile_length, contacts) -> Channel
     return Channel(position, diameter, box, tiles, tile_length, contacts, wall, fixed)
 
 
+def packing_period(packing: Packing) -> float:
+    """The length along x after which ``packing`` repeats: its recorded ``x_period`` (an imported
+    packing made of copies of one block along x: jns.packings.sources.x_period), else its box
+    length."""
+    return float(packing.attrs.get("x_period", packing.box[0]))
+
+
 def channel_plan(packing: Packing, length: float, min_tiles: int = 2) -> tuple[int, float | None]:
     """The :func:`tile_channel` arguments (tiles, length) of a channel at least ``length`` long:
     one copy of ``packing`` cut at ``length`` when it is long enough (a long packing), else

@@ -27,7 +27,8 @@ def run_filter(attrs: dict, method: str = "paper") -> str:
     (no wave travels away from the wall; the diffuse field has none), the run ended at its step
     limit before the wave arrived, the run has no such measurement (an older file), or the run
     is on a long packing tiled to reach the channel's length and the fit region reaches past its
-    first copy (that fit measures a tiling of period L_tile, not the untiled packing)."""
+    first copy (that fit measures a tiling of period L_tile, not the untiled packing; a packing
+    made of copies of a block along x repeats at the block's length: :func:`run_period`)."""
     suffix, count = METHOD_SUFFIX[method], METHOD_COUNT[method]
     if count not in attrs:
         return "not measured"
@@ -43,18 +44,30 @@ def run_filter(attrs: dict, method: str = "paper") -> str:
     return ""
 
 
+def run_period(attrs: dict) -> float:
+    """The length along x after which a run's channel repeats: its packing's ``x_period`` (a
+    packing made of copies of one block along x, e.g. the authors' long channels), else its tile
+    length (older files record none)."""
+    return float(attrs.get("x_period", attrs["tile_length"]))
+
+
 def past_first_copy(attrs: dict, method: str = "paper") -> bool:
-    """Whether a run on a long packing (aspect > 1) tiled to reach the channel's length has the
-    fit region of ``method`` past the first copy of the packing."""
+    """Whether a run on a long packing (aspect > 1) has the fit region of ``method`` past the
+    first copy of what its channel repeats (:func:`run_period`): the packing, tiled to reach the
+    channel's length, or the block a packing is made of (a cut channel longer than it)."""
     end = float(attrs.get(METHOD_END[method], np.nan))
-    tiled_long = float(attrs.get("aspect", 1.0)) > 1 and int(attrs.get("tiles", 1)) > 1
-    return bool(tiled_long and end > float(attrs["tile_length"]))
+    if not float(attrs.get("aspect", 1.0)) > 1:
+        return False
+    period = run_period(attrs)
+    repeated = int(attrs.get("tiles", 1)) > 1 or period < float(attrs["tile_length"])
+    return bool(repeated and end > period)
 
 
-def bragg_index(k_hat: float, tile_length: float, tiles: int) -> float:
-    """k_hat L_tile / pi: a whole number m >= 1 is the m-th Bragg condition of the tiling; NaN
-    for a channel of one tile (a cut long packing), which has no period along x."""
-    return float(k_hat * tile_length / math.pi) if np.isfinite(k_hat) and tiles > 1 else np.nan
+def bragg_index(k_hat: float, period: float, copies: float) -> float:
+    """k_hat L / pi, L the channel's ``period`` along x: a whole number m >= 1 is the m-th Bragg
+    condition of the repetition; NaN for a channel of at most one ``copies`` of its period (a
+    single tile, or a cut long packing with no period along x)."""
+    return float(k_hat * period / math.pi) if np.isfinite(k_hat) and copies > 1 else np.nan
 
 
 def near_bragg(index: float, band: float = BRAGG_BAND) -> bool:

@@ -16,7 +16,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from jns.packings.physics import Packing, packing_fraction, packing_record
-from jns.waves.channel import POLARIZATIONS, Channel, channel_plan, first_tiles, tile_channel
+from jns.waves.channel import (
+    POLARIZATIONS,
+    Channel,
+    channel_plan,
+    first_tiles,
+    packing_period,
+    tile_channel,
+)
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
 from jns.waves.frequency import SharedEliminations, steady_states
@@ -85,8 +92,10 @@ class ChannelCache:
 
     def check_stability(self, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
         """:func:`jns.waves.request.check_stability` on two tiles: the same bulk network as any longer
-        channel (to ~1e-5)."""
-        two_tiles = self.channel((2, None))
+        channel (to ~1e-5); on a packing made of copies of a block along x, two blocks
+        (:func:`jns.waves.channel.packing_period`: the same network, not two copies of it all)."""
+        period = packing_period(self.packing)
+        two_tiles = self.channel((1, 2 * period) if 2 * period <= self.packing.box[0] else (2, None))
         if (gamma_hat, springs) not in self.limits:
             self.limits[gamma_hat, springs] = network_limits(two_tiles, gamma_hat, springs)
         return check_stability(two_tiles, gamma_hat, omega_hat, dt, springs, self.limits[gamma_hat, springs])
@@ -317,6 +326,7 @@ def run_waves(
         "drive_amplitude": drive,
         "tiles_requested": str(settings.tiles),
         "tile_length": float(packing.box[0]),
+        "x_period": packing_period(packing),
         "N_tile": packing.n,
         "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
         "phi": packing_fraction(packing.diameter, packing.box),
@@ -380,9 +390,12 @@ def run_waves(
             settings.protocol,
         )
         # where the per-particle fit region ends: on a long packing tiled to reach the channel's
-        # length, a region past one copy measures a tiling (jns.waves.quality.run_filter)
+        # length (or made of copies of a block), a region past one copy measures a tiling
+        # (jns.waves.quality.run_filter)
         fit["fit_end"] = float(channel.position[in_fit, 0].max()) if in_fit.any() else math.nan
-        fit["bragg_index"] = bragg_index(fit["k_hat"], channel.tile_length, channel.tiles)
+        # the channel's period: its tile, or the packing's own block (an imported tiling)
+        period = base["x_period"]
+        fit["bragg_index"] = bragg_index(fit["k_hat"], period, float(channel.box[0]) / period)
         fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
         slabs = coherent_slabs(
             channel.position[:, 0], amplitude, phase, usable, (estimate.k_hat, fit["k_hat"])
