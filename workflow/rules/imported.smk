@@ -131,7 +131,8 @@ rule figure_imported_packings:
     at the nearest P_hat."""
     input:
         packings="results/packings/summary.csv",
-        imported_packings=IMPORTED_SUMMARY,
+        # one file, not a list of one (a list reaches the script as a list)
+        imported_packings=IMPORTED_SUMMARY[0] if IMPORTED_SUMMARY else [],
         modes="results/cubes/modes.nc",
         imported_modes=IMPORTED_CUBES.get("modes", []),
     output:
