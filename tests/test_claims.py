@@ -124,6 +124,21 @@ def test_exponents_and_moduli_of_known_laws_are_recovered():
     assert wa.regime_medians(runs, "shear", "transverse_ratio") == (pytest.approx(0.1), pytest.approx(0.8))
 
 
+def test_moduli_take_speeds_from_coherent_phases_at_three_pressures_or_more():
+    runs = synthetic_runs()
+    lowest = runs.groupby(["polarization", "P_hat"]).omega_hat.transform("min") == runs.omega_hat
+    # a phase fit that failed at the lowest frequency (R^2 0.01, a speed 20 times too high)
+    scrambled = runs.assign(
+        c_hat=np.where(lowest, 20 * runs.c_hat, runs.c_hat), r2_phase=np.where(lowest, 0.01, runs.r2_phase)
+    )
+    scrambled["modulus"] = scrambled.c_hat**2 * scrambled.number_density
+    fit = wa.moduli(scrambled)
+    assert fit["G0"] == pytest.approx(0.7) and fit["shear_exponent"].exponent == pytest.approx(0.5)
+    two = sorted(set(runs.P_hat))[:2]
+    fit = wa.moduli(runs[runs.P_hat.isin(two)])
+    assert np.isnan(fit["G0"]) and np.isnan(fit["shear_exponent"].exponent) and np.isnan(fit["B1_plus_G0"])
+
+
 def test_claims_table_verdicts_follow_the_measurements():
     runs = synthetic_runs(a=0.5, b=0.1, g0=0.5)
     omega = np.geomspace(0.01, 3, 400)

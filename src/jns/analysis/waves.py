@@ -21,6 +21,8 @@ from jns.analysis.scaling import NO_FIT, ExponentFit, pooled_exponent, prefactor
 from jns.paper_claims import B0_ELLENBROEK, LOW_DAMPING
 from jns.waves.coherent import IOFFE_REGEL_THRESHOLD
 
+SPEED_R2_MIN = 0.9  # the phase fit's R^2 from which its slope is taken as a wave speed
+MODULI_MIN_PRESSURES = 3  # the pressures a modulus law is fitted over, at least
 ENSEMBLE = "ensemble"  # kept_runs' method for the coherent field pooled over seeds
 ENSEMBLE_SEED = 0  # the seed label of its rows
 EMPTY_RUNS = [
@@ -83,8 +85,11 @@ def regime(runs: pd.DataFrame, which: str) -> pd.DataFrame:
 
 def low_limit_speeds(runs: pd.DataFrame, polarization: str) -> pd.DataFrame:
     """Per P_hat, c_hat and c^2 rho_bulk in the low-frequency, low-damping limit: the runs at
-    the smallest gamma_hat and the smallest omega_hat below omega_c (mean over seeds and N)."""
+    the smallest gamma_hat and the smallest omega_hat below omega_c (mean over seeds and N)
+    among those whose phase fit has R^2 >= ``SPEED_R2_MIN`` (a phase that does not grow
+    linearly along the channel measures no speed)."""
     below = regime(runs[runs.polarization == polarization], "below")
+    below = below[below.r2_phase >= SPEED_R2_MIN]
     rows = []
     for p_hat, at_p in below.groupby("P_hat"):
         at_gamma = at_p[at_p.gamma_hat == at_p.gamma_hat.min()]
@@ -105,8 +110,13 @@ def low_limit_speeds(runs: pd.DataFrame, polarization: str) -> pd.DataFrame:
 def moduli(runs: pd.DataFrame) -> dict:
     """G_0 (shear: c^2 rho = G_0 P^(1/2)), the free shear exponent, and B_1 + G_0 (compression:
     c^2 rho = B_0 + (B_1 + G_0) P^(1/2), B_0 fixed at the paper's B0_ELLENBROEK), each with its
-    standard error; the free exponent of c^2 rho - B_0 in P_hat (compression); B_1."""
-    shear, compression = low_limit_speeds(runs, "shear"), low_limit_speeds(runs, "compression")
+    standard error; the free exponent of c^2 rho - B_0 in P_hat (compression); B_1. A
+    polarization measured at fewer than ``MODULI_MIN_PRESSURES`` pressures gives NaN (two points
+    fix a line and say nothing about a law)."""
+    shear, compression = (
+        speeds if len(speeds) >= MODULI_MIN_PRESSURES else speeds.iloc[:0]
+        for speeds in (low_limit_speeds(runs, "shear"), low_limit_speeds(runs, "compression"))
+    )
     g0, g0_err = prefactor_fit(shear.P_hat, shear.modulus, 0.5)
     b1_g0, b1_g0_err = prefactor_fit(compression.P_hat, compression.modulus, 0.5, offset=B0_ELLENBROEK)
     return {
