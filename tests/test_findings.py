@@ -12,10 +12,19 @@ from jns.paper_claims import BY_ID
 PAPER = "LAMMPS, paper fit (the paper's method)"
 
 
+IMPORTED = "the paper's packings"
+
+
 def long_table(rows):
-    """A claims long table (jns.analysis.claims.LONG_COLUMNS) from (id, route, solver, fit, value, err, verdict)."""
+    """A claims long table (jns.analysis.claims.LONG_COLUMNS) from (id, route, solver, fit, value,
+    err, verdict): routes named after the untiled or imported ones measure those."""
+
+    def where(route):
+        return "imported" if route.startswith(IMPORTED) else "jns", "long" if "untiled" in route else "tiled"
+
     return pd.DataFrame(
-        [(row[0], BY_ID[row[0]].section, *row[1:], "synthetic") for row in rows], columns=LONG_COLUMNS
+        [(row[0], BY_ID[row[0]].section, *row[1:4], *where(row[1]), *row[4:], "synthetic") for row in rows],
+        columns=LONG_COLUMNS,
     )
 
 
@@ -67,6 +76,17 @@ FULL = long_table(
             "not reproduced",
         ),
         ("shear.G0", "untiled (one long packing)", "frequency", "paper", 0.52, 0.01, "not reproduced"),
+        ("shear.alpha_gamma.above", IMPORTED, "frequency", "paper", 0.5, 0.05, "reproduced"),
+        ("shear.G0", IMPORTED, "frequency", "paper", 0.7, 0.01, "reproduced"),
+        (
+            "shear.G0",
+            f"{IMPORTED}, untiled (their long packings)",
+            "frequency",
+            "paper",
+            np.nan,
+            np.nan,
+            "not measured",
+        ),
     ]
 )
 
@@ -84,13 +104,23 @@ def test_findings_name_the_headline_route_the_counts_and_each_value_beside_the_p
     assert "`shear.alpha_gamma.above`: the paper's quantity 0.55 +- 0.05 (reproduced)" in fields
     assert "the coherent field 0.02 +- 0.01 (not reproduced)" in fields
     # without the tiling: one of the two claims measured untiled changes its verdict
-    untiled = text[text.index("## Without the tiling") : text.index("## Where the coherent")]
+    untiled = text[text.index("## Without the tiling") : text.index("## On the imported")]
     assert "1 of the 2 claims measured there have the headline's verdict" in untiled
     assert (
         "`shear.alpha_gamma.above`: tiled 0.55 +- 0.05 (reproduced), untiled 1.2 +- 0.05 (not reproduced)"
         in untiled
     )
     assert "shear.G0" not in untiled
+    # the imported packings: their tiles' verdicts beside jns'; their long packings measured nothing
+    imported = text[
+        text.index(f"## On the imported packings: {IMPORTED}") : text.index("## Where the coherent")
+    ]
+    assert "On the imported packings (tiled channels), 1 of the 2 claims measured there" in imported
+    assert (
+        "`shear.G0`: jns' packings 0.5 +- 0.01 (not reproduced), imported 0.7 +- 0.01 (reproduced)"
+        in imported
+    )
+    assert "their long packings" not in text
     # the paper's own inconsistency, with jns' value and the paper's
     assert "`physical.f_c_hertz`" in text[text.index("## Where the paper disagrees") :]
     assert f"jns 0.5 +- 0.01, the paper {BY_ID['shear.G0'].paper}." in text

@@ -238,11 +238,12 @@ def routes(
     seeds: int = 1,
     untiled: bool = False,
     imported: str | None = None,
-    imported_channel: str = "tiled",
+    imported_channels=("tiled",),
 ) -> list[Route]:
     """The headline route first, then every other the config's ``solvers`` (with two ``seeds``
     or more, the seed-pooled coherent field; with ``untiled`` channels, the untiled route;
-    with ``imported`` packings, the headline's rules on them, a route of that name) allow."""
+    with ``imported`` packings, the headline's rules on them, a route of that name on their
+    tiles and one on their long packings, as ``imported_channels`` holds them) allow."""
     solvers = list(solvers)
     main = "frequency" if "frequency" in solvers else "lammps"
     lammps = "lammps" in solvers and main != "lammps"
@@ -253,8 +254,9 @@ def routes(
     found.append(Route("headline, every gamma_hat and omega_hat", main, "paper", regime="wide"))
     if untiled:
         found.append(Route("untiled (one long packing)", main, "paper", channel="long"))
-    if imported:
-        found.append(Route(imported, main, "paper", channel=imported_channel, packings="imported"))
+    for channel in imported_channels if imported else ():
+        name = imported if channel == "tiled" else f"{imported}, untiled (their long packings)"
+        found.append(Route(name, main, "paper", channel=channel, packings="imported"))
     found.append(Route(f"{main}, coherent fit", main, "coherent"))
     if untiled:
         found.append(Route("untiled, coherent fit", main, "coherent", channel="long"))
@@ -716,7 +718,19 @@ def _physical_claims() -> dict[str, Measurement]:
 
 # --- the tables ---
 
-LONG_COLUMNS = ["id", "section", "route", "solver", "fit", "value", "uncertainty", "verdict", "basis"]
+LONG_COLUMNS = [
+    "id",
+    "section",
+    "route",
+    "solver",
+    "fit",
+    "packings",
+    "channel",
+    "value",
+    "uncertainty",
+    "verdict",
+    "basis",
+]
 
 
 def claims_long(
@@ -731,7 +745,8 @@ def claims_long(
     imported: xr.Dataset | None = None,
     imported_name: str = "imported packings",
 ) -> pd.DataFrame:
-    """Every (claim, route) measurement: id, section, route, solver, fit, value, uncertainty,
+    """Every (claim, route) measurement: id, section, route, solver, fit, packings (jns or
+    imported), channel (tiled or long; empty for claims not of waves), value, uncertainty,
     verdict, basis. The paper's claims are measured by the routes of its per-particle fit only;
     claims of the packings, modes and sediment have the headline route only; jns' coherent and
     diffuse twins, the routes of their fit; the spectral findings, the headline solver's
@@ -740,14 +755,16 @@ def claims_long(
     the route ``imported_name``."""
     rows = []
 
-    def add(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> None:
+    def add(claim: Claim, route: Route | None, found: Measurement) -> None:
         rows.append(
             {
                 "id": claim.id,
                 "section": claim.section,
-                "route": route,
-                "solver": solver,
-                "fit": fit,
+                "route": route.name if route else "headline",
+                "solver": route.solver if route else "",
+                "fit": route.fit if route else "",
+                "packings": route.packings if route else "jns",
+                "channel": route.channel if route else "",
                 "value": found.value,
                 "uncertainty": found.stderr,
                 "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
@@ -768,9 +785,9 @@ def claims_long(
 
     untiled = "channel" in waves.dims and "long" in waves.channel.values
     has_imported = imported is not None and "channel" in imported.dims
-    # the imported packings' tiles (square or not), else their long packings
-    imported_channel = "tiled" if not has_imported or "tiled" in imported.channel.values else "long"
-    all_routes = routes(solvers, seeds, untiled, imported_name if has_imported else None, imported_channel)
+    # the imported packings' tiles (square or not) and their long packings
+    imported_channels = [c for c in ("tiled", "long") if has_imported and c in imported.channel.values]
+    all_routes = routes(solvers, seeds, untiled, imported_name if has_imported else None, imported_channels)
     spectral_route = next(r for r in all_routes if r.fit == "coherent")
     undamped = list(zero_damping["gamma_hat"]) if zero_damping else []
     for route in all_routes:
@@ -796,7 +813,7 @@ def claims_long(
                 measured.setdefault(reported, {})[route] = value
     for claim in CLAIMS:
         if claim.stage in ("packings", "modes", "physical"):
-            add(claim, "headline", "", "", fixed.get(claim.id, NOT_MEASURED))
+            add(claim, None, fixed.get(claim.id, NOT_MEASURED))
             continue
         if claim.stage == "tiling" and not (tile_sizes if claim.id != "tiling.vs_long" else long_channels):
             continue  # the config has no such study
@@ -806,9 +823,9 @@ def claims_long(
             continue
         by_route = measured.get(claim.id, {})
         for route, found in by_route.items():
-            add(claim, route.name, route.solver, route.fit, found)
+            add(claim, route, found)
         if not by_route:
-            add(claim, "headline", "", "", NOT_MEASURED)
+            add(claim, None, NOT_MEASURED)
     return pd.DataFrame(rows, columns=LONG_COLUMNS)
 
 

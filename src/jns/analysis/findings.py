@@ -103,27 +103,43 @@ def _fields_section(long: pd.DataFrame) -> list[str]:
     return lines
 
 
-def _untiled_section(long: pd.DataFrame) -> list[str]:
-    """Which of the paper's claims hold without the tiling: the untiled route's verdict beside
-    the headline's, where both were measured."""
+def _route_section(long: pd.DataFrame, route: str, where: str, label: str, top_label: str) -> list[str]:
+    """Which of the paper's claims hold on ``route`` (measured ``where``): its verdict beside the
+    headline's, where both were measured; ``label`` and ``top_label`` name their values."""
     paper = long[long.section == "paper"]
     top = headline(paper)
-    untiled = paper[paper.route == UNTILED_ROUTE].set_index("id")
-    measured = [i for i in untiled.index if untiled.loc[i, "verdict"] != "not measured" and i in top.index]
+    other = paper[paper.route == route].set_index("id")
+    measured = [i for i in other.index if other.loc[i, "verdict"] != "not measured" and i in top.index]
     if not measured:
         return []
-    same = [i for i in measured if untiled.loc[i, "verdict"] == top.loc[i, "verdict"]]
+    same = [i for i in measured if other.loc[i, "verdict"] == top.loc[i, "verdict"]]
     lines = [
-        f"On untiled channels (one long packing, the study's `long_channels`), {len(same)} of the "
-        f"{len(measured)} claims measured there have the headline's verdict; the others:",
+        f"On {where}, {len(same)} of the {len(measured)} claims measured there have the headline's "
+        "verdict" + ("; the others:" if len(same) < len(measured) else "."),
         "",
     ]
     lines += [
-        f"- `{i}`: tiled {cell(top.loc[i])}, untiled {cell(untiled.loc[i])}."
+        f"- `{i}`: {top_label} {cell(top.loc[i])}, {label} {cell(other.loc[i])}."
         for i in measured
         if i not in same
     ]
     return lines
+
+
+def _imported_sections(long: pd.DataFrame) -> list[tuple[str, list[str]]]:
+    """One section per route on imported packings (their tiles, their long packings)."""
+    if "packings" not in long:
+        return []
+    imported = long[(long.packings == "imported") & (long.section == "paper")]
+    return [
+        (
+            f"On the imported packings: {route}",
+            _route_section(
+                long, route, f"the imported packings ({channel} channels)", "imported", "jns' packings"
+            ),
+        )
+        for route, channel in imported[["route", "channel"]].drop_duplicates().itertuples(index=False)
+    ]
 
 
 def _notable_section(long: pd.DataFrame, conversion: dict[str, dict]) -> list[str]:
@@ -200,7 +216,17 @@ def findings_markdown(long: pd.DataFrame, waves: xr.Dataset | None = None) -> st
     lines += [summary_line(long), "", "## The paper's claims by verdict", ""]
     lines += _claims_section(long)
     for title, section in (
-        ("Without the tiling", _untiled_section(long)),
+        (
+            "Without the tiling",
+            _route_section(
+                long,
+                UNTILED_ROUTE,
+                "untiled channels (one long packing, the study's `long_channels`)",
+                "untiled",
+                "tiled",
+            ),
+        ),
+        *_imported_sections(long),
         ("Where the coherent or diffuse field reads the paper's laws otherwise", _fields_section(long)),
         ("Notable findings", _notable_section(long, conversion)),
         ("Where the paper disagrees with itself", _inconsistency_section(long)),
