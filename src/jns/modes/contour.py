@@ -479,6 +479,54 @@ def _extend_basis(basis, reduced, extra, matrices):
     return np.hstack([basis, extra]), extended
 
 
+PHASES = ("factorise", "solve", "moments", "basis", "projection", "eig", "errors", "refine")
+
+
+class _SliceWork:
+    """The working state of one slice's solve (:func:`_solve_slice`): its matrices and contour
+    nodes, the deflation of the rigid translations, the probe block's size, the node
+    factorisations with their memory check, and the CPU time charged to each phase."""
+
+    def __init__(self, stiffness, damping, gamma_hat, piece: Slice, translation, n_moments, memory):
+        self.stiffness, self.damping, self.gamma_hat = stiffness, damping, gamma_hat
+        self.piece, self.translation, self.n_moments, self.memory = piece, translation, n_moments, memory
+        self.n_dof = translation.shape[0]
+        self.nodes, self.weights = piece.contour.quadrature()
+        self.max_probes = _max_probes(n_moments, self.n_dof)
+        self.n_probes = min(_initial_probes(piece, n_moments, self.n_dof), self.max_probes)
+        self.csc = (stiffness.tocsc(), damping.tocsc())
+        self.factor_bytes = 0
+        self.cpu_start = time.process_time()
+        self.phases = dict.fromkeys(PHASES, 0.0)
+        self._last = self.cpu_start
+
+    def clock(self, phase: str) -> None:
+        """Charge the CPU time since the last call to ``phase``."""
+        now = time.process_time()
+        self.phases[phase] += now - self._last
+        self._last = now
+
+    def deflate(self, block):
+        """``block`` without its rigid translations."""
+        t = self.translation
+        return block - t @ (t.T @ block)
+
+    def check_memory(self) -> None:
+        """:func:`_check_memory` of the current probe block and the largest factor so far."""
+        columns = self.n_moments * self.n_probes
+        _check_memory(self.n_dof, columns, self.factor_bytes, self.memory, self.piece.contour.symmetric)
+
+    def factorise(self, z):
+        """The LU of Q(z) (:func:`_factorise_node`), its size checked against the memory."""
+        lu = _factorise_node(z, *self.csc, self.gamma_hat)
+        self.factor_bytes = max(self.factor_bytes, _factor_bytes(lu))
+        self.check_memory()
+        return lu
+
+    def band(self) -> str:
+        return f"omega_hat in [{self.piece.low:.4g}, {self.piece.high:.4g}]"
+
+
 def _solve_slice(
     stiffness,
     damping,
@@ -498,148 +546,135 @@ def _solve_slice(
     block starts at :func:`_initial_probes` (the filter's tail outside the contour needs
     columns too: its eigenvectors reach the in-band ones at the tolerance). A pass a few
     converged eigenvalues short of the undamped problem's count in the band adds one
-    inverse-iteration vector per unconverged Ritz pair (up to REFINEMENTS rounds); otherwise
-    the block grows by 1.3 until the subspace exceeds 1.25 times the Ritz values inside the
-    contour and the count of converged eigenvalues in the band equals the undamped problem's
-    there, or the previous, smaller block's. ``translation`` is the orthonormal basis of the
-    rigid translations (in the matrices' order)."""
-    n_dof = stiffness.shape[0]
-    cpu_start = time.process_time()
-    phases = dict.fromkeys(
-        ("factorise", "solve", "moments", "basis", "projection", "eig", "errors", "refine"), 0.0
-    )
-    last = [cpu_start]
-
-    def clock(phase):
-        now = time.process_time()
-        phases[phase] += now - last[0]
-        last[0] = now
-
+    inverse-iteration vector per unconverged Ritz pair (up to REFINEMENTS rounds:
+    :func:`_converged_ritz_pairs`); otherwise the block grows by 1.3 until the subspace exceeds
+    1.25 times the Ritz values inside the contour and the count of converged eigenvalues in the
+    band equals the undamped problem's there, or the previous, smaller block's. ``translation``
+    is the orthonormal basis of the rigid translations (in the matrices' order)."""
+    work = _SliceWork(stiffness, damping, gamma_hat, piece, translation, n_moments, memory)
     rng = np.random.default_rng(seed)
-    t = translation
-
-    def deflate(block):
-        return block - t @ (t.T @ block)
-
-    def check_memory(n_columns, factor_bytes):
-        _check_memory(n_dof, n_columns, factor_bytes, memory, piece.contour.symmetric)
-
-    contour = piece.contour
-    complex_basis = not contour.symmetric
-    nodes, weights = contour.quadrature()
-    max_probes = _max_probes(n_moments, n_dof)
-    n_probes = min(_initial_probes(piece, n_moments, n_dof), max_probes)
-    stiffness_csc, damping_csc = stiffness.tocsc(), damping.tocsc()
-    factor_bytes = 0
-
-    def factorise(z):
-        nonlocal factor_bytes
-        lu = _factorise_node(z, stiffness_csc, damping_csc, gamma_hat)
-        factor_bytes = max(factor_bytes, _factor_bytes(lu))
-        check_memory(n_moments * n_probes, factor_bytes)
-        return lu
-
-    check_memory(n_moments * n_probes, 0)
-    center, radius = contour.center, contour.radius
+    work.check_memory()
     log(
-        f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(nodes)} nodes, "
+        f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {len(work.nodes)} nodes, "
         f"about {piece.estimate} eigenvalues in the contour"
     )
-
-    moments = np.empty((n_dof, 0), dtype=complex if complex_basis else float)
-    new_probes, previous = n_probes, None
+    moments = np.empty((work.n_dof, 0), dtype=float if piece.contour.symmetric else complex)
+    new_probes, previous = work.n_probes, None
     while True:
-        probes = deflate(rng.standard_normal((n_dof, new_probes)))
-        moments = np.hstack(
-            [
-                moments,
-                _filtered_moments(
-                    factorise,
-                    nodes,
-                    weights,
-                    center,
-                    radius,
-                    probes,
-                    n_moments,
-                    deflate,
-                    clock,
-                    not complex_basis,
-                ),
-            ]
+        moments = np.hstack([moments, _filter_probes(work, rng, new_probes)])
+        basis, reduced = _filtered_subspace(work, moments)
+        theta, vectors, error, r, in_contour, near = _converged_ritz_pairs(
+            work, basis, reduced, norms, tolerance, log
         )
-        basis = _orthonormal_basis(moments)
-        clock("basis")
-        if basis.shape[1] > DENSE_SHARE * (n_dof - 2):
-            raise ContourIncomplete(
-                f"the filtered subspace of omega_hat in [{piece.low:.4g}, {piece.high:.4g}] spans "
-                f"{basis.shape[1]} of the {n_dof - 2} dimensions, more than {DENSE_SHARE:g}: "
-                "the window holds too large a share of the spectrum"
-            )
-        reduced = [_project(matrix, basis) for matrix in (stiffness, damping)]
-        clock("projection")
-        for refinement in range(REFINEMENTS + 1):
-            r = basis.shape[1]
-            theta, vectors, in_contour = _ritz_pairs(basis, *reduced, gamma_hat, piece, norms, clock)
-            errors = backward_errors(stiffness, damping, gamma_hat, theta, vectors, norms)
-            clock("errors")
-            # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
-            # without an eigenpair of the full problem behind them are told apart by their error
-            converged = errors <= tolerance
-            found = int(converged.sum())
-            near = ~converged & (errors <= NEAR_ERROR)
-            log(
-                f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {n_probes} probes x {n_moments} moments, "
-                f"subspace {r}: {in_contour} in the contour, {found} converged in the band "
-                f"({int(near.sum())} close, {len(theta) - found - int(near.sum())} spurious)"
-            )
-            # a few pairs close to converging (or a block that cannot grow): one inverse-iteration
-            # vector each, added to the subspace (a factorisation apiece instead of a filter pass)
-            few = near.sum() <= max(4, 0.05 * piece.band_estimate)
-            if not near.any() or not (few or n_probes >= max_probes) or refinement == REFINEMENTS:
-                break
-            extra = _inverse_iteration(
-                factorise, stiffness, damping, gamma_hat, theta[near], vectors[:, near]
-            )
-            basis, reduced = _extend_basis(basis, reduced, deflate(extra), (stiffness, damping))
-            clock("refine")
-        theta, vectors, error = theta[converged], vectors[:, converged], errors[converged]
-        worst = float(error.max()) if len(error) else 0.0
+        found, worst = len(theta), float(error.max()) if len(error) else 0.0
         # done when no pair is left close to converging and the count is that of the undamped
         # problem, or stays when the block grows, or the block is as large as it may be (damping
         # moves eigenvalues across the band's edges and onto the real axis: counts may differ)
         good = r >= 1.25 * in_contour and not near.any()
-        if good and (found == piece.band_estimate or 0 < found == previous or n_probes >= max_probes):
+        full = work.n_probes >= work.max_probes
+        if good and (found == piece.band_estimate or 0 < found == previous or full):
             break
-        if n_probes >= max_probes:
-            band = f"omega_hat in [{piece.low:.4g}, {piece.high:.4g}]"
+        if full:
             if near.any():
                 raise ContourIncomplete(
-                    f"{int(near.sum())} eigenpair(s) with {band} did not converge to the backward "
+                    f"{int(near.sum())} eigenpair(s) with {work.band()} did not converge to the backward "
                     f"error {tolerance:g} ({found} did)"
                 )
             raise ContourIncomplete(
-                f"the filter of {band} needs more columns than the {n_dof - 2} dimensions "
-                f"(its subspace of {r} holds {in_contour} Ritz values in the contour)"
+                f"the filter of {work.band()} needs more columns than the {work.n_dof - 2} "
+                f"dimensions (its subspace of {r} holds {in_contour} Ritz values in the contour)"
             )
         previous = found
-        n_probes = min(n_probes + math.ceil(0.3 * n_probes) + 1, max_probes)
-        new_probes = n_probes - (moments.shape[1] // n_moments)
-        check_memory(n_moments * n_probes, factor_bytes)
-    summary = {
+        work.n_probes = min(work.n_probes + math.ceil(0.3 * work.n_probes) + 1, work.max_probes)
+        new_probes = work.n_probes - (moments.shape[1] // n_moments)
+        work.check_memory()
+    counts = {"subspace": r, "in_contour": in_contour, "found": found, "worst": worst}
+    return theta, vectors, _slice_summary(work, counts)
+
+
+def _filter_probes(work: _SliceWork, rng: np.random.Generator, n_probes: int) -> np.ndarray:
+    """The filtered moments (:func:`_filtered_moments`) of ``n_probes`` new random probes."""
+    probes = work.deflate(rng.standard_normal((work.n_dof, n_probes)))
+    contour = work.piece.contour
+    return _filtered_moments(
+        work.factorise,
+        work.nodes,
+        work.weights,
+        contour.center,
+        contour.radius,
+        probes,
+        work.n_moments,
+        work.deflate,
+        work.clock,
+        contour.symmetric,
+    )
+
+
+def _filtered_subspace(work: _SliceWork, moments: np.ndarray):
+    """The orthonormal basis of the filtered ``moments`` and K', Gamma' projected on it, or
+    :class:`ContourIncomplete` where it spans more than DENSE_SHARE of the deflated space."""
+    basis = _orthonormal_basis(moments)
+    work.clock("basis")
+    if basis.shape[1] > DENSE_SHARE * (work.n_dof - 2):
+        raise ContourIncomplete(
+            f"the filtered subspace of {work.band()} spans {basis.shape[1]} of the "
+            f"{work.n_dof - 2} dimensions, more than {DENSE_SHARE:g}: "
+            "the window holds too large a share of the spectrum"
+        )
+    reduced = [_project(matrix, basis) for matrix in (work.stiffness, work.damping)]
+    work.clock("projection")
+    return basis, reduced
+
+
+def _converged_ritz_pairs(work: _SliceWork, basis, reduced, norms, tolerance, log):
+    """The Ritz pairs in the slice's band (:func:`_ritz_pairs`) with backward error <=
+    ``tolerance``: (theta, vectors, errors, the subspace's size, the Ritz values in the
+    contour, the mask of the pairs close to converging). A few close pairs (or a block that
+    cannot grow) get one inverse-iteration vector each, added to the subspace (a factorisation
+    apiece instead of a filter pass), up to REFINEMENTS rounds."""
+    piece, gamma_hat, matrices = work.piece, work.gamma_hat, (work.stiffness, work.damping)
+    for refinement in range(REFINEMENTS + 1):
+        r = basis.shape[1]
+        theta, vectors, in_contour = _ritz_pairs(basis, *reduced, gamma_hat, piece, norms, work.clock)
+        errors = backward_errors(*matrices, gamma_hat, theta, vectors, norms)
+        work.clock("errors")
+        # a projected QEP has twice as many Ritz values as the subspace has dimensions: those
+        # without an eigenpair of the full problem behind them are told apart by their error
+        converged = errors <= tolerance
+        found = int(converged.sum())
+        near = ~converged & (errors <= NEAR_ERROR)
+        log(
+            f"omega in [{piece.low:.4g}, {piece.high:.4g}]: {work.n_probes} probes x {work.n_moments} "
+            f"moments, subspace {r}: {in_contour} in the contour, {found} converged in the band "
+            f"({int(near.sum())} close, {len(theta) - found - int(near.sum())} spurious)"
+        )
+        few = near.sum() <= max(4, 0.05 * piece.band_estimate)
+        if not near.any() or not (few or work.n_probes >= work.max_probes) or refinement == REFINEMENTS:
+            break
+        extra = _inverse_iteration(work.factorise, *matrices, gamma_hat, theta[near], vectors[:, near])
+        basis, reduced = _extend_basis(basis, reduced, work.deflate(extra), matrices)
+        work.clock("refine")
+    return theta[converged], vectors[:, converged], errors[converged], r, in_contour, near
+
+
+def _slice_summary(work: _SliceWork, counts: dict) -> dict:
+    """What a slice's solve reports: its band, nodes, probes, ``counts`` (subspace, in_contour,
+    found, worst), the undamped estimates and its CPU seconds, in all and per phase."""
+    piece = work.piece
+    return {
         "low": piece.low,
         "high": piece.high,
-        "nodes": len(nodes),
-        "probes": n_probes,
-        "subspace": r,
-        "in_contour": in_contour,
-        "found": found,
+        "nodes": len(work.nodes),
+        "probes": work.n_probes,
+        "subspace": counts["subspace"],
+        "in_contour": counts["in_contour"],
+        "found": counts["found"],
         "estimate": piece.band_estimate,
         "filtered_estimate": piece.filtered_estimate,
-        "worst": worst,
-        "cpu_seconds": time.process_time() - cpu_start,
-        "phase_cpu_seconds": phases,
+        "worst": counts["worst"],
+        "cpu_seconds": time.process_time() - work.cpu_start,
+        "phase_cpu_seconds": work.phases,
     }
-    return theta, vectors, summary
 
 
 def _merge_slices(results, match_tolerance):
@@ -674,6 +709,28 @@ def _merge_slices(results, match_tolerance):
     merged_theta = np.array([results[j][0][i] for j, i in keep])
     merged_vectors = np.column_stack([results[j][1][:, i] for j, i in keep])
     return merged_theta, merged_vectors
+
+
+@dataclass(frozen=True, eq=False)
+class _Ordered:
+    """K' and Gamma' (CSC) in one fill-reducing order (:func:`jns.matrices.nested_dissection_order`),
+    so that each factorisation of a solve skips its own ordering, and the orthonormal rigid
+    translations (n_dof, 2) in that order."""
+
+    order: np.ndarray
+    stiffness: sp.csc_matrix
+    damping: sp.csc_matrix
+    translation: np.ndarray
+
+    @classmethod
+    def of(cls, stiffness, damping) -> _Ordered:
+        order = nested_dissection_order(stiffness)
+        ordered_k, ordered_g = stiffness[order][:, order].tocsc(), damping[order][:, order].tocsc()
+        return cls(order, ordered_k, ordered_g, translations(stiffness.shape[0] // 2)[order])
+
+    @property
+    def n_dof(self) -> int:
+        return self.stiffness.shape[0]
 
 
 @threadpool_limits.wrap(limits=1)
@@ -714,7 +771,6 @@ def contour_modes(
     result has pairs missing.
     """
     start = time.perf_counter()
-    n_dof = stiffness.shape[0]
 
     def progress(line):
         if log:
@@ -723,100 +779,19 @@ def contour_modes(
     norms = (spectral_norm(stiffness), spectral_norm(damping))
     if not math.isfinite(gamma_hat * norms[1]):
         raise JnsError(f"gamma_hat = {gamma_hat:g} times ||Gamma'|| overflows")
-    # the whole solve in one fill-reducing order: each factorisation skips its own ordering
-    order = nested_dissection_order(stiffness)
-    ordered_k, ordered_g = stiffness[order][:, order].tocsc(), damping[order][:, order].tocsc()
-    translation = translations(n_dof // 2)[order]
-    count_in_order = partial(stiffness_count, ordered_k, permc_spec="NATURAL")
-    pool = (
-        ProcessPoolExecutor(
-            workers,
-            mp_context=multiprocessing.get_context("fork"),
-            initializer=threadpool_limits,
-            initargs=(1,),
+    ordered = _Ordered.of(stiffness, damping)
+    planning = (modes_per_slice, slice_edges, overlap, n_nodes, tolerance)
+    with _worker_pool(workers) as pool:
+        slices, n_undamped, factor = _plan_window(
+            pool, stiffness, ordered, gamma_hat, norms, omega_max, planning
         )
-        if workers > 1
-        else _InProcess()
-    )
-    with pool:
-        counts: dict[float, int] = {}
-        # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
-        window = [-1e-9 * norms[0], omega_max**2]
-        counts.update(zip(window, pool.map(count_in_order, window)))
-        negative, n_undamped = counts[window[0]], counts[window[1]] - 2
-        if n_undamped > WINDOW_SHARE * (n_dof - 2):
-            raise ContourIncomplete(
-                f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes, "
-                f"more than {WINDOW_SHARE:g} of the spectrum (the contour solver is for a small share)"
-            )
-        mu = (
-            float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
-            if negative
-            else 0.0
-        )
-        if slice_edges is None:
-            slice_edges = default_slice_edges(omega_max, n_undamped, modes_per_slice)
-        slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
-        plan = (
-            gamma_hat,
-            norms,
-            math.sqrt(max(0.0, -mu)),
-            omega_max,
-            slice_edges,
-            overlap,
-            n_nodes,
-            tolerance,
-        )
-        shifts: list[float] = []
-        _plan_slices(*plan, lambda shift: shifts.append(shift) or 0)  # the counts the plan asks for
-        shifts = [shift for shift in dict.fromkeys(shifts) if shift not in counts]
-        # the memory plan before anything large is allocated: the factors' size from one node
-        z = _plan_slices(*plan, lambda shift: 0)[0].contour.quadrature()[0][0]
-        factor = pool.submit(_factor_bytes_at, z, ordered_k, ordered_g, gamma_hat)
-        counts.update(zip(shifts, pool.map(count_in_order, shifts)))
-        slices = _plan_slices(*plan, counts.__getitem__)
         workers = max(1, min(workers, len(slices)))
-        widest = max(_initial_probes(piece, n_moments, n_dof) for piece in slices)
-        if widest > _max_probes(n_moments, n_dof):
-            raise ContourIncomplete(
-                f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes: "
-                f"its filter needs {n_moments * widest} columns, more than the space's dimension"
-            )
-        for piece in slices:
-            _check_memory(
-                n_dof,
-                n_moments * _initial_probes(piece, n_moments, n_dof),
-                factor.result(),
-                memory_limit() // workers,
-                piece.contour.symmetric,
-            )
-        _check_vectors_memory(n_dof, sum(piece.band_estimate for piece in slices), keep_vectors)
+        window = (omega_max, n_undamped)
+        _check_plan(slices, ordered, window, factor.result(), n_moments, workers, keep_vectors)
         progress(f"{len(slices)} slice(s), {n_undamped} undamped modes below omega_max")
-
         options = {"n_moments": n_moments, "tolerance": tolerance, "memory": memory_limit() // workers}
-        if workers > 1:
-            options["log"] = _no_log
-        else:
-            options["log"] = progress
-        # the costliest slices first (nodes times filtered eigenvalues: the solves), so that no
-        # worker waits long at the end
-        futures = {}
-        for j in sorted(
-            range(len(slices)),
-            key=lambda j: -len(slices[j].contour.quadrature()[0]) * slices[j].filtered_estimate,
-        ):
-            futures[j] = pool.submit(
-                _solve_slice,
-                ordered_k,
-                ordered_g,
-                gamma_hat,
-                slices[j],
-                norms,
-                translation,
-                seed=[seed, j],
-                **options,
-            )
-        results = [futures[j].result() for j in range(len(slices))]
+        options["log"] = _no_log if workers > 1 else progress
+        results = _solve_slices(pool, ordered, gamma_hat, slices, norms, seed, options)
     if workers > 1:
         for _, _, summary in results:
             progress(
@@ -825,8 +800,114 @@ def contour_modes(
                 f"{summary['cpu_seconds']:.1f} CPU s"
             )
     theta, vectors = _merge_slices(results, match_tolerance=1e-7)
-    vectors = vectors[np.argsort(order)]  # back to the particles' order
+    vectors = vectors[np.argsort(ordered.order)]  # back to the particles' order
+    modes = _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, keep_vectors)
+    modes.info.update(
+        n_undamped_inside=2 * n_undamped, omega_max=omega_max, slices=[s for _, _, s in results]
+    )
+    return modes
 
+
+def _worker_pool(workers: int):
+    """``workers`` forked processes of one BLAS thread each, or this process for one."""
+    if workers <= 1:
+        return _InProcess()
+    return ProcessPoolExecutor(
+        workers, mp_context=multiprocessing.get_context("fork"), initializer=threadpool_limits, initargs=(1,)
+    )
+
+
+def _plan_window(pool, stiffness, ordered: _Ordered, gamma_hat, norms, omega_max, planning):
+    """The slices of the window omega_hat < ``omega_max`` (:func:`_plan_slices`; ``planning`` =
+    (modes_per_slice, slice_edges, overlap, n_nodes, tolerance)), its number of undamped modes
+    and a future of the bytes of one node's factor; :class:`ContourIncomplete` for a window
+    holding more than WINDOW_SHARE of the modes. The stiffness counts are made in ``pool``;
+    K' (``stiffness``, ``ordered``'s in the particles' order) gives its lowest eigenvalue."""
+    modes_per_slice, slice_edges, overlap, n_nodes, tolerance = planning
+    n_dof = ordered.n_dof
+    count_in_order = partial(stiffness_count, ordered.stiffness, permc_spec="NATURAL")
+    counts: dict[float, int] = {}
+    # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
+    window = [-1e-9 * norms[0], omega_max**2]
+    counts.update(zip(window, pool.map(count_in_order, window)))
+    negative, n_undamped = counts[window[0]], counts[window[1]] - 2
+    if n_undamped > WINDOW_SHARE * (n_dof - 2):
+        raise ContourIncomplete(
+            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes, "
+            f"more than {WINDOW_SHARE:g} of the spectrum (the contour solver is for a small share)"
+        )
+    mu = (
+        float(spla.eigsh(stiffness, k=1, sigma=-1e-3, which="LM", return_eigenvectors=False)[0])
+        if negative
+        else 0.0
+    )
+    if slice_edges is None:
+        slice_edges = default_slice_edges(omega_max, n_undamped, modes_per_slice)
+    slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
+    plan = (
+        gamma_hat,
+        norms,
+        math.sqrt(max(0.0, -mu)),
+        omega_max,
+        slice_edges,
+        overlap,
+        n_nodes,
+        tolerance,
+    )
+    shifts: list[float] = []
+    _plan_slices(*plan, lambda shift: shifts.append(shift) or 0)  # the counts the plan asks for
+    shifts = [shift for shift in dict.fromkeys(shifts) if shift not in counts]
+    # the memory plan before anything large is allocated: the factors' size from one node
+    z = _plan_slices(*plan, lambda shift: 0)[0].contour.quadrature()[0][0]
+    factor = pool.submit(_factor_bytes_at, z, ordered.stiffness, ordered.damping, gamma_hat)
+    counts.update(zip(shifts, pool.map(count_in_order, shifts)))
+    return _plan_slices(*plan, counts.__getitem__), n_undamped, factor
+
+
+def _check_plan(slices, ordered: _Ordered, window, factor_bytes, n_moments, workers, keep_vectors) -> None:
+    """Refuse a plan of the ``window`` (omega_max, its undamped modes) whose filter needs more
+    columns than the deflated space has (:class:`ContourIncomplete`), or more memory than
+    ``workers`` processes may share (JnsError), before anything large is allocated."""
+    n_dof = ordered.n_dof
+    widest = max(_initial_probes(piece, n_moments, n_dof) for piece in slices)
+    if widest > _max_probes(n_moments, n_dof):
+        omega_max, n_undamped = window
+        raise ContourIncomplete(
+            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes: "
+            f"its filter needs {n_moments * widest} columns, more than the space's dimension"
+        )
+    for piece in slices:
+        columns = n_moments * _initial_probes(piece, n_moments, n_dof)
+        _check_memory(n_dof, columns, factor_bytes, memory_limit() // workers, piece.contour.symmetric)
+    _check_vectors_memory(n_dof, sum(piece.band_estimate for piece in slices), keep_vectors)
+
+
+def _solve_slices(pool, ordered: _Ordered, gamma_hat, slices, norms, seed, options) -> list:
+    """:func:`_solve_slice` of every slice (seeds [seed, j]) in ``pool``, the costliest first
+    (nodes times filtered eigenvalues: the solves), so that no worker waits long at the end."""
+    futures = {}
+    for j in sorted(
+        range(len(slices)),
+        key=lambda j: -len(slices[j].contour.quadrature()[0]) * slices[j].filtered_estimate,
+    ):
+        futures[j] = pool.submit(
+            _solve_slice,
+            ordered.stiffness,
+            ordered.damping,
+            gamma_hat,
+            slices[j],
+            norms,
+            ordered.translation,
+            seed=[seed, j],
+            **options,
+        )
+    return [futures[j].result() for j in range(len(slices))]
+
+
+def _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, keep_vectors) -> Modes:
+    """The :class:`Modes` of the merged eigenvalues ``theta`` and ``vectors`` (particles' order):
+    one per conjugate pair, unit vectors, backward errors recomputed; JnsError for a zero
+    eigenvalue (a floppy network)."""
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
     if zero.any():
         check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0)
@@ -834,12 +915,7 @@ def contour_modes(
     vectors /= np.linalg.norm(vectors, axis=0)
     # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
-    info = {
-        "n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0)),
-        "n_undamped_inside": 2 * n_undamped,
-        "omega_max": omega_max,
-        "slices": [s for _, _, s in results],
-    }
+    info = {"n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0))}
     return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
 
 
