@@ -47,18 +47,18 @@ out = {}
 start = time.perf_counter()
 if method == "dense":  # alternating, each the fastest of its runs (the machine is noisy)
     out["seconds"] = out["reference_seconds"] = float("inf")
-    basis = deflation_basis(k.shape[0])  # the same real companion matrix as dense_modes'
+    basis = deflation_basis(k.shape[0], packing.dim)  # the same real companion matrix as dense_modes'
     k_red, g_red, m = basis.T @ (k @ basis), basis.T @ (g @ basis), basis.shape[1]
     for _ in range(int(sys.argv[6])):
         start = time.perf_counter()
-        modes = dense_modes(k, g, gamma_hat, keep_vectors=False)
+        modes = dense_modes(k, g, gamma_hat, keep_vectors=False, dim=packing.dim)
         out["seconds"] = min(out["seconds"], time.perf_counter() - start)
         companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
         start = time.perf_counter()
         la.eig(companion, overwrite_a=True, check_finite=False)
         out["reference_seconds"] = min(out["reference_seconds"], time.perf_counter() - start)
 elif method == "contour":
-    modes = contour_modes(k, g, gamma_hat, 0.1, keep_vectors=False, workers=2)
+    modes = contour_modes(k, g, gamma_hat, 0.1, keep_vectors=False, workers=2, dim=packing.dim)
     out["seconds"] = time.perf_counter() - start
 else:  # ARPACK shift-invert on K' for the undamped modes below omega = 0.1 (k = count + 20)
     count = int(sys.argv[6])

@@ -49,14 +49,15 @@ def triangular_crystal(rows: int, cols: int, spacing: float = 1.0, diameter: flo
     return Packing(position=np.mod(position, box), diameter=np.full(rows * cols, diameter), box=box)
 
 
-def cubic_crystal(cells: int, dim: int, spacing: float = 1.0, diameter: float = 1.0, basis=None) -> Packing:
-    """A hand-made crystal of ``cells``^dim cubic cells of side ``spacing`` in a commensurate
-    periodic box: simple cubic (square in 2D) by default, or the cell's ``basis`` (fractional
-    coordinates, e.g. the four of fcc)."""
+def cubic_crystal(cells, dim: int, spacing: float = 1.0, diameter: float = 1.0, basis=None) -> Packing:
+    """A hand-made crystal of ``cells``^dim cubic cells of side ``spacing`` (or ``cells`` a
+    sequence: that many along each axis) in a commensurate periodic box: simple cubic (square in
+    2D) by default, or the cell's ``basis`` (fractional coordinates, e.g. the four of fcc)."""
     basis = np.zeros((1, dim)) if basis is None else np.asarray(basis, dtype=float)
-    cell = np.stack(np.meshgrid(*[np.arange(cells)] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
+    cells = np.broadcast_to(cells, (dim,))
+    cell = np.stack(np.meshgrid(*[np.arange(c) for c in cells], indexing="ij"), axis=-1).reshape(-1, dim)
     position = ((cell[:, None, :] + basis[None]) * spacing).reshape(-1, dim) + 0.1
-    box = np.full(dim, cells * spacing)
+    box = cells * float(spacing)
     return Packing(position=np.mod(position, box), diameter=np.full(len(position), diameter), box=box)
 
 

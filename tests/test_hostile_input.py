@@ -333,7 +333,9 @@ def test_the_plan_and_the_commands_share_one_cost_estimate():
     config = {"modes": {"omega_max": 0.1}}
     run = {"N": 1600, "P_hat": 0.1}
     assert (
-        memory_mb("mode_vectors", run, config) >= dense_bytes(3200) / 2**20 > memory_mb("modes", run, config)
+        memory_mb("mode_vectors", run, config)
+        >= dense_bytes(3200, 2) / 2**20
+        > memory_mb("modes", run, config)
     )
     for stage, method in (("mode_vectors", "dense"), ("modes", "auto")):
         seconds = check_modes_size(1600, method, 0.1, stage == "mode_vectors", memory=2**40)

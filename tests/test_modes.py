@@ -2,11 +2,14 @@
 
 import subprocess
 import sys
+from itertools import product
 
 import numpy as np
 import pytest
+import scipy.linalg as la
 import xarray as xr
-from conftest import triangular_crystal
+from conftest import cubic_crystal, triangular_crystal
+from scipy.optimize import linear_sum_assignment
 
 import jns.modes.solve as modes_module
 from jns.errors import JnsError
@@ -26,7 +29,7 @@ from jns.modes.contour import (
     filtered_band,
     stiffness_count,
 )
-from jns.modes.qep import Modes, backward_errors, dense_modes
+from jns.modes.qep import Modes, backward_errors, dense_modes, participation_ratio
 from jns.modes.solve import solve_modes
 from jns.packings.physics import Packing
 
@@ -316,3 +319,120 @@ def test_one_inverse_iteration_step_completes_a_subspace_that_misses_an_eigenvec
     assert basis.shape[1] == 11 and np.allclose(basis.T.conj() @ basis, np.eye(11), atol=1e-12)
     theta, _, after = worst_error_near_target(basis, reduced)
     assert after <= 1e-10 and abs(theta - target) <= 1e-9 * abs(target)
+
+
+# 3D: a simple cubic crystal of equal spheres, spacing a = 1, diameter 1.45 a, in a box of cells
+# of unequal numbers along x, y, z (few eigenvalues coincide). Each sphere touches its 6 nearest
+# neighbours (overlap 0.45) and its 12 next-nearest (a sqrt 2, overlap 0.036): nearest neighbours
+# alone leave every lattice plane free to slide (floppy), these 18 make a rigid network.
+SC_CELLS, SC_DIAMETER = (3, 4, 5), 1.45
+SC_NEIGHBOURS = [np.array(v, float) for v in product((-1, 0, 1), repeat=3) if 0 < np.dot(v, v) <= 2]
+
+
+def sc_crystal(cells=SC_CELLS) -> Packing:
+    return cubic_crystal(cells, 3, 1.0, SC_DIAMETER)
+
+
+def sc_bloch_eigenvalues(gamma_hat, springs="unstressed", dashpots="full", cells=SC_CELLS):
+    """Bloch theory of :func:`sc_crystal`: for each k != 0 of the box's reciprocal lattice the QEP
+    reduces to the 3 x 3 one s^2 + s gamma_hat G(k) + K(k), K(k) = sum_d (1 - cos k.d) B_d over the
+    18 neighbours d, B = n n^T (stressed: - (delta / r)(I - n n^T) besides, the pre-stress that
+    K' has and Gamma' has not), G(k) = sum_d (1 - cos k.d) I (full dashpots) or n n^T (normal).
+    One eigenvalue per conjugate pair, as the solvers report them."""
+    out = []
+    for m in product(*(range(c) for c in cells)):
+        if not any(m):
+            continue  # the three rigid translations, deflated by the solvers
+        k = 2 * np.pi * np.array(m) / np.array(cells)
+        stiffness, damping = np.zeros((3, 3)), np.zeros((3, 3))
+        for d in SC_NEIGHBOURS:
+            r, weight = np.linalg.norm(d), 1 - np.cos(k @ d)
+            nn = np.outer(d, d) / r**2
+            tension = (SC_DIAMETER - r) / r if springs == "stressed" else 0.0
+            stiffness += weight * (nn - tension * (np.eye(3) - nn))
+            damping += weight * (np.eye(3) if dashpots == "full" else nn)
+        out.extend(la.eigvals(np.block([[-gamma_hat * damping, -stiffness], [np.eye(3), np.zeros((3, 3))]])))
+    out = np.array(out)
+    return out[out.imag >= 0]  # a real companion matrix: exact conjugates, exactly real roots
+
+
+def assert_same_eigenvalues(got, expected, rtol):
+    """Each of ``expected`` once in ``got`` to ``rtol`` (of its modulus), by the best matching."""
+    assert len(got) == len(expected)
+    rows, cols = linear_sum_assignment(np.abs(got[:, None] - expected[None, :]))
+    assert np.all(np.abs(got[rows] - expected[cols]) <= rtol * np.abs(expected[cols]))
+
+
+@pytest.mark.parametrize(
+    "springs, dashpots", [("unstressed", "full"), ("unstressed", "normal"), ("stressed", "full")]
+)
+@pytest.mark.parametrize("gamma_hat", [0.05, 1.5])
+def test_dense_modes_of_a_simple_cubic_crystal_match_bloch_theory(gamma_hat, springs, dashpots):
+    crystal = sc_crystal()
+    contacts = crystal.contacts()
+    assert np.all(contacts.degree(crystal.n) == 18)
+    stiffness = stiffness_matrix(contacts, crystal.n, springs)
+    modes = dense_modes(stiffness, damping_matrix(contacts, crystal.n, dashpots), gamma_hat, dim=3)
+    assert modes.info["n_eigenvalues"] == 2 * (3 * crystal.n - 3)  # the 3 translations deflated
+    assert_same_eigenvalues(modes.eigenvalue, sc_bloch_eigenvalues(gamma_hat, springs, dashpots), 1e-10)
+    assert modes.backward_error.max() < 1e-12
+    if dashpots == "normal":  # Gamma' = K': every underdamped mode decays at gamma_hat omega_0^2 / 2
+        lam = modes.eigenvalue[modes.omega_hat > 0]
+        np.testing.assert_allclose(modes.beta_hat[modes.omega_hat > 0], gamma_hat * np.abs(lam) ** 2 / 2)
+
+
+@pytest.mark.parametrize("gamma_hat", [0.01, 0.03])
+def test_contour_modes_of_a_simple_cubic_crystal_match_bloch_theory(gamma_hat):
+    """5 x 6 x 7 cells: 627 modes, 12 of them (three 4-fold eigenvalues) below omega_max."""
+    cells, omega_max = (5, 6, 7), 1.2
+    modes = contour_modes(*matrices(sc_crystal(cells)), gamma_hat, omega_max, dim=3)
+    expected = sc_bloch_eigenvalues(gamma_hat, cells=cells)
+    assert_same_eigenvalues(modes.eigenvalue, expected[expected.imag < omega_max], 1e-9)
+    assert len(modes.eigenvalue) >= 12 and modes.backward_error.max() <= 1e-10
+
+
+def test_a_3d_network_has_three_zero_modes_and_the_solvers_refuse_another_layout():
+    crystal = sc_crystal()
+    stiffness, damping = matrices(crystal)
+    mu = np.linalg.eigvalsh(stiffness.toarray())
+    assert int(np.sum(mu < 1e-9 * mu.max())) == 3  # the rigid translations along x, y and z
+    for solve in (dense_modes, contour_modes):  # K' of spheres read as disks' (x, y) pairs
+        with pytest.raises(JnsError, match="moves the rigid translations of 2 dimensions"):
+            solve(stiffness, damping, 0.05)
+    # nearest neighbours alone (diameter below a sqrt 2): every lattice plane slides freely
+    floppy = cubic_crystal(4, 3, 1.0, 1.2)
+    with pytest.raises(JnsError, match="zero mode.s. besides the 3 rigid translations"):
+        solve_modes(floppy, 0.01, method="dense")
+
+
+@pytest.mark.parametrize("gamma_hat", [0.01, 0.03])
+def test_contour_matches_dense_on_a_random_3d_network(gamma_hat):
+    """A 5 x 6 x 7 simple cubic crystal with its spheres moved by up to 0.1 a along each axis and
+    diameters from 1.4 to 1.6 a: a random network of 11 to 19 contacts a sphere, made without
+    LAMMPS (off force balance: unstressed springs). Both solvers through solve_modes, the
+    dimension the packing's."""
+    rng = np.random.default_rng(1)
+    crystal = sc_crystal((5, 6, 7))
+    position = np.mod(crystal.position + rng.uniform(-0.1, 0.1, crystal.position.shape), crystal.box)
+    packing, omega_max = Packing(position, rng.uniform(1.4, 1.6, crystal.n), crystal.box), 1.0
+    dense, _ = solve_modes(packing, gamma_hat, method="dense")
+    assert dense.info["n_eigenvalues"] == 2 * (3 * packing.n - 3)  # the 3 translations deflated
+    contour, method = solve_modes(packing, gamma_hat, method="contour", omega_max=omega_max)
+    assert method == "contour"
+    inside = dense.eigenvalue[dense.omega_hat < omega_max]
+    assert len(inside) >= 10 and len(contour.eigenvalue) == len(inside)
+    for lam in inside:
+        assert np.min(np.abs(contour.eigenvalue - lam)) <= 1e-9 * abs(lam)
+
+
+def test_participation_ratio_counts_whole_spheres():
+    """A plane wave moves every sphere alike (ratio 1), one sphere alone is 1/N; read as pairs of
+    components the plane wave would not be uniform."""
+    crystal = sc_crystal()
+    wave = np.zeros((crystal.n, 3), complex)
+    wave[:, 0] = np.exp(2j * np.pi * crystal.position[:, 0] / crystal.box[0])
+    one = np.zeros((crystal.n, 3))
+    one[7] = [0.3, -0.4, 1.2]
+    vectors = np.column_stack([wave.ravel(), one.ravel()])
+    np.testing.assert_allclose(participation_ratio(vectors, 3), [1.0, 1 / crystal.n])
+    assert participation_ratio(vectors, 2)[0] < 0.9

@@ -11,7 +11,7 @@ on the default study's measured run times (the ``benchmarks/`` files):
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
   box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
-* modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s; contour 7e-4 N s (band-limited, omega_max
+* modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s (2D; (dim N)^3 in dim dimensions); contour 7e-4 N s (band-limited, omega_max
   = 0.1) plus 2e-5 N s per mode in the window (measured: 1.2 s for 5 modes and 7.5 s for 187 at
   N = 1600; 10.7 s for 38 modes and 37 s for 456 at N = 9000); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
   factor (300 N log2 N bytes: measured 2.3 and 3.1 kB per particle at N = 400 and 1600) and its
@@ -499,17 +499,18 @@ def memory_mb(stage: str, run: dict, config: dict | None = None) -> int:
 
 
 def modes_cost(
-    n_particles: int, method: str, n_modes: float, keep_vectors: bool = False
+    n_particles: int, method: str, n_modes: float, keep_vectors: bool = False, dim: int = 2
 ) -> tuple[float, float]:
     """(seconds on one core, peak bytes) of a ``method`` (dense or contour) modes solve of
-    ``n_particles`` with ``n_modes`` modes in its window (module docstring)."""
+    ``n_particles`` in ``dim`` dimensions with ``n_modes`` modes in its window (module
+    docstring; the dense terms count degrees of freedom, the contour's factor is measured in 2D)."""
     from jns.modes.qep import dense_bytes, vector_bytes
 
-    n = n_particles
+    n, n_dof = n_particles, dim * n_particles
     if method == "dense":
-        return 1.5e-9 * (2 * n) ** 3, float(dense_bytes(2 * n))
+        return 1.5e-9 * n_dof**3, float(dense_bytes(n_dof, dim))
     seconds = CONTOUR_SECONDS_PER_PARTICLE * n + 2e-5 * n * n_modes
-    return seconds, 300.0 * n * math.log2(n) + vector_bytes(2 * n, n_modes, keep_vectors)
+    return seconds, 300.0 * n * math.log2(n) + vector_bytes(n_dof, n_modes, keep_vectors)
 
 
 def mode_run_cost(stage: str, run: dict, config: dict) -> tuple[float, float]:

@@ -24,6 +24,7 @@ from jns.matrices import nested_dissection_order, spectral_norm, translations
 from jns.modes.qep import (
     Modes,
     backward_errors,
+    check_dimension,
     check_no_extra_zero_modes,
     one_per_pair,
     participation_ratio,
@@ -327,14 +328,16 @@ class Slice:
     )
 
 
-def _plan_slices(gamma_hat, norms, mu_root, omega_max, edges, overlap, n_nodes, tolerance, count):
+def _plan_slices(gamma_hat, norms, mu_root, omega_max, edges, overlap, n_nodes, tolerance, dim, count):
     """Slices of the window between the ``edges``: each reports ``overlap`` of its neighbours'
     heights beyond its edges. The lowest one is filtered on a rectangle (as tall as 1.15 times
     its band, 2 n_nodes Gauss-Legendre nodes on its upper half); the others, whose complex
     eigenvalues have Re lambda = -gamma v* Gamma' v / 2 in [-gamma ||Gamma'|| / 2, 0] for the
     unit eigenvector v, on an ellipse of ``n_nodes`` with its tips 1 / REPORTED_HEIGHT beyond
     their bands, ELLIPSE_ASPECT as wide as tall or wide enough for the damping. Each slice's
-    ``filtered_estimate`` counts the eigenvalues of :func:`filtered_band` at ``tolerance``."""
+    ``filtered_estimate`` counts the eigenvalues of :func:`filtered_band` at ``tolerance``.
+    ``count(omega^2)`` is the number of eigenvalues of K' below omega^2, the ``dim`` rigid
+    translations among them."""
     norm_g = norms[1]
     edges = [0.0, *edges, omega_max]
     slices = []
@@ -356,8 +359,8 @@ def _plan_slices(gamma_hat, norms, mu_root, omega_max, edges, overlap, n_nodes, 
         bottom = 0.0 if j == 0 else contour.center.imag - contour.b
         # a symmetric contour filters each mode's eigenvalue and its conjugate, another one only
         per_mode = 2 if contour.symmetric else 1
-        estimate = per_mode * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else 2))
-        band_estimate = count(high**2) - (count(low**2) if low > 0 else 2)
+        estimate = per_mode * (count(contour.top**2) - (count(bottom**2) if bottom > 0 else dim))
+        band_estimate = count(high**2) - (count(low**2) if low > 0 else dim)
         real_parts = tuple(-0.5 * gamma_hat * norm_g * np.linspace(0.0, 1.0, 3))
         tail = filtered_band(
             contour,
@@ -366,7 +369,7 @@ def _plan_slices(gamma_hat, norms, mu_root, omega_max, edges, overlap, n_nodes, 
             tolerance / TAIL_MARGIN,
             (norms[0], gamma_hat * norm_g),
         )
-        filtered = per_mode * (count(tail[1] ** 2) - (count(tail[0] ** 2) if tail[0] > 0 else 2))
+        filtered = per_mode * (count(tail[1] ** 2) - (count(tail[0] ** 2) if tail[0] > 0 else dim))
         slices.append(
             Slice(low, high, contour, max(estimate, 0), max(band_estimate, 0), max(filtered, estimate, 0))
         )
@@ -379,9 +382,10 @@ def _initial_probes(piece: Slice, n_moments: int, n_dof: int) -> int:
     return max(MIN_PROBES, math.ceil(COLUMN_MARGIN * piece.filtered_estimate / n_moments) + 2)
 
 
-def _max_probes(n_moments: int, n_dof: int) -> int:
-    """The most probes a slice may use: its columns at most the deflated space's dimension."""
-    return math.ceil((n_dof - 2) / n_moments)
+def _max_probes(n_moments: int, n_dof: int, dim: int) -> int:
+    """The most probes a slice may use: its columns at most the deflated space's dimension
+    (``n_dof`` less the ``dim`` translations)."""
+    return math.ceil((n_dof - dim) / n_moments)
 
 
 def _check_memory(n_dof: int, n_columns: int, factor_bytes: float, memory: int, real: bool = True) -> None:
@@ -490,9 +494,9 @@ class _SliceWork:
     def __init__(self, stiffness, damping, gamma_hat, piece: Slice, translation, n_moments, memory):
         self.stiffness, self.damping, self.gamma_hat = stiffness, damping, gamma_hat
         self.piece, self.translation, self.n_moments, self.memory = piece, translation, n_moments, memory
-        self.n_dof = translation.shape[0]
+        self.n_dof, self.dim = translation.shape
         self.nodes, self.weights = piece.contour.quadrature()
-        self.max_probes = _max_probes(n_moments, self.n_dof)
+        self.max_probes = _max_probes(n_moments, self.n_dof, self.dim)
         self.n_probes = min(_initial_probes(piece, n_moments, self.n_dof), self.max_probes)
         self.csc = (stiffness.tocsc(), damping.tocsc())
         self.factor_bytes = 0
@@ -581,7 +585,7 @@ def _solve_slice(
                     f"error {tolerance:g} ({found} did)"
                 )
             raise ContourIncomplete(
-                f"the filter of {work.band()} needs more columns than the {work.n_dof - 2} "
+                f"the filter of {work.band()} needs more columns than the {work.n_dof - work.dim} "
                 f"dimensions (its subspace of {r} holds {in_contour} Ritz values in the contour)"
             )
         previous = found
@@ -615,10 +619,10 @@ def _filtered_subspace(work: _SliceWork, moments: np.ndarray):
     :class:`ContourIncomplete` where it spans more than DENSE_SHARE of the deflated space."""
     basis = _orthonormal_basis(moments)
     work.clock("basis")
-    if basis.shape[1] > DENSE_SHARE * (work.n_dof - 2):
+    if basis.shape[1] > DENSE_SHARE * (work.n_dof - work.dim):
         raise ContourIncomplete(
             f"the filtered subspace of {work.band()} spans {basis.shape[1]} of the "
-            f"{work.n_dof - 2} dimensions, more than {DENSE_SHARE:g}: "
+            f"{work.n_dof - work.dim} dimensions, more than {DENSE_SHARE:g}: "
             "the window holds too large a share of the spectrum"
         )
     reduced = [_project(matrix, basis) for matrix in (work.stiffness, work.damping)]
@@ -715,7 +719,7 @@ def _merge_slices(results, match_tolerance):
 class _Ordered:
     """K' and Gamma' (CSC) in one fill-reducing order (:func:`jns.matrices.nested_dissection_order`),
     so that each factorisation of a solve skips its own ordering, and the orthonormal rigid
-    translations (n_dof, 2) in that order."""
+    translations (n_dof, dim) in that order."""
 
     order: np.ndarray
     stiffness: sp.csc_matrix
@@ -723,14 +727,18 @@ class _Ordered:
     translation: np.ndarray
 
     @classmethod
-    def of(cls, stiffness, damping) -> _Ordered:
-        order = nested_dissection_order(stiffness)
+    def of(cls, stiffness, damping, dim: int) -> _Ordered:
+        order = nested_dissection_order(stiffness, dim)
         ordered_k, ordered_g = stiffness[order][:, order].tocsc(), damping[order][:, order].tocsc()
-        return cls(order, ordered_k, ordered_g, translations(stiffness.shape[0] // 2)[order])
+        return cls(order, ordered_k, ordered_g, translations(stiffness.shape[0] // dim, dim)[order])
 
     @property
     def n_dof(self) -> int:
         return self.stiffness.shape[0]
+
+    @property
+    def dim(self) -> int:
+        return self.translation.shape[1]
 
 
 @threadpool_limits.wrap(limits=1)
@@ -750,8 +758,10 @@ def contour_modes(
     workers: int = 1,
     keep_vectors: bool = True,
     log: Callable[[str], None] | None = None,
+    dim: int = 2,
 ) -> Modes:
-    """The modes with |omega_hat| < omega_max, by contour-integral projection in slices.
+    """The modes with |omega_hat| < omega_max of particles in ``dim`` dimensions, by
+    contour-integral projection in slices.
 
     The window is cut at ``slice_edges`` (default: :func:`default_slice_edges`) and each slice
     is filtered on its own contour (:func:`_plan_slices`; about ``n_nodes`` nodes), each node
@@ -779,7 +789,8 @@ def contour_modes(
     norms = (spectral_norm(stiffness), spectral_norm(damping))
     if not math.isfinite(gamma_hat * norms[1]):
         raise JnsError(f"gamma_hat = {gamma_hat:g} times ||Gamma'|| overflows")
-    ordered = _Ordered.of(stiffness, damping)
+    check_dimension(stiffness, damping, dim, norms)
+    ordered = _Ordered.of(stiffness, damping, dim)
     planning = (modes_per_slice, slice_edges, overlap, n_nodes, tolerance)
     with _worker_pool(workers) as pool:
         slices, n_undamped, factor = _plan_window(
@@ -801,7 +812,7 @@ def contour_modes(
             )
     theta, vectors = _merge_slices(results, match_tolerance=1e-7)
     vectors = vectors[np.argsort(ordered.order)]  # back to the particles' order
-    modes = _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, keep_vectors)
+    modes = _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, dim, keep_vectors)
     modes.info.update(
         n_undamped_inside=2 * n_undamped, omega_max=omega_max, slices=[s for _, _, s in results]
     )
@@ -824,16 +835,16 @@ def _plan_window(pool, stiffness, ordered: _Ordered, gamma_hat, norms, omega_max
     holding more than WINDOW_SHARE of the modes. The stiffness counts are made in ``pool``;
     K' (``stiffness``, ``ordered``'s in the particles' order) gives its lowest eigenvalue."""
     modes_per_slice, slice_edges, overlap, n_nodes, tolerance = planning
-    n_dof = ordered.n_dof
+    n_dof, dim = ordered.n_dof, ordered.dim
     count_in_order = partial(stiffness_count, ordered.stiffness, permc_spec="NATURAL")
     counts: dict[float, int] = {}
     # a negative eigenvalue mu of K' (stressed springs) allows real eigenvalues up to sqrt(-mu)
     window = [-1e-9 * norms[0], omega_max**2]
     counts.update(zip(window, pool.map(count_in_order, window)))
-    negative, n_undamped = counts[window[0]], counts[window[1]] - 2
-    if n_undamped > WINDOW_SHARE * (n_dof - 2):
+    negative, n_undamped = counts[window[0]], counts[window[1]] - dim
+    if n_undamped > WINDOW_SHARE * (n_dof - dim):
         raise ContourIncomplete(
-            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes, "
+            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - dim} modes, "
             f"more than {WINDOW_SHARE:g} of the spectrum (the contour solver is for a small share)"
         )
     mu = (
@@ -842,7 +853,7 @@ def _plan_window(pool, stiffness, ordered: _Ordered, gamma_hat, norms, omega_max
         else 0.0
     )
     if slice_edges is None:
-        slice_edges = default_slice_edges(omega_max, n_undamped, modes_per_slice)
+        slice_edges = default_slice_edges(omega_max, n_undamped, modes_per_slice, dim)
     slice_edges = sorted(float(e) for e in slice_edges if 0 < e < omega_max)
     plan = (
         gamma_hat,
@@ -853,6 +864,7 @@ def _plan_window(pool, stiffness, ordered: _Ordered, gamma_hat, norms, omega_max
         overlap,
         n_nodes,
         tolerance,
+        dim,
     )
     shifts: list[float] = []
     _plan_slices(*plan, lambda shift: shifts.append(shift) or 0)  # the counts the plan asks for
@@ -868,12 +880,12 @@ def _check_plan(slices, ordered: _Ordered, window, factor_bytes, n_moments, work
     """Refuse a plan of the ``window`` (omega_max, its undamped modes) whose filter needs more
     columns than the deflated space has (:class:`ContourIncomplete`), or more memory than
     ``workers`` processes may share (JnsError), before anything large is allocated."""
-    n_dof = ordered.n_dof
+    n_dof, dim = ordered.n_dof, ordered.dim
     widest = max(_initial_probes(piece, n_moments, n_dof) for piece in slices)
-    if widest > _max_probes(n_moments, n_dof):
+    if widest > _max_probes(n_moments, n_dof, dim):
         omega_max, n_undamped = window
         raise ContourIncomplete(
-            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - 2} modes: "
+            f"the window omega_hat < {omega_max:g} holds {n_undamped} of the {n_dof - dim} modes: "
             f"its filter needs {n_moments * widest} columns, more than the space's dimension"
         )
     for piece in slices:
@@ -904,27 +916,30 @@ def _solve_slices(pool, ordered: _Ordered, gamma_hat, slices, norms, seed, optio
     return [futures[j].result() for j in range(len(slices))]
 
 
-def _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, keep_vectors) -> Modes:
+def _window_modes(theta, vectors, stiffness, damping, gamma_hat, norms, dim, keep_vectors) -> Modes:
     """The :class:`Modes` of the merged eigenvalues ``theta`` and ``vectors`` (particles' order):
     one per conjugate pair, unit vectors, backward errors recomputed; JnsError for a zero
     eigenvalue (a floppy network)."""
     zero = np.abs(theta) <= 1e-9 * math.sqrt(norms[0])
     if zero.any():
-        check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0)
+        check_no_extra_zero_modes(np.zeros(int(zero.sum())), 1.0, dim)
     eigenvalue, vectors = one_per_pair(theta, vectors, real_tolerance=1e-10 * math.sqrt(norms[0]))
     vectors /= np.linalg.norm(vectors, axis=0)
     # recomputed: real eigenvalues and their vectors were made exactly real above
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, norms)
     info = {"n_eigenvalues_inside": int(2 * np.sum(eigenvalue.imag > 0) + np.sum(eigenvalue.imag == 0))}
-    return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
+    return Modes(
+        eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors, dim)
+    )
 
 
-def default_slice_edges(omega_max: float, n_modes: int, modes_per_slice: int) -> np.ndarray:
+def default_slice_edges(omega_max: float, n_modes: int, modes_per_slice: int, dim: int = 2) -> np.ndarray:
     """Edges of about ``modes_per_slice`` of the ``n_modes`` modes below ``omega_max`` per
     slice, half as many in the lowest (its real arithmetic filters each mode's two eigenvalues),
-    placed by a 2-d Debye solid's count N(omega) ~ omega^2."""
+    placed by a ``dim``-dimensional Debye solid's count N(omega) ~ omega^dim."""
     n_slices = max(1, round(n_modes / modes_per_slice))
-    return omega_max * np.sqrt((np.arange(1, n_slices) - 0.5) / (n_slices - 0.5))
+    root = {2: np.sqrt, 3: np.cbrt}[dim]
+    return omega_max * root((np.arange(1, n_slices) - 0.5) / (n_slices - 0.5))
 
 
 def _no_log(line: str) -> None:

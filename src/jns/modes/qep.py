@@ -3,9 +3,11 @@
     Q(lambda) v = (lambda^2 I + lambda gamma_hat Gamma' + K') v = 0,  lambda = -beta_hat + i omega_hat.
 
 K' and Gamma' are real symmetric, so eigenvalues come in conjugate pairs; a mode is reported
-once, with omega_hat > 0, and every real (overdamped) eigenvalue with omega_hat = 0. The two
-rigid translations (K' t = Gamma' t = 0) are deflated exactly: the complement of the
-translations is an invariant subspace of the QEP, and both solvers work inside it.
+once, with omega_hat > 0, and every real (overdamped) eigenvalue with omega_hat = 0. The dim
+rigid translations (K' t = Gamma' t = 0; two in 2D, three in 3D) are deflated exactly: the
+complement of the translations is an invariant subspace of the QEP, and both solvers work
+inside it. Degrees of freedom are laid out as in :mod:`jns.space` (dof = dim i + axis); the
+solvers take the dimension ``dim`` and refuse matrices that are not of it.
 
 * :func:`dense_modes`: every mode, through the companion linearisation
   A = [[-gamma_hat Gamma', -K'], [I, 0]] of the deflated problem (LAPACK, O(N^3)).
@@ -26,6 +28,7 @@ import scipy.linalg as la
 
 from jns.errors import JnsError
 from jns.matrices import spectral_norm, translations
+from jns.space import DIMENSIONS
 
 BACKWARD_ERROR_LIMIT = 1e-8
 
@@ -50,10 +53,10 @@ class Modes:
         return -self.eigenvalue.real
 
 
-def participation_ratio(vectors: np.ndarray) -> np.ndarray:
-    """(sum_i |v_i|^2)^2 / (N sum_i |v_i|^4) per mode, |v_i| the displacement of particle i:
-    about 1 for an extended plane wave, about 1/N for a mode on one particle."""
-    weight = (np.abs(vectors) ** 2).reshape(vectors.shape[0] // 2, 2, vectors.shape[1]).sum(axis=1)
+def participation_ratio(vectors: np.ndarray, dim: int) -> np.ndarray:
+    """(sum_i |v_i|^2)^2 / (N sum_i |v_i|^4) per mode, |v_i| the displacement of particle i
+    (``dim`` components): about 1 for an extended plane wave, about 1/N for a mode on one particle."""
+    weight = (np.abs(vectors) ** 2).reshape(vectors.shape[0] // dim, dim, vectors.shape[1]).sum(axis=1)
     return weight.sum(axis=0) ** 2 / (weight.shape[0] * (weight**2).sum(axis=0))
 
 
@@ -82,24 +85,40 @@ def one_per_pair(eigenvalue: np.ndarray, vectors: np.ndarray, real_tolerance: fl
     return eigenvalue[order], vectors[:, order]
 
 
-def deflation_basis(n_dof: int) -> np.ndarray:
-    """Orthonormal basis (n_dof, n_dof - 2) of the complement of the rigid translations."""
-    return la.null_space(translations(n_dof // 2).T)
+def deflation_basis(n_dof: int, dim: int) -> np.ndarray:
+    """Orthonormal basis (n_dof, n_dof - dim) of the complement of the rigid translations."""
+    return la.null_space(translations(n_dof // dim, dim).T)
 
 
-def check_no_extra_zero_modes(reduced_stiffness_eigenvalues: np.ndarray, norm_k: float) -> None:
+def check_dimension(stiffness, damping, dim: int, norms) -> None:
+    """Refuse (JnsError) K' and Gamma' that are not those of particles in ``dim`` dimensions:
+    ``dim`` components per particle, and the rigid translations at rest (K' t = Gamma' t = 0,
+    to round-off of ``norms`` = (||K'||, ||Gamma'||))."""
+    n_dof = stiffness.shape[0]
+    if dim not in DIMENSIONS or n_dof % dim:
+        raise JnsError(f"{n_dof} degrees of freedom are not {dim!r} per particle (dim is 2 or 3)")
+    t = translations(n_dof // dim, dim)
+    for name, matrix, norm in zip(("K'", "Gamma'"), (stiffness, damping), norms):
+        if np.linalg.norm(matrix @ t, axis=0).max() > 1e-8 * norm:
+            raise JnsError(
+                f"{name} moves the rigid translations of {dim} dimensions: its layout is not "
+                f"dim i + axis with dim = {dim} (pass the packing's dimension)"
+            )
+
+
+def check_no_extra_zero_modes(reduced_stiffness_eigenvalues: np.ndarray, norm_k: float, dim: int) -> None:
     zero = int(np.sum(np.abs(reduced_stiffness_eigenvalues) <= 1e-9 * norm_k))
     if zero:
         raise JnsError(
-            f"K' has {zero} zero mode(s) besides the 2 rigid translations: the network is floppy "
+            f"K' has {zero} zero mode(s) besides the {dim} rigid translations: the network is floppy "
             "(rattlers or under-constrained particles); remove them first"
         )
 
 
-def dense_bytes(n_dof: int) -> int:
-    """Bytes of :func:`dense_modes`: the companion matrix (2m square, m = n_dof - 2), its complex
+def dense_bytes(n_dof: int, dim: int) -> int:
+    """Bytes of :func:`dense_modes`: the companion matrix (2m square, m = n_dof - dim), its complex
     eigenvectors and the workspace of LAPACK's eig, about 40 bytes per entry."""
-    return 40 * (2 * (n_dof - 2)) ** 2
+    return 40 * (2 * (n_dof - dim)) ** 2
 
 
 def vector_bytes(n_dof: int, n_modes: float, keep_vectors: bool) -> float:
@@ -121,15 +140,17 @@ def in_window(modes: Modes, omega_max: float) -> Modes:
     )
 
 
-def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True) -> Modes:
-    """Every mode of the QEP, through the companion linearisation of the deflated problem."""
+def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True, *, dim: int = 2) -> Modes:
+    """Every mode of the QEP of particles in ``dim`` dimensions, through the companion
+    linearisation of the deflated problem."""
     n_dof = stiffness.shape[0]
-    basis = deflation_basis(n_dof)
+    norm_k, norm_g = spectral_norm(stiffness), spectral_norm(damping)
+    check_dimension(stiffness, damping, dim, (norm_k, norm_g))
+    basis = deflation_basis(n_dof, dim)
     k_red = basis.T @ (stiffness @ basis)
     g_red = basis.T @ (damping @ basis)
-    norm_k, norm_g = spectral_norm(stiffness), spectral_norm(damping)
-    check_no_extra_zero_modes(la.eigvalsh(k_red), norm_k)
-    m = n_dof - 2
+    check_no_extra_zero_modes(la.eigvalsh(k_red), norm_k, dim)
+    m = n_dof - dim
     companion = np.block([[-gamma_hat * g_red, -k_red], [np.eye(m), np.zeros((m, m))]])
     eigenvalue, z = la.eig(companion, overwrite_a=True, check_finite=False)
     # degenerate real eigenvalues can come back as pairs with imaginary parts ~ 1e-16
@@ -138,4 +159,6 @@ def dense_modes(stiffness, damping, gamma_hat: float, keep_vectors: bool = True)
     vectors /= np.linalg.norm(vectors, axis=0)
     error = backward_errors(stiffness, damping, gamma_hat, eigenvalue, vectors, (norm_k, norm_g))
     info = {"n_eigenvalues": 2 * m}
-    return Modes(eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors))
+    return Modes(
+        eigenvalue, error, vectors if keep_vectors else None, info, participation_ratio(vectors, dim)
+    )

@@ -13,6 +13,8 @@ from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_bytes, dense_modes,
 from jns.packings.physics import check_no_rattlers
 
 METHODS = ("auto", "dense", "contour")
+# the solvers' reach counts disks (2D): in dim dimensions it is the same degrees of freedom,
+# 2 N / dim particles (the dense solver's cost is that of its companion matrix, 2 (dim N - dim) square)
 DENSE_AUTO_MAX_N = 500  # --method auto: dense up to this many particles, contour above
 DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
 # a contour window below this frequency holds less than WINDOW_SHARE of the modes of every
@@ -22,9 +24,10 @@ DENSE_MAX_N = 3000  # beyond this the companion matrix alone needs several GB
 CONTOUR_OMEGA_FLOOR = 0.6
 
 
-def resolved_method(n: int, method: str) -> str:
-    """The solver --method ``method`` uses on ``n`` particles (auto: dense up to DENSE_AUTO_MAX_N)."""
-    return method if method != "auto" else "dense" if n <= DENSE_AUTO_MAX_N else "contour"
+def resolved_method(n: int, method: str, dim: int = 2) -> str:
+    """The solver --method ``method`` uses on ``n`` particles in ``dim`` dimensions (auto: dense
+    up to DENSE_AUTO_MAX_N disks' degrees of freedom)."""
+    return method if method != "auto" else "dense" if dim * n <= 2 * DENSE_AUTO_MAX_N else "contour"
 
 
 def window_share(omega_max: float) -> float:
@@ -43,9 +46,9 @@ def validate_mode_request(gamma_hat: float, omega_max: float, method: str, sprin
 
 
 def check_modes_size(
-    n: int, method: str, omega_max: float, keep_vectors: bool = False, memory=None, planned=False
+    n: int, method: str, omega_max: float, keep_vectors: bool = False, memory=None, planned=False, dim=2
 ) -> float:
-    """Refuse a modes solve of ``n`` particles that cannot run in ``memory`` bytes (default:
+    """Refuse a modes solve of ``n`` particles in ``dim`` dimensions that cannot run in ``memory`` bytes (default:
     :func:`memory_limit`): a dense one beyond DENSE_MAX_N or the memory, and, ``planned`` (a
     config's run, before its packing exists), a contour window that may hold more than
     WINDOW_SHARE of the modes (:func:`window_share`) where the dense fallback cannot run, or whose
@@ -53,14 +56,14 @@ def check_modes_size(
     its estimated seconds (:func:`jns.plan.modes_cost`), before anything is allocated."""
     from jns.plan import modes_cost
 
-    method = resolved_method(n, method)
-    if method == "dense" and (reason := _dense_out_of_reach(n, memory)):
+    method = resolved_method(n, method, dim)
+    if method == "dense" and (reason := _dense_out_of_reach(n, memory, dim)):
         hint = "the mode pictures solve the smallest modes.N densely" if planned else "use --method contour"
         raise JnsError(f"{reason}: {hint}")
-    n_modes = window_share(omega_max) * 2 * n if method == "contour" else 2 * n
-    seconds, need = modes_cost(n, method, n_modes, keep_vectors)
+    n_modes = window_share(omega_max) * dim * n if method == "contour" else dim * n
+    seconds, need = modes_cost(n, method, n_modes, keep_vectors, dim)
     if planned and method == "contour":
-        if window_share(omega_max) >= WINDOW_SHARE and (reason := _dense_out_of_reach(n, memory)):
+        if window_share(omega_max) >= WINDOW_SHARE and (reason := _dense_out_of_reach(n, memory, dim)):
             raise JnsError(
                 f"omega_max {omega_max:g} may hold more than {WINDOW_SHARE:g} of the modes (below "
                 f"{CONTOUR_OMEGA_FLOOR:g} it holds less in every packing), beyond the contour solver, and "
@@ -88,38 +91,40 @@ def solve_modes(
 ) -> tuple[Modes, str]:
     """Damped modes of a packing; returns the modes and the method used.
 
-    A contour solve that cannot resolve its window (:class:`jns.modes.contour.ContourIncomplete`)
+    The dimension is the packing's (:attr:`jns.packings.physics.Packing.space`). A contour solve
+    that cannot resolve its window (:class:`jns.modes.contour.ContourIncomplete`)
     is done by the dense solver where that fits (N up to :data:`DENSE_MAX_N`, within the memory
     limit), restricted to the window (method "dense", ``info["omega_max"]`` set); elsewhere it is
     refused. Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
     backward error above :data:`BACKWARD_ERROR_LIMIT` or not a number.
     """
     validate_mode_request(gamma_hat, omega_max, method, springs)
-    contacts = packing.contacts()
-    check_no_rattlers(contacts, packing.n, "packing", "rattlers give extra zero modes")
-    method = resolved_method(packing.n, method)
-    if method == "dense" and (reason := _dense_out_of_reach(packing.n)):
+    contacts, n, dim = packing.contacts(), packing.n, packing.space.dim
+    check_no_rattlers(contacts, n, "packing", "rattlers give extra zero modes")
+    method = resolved_method(n, method, dim)
+    if method == "dense" and (reason := _dense_out_of_reach(n, dim=dim)):
         raise JnsError(f"{reason}: use --method contour")
-    stiffness = stiffness_matrix(contacts, packing.n, springs)
-    damping = damping_matrix(contacts, packing.n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
+    stiffness = stiffness_matrix(contacts, n, springs)
+    damping = damping_matrix(contacts, n, dashpots)  # dashpots: jns.matrices.DASHPOT_MODELS
     if method == "dense":
         if log:
-            log(f"dense QEP of {packing.n} disks ({4 * packing.n}-square companion matrix)")
-        modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors)
+            particles = "disks" if dim == 2 else "spheres"
+            log(f"dense QEP of {n} {particles} ({2 * dim * n}-square companion matrix)")
+        modes = dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors, dim=dim)
     else:
         try:
             modes = contour_modes(
-                stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log
+                stiffness, damping, gamma_hat, omega_max, keep_vectors=keep_vectors, log=log, dim=dim
             )
         except ContourIncomplete as err:
-            if reason := _dense_out_of_reach(packing.n):
+            if reason := _dense_out_of_reach(n, dim=dim):
                 raise JnsError(
                     f"contour solve incomplete: {err}; {reason}: use a smaller omega_max"
                 ) from None
             if log:
                 log(f"contour: {err}: the dense solver instead, on the window omega_hat < {omega_max:g}")
             modes = in_window(
-                dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors), omega_max
+                dense_modes(stiffness, damping, gamma_hat, keep_vectors=keep_vectors, dim=dim), omega_max
             )
             method = "dense"
     failed = ~(modes.backward_error <= BACKWARD_ERROR_LIMIT)  # NaN fails too
@@ -131,16 +136,19 @@ def solve_modes(
     return modes, method
 
 
-def _dense_out_of_reach(n: int, memory=None) -> str:
-    """Why the dense solver cannot take N = ``n`` particles in ``memory`` bytes (default:
-    :func:`memory_limit`), "" if it can."""
-    if n > DENSE_MAX_N:
-        return f"dense modes for N = {n} need a {4 * n}-square matrix (dense up to N = {DENSE_MAX_N})"
+def _dense_out_of_reach(n: int, memory=None, dim: int = 2) -> str:
+    """Why the dense solver cannot take N = ``n`` particles in ``dim`` dimensions in ``memory``
+    bytes (default: :func:`memory_limit`), "" if it can."""
+    if dim * n > 2 * DENSE_MAX_N:
+        return (
+            f"dense modes for N = {n} need a {2 * dim * n}-square matrix (dense up to N = "
+            f"{2 * DENSE_MAX_N // dim})"
+        )
     limit = memory_limit() if memory is None else memory
-    if dense_bytes(2 * n) > limit:
+    if dense_bytes(dim * n, dim) > limit:
         where = "the limit of" if memory is None else "the"
         return (
-            f"dense modes for N = {n} need about {dense_bytes(2 * n) / 2**30:.2g} GiB, above {where} "
+            f"dense modes for N = {n} need about {dense_bytes(dim * n, dim) / 2**30:.2g} GiB, above {where} "
             f"{limit / 2**30:.2g} GiB{' (JNS_MEMORY_GIB)' if memory is None else ''}"
         )
     return ""

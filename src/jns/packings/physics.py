@@ -24,7 +24,7 @@ from jns.contacts import Contacts, find_contacts
 from jns.errors import JnsError
 from jns.laws import particle_measure
 from jns.paper_claims import PHI_J, PHI_SLOPE
-from jns.space import DIMENSIONS, norm
+from jns.space import DIMENSIONS, Space, norm, periodic
 
 SMALL_DIAMETER = 1.0
 LARGE_DIAMETER = 1.4
@@ -52,8 +52,17 @@ class Packing:
     def n(self) -> int:
         return len(self.diameter)
 
+    @property
+    def space(self) -> Space:
+        """The box, periodic along every axis (:func:`jns.space.periodic`)."""
+        return periodic(self.box)
+
+    @property
+    def dim(self) -> int:
+        return self.space.dim
+
     def contacts(self) -> Contacts:
-        return find_contacts(self.position, self.diameter, self.box)
+        return find_contacts(self.position, self.diameter, self.space)
 
 
 def bidisperse_diameters(n: int) -> np.ndarray:
