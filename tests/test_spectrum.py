@@ -3,11 +3,20 @@
 import numpy as np
 import pytest
 import xarray as xr
-from conftest import triangular_crystal
+from conftest import cubic_crystal, triangular_crystal
 
 from jns.cli import main
+from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes.spectrum import damping_part, fit_line, measure_spectrum, oscillator_line, wavevectors
+from jns.modes.spectrum import (
+    check_spectrum_size,
+    damping_part,
+    fit_line,
+    measure_spectrum,
+    oscillator_line,
+    plane_waves,
+    wavevectors,
+)
 
 
 @pytest.mark.parametrize("polarization", ["compression", "shear"])
@@ -39,6 +48,30 @@ def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization, gamma_hat)
     )
     np.testing.assert_allclose(found.table("damping")[0, :3], (2 * near + 4 * far) / 2, rtol=1e-8)
     assert found.broadening == 0.03 and (found.table("r2")[0, :3] > 1 - 1e-12).all()
+
+
+@pytest.mark.parametrize("polarization, branch", [("compression", 6.0), ("shear", 2.0)])
+def test_3d_plane_waves_are_the_bloch_waves_of_a_simple_cubic_crystal(polarization, branch):
+    """Spheres on a simple cubic lattice (a = 1, diameter 1.45: 6 nearest and 12 next-nearest
+    contacts) in a 3 x 4 x 5 box: a plane wave along an axis, polarized along it or along the
+    next axis, is an exact eigenvector of K' (omega^2 = 6 or 2 (1 - cos k a)) and of the full
+    dashpots' Gamma' (10 (1 - cos k a)) in the 3 i + axis layout. The spectra themselves are
+    not measured in 3D yet: refused in one line."""
+    crystal = cubic_crystal((3, 4, 5), 3, 1.0, 1.45)
+    contacts = crystal.contacts()
+    stiffness, damping = stiffness_matrix(contacts, crystal.n), damping_matrix(contacts, crystal.n)
+    ks = wavevectors(crystal.box, 2 * np.pi)
+    assert list(ks) == ["x", "y", "z"] and [len(k) for k in ks.values()] == [3, 4, 5]
+    for direction, k in ks.items():
+        waves = plane_waves(crystal.position, k, direction, polarization)
+        np.testing.assert_allclose(np.linalg.norm(waves, axis=0), 1.0)
+        weight = 1 - np.cos(k)
+        np.testing.assert_allclose(stiffness @ waves, branch * weight * waves, atol=1e-12)
+        np.testing.assert_allclose(damping @ waves, 10 * weight * waves, atol=1e-12)
+    with pytest.raises(JnsError, match="2D packings only"):
+        measure_spectrum(stiffness, damping, crystal.position, crystal.box, 0.1, polarization, 2.0)
+    with pytest.raises(JnsError, match="2D packings only"):
+        check_spectrum_size(crystal.n, crystal.box, 2.0, 300)
 
 
 def test_both_polarizations_from_one_factorisation_are_each_ones_own():

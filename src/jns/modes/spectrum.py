@@ -27,9 +27,10 @@ a Im[1 / (Omega^2 - omega^2 - 2 i (beta + epsilon omega) omega)], beta the width
 :func:`damping_part` gives d beta / d gamma_hat of the line from dS / d gamma_hat and
 dS / d epsilon of the same solves (docs/methods.md, "Spectral line widths").
 
-Wavevectors are the allowed ones, k = 2 pi n / L, n = 1, 2, ..., along x and along y
+Wavevectors are the allowed ones, k = 2 pi n / L, n = 1, 2, ..., along each axis of the box
 separately (a crystal or a long box is not isotropic); one sparse factorisation per omega
-serves every k and direction as right-hand sides.
+serves every k and direction as right-hand sides. Displacements are laid out as in
+:mod:`jns.space`; spectra are measured in 2D only for now (:func:`check_spectrum_dimension`).
 """
 
 from __future__ import annotations
@@ -42,9 +43,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from jns.errors import JnsError
-from jns.space import check_polarization
+from jns.space import AXES, POLARIZATIONS, check_polarization
 
-DIRECTIONS = ("x", "y")
 WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half width at half maximum
 BROADENING = 0.03  # default epsilon: every mode's line widened by epsilon omega (above the grid's 1.7% steps)
 BROADENING_MAX = 0.5
@@ -83,17 +83,30 @@ def validate_spectrum_request(
     check_dashpots(dashpots)
 
 
+def directions(dim: int) -> tuple[str, ...]:
+    """The names of the box's axes, the directions of the wavevectors: x, y[, z]."""
+    return tuple(AXES[:dim])
+
+
+def check_spectrum_dimension(dim: int) -> None:
+    """Refuse a spectrum of a packing that is not 2D (3D: two shear polarizations, a cost model
+    and a file measured on disks only)."""
+    if dim != 2:
+        raise JnsError(f"spectra are measured for 2D packings only, got a packing in {dim} dimensions")
+
+
 def wavevector_counts(box, k_max: float) -> list[int]:
     """How many allowed k = 2 pi n / L_d (n >= 1) lie up to ``k_max``, for each direction d."""
     return [int(math.floor(k_max * side / (2 * math.pi) + 1e-12)) for side in box]
 
 
 def _square(box) -> bool:
-    return abs(box[0] - box[1]) <= 1e-9 * max(box)
+    """Every side of the box equal (a square, a cube)."""
+    return float(np.ptp(box)) <= 1e-9 * max(box)
 
 
 def spectrum_size(box, k_max: float) -> tuple[int, int]:
-    """(wavevectors, fitted lines) of a spectrum: the k of both directions, and their average's
+    """(wavevectors, fitted lines) of a spectrum: the k of every direction, and their average's
     lines too where the box is square (:func:`measure_spectrum`)."""
     counts = wavevector_counts(box, k_max)
     return sum(counts), sum(counts) + (max(counts) if _square(box) else 0)
@@ -109,6 +122,7 @@ def check_spectrum_size(
     from jns.plan import spectrum_cost
     from jns.waves.request import machine_memory
 
+    check_spectrum_dimension(len(box))
     wavevectors, lines = spectrum_size(box, k_max)
     if wavevectors < 1:
         raise JnsError(f"no wavevector fits in the box below k_max {k_max:g}: raise it above 2 pi / L")
@@ -139,17 +153,19 @@ def check_frequencies(omegas, omega_top: float) -> None:
 def wavevectors(box: np.ndarray, k_max: float) -> dict[str, np.ndarray]:
     """The allowed k = 2 pi n / L_d (n >= 1) up to ``k_max``, for each direction d."""
     counts = wavevector_counts(box, k_max)
-    return {d: 2 * np.pi * np.arange(1, counts[a] + 1) / box[a] for a, d in enumerate(DIRECTIONS)}
+    return {d: 2 * np.pi * np.arange(1, counts[a] + 1) / box[a] for a, d in enumerate(directions(len(box)))}
 
 
 def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarization: str) -> np.ndarray:
-    """Unit plane waves e_k (2N, len(k)) along ``direction``, polarized along k (``compression``)
-    or across it (``shear``), in the (x_0, y_0, x_1, ...) order of :mod:`jns.matrices`."""
-    axis = DIRECTIONS.index(direction)
-    along = axis if polarization == "compression" else 1 - axis
+    """Unit plane waves e_k (dim N, len(k)) of particles at ``position`` (N, dim) along
+    ``direction``, polarized along k (``compression``) or across it (``shear``: the next axis,
+    cyclically; in 2D the other one), in the dof = dim i + axis layout of :mod:`jns.space`."""
+    dim = position.shape[1]
+    axis = AXES.index(direction)
+    along = (axis + POLARIZATIONS[polarization]) % dim
     phase = np.exp(1j * np.outer(position[:, axis], k)) / math.sqrt(len(position))
-    waves = np.zeros((2 * len(position), len(k)), complex)
-    waves[along::2] = phase
+    waves = np.zeros((dim * len(position), len(k)), complex)
+    waves[along::dim] = phase
     return waves
 
 
@@ -300,7 +316,7 @@ def default_omegas(k: np.ndarray, omega_top: float, count: int = FREQUENCIES) ->
 
 @dataclass
 class Spectrum:
-    """S(direction, n, omega) with its fitted lines; direction ``average`` (x and y averaged)
+    """S(direction, n, omega) with its fitted lines; direction ``average`` (every axis averaged)
     where the box is square, since a jammed packing is statistically isotropic."""
 
     directions: list[str]
@@ -347,7 +363,7 @@ def measure_spectrum(
     progress: Callable[[str], None] | None = None,
     broadening: float = BROADENING,
 ) -> Spectrum:
-    """The spectrum of every allowed k up to ``k_max`` along x and y, and its fitted lines
+    """The spectrum of every allowed k up to ``k_max`` along each axis, and its fitted lines
     (``omegas`` default: :func:`default_omegas`), every mode widened by ``broadening``."""
     return measure_spectra(
         stiffness,
@@ -378,13 +394,14 @@ def measure_spectra(
     broadening: float = BROADENING,
 ) -> dict[str, Spectrum]:
     """:func:`measure_spectrum` of each of ``polarizations``, from one factorisation per frequency."""
+    check_spectrum_dimension(position.shape[1])
     for polarization in polarizations:
         check_polarization(polarization)
     ks = wavevectors(box, k_max)
     every = np.concatenate(list(ks.values()))
     omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))
     forces = np.concatenate(
-        [plane_waves(position, ks[d], d, pol) for pol in polarizations for d in DIRECTIONS], axis=1
+        [plane_waves(position, ks[d], d, pol) for pol in polarizations for d in ks], axis=1
     )
     full = response(stiffness, damping, gamma_hat, omegas, forces, progress, broadening)
     columns = len(every)
@@ -395,19 +412,20 @@ def measure_spectra(
 
 
 def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, broadening: float) -> Spectrum:
-    """The :class:`Spectrum` of one polarization's responses ``full`` (3, omegas, k along x then y)."""
+    """The :class:`Spectrum` of one polarization's responses ``full`` (3, omegas, k along each
+    direction of ``ks`` in turn)."""
     width = max(len(k) for k in ks.values())
-    directions = list(DIRECTIONS)
-    k = np.full((2, width), np.nan)
-    parts = np.full((3, 2, width, len(omegas)), np.nan)  # S, dS / d gamma_hat, dS / d epsilon
+    names = list(ks)
+    k = np.full((len(names), width), np.nan)
+    parts = np.full((3, len(names), width, len(omegas)), np.nan)  # S, dS / d gamma_hat, dS / d epsilon
     start = 0
-    for d, name in enumerate(DIRECTIONS):
+    for d, name in enumerate(names):
         count = len(ks[name])
         k[d, :count] = ks[name]
         parts[:, d, :count] = full[:, :, start : start + count].transpose(0, 2, 1)
         start += count
-    if _square(box):  # the same k both ways
-        directions.append("average")
+    if _square(box):  # the same k every way
+        names.append("average")
         k = np.vstack([k, k[:1]])
         parts = np.concatenate([parts, parts.mean(axis=1, keepdims=True)], axis=1)
     lines = [
@@ -417,6 +435,6 @@ def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, b
             )
             for n in range(int(np.isfinite(k[d]).sum()))
         ]
-        for d in range(len(directions))
+        for d in range(len(names))
     ]
-    return Spectrum(directions, k, omegas, parts[0], lines, broadening)
+    return Spectrum(names, k, omegas, parts[0], lines, broadening)
