@@ -107,3 +107,26 @@ def test_the_packing_contract_holds_in_3d():
         check_packing(position, diameter, crystal.box)
     with pytest.raises(JnsError, match=r"position must be \(N, dim\)"):
         check_packing(crystal.position[:, :2], crystal.diameter, crystal.box)
+
+
+def test_a_packing_searches_its_contacts_once(monkeypatch):
+    """Spheres on a simple cubic lattice (a = 1, diameter 1.45): 6 contacts of overlap 0.45 and
+    12 of 1.45 - sqrt 2 each, so z = 18 and P_hat = sqrt(6 0.45^2 + 12 (1.45 - sqrt 2)^2). The
+    contract's check, the summary, the run record and a modes solve share one contact search."""
+    import jns.packings.physics as physics
+    from jns.modes.solve import solve_modes
+
+    searched = []
+    search = physics.find_contacts
+    monkeypatch.setattr(physics, "find_contacts", lambda *args: searched.append(1) or search(*args))
+    crystal = cubic_crystal((3, 4, 5), 3, 1.0, 1.45)
+    packing = physics.checked_packing(crystal.position + crystal.box, crystal.diameter, crystal.box)
+    np.testing.assert_allclose(packing.position, crystal.position, atol=1e-12)
+    described = physics.summary(packing)
+    assert described["z_mean"] == 18 and described["n_rattlers"] == 0
+    p_hat = np.sqrt(6 * 0.45**2 + 12 * (1.45 - np.sqrt(2)) ** 2)
+    assert np.isclose(described["P_hat"], p_hat)
+    assert np.isclose(physics.packing_record(packing)["P_hat"], p_hat)
+    solve_modes(packing, 0.1, method="dense")
+    assert len(searched) == 1
+    assert packing.contacts() is packing.contacts() and packing.dim == 3

@@ -41,12 +41,15 @@ class Packing:
     """Disks (or spheres) in a periodic box: the content of a packing file.
 
     ``position`` (N, dim) wrapped into [0, box), ``diameter`` (N,), ``box`` (dim,); ``attrs`` informs only.
+    The arrays are not changed once made: the contacts are searched once per packing.
     """
 
     position: np.ndarray
     diameter: np.ndarray
     box: np.ndarray
     attrs: dict = field(default_factory=dict)
+    # the contacts, once searched (:meth:`contacts`)
+    _contacts: Contacts | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -62,7 +65,10 @@ class Packing:
         return self.space.dim
 
     def contacts(self) -> Contacts:
-        return find_contacts(self.position, self.diameter, self.space)
+        """The contacts (:func:`jns.contacts.find_contacts`), searched at the first call only."""
+        if self._contacts is None:
+            self._contacts = find_contacts(self.position, self.diameter, self.space)
+        return self._contacts
 
 
 def bidisperse_diameters(n: int) -> np.ndarray:
@@ -175,6 +181,23 @@ def check_packing(
     """The positions wrapped into the box, or JnsError naming the first broken rule of the
     packing contract (module docstring); ``name`` starts the message (e.g. the file).
     ``allow_rattlers`` checks all but the last rule (a source before its rattlers are removed)."""
+    return _checked(position, diameter, box, name, allow_rattlers)[0]
+
+
+def checked_packing(
+    position: np.ndarray, diameter: np.ndarray, box: np.ndarray, name: str = "packing", attrs=None
+) -> Packing:
+    """The :class:`Packing` of arrays that keep the whole packing contract (:func:`check_packing`),
+    positions wrapped, with the contacts the check searched (not searched again)."""
+    position, contacts = _checked(position, diameter, box, name, allow_rattlers=False)
+    diameter, box = np.asarray(diameter, dtype=float), np.asarray(box, dtype=float)
+    packing = Packing(position=position, diameter=diameter, box=box, attrs={} if attrs is None else attrs)
+    packing._contacts = contacts
+    return packing
+
+
+def _checked(position, diameter, box, name: str, allow_rattlers: bool) -> tuple[np.ndarray, Contacts]:
+    """:func:`check_packing`'s wrapped positions and their contacts."""
     position, diameter, box = (np.asarray(a, dtype=float) for a in (position, diameter, box))
     if (
         box.ndim != 1
@@ -211,7 +234,7 @@ def check_packing(
         )
     if not allow_rattlers:
         check_no_rattlers(contacts, len(diameter), name, "rattlers: floppy modes, no stress")
-    return position
+    return position, contacts
 
 
 def check_no_rattlers(contacts: Contacts, n_particles: int, name: str, why: str) -> None:

@@ -43,6 +43,7 @@ from jns.errors import JnsError
 from jns.packings.physics import (
     Packing,
     check_packing,
+    checked_packing,
     net_forces,
     packing_fraction,
     pressure_hat,
@@ -432,8 +433,8 @@ def import_packing(source: Source) -> Packing:
     keep = passes == 0
     if not keep.any():
         raise JnsError(f"{name}: every particle is a rattler (fewer than 3 contacts): no contact network")
-    kept_position = check_packing(position[keep], diameter[keep], box, name)
-    kept = find_contacts(kept_position, diameter[keep], box)
+    packing = checked_packing(position[keep], diameter[keep], box, name)
+    kept = packing.contacts()
     n = int(keep.sum())
     attrs = {
         "P_hat": pressure_hat(kept.overlap, n),
@@ -454,8 +455,9 @@ def import_packing(source: Source) -> Packing:
         **source.attrs,
     }
     # a source tiled along x (the authors' long channels): its own repeat length, the waves' period
-    attrs["x_period"], attrs["x_copies"] = x_period(kept_position, diameter[keep], box)
-    return Packing(position=kept_position, diameter=diameter[keep], box=box, attrs=attrs)
+    attrs["x_period"], attrs["x_copies"] = x_period(packing.position, packing.diameter, box)
+    packing.attrs = attrs
+    return packing
 
 
 def x_period(
