@@ -3,7 +3,7 @@ frequency domain), on the --tiles auto channel and on one twice as long: the rat
 of gamma_hat is 2 where alpha is linear in gamma."""
 
 from jns.packings.generator import generate_packing
-from jns.waves.run import estimate_waves, plan_channel, run_wave
+from jns.waves.run import estimate_waves, plan_for_wave, run_wave
 
 P_HAT = 0.02
 tile = generate_packing(100, P_HAT, 1)
@@ -11,7 +11,7 @@ for ratio in (0.5, 0.25):
     omega_hat = ratio * P_HAT**0.5
     previous = None
     for gamma_hat in (0.0125, 0.025, 0.05, 0.1, 0.2):
-        tiles, _ = plan_channel(
+        tiles, _ = plan_for_wave(
             tile, estimate_waves(tile, ("compression",), gamma_hat, omega_hat)["compression"]
         )
         alphas = [

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from jns.errors import JnsError
-from jns.waves.channel import channel_plan, first_tiles, tile_channel
+from jns.waves.channel import first_tiles, plan_for_length, tile_channel
 from jns.waves.quality import bragg_index, near_bragg
 
 
@@ -56,8 +56,8 @@ def test_fewer_than_one_tile_is_refused(packings, tiles):
 
 def test_a_long_packing_is_cut_to_length_not_tiled(long_packing):
     length = 0.6 * long_packing.box[0]
-    assert channel_plan(long_packing, length) == (1, length)
-    channel = tile_channel(long_packing, *channel_plan(long_packing, length))
+    assert plan_for_length(long_packing, length) == (1, length)
+    channel = tile_channel(long_packing, *plan_for_length(long_packing, length))
     kept = long_packing.position[:, 0] < length
     assert channel.tiles == 1 and channel.n == kept.sum() and channel.box[0] == length
     # the periodic packing's contacts among the kept particles, less those through x = 0 and x = L_x
@@ -77,10 +77,10 @@ def test_a_long_packing_is_cut_to_length_not_tiled(long_packing):
 def test_channels_longer_than_the_packing_are_whole_tiles(packings, long_packing):
     square = packings[(0.1, 1)]
     side = square.box[0]
-    assert channel_plan(square, 5.5 * side) == (6, None)
-    assert channel_plan(square, 1.5 * side) == (2, None)
-    assert channel_plan(square, 10 * side, min_tiles=12) == (12, None)
-    assert channel_plan(long_packing, 1.2 * long_packing.box[0]) == (2, None)
+    assert plan_for_length(square, 5.5 * side) == (6, None)
+    assert plan_for_length(square, 1.5 * side) == (2, None)
+    assert plan_for_length(square, 10 * side, min_tiles=12) == (12, None)
+    assert plan_for_length(long_packing, 1.2 * long_packing.box[0]) == (2, None)
     with pytest.raises(JnsError, match="cannot be cut"):
         tile_channel(long_packing, 1, 1.2 * long_packing.box[0])
 

@@ -9,7 +9,7 @@ from jns.waves import frequency as wave_frequency
 from jns.waves.channel import tile_channel
 from jns.waves.fits import fit_wave, measure
 from jns.waves.frequency import steady_state, steady_states
-from jns.waves.run import Settings, estimate_waves, plan_channel
+from jns.waves.run import Settings, estimate_waves, plan_for_wave
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +26,7 @@ def test_absorber_makes_the_fit_region_independent_of_the_channel_length(tile_10
     the same x0 range (the short channel's fit region) agree to 0.5% with the absorber; without
     it the reflection from the fixed end changes alpha_hat by more than 5%."""
     gamma_hat, omega_hat, drive = 0.01, 0.1, 1e-3
-    tiles, _ = plan_channel(
+    tiles, _ = plan_for_wave(
         tile_100, estimate_waves(tile_100, (polarization,), gamma_hat, omega_hat)[polarization]
     )
     along = POLARIZATIONS[polarization]

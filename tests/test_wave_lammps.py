@@ -10,7 +10,7 @@ from jns.matrices import damping_matrix, stiffness_matrix
 from jns.waves.channel import tile_channel
 from jns.waves.lammps import ChannelSystem
 from jns.waves.protocol import PROTOCOL
-from jns.waves.run import estimate_waves, plan_channel, run_wave
+from jns.waves.run import estimate_waves, plan_for_wave, run_wave
 
 
 @pytest.mark.parametrize("springs", ["unstressed", "stressed"])
@@ -97,7 +97,9 @@ def time_step_pair(tile_100):
     = 0.1) at the default time step and at half of it, on a channel twice the --tiles auto
     length (so that the particles near the wall accumulate 20 periods and more), and its
     frequency-domain steady state."""
-    tiles = 2 * plan_channel(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3)["compression"])[0]
+    tiles = (
+        2 * plan_for_wave(tile_100, estimate_waves(tile_100, ("compression",), 0.1, 0.3)["compression"])[0]
+    )
     runs = {
         dt: run_wave(tile_100, "compression", 0.1, 0.3, tiles=tiles, protocol=replace(PROTOCOL, dt=dt))
         for dt in (PROTOCOL.dt, PROTOCOL.dt / 2)

@@ -13,7 +13,7 @@ from jns.errors import SharedCell
 from jns.space import POLARIZATIONS
 from jns.waves.coherent import measure_fields, pool_slabs
 from jns.waves.protocol import PROTOCOL
-from jns.waves.quality import METHOD_SUFFIX, METHODS, bragg_index, near_bragg, run_filter
+from jns.waves.quality import METHOD_SUFFIX, METHODS, near_bragg, run_bragg_index, run_filter
 
 MODE_VARIABLES = ("omega_hat", "beta_hat", "backward_error", "participation_ratio")
 
@@ -234,7 +234,7 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
             "number_density": float(a.get("number_density", np.nan)),
             "tile_length": float(a.get("tile_length", np.nan)),
             "x_period": period,
-            "bragg_index": bragg_index(float(a["k_hat"]), period, channel_length / period),
+            "bragg_index": run_bragg_index(a),  # the run's own
             **{name: float(a.get(name, np.nan)) for name in FIELD_VARIABLES},
         }
         record["near_bragg"] = (

@@ -7,7 +7,7 @@ the end) form the driven wall; those overlapping the far end are held fixed.
 
 A packing in a long periodic box (``jns packing --aspect``) longer than the channel needs is
 not tiled but cut: one copy, the particles with x < length. Such a channel has no period along
-x, so no Bragg reflection of a tiling (:func:`channel_plan` chooses between the two).
+x, so no Bragg reflection of a tiling (:func:`plan_for_length` chooses between the two).
 """
 
 from __future__ import annotations
@@ -131,7 +131,7 @@ def packing_period(packing: Packing) -> float:
     return float(packing.attrs.get("x_period", packing.box[0]))
 
 
-def channel_plan(packing: Packing, length: float, min_tiles: int = 2) -> tuple[int, float | None]:
+def plan_for_length(packing: Packing, length: float, min_tiles: int = 2) -> tuple[int, float | None]:
     """The :func:`tile_channel` arguments (tiles, length) of a channel at least ``length`` long:
     one copy of ``packing`` cut at ``length`` when it is long enough (a long packing), else
     whole tiles, at least ``min_tiles`` of them (length None)."""

@@ -203,98 +203,30 @@ def drive_channel(
     target = protocol.arrival_fraction * channel.box[0]
     max_steps = math.ceil(target / (0.02 * dt)) if max_steps is None else max_steps
     start = time.perf_counter()
-    x0 = channel.position
-    side_y = channel.box[1]
-    # the time gate moves with the expected wave (the paper: c0 = 1), so that faster coupled
-    # motion ahead of a slow shear wave does not open the windows during its transient
-    dft = GatedDFT(
-        x0=x0[:, 0],
-        omega=omega_hat,
-        dt=dt,
-        c0=expected_speed or 1.0,
-        trigger=protocol.trigger * amplitude,
-        wall=channel.wall,
-        delay_periods=protocol.n_delay,
-        stride=stride,
-        gate_component=component,
-    )
-    last = {}
-    in_order = np.arange(1, len(x0) + 1)
-    stopped = []  # an error raised in the callback, re-raised after the run (signals: stop_on_signal)
-
-    def callback(_caller, step, nlocal, tag, x, _force):
-        # ctypes prints and drops what a callback raises, and LAMMPS would go on: keep it, stop LAMMPS
-        try:
-            if stopped:
-                return
-            if nlocal == len(x0) and np.array_equal(tag, in_order):  # atoms in tag order (sorting is off)
-                u = x[:, :2] - x0
-            else:
-                u = np.empty((nlocal, 2))
-                u[tag - 1] = x[:, :2] - x0[tag - 1]
-            u[:, 1] -= side_y * np.round(u[:, 1] / side_y)  # y is periodic
-            dft.add(int(step), u)
-            last["u"] = u
-        except BaseException as err:
-            stopped.append(err)
-            lmp.force_timeout()
-
+    dft = _gated_dft(channel, omega_hat, dt, stride, component, amplitude, protocol, expected_speed)
+    earliest = target / expected_speed if expected_speed else 0.0
+    report = _Progress(progress, progress_seconds, dft, target, earliest, dt, start)
     system = ChannelSystem(channel, springs, dt, gamma_hat)
     lmp = system.lmp
-    steps, arrival = 0, "step limit"
-    reported = start
-    earliest = target / expected_speed if expected_speed else 0.0
-
-    def advance(n: int) -> None:
-        nonlocal steps, reported
-        lmp.command(f"run {n} post no")
-        check_signals()
-        if stopped:
-            raise stopped[0]
-        steps += n
-        now = time.perf_counter()
-        if progress and now - reported >= progress_seconds:
-            reported = now
-            front_done = dft.front(FRONT_BIN) / target
-            done = min(front_done, steps * dt / earliest) if earliest else front_done  # both must be reached
-            progress(
-                f"wave: {100 * min(done, 1):.0f}% done, step {steps}, t = {steps * dt:.0f}, gated front at "
-                f"{100 * front_done:.0f}% of the target, {steps / (now - start):.0f} steps/s"
-            )
-
+    sampler = _Sampler(channel, dft, lmp)
     try:
         with stop_on_signal(lmp) as check_signals:
-            for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
-                lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
-            lmp.command("group free subtract all wall fixed")
-            lmp.command("fix integrate free nve")
-            wiggle = [0.0, 0.0]
-            wiggle[component] = amplitude
-            lmp.command(
-                f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period_steps * dt)}"
-            )
+            _drive_wall(lmp, channel, component, amplitude, period_steps * dt)
             lmp.command(
                 f"fix dft all external pf/callback {stride} {stride}"
             )  # applies no force: add (zeros) rarely
-            lmp.set_fix_external_callback("dft", callback)
+            lmp.set_fix_external_callback("dft", sampler.sample)
+
+            def advance(n: int) -> None:
+                lmp.command(f"run {n} post no")
+                check_signals()
+                if sampler.stopped:
+                    raise sampler.stopped[0]
+
             chunk = max(period_steps, stride * math.ceil(500 / stride))
-            front = dft.front(FRONT_BIN)
-            advanced_front, advanced_time = front, 0.0
-            while steps < max_steps:
-                advance(min(chunk, max_steps - steps))
-                now = steps * dt
-                front = dft.front(FRONT_BIN)
-                if front > advanced_front:
-                    advanced_front, advanced_time = front, now
-                speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
-                stalled = speed > 0 and now - advanced_time > max(
-                    5 * period_steps * dt, 4 * FRONT_BIN / speed
-                )
-                # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
-                extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
-                if (front >= target or extrapolated) and now >= earliest:
-                    arrival = "front" if front >= target else "extrapolated"
-                    break
+            steps, arrival, advanced_front, advanced_time = _run_to_arrival(
+                advance, report, dft, chunk, dt, period_steps, target, earliest, max_steps
+            )
     finally:
         system.close()
     amplitude_xy, phase_xy = dft.amplitude_phase()
@@ -303,7 +235,7 @@ def drive_channel(
         amplitude_xy,
         phase_xy,
         dft.n_cycles.copy(),
-        last["u"],
+        sampler.last,
         omega_hat,
         dt,
         stride,
@@ -313,3 +245,131 @@ def drive_channel(
         speed,
         time.perf_counter() - start,
     )
+
+
+def _gated_dft(
+    channel: Channel,
+    omega_hat: float,
+    dt: float,
+    stride: int,
+    component: int,
+    amplitude: float,
+    protocol: Protocol,
+    expected_speed: float | None,
+) -> GatedDFT:
+    """The gated DFT of a driven run: the motion gate on the drive's ``component`` at the
+    protocol's trigger times ``amplitude``, the time gate moving with the expected wave (the
+    paper: c0 = 1), so that faster coupled motion ahead of a slow shear wave does not open the
+    windows during its transient."""
+    return GatedDFT(
+        x0=channel.position[:, 0],
+        omega=omega_hat,
+        dt=dt,
+        c0=expected_speed or 1.0,
+        trigger=protocol.trigger * amplitude,
+        wall=channel.wall,
+        delay_periods=protocol.n_delay,
+        stride=stride,
+        gate_component=component,
+    )
+
+
+def _drive_wall(lmp, channel: Channel, component: int, amplitude: float, period: float) -> None:
+    """The wall moved as ``amplitude`` sin(2 pi t / ``period``) along ``component``, the fixed end
+    held, the free particles integrated by velocity Verlet."""
+    for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
+        lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
+    lmp.command("group free subtract all wall fixed")
+    lmp.command("fix integrate free nve")
+    wiggle = [0.0, 0.0]
+    wiggle[component] = amplitude
+    lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period)}")
+
+
+class _Sampler:
+    """The ``fix external`` callback of a driven run: each sample's displacements from the
+    initial positions (y unwrapped across the periodic side) into the gated DFT. ctypes prints
+    and drops what a callback raises, and LAMMPS would go on: an error is kept in ``stopped``
+    and LAMMPS stopped, for the run to raise it (signals: stop_on_signal)."""
+
+    def __init__(self, channel: Channel, dft: GatedDFT, lmp):
+        self.x0, self.side_y, self.dft, self.lmp = channel.position, channel.box[1], dft, lmp
+        self.in_order = np.arange(1, len(self.x0) + 1)
+        self.last: np.ndarray | None = None  # the latest displacements (N, 2)
+        self.stopped: list[BaseException] = []
+
+    def sample(self, _caller, step, nlocal, tag, x, _force) -> None:
+        try:
+            if self.stopped:
+                return
+            x0 = self.x0
+            if nlocal == len(x0) and np.array_equal(
+                tag, self.in_order
+            ):  # atoms in tag order (sorting is off)
+                u = x[:, :2] - x0
+            else:
+                u = np.empty((nlocal, 2))
+                u[tag - 1] = x[:, :2] - x0[tag - 1]
+            u[:, 1] -= self.side_y * np.round(u[:, 1] / self.side_y)  # y is periodic
+            self.dft.add(int(step), u)
+            self.last = u
+        except BaseException as err:
+            self.stopped.append(err)
+            self.lmp.force_timeout()
+
+
+class _Progress:
+    """A driven run's progress line every ``seconds`` (none without ``progress``): the share
+    done, the lesser of the gated front's towards ``target`` and the time's towards
+    ``earliest`` (both must be reached), and the speed in steps per second since ``start``."""
+
+    def __init__(self, progress, seconds: float, dft: GatedDFT, target: float, earliest: float, dt, start):
+        self.progress, self.seconds, self.dft = progress, seconds, dft
+        self.target, self.earliest, self.dt, self.start = target, earliest, dt, start
+        self.reported = start
+
+    def __call__(self, steps: int) -> None:
+        now = time.perf_counter()
+        if not self.progress or now - self.reported < self.seconds:
+            return
+        self.reported = now
+        front_done = self.dft.front(FRONT_BIN) / self.target
+        done = min(front_done, steps * self.dt / self.earliest) if self.earliest else front_done
+        self.progress(
+            f"wave: {100 * min(done, 1):.0f}% done, step {steps}, t = {steps * self.dt:.0f}, gated front at "
+            f"{100 * front_done:.0f}% of the target, {steps / (now - self.start):.0f} steps/s"
+        )
+
+
+def _run_to_arrival(
+    advance: Callable[[int], None],
+    report: Callable[[int], None],
+    dft: GatedDFT,
+    chunk: int,
+    dt: float,
+    period_steps: int,
+    target: float,
+    earliest: float,
+    max_steps: int,
+) -> tuple[int, str, float, float]:
+    """``advance`` by ``chunk`` steps until the wave has arrived (:func:`drive_channel`'s rule) or
+    ``max_steps``: (steps, arrival, the furthest front reached, the time it was reached)."""
+    steps, arrival = 0, "step limit"
+    advanced_front, advanced_time = dft.front(FRONT_BIN), 0.0
+    while steps < max_steps:
+        n = min(chunk, max_steps - steps)
+        advance(n)
+        steps += n
+        report(steps)
+        now = steps * dt
+        front = dft.front(FRONT_BIN)
+        if front > advanced_front:
+            advanced_front, advanced_time = front, now
+        speed = advanced_front / advanced_time if advanced_time > 0 else 0.0
+        stalled = speed > 0 and now - advanced_time > max(5 * period_steps * dt, 4 * FRONT_BIN / speed)
+        # a stalled front: the wave has fallen below the motion gate; it goes on at its average speed
+        extrapolated = stalled and now >= advanced_time + (target - advanced_front) / speed
+        if (front >= target or extrapolated) and now >= earliest:
+            arrival = "front" if front >= target else "extrapolated"
+            break
+    return steps, arrival, advanced_front, advanced_time

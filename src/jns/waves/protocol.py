@@ -39,6 +39,11 @@ class Protocol:
 
 PROTOCOL = Protocol()
 
+# no wave of these networks is this fast (compression: c_hat of about 1 and below); a faster
+# fitted phase speed is a failed fit (shear phases mixed with compression), whose wavelength
+# would ask for a needlessly long channel
+MAX_PHASE_SPEED = 2.0
+
 
 def drive_amplitude(p_hat: float) -> float:
     return p_hat / 100

@@ -10,7 +10,7 @@ from jns.matrices import check_gamma_hat, check_springs, damping_matrix, spectra
 from jns.space import check_polarization
 from jns.waves.channel import Channel
 from jns.waves.fits import UNWRAP_MODES
-from jns.waves.protocol import channel_length
+from jns.waves.protocol import MAX_PHASE_SPEED, channel_length
 
 SOLVERS = ("lammps", "frequency")
 
@@ -60,8 +60,6 @@ def channel_particles(n_tile: float, tile_length: float, omega_hat: float, tiles
     particles and length ``tile_length``: the trial channel of 10 wavelengths at c = 1
     (jns.waves.run.estimate_waves, at least 4 tiles) or the run's own (``tiles``, or --tiles
     auto's length at the fastest plausible phase speed), one tile more for the rounding."""
-    from jns.waves.run import MAX_PHASE_SPEED
-
     wavelength = 2 * math.pi / omega_hat
     run = tiles * tile_length if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
     longest = max(10 * wavelength, 4 * tile_length, run) + tile_length

@@ -17,24 +17,19 @@ import numpy as np
 
 from jns.packings.physics import Packing, packing_fraction, packing_record
 from jns.space import POLARIZATIONS
-from jns.waves.channel import Channel, channel_plan, first_tiles, packing_period, tile_channel
+from jns.waves.channel import Channel, first_tiles, packing_period, plan_for_length, tile_channel
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
-from jns.waves.frequency import SharedEliminations, steady_states
-from jns.waves.protocol import PROTOCOL, Protocol, channel_length, drive_amplitude
-from jns.waves.quality import bragg_index, near_bragg
+from jns.waves.frequency import SharedEliminations, SteadyState, steady_states
+from jns.waves.protocol import MAX_PHASE_SPEED, PROTOCOL, Protocol, channel_length, drive_amplitude
+from jns.waves.quality import near_bragg, run_bragg_index
 from jns.waves.request import check_stability, network_limits
-
-# no wave of these networks is this fast (compression: c_hat of about 1 and below); a faster
-# fitted phase speed is a failed fit (shear phases mixed with compression), whose wavelength
-# would ask for a needlessly long channel
-MAX_PHASE_SPEED = 2.0
 
 
 @dataclass(frozen=True)
 class Settings:
     """The choices of a wave run (``jns wave``'s options): ``tiles`` (a whole number, or "auto":
-    :func:`plan_channel`), ``springs`` and ``dashpots`` (:data:`jns.matrices.SPRING_MODELS`,
+    :func:`plan_for_wave`), ``springs`` and ``dashpots`` (:data:`jns.matrices.SPRING_MODELS`,
     :data:`jns.matrices.DASHPOT_MODELS`), ``solver`` (lammps or frequency), ``unwrap``
     (:data:`jns.waves.fits.UNWRAP_MODES`) and the ``protocol``."""
 
@@ -49,6 +44,16 @@ class Settings:
     def dt(self) -> float | None:
         """The time step of the run (None: the frequency solver takes none)."""
         return self.protocol.dt if self.solver == "lammps" else None
+
+
+@dataclass(frozen=True)
+class Drive:
+    """The drive of a run: the contact damping, the frequency and the wall's displacement
+    amplitude A (:func:`jns.waves.protocol.drive_amplitude`)."""
+
+    gamma_hat: float
+    omega_hat: float
+    amplitude: float
 
 
 @dataclass
@@ -138,88 +143,112 @@ def estimate_waves(
     velocity outside [c/2, 2c] (c the phase speed: dispersion is noisy in the scattering
     regime) to c.
     """
-    plan = channel_plan(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4)
     cache = cache or ChannelCache(packing)
-    trial = cache.channel(plan)
-    x0 = trial.position[:, 0]
+    trial = cache.channel(plan_for_length(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4))
     if group_velocity is None:
         group_velocity = "secant" if settings.solver == "lammps" else "tangent"
     tangent = group_velocity == "tangent"
     relative_step = 1e-3 if tangent else 0.05
 
     def fits_at(omega, derivative=False):
-        states = steady_states(
-            trial,
-            polarizations,
-            gamma_hat,
-            omega,
-            amplitude=1.0,
-            springs=settings.springs,
-            derivative=derivative,
-            dashpots=settings.dashpots,
-            shared=cache.eliminations,
-        )
-        return states, {  # (fit, fit region) by polarization
-            pol: measure(
-                x0,
-                state.amplitude,
-                state.phase,
-                pol,
-                omega,
-                1.0,
-                x0 < state.absorber_start,
-                protocol=settings.protocol,
-            )
-            for pol, state in states.items()
-        }
+        return trial_fits(trial, polarizations, gamma_hat, omega, settings, cache, derivative)
 
     states, at = fits_at(omega_hat, derivative=tangent)
     if tangent:
-        k_shifted = {}
-        for pol, state in states.items():
-            slope = np.imag(
-                np.divide(
-                    state.derivative,
-                    state.displacement,
-                    out=np.zeros_like(state.derivative),
-                    where=state.displacement != 0,
-                )
-            )  # d phi / d omega
-            # the shifted fits keep the amplitudes at omega, and so its fit region
-            k_shifted[pol] = [
-                measured_k(
-                    x0,
-                    state.amplitude,
-                    state.phase + sign * relative_step * omega_hat * slope,
-                    at[pol][1],
-                    pol,
-                )
-                for sign in (1, -1)
-            ]
+        x0 = trial.position[:, 0]
+        k_shifted = {
+            pol: tangent_wavenumbers(x0, state, at[pol][1], pol, relative_step * omega_hat)
+            for pol, state in states.items()
+        }
     else:
         up, down = (fits_at(omega_hat * factor)[1] for factor in (1 + relative_step, 1 - relative_step))
         k_shifted = {pol: [up[pol][0]["k_hat"], down[pol][0]["k_hat"]] for pol in polarizations}
-    estimates = {}
-    for pol in polarizations:
-        fit = at[pol][0]
-        plausible = np.isfinite(fit["k_hat"]) and fit["k_hat"] * MAX_PHASE_SPEED > omega_hat
-        k_hat = fit["k_hat"] if plausible else omega_hat
-        alpha_hat = fit["alpha_hat"] if np.isfinite(fit["alpha_hat"]) and fit["alpha_hat"] > 0 else 0.0
-        phase_speed = omega_hat / k_hat
-        k_up, k_down = k_shifted[pol]
-        group = 2 * relative_step * omega_hat / (k_up - k_down) if k_up != k_down else np.nan
-        if not (np.isfinite(group) and 0.5 * phase_speed <= group <= 2 * phase_speed):
-            group = phase_speed
-        estimates[pol] = WaveEstimate(float(k_hat), float(alpha_hat), float(group))
-    return estimates
+    return {
+        pol: plausible_estimate(at[pol][0], k_shifted[pol], omega_hat, relative_step) for pol in polarizations
+    }
 
 
-def plan_channel(
+def trial_fits(
+    trial: Channel,
+    polarizations,
+    gamma_hat: float,
+    omega: float,
+    settings: Settings,
+    cache: ChannelCache,
+    derivative: bool = False,
+) -> tuple[dict[str, SteadyState], dict[str, tuple[dict, np.ndarray]]]:
+    """The steady states of ``trial`` driven at ``omega`` (unit amplitude, ``derivative``: with
+    dU / d omega) and their fits (:func:`jns.waves.fits.measure`) over the particles before
+    the absorber, as (states, (fit, fit region)) by polarization."""
+    states = steady_states(
+        trial,
+        polarizations,
+        gamma_hat,
+        omega,
+        amplitude=1.0,
+        springs=settings.springs,
+        derivative=derivative,
+        dashpots=settings.dashpots,
+        shared=cache.eliminations,
+    )
+    x0 = trial.position[:, 0]
+    return states, {
+        pol: measure(
+            x0,
+            state.amplitude,
+            state.phase,
+            pol,
+            omega,
+            1.0,
+            x0 < state.absorber_start,
+            protocol=settings.protocol,
+        )
+        for pol, state in states.items()
+    }
+
+
+def tangent_wavenumbers(
+    x0: np.ndarray, state: SteadyState, keep: np.ndarray, polarization, step: float
+) -> list[float]:
+    """k_hat at omega +- ``step`` to first order: the fit over ``keep`` (the fit region at omega,
+    whose amplitudes the shifted fits keep) of the phases phi +- step d phi / d omega, with
+    d phi / d omega = Im(U' / U) from the state's derivative U'."""
+    slope = np.imag(
+        np.divide(
+            state.derivative,
+            state.displacement,
+            out=np.zeros_like(state.derivative),
+            where=state.displacement != 0,
+        )
+    )  # d phi / d omega
+    return [
+        measured_k(x0, state.amplitude, state.phase + sign * step * slope, keep, polarization)
+        for sign in (1, -1)
+    ]
+
+
+def plausible_estimate(fit: dict, k_shifted, omega_hat: float, relative_step: float) -> WaveEstimate:
+    """The :class:`WaveEstimate` of a trial ``fit`` and its k_hat at omega (1 +- relative_step)
+    (``k_shifted``), with the fallbacks of :func:`estimate_waves`."""
+    plausible = np.isfinite(fit["k_hat"]) and fit["k_hat"] * MAX_PHASE_SPEED > omega_hat
+    k_hat = fit["k_hat"] if plausible else omega_hat
+    alpha_hat = fit["alpha_hat"] if np.isfinite(fit["alpha_hat"]) and fit["alpha_hat"] > 0 else 0.0
+    phase_speed = omega_hat / k_hat
+    k_up, k_down = k_shifted
+    group = 2 * relative_step * omega_hat / (k_up - k_down) if k_up != k_down else np.nan
+    if not (np.isfinite(group) and 0.5 * phase_speed <= group <= 2 * phase_speed):
+        group = phase_speed
+    return WaveEstimate(float(k_hat), float(alpha_hat), float(group))
+
+
+def plan_for_wave(
     packing: Packing, estimate: WaveEstimate, protocol: Protocol = PROTOCOL
 ) -> tuple[int, float | None]:
-    """``--tiles auto``: a channel of :func:`jns.waves.protocol.channel_length` (whole tiles, or a long
-    packing cut to it), as (tiles, length) for :func:`jns.waves.channel.tile_channel`."""
-    return channel_plan(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0, protocol))
+    """``--tiles auto``: the channel of the wave ``estimate``, of
+    :func:`jns.waves.protocol.channel_length` (:func:`jns.waves.channel.plan_for_length`: whole
+    tiles, or a long packing cut to it), as (tiles, length) for
+    :func:`jns.waves.channel.tile_channel`."""
+    return plan_for_length(packing, channel_length(estimate.wavelength, estimate.alpha_hat, 1.0, protocol))
 
 
 @dataclass
@@ -302,107 +331,27 @@ def run_waves(
     """
     start = time.perf_counter()
     cache = cache or ChannelCache(packing)
-    record = cache.record
-    drive = drive_amplitude(record["P_hat"])
+    drive = Drive(gamma_hat, omega_hat, drive_amplitude(cache.record["P_hat"]))
     dt_stable = cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
     estimates = estimate_waves(packing, polarizations, gamma_hat, omega_hat, settings, cache=cache)
     plans = {
-        pol: plan_channel(packing, estimate, settings.protocol)
+        pol: plan_for_wave(packing, estimate, settings.protocol)
         if settings.tiles == "auto"
         else (settings.tiles, None)
         for pol, estimate in estimates.items()
     }
     channels = {plan: cache.channel(plan) for plan in dict.fromkeys(plans.values())}
-    base = {
-        "gamma_hat": gamma_hat,
-        "omega_hat": omega_hat,
-        **record,
-        "drive_amplitude": drive,
-        "tiles_requested": str(settings.tiles),
-        "tile_length": float(packing.box[0]),
-        "x_period": packing_period(packing),
-        "N_tile": packing.n,
-        "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
-        "phi": packing_fraction(packing.diameter, packing.box),
-        "number_density": packing.n / float(packing.box[0] * packing.box[1]),
-        "springs": settings.springs,
-        "dashpots": settings.dashpots,
-        "solver": settings.solver,
-        "unwrap": settings.unwrap,
-        "dt_stable": dt_stable,
-    }
-    responses: dict[str, Response] = {}
+    base = run_record(packing, cache.record, drive, settings, dt_stable)
     if settings.solver == "lammps":
-        from jns.waves.lammps import drive_channel
-
-        for pol in polarizations:
-            channel = channels[plans[pol]]
-            if progress:
-                progress(f"wave: {pol}, {_describe(channel)}")
-            run = drive_channel(
-                channel,
-                pol,
-                gamma_hat,
-                omega_hat,
-                amplitude=drive,
-                protocol=settings.protocol,
-                springs=settings.springs,
-                expected_speed=estimates[pol].group_velocity,
-                progress=progress,
-            )
-            responses[pol] = lammps_response(run, settings.protocol)
+        by_polarization = {pol: channels[plan] for pol, plan in plans.items()}
+        responses = lammps_responses(by_polarization, drive, settings, estimates, progress)
     else:
-        for plan, channel in channels.items():
-            sharing = [pol for pol in polarizations if plans[pol] == plan]
-            if progress:
-                progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
-            states = steady_states(
-                channel,
-                sharing,
-                gamma_hat,
-                omega_hat,
-                amplitude=drive,
-                springs=settings.springs,
-                dashpots=settings.dashpots,
-                shared=cache.eliminations,
-            )
-            for pol, state in states.items():
-                responses[pol] = steady_state_response(state, channel)
+        responses = steady_state_responses(channels, plans, drive, settings, cache, progress)
     results = {}
     for pol, response in responses.items():
         channel, estimate = channels[plans[pol]], estimates[pol]
-        amplitude, phase, usable = response.amplitude, response.phase, response.usable
-        fit, in_fit = measure(
-            channel.position[:, 0],
-            amplitude,
-            phase,
-            pol,
-            omega_hat,
-            drive,
-            usable,
-            settings.unwrap,
-            settings.protocol,
-        )
-        # where the per-particle fit region ends: on a long packing tiled to reach the channel's
-        # length (or made of copies of a block), a region past one copy measures a tiling
-        # (jns.waves.quality.run_filter)
-        fit["fit_end"] = float(channel.position[in_fit, 0].max()) if in_fit.any() else math.nan
-        # the channel's period: its tile, or the packing's own block (an imported tiling)
-        period = base["x_period"]
-        fit["bragg_index"] = bragg_index(fit["k_hat"], period, float(channel.box[0]) / period)
-        fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
-        slabs = coherent_slabs(
-            channel.position[:, 0], amplitude, phase, usable, (estimate.k_hat, fit["k_hat"])
-        )
-        fit.update(
-            slab_width=slabs.width,
-            **measure_fields(
-                slabs,
-                POLARIZATIONS[pol],
-                omega_hat,
-                settings.protocol.floor * drive,
-                settings.protocol.fit_fraction,
-            ),
+        fit, in_fit, slabs = measure_response(
+            response, channel, pol, estimate, drive, settings, base["x_period"]
         )
         attrs = {
             "polarization": pol,
@@ -418,9 +367,135 @@ def run_waves(
             "wall_seconds": time.perf_counter() - start,
         }
         results[pol] = WaveResult(
-            channel, amplitude, phase, response.n_cycles, response.snapshot, in_fit, slabs, attrs
+            channel,
+            response.amplitude,
+            response.phase,
+            response.n_cycles,
+            response.snapshot,
+            in_fit,
+            slabs,
+            attrs,
         )
     return results
+
+
+def run_record(packing: Packing, record: dict, drive: Drive, settings: Settings, dt_stable: float) -> dict:
+    """The attributes every run of one ``drive`` of ``packing`` shares: the drive, the packing
+    (``record``: :func:`jns.packings.physics.packing_record`; its tiling, phi and number
+    density), the settings and the stable time step."""
+    return {
+        "gamma_hat": drive.gamma_hat,
+        "omega_hat": drive.omega_hat,
+        **record,
+        "drive_amplitude": drive.amplitude,
+        "tiles_requested": str(settings.tiles),
+        "tile_length": float(packing.box[0]),
+        "x_period": packing_period(packing),
+        "N_tile": packing.n,
+        "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
+        "phi": packing_fraction(packing.diameter, packing.box),
+        "number_density": packing.n / float(packing.box[0] * packing.box[1]),
+        "springs": settings.springs,
+        "dashpots": settings.dashpots,
+        "solver": settings.solver,
+        "unwrap": settings.unwrap,
+        "dt_stable": dt_stable,
+    }
+
+
+def lammps_responses(
+    channels: dict[str, Channel],
+    drive: Drive,
+    settings: Settings,
+    estimates: dict[str, WaveEstimate],
+    progress: Callable[[str], None] | None,
+) -> dict[str, Response]:
+    """The :class:`Response` of each polarization from its LAMMPS run on its channel
+    (``channels`` by polarization), the time gate moving at its estimated group velocity."""
+    from jns.waves.lammps import drive_channel
+
+    responses = {}
+    for pol, channel in channels.items():
+        if progress:
+            progress(f"wave: {pol}, {_describe(channel)}")
+        run = drive_channel(
+            channel,
+            pol,
+            drive.gamma_hat,
+            drive.omega_hat,
+            amplitude=drive.amplitude,
+            protocol=settings.protocol,
+            springs=settings.springs,
+            expected_speed=estimates[pol].group_velocity,
+            progress=progress,
+        )
+        responses[pol] = lammps_response(run, settings.protocol)
+    return responses
+
+
+def steady_state_responses(
+    channels: dict[tuple, Channel],
+    plans: dict,
+    drive: Drive,
+    settings: Settings,
+    cache: ChannelCache,
+    progress: Callable[[str], None] | None,
+) -> dict[str, Response]:
+    """The :class:`Response` of each polarization of ``plans`` from the steady state of its
+    channel (``channels`` by plan): one factorisation per channel, for all the polarizations
+    that share it, the drives' eliminations shared through ``cache``."""
+    responses = {}
+    for plan, channel in channels.items():
+        sharing = [pol for pol in plans if plans[pol] == plan]
+        if progress:
+            progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
+        states = steady_states(
+            channel,
+            sharing,
+            drive.gamma_hat,
+            drive.omega_hat,
+            amplitude=drive.amplitude,
+            springs=settings.springs,
+            dashpots=settings.dashpots,
+            shared=cache.eliminations,
+        )
+        for pol, state in states.items():
+            responses[pol] = steady_state_response(state, channel)
+    return responses
+
+
+def measure_response(
+    response: Response,
+    channel: Channel,
+    polarization,
+    estimate: WaveEstimate,
+    drive: Drive,
+    settings: Settings,
+    period: float,
+) -> tuple[dict, np.ndarray, Slabs]:
+    """Every fit of one run's ``response`` on ``channel`` (the per-particle fits, where their
+    region ends, the Bragg index of the channel's ``period`` along x, the coherent, diffuse
+    and converted fields), its fit region and its slab fields."""
+    x0, amplitude, phase, usable = channel.position[:, 0], response.amplitude, response.phase, response.usable
+    omega_hat, protocol = drive.omega_hat, settings.protocol
+    fit, in_fit = measure(
+        x0, amplitude, phase, polarization, omega_hat, drive.amplitude, usable, settings.unwrap, protocol
+    )
+    # where the per-particle fit region ends: on a long packing tiled to reach the channel's
+    # length (or made of copies of a block), a region past one copy measures a tiling
+    # (jns.waves.quality.run_filter)
+    fit["fit_end"] = float(x0[in_fit].max()) if in_fit.any() else math.nan
+    # the channel's period: its tile, or the packing's own block (an imported tiling)
+    repeats = {"x_period": period, "channel_length": float(channel.box[0])}
+    fit["bragg_index"] = run_bragg_index({"k_hat": fit["k_hat"], **repeats})
+    fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
+    slabs = coherent_slabs(x0, amplitude, phase, usable, (estimate.k_hat, fit["k_hat"]))
+    along = POLARIZATIONS[polarization]
+    fit.update(
+        slab_width=slabs.width,
+        **measure_fields(slabs, along, omega_hat, protocol.floor * drive.amplitude, protocol.fit_fraction),
+    )
+    return fit, in_fit, slabs
 
 
 def coherent_slabs(
