@@ -1,5 +1,7 @@
 """The packing file contract: any file of its shape is accepted; a broken one is refused clearly."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -127,8 +129,6 @@ def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
     """Packing, wave (with slab fields) and modes (with vectors) files, written by netCDF4 itself,
     read back identical to xarray's own writing of the same dataset; a cube-like dataset (a
     non-dimension coordinate) goes through xarray and keeps its coordinate."""
-    from types import SimpleNamespace
-
     from jns.io import _is_flat, _netcdf_attr, modes_dataset, packing_dataset, wave_dataset, write_dataset
     from jns.waves.coherent import Slabs
 
@@ -188,3 +188,84 @@ def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
             assert list(a.attrs) == list(b.attrs)
     with xr.open_dataset(tmp_path / "cube.nc") as cube:
         assert "omega_hat" in cube.coords
+
+
+def _legacy_packing_file(path, packing):
+    """A packing file as jns has always written 2D ones (netCDF4 directly): dims particle and
+    xy, the three variables with their units, an attribute."""
+    import netCDF4
+
+    with netCDF4.Dataset(path, "w", format="NETCDF4") as nc:
+        nc.createDimension("particle", packing.n)
+        nc.createDimension("xy", 2)
+        for name, dims, values, long_name in (
+            ("position", ("particle", "xy"), packing.position, "disk centre position"),
+            ("diameter", ("particle",), packing.diameter, "disk diameter"),
+            ("box", ("xy",), packing.box, "periodic box side lengths"),
+        ):
+            variable = nc.createVariable(name, "f8", dims)
+            variable.setncatts({"long_name": long_name, "units": "d"})
+            variable[...] = values
+        nc.setncatts({"P_hat": 0.02})
+
+
+def test_an_old_2d_packing_file_reads_and_2d_files_keep_its_layout(tmp_path, packings):
+    """2D files keep the dimension name xy (a new name would change every 2D file): a file of the
+    layout written before reads to the same arrays, and today's writer makes that layout."""
+    packing = packings[(0.02, 1)]
+    old, new = tmp_path / "old.nc", tmp_path / "new.nc"
+    _legacy_packing_file(old, packing)
+    again = read_packing(old)
+    for name in ("position", "diameter", "box"):
+        np.testing.assert_array_equal(getattr(again, name), getattr(packing, name))
+    assert again.attrs == {"P_hat": 0.02}
+    write_packing(again, new, {"command": "test"})
+    with xr.open_dataset(old) as a, xr.open_dataset(new) as b:
+        b = b.load()
+        b.attrs = {"P_hat": b.attrs["P_hat"]}  # less the provenance
+        xr.testing.assert_identical(a.load(), b)
+
+
+def test_3d_packing_round_trip_names_its_axes_xyz(tmp_path):
+    from conftest import cubic_crystal
+
+    from jns.io import modes_dataset, wave_dataset
+    from jns.waves.coherent import Slabs
+
+    crystal = cubic_crystal(cells=3, dim=3, diameter=1.5)
+    path = tmp_path / "sc.nc"
+    write_packing(crystal, path, {"command": "test"})
+    again = read_packing(path)
+    for name in ("position", "diameter", "box"):
+        np.testing.assert_array_equal(getattr(again, name), getattr(crystal, name))
+    with xr.open_dataset(path) as ds:
+        assert ds.position.dims == ("particle", "xyz") and ds.box.dims == ("xyz",)
+        assert ds.position.attrs["long_name"] == "sphere centre position"
+        wrong = ds.load().isel(xyz=slice(0, 2))  # a 3D file of two columns
+    wrong.to_netcdf(tmp_path / "wrong.nc")
+    with pytest.raises(JnsError, match="dimension 'xyz' has size 2, expected 3"):
+        read_packing(tmp_path / "wrong.nc")
+    # the modes' vectors and a wave run's components on the same axes
+    n, rng = crystal.n, np.random.default_rng(0)
+    vectors = rng.random((3 * n, 2)) + 1j * rng.random((3 * n, 2))
+    ones = np.ones(2)
+    modes = SimpleNamespace(
+        eigenvalue=ones,
+        omega_hat=ones,
+        beta_hat=ones,
+        backward_error=ones,
+        participation_ratio=None,
+        vectors=vectors,
+    )
+    shaped = modes_dataset(modes, {}, {"command": "modes"}, n).vector_real
+    assert shaped.dims == ("mode", "particle", "xyz")
+    np.testing.assert_array_equal(shaped.values[1, 4], vectors.real[12:15, 1])  # dof = 3 i + axis
+    u = rng.random((n, 3)) * np.exp(1j * rng.random((n, 3)))
+    x0, y0, z0 = crystal.position.T
+    run = (x0, y0, np.abs(u), np.angle(u), np.full(n, -1), u.real, np.ones(n, bool), {}, {"command": "wave"})
+    slabs = Slabs(1.0, rng.random(3), np.arange(3), u[:3], np.abs(u[3:6]))
+    wave = wave_dataset(*run, slabs=slabs, z0=z0)
+    assert wave.component.values.tolist() == ["x", "y", "z"] and wave.coherent_amplitude.shape[1] == 3
+    np.testing.assert_array_equal(wave.z0.values, z0)
+    with pytest.raises(JnsError, match="a wave file of 3 components takes a z0"):
+        wave_dataset(*run)

@@ -1,8 +1,10 @@
 """NetCDF file contracts, atomic writes and provenance.
 
-Packing file (NetCDF4, one packing): dims ``particle`` and ``xy`` (size 2);
+Packing file (NetCDF4, one packing): dims ``particle`` and the spatial axes, named by their
+letters (:func:`spatial_dim`: ``xy`` of size 2 for disks, ``xyz`` of size 3 for spheres);
 ``position(particle, xy)`` wrapped into [0, box), ``diameter(particle)``, ``box(xy)``, all
 float64 in units of d; attributes describe the packing but are never required by a reader.
+The 2D name is the one every 2D file has had, so 2D files, old and new, are the same files.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import xarray as xr
 import jns
 from jns.errors import JnsError, SharedCell
 from jns.packings.physics import Packing, check_packing
+from jns.space import AXES, DIMENSIONS
 
 PROVENANCE_PACKAGES = ("lammps", "numpy", "scipy", "xarray", "netCDF4", "mpich")
 # what an existing output may not be: the atomic rename would replace it by a regular file
@@ -261,17 +264,34 @@ def write_cube(cube: xr.Dataset, path: str | os.PathLike, config: dict, title: s
     write_dataset(cube, path)
 
 
+def spatial_dim(dim: int) -> str:
+    """The name of the spatial dimension of the files: the letters of its axes, ``xy`` (2D: the
+    name every 2D file has) or ``xyz`` (3D)."""
+    if dim not in DIMENSIONS:
+        raise JnsError(f"a packing has 2 or 3 spatial axes, got {dim}")
+    return AXES[:dim]
+
+
+SPATIAL_DIMS = tuple(spatial_dim(dim) for dim in DIMENSIONS)
+
+
 def packing_dataset(packing: Packing, config: dict) -> xr.Dataset:
     attrs = {**packing.attrs, **provenance(config)}
+    axes = spatial_dim(len(packing.box))
+    particle = "disk" if len(axes) == 2 else "sphere"
     return xr.Dataset(
         {
             "position": (
-                ("particle", "xy"),
+                ("particle", axes),
                 packing.position,
-                {"long_name": "disk centre position", "units": "d"},
+                {"long_name": f"{particle} centre position", "units": "d"},
             ),
-            "diameter": (("particle",), packing.diameter, {"long_name": "disk diameter", "units": "d"}),
-            "box": (("xy",), packing.box, {"long_name": "periodic box side lengths", "units": "d"}),
+            "diameter": (
+                ("particle",),
+                packing.diameter,
+                {"long_name": f"{particle} diameter", "units": "d"},
+            ),
+            "box": ((axes,), packing.box, {"long_name": "periodic box side lengths", "units": "d"}),
         },
         attrs=attrs,
     )
@@ -294,15 +314,18 @@ def read_packing(path: str | os.PathLike) -> Packing:
         raise JnsError(
             f"cannot read packing file {path}: not a NetCDF file ({str(err).splitlines()[0]})"
         ) from None
-    for name, dims in (("position", ("particle", "xy")), ("diameter", ("particle",)), ("box", ("xy",))):
+    axes = _file_axes(ds)
+    for name, dims in (("position", ("particle", axes)), ("diameter", ("particle",)), ("box", (axes,))):
         if name not in ds.variables:
             raise JnsError(f"packing file {path} lacks the variable '{name}'")
         if ds[name].dims != dims:
             raise JnsError(f"packing file {path}: '{name}' has dims {ds[name].dims}, expected {dims}")
         if ds[name].dtype.kind not in "fiu":
             raise JnsError(f"packing file {path}: '{name}' must be numbers, got {ds[name].dtype}")
-    if ds.sizes["xy"] != 2:
-        raise JnsError(f"packing file {path}: dimension 'xy' has size {ds.sizes['xy']}, expected 2")
+    if ds.sizes[axes] != len(axes):
+        raise JnsError(
+            f"packing file {path}: dimension '{axes}' has size {ds.sizes[axes]}, expected {len(axes)}"
+        )
     position = check_packing(
         ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}"
     )
@@ -313,6 +336,13 @@ def read_packing(path: str | os.PathLike) -> Packing:
         box=np.asarray(ds["box"].values, dtype=float),
         attrs=attrs,
     )
+
+
+def _file_axes(ds: xr.Dataset) -> str:
+    """The spatial dimension a packing file's ``box`` is on, ``xy`` or ``xyz``; ``xy`` (the 2D
+    contract, which the reader's messages then name) for a file whose box is on neither."""
+    dims = ds["box"].dims if "box" in ds.variables else ()
+    return dims[0] if len(dims) == 1 and dims[0] in SPATIAL_DIMS else "xy"
 
 
 def damaged_file(path, reason: str) -> str:
@@ -373,7 +403,8 @@ def cube_from_runs(paths, reduce, path, config: dict, title: str, label: str, ex
 
 
 def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Dataset:
-    """The modes file: dim ``mode``; eigenvectors (optional) as real and imaginary parts."""
+    """The modes file: dim ``mode``; eigenvectors (optional) as real and imaginary parts, on
+    (mode, particle, the spatial axes: :func:`spatial_dim`)."""
     data = {
         "omega_hat": (
             ("mode",),
@@ -401,10 +432,11 @@ def modes_dataset(modes, attrs: dict, config: dict, n_particles: int) -> xr.Data
             {"long_name": "participation ratio (sum |v_i|^2)^2 / (N sum |v_i|^4)", "units": "1"},
         )
     if modes.vectors is not None:
-        shaped = modes.vectors.T.reshape(len(modes.eigenvalue), n_particles, 2)
+        dim = modes.vectors.shape[0] // n_particles
+        shaped = modes.vectors.T.reshape(len(modes.eigenvalue), n_particles, dim)
         for part, values in (("real", shaped.real), ("imag", shaped.imag)):
             data[f"vector_{part}"] = (
-                ("mode", "particle", "xy"),
+                ("mode", "particle", spatial_dim(dim)),
                 values,
                 {"long_name": f"{part} part of the unit-norm mode displacement v_i", "units": "1"},
             )
@@ -416,11 +448,15 @@ def write_modes(modes, path, attrs: dict, config: dict, n_particles: int) -> Non
 
 
 def wave_dataset(
-    x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict, slabs=None
+    x0, y0, amplitude, phase, n_cycles, snapshot, in_fit, attrs: dict, config: dict, slabs=None, z0=None
 ) -> xr.Dataset:
-    """The per-run wave file: dims ``particle`` and ``component`` (x, y), and ``slab`` for the
-    coherent and diffuse fields (``slabs``, a :class:`jns.waves.coherent.Slabs`). ``n_cycles`` is -1
-    for the frequency-domain solver (no time window)."""
+    """The per-run wave file: dims ``particle`` and ``component`` (x, y[, z]: the columns of
+    ``amplitude``), and ``slab`` for the coherent and diffuse fields (``slabs``, a
+    :class:`jns.waves.coherent.Slabs`). ``n_cycles`` is -1 for the frequency-domain solver (no
+    time window). A 3D run also records ``z0``."""
+    dim = np.shape(amplitude)[1]
+    if (dim == 3) != (z0 is not None):
+        raise JnsError(f"a wave file of {dim} components takes {'a' if dim == 3 else 'no'} z0")
     pc = ("particle", "component")
     data = {
         "x0": (
@@ -458,9 +494,11 @@ def wave_dataset(
             {"long_name": "1 if the particle is in the fit region of Appendix B", "units": "1"},
         ),
     }
+    if z0 is not None:
+        data["z0"] = (("particle",), z0, {"long_name": "initial z position", "units": "d"})
     if slabs is not None:
         data.update(slab_variables(slabs))
-    return xr.Dataset(data, coords={"component": ["x", "y"]}, attrs={**attrs, **provenance(config)})
+    return xr.Dataset(data, coords={"component": list(AXES[:dim])}, attrs={**attrs, **provenance(config)})
 
 
 SLAB_VARIABLES = ("slab_x", "slab_count", "coherent_amplitude", "coherent_phase", "diffuse_rms")
