@@ -104,3 +104,40 @@ def test_tiled_contacts_are_exactly_those_of_a_search_over_the_channel(packings,
         assert len(searched) > 0
         for field in ("i", "j", "shift", "separation", "distance", "overlap"):
             np.testing.assert_array_equal(getattr(channel.contacts, field), getattr(searched, field))
+
+
+@pytest.mark.parametrize("tiles", [1, 2, 5])
+def test_tiled_contacts_of_spheres_are_exactly_those_of_a_search_over_the_channel(tiles):
+    """3D: a channel periodic along y and z, its contacts from the packing's pairs repeated
+    tile by tile, are those of a search over the channel (images in both transverse
+    directions; in the smallest box, sides below the largest diameter, a sphere touches its own
+    images and two images of another), bit for bit and in order; its first tiles are the
+    shorter channel."""
+    from conftest import cubic_crystal
+
+    from jns.contacts import find_contacts
+    from jns.packings.physics import Packing
+
+    rng = np.random.default_rng(tiles)
+    small = []
+    for n, sides in ((60, (4.0, 4.0, 4.0)), (12, (2.3, 3.1, 2.2)), (4, (2.2, 1.3, 1.2))):
+        box = np.array(sides)
+        small.append(Packing(rng.uniform(0, 1, (n, 3)) * box, rng.choice([1.0, 1.4], n), box))
+    crystal = cubic_crystal(cells=3, dim=3, diameter=1.5)  # nearest and next-nearest neighbours
+    for packing in [crystal, *small]:
+        channel = tile_channel(packing, tiles)
+        assert channel.dim == 3 and channel.space.periodic == (False, True, True)
+        np.testing.assert_array_equal(channel.box, [tiles * packing.box[0], *packing.box[1:]])
+        searched = find_contacts(channel.position, channel.diameter, channel.space)
+        assert len(searched) > 0 and np.any(searched.shift[:, 2] != 0)
+        for field in ("i", "j", "shift", "separation", "distance", "overlap"):
+            np.testing.assert_array_equal(getattr(channel.contacts, field), getattr(searched, field))
+        x, r = channel.position[:, 0], 0.5 * channel.diameter
+        np.testing.assert_array_equal(channel.wall, x < r)
+        shorter = first_tiles(tile_channel(packing, tiles + 2), tiles)
+        for field in ("i", "j", "shift"):
+            np.testing.assert_array_equal(getattr(shorter.contacts, field), getattr(channel.contacts, field))
+    # every sphere of the crystal's channel but those at the two ends has its 18 neighbours
+    channel = tile_channel(crystal, tiles)
+    inner = (channel.position[:, 0] > 1) & (channel.position[:, 0] < channel.box[0] - 1)
+    assert np.all(channel.contacts.degree(channel.n)[inner] == 18)

@@ -63,3 +63,19 @@ def test_the_polarizations_are_the_axes_a_wave_along_x_moves():
     space.check_polarization("shear")
     with pytest.raises(JnsError, match="unknown polarization 'bend': choose compression or shear"):
         space.check_polarization("bend")
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_polarization_is_a_name_or_an_axis_of_the_space(dim):
+    """compression and shear name axes 0 and 1 in either dimension; an axis stands for itself
+    (in 3D, 2 is the second shear polarization); anything else is refused in one line."""
+    assert [space.polarization_axis(p, dim) for p in ("compression", "shear", *range(dim))] == [
+        0,
+        1,
+        *range(dim),
+    ]
+    for wrong in (dim, -1, True, 1.0):
+        with pytest.raises(JnsError, match=f"a polarization is compression, shear or an axis 0 to {dim - 1}"):
+            space.polarization_axis(wrong, dim)
+    with pytest.raises(JnsError, match="unknown polarization 'bend'"):
+        space.polarization_axis("bend", dim)

@@ -1,4 +1,5 @@
-"""The frequency-domain steady state: its absorbing layer and its shared factorisation."""
+"""The frequency-domain steady state: its absorbing layer and its shared factorisation; a 3D
+crystal's channel against its analytic damped branches."""
 
 import numpy as np
 import pytest
@@ -7,8 +8,10 @@ from jns.errors import JnsError
 from jns.space import POLARIZATIONS
 from jns.waves import frequency as wave_frequency
 from jns.waves.channel import tile_channel
+from jns.waves.coherent import measure_fields, slab_fields, slab_width
 from jns.waves.fits import fit_wave, measure
 from jns.waves.frequency import steady_state, steady_states
+from jns.waves.protocol import PROTOCOL
 from jns.waves.run import Settings, estimate_waves, plan_for_wave
 
 
@@ -364,3 +367,128 @@ def test_channels_of_one_drive_share_their_first_tiles_elimination_with_the_same
     assert len(kept.kernels) >= 8  # extended for the 14-tile channel
     steady_states(longest, ("compression",), 0.05, 0.35, shared=shared, **options)
     assert shared.latest is not kept
+
+
+# a simple cubic crystal of spacing 1 whose spheres (diameter 1.5) touch their 6 nearest and 12
+# next-nearest neighbours (distance sqrt(2)): the next-nearest springs give it a shear stiffness
+# along [100], which central nearest-neighbour springs alone do not (their transverse branch is 0)
+SC_DIAMETER = 1.5
+SC_STIFFNESS = {0: 6.0, 1: 2.0, 2: 2.0}  # D_bb(q) / (1 - cos q) for a wave along x, polarized along b
+SC_DAMPING = 10.0  # the full dashpots: G(q) / (1 - cos q), the same for every polarization
+
+
+def _simple_cubic_branch(axis: int, omega: float, gamma_hat: float) -> complex:
+    """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
+    along x of the simple cubic crystal of SC_DIAMETER polarized along ``axis``: with unit
+    springs on the bonds r to its neighbours (unit normals n) and dashpots on the full relative
+    velocity, D(q) = sum_r (1 - cos q r_x) n n^T and G(q) = sum_r (1 - cos q r_x) I, so that
+    (1 - cos q)(D_b + i omega gamma_hat G) = omega^2: the 2 nearest bonds along x and the 8
+    next-nearest ones with r_x = +-1 (n_x^2 = 1/2, n_y^2 = 1/2 for 4 of them) give D_x = 6,
+    D_y = D_z = 2 and G = 10."""
+    cosine = 1 - omega**2 / (SC_STIFFNESS[axis] + 1j * omega * gamma_hat * SC_DAMPING)
+    q = np.arccos(cosine)  # the principal branch: Re q in (0, pi), Im q < 0 (decaying along +x)
+    assert 0 < q.real < np.pi and q.imag < 0
+    return complex(q)
+
+
+@pytest.fixture(scope="module")
+def simple_cubic():
+    from conftest import cubic_crystal
+
+    return cubic_crystal(cells=3, dim=3, diameter=SC_DIAMETER)
+
+
+def test_a_simple_cubic_channel_carries_the_damped_branches_of_its_crystal(simple_cubic):
+    """3D, the frequency domain: a channel of 100 tiles of a 3 x 3 x 3 simple cubic crystal
+    (periodic along y and z), driven along x (compression), y (shear) and z (shear along the
+    other transverse axis), carries the exact damped plane wave of each branch: the paper's fit
+    gives its k and alpha to 1e-6, the coherent one to 0.5%, with no transverse motion and no
+    converted wave; y and z give the same wave (the crystal's y <-> z symmetry); the
+    tile-by-tile solve is the whole channel's LU."""
+    gamma_hat, omega, drive = 0.2, 0.5, 1e-3
+    channel = tile_channel(simple_cubic, 100)
+    polarizations = ("compression", "shear", 2)
+    states = steady_states(channel, polarizations, gamma_hat, omega, amplitude=drive)
+    whole = steady_states(channel, polarizations, gamma_hat, omega, amplitude=drive, layout="global")
+    x0 = channel.position[:, 0]
+    fits = {}
+    for axis, polarization in enumerate(polarizations):
+        state = states[polarization]
+        exact = whole[polarization].displacement
+        assert np.linalg.norm(state.displacement - exact) <= 1e-10 * np.linalg.norm(exact)
+        wall = state.displacement[channel.wall]
+        assert np.all(wall[:, axis] == -1j * drive) and np.all(np.delete(wall, axis, axis=1) == 0)
+        q = _simple_cubic_branch(axis, omega, gamma_hat)
+        usable = (x0 < state.absorber_start) & ~channel.wall
+        paper, _ = measure(x0, state.amplitude, state.phase, polarization, omega, drive, usable)
+        slabs = slab_fields(x0, state.displacement, slab_width(q.real), usable)
+        fields = measure_fields(slabs, axis, omega, PROTOCOL.floor * drive, PROTOCOL.fit_fraction)
+        # the per-particle fit of an exact lattice wave is exact but for the absorber's
+        # reflection; the coherent one weighs its slabs by a noise of round-off
+        for fit, suffix, rel in ((paper, "", 1e-6), (fields, "_coherent", 0.005)):
+            assert fit[f"alpha_hat{suffix}"] == pytest.approx(-q.imag, rel=rel), (polarization, suffix)
+            assert fit[f"k_hat{suffix}"] == pytest.approx(q.real, rel=rel), (polarization, suffix)
+        assert paper["transverse_ratio"] < 1e-9 and not fields["conversion_ratio"] > 1e-9
+        fits[axis] = paper | fields
+    # the y drive's field is the z drive's with y and z exchanged (round-off apart)
+    y_drive, z_drive = states["shear"].displacement, states[2].displacement
+    np.testing.assert_allclose(y_drive[:, [0, 2, 1]], z_drive, rtol=0, atol=1e-12 * drive)
+    for name in ("alpha_hat", "k_hat", "alpha_hat_coherent", "k_hat_coherent"):
+        assert fits[1][name] == pytest.approx(fits[2][name], rel=1e-9), name
+
+
+def test_a_3d_wave_run_in_the_frequency_domain_measures_the_crystal_branches(simple_cubic):
+    """run_waves on the simple cubic crystal (--tiles auto: its own channel per polarization):
+    k_hat and alpha_hat of the paper's and the coherent fits on each branch to 1%, the shear
+    waves along y and z alike (the same channel, the same fits), and the run's record in 3D
+    (the number density per volume)."""
+    from jns.waves.run import run_waves
+
+    gamma_hat, omega = 0.2, 0.5
+    results = run_waves(
+        simple_cubic, ("compression", "shear", 2), gamma_hat, omega, Settings(solver="frequency")
+    )
+    for axis, (polarization, result) in enumerate(results.items()):
+        a, q = result.attrs, _simple_cubic_branch(axis, omega, gamma_hat)
+        assert result.amplitude.shape == (result.channel.n, 3)
+        for suffix in ("", "_coherent"):
+            assert a[f"k_hat{suffix}"] == pytest.approx(q.real, rel=0.01), (polarization, suffix)
+            assert a[f"alpha_hat{suffix}"] == pytest.approx(-q.imag, rel=0.01), (polarization, suffix)
+        assert a["number_density"] == simple_cubic.n / 27 and a["tiles"] > 4
+    # the coherent fits weigh each slab by its noise, which in a crystal is round-off: alike to
+    # 1% (above); the per-particle fits are alike to round-off
+    shear_y, shear_z = results["shear"].attrs, results[2].attrs
+    assert (shear_y["tiles"], shear_y["n_fit"]) == (shear_z["tiles"], shear_z["n_fit"])
+    for name in ("k_hat", "alpha_hat", "estimated_k_hat", "estimated_alpha_hat"):
+        assert shear_y[name] == pytest.approx(shear_z[name], rel=1e-12), name
+
+
+def test_a_3d_packing_is_refused_by_the_lammps_solver_before_any_work(
+    simple_cubic, tmp_path, capsys, monkeypatch
+):
+    """The LAMMPS bond style is 2D: a 3D packing is one line and exit 2 from jns wave, and a
+    JnsError from the Python runs, before the channel, the stability check or LAMMPS."""
+    from jns import cli
+    from jns.io import write_packing
+    from jns.waves import run as wave_run
+    from jns.waves.run import run_sweep, run_waves
+
+    def no_work(*args, **kwargs):
+        raise AssertionError("work before the refusal")
+
+    monkeypatch.setattr(wave_run, "ChannelCache", no_work)
+    with pytest.raises(JnsError, match="the LAMMPS wave solver is 2D"):
+        run_waves(simple_cubic, ("compression",), 0.1, 0.5, Settings(solver="lammps"))
+    with pytest.raises(JnsError, match="the LAMMPS wave solver is 2D"):
+        next(run_sweep(simple_cubic, ("compression",), [(0.1, 0.5)], Settings(solver="lammps")))
+    packing, out = tmp_path / "sc.nc", tmp_path / "out"
+    write_packing(simple_cubic, packing, {"command": "test"})
+    out.mkdir()
+    capsys.readouterr()
+    request = (
+        f"wave {packing} --polarization compression --gamma-hat 0.1 --omega-hat 0.5 --out {out / 'c.nc'}"
+    )
+    assert cli.main(request.split()) == 2
+    error = capsys.readouterr().err
+    assert "the LAMMPS wave solver is 2D" in error and len(error.strip().splitlines()) == 1, error
+    assert not list(out.iterdir())

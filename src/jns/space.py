@@ -94,6 +94,21 @@ def check_polarization(polarization) -> None:
         raise JnsError(f"unknown polarization {polarization!r}: choose compression or shear")
 
 
+def polarization_axis(polarization, dim: int) -> int:
+    """The displacement axis of a wave along x polarized as ``polarization``: a name of
+    :data:`POLARIZATIONS`, or the axis itself, 0 to dim - 1 (0 longitudinal, the others
+    transverse: in 3D, shear along z is axis 2, which has no name yet)."""
+    if isinstance(polarization, str):
+        check_polarization(polarization)
+        return POLARIZATIONS[polarization]
+    whole = isinstance(polarization, (int, np.integer)) and not isinstance(polarization, bool)
+    if not (whole and 0 <= polarization < dim):
+        raise JnsError(
+            f"a polarization is compression, shear or an axis 0 to {dim - 1}, got {polarization!r}"
+        )
+    return int(polarization)
+
+
 def dof(particle, axis, dim: int):
     """``dim * particle + axis``: the layout of every displacement and matrix of the core."""
     return dim * particle + axis

@@ -1,9 +1,11 @@
-"""Channels for wave propagation: a periodic packing tiled along x, periodic in y only.
+"""Channels for wave propagation: a periodic packing tiled along x, periodic across it.
 
-Tiling a packing T times along x keeps every contact inside and between tiles; the contacts
-that would wrap across the channel's two ends (x = 0 and x = T L_x) are dropped, since the
-channel is not periodic in x. Particles whose disk overlaps x = 0 (centre within its radius of
-the end) form the driven wall; those overlapping the far end are held fixed.
+A channel lives in :func:`jns.space.channel`: periodic along every axis but x (y in 2D, y and
+z in 3D), the dimension its packing's. Tiling a packing T times along x keeps every contact
+inside and between tiles; the contacts that would wrap across the channel's two ends (x = 0
+and x = T L_x) are dropped, since the channel is not periodic in x. Particles whose disk or
+sphere overlaps x = 0 (centre within its radius of the end) form the driven wall; those
+overlapping the far end are held fixed.
 
 A packing in a long periodic box (``jns packing --aspect``) longer than the channel needs is
 not tiled but cut: one copy, the particles with x < length. Such a channel has no period along
@@ -25,7 +27,7 @@ from jns.packings.physics import Packing
 
 @dataclass
 class Channel:
-    """Positions (N, 2), diameters, box (T L_x, L_y), contacts and the wall / fixed masks."""
+    """Positions (N, dim), diameters, box (T L_x, L_y[, L_z]), contacts and the wall / fixed masks."""
 
     position: np.ndarray
     diameter: np.ndarray
@@ -42,6 +44,15 @@ class Channel:
     @property
     def n(self) -> int:
         return len(self.diameter)
+
+    @property
+    def dim(self) -> int:
+        return len(self.box)
+
+    @property
+    def space(self) -> space.Space:
+        """Periodic along every axis but x (:func:`jns.space.channel`)."""
+        return space.channel(self.box)
 
     @property
     def free(self) -> np.ndarray:
@@ -65,7 +76,7 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     diameter = np.tile(packing.diameter, tiles)
     inside = position[:, 0] < length
     position, diameter = position[inside], diameter[inside]
-    box = np.array([length, packing.box[1]])
+    box = np.array([length, *packing.box[1:]])
     if inside.all():
         contacts = touching(position, diameter, *tiled_pairs(packing, tiles))
     else:
@@ -75,26 +86,28 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
 
 def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The candidate pairs of the channel of ``tiles`` whole copies of ``packing`` in the form of
-    :func:`jns.contacts.candidate_pairs` in :func:`jns.space.channel` (y shifts >= 0, i < j
-    without a shift), from the packing's own pairs repeated tile by tile: no search over the
-    channel. The reach has a margin over the channel's (the largest diameter), so the
-    contacts :func:`jns.contacts.touching` keeps are exactly those of a search."""
-    n, (side_x, side_y) = packing.n, packing.box
+    :func:`jns.contacts.candidate_pairs` in :func:`jns.space.channel` (transverse image shifts
+    lexicographically >= 0, i < j without a shift), from the packing's own pairs repeated tile
+    by tile: no search over the channel. The reach has a margin over the channel's (the
+    largest diameter), so the contacts :func:`jns.contacts.touching` keeps are exactly those of
+    a search."""
+    n, side = packing.n, packing.box
     reach = float(packing.diameter.max()) * (1 + 1e-9)
     i, j, shift = candidate_pairs(packing.position, space.periodic(packing.box), reach)
-    across, up = (
-        np.rint(shift[:, 0] / side_x).astype(np.int64),
-        np.rint(shift[:, 1] / side_y).astype(np.int64),
-    )
+    image = np.rint(shift / side).astype(np.int64)  # whole box sides along each axis
+    across, transverse = image[:, 0], image[:, 1:]
     tile = np.arange(tiles)[:, None]
     other = tile + across  # the tile of j's image
     inside = (other >= 0) & (other < tiles)
     first, second = (i + n * tile)[inside], (j + n * other)[inside]
-    up = np.broadcast_to(up, inside.shape)[inside]
-    swap = (up < 0) | ((up == 0) & (first > second))  # x_i - s near x_j: the pair (j, i) with shift -s
+    transverse = np.broadcast_to(transverse, (*inside.shape, transverse.shape[1]))[inside]
+    # the first nonzero transverse image (0 if none) decides the pair's orientation
+    leading = np.take_along_axis(transverse, np.argmax(transverse != 0, axis=1)[:, None], axis=1)[:, 0]
+    # x_i - s near x_j: the pair (j, i) with shift -s
+    swap = (leading < 0) | ((leading == 0) & (first > second))
     first, second = np.where(swap, second, first), np.where(swap, first, second)
-    up = np.abs(up)
-    return first, second, np.stack([np.zeros(len(up)), up * side_y], axis=1)
+    transverse = np.where(swap[:, None], -transverse, transverse)
+    return first, second, np.concatenate([np.zeros((len(first), 1)), transverse * side[1:]], axis=1)
 
 
 def first_tiles(channel: Channel, tiles: int) -> Channel:
@@ -108,14 +121,14 @@ def first_tiles(channel: Channel, tiles: int) -> Channel:
     n = channel.n // channel.tiles * tiles
     head = np.searchsorted(channel.contacts.i, n)  # sorted by i: the first particles' contacts lead
     contacts = channel.contacts.subset(np.flatnonzero(channel.contacts.j[:head] < n))
-    box = np.array([tiles * channel.tile_length, channel.box[1]])
+    box = np.array([tiles * channel.tile_length, *channel.box[1:]])
     return _with_ends(
         channel.position[:n], channel.diameter[:n], box, int(tiles), channel.tile_length, contacts
     )
 
 
 def _with_ends(position, diameter, box, tiles, tile_length, contacts) -> Channel:
-    """The channel with its driven wall (disks overlapping x = 0) and fixed end (overlapping x = L)."""
+    """The channel with its driven wall (particles overlapping x = 0) and fixed end (overlapping x = L)."""
     radius = 0.5 * diameter
     wall = position[:, 0] < radius
     fixed = position[:, 0] > box[0] - radius

@@ -1,11 +1,11 @@
 """The coherent and diffuse fields of a driven channel, and their fits (pure).
 
-A channel is periodic in y, so the mean of the complex displacement U = A exp(i phi) over a
-slab x0 in [s w, (s + 1) w) is its k_y = 0 component: the *coherent* field, the
-ensemble-mean wave of scattering theory. For a wave travelling along x it is an exact
-polarization split: its x part is purely longitudinal and its y part purely transverse. The
-rest, U minus its slab mean, is the *diffuse* field, whose rms measures the incoherent
-(multiply scattered) energy.
+A channel is periodic across x (in y, and z in 3D), so the mean of the complex displacement
+U = A exp(i phi) over a slab x0 in [s w, (s + 1) w) is its transverse k = 0 component: the
+*coherent* field, the ensemble-mean wave of scattering theory. For a wave travelling along x
+it is an exact polarization split: its x part is purely longitudinal and its y (and z) parts
+purely transverse. The rest, U minus its slab mean, is the *diffuse* field, whose rms
+measures the incoherent (multiply scattered) energy.
 
 Per slab and component: the mean ``coherent`` (complex), the ``diffuse_rms``
 sqrt(<|U - mean|^2>), and the particle count n; the mean's own statistical noise is
@@ -15,14 +15,15 @@ Fits (alpha, k minus the slopes of ln|mean| and of the unwrapped slab phase agai
 
 * **coherent**: the driven component's slab means over the region where they dominate:
   contiguous from the first slab past ``NEAR_WALL_OFFSET`` (the wall's own rough, evanescent
-  near field), while the driven mean exceeds ``DOMINANCE`` times the other component's mean
+  near field), while the driven mean exceeds ``DOMINANCE`` times every other component's mean
   and ``NOISE_FACTOR`` times its own noise;
 * **diffuse**: the driven component's diffuse rms, with the paper's two filters applied to
   slabs (past the offset, above the amplitude floor, the first ``fit_fraction`` of that range);
-* **converted**: the other component's coherent field (the wave the rough wall converts the
-  drive into): its decay and wavenumber over the longest contiguous run of slabs past the
-  offset where it stands ``NOISE_FACTOR`` above its own noise, and ``conversion_ratio``, its
-  fitted amplitude at the wall (x = 0) over the driven wave's.
+* **converted**: the coherent field of the other polarization (:func:`converted_axis`: the
+  wave the rough wall converts the drive into): its decay and wavenumber over the longest
+  contiguous run of slabs past the offset where it stands ``NOISE_FACTOR`` above its own
+  noise, and ``conversion_ratio``, its fitted amplitude at the wall (x = 0) over the driven
+  wave's.
 
 The slab width is ``SLAB_WIDTH`` (3 d), halved until it is at most a quarter of the
 wavelength, so that the phase turns by at most pi/2 from slab to slab (:func:`slab_width`);
@@ -62,7 +63,7 @@ def slab_width(k_hat: float, widest: float = SLAB_WIDTH) -> float:
 @dataclass(frozen=True)
 class Slabs:
     """Slab statistics of a complex field along x0: ``x`` (mean x0 of each slab's particles),
-    ``count``, ``coherent`` (S, 2) complex means and ``diffuse_rms`` (S, 2); slab s covers
+    ``count``, ``coherent`` (S, dim) complex means and ``diffuse_rms`` (S, dim); slab s covers
     x0 in [s width, (s + 1) width). Empty slabs have count 0 and NaN statistics."""
 
     width: float
@@ -87,7 +88,7 @@ def slab_fields(
     x0: np.ndarray, displacement: np.ndarray, width: float, usable: np.ndarray | None = None
 ) -> Slabs:
     """The coherent (slab-mean) and diffuse (rms of the remainder) fields of the complex
-    displacements ``displacement`` (N, 2) in slabs of ``width`` along ``x0`` >= 0; only the
+    displacements ``displacement`` (N, dim) in slabs of ``width`` along ``x0`` >= 0; only the
     ``usable`` particles (default: all with finite displacements) count."""
     finite = np.all(np.isfinite(displacement), axis=1)
     usable = finite if usable is None else usable & finite
@@ -95,12 +96,13 @@ def slab_fields(
     slab = np.floor(x / width).astype(np.int64)
     n_slabs = int(slab.max()) + 1 if slab.size else 0
     count = np.bincount(slab, minlength=n_slabs)
+    components = range(displacement.shape[1])
     return _moments(
         width,
         count,
         np.bincount(slab, x, minlength=n_slabs),
-        np.stack([_complex_bincount(slab, u[:, c], n_slabs) for c in range(2)], axis=1),
-        np.stack([np.bincount(slab, np.abs(u[:, c]) ** 2, minlength=n_slabs) for c in range(2)], axis=1),
+        np.stack([_complex_bincount(slab, u[:, c], n_slabs) for c in components], axis=1),
+        np.stack([np.bincount(slab, np.abs(u[:, c]) ** 2, minlength=n_slabs) for c in components], axis=1),
     )
 
 
@@ -135,12 +137,13 @@ def pool_slabs(fields: list[Slabs]) -> Slabs:
         n = np.bincount(group, f.count)
         weight = np.nan_to_num(f.count)  # empty slabs carry NaN statistics and count 0
         sum_x = np.bincount(group, np.nan_to_num(f.x) * weight)
+        components = range(f.coherent.shape[1])
         sum_u = np.stack(
-            [_complex_bincount(group, np.nan_to_num(f.coherent[:, c]) * weight, len(n)) for c in range(2)],
+            [_complex_bincount(group, np.nan_to_num(f.coherent[:, c]) * weight, len(n)) for c in components],
             axis=1,
         )
         second = np.nan_to_num(f.diffuse_rms**2 + np.abs(f.coherent) ** 2) * weight[:, None]
-        sum_u2 = np.stack([np.bincount(group, second[:, c]) for c in range(2)], axis=1)
+        sum_u2 = np.stack([np.bincount(group, second[:, c]) for c in components], axis=1)
         sums.append((n, sum_x, sum_u, sum_u2))
     common = min(len(s[0]) for s in sums)
     total = [sum(s[i][:common] for s in sums) for i in range(4)]
@@ -157,14 +160,13 @@ def dominance_region(
 ) -> np.ndarray:
     """Mask of the slabs where component ``along``'s coherent field dominates: contiguous from
     the first occupied slab starting at or past ``offset``, while its amplitude (``amplitude``,
-    default the measured one) exceeds ``dominance`` times the other component's and
+    default the measured one) exceeds ``dominance`` times every other component's and
     ``noise_factor`` times its own noise."""
     measured = np.abs(slabs.coherent)
     amplitude = measured[:, along] if amplitude is None else amplitude
+    others = np.delete(measured, along, axis=1).max(axis=1)  # NaN where any is NaN (an empty slab)
     with np.errstate(invalid="ignore"):
-        good = (amplitude > dominance * measured[:, 1 - along]) & (
-            amplitude > noise_factor * slabs.noise[:, along]
-        )
+        good = (amplitude > dominance * others) & (amplitude > noise_factor * slabs.noise[:, along])
     return _contiguous(good, slabs, offset)
 
 
@@ -256,10 +258,17 @@ def _span(slabs: Slabs, mask: np.ndarray) -> tuple[float, float]:
     return float(edges.min()), float(edges.max() + slabs.width)
 
 
+def converted_axis(along: int) -> int:
+    """The component of the wave a drive along ``along`` converts into, of the other
+    polarization: x (longitudinal) for a transverse drive, y for a longitudinal one (in 2D the
+    other component; in 3D z is y's twin across the channel)."""
+    return 1 if along == 0 else 0
+
+
 def measure_fields(slabs: Slabs, along: int, omega: float, floor: float, fit_fraction: float) -> dict:
     """Every fit of the coherent, diffuse and converted fields of a run driven along component
     ``along`` (``floor``: the paper's amplitude floor, for the diffuse fit), as run attributes."""
-    other = 1 - along
+    other = converted_axis(along)
     region = dominance_region(slabs, along)
     coherent = fit_complex(slabs.x[region], slabs.coherent[region, along], omega, slabs.noise[region, along])
     if np.isfinite(coherent["alpha_hat"]):

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from jns.space import POLARIZATIONS
+from jns.space import polarization_axis
 from jns.waves.protocol import PROTOCOL, Protocol
 
 
@@ -124,10 +124,12 @@ def wave_numbers(
 
 
 def transverse_ratio(polarized: np.ndarray, other: np.ndarray, keep: np.ndarray) -> float:
-    """rms amplitude of the component across the drive over that along it, in the fit region."""
+    """rms amplitude across the drive over that along it, in the fit region: ``other`` (N,) the
+    one component across it (2D), or (N, dim - 1) all of them (the rms of their length)."""
     if not keep.any():
         return np.nan
-    return float(np.sqrt(np.mean(other[keep] ** 2) / np.mean(polarized[keep] ** 2)))
+    across = np.sum(other[keep].reshape(int(keep.sum()), -1) ** 2, axis=1)
+    return float(np.sqrt(np.mean(across) / np.mean(polarized[keep] ** 2)))
 
 
 def measure(
@@ -141,10 +143,11 @@ def measure(
     unwrap: str = "slabs",
     protocol: Protocol = PROTOCOL,
 ) -> tuple[dict, np.ndarray]:
-    """The fits of Appendix B on the drive's component (the protocol's floor and fit fraction),
-    and the transverse ratio; (results, fit-region mask). ``usable`` (e.g. n_cycles >= n_min)
-    preselects the particles."""
-    along = POLARIZATIONS[polarization]
+    """The fits of Appendix B on the drive's component (``amplitude`` and ``phase`` (N, dim);
+    ``polarization`` a name or an axis: :func:`jns.space.polarization_axis`; the protocol's floor
+    and fit fraction), and the transverse ratio; (results, fit-region mask). ``usable`` (e.g.
+    n_cycles >= n_min) preselects the particles."""
+    along = polarization_axis(polarization, amplitude.shape[1])
     usable = np.ones(len(x0), bool) if usable is None else usable
     polarized = np.where(usable, amplitude[:, along], np.nan)
     fit = fit_wave(
@@ -157,7 +160,8 @@ def measure(
         unwrap=unwrap,
     )
     keep = fit_region(x0, polarized, protocol.floor * drive, protocol.fit_fraction)
-    fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], amplitude[:, 1 - along], keep)
+    across = np.delete(amplitude, along, axis=1)  # every component across the drive
+    fit["transverse_ratio"] = transverse_ratio(amplitude[:, along], across, keep)
     # the paper's phase coherence (Figs. 7-8): R^2 of the phases unwrapped particle by particle
     fit["r2_phase_particles"] = (
         phase_fit(x0[keep], phase[keep, along], polarized[keep], "particles")[1]
@@ -179,5 +183,5 @@ def measured_k(
     particles): the fit of other phases with the same amplitudes."""
     if keep.sum() < 3:
         return np.nan
-    along = POLARIZATIONS[polarization]
+    along = polarization_axis(polarization, amplitude.shape[1])
     return -phase_fit(x0[keep], phase[keep, along], amplitude[keep, along], unwrap)[0]

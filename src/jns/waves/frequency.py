@@ -6,7 +6,8 @@ u(t) = Re(U exp(i omega t)), and the free particles' complex amplitudes solve
 
     (K' - omega^2 I + i omega (gamma_hat Gamma' + H))_ff U_f = -(K' + i omega gamma_hat Gamma')_fw U_w,
 
-with U_w = -i A on the wall's drive component (A sin = Re(-i A exp(i omega t))). In the
+with U_w = -i A on the wall's drive component, the axis of the polarization
+(:func:`jns.space.polarization_axis`; A sin = Re(-i A exp(i omega t))). In the
 convention of ``jns.waves.dft`` (u = |U| cos(omega t + arg U)) the amplitude is |U| and the phase
 arg U, so the same fits apply.
 
@@ -33,18 +34,18 @@ import scipy.sparse.linalg as spla
 
 from jns.errors import JnsError
 from jns.matrices import assemble, damping_blocks, damping_times, stiffness_blocks
-from jns.space import POLARIZATIONS
+from jns.space import dof, polarization_axis
 from jns.waves.channel import Channel
 
 
 @dataclass
 class SteadyState:
-    """Complex displacement amplitudes U (N, 2) of every particle (wall and fixed end included)."""
+    """Complex displacement amplitudes U (N, dim) of every particle (wall and fixed end included)."""
 
     displacement: np.ndarray
     omega_hat: float
     absorber_start: float
-    derivative: np.ndarray | None = None  # dU / d omega_hat (N, 2), when asked for
+    derivative: np.ndarray | None = None  # dU / d omega_hat (N, dim), when asked for
 
     @property
     def amplitude(self) -> np.ndarray:
@@ -80,7 +81,8 @@ def steady_states(
     shared: SharedEliminations | None = None,
 ) -> dict[str, SteadyState]:
     """Steady-state responses of ``channel`` to its wall driven at ``omega_hat`` along each of
-    ``polarizations``: one factorisation serves them all (only the right-hand side differs).
+    ``polarizations`` (names or axes: :func:`jns.space.polarization_axis`), by polarization: one
+    factorisation serves them all (only the right-hand side differs).
 
     ``dashpots``: ``full`` (the paper's relative-velocity dashpots) or ``normal`` (along the
     contact normal only, the control of jns.matrices). ``layer`` (default: a third of the channel) and ``eta_max`` (default 2 omega_hat, a decay
@@ -94,34 +96,18 @@ def steady_states(
     dynamical matrix. ``shared``: a :class:`SharedEliminations` that the tile-by-tile solves of
     successive calls on channels of one tiling at one drive share (the same U).
     """
-    n = channel.n
+    n, dim = channel.n, channel.dim
     length = float(channel.box[0])
     layer = length / 3 if layer is None else layer
     scaled = eta_max is None  # the default absorber scales with omega_hat
     eta_max = 2.0 * omega_hat if eta_max is None else eta_max
-    contact_factor = 1j * omega_hat * gamma_hat  # the contact part is K' + i omega gamma_hat Gamma'
-    drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), 2)
+    drag = np.repeat(absorber_drag(channel.position[:, 0], length, layer, eta_max), dim)
     diagonal = 1j * omega_hat * drag - omega_hat**2
-    wall_dof = np.repeat(channel.wall, 2)
-    prescribed = np.zeros((2 * n, len(polarizations)), dtype=complex)
-    for column, polarization in enumerate(polarizations):
-        prescribed[np.flatnonzero(wall_dof)[POLARIZATIONS[polarization] :: 2], column] = -1j * amplitude
+    prescribed = wall_drive(channel, polarizations, amplitude)
     if layout not in LAYOUTS:
         raise JnsError(f"unknown layout {layout!r}: choose one of {', '.join(LAYOUTS)}")
-    bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
-    if layout == "tiled" and not bulk:
-        raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
-    if bulk:
-        # only the first three tiles and the tail enter: the rest is the first bulk tile's copies
-        per_tile = n // channel.tiles
-        near, tail = (
-            contact_part(*contact_matrices(channel, springs, dashpots, particles), contact_factor)
-            for particles in ((0, 3 * per_tile), (bulk * per_tile, n))
-        )
-        solver = TiledSolver(channel, near, tail, diagonal, bulk, shared)
-    else:
-        whole = contact_part(*contact_matrices(channel, springs, dashpots), contact_factor)
-        solver = GlobalSolver(channel, whole, diagonal)
+    # the contact part is K' + i omega gamma_hat Gamma'
+    solver = channel_solver(channel, 1j * omega_hat * gamma_hat, diagonal, springs, dashpots, layout, shared)
     displacement = solver.solve(prescribed)
     slope = None
     if derivative:
@@ -132,20 +118,58 @@ def steady_states(
         slope = solver.solve(np.zeros_like(prescribed), -change)
     return {
         polarization: SteadyState(
-            displacement[:, column].reshape(n, 2),
+            displacement[:, column].reshape(n, dim),
             float(omega_hat),
             length - layer,
-            None if slope is None else slope[:, column].reshape(n, 2),
+            None if slope is None else slope[:, column].reshape(n, dim),
         )
         for column, polarization in enumerate(polarizations)
     }
+
+
+def wall_drive(channel: Channel, polarizations, amplitude: float) -> np.ndarray:
+    """The prescribed displacements (dim N, one column per polarization): -i ``amplitude`` on
+    the wall particles' component along each polarization's axis, 0 elsewhere (the fixed end)."""
+    prescribed = np.zeros((channel.dim * channel.n, len(polarizations)), dtype=complex)
+    wall = np.flatnonzero(channel.wall)
+    for column, polarization in enumerate(polarizations):
+        prescribed[dof(wall, polarization_axis(polarization, channel.dim), channel.dim), column] = (
+            -1j * amplitude
+        )
+    return prescribed
+
+
+def channel_solver(
+    channel: Channel,
+    contact_factor: complex,
+    diagonal: np.ndarray,
+    springs: str,
+    dashpots: str,
+    layout: str,
+    shared: SharedEliminations | None,
+) -> TiledSolver | GlobalSolver:
+    """The solver of ``layout`` (:func:`steady_states`) for the dynamical matrix K' +
+    ``contact_factor`` Gamma' + diag(``diagonal``) of ``channel``."""
+    bulk = bulk_tiles(channel, diagonal) if layout != "global" else 0
+    if layout == "tiled" and not bulk:
+        raise JnsError("the channel has fewer than 3 bulk tiles: it cannot be solved tile by tile")
+    if not bulk:
+        whole = contact_part(*contact_matrices(channel, springs, dashpots), contact_factor)
+        return GlobalSolver(channel, whole, diagonal)
+    # only the first three tiles and the tail enter: the rest is the first bulk tile's copies
+    per_tile = channel.n // channel.tiles
+    near, tail = (
+        contact_part(*contact_matrices(channel, springs, dashpots, particles), contact_factor)
+        for particles in ((0, 3 * per_tile), (bulk * per_tile, channel.n))
+    )
+    return TiledSolver(channel, near, tail, diagonal, bulk, shared)
 
 
 def contact_matrices(
     channel: Channel, springs: str, dashpots: str, particles: tuple[int, int] | None = None
 ) -> tuple[sp.csr_matrix, sp.csr_matrix]:
     """K' and Gamma' of ``channel`` (one sparsity pattern), assembled once per model and kept on
-    the channel: the whole 2N x 2N matrices, or their rows and columns of the particles
+    the channel: the whole dim N x dim N matrices, or their rows and columns of the particles
     ``particles`` = (start, stop) only, from the contacts that touch them."""
     start, stop = particles or (0, channel.n)
     key = (springs, dashpots, start, stop)
@@ -159,7 +183,8 @@ def contact_matrices(
             contacts, stiffness_blocks(contacts, springs) + 1j * damping_blocks(contacts, dashpots), channel.n
         )
         if not whole:
-            both = both[2 * start : 2 * stop][:, 2 * start : 2 * stop]
+            dim = channel.dim
+            both = both[dim * start : dim * stop][:, dim * start : dim * stop]
         channel.matrices[key] = tuple(
             sp.csr_matrix((part, both.indices, both.indptr), shape=both.shape)
             for part in (both.data.real, both.data.imag)
@@ -202,12 +227,12 @@ class GlobalSolver:
 
     def __init__(self, channel: Channel, contact_part: sp.csr_matrix, diagonal: np.ndarray):
         self.dynamic = contact_part + sp.diags(diagonal)
-        self.free = np.repeat(channel.free, 2)
+        self.free = np.repeat(channel.free, channel.dim)
         self.lu = factorise(self.dynamic[self.free][:, self.free])
 
     def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
-        """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
-        ``prescribed`` (2N, k) on the wall and the fixed end."""
+        """U (dim N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
+        ``prescribed`` (dim N, k) on the wall and the fixed end."""
         free = self.free
         displacement = prescribed.copy()
         rhs = -(self.dynamic @ prescribed)[free]
@@ -235,7 +260,7 @@ def bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     crossing = np.concatenate([channel.contacts.i[high > low], channel.contacts.j[high > low]])
     if (channel.wall | channel.fixed)[crossing].any():
         return 0
-    shift = diagonal.reshape(tiles, 2 * per_tile)
+    shift = diagonal.reshape(tiles, channel.dim * per_tile)
     same = np.all(shift == shift[1], axis=1) & ~(channel.wall | channel.fixed).reshape(tiles, per_tile).any(
         axis=1
     )
@@ -273,9 +298,9 @@ class TiledSolver:
         columns of tiles 0..2 and of tiles b..T-1 (b = ``bulk_tiles``). ``shared``: where the
         elimination of tiles 0..b-1 is kept for the next channel of the same tiling and drive."""
         tiles, bulk = channel.tiles, bulk_tiles
-        self.bulk, self.n = bulk, channel.n
-        self.m = m = 2 * (channel.n // tiles)
-        self.free = free = np.repeat(channel.free, 2)
+        self.bulk, self.n_dof = bulk, channel.dim * channel.n
+        self.m = m = channel.dim * (channel.n // tiles)  # degrees of freedom per tile
+        self.free = free = np.repeat(channel.free, channel.dim)
         inputs = (near, diagonal[: 2 * m], free[: 2 * m])
         if shared is None:
             self.bulk_part = BulkElimination(*inputs)
@@ -295,8 +320,8 @@ class TiledSolver:
         self.tail_lu = factorise(tail_matrix)
 
     def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
-        """U (2N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
-        ``prescribed`` (2N, k) on the wall (tile 0) and 0 on the fixed end."""
+        """U (dim N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
+        ``prescribed`` (dim N, k) on the wall (tile 0) and 0 on the fixed end."""
         m, bulk, free, part = self.m, self.bulk, self.free, self.bulk_part
         left, right, coupling_rl, kernels = part.left, part.right, part.coupling_rl, part.kernels
         g_ll, g_rl, g_lr = part.g_ll, part.g_rl, part.g_lr
@@ -325,7 +350,7 @@ class TiledSolver:
             else:
                 sigmas[t] = reduced + kernels[t] @ (g_ll @ reduced + own[t - 1][left])
                 reduced = -coupling_rl.T @ (g_rl @ sigmas[t] + own[t - 1][right])
-        tail_rhs = np.zeros((2 * self.n - m * bulk, k), dtype=complex)
+        tail_rhs = np.zeros((self.n_dof - m * bulk, k), dtype=complex)
         if source is None:
             tail_rhs[left] = reduced
         else:
@@ -333,7 +358,7 @@ class TiledSolver:
             tail_rhs[left] += reduced
         tail_solution = self.tail_lu.solve(tail_rhs)
         # back substitution towards the wall
-        solution = np.empty((2 * self.n, k), dtype=complex)
+        solution = np.empty((self.n_dof, k), dtype=complex)
         solution[m * bulk :] = tail_solution
         next_left = tail_solution[left]
         for t in range(bulk - 1, 0, -1):
@@ -359,7 +384,7 @@ class BulkElimination:
 
     def __init__(self, near: sp.csr_matrix, diagonal: np.ndarray, free: np.ndarray):
         self.inputs = (near, diagonal, free)
-        m = len(diagonal) // 2
+        m = len(diagonal) // 2  # the degrees of freedom of one tile (those of tiles 0 and 1 given)
 
         def diagonal_block(start: int, stop: int) -> sp.csr_matrix:
             """Tiles start..stop-1 of ``near``, with their shift and prescribed rows."""

@@ -10,7 +10,8 @@ velocity, -gamma_hat (v_i - v_j), in one loop: the mirror of ``jns.matrices.damp
 
 Bonds share a type when their rest lengths are equal to the last bit (copies of one contact
 in different tiles mostly are), so the rest length is exact for every bond. Atom i of the
-channel is LAMMPS atom i + 1; atom sorting is off so arrays keep that order.
+channel is LAMMPS atom i + 1; atom sorting is off so arrays keep that order. The bond style,
+and so this solver, is 2D (:func:`check_dimension`); the frequency solver takes 3D channels.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
 from jns.matrices import check_springs, rest_lengths
 from jns.space import POLARIZATIONS
@@ -33,6 +35,15 @@ from jns.waves.protocol import PROTOCOL, Protocol
 
 BOND_K = 0.5  # = kappa / 2
 BOND_STYLES = ("jns/network", "harmonic")  # harmonic: the same springs without dashpots (benchmark baseline)
+DIMENSION = 2  # of bond_style jns/network (src/jns/plugins/network.cpp) and of the channel's data file
+
+
+def check_dimension(dim: int) -> None:
+    """Refuse a packing or channel of another dimension than the bond style's (2D)."""
+    if dim != DIMENSION:
+        raise JnsError(
+            f"the LAMMPS wave solver is 2D (bond_style jns/network): a {dim}D packing needs --solver frequency"
+        )
 
 
 def _num(value) -> str:
@@ -84,6 +95,7 @@ class ChannelSystem:
         bond_style: str = "jns/network",
         threads: int = 1,
     ):
+        check_dimension(channel.dim)
         check_springs(springs)
         if bond_style not in BOND_STYLES or (bond_style == "harmonic" and gamma_hat != 0):
             raise ValueError(f"bond style {bond_style!r} with gamma_hat {gamma_hat}")
@@ -198,6 +210,7 @@ def drive_channel(
     velocity) would have arrived: coupling to faster waves can open the gates ahead of a slow
     shear wave. ``max_steps`` defaults to the time a front at speed 0.02 would need.
     """
+    check_dimension(channel.dim)
     component = POLARIZATIONS[polarization]
     dt, stride, period_steps = drive_timing(omega_hat, protocol.dt, samples_per_period)
     target = protocol.arrival_fraction * channel.box[0]

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from jns import space
 from jns.packings.physics import Packing, packing_fraction, packing_record
-from jns.space import POLARIZATIONS
 from jns.waves.channel import Channel, first_tiles, packing_period, plan_for_length, tile_channel
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
@@ -253,7 +253,7 @@ def plan_for_wave(
 
 @dataclass
 class Response:
-    """What either solver gives for one polarization: per-particle amplitudes and phases (N, 2),
+    """What either solver gives for one polarization: per-particle amplitudes and phases (N, dim),
     DFT periods per particle (-1 for the steady state), the displacement snapshot, the particles
     usable in the fits, and the solver's own run attributes."""
 
@@ -321,7 +321,7 @@ def run_waves(
     cache: ChannelCache | None = None,
 ) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
-    (request already validated).
+    (request already validated; a 3D packing needs the frequency solver).
 
     Each polarization gets the channel of its own plan (``--tiles auto``: shear waves are
     shorter than compression waves), the same for both solvers. The frequency solver factorises
@@ -329,6 +329,7 @@ def run_waves(
     fixed ``tiles``). ``cache`` (a sweep's) gives the channels; the results do not depend on it.
     The settings' ``protocol`` sets the gates, filters, channel sizing and the largest time step.
     """
+    check_solver_dimension(packing, settings.solver)
     start = time.perf_counter()
     cache = cache or ChannelCache(packing)
     drive = Drive(gamma_hat, omega_hat, drive_amplitude(cache.record["P_hat"]))
@@ -379,6 +380,15 @@ def run_waves(
     return results
 
 
+def check_solver_dimension(packing: Packing, solver: str) -> None:
+    """Refuse a packing the ``solver`` cannot drive: LAMMPS' network is 2D
+    (:func:`jns.waves.lammps.check_dimension`); the frequency solver takes 2D and 3D."""
+    if solver == "lammps":
+        from jns.waves.lammps import check_dimension
+
+        check_dimension(len(packing.box))
+
+
 def run_record(packing: Packing, record: dict, drive: Drive, settings: Settings, dt_stable: float) -> dict:
     """The attributes every run of one ``drive`` of ``packing`` shares: the drive, the packing
     (``record``: :func:`jns.packings.physics.packing_record`; its tiling, phi and number
@@ -394,7 +404,7 @@ def run_record(packing: Packing, record: dict, drive: Drive, settings: Settings,
         "N_tile": packing.n,
         "aspect": float(packing.attrs.get("aspect", packing.box[0] / packing.box[1])),
         "phi": packing_fraction(packing.diameter, packing.box),
-        "number_density": packing.n / float(packing.box[0] * packing.box[1]),
+        "number_density": packing.n / space.periodic(packing.box).volume,
         "springs": settings.springs,
         "dashpots": settings.dashpots,
         "solver": settings.solver,
@@ -448,7 +458,7 @@ def steady_state_responses(
     for plan, channel in channels.items():
         sharing = [pol for pol in plans if plans[pol] == plan]
         if progress:
-            progress(f"wave: {' and '.join(sharing)}, {_describe(channel)}")
+            progress(f"wave: {' and '.join(map(str, sharing))}, {_describe(channel)}")
         states = steady_states(
             channel,
             sharing,
@@ -490,7 +500,7 @@ def measure_response(
     fit["bragg_index"] = run_bragg_index({"k_hat": fit["k_hat"], **repeats})
     fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
     slabs = coherent_slabs(x0, amplitude, phase, usable, (estimate.k_hat, fit["k_hat"]))
-    along = POLARIZATIONS[polarization]
+    along = space.polarization_axis(polarization, channel.dim)
     fit.update(
         slab_width=slabs.width,
         **measure_fields(slabs, along, omega_hat, protocol.floor * drive.amplitude, protocol.fit_fraction),
@@ -525,6 +535,7 @@ def run_sweep(
     :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
     the lowest omega_hat (the longest channels) first, so that the first channels built serve
     the later ones. Every drive's stability is checked before the first run."""
+    check_solver_dimension(packing, settings.solver)
     cache = ChannelCache(packing)
     for gamma_hat, omega_hat in drives:
         cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
