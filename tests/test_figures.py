@@ -162,11 +162,12 @@ def modes_table(pressures, seeds, n=20, gammas=(0.01, 0.1)):
 def test_the_imported_packings_figure_sets_each_beside_jns_nearest_pressure(tmp_path):
     """Summaries and modes cubes of both kinds: the descriptor row, then one column per imported
     packing with jns' packings at the nearest P_hat; without modes, the descriptor row alone."""
+    from jns.analysis.scaling import nearest_on_log_scale
     from jns.figures import save
-    from jns.figures.imported import cumulative_states, nearest_pressure, packings_figure
+    from jns.figures.imported import cumulative_states, packings_figure
 
-    assert nearest_pressure(0.00121, (0.001, 0.002, 0.1)) == 0.001
-    assert nearest_pressure(0.217, (0.001, 0.1)) == 0.1 and np.isnan(nearest_pressure(0.1, ()))
+    assert nearest_on_log_scale((0.001, 0.002, 0.1), 0.00121) == 0.001
+    assert nearest_on_log_scale((0.001, 0.1), 0.217) == 0.1 and np.isnan(nearest_on_log_scale((), 0.1))
     omega, fraction = cumulative_states(np.array([0.3, 0.0, 0.1, 0.2]), 2)
     assert omega.tolist() == [0.1, 0.2, 0.3] and fraction.tolist() == [0.25, 0.5, 0.75]
 

@@ -8,10 +8,14 @@ about the pooled line (NaN when no degree of freedom is left).
 ``slope_break`` fits a broken power law, log y = c + s_1 min(log x - t, 0) + s_2 max(log x - t, 0),
 with a free break t: where a curve changes slope (a crossover), wherever its two laws' prefactors
 put their meeting point.
+
+``nearest_on_log_scale`` picks the grid value nearest a target on a log scale (a pressure or a
+damping of the study nearest the paper's, or a sediment's).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,3 +126,26 @@ def prefactor_fit(x, y, exponent: float, offset: float = 0.0) -> tuple[float, fl
     residual = target - coefficient * basis
     stderr = float(np.sqrt(residual @ residual / dof / (basis @ basis))) if dof > 0 else np.nan
     return coefficient, stderr
+
+
+def nearest_on_log_scale(values, target: float):
+    """The value of ``values`` nearest ``target`` on a log scale.
+
+    Parameters
+    ----------
+    values : iterable of float
+        The candidates (a grid of pressures or dampings).
+    target : float
+        The value to match, > 0.
+
+    Returns
+    -------
+    float
+        The candidate with the smallest ``|ln(value / target)|``, as given; ties go to the
+        first. A candidate <= 0 is infinitely far (the first one when every candidate is); NaN
+        when there is none.
+    """
+    values = list(values)
+    if not values:
+        return math.nan
+    return min(values, key=lambda value: abs(math.log(value / target)) if value > 0 else math.inf)

@@ -32,6 +32,7 @@ import pandas as pd
 
 from jns.analysis import sediment_data
 from jns.analysis.physical import DB_PER_NEPER, Sediment, crossover_frequency, sediment_p_hat, to_physical
+from jns.analysis.scaling import nearest_on_log_scale
 from jns.paper_claims import SCATTERING_TOP
 
 CURVE_COLUMNS = ["P_hat", "gamma_hat", "omega_over_omega_c", "omega_hat", "frequency", "alpha_db", "sem_db"]
@@ -40,9 +41,7 @@ CURVE_COLUMNS = ["P_hat", "gamma_hat", "omega_over_omega_c", "omega_hat", "frequ
 def nearest_pressure(p_hats, sediment: Sediment, prefactor: str = "paper") -> float:
     """The simulated P_hat nearest (in log) the sediment's own; NaN if none."""
     p_hats = np.unique(np.asarray(p_hats, dtype=float))
-    if not len(p_hats):
-        return math.nan
-    return float(p_hats[np.argmin(np.abs(np.log(p_hats / sediment_p_hat(sediment, prefactor))))])
+    return float(nearest_on_log_scale(p_hats, sediment_p_hat(sediment, prefactor)))
 
 
 def prediction_curves(runs: pd.DataFrame, sediment: Sediment, prefactor: str = "paper") -> pd.DataFrame:

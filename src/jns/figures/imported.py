@@ -10,31 +10,11 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis.modes import UNDERDAMPED_OMEGA
+from jns.analysis.scaling import nearest_on_log_scale
 from jns.figures import plt
 
 GENERATED_STYLE = {"color": "0.35", "marker": "o", "mfc": "none"}
 IMPORTED_STYLE = {"color": "C3", "marker": "s", "mfc": "C3"}
-
-
-def nearest_pressure(p_hat: float, pressures) -> float:
-    """The value of ``pressures`` nearest ``p_hat`` on a log scale (NaN if there is none).
-
-    Parameters
-    ----------
-    p_hat : float
-        The pressure to match (an imported packing's P_hat).
-    pressures : iterable of float
-        The candidates (the generated packings' target P_hat), all positive.
-
-    Returns
-    -------
-    float
-        The candidate with the smallest ``|ln(candidate / p_hat)|``; ties go to the first.
-    """
-    candidates = [float(p) for p in pressures]
-    if not candidates:
-        return math.nan
-    return min(candidates, key=lambda p: abs(math.log(p / p_hat)))
 
 
 def cumulative_states(omega_hat: np.ndarray, n_particles: int) -> tuple[np.ndarray, np.ndarray]:
@@ -154,7 +134,7 @@ def packings_figure(
     generated_pressures = sorted(set(float(p) for p in generated_modes.P_hat.values))
     panels = parts[1].subplots(2, len(imported_pressures), squeeze=False, sharex="col")
     for column, p_hat in enumerate(imported_pressures):
-        match = nearest_pressure(p_hat, generated_pressures)
+        match = nearest_on_log_scale(generated_pressures, p_hat)
         spectrum, states = panels[0, column], panels[1, column]
         for cube, pressure, style, label in (
             (generated_modes, match, GENERATED_STYLE, f"jns, $\\hat P$ = {match:g}"),

@@ -10,6 +10,7 @@ from matplotlib.colors import LogNorm
 from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 
+from jns.analysis.scaling import nearest_on_log_scale
 from jns.analysis.solvers import QUANTITIES, SOLVER_AGREEMENT
 from jns.analysis.waves import (
     gamma_exponent,
@@ -224,7 +225,7 @@ def attenuation_vs_damping_figure(runs: pd.DataFrame, p_hat: float, overlay: pd.
     ``overlay`` (the LAMMPS runs, first seed) as black-edged crosses in the curve's colour, on
     top. The dashed guide has slope 1 (alpha proportional to gamma), under the lowest curve."""
     fig, axes = plt.subplots(2, 1, figsize=(5.8, 7.4), layout="constrained")
-    chosen = runs.P_hat.iloc[np.argmin(np.abs(np.log(runs.P_hat / p_hat)))] if not runs.empty else p_hat
+    chosen = nearest_on_log_scale(runs.P_hat, p_hat) if not runs.empty else p_hat
     sel = runs[runs.P_hat == chosen]
     ratios = sorted(set(sel.omega_over_omega_c))
     below, above = [r for r in ratios if r < 1], [r for r in ratios if r >= 1]
