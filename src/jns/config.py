@@ -141,16 +141,26 @@ def validate_config(config: dict) -> dict:
 
 
 def _check_imported(config: dict) -> None:
-    """The imported files: labels and (N, P_hat, seed) unique (each names its files and its
-    cells of the cubes), and the sections of their stages present."""
+    """The imported files: labels, their rule names and (N, P_hat, seed) unique (each names its
+    files, its jobs and its cells of the cubes), and the sections of their stages present."""
+    from jns.workflow_select import rule_name
+
     c = config.get("imported_packings")
     if not c:
         return
-    labels, cells = {}, {}
+    labels, rules, cells = {}, {}, {}
     for k, f in enumerate(c["files"]):
         where = f"imported_packings.files.{k}"
         if f["label"] in labels:
             raise JnsError(f"{where}: the label {f['label']!r} is also file {labels[f['label']]}'s")
+        rule = rule_name("imported", f["label"])  # a rule name keeps no . or -
+        if rule in rules:
+            k_other = rules[rule]
+            raise JnsError(
+                f"{where}: the label {f['label']!r} and file {k_other}'s "
+                f"{c['files'][k_other]['label']!r} give their jobs one name ({rule})"
+            )
+        rules[rule] = k
         cell = (f["N"], f["P_hat"], f.get("seed", -1))
         if cell in cells:
             raise JnsError(

@@ -25,9 +25,9 @@ rule figure_modes:
     conda:
         ENV
     params:
-        gamma_hat=PICTURE_RUN["gamma_hat"],
-        pressures=[PICTURE_PRESSURES["high"], PICTURE_PRESSURES["low"]],
-        picture={key: PICTURE_RUN[key] for key in ("N", "seed")},
+        gamma_hat=MODE_FIGURE["gamma_hat"],
+        pressures=MODE_FIGURE["pressures"],
+        picture={key: MODE_FIGURE[key] for key in ("N", "seed")},
     script:
         "../../scripts/figure_modes.py"
 
@@ -111,9 +111,9 @@ rule figure_waves:
     conda:
         ENV
     params:
-        solver=FIGURE_SOLVER,
-        p_hat=FIGURE_P_HAT,
-        fit=FIGURE_FIT,
+        solver=FIGURE.solver,
+        p_hat=FIGURE.P_hat,
+        fit=FIGURE.fit,
         undamped=config.get("zero_damping", {}).get("gamma_hat", []),
     script:
         "../../scripts/figure_waves.py"
@@ -141,9 +141,9 @@ rule figure_tile_sizes:
     conda:
         ENV
     params:
-        solver=FIGURE_SOLVER,
-        p_hat=config.get("tile_sizes", {}).get("P_hat", FIGURE_P_HAT),
-        gamma_hat=config.get("tile_sizes", {}).get("gamma_hat", FIGURE_GAMMA),
+        solver=FIGURE.solver,
+        p_hat=TILE_SIZE_FIGURE[0],
+        gamma_hat=TILE_SIZE_FIGURE[1],
     script:
         "../../scripts/figure_tile_sizes.py"
 
@@ -200,9 +200,7 @@ rule wave_solvers:
         "../../scripts/compare_wave_solvers.py"
 
 
-SOLVER_COMPARISON = (
-    rules.wave_solvers.output if set(WAVE_SOLVERS) == {"lammps", "frequency"} else []
-)
+SOLVER_COMPARISON = rules.wave_solvers.output if select.compares_solvers(config) else []
 
 
 rule claims:
@@ -258,29 +256,6 @@ rule findings:
         "../../scripts/build_findings.py"
 
 
-# the map: the highest and lowest P_hat of the spectra at the smallest gamma_hat, compression
-# (first seed and N)
-SPECTRA_PRESSURES = config.get("spectra", {}).get("P_hat", config["packings"]["P_hat"])
-SPECTRUM_MAPS = (
-    [
-        run_path(
-            "spectrum",
-            {
-                "N": config["spectra"]["N"][0],
-                "P_hat": p,
-                "seed": config["spectra"]["seeds"][0],
-                "gamma_hat": min(config["spectra"]["gamma_hat"]),
-                "polarization": config["spectra"]["polarizations"][0],
-                "dashpots": config["spectra"]["dashpots"][0],
-            },
-        )
-        for p in dict.fromkeys([max(SPECTRA_PRESSURES), min(SPECTRA_PRESSURES)])
-    ]
-    if SPECTRA
-    else []
-)
-
-
 rule figure_spectra:
     """S(k, omega) maps; the spectral attenuation beside the driven waves' and the damping share
     of the line widths; the table of attenuation three ways (waves, spectra, modes)."""
@@ -311,8 +286,8 @@ rule figure_spectra:
     conda:
         ENV
     params:
-        solver=FIGURE_SOLVER,
-        fit=FIGURE_FIT,
+        solver=FIGURE.solver,
+        fit=FIGURE.fit,
     script:
         "../../scripts/figure_spectra.py"
 

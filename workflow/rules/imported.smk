@@ -19,10 +19,10 @@ rule fetch_packing:
     params:
         url=lambda wildcards: shlex.quote(IMPORTED[wildcards.label]["url"]),
         sha256=lambda wildcards: IMPORTED[wildcards.label]["sha256"],
-    # a refusal (offline, a checksum that differs) on the console too: it is the config's to fix
+    # a refusal (offline, a checksum that differs) on the console too
     shell:
-        "jns fetch {params.url} --sha256 {params.sha256} --out {output} 2> {log} "
-        "|| {{ cat {log} >&2; exit 2; }}"
+        "jns fetch {params.url} --sha256 {params.sha256} --out {output} 2> {log}"
+        + REFUSAL_ON_CONSOLE
 
 
 rule import_packing:
@@ -46,9 +46,8 @@ rule import_packing:
     params:
         options=import_options,
     shell:
-        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-        "jns import {input:q} {params.options} --out {output} 2> {log} "
-        "|| {{ cat {log} >&2; exit 2; }}"
+        jns_shell("import {input:q} {params.options} --out {output}")
+        + REFUSAL_ON_CONSOLE
 
 
 use rule packing_summary as imported_packing_summary with:
@@ -62,7 +61,7 @@ use rule packing_summary as imported_packing_summary with:
         "benchmarks/packings/imported/summary.tsv"
 
 
-# their modes and wave sweeps are among MODE_BATCHES (modes.smk) and WAVE_SWEEPS (waves.smk)
+# their modes and wave sweeps are among MODE_JOBS (modes.smk) and WAVE_SWEEPS (waves.smk)
 use rule spectrum as imported_spectrum with:
     input:
         scheme("imported_packing"),

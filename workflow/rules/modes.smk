@@ -1,6 +1,6 @@
 # One job per packing: every gamma_hat of its modes in one process (dense up to N = 500,
 # contour above); all of its files are written when the last solve succeeds, none if one fails.
-for batch in MODE_BATCHES:
+for batch in MODE_JOBS:
 
     rule:
         name:
@@ -26,12 +26,10 @@ for batch in MODE_BATCHES:
             runtime=batch["runtime"],
         params:
             gamma_hat=batch["gamma_hat"],
-            omega_max=config["modes"]["omega_max"],
+            method=f"--method auto --omega-max {config['modes']['omega_max']}",
             springs=config["modes"]["springs"],
         shell:
-            "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
-            "jns modes {input} --gamma-hat {params.gamma_hat} --method auto --omega-max {params.omega_max} "
-            "--springs {params.springs} --out {output} 2> {log}"
+            MODES_SHELL
 
 
 rule mode_vectors:
@@ -51,8 +49,8 @@ rule mode_vectors:
         mem_mb=job_memory("mode_vectors"),
         runtime=job_runtime("mode_vectors"),
     params:
+        gamma_hat=lambda wildcards: wildcards.gamma_hat,
+        method="--method dense --vectors",
         springs=config["modes"]["springs"],
     shell:
-        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} "
-        "jns modes {input} --gamma-hat {wildcards.gamma_hat} --method dense --springs {params.springs} "
-        "--vectors --out {output} 2> {log}"
+        MODES_SHELL

@@ -17,12 +17,12 @@ rule packing:
         runtime=job_runtime("packing"),
     params:
         shape=lambda wildcards: "--n {} --aspect {}".format(
-            *packing_shape(wildcards.tile)
+            *select.packing_shape(wildcards.tile)
         ),
     shell:
-        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-        "jns packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} "
-        "--out {output} 2> {log}"
+        jns_shell(
+            "packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} --out {output}"
+        )
 
 
 rule packing_summary:

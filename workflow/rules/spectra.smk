@@ -25,6 +25,8 @@ rule spectrum:
         springs=config["modes"]["springs"],
         polarizations=" ".join(config.get("spectra", {}).get("polarizations", [])),
     shell:
-        "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-        "jns spectrum {input} --gamma-hat {wildcards.gamma_hat} --polarization {params.polarizations} "
-        "--k-max {params.k_max} --broadening {params.broadening} --springs {params.springs} --dashpots {wildcards.dashpots} --out {output} 2> {log}"
+        jns_shell(
+            "spectrum {input} --gamma-hat {wildcards.gamma_hat} --polarization {params.polarizations} "
+            "--k-max {params.k_max} --broadening {params.broadening} --springs {params.springs} "
+            "--dashpots {wildcards.dashpots} --out {output}"
+        )

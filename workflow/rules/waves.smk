@@ -32,10 +32,11 @@ for sweep in WAVE_SWEEPS:
             dt=config["waves"]["dt"],
             unwrap=config["waves"]["unwrap"],
         shell:
-            "OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 "
-            "jns wave {input} --solver {params.solver} --polarization {params.polarizations} --gamma-hat {params.gamma_hat} "
-            "--omega-hat {params.omega_hat} --tiles {params.tiles} --springs {params.springs} --dt {params.dt} "
-            "--unwrap {params.unwrap} --out {output} 2> {log}"
+            jns_shell(
+                "wave {input} --solver {params.solver} --polarization {params.polarizations} "
+                "--gamma-hat {params.gamma_hat} --omega-hat {params.omega_hat} --tiles {params.tiles} "
+                "--springs {params.springs} --dt {params.dt} --unwrap {params.unwrap} --out {output}"
+            )
 
 
 rule waves:
