@@ -150,10 +150,11 @@ def _tiles(value: str):
         raise argparse.ArgumentTypeError(f"tiles must be an integer >= 1 or 'auto', got {value!r}") from None
 
 
-def _cmd_wave(args) -> None:
-    from jns.io import atomic_outputs, check_output_paths, read_packing, write_wave
-    from jns.waves.request import check_run_size, validate_wave_request
-    from jns.waves.run import Settings, run_sweep
+def _wave_drives(args) -> tuple[list, list]:
+    """``jns wave``'s (gamma_hat, omega_hat) pairs and its runs (pair, polarization), in the
+    order of ``--out``, each run checked as a request; JnsError on lists that do not pair up."""
+    from jns.matrices import check_dashpots
+    from jns.waves.request import validate_wave_request
 
     if len(args.gamma_hat) != len(args.omega_hat):
         raise JnsError(
@@ -182,17 +183,16 @@ def _cmd_wave(args) -> None:
                 args.solver,
                 args.unwrap,
             )
-    from jns.matrices import check_dashpots
-
     check_dashpots(args.dashpots)
     if args.dashpots != "full" and args.solver == "lammps":
         raise JnsError(
             "--dashpots normal needs --solver frequency: the LAMMPS bond style has the full dashpots"
         )
-    check_output_paths(args.out, [args.packing])
-    packing = read_packing(args.packing)
-    for _, omega_hat in drives:
-        check_run_size(packing, omega_hat, args.tiles)
+    return drives, runs
+
+
+def _announce_wave_time(packing, drives, args) -> None:
+    """Print jns.plan's estimate of a ``jns wave`` call when it is over a minute."""
     from jns.packings.physics import packing_record
     from jns.plan import wave_command_seconds
 
@@ -202,6 +202,59 @@ def _cmd_wave(args) -> None:
         seconds = wave_command_seconds(wide, p_hat, drives, args.polarization, args.solver, args.dt)
         if seconds > 60:
             _progress(f"wave: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
+
+
+def _write_wave_run(result, path, polarization, drive, args) -> None:
+    """Write one run of ``jns wave`` (``result``, its ``polarization`` at ``drive``) to ``path``."""
+    from jns.io import write_wave
+
+    gamma_hat, omega_hat = drive
+    config = {
+        "command": "wave",
+        "packing": str(args.packing),
+        "polarization": polarization,
+        "polarizations": " ".join(args.polarization),
+        "gamma_hat": gamma_hat,
+        "omega_hat": omega_hat,
+        "tiles": args.tiles,
+        "springs": args.springs,
+        "dashpots": args.dashpots,
+        "dt": args.dt,
+        "solver": args.solver,
+        "unwrap": args.unwrap,
+    }
+    attrs = {
+        **result.attrs,
+        "packing_file": str(args.packing),
+    }
+    attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed
+    position = result.channel.position
+    write_wave(
+        path,
+        position[:, 0],
+        position[:, 1],
+        result.amplitude,
+        result.phase,
+        result.n_cycles,
+        result.snapshot,
+        result.in_fit,
+        attrs,
+        config,
+        slabs=result.slabs,
+    )
+
+
+def _cmd_wave(args) -> None:
+    from jns.io import atomic_outputs, check_output_paths, read_packing
+    from jns.waves.request import check_run_size
+    from jns.waves.run import Settings, run_sweep
+
+    drives, runs = _wave_drives(args)
+    check_output_paths(args.out, [args.packing])
+    packing = read_packing(args.packing)
+    for _, omega_hat in drives:
+        check_run_size(packing, omega_hat, args.tiles)
+    _announce_wave_time(packing, drives, args)
     outputs = dict(zip(runs, args.out))
     # every output or none: a failed run leaves no file of the sweep
     done = []
@@ -216,44 +269,9 @@ def _cmd_wave(args) -> None:
             dataclasses.replace(PROTOCOL, dt=args.dt),
         )
         for index, results in run_sweep(packing, args.polarization, drives, settings, progress=_progress):
-            gamma_hat, omega_hat = drives[index]
             for polarization in args.polarization:
                 result, out = results[polarization], outputs[drives[index], polarization]
-                config = {
-                    "command": "wave",
-                    "packing": str(args.packing),
-                    "polarization": polarization,
-                    "polarizations": " ".join(args.polarization),
-                    "gamma_hat": gamma_hat,
-                    "omega_hat": omega_hat,
-                    "tiles": args.tiles,
-                    "springs": args.springs,
-                    "dashpots": args.dashpots,
-                    "dt": args.dt,
-                    "solver": args.solver,
-                    "unwrap": args.unwrap,
-                }
-                attrs = {
-                    **result.attrs,
-                    "packing_file": str(args.packing),
-                }
-                attrs.pop(
-                    "wall_seconds"
-                )  # kept out of the file so that equal inputs give equal files; printed below
-                position = result.channel.position
-                write_wave(
-                    written[out],
-                    position[:, 0],
-                    position[:, 1],
-                    result.amplitude,
-                    result.phase,
-                    result.n_cycles,
-                    result.snapshot,
-                    result.in_fit,
-                    attrs,
-                    config,
-                    slabs=result.slabs,
-                )
+                _write_wave_run(result, written[out], polarization, drives[index], args)
                 a = result.attrs
                 done.append(
                     f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
@@ -456,10 +474,8 @@ def _cmd_plan(args) -> None:
         print(f"{r['stage']:<{width}} {r['jobs']:>6} {r['core_hours']:>11.3g} {r['longest_hours']:>16.3g}")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-
+def _add_packing_command(sub) -> None:
+    """The ``jns packing`` subcommand."""
     p = sub.add_parser("packing", help="make a jammed bidisperse packing in LAMMPS")
     p.add_argument(
         "--n", type=int, required=True, help="number of disks before rattler removal (even, >= 10)"
@@ -474,6 +490,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=_cmd_packing)
 
+
+def _add_modes_command(sub) -> None:
+    """The ``jns modes`` subcommand."""
     m = sub.add_parser("modes", help="damped modes of a packing (quadratic eigenvalue problem)")
     m.add_argument("packing", help="packing NetCDF file (position, diameter, box)")
     m.add_argument(
@@ -499,6 +518,9 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per --gamma-hat")
     m.set_defaults(func=_cmd_modes)
 
+
+def _add_wave_command(sub) -> None:
+    """The ``jns wave`` subcommand."""
     w = sub.add_parser("wave", help="drive a wave into a channel tiled from a packing; fit alpha, k and c")
     w.add_argument("packing", help="packing NetCDF file (the tile)")
     w.add_argument(
@@ -555,6 +577,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     w.set_defaults(func=_cmd_wave)
 
+
+def _add_spectrum_command(sub) -> None:
+    """The ``jns spectrum`` subcommand."""
     s = sub.add_parser("spectrum", help="line widths of a periodic packing's response to plane-wave forces")
     s.add_argument("packing", help="packing NetCDF file (periodic)")
     s.add_argument("--gamma-hat", type=float, required=True, help="dimensionless contact damping, >= 0")
@@ -585,6 +610,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", required=True, nargs="+", help="output NetCDF file, one per --polarization")
     s.set_defaults(func=_cmd_spectrum)
 
+
+def _add_import_command(sub) -> None:
+    """The ``jns import`` subcommand."""
     im = sub.add_parser(
         "import",
         help="import a packing from a MATLAB file, a LAMMPS data file or a table; remove its rattlers",
@@ -636,6 +664,9 @@ def build_parser() -> argparse.ArgumentParser:
     im.add_argument("--out", required=True, help="output NetCDF packing file")
     im.set_defaults(func=_cmd_import)
 
+
+def _add_fetch_command(sub) -> None:
+    """The ``jns fetch`` subcommand."""
     fe = sub.add_parser(
         "fetch", help="download a file (an imported packing's source), written only if its sha256 matches"
     )
@@ -646,6 +677,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     fe.set_defaults(func=_cmd_fetch)
 
+
+def _add_fc_command(sub) -> None:
+    """The ``jns fc`` subcommand."""
     f = sub.add_parser(
         "fc", help="the crossover frequency f_c of a sediment (SI units; defaults: the paper's sand)"
     )
@@ -664,9 +698,28 @@ def build_parser() -> argparse.ArgumentParser:
     )
     f.set_defaults(func=_cmd_fc)
 
+
+def _add_plan_command(sub) -> None:
+    """The ``jns plan`` subcommand."""
     pl = sub.add_parser("plan", help="count the simulation jobs of a config and estimate their core-hours")
     pl.add_argument("config", help="a workflow config (YAML), e.g. config/paper.yaml")
     pl.set_defaults(func=_cmd_plan)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="jns", description="Acoustic attenuation in damped jammed disk packings.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for add_command in (
+        _add_packing_command,
+        _add_modes_command,
+        _add_wave_command,
+        _add_spectrum_command,
+        _add_import_command,
+        _add_fetch_command,
+        _add_fc_command,
+        _add_plan_command,
+    ):
+        add_command(sub)
     return parser
 
 
