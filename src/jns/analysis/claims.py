@@ -391,31 +391,52 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
     low = runs if route.regime == "wide" else runs[runs.gamma_hat <= LOW_DAMPING * (1 + 1e-9)]
     top = np.inf if route.regime == "wide" else SCATTERING_TOP
     fits = low[(low.omega_over_omega_c < 1) | (low.omega_hat < top)]  # the exponents' regimes
-    found = {}
-    if route.fit != "diffuse":  # the diffuse field has no phase, so no speed
+    found = {} if route.fit == "diffuse" else _speed_claims(runs, low, basis)  # no phase, no speed
+    found.update(_attenuation_claims(fits, low, basis))
+    if route.fit == "paper":  # per-particle amplitudes and phases
+        found.update(_coherence_claims(low, basis))
+    if route.field == "coherent":
+        found.update(_ioffe_regel_claims(runs, basis))
+    if route.fit == "diffuse":
         for polarization in ("compression", "shear"):
-            median, largest, cells = wa.speed_damping_sensitivity(runs, polarization)
-            found[f"{polarization}.speed_vs_gamma"] = Measurement(
-                median, np.nan, f"{basis}; median of {cells} packings x frequencies, largest {largest:.3g}"
+            found[f"{polarization}.diffuse_gamma"] = _replicated(
+                lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), fits, basis
             )
-            median, largest, cells = wa.speed_frequency_change(
-                low[low.omega_hat <= SCATTERING_TOP], polarization
-            )
-            found[f"{polarization}.speed_vs_omega"] = Measurement(
-                median, np.nan, f"{basis}; median of {cells} packings x dampings, largest {largest:.3g}"
-            )
-        fit = wa.moduli(runs)
-        found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")
-        found["shear.modulus_exponent"] = _fit(fit["shear_exponent"], basis)
-        found["compression.B1_plus_G0"] = Measurement(
-            fit["B1_plus_G0"], fit["B1_plus_G0_err"], f"{basis}; {fit['n_compression']} pressures"
+    return found
+
+
+def _speed_claims(runs: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """The wave speed's claims (its insensitivity to damping and frequency) and the moduli, on
+    ``runs`` and their low-damping part ``low``."""
+    found = {}
+    for polarization in ("compression", "shear"):
+        median, largest, cells = wa.speed_damping_sensitivity(runs, polarization)
+        found[f"{polarization}.speed_vs_gamma"] = Measurement(
+            median, np.nan, f"{basis}; median of {cells} packings x frequencies, largest {largest:.3g}"
         )
-        found["compression.modulus_exponent"] = _fit(
-            fit["compression_exponent"], f"{basis}; B_0 = {B0_ELLENBROEK}"
+        median, largest, cells = wa.speed_frequency_change(low[low.omega_hat <= SCATTERING_TOP], polarization)
+        found[f"{polarization}.speed_vs_omega"] = Measurement(
+            median, np.nan, f"{basis}; median of {cells} packings x dampings, largest {largest:.3g}"
         )
-        found["compression.B1"] = Measurement(
-            fit["B1"], math.hypot(fit["B1_plus_G0_err"], fit["G0_err"]), f"{basis}; B_1 + G_0 minus G_0"
-        )
+    fit = wa.moduli(runs)
+    found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")
+    found["shear.modulus_exponent"] = _fit(fit["shear_exponent"], basis)
+    found["compression.B1_plus_G0"] = Measurement(
+        fit["B1_plus_G0"], fit["B1_plus_G0_err"], f"{basis}; {fit['n_compression']} pressures"
+    )
+    found["compression.modulus_exponent"] = _fit(
+        fit["compression_exponent"], f"{basis}; B_0 = {B0_ELLENBROEK}"
+    )
+    found["compression.B1"] = Measurement(
+        fit["B1"], math.hypot(fit["B1_plus_G0_err"], fit["G0_err"]), f"{basis}; B_1 + G_0 minus G_0"
+    )
+    return found
+
+
+def _attenuation_claims(fits: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """The attenuation laws' claims: exponents in gamma_hat and omega_hat, the crossover, the
+    pressure residuals and the ratios, on the exponents' regimes ``fits`` (crossover: ``low``)."""
+    found = {}
     for polarization in ("compression", "shear"):
         for which in ("below", "above"):
             found[f"{polarization}.alpha_gamma.{which}"] = _replicated(
@@ -453,46 +474,50 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
         fits,
         f"{basis}; matched runs",
     )
-    if route.fit == "paper":  # per-particle amplitudes and phases
-        for polarization in ("compression", "shear"):
-            # the phase coherence as Figs. 7-8 draw it: phases unwrapped particle by particle
-            phase = (
-                "r2_phase_particles"
-                if low.get("r2_phase_particles", pd.Series()).notna().any()
-                else "r2_phase"
+    return found
+
+
+def _coherence_claims(low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """The per-particle fit's coherence claims (transverse ratio, phase R^2) below and above
+    omega_c."""
+    found = {}
+    for polarization in ("compression", "shear"):
+        # the phase coherence as Figs. 7-8 draw it: phases unwrapped particle by particle
+        phase = (
+            "r2_phase_particles" if low.get("r2_phase_particles", pd.Series()).notna().any() else "r2_phase"
+        )
+        for name, column in (("transverse_ratio", "transverse_ratio"), ("phase_coherence", phase)):
+            below, above = wa.regime_medians(low, polarization, column)
+            found[f"{polarization}.{name}"] = Measurement(
+                above, np.nan, f"{basis}; {column}; median below {below:.3g}", extra=below
             )
-            for name, column in (("transverse_ratio", "transverse_ratio"), ("phase_coherence", phase)):
-                below, above = wa.regime_medians(low, polarization, column)
-                found[f"{polarization}.{name}"] = Measurement(
-                    above, np.nan, f"{basis}; {column}; median below {below:.3g}", extra=below
-                )
-    if route.field == "coherent":
-        frequencies = wa.ioffe_regel_frequencies(runs)
-        for polarization in ("compression", "shear"):
-            sel = frequencies[frequencies.polarization == polarization]
-            smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
-            found_ratios = smallest.ratio.dropna()
-            values = ", ".join(
-                f"P_hat = {r.P_hat:g}: "
-                + (
-                    f"{r.ratio:.3g}"
-                    if np.isfinite(r.ratio)
-                    else f"> {r.highest_above:.3g}"
-                    if np.isfinite(r.highest_above)
-                    else "none"
-                )
-                for r in smallest.itertuples()
+    return found
+
+
+def _ioffe_regel_claims(runs: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """The coherent field's Ioffe-Regel frequencies over omega_c, per polarization."""
+    found = {}
+    frequencies = wa.ioffe_regel_frequencies(runs)
+    for polarization in ("compression", "shear"):
+        sel = frequencies[frequencies.polarization == polarization]
+        smallest = sel[sel.gamma_hat == sel.gamma_hat.min()] if len(sel) else sel
+        found_ratios = smallest.ratio.dropna()
+        values = ", ".join(
+            f"P_hat = {r.P_hat:g}: "
+            + (
+                f"{r.ratio:.3g}"
+                if np.isfinite(r.ratio)
+                else f"> {r.highest_above:.3g}"
+                if np.isfinite(r.highest_above)
+                else "none"
             )
-            found[f"{polarization}.ioffe_regel"] = Measurement(
-                float(found_ratios.median()) if len(found_ratios) else np.nan,
-                np.nan,
-                f"{basis}; smallest gamma_hat; {values or 'no runs'}",
-            )
-    if route.fit == "diffuse":
-        for polarization in ("compression", "shear"):
-            found[f"{polarization}.diffuse_gamma"] = _replicated(
-                lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), fits, basis
-            )
+            for r in smallest.itertuples()
+        )
+        found[f"{polarization}.ioffe_regel"] = Measurement(
+            float(found_ratios.median()) if len(found_ratios) else np.nan,
+            np.nan,
+            f"{basis}; smallest gamma_hat; {values or 'no runs'}",
+        )
     return found
 
 
@@ -738,23 +763,6 @@ def claims_long(
     coherent route. The runs at the ``zero_damping`` study's gamma_hat enter its own rows only.
     ``imported``, the imported packings' waves cube: the headline's wave claims measured on it,
     the route ``imported_name``."""
-    rows = []
-
-    def add(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> None:
-        rows.append(
-            {
-                "id": claim.id,
-                "section": claim.section,
-                "route": route,
-                "solver": solver,
-                "fit": fit,
-                "value": found.value,
-                "uncertainty": found.stderr,
-                "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
-                "basis": found.basis,
-            }
-        )
-
     fixed = {**_packing_claims(packings), **_mode_claims(modes), **_physical_claims()}
     measured: dict[str, dict[Route, Measurement]] = {}
     seeds = waves.sizes.get("seed", 1) if waves.sizes else 1
@@ -794,22 +802,49 @@ def claims_long(
             reported = claim_id(measured_id, route)
             if reported is not None and (BY_ID[reported].section == "jns" or route.field == "paper"):
                 measured.setdefault(reported, {})[route] = value
+    studies = {"tile_sizes": tile_sizes, "long_channels": long_channels, "zero_damping": zero_damping}
+    has_spectra = spectra is not None and bool(spectra.sizes)
+    return pd.DataFrame(_long_rows(fixed, measured, studies, has_spectra), columns=LONG_COLUMNS)
+
+
+def _claim_row(claim: Claim, route: str, solver: str, fit: str, found: Measurement) -> dict:
+    """One row of the claims long table: ``claim`` measured by ``route``, with its verdict."""
+    return {
+        "id": claim.id,
+        "section": claim.section,
+        "route": route,
+        "solver": solver,
+        "fit": fit,
+        "value": found.value,
+        "uncertainty": found.stderr,
+        "verdict": verdict(claim.rule, found.value, found.stderr, found.extra),
+        "basis": found.basis,
+    }
+
+
+def _long_rows(fixed: dict, measured: dict, studies: dict, has_spectra: bool) -> list[dict]:
+    """The long table's rows, claim by claim: the ``fixed`` claims (packings, modes, physical
+    units) by the headline, the others by each route that ``measured`` them (else one row, not
+    measured); none for a study the config lacks (``studies``: the tile-size, long-channel and
+    zero-damping sections) or for spectra without a spectra cube."""
+    rows = []
     for claim in CLAIMS:
         if claim.stage in ("packings", "modes", "physical"):
-            add(claim, "headline", "", "", fixed.get(claim.id, NOT_MEASURED))
+            rows.append(_claim_row(claim, "headline", "", "", fixed.get(claim.id, NOT_MEASURED)))
             continue
-        if claim.stage == "tiling" and not (tile_sizes if claim.id != "tiling.vs_long" else long_channels):
+        study = "long_channels" if claim.id == "tiling.vs_long" else "tile_sizes"
+        if claim.stage == "tiling" and not studies[study]:
             continue  # the config has no such study
-        if claim.stage == "spectral" and (spectra is None or not spectra.sizes):
+        if claim.stage == "spectral" and not has_spectra:
             continue
-        if claim.stage == "zero_damping" and not zero_damping:
+        if claim.stage == "zero_damping" and not studies["zero_damping"]:
             continue
         by_route = measured.get(claim.id, {})
         for route, found in by_route.items():
-            add(claim, route.name, route.solver, route.fit, found)
+            rows.append(_claim_row(claim, route.name, route.solver, route.fit, found))
         if not by_route:
-            add(claim, "headline", "", "", NOT_MEASURED)
-    return pd.DataFrame(rows, columns=LONG_COLUMNS)
+            rows.append(_claim_row(claim, "headline", "", "", NOT_MEASURED))
+    return rows
 
 
 def headline(long: pd.DataFrame) -> pd.DataFrame:

@@ -104,7 +104,15 @@ def packings_figure(
     rows = 3 if with_modes else 1
     fig = plt.figure(figsize=(2.4 * columns, 2.6 * rows), layout="constrained")
     parts = fig.subfigures(2, 1, height_ratios=[1, 2]) if with_modes else [fig]
-    top = parts[0].subplots(1, 3)
+    _descriptor_row(parts[0].subplots(1, 3), generated, imported, name)
+    if with_modes:
+        _modes_columns(parts[1], generated_modes, imported_modes, imported_pressures, name)
+    return fig
+
+
+def _descriptor_row(top, generated: pd.DataFrame, imported: pd.DataFrame, name: str) -> None:
+    """The imported packings figure's top row: phi and z against P_hat, and the source's own
+    pressure against jns' P_hat of it (the line: equal)."""
     _descriptor_panel(top[0], generated, imported, "phi", r"$\phi$", name)
     _descriptor_panel(top[1], generated, imported, "z_mean", r"$z$ (rattlers removed)", name)
     if top[0].get_lines():
@@ -124,15 +132,20 @@ def packings_figure(
         ax.text(0.5, 0.5, "no source pressure", ha="center", va="center", transform=ax.transAxes, fontsize=8)
     ax.set_xlabel("the source's own pressure")
     ax.set_ylabel(r"jns' $\hat P$ (rattlers removed)")
-    if not with_modes:
-        return fig
+
+
+def _modes_columns(
+    part, generated_modes: xr.Dataset, imported_modes: xr.Dataset, imported_pressures, name: str
+):
+    """The imported packings figure's modes: one column per imported P_hat, beta_hat / gamma_hat
+    and the integrated density of states beside jns' packings at the nearest generated P_hat."""
     gammas = sorted(
         set(np.round(generated_modes.gamma_hat.values, 12))
         & set(np.round(imported_modes.gamma_hat.values, 12))
     )
     gamma_hat = float(gammas[0]) if gammas else float(imported_modes.gamma_hat.values.min())
     generated_pressures = sorted(set(float(p) for p in generated_modes.P_hat.values))
-    panels = parts[1].subplots(2, len(imported_pressures), squeeze=False, sharex="col")
+    panels = part.subplots(2, len(imported_pressures), squeeze=False, sharex="col")
     for column, p_hat in enumerate(imported_pressures):
         match = nearest_on_log_scale(generated_pressures, p_hat)
         spectrum, states = panels[0, column], panels[1, column]
@@ -170,4 +183,3 @@ def packings_figure(
             spectrum.set_ylabel(rf"$\hat\beta_i / \hat\gamma$, $\hat\gamma$ = {gamma_hat:g}")
             states.set_ylabel(r"modes below $\hat\omega$ / 2N")
             spectrum.legend(fontsize=6, frameon=False, loc="lower right", markerscale=2)
-    return fig

@@ -66,66 +66,9 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
     for column, polarization in enumerate(("compression", "shear")):
         top, bottom, scattering = axes[0, column], axes[1, column], axes[2, column]
         sel = lines[(lines.dashpots == "full") & (lines.polarization == polarization)]
-        for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
-            curve = (
-                group.groupby("n")[["omega_over_omega_c", "alpha_spectral"]]
-                .mean()
-                .sort_values("omega_over_omega_c")
-            )
-            top.loglog(
-                curve.omega_over_omega_c,
-                curve.alpha_spectral,
-                marker=markers[gamma_hat],
-                ms=4,
-                lw=0.8,
-                color=colours[p_hat],
-                label=f"P = {p_hat:g}, $\\gamma$ = {gamma_hat:g}",
-            )
-            waves = link[
-                (link.polarization == polarization)
-                & np.isclose(link.P_hat, p_hat)
-                & np.isclose(link.gamma_hat, gamma_hat)
-            ]
-            top.plot(waves.omega_over_omega_c, waves.alpha_wave, "s", mfc="none", ms=6, color=colours[p_hat])
-        for dashpots, style in (("full", "-o"), ("normal", ":^")):
-            ratio = split[(split.dashpots == dashpots) & (split.polarization == polarization)]
-            for p_hat, group in ratio.groupby("P_hat"):
-                group = group.sort_values("omega_over_omega_c")
-                bottom.loglog(
-                    group.omega_over_omega_c,
-                    group.damping_ratio,
-                    style,
-                    ms=3,
-                    lw=0.8,
-                    color=colours.get(p_hat, "k"),
-                    label=f"{dashpots}, P = {p_hat:g}",
-                )
-        width = split[(split.dashpots == "full") & (split.polarization == polarization) & (split.beta_0 > 0)]
-        for p_hat, group in width.groupby("P_hat"):
-            group = group.sort_values("omega_spectral")
-            scattering.loglog(
-                group.omega_spectral,
-                group.beta_0,
-                "o-",
-                ms=3,
-                lw=0.8,
-                color=colours.get(p_hat, "k"),
-                label=f"P = {p_hat:g}",
-            )
-            scattering.axvline(omega_c(p_hat), color=colours.get(p_hat, "k"), ls="--", lw=0.6)
-        if len(width):
-            anchor = width.loc[width.omega_spectral.idxmin()]
-            guide = np.geomspace(width.omega_spectral.min(), width.omega_spectral.max(), 10)
-            scattering.loglog(
-                guide,
-                anchor.beta_0 * (guide / anchor.omega_spectral) ** 3,
-                "k:",
-                lw=0.8,
-                label=r"$\propto\Omega^3$",
-            )
-            scattering.legend(fontsize=6.5, frameon=False)
-        scattering.set_xlabel(r"$\Omega$ (dashed: $\hat\omega_c$)")
-        scattering.set_ylabel(r"$\beta_0$ (scattering width, $\hat\gamma \to 0$)")
+        _spectral_attenuation(top, sel, link, polarization, colours, markers)
+        _damping_share(bottom, split, polarization, colours)
+        _scattering_width(scattering, split, polarization, colours)
         for ax in (top, bottom):
             ax.axvline(1, color="k", ls="--", lw=0.7)
         bottom.axhline(1, color="0.5", lw=0.6)
@@ -142,3 +85,80 @@ def spectral_attenuation_figure(lines: pd.DataFrame, link: pd.DataFrame, split: 
             bottom.set_ylim(low, high * 10)  # a free decade on top for the legend, off the curves
             bottom.legend(fontsize=6.5, frameon=False, ncol=2, loc="upper center")
     return fig
+
+
+def _spectral_attenuation(
+    ax, sel: pd.DataFrame, link: pd.DataFrame, polarization: str, colours, markers
+) -> None:
+    """alpha_spectral of the lines ``sel`` (one polarization, full dashpots) per (P_hat,
+    gamma_hat), mean over the lines of each n, and the driven waves' alpha of the same packings
+    (``link``) as open squares."""
+    for (p_hat, gamma_hat), group in sel.groupby(["P_hat", "gamma_hat"]):
+        curve = (
+            group.groupby("n")[["omega_over_omega_c", "alpha_spectral"]]
+            .mean()
+            .sort_values("omega_over_omega_c")
+        )
+        ax.loglog(
+            curve.omega_over_omega_c,
+            curve.alpha_spectral,
+            marker=markers[gamma_hat],
+            ms=4,
+            lw=0.8,
+            color=colours[p_hat],
+            label=f"P = {p_hat:g}, $\\gamma$ = {gamma_hat:g}",
+        )
+        waves = link[
+            (link.polarization == polarization)
+            & np.isclose(link.P_hat, p_hat)
+            & np.isclose(link.gamma_hat, gamma_hat)
+        ]
+        ax.plot(waves.omega_over_omega_c, waves.alpha_wave, "s", mfc="none", ms=6, color=colours[p_hat])
+
+
+def _damping_share(ax, split: pd.DataFrame, polarization: str, colours) -> None:
+    """beta_1 / (Omega^2 / 2) against Omega / omega_c per P_hat, full and normal dashpots."""
+    for dashpots, style in (("full", "-o"), ("normal", ":^")):
+        ratio = split[(split.dashpots == dashpots) & (split.polarization == polarization)]
+        for p_hat, group in ratio.groupby("P_hat"):
+            group = group.sort_values("omega_over_omega_c")
+            ax.loglog(
+                group.omega_over_omega_c,
+                group.damping_ratio,
+                style,
+                ms=3,
+                lw=0.8,
+                color=colours.get(p_hat, "k"),
+                label=f"{dashpots}, P = {p_hat:g}",
+            )
+
+
+def _scattering_width(ax, split: pd.DataFrame, polarization: str, colours) -> None:
+    """The scattering width beta_0 against Omega per P_hat (full dashpots), omega_c dashed, and
+    the 2D Rayleigh law Omega^3 through the lowest line as a guide."""
+    width = split[(split.dashpots == "full") & (split.polarization == polarization) & (split.beta_0 > 0)]
+    for p_hat, group in width.groupby("P_hat"):
+        group = group.sort_values("omega_spectral")
+        ax.loglog(
+            group.omega_spectral,
+            group.beta_0,
+            "o-",
+            ms=3,
+            lw=0.8,
+            color=colours.get(p_hat, "k"),
+            label=f"P = {p_hat:g}",
+        )
+        ax.axvline(omega_c(p_hat), color=colours.get(p_hat, "k"), ls="--", lw=0.6)
+    if len(width):
+        anchor = width.loc[width.omega_spectral.idxmin()]
+        guide = np.geomspace(width.omega_spectral.min(), width.omega_spectral.max(), 10)
+        ax.loglog(
+            guide,
+            anchor.beta_0 * (guide / anchor.omega_spectral) ** 3,
+            "k:",
+            lw=0.8,
+            label=r"$\propto\Omega^3$",
+        )
+        ax.legend(fontsize=6.5, frameon=False)
+    ax.set_xlabel(r"$\Omega$ (dashed: $\hat\omega_c$)")
+    ax.set_ylabel(r"$\beta_0$ (scattering width, $\hat\gamma \to 0$)")

@@ -340,41 +340,63 @@ def attenuation_collapse_figure(
     on_top = _overlay_means(overlay, polarization, ["P_hat", "gamma_hat", "omega_over_omega_c"])
     for row, scale in enumerate(scales):
         for column, gamma_hat in enumerate(gammas):
-            ax = axes[row, column]
-            for (p, g), curve in curves.items():
-                if g != gamma_hat:
-                    ax.plot(
-                        curve.omega_over_omega_c,
-                        _positive(scale(g, p) * curve["mean"]),
-                        color=CONTEXT,
-                        lw=0.6,
-                        zorder=1,
-                    )
-            for (p, g), curve in curves.items():
-                if g == gamma_hat:
-                    f = scale(g, p)
-                    style = dict(marker=markers[g], color=colours[p], ms=3.5, lw=0.9, zorder=3)
-                    _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
-            lammps = on_top[on_top.gamma_hat == gamma_hat]
-            for p, points in lammps.groupby("P_hat"):
-                ax.plot(
-                    points.omega_over_omega_c,
-                    _positive(scale(gamma_hat, p) * points.alpha_hat),
-                    ls="none",
-                    marker=markers[gamma_hat],
-                    mfc="none",
-                    ms=8,
-                    mew=1.1,
-                    color=colours[p],
-                    zorder=4,
-                )
-            ax.set_xscale("log")
-            ax.set_yscale("log")
-            ax.axvline(1, color="k", ls="--", lw=0.7)
+            _collapse_panel(axes[row, column], curves, on_top, gamma_hat, scale, colours, markers)
             if row == 0:
-                ax.set_title(rf"$\hat\gamma$ = {gamma_hat:g}", fontsize=9)
+                axes[row, column].set_title(rf"$\hat\gamma$ = {gamma_hat:g}", fontsize=9)
         if not sel.empty:
             _slope_guides(axes[row], polarization, sel.omega_over_omega_c.min(), sel.omega_over_omega_c.max())
+    _collapse_labels(fig, axes, runs, polarization, fit, pressure_power)
+    if colours:
+        extra = [
+            Line2D([], [], color="0.3", marker="o", mfc="none", ms=8, ls="none", label="LAMMPS (open)"),
+            Line2D([], [], color=CONTEXT, lw=1.5, label=r"other $\hat\gamma$"),
+            Line2D([], [], color="k", lw=0.8, label="paper's slopes"),
+        ]
+        _key(fig, colours, markers, extra)
+    return fig
+
+
+def _collapse_panel(
+    ax, curves: dict, on_top: pd.DataFrame, gamma_hat: float, scale, colours, markers
+) -> None:
+    """One panel of Figs. 9 and 10: the seed-mean ``curves`` by (P_hat, gamma_hat), each times
+    ``scale(gamma_hat, P_hat)``, those of ``gamma_hat`` in colour over the others' in grey, and the
+    ``on_top`` (LAMMPS) points of ``gamma_hat`` as open markers."""
+    for (p, g), curve in curves.items():
+        if g != gamma_hat:
+            ax.plot(
+                curve.omega_over_omega_c,
+                _positive(scale(g, p) * curve["mean"]),
+                color=CONTEXT,
+                lw=0.6,
+                zorder=1,
+            )
+    for (p, g), curve in curves.items():
+        if g == gamma_hat:
+            f = scale(g, p)
+            style = dict(marker=markers[g], color=colours[p], ms=3.5, lw=0.9, zorder=3)
+            _errorbars(ax, curve.omega_over_omega_c, f * curve["mean"], f * curve["sem"], **style)
+    lammps = on_top[on_top.gamma_hat == gamma_hat]
+    for p, points in lammps.groupby("P_hat"):
+        ax.plot(
+            points.omega_over_omega_c,
+            _positive(scale(gamma_hat, p) * points.alpha_hat),
+            ls="none",
+            marker=markers[gamma_hat],
+            mfc="none",
+            ms=8,
+            mew=1.1,
+            color=colours[p],
+            zorder=4,
+        )
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.axvline(1, color="k", ls="--", lw=0.7)
+
+
+def _collapse_labels(fig, axes, runs: pd.DataFrame, polarization: str, fit, pressure_power: float) -> None:
+    """Figs. 9 and 10's axis labels, and the title with the fitted exponent ``fit`` (and the
+    measured pressure residual when the bottom row divides by P_hat^``pressure_power``)."""
     name = "a" if polarization == "shear" else "b"
     pressure = rf" \hat P^{{{pressure_power:g}}}" if pressure_power else ""
     axes[0, 0].set_ylabel(r"$\hat\alpha / \hat\gamma$")
@@ -395,14 +417,6 @@ def attenuation_collapse_figure(
         f"{fit.n_groups} (seed, $\\hat P$, $\\hat\\omega$) groups){residual}",
         fontsize=9,
     )
-    if colours:
-        extra = [
-            Line2D([], [], color="0.3", marker="o", mfc="none", ms=8, ls="none", label="LAMMPS (open)"),
-            Line2D([], [], color=CONTEXT, lw=1.5, label=r"other $\hat\gamma$"),
-            Line2D([], [], color="k", lw=0.8, label="paper's slopes"),
-        ]
-        _key(fig, colours, markers, extra)
-    return fig
 
 
 def _slope_guides(axes, polarization: str, low: float, high: float) -> None:
