@@ -26,6 +26,20 @@ def test_round_trip_keeps_arrays_exactly_and_labels_units(tmp_path, packings):
         assert "package_versions" in ds.attrs and "jns_git_commit" in ds.attrs
 
 
+def test_a_read_packing_keeps_the_contacts_its_check_found(tmp_path, packings, monkeypatch):
+    import jns.packings.physics as physics
+
+    packing = packings[(0.02, 1)]
+    path = tmp_path / "p.nc"
+    write_packing(packing, path, {"command": "test"})
+    searched = []
+    search = physics.find_contacts
+    monkeypatch.setattr(physics, "find_contacts", lambda *args: searched.append(1) or search(*args))
+    again = read_packing(path)
+    assert again.contacts() is again.contacts() and len(searched) == 1
+    np.testing.assert_array_equal(again.contacts().i, packing.contacts().i)
+
+
 def test_hand_made_non_square_crystal_without_attributes_is_valid(tmp_path):
     crystal = triangular_crystal(rows=4, cols=7, spacing=0.99)
     path = tmp_path / "crystal.nc"

@@ -89,7 +89,9 @@ def _cmd_modes(args) -> None:
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
     # each solve's memory checked (one at a time), their time summed
-    seconds = len(args.gamma_hat) * check_modes_size(packing.n, args.method, args.omega_max, args.vectors)
+    seconds = len(args.gamma_hat) * check_modes_size(
+        packing.n, args.method, args.omega_max, args.vectors, dim=packing.dim
+    )
     if seconds > 60:
         _progress(f"modes: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     done = []
@@ -241,6 +243,7 @@ def _write_wave_run(result, path, polarization, drive, args) -> None:
         attrs,
         config,
         slabs=result.slabs,
+        z0=position[:, 2] if position.shape[1] == 3 else None,
     )
 
 

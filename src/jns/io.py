@@ -27,7 +27,7 @@ import xarray as xr
 
 import jns
 from jns.errors import JnsError, SharedCell
-from jns.packings.physics import Packing, check_packing
+from jns.packings.physics import Packing, checked_packing
 from jns.space import AXES, DIMENSIONS
 
 PROVENANCE_PACKAGES = ("lammps", "numpy", "scipy", "xarray", "netCDF4", "mpich")
@@ -326,15 +326,10 @@ def read_packing(path: str | os.PathLike) -> Packing:
         raise JnsError(
             f"packing file {path}: dimension '{axes}' has size {ds.sizes[axes]}, expected {len(axes)}"
         )
-    position = check_packing(
-        ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}"
-    )
     attrs = {k: v.item() if isinstance(v, np.generic) else v for k, v in ds.attrs.items()}
-    return Packing(
-        position=position,
-        diameter=np.asarray(ds["diameter"].values, dtype=float),
-        box=np.asarray(ds["box"].values, dtype=float),
-        attrs=attrs,
+    # the check's contact search is the packing's own (searched once per process)
+    return checked_packing(
+        ds["position"].values, ds["diameter"].values, ds["box"].values, f"packing file {path}", attrs
     )
 
 
