@@ -18,8 +18,8 @@ $(STAMP): requirements.lock pyproject.toml
 # The greedy scheduler: Snakemake's default ILP one solves a linear program at each scheduling
 # round, which on 2 cores costs more CPU than it saves. The job rate limit checked every 10 s:
 # with Snakemake's default (100/1s) every finished job starts one more chain of once-a-second
-# rechecks, each stat-ing the inputs of every ready job (the cubes' thousands); by the end of the
-# default study about 100 rounds a second took a quarter of both cores (13 of 75 CPU minutes).
+# rechecks, each stat-ing the inputs of every ready job (the cubes' thousands): by the end of the
+# default study, hundreds of rounds a second (py-spy on Snakemake's own process shows them).
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --scheduler greedy --max-jobs-per-timespan 1000/10s
 

@@ -33,7 +33,8 @@ waves:
   gamma_hat: [0.001, 0.003, 0.01, 0.03, 0.1, 0.25]
   # drive frequencies omega_hat = ratio * omega_c, omega_c = P_hat^(1/2) ...
   omega_over_omega_c: [0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0]
-  # ... below the band edge of the stiffest networks (about 2.4 at P_hat = 0.1)
+  # ... below the band edge of the stiffest networks (a drive above a packing's band top is
+  # refused: docs/methods.md, "Wave propagation")
   omega_hat_max: 2.0
   # tiles along x: an integer >= 2, or auto (about 20 wavelengths, or the decay to the floor)
   tiles: auto
@@ -68,7 +69,7 @@ long_channels:
   # so no Bragg reflections of a tile period. Runs only where the channel fits in one copy of
   # the long packing (the shortest waves: above omega_c at every P_hat, below it at the higher
   # P_hat); a fit reaching past the first copy is filtered. One packing per (N, P_hat, seed);
-  # the packings' cost grows as about length^2, so the default makes one seed 850 d long
+  # a long packing costs much more than its length's share of tiles, so the default makes one seed 850 d long
   # (config/paper.yaml: three seeds, 1700 d; `jns plan` prints both)
   N: [400]
   length: 850

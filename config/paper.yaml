@@ -19,7 +19,8 @@ waves:
   gamma_hat: [0.001, 0.003, 0.01, 0.03, 0.1, 0.25]
   # about 0.1 to 10 omega_c at every P_hat ...
   omega_over_omega_c: [0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0]
-  # ... below the band edge of the stiffest networks (about 2.4 at P_hat = 0.1)
+  # ... below the band edge of the stiffest networks (a drive above a packing's band top is
+  # refused: docs/methods.md, "Wave propagation")
   omega_hat_max: 2.0
   tiles: auto
   springs: unstressed
