@@ -1,5 +1,6 @@
 """The `jns packing` command: a real file on success; bad input is one line, status 2, no file."""
 
+import json
 import os
 import subprocess
 import sys
@@ -15,13 +16,17 @@ def run(*args):
     return subprocess.run([*JNS, *args], capture_output=True, text=True, timeout=120)
 
 
-def test_packing_command_writes_a_valid_file_and_is_byte_deterministic(tmp_path):
+@pytest.mark.parametrize("dim, n", [(2, "100"), (3, "64")])
+def test_packing_command_writes_a_valid_file_and_is_byte_deterministic(tmp_path, dim, n):
     first, second = tmp_path / "a.nc", tmp_path / "b.nc"
+    request = ["--n", n, "--p-hat", "0.02", "--seed", "4"] + (["--dim", "3"] if dim == 3 else [])
     for out in (first, second):
-        result = run("packing", "--n", "100", "--p-hat", "0.02", "--seed", "4", "--out", str(out))
+        result = run("packing", *request, "--out", str(out))
         assert result.returncode == 0, result.stderr
     assert first.read_bytes() == second.read_bytes()
     packing = read_packing(first)
+    assert packing.dim == dim
+    assert json.loads(packing.attrs["jns_config"]).get("dim", 2) == dim  # its command, to remake it
     assert abs(packing.attrs["P_hat"] - 0.02) <= 0.0002
     for key in ("rms_overlap", "phi", "z_mean", "seed", "n_rattlers_removed", "jns_version", "jns_config"):
         assert key in packing.attrs
@@ -39,6 +44,14 @@ def test_packing_command_writes_a_valid_file_and_is_byte_deterministic(tmp_path)
         (["--n", "400", "--p-hat", "nan", "--seed", "1"], "P_hat must lie in [1e-05, 0.5]"),
         (["--n", "400", "--p-hat", "abc", "--seed", "1"], "invalid float value"),
         (["--n", "400", "--seed", "1"], "required: --p-hat"),
+        (["--n", "400", "--p-hat", "0.02", "--seed", "1", "--dim", "4"], "dimension must be 2 (disks) or 3"),
+        (["--n", "400", "--p-hat", "0.02", "--seed", "1", "--dim", "1"], "dimension must be 2 (disks) or 3"),
+        (["--n", "24", "--p-hat", "0.02", "--seed", "1", "--dim", "3"], "from 26 to 1e+06 in 3D"),
+        (["--n", "64", "--p-hat", "0.6", "--seed", "1", "--dim", "3"], "P_hat must lie in [1e-05, 0.5]"),
+        (
+            ["--n", "64", "--p-hat", "0.02", "--seed", "1", "--dim", "3", "--aspect", "20"],
+            "1.68 d wide for 64 spheres",
+        ),
     ],
 )
 def test_bad_input_is_one_line_status_2_and_no_file(tmp_path, args, message):

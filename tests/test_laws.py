@@ -30,3 +30,11 @@ def test_the_box_holds_its_disks_at_phi_and_the_density_is_phi_over_the_mean_mea
     assert box[0] == pytest.approx(4 * box[1]) and box.prod() == pytest.approx(10.0 / 0.8)
     # N particles of mean measure a in that box: N / V = phi / a
     assert number_density(0.8, 10.0 / 7) == pytest.approx(7 / box.prod())
+
+
+def test_the_3d_box_is_long_along_x_with_a_square_cross_section_and_holds_its_spheres_at_phi():
+    box = box_for(10.0, 0.64, 4.0, dim=3)
+    assert box[0] == pytest.approx(4 * box[1]) and box[1] == box[2]
+    assert box.prod() == pytest.approx(10.0 / 0.64)
+    with pytest.raises(ValueError, match="dim must be 2 or 3"):
+        box_for(10.0, 0.64, 1.0, dim=4)

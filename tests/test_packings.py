@@ -18,15 +18,16 @@ from jns.packings.physics import bidisperse_diameters, fewest_contacts, net_forc
 from jns.paper_claims import PHI_SLOPE
 
 
-def test_lammps_forces_equal_kappa_delta_for_every_pair_type():
+@pytest.mark.parametrize("dim, shape", [(2, (1.5, 1 / 1.5)), (3, (1.5, 1 / 1.5, 1.0))])
+def test_lammps_forces_equal_kappa_delta_for_every_pair_type(dim, shape):
     """pair harmonic/cut with K = kappa/2 and explicit cutoffs reproduces F = kappa delta n,
-    in a rectangular periodic box."""
+    in a rectangular periodic box of disks (2D) or spheres (3D: every force component)."""
     rng = np.random.default_rng(5)
     n = 60
     diameter = bidisperse_diameters(n)
-    side = float(np.sqrt(particle_measure(diameter, 2) / 0.9))
-    box = np.array([1.5 * side, side / 1.5])  # a rectangular box: the long-tile path too
-    position = rng.uniform(0, box, (n, 2))
+    side = float((particle_measure(diameter, dim) / 0.9) ** (1 / dim))
+    box = side * np.array(shape)  # a rectangular box: the long-tile path too
+    position = rng.uniform(0, box, (n, dim))
     system = _Relaxer(position, diameter, box)
     try:
         lammps_force = system.forces()
@@ -114,11 +115,12 @@ def test_newton_balance_returns_a_perturbed_packing_to_its_minimum(packings):
     assert not newton_balance(shaken, packing.diameter, packing.box, 1e-30)[1]  # below rounding: no claim
 
 
-def test_a_long_box_starts_stratified_and_one_cell_is_a_plain_uniform_draw():
-    """Every cell along x holds its share of small and large disks; one cell is NumPy's own draw."""
-    n, box, cells = 400, np.array([80.0, 4.0]), 20
+@pytest.mark.parametrize("box", [(80.0, 4.0), (80.0, 4.0, 5.0)])
+def test_a_long_box_starts_stratified_and_one_cell_is_a_plain_uniform_draw(box):
+    """Every cell along x holds its share of small and large particles; one cell is NumPy's own draw."""
+    n, box, cells = 400, np.array(box), 20
     plain = initial_positions(np.random.default_rng(3), n, box)
-    np.testing.assert_array_equal(plain, np.random.default_rng(3).uniform(0.0, box, size=(n, 2)))
+    np.testing.assert_array_equal(plain, np.random.default_rng(3).uniform(0.0, box, size=(n, len(box))))
     position = initial_positions(np.random.default_rng(3), n, box, cells)
     assert ((position >= 0) & (position < box)).all()
     cell = (position[:, 0] // (box[0] / cells)).astype(int)

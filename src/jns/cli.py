@@ -53,10 +53,12 @@ def _cmd_packing(args) -> None:
     from jns.io import check_output_paths, write_packing
     from jns.packings.generator import generate_packing, validate_request
 
-    validate_request(args.n, args.p_hat, args.aspect, args.seed)
+    validate_request(args.n, args.p_hat, args.aspect, args.seed, args.dim)
     check_output_paths([args.out])
     start = time.perf_counter()
-    packing = in_child(generate_packing, args.n, args.p_hat, args.seed, aspect=args.aspect, log=_progress)
+    packing = in_child(
+        generate_packing, args.n, args.p_hat, args.seed, aspect=args.aspect, dim=args.dim, log=_progress
+    )
     config = {
         "command": "packing",
         "N": args.n,
@@ -64,6 +66,8 @@ def _cmd_packing(args) -> None:
         "seed": args.seed,
         "aspect": args.aspect,
     }
+    if args.dim != 2:  # a 2D file's config stays what it was before 3D existed
+        config["dim"] = args.dim
     write_packing(packing, args.out, config)
     a = packing.attrs
     _progress(
@@ -481,14 +485,23 @@ def _add_packing_command(sub) -> None:
     """The ``jns packing`` subcommand."""
     p = sub.add_parser("packing", help="make a jammed bidisperse packing in LAMMPS")
     p.add_argument(
-        "--n", type=int, required=True, help="number of disks before rattler removal (even, >= 10)"
+        "--n",
+        type=int,
+        required=True,
+        help="number of disks (spheres) before rattler removal (even, >= 10; >= 26 in 3D)",
     )
     p.add_argument(
         "--p-hat", type=float, required=True, help="target dimensionless pressure P_hat, in (0, 0.5]"
     )
     p.add_argument("--seed", type=int, required=True, help="random seed of the initial positions")
     p.add_argument(
-        "--aspect", type=float, default=1.0, help="box aspect ratio L_x / L_y, >= 1 (default 1: square)"
+        "--aspect",
+        type=float,
+        default=1.0,
+        help="box aspect ratio L_x / L_y (L_y = L_z in 3D), >= 1 (default 1: square or cubic)",
+    )
+    p.add_argument(
+        "--dim", type=int, default=2, help="2 (disks, the default) or 3 (spheres in a periodic cube)"
     )
     p.add_argument("--out", required=True, help="output NetCDF file")
     p.set_defaults(func=_cmd_packing)

@@ -28,11 +28,17 @@ def particle_measure(diameter, dim: int) -> float:
     raise ValueError(f"dim must be 2 or 3, got {dim!r}")
 
 
-def box_for(measure: float, phi: float, aspect: float) -> np.ndarray:
-    """The 2D periodic box (L_x, L_y), L_x = ``aspect`` L_y, holding disks of total area
-    ``measure`` at packing fraction ``phi``: L_x L_y = measure / phi."""
-    side_y = float(np.sqrt(measure / (phi * aspect)))
-    return np.array([aspect * side_y, side_y])
+def box_for(measure: float, phi: float, aspect: float, dim: int = 2) -> np.ndarray:
+    """The periodic box holding particles of total area (volume) ``measure`` at packing fraction
+    ``phi``, L_x = ``aspect`` L_y: (L_x, L_y) with L_x L_y = measure / phi (dim 2), or
+    (L_x, L_y, L_y), a square cross-section, with L_x L_y^2 = measure / phi (dim 3)."""
+    if dim == 2:
+        side_y = float(np.sqrt(measure / (phi * aspect)))
+        return np.array([aspect * side_y, side_y])
+    if dim == 3:
+        side_y = float(np.cbrt(measure / (phi * aspect)))
+        return np.array([aspect * side_y, side_y, side_y])
+    raise ValueError(f"dim must be 2 or 3, got {dim!r}")
 
 
 def number_density(phi: float, mean_measure: float) -> float:

@@ -1,20 +1,22 @@
-"""Jammed packings: FIRE minimisation in LAMMPS, Newton's method to force balance, and a secant
-search on the box size.
+"""Jammed packings of disks (2D) or spheres (3D): FIRE minimisation in LAMMPS, Newton's method to
+force balance, and a secant search on the box size.
 
-Protocol (one seed gives one packing, bit for bit):
+Protocol (one seed gives one packing, bit for bit; the same in both dimensions):
 
-1. N/2 small and N/2 large disks at uniformly random positions in a box whose packing
-   fraction is the guess :func:`jns.packings.physics.phi_guess` (the paper's phi(P_hat)); a
-   long box is split into int(aspect) equal cells along x, each holding its share of both
-   sizes (:func:`initial_positions`), so that it starts without density fluctuations longer
-   than a cell, which FIRE would have to even out along the whole box.
+1. N/2 small and N/2 large particles at uniformly random positions in a box whose packing
+   fraction is the guess :func:`jns.packings.physics.phi_guess` (2D: the paper's phi(P_hat);
+   3D: phi_J of spheres, a guess); a long box (long along x; in 3D of square cross-section)
+   is split into int(aspect) equal cells along x, each holding its share of both sizes
+   (:func:`initial_positions`), so that it starts without density fluctuations longer than a
+   cell, which FIRE would have to even out along the whole box.
 2. FIRE energy minimisation (``min_modify norm max``) at fixed box, down to
    max |F| <= ``NEWTON_START`` P_target, where the contact network has settled. FIRE runs in
    chunks (to stop early below the target, step 4); each chunk restarts FIRE from rest, so
    chunks double in length, to let the slow modes of a long box keep their momentum.
-3. Newton's method on the contact energy of the non-rattler particles (rattlers carried along
-   with their neighbours, their contacts ignored) takes them to max |F| <= force_tolerance,
-   computed from the wrapped positions that the packing returns. It needs the stiffness to be
+3. Newton's method on the contact energy of the non-rattler particles (rattlers: fewer than
+   dim + 1 contacts, found iteratively; carried along with their neighbours, their contacts
+   ignored) takes them to max |F| <= force_tolerance, computed from the wrapped positions
+   that the packing returns. It needs the stiffness to be
    positive definite and the energy to fall; where they are not, FIRE goes on from Newton's
    last state to a ten times smaller force first.
 4. P_hat is measured over the non-rattlers; the box is rescaled affinely, the packing fraction
@@ -62,7 +64,7 @@ from jns.packings.physics import (
     wrap_positions,
 )
 from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first slope
-from jns.space import norm
+from jns.space import DIMENSIONS, dof, norm
 
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
@@ -78,53 +80,66 @@ CAGE = 3  # a rattler moves with the mean Newton step of its CAGE nearest non-ra
 # lowest P_hat measured to complete for every seed tried (N = 40 to 400, with the restarts of
 # step 5; below it the overlaps near the float resolution of the positions in the largest
 # boxes, jns.packings.physics.MAX_BOX_SIDE); a box narrower than MIN_WIDTH large disks lets
-# disks touch their own periodic images
+# disks touch their own periodic images; MIN_PARTICLES, the fewest whose square (cubic) box
+# is at least MIN_WIDTH wide at every P_hat allowed (its densest guess, P_hat 0.5)
 MAX_DISKS = 10**6
+MIN_PARTICLES = {2: 10, 3: 26}
 P_HAT_MIN = 1e-5
 MIN_WIDTH = 2 * LARGE_DIAMETER
 MAX_SEED = 2**63 - 1  # the file's seed attribute is a signed 64-bit integer
 
 
-def validate_request(n: int, p_hat: float, aspect: float = 1.0, seed: int = 0) -> None:
+def validate_request(n: int, p_hat: float, aspect: float = 1.0, seed: int = 0, dim: int = 2) -> None:
+    if isinstance(dim, bool) or dim not in DIMENSIONS:
+        raise JnsError(f"the dimension must be 2 (disks) or 3 (spheres), got {dim!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
         raise JnsError(f"the seed must be an integer from 0 to 2^63 - 1, got {seed!r}")
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 10 or n % 2 or n > MAX_DISKS:
-        raise JnsError(f"N must be an even integer from 10 to {MAX_DISKS:.0e}, got {n!r}")
+    fewest, particles = MIN_PARTICLES[dim], "disks" if dim == 2 else "spheres"
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < fewest or n % 2 or n > MAX_DISKS:
+        raise JnsError(
+            f"N must be an even integer from {fewest} to {MAX_DISKS:.0e}"
+            f"{'' if dim == 2 else ' in 3D'}, got {n!r}"
+        )
     if not (P_HAT_MIN <= p_hat <= 0.5):
         raise JnsError(f"P_hat must lie in [{P_HAT_MIN:g}, 0.5], got {p_hat!r}")
     if not (np.isfinite(aspect) and aspect >= 1.0):
         raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
-    width = box_for(particle_measure(bidisperse_diameters(n), 2), phi_guess(p_hat), aspect)[1]
-    if width < MIN_WIDTH:
+    width = box_for(particle_measure(bidisperse_diameters(n), dim), phi_guess(p_hat, dim), aspect, dim)[1]
+    if width < MIN_WIDTH:  # the width falls as aspect^(-1/dim)
         raise JnsError(
-            f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} disks: it must be at least "
-            f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** 2:.3g})"
+            f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} {particles}: it must be at least "
+            f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** dim:.3g})"
         )
 
 
 def initial_positions(rng: np.random.Generator, n: int, box: np.ndarray, cells: int = 1) -> np.ndarray:
-    """Uniform random positions of n disks (n/2 small then n/2 large) in ``box``, stratified
-    along x: ``cells`` equal cells, disk k in cell k mod cells, so each cell holds its share of
-    both sizes (one cell: plain uniform positions)."""
+    """Uniform random positions (n, dim) of n particles (n/2 small then n/2 large) in ``box``
+    (dim,), stratified along x: ``cells`` equal cells, particle k in cell k mod cells, so each
+    cell holds its share of both sizes (one cell: plain uniform positions)."""
     width = box[0] / cells
-    position = rng.uniform(0.0, (width, box[1]), size=(n, 2))
+    position = rng.uniform(0.0, (width, *box[1:]), size=(n, len(box)))
     position[:, 0] += (np.arange(n) % cells) * width
     return position
 
 
 class _Relaxer:
-    """A LAMMPS system of disks that can be rescaled, relaxed and thinned."""
+    """A LAMMPS system of disks (a 2D box) or spheres (3D) that can be rescaled, relaxed and thinned."""
 
     def __init__(self, position: np.ndarray, diameter: np.ndarray, box: np.ndarray):
         self.lmp = new_lammps()
         self.diameter = diameter
         self.alive = np.ones(len(diameter), dtype=bool)
         self.box = box
+        self.dim = len(box)
+        z_range = (-0.5, 0.5) if self.dim == 2 else (0.0, float(box[2]))  # 2D: a unit slab
         self.lmp.commands_string(
             template(
                 "packing",
+                dim=self.dim,
                 side_x=repr(float(box[0])),
                 side_y=repr(float(box[1])),
+                z_lo=repr(z_range[0]),
+                z_hi=repr(z_range[1]),
                 cut_small=repr(SMALL_DIAMETER),
                 cut_large=repr(LARGE_DIAMETER),
                 cut_mixed=repr(0.5 * (SMALL_DIAMETER + LARGE_DIAMETER)),
@@ -134,7 +149,7 @@ class _Relaxer:
         )
         n = len(diameter)
         xyz = np.zeros((n, 3))
-        xyz[:, :2] = position
+        xyz[:, : self.dim] = position
         types = np.where(diameter == SMALL_DIAMETER, 1, 2)
         self.lmp.create_atoms(n, list(range(1, n + 1)), types.tolist(), xyz.ravel().tolist())
         self.fire_steps = 0
@@ -150,17 +165,16 @@ class _Relaxer:
         return steps < max_steps
 
     def rescale(self, box: np.ndarray) -> None:
-        self.lmp.command(
-            f"change_box all x final 0 {float(box[0])!r} y final 0 {float(box[1])!r} remap units box"
-        )
+        sides = " ".join(f"{axis} final 0 {float(side)!r}" for axis, side in zip("xyz", box))
+        self.lmp.command(f"change_box all {sides} remap units box")
         self.box = box
 
     def _per_atom(self, name: str) -> np.ndarray:
-        """A per-atom (x, y) array of the living particles, in their original order."""
+        """A per-atom (N, dim) array of the living particles, in their original order."""
         nlocal = self.lmp.extract_global("nlocal")
         tags = self.lmp.numpy.extract_atom("id")[:nlocal]
-        values = np.empty((len(self.diameter), 2))
-        values[tags - 1] = self.lmp.numpy.extract_atom(name)[:nlocal, :2]
+        values = np.empty((len(self.diameter), self.dim))
+        values[tags - 1] = self.lmp.numpy.extract_atom(name)[:nlocal, : self.dim]
         return values[self.alive]
 
     def positions(self) -> np.ndarray:
@@ -171,9 +185,9 @@ class _Relaxer:
         """Move the living particles to ``position`` (in their original order)."""
         nlocal = self.lmp.extract_global("nlocal")
         tags = self.lmp.numpy.extract_atom("id")[:nlocal]
-        values = np.zeros((len(self.diameter), 2))
+        values = np.zeros((len(self.diameter), self.dim))
         values[self.alive] = position
-        self.lmp.numpy.extract_atom("x")[:nlocal, :2] = values[tags - 1]
+        self.lmp.numpy.extract_atom("x")[:nlocal, : self.dim] = values[tags - 1]
 
     def forces(self) -> np.ndarray:
         """LAMMPS forces on the living particles at the current positions."""
@@ -213,7 +227,7 @@ def newton_balance(
     rattler, K' is not positive definite (negative LDL^T pivots), the energy cannot fall, or
     the iterations run out.
     """
-    n = len(diameter)
+    n, dim = position.shape
     for _ in range(NEWTON_ITERATIONS):
         rattler, contacts = backbone(position, diameter, box)
         if rattler.all():  # no contact network left (decompressed past jamming): nothing balanced
@@ -221,8 +235,8 @@ def newton_balance(
         force = net_forces(contacts, n)
         if norm(force).max() <= force_tolerance:
             return position, True
-        free = np.repeat(~rattler, 2)
-        free[2 * np.argmin(rattler) + np.arange(2)] = False  # the pin: first non-rattler
+        free = np.repeat(~rattler, dim)
+        free[dof(np.argmin(rattler), np.arange(dim), dim)] = False  # the pin: first non-rattler
         stiffness = stiffness_matrix(contacts, n, "stressed")[free][:, free].tocsc()
         try:  # diagonal pivots of a symmetric ordering: an LDL^T, whose signs give the inertia
             lu = sla.splu(
@@ -232,13 +246,13 @@ def newton_balance(
             return position, False
         if (lu.U.diagonal() <= 0).any():
             return position, False
-        step = np.zeros(2 * n)
+        step = np.zeros(dim * n)
         step[free] = lu.solve(force.ravel()[free])
-        _carry_rattlers(step.reshape(n, 2), position, rattler, box)
+        _carry_rattlers(step.reshape(n, dim), position, rattler, box)
         energy = 0.5 * np.sum(contacts.overlap**2)
         moving = ~rattler
         for _ in range(10):
-            trial = position + step.reshape(n, 2)
+            trial = position + step.reshape(n, dim)
             # rounding allowance: near the balance, the energy changes by far less than its last digit
             if 0.5 * np.sum(find_contacts(trial[moving], diameter[moving], box).overlap ** 2) <= energy * (
                 1 + 1e-12
@@ -252,7 +266,7 @@ def newton_balance(
 
 
 def _carry_rattlers(step: np.ndarray, position: np.ndarray, rattler: np.ndarray, box: np.ndarray) -> None:
-    """Set the step (n, 2) of every rattler to the mean step of its ``CAGE`` nearest non-rattlers."""
+    """Set the step (n, dim) of every rattler to the mean step of its ``CAGE`` nearest non-rattlers."""
     if not rattler.any() or rattler.all():
         return
     k = min(CAGE, int((~rattler).sum()))
@@ -285,19 +299,21 @@ def generate_packing(
     seed: int,
     *,
     aspect: float = 1.0,
+    dim: int = 2,
     search_tolerance: float = 0.0025,
     force_tolerance: float = 1e-12,
     log: Callable[[str], None] | None = None,
 ) -> Packing:
-    """A jammed, force-balanced, rattler-free bidisperse packing with P_hat within
-    ``search_tolerance`` (relative) of ``p_hat``, in a periodic box with L_x = ``aspect`` L_y
-    (1: square; a long box gives channels cut from one packing, without a tiling's period).
+    """A jammed, force-balanced, rattler-free bidisperse packing of disks (``dim`` 2) or spheres
+    (3) with P_hat within ``search_tolerance`` (relative) of ``p_hat``, in a periodic box with
+    L_x = ``aspect`` L_y (= L_z in 3D; 1: square or cubic; a long box gives channels cut from
+    one packing, without a tiling's period).
 
-    Deterministic for a given (n, p_hat, seed, aspect): a search that stalls (module docstring,
-    step 5) starts again from the next random positions of the same generator, at most
-    ``MAX_ATTEMPTS`` times. ``log`` receives one line per search step.
+    Deterministic for a given (n, p_hat, seed, aspect, dim): a search that stalls (module
+    docstring, step 5) starts again from the next random positions of the same generator, at
+    most ``MAX_ATTEMPTS`` times. ``log`` receives one line per search step.
     """
-    validate_request(n, p_hat, aspect, seed)
+    validate_request(n, p_hat, aspect, seed, dim)
     log = log or (lambda line: None)
     rng = np.random.default_rng(seed)
     diameter = bidisperse_diameters(n)
@@ -305,7 +321,7 @@ def generate_packing(
     for attempt in range(1, MAX_ATTEMPTS + 1):
         try:
             position, live_diameter, box, p_now, rattler = _search(
-                rng, diameter, p_hat, aspect, search_tolerance, force_tolerance, log, work
+                rng, diameter, p_hat, aspect, dim, search_tolerance, force_tolerance, log, work
             )
             break
         except _Stalled as why:
@@ -328,7 +344,7 @@ def generate_packing(
         "P_hat": p_now,
         "P_hat_target": float(p_hat),
         "rms_overlap": rms_overlap(contacts.overlap),
-        "phi": particle_measure(diameter, 2) / float(box[0] * box[1]),
+        "phi": packing_fraction(diameter, box),
         "phi_without_rattlers": packing_fraction(live_diameter, box),
         "z_mean": z_mean,
         "seed": int(seed),
@@ -353,6 +369,7 @@ def _search(
     diameter: np.ndarray,
     p_hat: float,
     aspect: float,
+    dim: int,
     search_tolerance: float,
     force_tolerance: float,
     log: Callable[[str], None],
@@ -362,9 +379,9 @@ def _search(
     (positions, diameters of the living particles, box, P_hat, rattler mask), or _Stalled.
     ``work`` sums the FIRE steps, Newton runs and search steps of every search."""
     n = len(diameter)
-    total_area = particle_measure(diameter, 2)  # rattlers still count in phi after their removal
-    phi = phi_guess(p_hat)
-    box = box_for(total_area, phi, aspect)
+    total_measure = particle_measure(diameter, dim)  # rattlers still count in phi after their removal
+    phi = phi_guess(p_hat, dim)
+    box = box_for(total_measure, phi, aspect, dim)
     system = _Relaxer(initial_positions(rng, n, box, max(1, int(aspect))), diameter, box)
     states: list[tuple[float, float]] = []  # (phi, P_hat) along the search
     balanced = False
@@ -407,7 +424,7 @@ def _search(
             phi_before, phi = phi, _next_phi(states, p_hat)
             if balanced and phi == phi_before:  # the same box, the same balanced state: no way on
                 raise _Stalled(f"P_hat {p_now:.6g} at phi {phi!r}, whose next step is below round-off")
-            box = box_for(total_area, phi, aspect)
+            box = box_for(total_measure, phi, aspect, dim)
             system.rescale(box)
         raise _Stalled(
             f"no P_hat within {search_tolerance:.2%} of {p_hat} after {MAX_SEARCH_STEPS} search steps"

@@ -31,6 +31,9 @@ LARGE_DIAMETER = 1.4
 # positions in a box this long are resolved to 2e-10 d in float64, well below the smallest
 # overlaps (about P_hat d, P_hat >= 1e-5); the largest packings (1e6 disks) are 1e3 d wide
 MAX_BOX_SIDE = 1e6
+# phi_J of the 1 : 1.4 sphere mixture (O'Hern et al. 2003, 0.648): a guess, where the 3D search
+# starts (jns measures its own packings' phi), not a result
+PHI_J_SPHERES = 0.648
 # centres closer than this fraction of (D_i + D_j) / 2: overlaps no jammed packing has (P_hat <= 0.5
 # gives overlaps of a few tenths at most), where the contact normal is ill-defined
 MIN_SEPARATION = 0.5
@@ -72,14 +75,16 @@ class Packing:
 
 
 def bidisperse_diameters(n: int) -> np.ndarray:
-    """n/2 small (d = 1) then n/2 large (1.4 d) disks."""
+    """n/2 small (d = 1) then n/2 large (1.4 d) disks (spheres)."""
     return np.where(np.arange(n) < n // 2, SMALL_DIAMETER, LARGE_DIAMETER)
 
 
-def phi_guess(p_hat: float) -> float:
-    """The paper's packing fraction at ``p_hat``, phi_J + (d phi / d P_hat) P_hat: only a starting
-    guess (the generator's first box, a long box's width) or a reference beside a measurement."""
-    return PHI_J + PHI_SLOPE * p_hat
+def phi_guess(p_hat: float, dim: int = 2) -> float:
+    """A packing fraction at ``p_hat``, phi_J + (d phi / d P_hat) P_hat: only a starting guess (the
+    generator's first box, a long box's width) or a reference beside a measurement. In 2D the
+    paper's line; in 3D :data:`PHI_J_SPHERES` with the paper's 2D slope (the authors' 3D tiles
+    rise about as steeply: phi 0.646 at P_hat 0.0014, 0.804 at 0.198, a slope of 0.80)."""
+    return (PHI_J if dim == 2 else PHI_J_SPHERES) + PHI_SLOPE * p_hat
 
 
 def packing_fraction(diameter: np.ndarray, box: np.ndarray) -> float:
