@@ -11,6 +11,11 @@ on the default study's measured run times (the ``benchmarks/`` files):
   Newton; softer packings and long boxes relax more slowly; measured CPU: 1.2 s at N = 400,
   3 s and 55 s at N = 9000 and P_hat 0.1 and 0.001; at P_hat 0.02, 33 s for 14600 disks in a
   box of aspect 146 and 60 s for 29200 at aspect 73, 2.3 and 1.5 times a square box's per disk);
+  a 3D one (a run with ``dim`` 3), 1 + 2.5e-6 n^2 (P_hat / 0.1)^-0.25 aspect^0.15 s: Newton's
+  sparse factorisation, whose fill-in grows faster in 3D, takes most of it at a few thousand
+  spheres (calibrated on one seed of cubic boxes, N = 500 to 3000 at P_hat 0.1, 0.01 and
+  0.001, measured CPU 1.2 to 72 s, each within a factor of 2 of the model; the aspect
+  factor is the 2D one, unmeasured in 3D);
 * modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s (2D; (dim N)^3 in dim dimensions); contour 7e-4 N s (band-limited, omega_max
   = 0.1) plus 2e-5 N s per mode in the window (measured: 1.2 s for 5 modes and 7.5 s for 187 at
   N = 1600; 10.7 s for 38 modes and 37 s for 456 at N = 9000); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
@@ -558,6 +563,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         return 1.0 + 1e-5 * n
     if stage == "packing":
         aspect = run.get("aspect", 1)
+        if run.get("dim", 2) == 3:
+            return 1.0 + 2.5e-6 * (n * aspect) ** 2 * (run["P_hat"] / 0.1) ** -0.25 * aspect**0.15
         return 1.0 + 4e-6 * (n * aspect) ** 1.5 * (run["P_hat"] / 0.1) ** -0.6 * aspect**0.15
     if stage in ("modes", "mode_vectors"):
         return mode_run_cost(stage, run, config)[0]
