@@ -824,7 +824,7 @@ def job_checks(config):
         wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.request import (
+    from jns.waves.limits import (
         MAX_NODE_MEMORY,
         channel_particles,
         check_channel_particles,
@@ -880,7 +880,7 @@ def test_the_planned_band_top_is_below_the_lowest_measured():
     particle of its two-tile channel with 4 contacts) is above the planned floor; its drives at
     the floor run, at the planned stable time step too."""
     from jns.waves.channel import tile_channel
-    from jns.waves.request import BAND_TOP_FLOOR, check_drive, network_limits, planned_limits
+    from jns.waves.limits import BAND_TOP_FLOOR, check_drive, network_limits, planned_limits
 
     channel = tile_channel(generate_packing(10, 0.001, 179), 2)
     for springs in ("unstressed", "stressed"):

@@ -160,7 +160,7 @@ def _wave_drives(args) -> tuple[list, list]:
     """``jns wave``'s (gamma_hat, omega_hat) pairs and its runs (pair, polarization), in the
     order of ``--out``, each run checked as a request; JnsError on lists that do not pair up."""
     from jns.matrices import check_dashpots
-    from jns.waves.request import validate_wave_request
+    from jns.waves.limits import validate_wave_request
 
     if len(args.gamma_hat) != len(args.omega_hat):
         raise JnsError(
@@ -253,7 +253,7 @@ def _write_wave_run(result, path, polarization, drive, args) -> None:
 
 def _cmd_wave(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing
-    from jns.waves.request import check_run_size
+    from jns.waves.limits import check_run_size
     from jns.waves.run import Settings, run_sweep
 
     drives, runs = _wave_drives(args)

@@ -207,7 +207,7 @@ def _check_runs(config: dict) -> None:
         wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.request import (
+    from jns.waves.limits import (
         MAX_NODE_MEMORY,
         channel_particles,
         check_channel_particles,

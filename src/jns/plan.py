@@ -54,8 +54,8 @@ from jns.modes.spectrum import FREQUENCIES as SPECTRUM_FREQUENCIES
 from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
+from jns.waves.limits import BYTES_PER_CHANNEL_PARTICLE
 from jns.waves.protocol import PROTOCOL, channel_length
-from jns.waves.request import BYTES_PER_CHANNEL_PARTICLE
 
 ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0

@@ -120,7 +120,7 @@ def check_spectrum_size(
     bytes (default: this machine's); its estimated seconds (jns.plan.spectrum_cost), before
     anything is allocated."""
     from jns.plan import spectrum_cost
-    from jns.waves.request import machine_memory
+    from jns.waves.limits import machine_memory
 
     check_spectrum_dimension(len(box))
     wavevectors, lines = spectrum_size(box, k_max)

@@ -21,9 +21,9 @@ from jns.waves.channel import Channel, first_tiles, packing_period, plan_for_len
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
 from jns.waves.frequency import SharedEliminations, SteadyState, steady_states
+from jns.waves.limits import check_stability, network_limits
 from jns.waves.protocol import MAX_PHASE_SPEED, PROTOCOL, Protocol, channel_length, drive_amplitude
 from jns.waves.quality import near_bragg, run_bragg_index
-from jns.waves.request import check_stability, network_limits
 
 
 @dataclass(frozen=True)
@@ -90,7 +90,7 @@ class ChannelCache:
         self.record = packing_record(packing)
 
     def check_stability(self, gamma_hat: float, omega_hat: float, dt: float | None, springs: str) -> float:
-        """:func:`jns.waves.request.check_stability` on two tiles: the same bulk network as any longer
+        """:func:`jns.waves.limits.check_stability` on two tiles: the same bulk network as any longer
         channel (to ~1e-5); on a packing made of copies of a block along x, two blocks
         (:func:`jns.waves.channel.packing_period`: the same network, not two copies of it all)."""
         period = packing_period(self.packing)
