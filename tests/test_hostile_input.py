@@ -808,12 +808,11 @@ PLANNED = {
 
 
 def job_checks(config):
-    """Every planned run of ``config`` through the checks its job makes, with the packings'
-    measured extremes for what only a packing tells (its band top, damping, mode count)."""
+    """Every planned run of ``config`` through the checks its job makes (its command's request),
+    with the packings' measured extremes for what only a packing tells (its band top, damping,
+    mode count)."""
     from jns.modes.contour import MEMORY_FRACTION
-    from jns.modes.solve import DENSE_MAX_N, check_modes_size, resolved_method, validate_mode_request
-    from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
-    from jns.packings.generator import validate_request
+    from jns.modes.solve import DENSE_MAX_N, resolved_method
     from jns.plan import (
         long_packing_runs,
         mode_runs,
@@ -821,44 +820,28 @@ def job_checks(config):
         picture_runs,
         spectrum_runs,
         tile_side,
-        wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.limits import (
-        MAX_NODE_MEMORY,
-        channel_particles,
-        check_channel_particles,
-        check_drive,
-        stable_time_step,
-        validate_wave_request,
-    )
+    from jns.requests import ModesRequest, PackingRequest, SpectrumRequest, WaveRequest
+    from jns.waves.limits import MAX_NODE_MEMORY, stable_time_step
 
     for run in packing_runs(config) + long_packing_runs(config):
-        validate_request(run["N"] * run["aspect"], run["P_hat"], float(run["aspect"]), run["seed"])
+        PackingRequest.from_run(run)
     m = config["modes"]
-    for run, method, vectors in [(r, "auto", False) for r in mode_runs(config)] + [
-        (r, "dense", True) for r in picture_runs(config)
-    ]:
-        validate_request(run["N"], run["P_hat"], 1.0, run["seed"])
-        validate_mode_request(run["gamma_hat"], m["omega_max"], method, m["springs"])
-        check_modes_size(run["N"], method, m["omega_max"], vectors, MEMORY_FRACTION * MAX_NODE_MEMORY)
-        if resolved_method(run["N"], method) == "contour" and run["N"] > DENSE_MAX_N:
+    for run, pictures in [(r, False) for r in mode_runs(config)] + [(r, True) for r in picture_runs(config)]:
+        PackingRequest.from_run(run)
+        request = ModesRequest.from_run(config, run, pictures)
+        request.check_size(run["N"], memory=MEMORY_FRACTION * MAX_NODE_MEMORY)
+        if resolved_method(run["N"], request.method) == "contour" and run["N"] > DENSE_MAX_N:
             assert m["omega_max"] < LOWEST_QUARTER  # no dense fallback needed
-    w = config["waves"]
     for run in wave_runs(config):
-        omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
-        args = (run["polarization"], run["gamma_hat"], omega_hat, w["tiles"], w["springs"], w["dt"])
-        validate_wave_request(*args, run["solver"], w["unwrap"])
-        worst = LOWEST_TOP, stable_time_step(HIGHEST_TOP, run["gamma_hat"] * LARGEST_DAMPING)
-        check_drive(run["gamma_hat"], omega_hat, w["dt"] if run["solver"] == "lammps" else None, worst)
+        request = WaveRequest.from_run(config, run)
+        request.check_drives(lambda g: (LOWEST_TOP, stable_time_step(HIGHEST_TOP, g * LARGEST_DAMPING)))
         tile = (run["N"] * run["aspect"], run["aspect"] * tile_side(run["N"], run["P_hat"]))
-        check_channel_particles(channel_particles(*tile, omega_hat, w["tiles"]), MAX_NODE_MEMORY)
-    s = config.get("spectra") or {}
+        request.check_size(*tile, MAX_NODE_MEMORY)
     for run in spectrum_runs(config):
-        args = (run["gamma_hat"], run["polarization"], s["k_max"], None, m["springs"], run["dashpots"])
-        validate_spectrum_request(*args, s.get("broadening", BROADENING))
         side = tile_side(run["N"], run["P_hat"])
-        check_spectrum_size(run["N"], (side, side), s["k_max"], FREQUENCIES, MAX_NODE_MEMORY)
+        SpectrumRequest.from_run(config, run).check_size(run["N"], (side, side), MAX_NODE_MEMORY)
 
 
 @hypothesis_settings("planned")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import math
 import os
 import signal
@@ -51,23 +50,30 @@ def _progress(line: str) -> None:
 
 def _cmd_packing(args) -> None:
     from jns.io import check_output_paths, write_packing
-    from jns.packings.generator import generate_packing, validate_request
+    from jns.packings.generator import generate_packing
+    from jns.requests import PackingRequest
 
-    validate_request(args.n, args.p_hat, args.aspect, args.seed, args.dim)
+    request = PackingRequest.from_args(args)
     check_output_paths([args.out])
     start = time.perf_counter()
     packing = in_child(
-        generate_packing, args.n, args.p_hat, args.seed, aspect=args.aspect, dim=args.dim, log=_progress
+        generate_packing,
+        request.n,
+        request.p_hat,
+        request.seed,
+        aspect=request.aspect,
+        dim=request.dim,
+        log=_progress,
     )
     config = {
         "command": "packing",
-        "N": args.n,
-        "P_hat": args.p_hat,
-        "seed": args.seed,
-        "aspect": args.aspect,
+        "N": request.n,
+        "P_hat": request.p_hat,
+        "seed": request.seed,
+        "aspect": request.aspect,
     }
-    if args.dim != 2:  # a 2D file's config stays what it was before 3D existed
-        config["dim"] = args.dim
+    if request.dim != 2:  # a 2D file's config stays what it was before 3D existed
+        config["dim"] = request.dim
     write_packing(packing, args.out, config)
     a = packing.attrs
     _progress(
@@ -78,49 +84,39 @@ def _cmd_packing(args) -> None:
 
 def _cmd_modes(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing, write_modes
-    from jns.matrices import check_dashpots
-    from jns.modes.solve import check_modes_size, solve_modes, validate_mode_request
+    from jns.modes.solve import solve_modes
     from jns.packings.physics import packing_record
+    from jns.requests import ModesRequest
 
-    if len(args.out) != len(args.gamma_hat) or len(set(args.gamma_hat)) != len(args.gamma_hat):
-        raise JnsError(
-            f"give distinct --gamma-hat values and one --out for each: {len(args.gamma_hat)} gamma_hat, "
-            f"{len(args.out)} output(s)"
-        )
-    for gamma_hat in args.gamma_hat:
-        validate_mode_request(gamma_hat, args.omega_max, args.method, args.springs)
-    check_dashpots(args.dashpots)
+    request = ModesRequest.from_args(args)
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
-    # each solve's memory checked (one at a time), their time summed
-    seconds = len(args.gamma_hat) * check_modes_size(
-        packing.n, args.method, args.omega_max, args.vectors, dim=packing.dim
-    )
+    seconds = request.check_size(packing.n, packing.dim)  # each solve's memory, their time summed
     if seconds > 60:
         _progress(f"modes: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     done = []
     # every output or none: a failed solve leaves no file of the batch
     with atomic_outputs(args.out) as temporary:
-        for gamma_hat, out, written in zip(args.gamma_hat, args.out, temporary):
+        for gamma_hat, out, written in zip(request.gamma_hat, args.out, temporary):
             start = time.perf_counter()
             modes, method = in_child(
                 solve_modes,
                 packing,
                 gamma_hat,
-                method=args.method,
-                omega_max=args.omega_max,
-                springs=args.springs,
-                keep_vectors=args.vectors,
+                method=request.method,
+                omega_max=request.omega_max,
+                springs=request.springs,
+                keep_vectors=request.vectors,
                 log=_progress,
-                dashpots=args.dashpots,
+                dashpots=request.dashpots,
             )
             attrs = {
                 "gamma_hat": gamma_hat,
                 **packing_record(packing),
                 "N_particles": packing.n,
                 "method": method,
-                "springs": args.springs,
-                "dashpots": args.dashpots,
+                "springs": request.springs,
+                "dashpots": request.dashpots,
                 # the window solved (a contour run, or its dense fallback); infinite for a dense run
                 "omega_max": (modes.info or {}).get("omega_max", float("inf")),
                 "packing_file": str(args.packing),
@@ -129,11 +125,11 @@ def _cmd_modes(args) -> None:
                 "command": "modes",
                 "packing": str(args.packing),
                 "gamma_hat": gamma_hat,
-                "method": args.method,
-                "omega_max": args.omega_max,
-                "springs": args.springs,
-                "vectors": args.vectors,
-                "dashpots": args.dashpots,
+                "method": request.method,
+                "omega_max": request.omega_max,
+                "springs": request.springs,
+                "vectors": request.vectors,
+                "dashpots": request.dashpots,
             }
             write_modes(modes, written, attrs, config, packing.n)
             worst = modes.backward_error.max() if len(modes.eigenvalue) else 0
@@ -156,48 +152,7 @@ def _tiles(value: str):
         raise argparse.ArgumentTypeError(f"tiles must be an integer >= 1 or 'auto', got {value!r}") from None
 
 
-def _wave_drives(args) -> tuple[list, list]:
-    """``jns wave``'s (gamma_hat, omega_hat) pairs and its runs (pair, polarization), in the
-    order of ``--out``, each run checked as a request; JnsError on lists that do not pair up."""
-    from jns.matrices import check_dashpots
-    from jns.waves.limits import validate_wave_request
-
-    if len(args.gamma_hat) != len(args.omega_hat):
-        raise JnsError(
-            f"give one --gamma-hat per --omega-hat (the runs are their pairs): {len(args.gamma_hat)} "
-            f"gamma_hat, {len(args.omega_hat)} omega_hat"
-        )
-    drives = list(zip(args.gamma_hat, args.omega_hat))
-    runs = [(drive, polarization) for drive in drives for polarization in args.polarization]
-    if len(args.out) != len(runs) or len(set(args.polarization)) != len(args.polarization):
-        raise JnsError(
-            f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
-            f"{len(drives)} pair(s) x {len(args.polarization)} polarization(s) "
-            f"({' '.join(args.polarization)}), {len(args.out)} output(s)"
-        )
-    if len(set(drives)) != len(drives):
-        raise JnsError("the (gamma_hat, omega_hat) pairs must be distinct")
-    for gamma_hat, omega_hat in drives:
-        for polarization in args.polarization:
-            validate_wave_request(
-                polarization,
-                gamma_hat,
-                omega_hat,
-                args.tiles,
-                args.springs,
-                args.dt,
-                args.solver,
-                args.unwrap,
-            )
-    check_dashpots(args.dashpots)
-    if args.dashpots != "full" and args.solver == "lammps":
-        raise JnsError(
-            "--dashpots normal needs --solver frequency: the LAMMPS bond style has the full dashpots"
-        )
-    return drives, runs
-
-
-def _announce_wave_time(packing, drives, args) -> None:
+def _announce_wave_time(packing, request) -> None:
     """Print jns.plan's estimate of a ``jns wave`` call when it is over a minute."""
     from jns.packings.physics import packing_record
     from jns.plan import wave_command_seconds
@@ -205,33 +160,36 @@ def _announce_wave_time(packing, drives, args) -> None:
     wide = packing.n * float(packing.box[1] / packing.box[0])  # a long packing: its width's square
     p_hat = packing_record(packing)["P_hat"]
     if p_hat > 0:  # else no network: the stability check refuses it
-        seconds = wave_command_seconds(wide, p_hat, drives, args.polarization, args.solver, args.dt)
+        seconds = wave_command_seconds(
+            wide, p_hat, request.drives, request.polarizations, request.solver, request.dt
+        )
         if seconds > 60:
             _progress(f"wave: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
 
 
-def _write_wave_run(result, path, polarization, drive, args) -> None:
-    """Write one run of ``jns wave`` (``result``, its ``polarization`` at ``drive``) to ``path``."""
+def _write_wave_run(result, path, polarization, drive, request, packing_file) -> None:
+    """Write one run of ``jns wave`` (``result``, its ``polarization`` at ``drive`` of
+    ``request``, on the packing ``packing_file``) to ``path``."""
     from jns.io import write_wave
 
     gamma_hat, omega_hat = drive
     config = {
         "command": "wave",
-        "packing": str(args.packing),
+        "packing": str(packing_file),
         "polarization": polarization,
-        "polarizations": " ".join(args.polarization),
+        "polarizations": " ".join(request.polarizations),
         "gamma_hat": gamma_hat,
         "omega_hat": omega_hat,
-        "tiles": args.tiles,
-        "springs": args.springs,
-        "dashpots": args.dashpots,
-        "dt": args.dt,
-        "solver": args.solver,
-        "unwrap": args.unwrap,
+        "tiles": request.tiles,
+        "springs": request.springs,
+        "dashpots": request.dashpots,
+        "dt": request.dt,
+        "solver": request.solver,
+        "unwrap": request.unwrap,
     }
     attrs = {
         **result.attrs,
-        "packing_file": str(args.packing),
+        "packing_file": str(packing_file),
     }
     attrs.pop("wall_seconds")  # kept out of the file so that equal inputs give equal files; printed
     position = result.channel.position
@@ -253,32 +211,24 @@ def _write_wave_run(result, path, polarization, drive, args) -> None:
 
 def _cmd_wave(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing
-    from jns.waves.limits import check_run_size
-    from jns.waves.run import Settings, run_sweep
+    from jns.requests import WaveRequest
+    from jns.waves.run import run_sweep
 
-    drives, runs = _wave_drives(args)
+    request = WaveRequest.from_args(args)
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
-    for _, omega_hat in drives:
-        check_run_size(packing, omega_hat, args.tiles)
-    _announce_wave_time(packing, drives, args)
-    outputs = dict(zip(runs, args.out))
+    request.check_size(packing.n, float(packing.box[0]))
+    _announce_wave_time(packing, request)
+    drives, outputs = request.drives, dict(zip(request.runs, args.out))
     # every output or none: a failed run leaves no file of the sweep
     done = []
     with atomic_outputs(args.out) as temporary:
         written = dict(zip(args.out, temporary))
-        settings = Settings(
-            args.tiles,
-            args.springs,
-            args.dashpots,
-            args.solver,
-            args.unwrap,
-            dataclasses.replace(PROTOCOL, dt=args.dt),
-        )
-        for index, results in run_sweep(packing, args.polarization, drives, settings, progress=_progress):
-            for polarization in args.polarization:
+        sweep = run_sweep(packing, request.polarizations, drives, request.settings(), progress=_progress)
+        for index, results in sweep:
+            for polarization in request.polarizations:
                 result, out = results[polarization], outputs[drives[index], polarization]
-                _write_wave_run(result, written[out], polarization, drives[index], args)
+                _write_wave_run(result, written[out], polarization, drives[index], request, args.packing)
                 a = result.attrs
                 done.append(
                     f"wrote {out}: alpha_hat {a['alpha_hat']:.4g}, k_hat {a['k_hat']:.4g}, c_hat {a['c_hat']:.4g}, "
@@ -292,85 +242,62 @@ def _cmd_wave(args) -> None:
 def _cmd_spectrum(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing, write_spectrum
     from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
-    from jns.modes.spectrum import (
-        FREQUENCIES,
-        check_frequencies,
-        check_spectrum_size,
-        measure_spectra,
-        validate_spectrum_request,
-    )
+    from jns.modes.spectrum import measure_spectra
     from jns.packings.physics import packing_record
+    from jns.requests import SpectrumRequest
 
-    if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
-        raise JnsError(
-            f"give distinct polarizations and one --out for each: {' '.join(args.polarization)}, "
-            f"{len(args.out)} output(s)"
-        )
-    for polarization in args.polarization:
-        validate_spectrum_request(
-            args.gamma_hat,
-            polarization,
-            args.k_max,
-            args.omega,
-            args.springs,
-            args.dashpots,
-            args.broadening,
-        )
+    request = SpectrumRequest.from_args(args)
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
-    frequencies = FREQUENCIES if args.omega is None else len(args.omega)
-    seconds = check_spectrum_size(
-        packing.n, packing.box, args.k_max, frequencies, polarizations=len(args.polarization)
-    )
+    seconds = request.check_size(packing.n, packing.box)
     if seconds > 60:
         _progress(f"spectrum: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
     start = time.perf_counter()
     contacts = packing.contacts()
-    stiffness = stiffness_matrix(contacts, packing.n, args.springs)
-    damping = damping_matrix(contacts, packing.n, args.dashpots)
+    stiffness = stiffness_matrix(contacts, packing.n, request.springs)
+    damping = damping_matrix(contacts, packing.n, request.dashpots)
     omega_top = math.sqrt(spectral_norm(stiffness))
-    if args.omega is not None:
-        check_frequencies(args.omega, omega_top)
+    request.check_band(omega_top)
     results = measure_spectra(
         stiffness,
         damping,
         packing.position,
         packing.box,
-        args.gamma_hat,
-        args.polarization,
-        args.k_max,
-        args.omega,
+        request.gamma_hat,
+        request.polarizations,
+        request.k_max,
+        request.omega,
         omega_top=omega_top,
         progress=_progress,
-        broadening=args.broadening,
+        broadening=request.broadening,
     )
     # every output or none
     with atomic_outputs(args.out) as temporary:
-        for polarization, written in zip(args.polarization, temporary):
+        for polarization, written in zip(request.polarizations, temporary):
             attrs = {
-                "gamma_hat": args.gamma_hat,
+                "gamma_hat": request.gamma_hat,
                 "polarization": polarization,
                 **packing_record(packing),
                 "N_particles": packing.n,
-                "springs": args.springs,
-                "dashpots": args.dashpots,
-                "k_max": args.k_max,
-                "broadening": args.broadening,
+                "springs": request.springs,
+                "dashpots": request.dashpots,
+                "k_max": request.k_max,
+                "broadening": request.broadening,
                 "packing_file": str(args.packing),
             }
             config = {
                 "command": "spectrum",
                 "packing": str(args.packing),
-                "gamma_hat": args.gamma_hat,
+                "gamma_hat": request.gamma_hat,
                 "polarization": polarization,
-                "k_max": args.k_max,
-                "omega": args.omega,
-                "springs": args.springs,
-                "dashpots": args.dashpots,
-                "broadening": args.broadening,
+                "k_max": request.k_max,
+                "omega": request.omega,
+                "springs": request.springs,
+                "dashpots": request.dashpots,
+                "broadening": request.broadening,
             }
             write_spectrum(results[polarization], written, attrs, config)
-    for polarization, out in zip(args.polarization, args.out):
+    for polarization, out in zip(request.polarizations, args.out):
         result = results[polarization]
         _progress(
             f"wrote {out}: {int(np.isfinite(result.k).sum())} wavevectors x {len(result.omegas)} frequencies, "
@@ -380,25 +307,27 @@ def _cmd_spectrum(args) -> None:
 
 def _cmd_import(args) -> None:
     from jns.io import check_output_paths, write_packing
-    from jns.packings.sources import check_sha256, declare, import_packing, read_source
+    from jns.packings.sources import check_sha256, import_packing, read_source
+    from jns.requests import ImportRequest
 
+    request = ImportRequest.from_args(args)
     check_output_paths([args.out], [args.source])
-    if args.sha256 is not None:
-        check_sha256(args.source, args.sha256)
-    source = read_source(args.source, args.format, args.box)
+    if request.sha256 is not None:
+        check_sha256(args.source, request.sha256)
+    source = read_source(args.source, request.format, request.box)
     packing = import_packing(source)
-    declare(packing, args.n, args.p_hat, args.seed, args.aspect, args.x_period)
+    request.declare(packing)
     config = {
         "command": "import",
         "source": str(args.source),
         "format": source.format,
-        "box": args.box,
-        "sha256": args.sha256,
-        "N": args.n,
-        "P_hat": args.p_hat,
-        "seed": args.seed,
-        "aspect": args.aspect,
-        "x_period": args.x_period,
+        "box": request.box,
+        "sha256": request.sha256,
+        "N": request.n,
+        "P_hat": request.p_hat,
+        "seed": request.seed,
+        "aspect": request.aspect,
+        "x_period": request.x_period,
     }
     write_packing(packing, args.out, config)
     a = packing.attrs
@@ -429,35 +358,18 @@ def _cmd_fetch(args) -> None:
 
 
 def _cmd_fc(args) -> None:
-    from jns.analysis.physical import (
-        PREFACTORS,
-        Sediment,
-        crossover_frequency,
-        frequency_unit,
-        sediment_p_hat,
-    )
+    from jns.analysis.physical import PREFACTORS, crossover_frequency, frequency_unit, sediment_p_hat
+    from jns.requests import FcRequest
 
-    sediment = Sediment(
-        args.diameter,
-        args.wave_speed,
-        args.young_modulus,
-        args.poisson_ratio,
-        args.buoyant_density,
-        args.depth,
-    )
-    f_c = crossover_frequency(sediment, args.prefactor)
-    p_hat = sediment_p_hat(sediment, args.prefactor)
-    if not (0 < p_hat <= 0.5 and math.isfinite(f_c) and f_c > 0):
-        raise JnsError(
-            f"this sediment's P_hat = {p_hat:.3g} is outside (0, 0.5]: the contact law of the paper "
-            "does not hold there"
-        )
+    request = FcRequest.from_args(args)
+    sediment, prefactor = request.sediment, request.prefactor
+    f_c, p_hat = crossover_frequency(sediment, prefactor), sediment_p_hat(sediment, prefactor)
     print(
-        f"P_hat = {p_hat:.4g} (prefactor {args.prefactor}, "
-        f"C = {PREFACTORS[args.prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}"
+        f"P_hat = {p_hat:.4g} (prefactor {prefactor}, "
+        f"C = {PREFACTORS[prefactor]:.4g}), omega_c = P_hat^(1/2) = {f_c / frequency_unit(sediment):.4g}"
     )
     print(f"f_c = {f_c:.4g} Hz (omega_hat = 1 is {frequency_unit(sediment):.4g} Hz)")
-    other = "hertz" if args.prefactor == "paper" else "paper"
+    other = "hertz" if prefactor == "paper" else "paper"
     print(
         f"with prefactor {other} (C = {PREFACTORS[other]:.4g}): f_c = {crossover_frequency(sediment, other):.4g} Hz"
     )

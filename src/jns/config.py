@@ -2,8 +2,9 @@
 
 A config is valid when it matches the package's schema (``config_schema.yaml``; integers must
 be integers, not 40.0), every number is finite, and every run it makes passes the same checks
-as the command that runs it (``jns packing``, ``jns modes``, ``jns wave``), so a config that
-validates never fails a job on its parameters. Numbers in exponent form without a dot (1e-1),
+as the command that runs it: the run's request (:mod:`jns.requests`, built as the command
+builds it) and, on the packing the config plans, the request's size and band checks; so a
+config that validates never fails a job on its parameters. Numbers in exponent form without a dot (1e-1),
 which YAML 1.1 reads as strings, are read as numbers.
 """
 
@@ -11,7 +12,8 @@ from __future__ import annotations
 
 import math
 import re
-from functools import cache
+from collections.abc import Callable
+from functools import cache, partial
 from pathlib import Path
 
 import yaml
@@ -142,7 +144,9 @@ def validate_config(config: dict) -> dict:
 
 def _check_imported(config: dict) -> None:
     """The imported files: labels, their rule names and (N, P_hat, seed) unique (each names its
-    files, its jobs and its cells of the cubes), and the sections of their stages present."""
+    files, its jobs and its cells of the cubes), the sections of their stages present, and what
+    each declares as jns import checks it (:class:`jns.requests.ImportRequest`)."""
+    from jns.requests import ImportRequest
     from jns.workflow_select import rule_name
 
     c = config.get("imported_packings")
@@ -175,6 +179,10 @@ def _check_imported(config: dict) -> None:
             )
         if f.get("x_period") is not None and f.get("aspect", 1) <= 1:
             raise JnsError(f"{where}.x_period: a repeat length is for a long packing (aspect above 1)")
+        try:
+            ImportRequest.from_entry(f)  # what jns import checks of its declarations
+        except JnsError as err:
+            raise JnsError(f"{where}: {err}") from None
     if "spectra" in c["stages"] and not config.get("spectra"):
         raise JnsError(
             "imported_packings.stages: spectra needs the spectra section (its gamma_hat, k_max, ...)"
@@ -188,12 +196,18 @@ def _lookup(config, path):
 
 
 def _check_runs(config: dict) -> None:
-    """Every run of the config through its command's checks (its packing's too); the first
-    refusal, naming the run. Wave channels must fit in the memory of any plausible node."""
-    from jns.modes.contour import MEMORY_FRACTION
-    from jns.modes.solve import check_modes_size, validate_mode_request
-    from jns.modes.spectrum import BROADENING, FREQUENCIES, check_spectrum_size, validate_spectrum_request
-    from jns.packings.generator import validate_request
+    """Every run of the config through its command's request (:mod:`jns.requests`) and the
+    checks of the packing it plans (:func:`_run_checks`); the first refusal, naming the run."""
+    for section, run, check in _run_checks(config):
+        try:
+            check(config, run)
+        except JnsError as err:
+            name = ", ".join(f"{key} {value}" for key, value in run.items())
+            raise JnsError(f"{section} (run {name}): {err}") from None
+
+
+def _run_checks(config: dict) -> list[tuple[str, dict, Callable]]:
+    """(section, run, check) of every run of the config, in the order its refusals are reported."""
     from jns.plan import (
         imported_mode_runs,
         imported_spectrum_runs,
@@ -203,84 +217,66 @@ def _check_runs(config: dict) -> None:
         packing_runs,
         picture_runs,
         spectrum_runs,
-        tile_side,
-        wave_omega_hat,
         wave_runs,
     )
-    from jns.waves.limits import (
-        MAX_NODE_MEMORY,
-        channel_particles,
-        check_channel_particles,
-        check_drive,
-        planned_limits,
-        validate_wave_request,
-    )
 
-    def packing(run):
-        if "label" in run:  # an imported file: jns import checks it against its declarations
-            return
-        aspect = run.get("aspect", 1)
-        validate_request(run["N"] * aspect, run["P_hat"], float(aspect), run["seed"])
+    pictures = partial(_check_modes, pictures=True)
+    return [
+        *(("packings", run, _check_packing) for run in packing_runs(config)),
+        *(("long_channels", run, _check_packing) for run in long_packing_runs(config)),
+        *(("modes", run, _check_packing) for run in mode_runs(config)),
+        *(("modes", run, _check_modes) for run in mode_runs(config)),
+        *(("imported_packings", run, _check_modes) for run in imported_mode_runs(config)),
+        *(("modes", run, pictures) for run in picture_runs(config)),
+        *(("waves", run, _check_wave) for run in wave_runs(config)),
+        *(("imported_packings", run, _check_wave) for run in imported_wave_runs(config)),
+        *(("spectra", run, _check_spectrum) for run in spectrum_runs(config)),
+        *(("imported_packings", run, _check_spectrum) for run in imported_spectrum_runs(config)),
+    ]
 
-    c, m = config["waves"], config["modes"]
-    checks = [("packings", run, packing) for run in packing_runs(config)]
-    checks += [("long_channels", run, packing) for run in long_packing_runs(config)]
-    checks += [("modes", run, packing) for run in mode_runs(config)]
 
-    def modes(run, method="auto", vectors=False):
-        validate_mode_request(run["gamma_hat"], m["omega_max"], method, m["springs"])
-        memory = MEMORY_FRACTION * MAX_NODE_MEMORY
-        check_modes_size(run["N"], method, m["omega_max"], vectors, memory, planned=True)
+def _check_packing(config: dict, run: dict) -> None:
+    """The request of a run's generated packing (an imported file's own: jns import checks it
+    against its declarations)."""
+    from jns.requests import PackingRequest
 
-    checks += [("modes", run, modes) for run in mode_runs(config)]
-    checks += [("imported_packings", run, modes) for run in imported_mode_runs(config)]
-    checks += [("modes", run, lambda run: modes(run, "dense", True)) for run in picture_runs(config)]
+    if "label" not in run:
+        PackingRequest.from_run(run)
 
-    def wave(run):
-        packing(run)
-        omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
-        validate_wave_request(
-            run["polarization"],
-            run["gamma_hat"],
-            omega_hat,
-            c["tiles"],
-            c["springs"],
-            c["dt"],
-            run["solver"],
-            c["unwrap"],
-        )
-        # the job's stability check, on the limits of every packing (this one does not exist yet)
-        dt = c["dt"] if run["solver"] == "lammps" else None
-        check_drive(run["gamma_hat"], omega_hat, dt, planned_limits(run["gamma_hat"]), planned=True)
-        aspect = run.get("aspect", 1)
-        tile = (run["N"] * aspect, aspect * tile_side(run["N"], run["P_hat"]))
-        check_channel_particles(channel_particles(*tile, omega_hat, c["tiles"]), MAX_NODE_MEMORY)
 
-    checks += [("waves", run, wave) for run in wave_runs(config)]
-    checks += [("imported_packings", run, wave) for run in imported_wave_runs(config)]
-    spectra = config.get("spectra") or {}
+def _check_modes(config: dict, run: dict, pictures: bool = False) -> None:
+    """A modes run's request (``pictures``: a mode picture's), its solve within the memory of
+    any plausible node."""
+    from jns.modes.contour import MEMORY_FRACTION
+    from jns.requests import ModesRequest
+    from jns.waves.limits import MAX_NODE_MEMORY
 
-    def spectrum(run):
-        packing(run)
-        k_max = spectra["k_max"]
-        validate_spectrum_request(
-            run["gamma_hat"],
-            run["polarization"],
-            k_max,
-            None,
-            m["springs"],
-            run["dashpots"],
-            spectra.get("broadening", BROADENING),
-        )
-        # the packing's side is within 1% of the guess: a k_max this close to 2 pi / L may miss
-        side = 0.98 * tile_side(run["N"], run["P_hat"])
-        check_spectrum_size(run["N"], (side, side), k_max, FREQUENCIES, MAX_NODE_MEMORY)
+    request = ModesRequest.from_run(config, run, pictures)
+    request.check_size(run["N"], memory=MEMORY_FRACTION * MAX_NODE_MEMORY, planned=True)
 
-    checks += [("spectra", run, spectrum) for run in spectrum_runs(config)]
-    checks += [("imported_packings", run, spectrum) for run in imported_spectrum_runs(config)]
-    for section, run, check in checks:
-        try:
-            check(run)
-        except JnsError as err:
-            name = ", ".join(f"{key} {value}" for key, value in run.items())
-            raise JnsError(f"{section} (run {name}): {err}") from None
+
+def _check_wave(config: dict, run: dict) -> None:
+    """A wave run's packing and request: its drive below every packing's highest frequency at a
+    stable time step (its packing does not exist yet), its channel within the memory of any
+    plausible node."""
+    from jns.plan import tile_side
+    from jns.requests import WaveRequest
+    from jns.waves.limits import MAX_NODE_MEMORY
+
+    _check_packing(config, run)
+    request = WaveRequest.from_run(config, run)
+    request.check_drives()
+    aspect = run.get("aspect", 1)
+    request.check_size(run["N"] * aspect, aspect * tile_side(run["N"], run["P_hat"]), MAX_NODE_MEMORY)
+
+
+def _check_spectrum(config: dict, run: dict) -> None:
+    """A spectrum run's packing and request, within the memory of any plausible node."""
+    from jns.plan import tile_side
+    from jns.requests import SpectrumRequest
+    from jns.waves.limits import MAX_NODE_MEMORY
+
+    _check_packing(config, run)
+    # the packing's side is within 1% of the guess: a k_max this close to 2 pi / L may miss
+    side = 0.98 * tile_side(run["N"], run["P_hat"])
+    SpectrumRequest.from_run(config, run).check_size(run["N"], (side, side), MAX_NODE_MEMORY)

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from jns.errors import JnsError
-from jns.matrices import check_gamma_hat, check_springs, damping_matrix, stiffness_matrix
+from jns.matrices import damping_matrix, stiffness_matrix
 from jns.modes.contour import WINDOW_SHARE, ContourIncomplete, contour_modes, memory_limit
 from jns.modes.qep import BACKWARD_ERROR_LIMIT, Modes, dense_bytes, dense_modes, in_window
 from jns.packings.physics import check_no_rattlers
+from jns.requests import ModesRequest
 
 METHODS = ("auto", "dense", "contour")
 # the solvers' reach counts disks (2D): in dim dimensions it is the same degrees of freedom,
@@ -34,15 +33,6 @@ def window_share(omega_max: float) -> float:
     """An upper estimate, before the packing exists, of the share of a packing's modes below
     ``omega_max`` (:data:`CONTOUR_OMEGA_FLOOR`)."""
     return min(1.0, WINDOW_SHARE * omega_max / CONTOUR_OMEGA_FLOOR)
-
-
-def validate_mode_request(gamma_hat: float, omega_max: float, method: str, springs: str) -> None:
-    check_gamma_hat(gamma_hat)
-    if not omega_max > 0 or not math.isfinite(omega_max):
-        raise JnsError(f"omega_max must be a finite number > 0, got {omega_max!r}")
-    if method not in METHODS:
-        raise JnsError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
-    check_springs(springs)
 
 
 def check_modes_size(
@@ -98,7 +88,7 @@ def solve_modes(
     refused. Refuses (JnsError) a packing with rattlers or extra zero modes, and any result with a
     backward error above :data:`BACKWARD_ERROR_LIMIT` or not a number.
     """
-    validate_mode_request(gamma_hat, omega_max, method, springs)
+    ModesRequest((gamma_hat,), omega_max, method, springs, keep_vectors, dashpots)  # its checks
     contacts, n, dim = packing.contacts(), packing.n, packing.space.dim
     check_no_rattlers(contacts, n, "packing", "rattlers give extra zero modes")
     method = resolved_method(n, method, dim)

@@ -56,33 +56,6 @@ K_MAX = 2 * math.pi
 OMEGA_MIN_FRACTION = 1e-7
 
 
-def validate_spectrum_request(
-    gamma_hat: float,
-    polarization: str,
-    k_max: float,
-    omegas=None,
-    springs: str = "unstressed",
-    dashpots: str = "full",
-    broadening: float = BROADENING,
-) -> None:
-    """One-line errors for requests that cannot make a spectrum (the CLI's and the config's)."""
-    # here, not above: every jns command imports this module, most without the matrices
-    from jns.matrices import check_dashpots, check_gamma_hat, check_springs
-
-    check_gamma_hat(gamma_hat)
-    if not (math.isfinite(broadening) and 0 <= broadening < BROADENING_MAX):
-        raise JnsError(f"broadening must be in [0, {BROADENING_MAX:g}), got {broadening}")
-    if gamma_hat == 0 and broadening == 0:
-        raise JnsError("gamma_hat = 0 needs broadening > 0 (else the spectrum is a sum of delta peaks)")
-    check_polarization(polarization)
-    if not (math.isfinite(k_max) and 0 < k_max <= K_MAX):
-        raise JnsError(f"k_max must be in (0, 2 pi] (no wave shorter than one disk diameter), got {k_max}")
-    if omegas is not None and not all(math.isfinite(w) and w > 0 for w in omegas):
-        raise JnsError("every --omega must be a finite number > 0")
-    check_springs(springs)
-    check_dashpots(dashpots)
-
-
 def directions(dim: int) -> tuple[str, ...]:
     """The names of the box's axes, the directions of the wavevectors: x, y[, z]."""
     return tuple(AXES[:dim])

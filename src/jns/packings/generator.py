@@ -64,7 +64,8 @@ from jns.packings.physics import (
     wrap_positions,
 )
 from jns.paper_claims import PHI_SLOPE  # d phi / d P_hat: the secant's first slope
-from jns.space import DIMENSIONS, dof, norm
+from jns.requests import PackingRequest
+from jns.space import dof, norm
 
 FIRE_DT = 0.05
 FIRE_TMAX = 10.0
@@ -87,29 +88,6 @@ MIN_PARTICLES = {2: 10, 3: 26}
 P_HAT_MIN = 1e-5
 MIN_WIDTH = 2 * LARGE_DIAMETER
 MAX_SEED = 2**63 - 1  # the file's seed attribute is a signed 64-bit integer
-
-
-def validate_request(n: int, p_hat: float, aspect: float = 1.0, seed: int = 0, dim: int = 2) -> None:
-    if isinstance(dim, bool) or dim not in DIMENSIONS:
-        raise JnsError(f"the dimension must be 2 (disks) or 3 (spheres), got {dim!r}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
-        raise JnsError(f"the seed must be an integer from 0 to 2^63 - 1, got {seed!r}")
-    fewest, particles = MIN_PARTICLES[dim], "disks" if dim == 2 else "spheres"
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < fewest or n % 2 or n > MAX_DISKS:
-        raise JnsError(
-            f"N must be an even integer from {fewest} to {MAX_DISKS:.0e}"
-            f"{'' if dim == 2 else ' in 3D'}, got {n!r}"
-        )
-    if not (P_HAT_MIN <= p_hat <= 0.5):
-        raise JnsError(f"P_hat must lie in [{P_HAT_MIN:g}, 0.5], got {p_hat!r}")
-    if not (np.isfinite(aspect) and aspect >= 1.0):
-        raise JnsError(f"the aspect ratio L_x / L_y must be >= 1, got {aspect!r}")
-    width = box_for(particle_measure(bidisperse_diameters(n), dim), phi_guess(p_hat, dim), aspect, dim)[1]
-    if width < MIN_WIDTH:  # the width falls as aspect^(-1/dim)
-        raise JnsError(
-            f"aspect {aspect!r} makes a box {width:.3g} d wide for {n} {particles}: it must be at least "
-            f"{MIN_WIDTH:g} d (aspect at most about {aspect * (width / MIN_WIDTH) ** dim:.3g})"
-        )
 
 
 def initial_positions(rng: np.random.Generator, n: int, box: np.ndarray, cells: int = 1) -> np.ndarray:
@@ -313,7 +291,7 @@ def generate_packing(
     docstring, step 5) starts again from the next random positions of the same generator, at
     most ``MAX_ATTEMPTS`` times. ``log`` receives one line per search step.
     """
-    validate_request(n, p_hat, aspect, seed, dim)
+    PackingRequest(n, p_hat, seed, aspect, dim)  # refuses what cannot make a packing
     log = log or (lambda line: None)
     rng = np.random.default_rng(seed)
     diameter = bidisperse_diameters(n)

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import hashlib
 import http.client
-import math
 import re
 import shutil
 import urllib.error
@@ -528,18 +527,15 @@ def declare(
     the source's own replicate number; ``aspect``, its box's L_x / L_y, and ``period``, its
     repeat length along x (``x_period``), each within SHAPE_TOLERANCE. A study's packing (``p_hat``
     given) whose box is long (L_x / L_y above 1 + SHAPE_TOLERANCE) must declare its aspect: a
-    long packing's waves are planned as the untiled route's, on channels cut from it."""
+    long packing's waves are planned as the untiled route's, on channels cut from it. The
+    declarations themselves are checked by :class:`jns.requests.ImportRequest`."""
     a = packing.attrs
     box_aspect = float(packing.box[0] / packing.box[1])
     for given, measured, option, what in (
         (aspect, box_aspect, "--aspect", "L_x / L_y"),
         (period, a.get("x_period", float(packing.box[0])), "--x-period", "repeat length along x"),
     ):
-        if given is None:
-            continue
-        if not (math.isfinite(given) and given > 0):
-            raise JnsError(f"{option} must be positive, got {given}")
-        if abs(measured - given) > SHAPE_TOLERANCE * given:
+        if given is not None and abs(measured - given) > SHAPE_TOLERANCE * given:
             raise JnsError(
                 f"{a['source_path']}: its {what} is {measured:.6g}, but {given:g} is given ({option}): "
                 f"more than {SHAPE_TOLERANCE:.0%} apart"
@@ -549,10 +545,6 @@ def declare(
             f"{a['source_path']}: a long box (L_x / L_y = {box_aspect:.4g}): declare its aspect (--aspect), "
             "so that the study plans its waves on channels cut from it"
         )
-    if p_hat is not None and not (math.isfinite(p_hat) and 0 < p_hat <= 0.5):
-        raise JnsError(f"--p-hat must be in (0, 0.5], got {p_hat}")
-    if seed is not None and seed < 0:
-        raise JnsError(f"--seed must be >= 0, got {seed}")
     if n is not None and a["n_generated"] != n:
         raise JnsError(f"{a['source_path']} has {a['n_generated']} disks, but N = {n} is given (--n)")
     if p_hat is not None:

@@ -1,4 +1,5 @@
-"""Wave requests: one-line errors for what cannot make a run, the stability limit, the memory limit."""
+"""The limits of a wave run: the highest drive frequency, the stable time step, the memory of its
+channel (the checks of a wave request: :class:`jns.requests.WaveRequest`)."""
 
 from __future__ import annotations
 
@@ -6,13 +7,9 @@ import math
 import os
 
 from jns.errors import JnsError
-from jns.matrices import check_gamma_hat, check_springs, damping_matrix, spectral_norm, stiffness_matrix
-from jns.space import check_polarization
+from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
 from jns.waves.channel import Channel
-from jns.waves.fits import UNWRAP_MODES
 from jns.waves.protocol import MAX_PHASE_SPEED, channel_length
-
-SOLVERS = ("lammps", "frequency")
 
 # a LAMMPS run whose drive period takes more steps than this (dt far below what the network
 # needs: the protocol's dt resolves it) would run for at least n_min + n_delay such periods
@@ -64,48 +61,6 @@ def channel_particles(n_tile: float, tile_length: float, omega_hat: float, tiles
     run = tiles * tile_length if tiles != "auto" else channel_length(MAX_PHASE_SPEED * wavelength, 0.0, 1.0)
     longest = max(10 * wavelength, 4 * tile_length, run) + tile_length
     return longest / tile_length * n_tile
-
-
-def check_run_size(packing, omega_hat: float, tiles) -> None:
-    """Refuse a wave run whose longest channel (:func:`channel_particles`) would not fit in
-    this machine's memory."""
-    check_channel_particles(channel_particles(packing.n, float(packing.box[0]), omega_hat, tiles))
-
-
-def validate_wave_request(
-    polarization: str,
-    gamma_hat: float,
-    omega_hat: float,
-    tiles,
-    springs: str,
-    dt: float,
-    solver: str = "lammps",
-    unwrap: str = "slabs",
-) -> None:
-    """One-line errors for requests that cannot make a wave run."""
-    check_polarization(polarization)
-    check_gamma_hat(gamma_hat)
-    if not math.isfinite(omega_hat) or omega_hat <= 0:
-        raise JnsError(f"omega_hat must be > 0, got {omega_hat}")
-    if omega_hat >= OMEGA_HAT_MAX:
-        raise JnsError(
-            f"omega_hat {omega_hat:g} is above {OMEGA_HAT_MAX:.3g}, the highest frequency any disk network "
-            "can have: no wave propagates"
-        )
-    if tiles != "auto" and (isinstance(tiles, bool) or not isinstance(tiles, int) or tiles < 1):
-        raise JnsError(f"tiles must be an integer >= 1 or 'auto', got {tiles!r}")
-    check_springs(springs)
-    if not math.isfinite(dt) or dt <= 0:
-        raise JnsError(f"the time step must be > 0, got {dt}")
-    if solver == "lammps" and not 2 * math.pi / omega_hat / dt <= MAX_PERIOD_STEPS:
-        raise JnsError(
-            f"a drive period of omega_hat {omega_hat} at time step {dt} takes more than "
-            f"{MAX_PERIOD_STEPS:.0e} steps: raise omega_hat or dt"
-        )
-    if unwrap not in UNWRAP_MODES:
-        raise JnsError(f"unknown unwrap mode {unwrap!r}: choose slabs or particles")
-    if solver not in SOLVERS:
-        raise JnsError(f"unknown solver {solver!r}: choose lammps or frequency")
 
 
 def stable_time_step(omega_max: float, damping_rate: float) -> float:
