@@ -1,4 +1,5 @@
-"""Damped modes of a packing: the request checks and the choice of solver."""
+"""Damped modes of a packing: the choice of solver and the size checks of a solve (its request's
+own checks: :class:`jns.requests.ModesRequest`)."""
 
 from __future__ import annotations
 

@@ -77,12 +77,13 @@ NEWTON_START = 1e-4  # FIRE's max |F| / P_target where Newton's method takes ove
 NEWTON_ITERATIONS = 15
 CAGE = 3  # a rattler moves with the mean Newton step of its CAGE nearest non-rattlers
 
-# request limits: FIRE on more disks takes days (jns.plan: 2e-4 n^1.5 s); P_HAT_MIN is the
-# lowest P_hat measured to complete for every seed tried (N = 40 to 400, with the restarts of
-# step 5; below it the overlaps near the float resolution of the positions in the largest
-# boxes, jns.packings.physics.MAX_BOX_SIDE); a box narrower than MIN_WIDTH large disks lets
-# disks touch their own periodic images; MIN_PARTICLES, the fewest whose square (cubic) box
-# is at least MIN_WIDTH wide at every P_hat allowed (its densest guess, P_hat 0.5)
+# request limits (checked by jns.requests.PackingRequest): FIRE on more disks takes days
+# (jns.plan: 2e-4 n^1.5 s); P_HAT_MIN is the lowest P_hat measured to complete for every seed
+# tried (N = 40 to 400, with the restarts of step 5; below it the overlaps near the float
+# resolution of the positions in the largest boxes, jns.packings.physics.MAX_BOX_SIDE); a box
+# narrower than MIN_WIDTH large disks lets disks touch their own periodic images;
+# MIN_PARTICLES, the fewest whose square (cubic) box is at least MIN_WIDTH wide at every P_hat
+# allowed (its densest guess, P_hat 0.5)
 MAX_DISKS = 10**6
 MIN_PARTICLES = {2: 10, 3: 26}
 P_HAT_MIN = 1e-5
