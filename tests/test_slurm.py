@@ -1,6 +1,9 @@
-"""The workflow on a real SLURM cluster: a one-node cluster on loopback (tests/cluster/), the
-tiny study through the SLURM executor and the profile of profiles/slurm, and the same study
-run locally (the session's clean run): both routes give identical cubes.
+"""The workflow on a real SLURM cluster: a one-node cluster on loopback (tests/cluster/), part
+of the tiny study through the SLURM executor and the profile of profiles/slurm (every
+simulation stage: packings, modes and their cube, a wave run of each solver), against the same
+files of the study run locally (the session's clean run): both routes give identical files.
+Part, not all: each job through SLURM waits for a status check (the executor's interval grows
+by 10 s while none finishes), so the whole tiny study takes minutes of waiting.
 
 Needs root (the script installs Debian's slurm-wlm and munge when missing, and the cluster's
 config must be /etc/slurm/slurm.conf); skipped otherwise, or with JNS_SKIP_SLURM=1.
@@ -51,6 +54,16 @@ def slurm_cluster(tmp_path):
         assert not Path("/etc/slurm/slurm.conf").exists()
 
 
+TARGETS = [
+    "results/cubes/modes.nc",
+    *(
+        f"results/waves/{solver}/{polarization}/N40_P0.1_seed1_gamma0.1_w1.0.nc"
+        for solver in ("lammps", "frequency")
+        for polarization in ("compression", "shear")
+    ),
+]
+
+
 def completed_jobs(state: Path) -> int:
     log = state / "slurmctld.log"
     return sum(
@@ -74,7 +87,7 @@ def test_tiny_study_through_slurm_equals_the_local_run(
         "2",
     ]
     slurm = subprocess.run(
-        [sys.executable, "-m", "snakemake", *args],
+        [sys.executable, "-m", "snakemake", *args, *TARGETS],
         cwd=routes["slurm"],
         capture_output=True,
         text=True,
@@ -83,13 +96,9 @@ def test_tiny_study_through_slurm_equals_the_local_run(
     seconds = time.monotonic() - start
     assert slurm.returncode == 0, slurm.stdout[-3000:] + slurm.stderr[-3000:]
     jobs = completed_jobs(slurm_cluster) - before
-    assert jobs >= 25, f"only {jobs} jobs ran through SLURM"  # every job but the local target rule
-    cubes = sorted((routes["local"] / "results" / "cubes").glob("**/*.nc"))
-    assert len(cubes) >= 6  # modes, spectra and the parts of the waves cube
-    for local_cube in cubes:
-        through_slurm = xr.load_dataset(routes["slurm"] / local_cube.relative_to(routes["local"]))
-        xr.testing.assert_identical(through_slurm, xr.load_dataset(local_cube))
-    assert (routes["slurm"] / "results" / "claims.md").read_text() == (
-        routes["local"] / "results" / "claims.md"
-    ).read_text()
+    # the modes' 4 packings and 4 jobs, their cube, one LAMMPS and one frequency-domain job
+    assert jobs >= 11, f"only {jobs} jobs ran through SLURM"
+    for target in TARGETS:
+        through_slurm = xr.load_dataset(routes["slurm"] / target)
+        xr.testing.assert_identical(through_slurm, xr.load_dataset(routes["local"] / target))
     print(f"SLURM route: {jobs} jobs in {seconds:.0f} s")
