@@ -30,18 +30,29 @@ def _widen_collapsed(ax) -> None:
             set_(low / 10**0.5, high * 10**0.5)
 
 
+DPI = 150
+
+
 def save(figure, paths) -> None:
-    """Write ``figure`` to every path (format from the suffix), atomically, then close it."""
+    """Write ``figure`` to every path (format from the suffix), atomically, then close it.
+
+    The layout and the tight bounding box are computed once, in one draw at the PNG's
+    resolution; each file then costs one draw (``bbox_inches="tight"`` and the constrained
+    layout would each redo the layout in every save)."""
     for ax in figure.axes:
         ax.tick_params(which="minor", labelsize=6)  # log axes spanning under a decade label minor ticks
         _widen_collapsed(ax)
+    figure.set_dpi(DPI)
+    figure.canvas.draw()
+    figure.set_layout_engine("none")
+    bounds = figure.get_tightbbox(figure.canvas.get_renderer()).padded(plt.rcParams["savefig.pad_inches"])
     for path in map(Path, paths):
         with atomic_output(path) as tmp:
             figure.savefig(
                 tmp,
                 format=path.suffix.lstrip("."),
-                dpi=150,
-                bbox_inches="tight",
+                dpi=DPI,
+                bbox_inches=bounds,
                 metadata={"CreationDate": None} if path.suffix == ".pdf" else None,
             )
     plt.close(figure)
