@@ -61,6 +61,36 @@ def cubic_crystal(cells, dim: int, spacing: float = 1.0, diameter: float = 1.0, 
     return Packing(position=np.mod(position, box), diameter=np.full(len(position), diameter), box=box)
 
 
+# a simple cubic crystal of spacing 1 whose spheres (diameter 1.5) touch their 6 nearest and 12
+# next-nearest neighbours (distance sqrt(2)): the next-nearest springs give it a shear stiffness
+# along [100], which central nearest-neighbour springs alone do not (their transverse branch is 0)
+SC_DIAMETER = 1.5
+SC_STIFFNESS = {0: 6.0, 1: 2.0, 2: 2.0}  # D_bb(q) / (1 - cos q) for a wave along x, polarized along b
+SC_DAMPING = 10.0  # the full dashpots: G(q) / (1 - cos q), the same for every polarization
+
+
+def simple_cubic_branch(axis: int, omega: float, gamma_hat: float, dt: float | None = None) -> complex:
+    """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
+    along x of the simple cubic crystal of SC_DIAMETER polarized along ``axis``: with unit
+    springs on the bonds r to its neighbours (unit normals n) and dashpots on the full relative
+    velocity, D(q) = sum_r (1 - cos q r_x) n n^T and G(q) = sum_r (1 - cos q r_x) I, so that
+    (1 - cos q)(D_b + i omega gamma_hat G) = omega^2: the 2 nearest bonds along x and the 8
+    next-nearest ones with r_x = +-1 (n_x^2 = 1/2, n_y^2 = 1/2 for 4 of them) give D_x = 6,
+    D_y = D_z = 2 and G = 10.
+
+    With ``dt``, the wave of the crystal as velocity Verlet integrates it (LAMMPS' fix nve):
+    x_(n+1) - 2 x_n + x_(n-1) = dt^2 F_n, the dashpots of F_n acting on the half-step velocity
+    (x_n - x_(n-1)) / dt, so omega^2 becomes (2 sin(omega dt / 2) / dt)^2 and i omega in the
+    dashpots (1 - exp(-i omega dt)) / dt."""
+    inertia, rate = omega**2, 1j * omega
+    if dt is not None:
+        inertia, rate = (2 * np.sin(omega * dt / 2) / dt) ** 2, (1 - np.exp(-1j * omega * dt)) / dt
+    cosine = 1 - inertia / (SC_STIFFNESS[axis] + rate * gamma_hat * SC_DAMPING)
+    q = np.arccos(cosine)  # the principal branch: Re q in (0, pi), Im q < 0 (decaying along +x)
+    assert 0 < q.real < np.pi and q.imag < 0
+    return complex(q)
+
+
 ROOT = Path(__file__).resolve().parents[1]
 # a whole study in about 30 s on 2 cores: the workflow tests run it locally and through SLURM
 TINY_CONFIG = """

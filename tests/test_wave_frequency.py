@@ -3,6 +3,7 @@ crystal's channel against its analytic damped branches."""
 
 import numpy as np
 import pytest
+from conftest import SC_DIAMETER, cubic_crystal, simple_cubic_branch
 
 from jns.errors import JnsError
 from jns.space import POLARIZATIONS
@@ -369,32 +370,8 @@ def test_channels_of_one_drive_share_their_first_tiles_elimination_with_the_same
     assert shared.latest is not kept
 
 
-# a simple cubic crystal of spacing 1 whose spheres (diameter 1.5) touch their 6 nearest and 12
-# next-nearest neighbours (distance sqrt(2)): the next-nearest springs give it a shear stiffness
-# along [100], which central nearest-neighbour springs alone do not (their transverse branch is 0)
-SC_DIAMETER = 1.5
-SC_STIFFNESS = {0: 6.0, 1: 2.0, 2: 2.0}  # D_bb(q) / (1 - cos q) for a wave along x, polarized along b
-SC_DAMPING = 10.0  # the full dashpots: G(q) / (1 - cos q), the same for every polarization
-
-
-def _simple_cubic_branch(axis: int, omega: float, gamma_hat: float) -> complex:
-    """The complex wavenumber q = k - i alpha of the damped plane wave u ~ exp(i omega t - i q x)
-    along x of the simple cubic crystal of SC_DIAMETER polarized along ``axis``: with unit
-    springs on the bonds r to its neighbours (unit normals n) and dashpots on the full relative
-    velocity, D(q) = sum_r (1 - cos q r_x) n n^T and G(q) = sum_r (1 - cos q r_x) I, so that
-    (1 - cos q)(D_b + i omega gamma_hat G) = omega^2: the 2 nearest bonds along x and the 8
-    next-nearest ones with r_x = +-1 (n_x^2 = 1/2, n_y^2 = 1/2 for 4 of them) give D_x = 6,
-    D_y = D_z = 2 and G = 10."""
-    cosine = 1 - omega**2 / (SC_STIFFNESS[axis] + 1j * omega * gamma_hat * SC_DAMPING)
-    q = np.arccos(cosine)  # the principal branch: Re q in (0, pi), Im q < 0 (decaying along +x)
-    assert 0 < q.real < np.pi and q.imag < 0
-    return complex(q)
-
-
 @pytest.fixture(scope="module")
 def simple_cubic():
-    from conftest import cubic_crystal
-
     return cubic_crystal(cells=3, dim=3, diameter=SC_DIAMETER)
 
 
@@ -418,7 +395,7 @@ def test_a_simple_cubic_channel_carries_the_damped_branches_of_its_crystal(simpl
         assert np.linalg.norm(state.displacement - exact) <= 1e-10 * np.linalg.norm(exact)
         wall = state.displacement[channel.wall]
         assert np.all(wall[:, axis] == -1j * drive) and np.all(np.delete(wall, axis, axis=1) == 0)
-        q = _simple_cubic_branch(axis, omega, gamma_hat)
+        q = simple_cubic_branch(axis, omega, gamma_hat)
         usable = (x0 < state.absorber_start) & ~channel.wall
         paper, _ = measure(x0, state.amplitude, state.phase, polarization, omega, drive, usable)
         slabs = slab_fields(x0, state.displacement, slab_width(q.real), usable)
@@ -449,7 +426,7 @@ def test_a_3d_wave_run_in_the_frequency_domain_measures_the_crystal_branches(sim
         simple_cubic, ("compression", "shear", 2), gamma_hat, omega, Settings(solver="frequency")
     )
     for axis, (polarization, result) in enumerate(results.items()):
-        a, q = result.attrs, _simple_cubic_branch(axis, omega, gamma_hat)
+        a, q = result.attrs, simple_cubic_branch(axis, omega, gamma_hat)
         assert result.amplitude.shape == (result.channel.n, 3)
         for suffix in ("", "_coherent"):
             assert a[f"k_hat{suffix}"] == pytest.approx(q.real, rel=0.01), (polarization, suffix)
@@ -461,34 +438,3 @@ def test_a_3d_wave_run_in_the_frequency_domain_measures_the_crystal_branches(sim
     assert (shear_y["tiles"], shear_y["n_fit"]) == (shear_z["tiles"], shear_z["n_fit"])
     for name in ("k_hat", "alpha_hat", "estimated_k_hat", "estimated_alpha_hat"):
         assert shear_y[name] == pytest.approx(shear_z[name], rel=1e-12), name
-
-
-def test_a_3d_packing_is_refused_by_the_lammps_solver_before_any_work(
-    simple_cubic, tmp_path, capsys, monkeypatch
-):
-    """The LAMMPS bond style is 2D: a 3D packing is one line and exit 2 from jns wave, and a
-    JnsError from the Python runs, before the channel, the stability check or LAMMPS."""
-    from jns import cli
-    from jns.io import write_packing
-    from jns.waves import run as wave_run
-    from jns.waves.run import run_sweep, run_waves
-
-    def no_work(*args, **kwargs):
-        raise AssertionError("work before the refusal")
-
-    monkeypatch.setattr(wave_run, "ChannelCache", no_work)
-    with pytest.raises(JnsError, match="the LAMMPS wave solver is 2D"):
-        run_waves(simple_cubic, ("compression",), 0.1, 0.5, Settings(solver="lammps"))
-    with pytest.raises(JnsError, match="the LAMMPS wave solver is 2D"):
-        next(run_sweep(simple_cubic, ("compression",), [(0.1, 0.5)], Settings(solver="lammps")))
-    packing, out = tmp_path / "sc.nc", tmp_path / "out"
-    write_packing(simple_cubic, packing, {"command": "test"})
-    out.mkdir()
-    capsys.readouterr()
-    request = (
-        f"wave {packing} --polarization compression --gamma-hat 0.1 --omega-hat 0.5 --out {out / 'c.nc'}"
-    )
-    assert cli.main(request.split()) == 2
-    error = capsys.readouterr().err
-    assert "the LAMMPS wave solver is 2D" in error and len(error.strip().splitlines()) == 1, error
-    assert not list(out.iterdir())

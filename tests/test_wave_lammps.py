@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import cubic_crystal
 
 from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
@@ -180,3 +181,114 @@ def test_an_error_inside_the_dft_callback_stops_the_run_and_is_raised(packings, 
             tile_channel(packings[(0.1, 1)], 2), "compression", 0.1, 0.5, amplitude=1e-3, max_steps=10**6
         )
     assert len(calls) == 1  # LAMMPS stopped at once, not at the end of the run
+
+
+@pytest.fixture(scope="module")
+def tile_3d():
+    """A jammed tile of 60 spheres at P_hat = 0.1 (a cube of side 4.4)."""
+    from jns.packings.generator import generate_packing
+
+    return generate_packing(60, 0.1, 1, dim=3)
+
+
+@pytest.mark.parametrize("springs", ["unstressed", "stressed"])
+def test_lammps_spring_and_dashpot_forces_in_3d_are_the_modes_matrices(tile_3d, springs):
+    """3D: (F(u) - F(-u)) / 2 = -K' u and the dashpot force -gamma_hat Gamma' v in the 3 i + axis
+    layout, bonds across both periodic sides (y and z: ghost partners) included."""
+    channel = tile_channel(tile_3d, 3)
+    rng = np.random.default_rng(4)
+    u, velocity = 1e-5 * rng.standard_normal((channel.n, 3)), rng.standard_normal((channel.n, 3))
+    system = ChannelSystem(channel, springs, gamma_hat=0.37)
+    try:
+        base = system.forces()
+        system.set_positions(channel.position + u)
+        plus = system.forces()
+        system.set_positions(channel.position - u)
+        minus = system.forces()
+        system.set_positions(channel.position)
+        system.set_velocities(velocity)
+        system.lmp.command("run 0 post no")
+        damped = system.forces() - base
+    finally:
+        system.close()
+    expected = -(stiffness_matrix(channel.contacts, channel.n, springs) @ u.ravel()).reshape(-1, 3)
+    assert np.linalg.norm(0.5 * (plus - minus) - expected) <= 1e-8 * np.linalg.norm(expected)
+    drag = -0.37 * (damping_matrix(channel.contacts, channel.n) @ velocity.ravel()).reshape(-1, 3)
+    assert np.abs(damped - drag).max() <= 1e-12 * np.abs(drag).max()
+    assert all(np.any(channel.contacts.shift[:, axis] != 0) for axis in (1, 2))
+    if springs == "unstressed":
+        assert np.abs(base).max() < 1e-12
+
+
+def _fitted_crystal_wave(channel, polarization, axis, gamma_hat, omega, drive=1e-3):
+    """The LAMMPS run of ``channel`` driven along ``axis`` and its per-particle fit (Appendix B)."""
+    from conftest import SC_STIFFNESS
+
+    from jns.waves.fits import measure
+    from jns.waves.lammps import drive_channel
+
+    # the time gate moves with the undamped branch's group velocity D sin k / (2 omega)
+    k = np.arccos(1 - omega**2 / SC_STIFFNESS[axis])
+    speed = SC_STIFFNESS[axis] * np.sin(k) / (2 * omega)
+    run = drive_channel(channel, polarization, gamma_hat, omega, amplitude=drive, expected_speed=speed)
+    usable = run.n_cycles >= PROTOCOL.n_min
+    fit, _ = measure(channel.position[:, 0], run.amplitude, run.phase, polarization, omega, drive, usable)
+    return run, fit
+
+
+@pytest.mark.parametrize("axis, polarization", [(0, "compression"), (1, "shear")])
+def test_a_lammps_simple_cubic_channel_carries_the_damped_branch_its_integrator_makes(axis, polarization):
+    """3D, the time domain: a channel of 40 tiles of a 3 x 3 x 3 simple cubic crystal, driven at
+    omega_hat = 1 with gamma_hat = 0.2, carries the damped plane wave of its branch as velocity
+    Verlet integrates it (conftest.simple_cubic_branch with the run's dt): the paper's fit gives
+    its k and alpha to 0.3% (measured 0.04% and 0.14% at most: what is left is the start-up
+    transient in windows of 7 to 13 periods), with no transverse motion. The continuous-time
+    branch lies 0.3% away in k and 1.2% (compression) and 2.2% (shear) in alpha: the dashpots
+    acting on the half-step velocity, a lag of dt / 2, stiffen the network by
+    gamma_hat omega^2 G dt / 2, which the test resolves."""
+    from conftest import SC_DIAMETER, simple_cubic_branch
+
+    gamma_hat, omega = 0.2, 1.0
+    channel = tile_channel(cubic_crystal(3, 3, diameter=SC_DIAMETER), 40)
+    run, fit = _fitted_crystal_wave(channel, polarization, axis, gamma_hat, omega)
+    q = simple_cubic_branch(axis, omega, gamma_hat, run.dt)
+    assert run.arrival == "front" and fit["n_fit"] > 200
+    assert fit["k_hat"] == pytest.approx(q.real, rel=0.003)
+    assert fit["alpha_hat"] == pytest.approx(-q.imag, rel=0.003)
+    assert fit["transverse_ratio"] < 1e-5
+    continuous = simple_cubic_branch(axis, omega, gamma_hat)
+    assert abs(fit["alpha_hat"] / -continuous.imag - 1) > 0.01
+
+
+def test_a_lammps_drive_along_z_is_the_drive_along_y_turned():
+    """The second shear polarization (axis 2): the crystal's displacements under a drive along
+    z are those under a drive along y with y and z exchanged (its y <-> z symmetry), to the
+    round-off of positions up to 18 d (1e-15 measured, on displacements of 1e-3)."""
+    from conftest import SC_DIAMETER
+
+    from jns.waves.lammps import drive_channel
+
+    channel = tile_channel(cubic_crystal(3, 3, diameter=SC_DIAMETER), 6)
+    runs = [
+        drive_channel(channel, polarization, 0.2, 1.0, amplitude=1e-3, max_steps=400)
+        for polarization in ("shear", 2)
+    ]
+    y_drive, z_drive = (run.displacement for run in runs)
+    assert np.abs(y_drive[:, 1]).max() > 1e-4
+    np.testing.assert_allclose(y_drive[:, [0, 2, 1]], z_drive, rtol=0, atol=1e-13)
+
+
+def test_both_solvers_give_the_same_wave_on_a_3d_tile(tile_3d):
+    """Compression at 1.9 omega_c (the 60-sphere tile, P_hat = 0.1, gamma_hat = 0.1) on one
+    channel of 24 tiles: over the fit region of both, the LAMMPS amplitudes and phases equal
+    the frequency-domain steady state within 1% (relative L2; measured 0.5%), and their
+    coherent k_hat and alpha_hat agree within 3% (measured 0.3% and 1.6%), as in 2D."""
+    steady = run_wave(tile_3d, "compression", 0.1, 0.6, tiles=24, solver="frequency")
+    lammps = run_wave(tile_3d, "compression", 0.1, 0.6, tiles=24)
+    assert lammps.amplitude.shape == (lammps.channel.n, 3) and lammps.attrs["arrival"] == "front"
+    region = lammps.in_fit & steady.in_fit
+    assert region.sum() > 100
+    exact, measured = ((run.amplitude * np.exp(1j * run.phase))[region, 0] for run in (steady, lammps))
+    assert np.linalg.norm(measured - exact) < 0.01 * np.linalg.norm(exact)
+    for name in ("alpha_hat_coherent", "k_hat_coherent"):
+        assert lammps.attrs[name] == pytest.approx(steady.attrs[name], rel=0.03), name

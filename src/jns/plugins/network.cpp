@@ -3,14 +3,14 @@
 // Each bond (i, j) is a linear spring with energy K (r - r0)^2 (bond_coeff type K r0, as
 // bond_style harmonic) plus a dashpot on the full relative velocity,
 //   F_i -= gamma (v_i - v_j),  F_j += gamma (v_i - v_j),
-// i.e. the force -gamma Gamma' v, Gamma' = L (x) I_2. This loop mirrors the one definition of the
+// i.e. the force -gamma Gamma' v, Gamma' = L (x) I_dim. This loop mirrors the one definition of the
 // dashpots, jns.matrices.damping_blocks (model "full", block I per contact), which the modes and
 // the frequency-domain solver assemble; tests/test_wave_lammps.py checks the forces LAMMPS
 // computes against -gamma jns.matrices.damping_matrix v. Ghost partners use their
 // ghost velocities (comm_modify vel yes is required) and their forces return through LAMMPS'
 // reverse communication, so it runs in parallel too. The energy is the springs' only; the
 // virial is that of the spring forces (the dashpots' is left out).
-// Two-dimensional systems only.
+// Two- and three-dimensional systems: the loop is compiled for each (2D: z untouched).
 // Built and loaded by jns.lammps_session.load_plugin (LAMMPS `plugin load`).
 
 #include "atom.h"
@@ -69,7 +69,6 @@ class BondJnsNetwork : public Bond {
 
   void init_style() override
   {
-    if (domain->dimension != 2) error->all(FLERR, "bond_style jns/network is for 2d systems");
     if (gamma > 0.0 && !comm->ghost_velocity)
       error->all(FLERR, "bond_style jns/network with gamma > 0 needs comm_modify vel yes");
   }
@@ -77,15 +76,16 @@ class BondJnsNetwork : public Bond {
   void compute(int eflag, int vflag) override
   {
     ev_init(eflag, vflag);
-    if (gamma > 0.0)
-      loop<true>();
+    const bool damped = gamma > 0.0;
+    if (domain->dimension == 3)
+      damped ? loop<3, true>() : loop<3, false>();
     else
-      loop<false>();
+      damped ? loop<2, true>() : loop<2, false>();
   }
 
-  // 2D (dimension 2: z positions and forces stay 0); DAMPED a compile-time switch, so the
-  // undamped loop is the plain spring loop
-  template <bool DAMPED> void loop()
+  // DIM the components (2: z positions and forces stay 0) and DAMPED compile-time switches, so
+  // the undamped loop is the plain spring loop and the 2D one does the 2D arithmetic only
+  template <int DIM, bool DAMPED> void loop()
   {
     double **x = atom->x;
     double **v = atom->v;
@@ -99,27 +99,26 @@ class BondJnsNetwork : public Bond {
       const int i1 = bondlist[n][0];
       const int i2 = bondlist[n][1];
       const int type = bondlist[n][2];
-      const double delx = x[i1][0] - x[i2][0];
-      const double dely = x[i1][1] - x[i2][1];
-      const double r = sqrt(delx * delx + dely * dely);
+      double del[3] = {x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], 0.0};
+      double rsq = del[0] * del[0] + del[1] * del[1];
+      if (DIM == 3) {
+        del[2] = x[i1][2] - x[i2][2];
+        rsq += del[2] * del[2];
+      }
+      const double r = sqrt(rsq);
       const double dr = r - r0[type];
       const double rk = k[type] * dr;
       const double fbond = r > 0.0 ? -2.0 * rk / r : 0.0;
-      double fx = delx * fbond;
-      double fy = dely * fbond;
-      if (DAMPED) {
-        fx -= gamma * (v[i1][0] - v[i2][0]);
-        fy -= gamma * (v[i1][1] - v[i2][1]);
+      double fb[DIM];
+      for (int a = 0; a < DIM; a++) {
+        fb[a] = del[a] * fbond;
+        if (DAMPED) fb[a] -= gamma * (v[i1][a] - v[i2][a]);
       }
-      if (newton_bond || i1 < nlocal) {
-        f[i1][0] += fx;
-        f[i1][1] += fy;
-      }
-      if (newton_bond || i2 < nlocal) {
-        f[i2][0] -= fx;
-        f[i2][1] -= fy;
-      }
-      if (evflag) ev_tally(i1, i2, nlocal, newton_bond, rk * dr, fbond, delx, dely, 0.0);
+      if (newton_bond || i1 < nlocal)
+        for (int a = 0; a < DIM; a++) f[i1][a] += fb[a];
+      if (newton_bond || i2 < nlocal)
+        for (int a = 0; a < DIM; a++) f[i2][a] -= fb[a];
+      if (evflag) ev_tally(i1, i2, nlocal, newton_bond, rk * dr, fbond, del[0], del[1], del[2]);
     }
   }
 

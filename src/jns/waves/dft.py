@@ -1,7 +1,7 @@
 """On-the-fly, gated single-frequency DFT of particle displacements (the paper's Appendix A).
 
-Each particle accumulates C = sum_n Q[n] u[n] exp(-i omega t_n) for both components with O(1)
-memory. The gate Q opens for a bulk particle at the first sample where both (i) the time gate
+Each particle accumulates C = sum_n Q[n] u[n] exp(-i omega t_n) for each of its ``dim``
+components (x, y[, z]) with O(1) memory. The gate Q opens for a bulk particle at the first sample where both (i) the time gate
 t > x0 / (c0 eps_arr) and (ii) the motion gate |u| > trigger, on component ``gate_component``
 (0 = x as in the paper; the drive's component for shear waves), hold simultaneously (motion
 before the time gate, from the fast transient launched at t = 0, does not count); it then
@@ -37,7 +37,7 @@ def drive_timing(omega: float, dt_max: float, samples_per_period: int = 32) -> t
 
 @dataclass
 class GatedDFT:
-    """Accumulators for ``x0.size`` particles; feed :meth:`add` with displacements (n, 2)."""
+    """Accumulators for ``x0.size`` particles; feed :meth:`add` with displacements (n, ``dim``)."""
 
     x0: np.ndarray
     omega: float
@@ -49,6 +49,7 @@ class GatedDFT:
     stride: int = 1
     eps_arrival: float = 1.2
     gate_component: int = 0
+    dim: int = 2
     period_steps: int = field(init=False)
     onset_step: np.ndarray = field(init=False)
     n_cycles: np.ndarray = field(init=False)
@@ -68,8 +69,8 @@ class GatedDFT:
         self._n_waiting = int((self.onset_step < 0).sum())
         self._period_end = np.where(self.wall, self.period_steps - self.stride, -1).astype(np.int64)
         self.open_step = self.onset_step.copy()  # when the gates opened (onset minus the delay)
-        self._complete = np.zeros((n, 2), dtype=complex)
-        self._current = np.zeros((n, 2), dtype=complex)
+        self._complete = np.zeros((n, self.dim), dtype=complex)
+        self._current = np.zeros((n, self.dim), dtype=complex)
         self.n_cycles = np.zeros(n, dtype=np.int64)
 
     def add(self, step: int, displacement: np.ndarray) -> None:

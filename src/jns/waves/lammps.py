@@ -10,8 +10,10 @@ velocity, -gamma_hat (v_i - v_j), in one loop: the mirror of ``jns.matrices.damp
 
 Bonds share a type when their rest lengths are equal to the last bit (copies of one contact
 in different tiles mostly are), so the rest length is exact for every bond. Atom i of the
-channel is LAMMPS atom i + 1; atom sorting is off so arrays keep that order. The bond style,
-and so this solver, is 2D (:func:`check_dimension`); the frequency solver takes 3D channels.
+channel is LAMMPS atom i + 1; atom sorting is off so arrays keep that order. The channel's
+dimension is LAMMPS' (``dimension 2`` or ``3``): disks in a slab of unit thickness in z, or
+spheres periodic across y and z; a drive is along x (compression) or a transverse axis
+(:func:`jns.space.polarization_axis`: shear, y, or the axis 2, z, in 3D).
 """
 
 from __future__ import annotations
@@ -25,25 +27,15 @@ from pathlib import Path
 
 import numpy as np
 
-from jns.errors import JnsError
 from jns.lammps_session import load_plugin, new_lammps, stop_on_signal, template
 from jns.matrices import check_springs, rest_lengths
-from jns.space import POLARIZATIONS
+from jns.space import polarization_axis
 from jns.waves.channel import Channel
 from jns.waves.dft import GatedDFT, drive_timing
 from jns.waves.protocol import PROTOCOL, Protocol
 
 BOND_K = 0.5  # = kappa / 2
 BOND_STYLES = ("jns/network", "harmonic")  # harmonic: the same springs without dashpots (benchmark baseline)
-DIMENSION = 2  # of bond_style jns/network (src/jns/plugins/network.cpp) and of the channel's data file
-
-
-def check_dimension(dim: int) -> None:
-    """Refuse a packing or channel of another dimension than the bond style's (2D)."""
-    if dim != DIMENSION:
-        raise JnsError(
-            f"the LAMMPS wave solver is 2D (bond_style jns/network): a {dim}D packing needs --solver frequency"
-        )
 
 
 def _num(value) -> str:
@@ -58,7 +50,9 @@ def bond_types(channel: Channel, springs: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _data_file(channel: Channel, types: np.ndarray, n_types: int) -> str:
-    margin = 2.0
+    margin, dim = 2.0, channel.dim
+    # a 2D channel is a slab of unit thickness in z (periodic, as LAMMPS requires in 2D)
+    z_side = f"0.0 {_num(channel.box[2])}" if dim == 3 else "-0.5 0.5"
     lines = [
         "jns wave channel",
         "",
@@ -69,12 +63,13 @@ def _data_file(channel: Channel, types: np.ndarray, n_types: int) -> str:
         "",
         f"{_num(-margin)} {_num(channel.box[0] + margin)} xlo xhi",
         f"0.0 {_num(channel.box[1])} ylo yhi",
-        "-0.5 0.5 zlo zhi",
+        f"{z_side} zlo zhi",
         "",
         "Atoms # bond",
         "",
     ]
-    lines += [f"{k + 1} 1 1 {_num(x)} {_num(y)} 0.0" for k, (x, y) in enumerate(channel.position)]
+    xyz = channel.position if dim == 3 else np.column_stack([channel.position, np.zeros(channel.n)])
+    lines += [f"{k + 1} 1 1 {' '.join(map(_num, row))}" for k, row in enumerate(xyz)]
     lines += ["", "Bonds", ""]
     lines += [
         f"{b + 1} {t} {i + 1} {j + 1}"
@@ -95,7 +90,6 @@ class ChannelSystem:
         bond_style: str = "jns/network",
         threads: int = 1,
     ):
-        check_dimension(channel.dim)
         check_springs(springs)
         if bond_style not in BOND_STYLES or (bond_style == "harmonic" and gamma_hat != 0):
             raise ValueError(f"bond style {bond_style!r} with gamma_hat {gamma_hat}")
@@ -114,6 +108,7 @@ class ChannelSystem:
             self.lmp.commands_string(
                 template(
                     "channel",
+                    dimension=channel.dim,
                     data_file=str(data),
                     coeff_file=str(coeffs),
                     bond_style=bond_style,
@@ -125,7 +120,7 @@ class ChannelSystem:
 
     def _atoms(self, name: str) -> np.ndarray:
         nlocal = self.lmp.extract_global("nlocal")
-        return self.lmp.numpy.extract_atom(name)[:nlocal, :2]
+        return self.lmp.numpy.extract_atom(name)[:nlocal, : self.channel.dim]
 
     def set_positions(self, position: np.ndarray) -> None:
         self._atoms("x")[:] = position
@@ -139,7 +134,7 @@ class ChannelSystem:
 
     def positions(self) -> np.ndarray:
         x = self._atoms("x").copy()
-        x[:, 1] = np.mod(x[:, 1], self.channel.box[1])
+        x[:, 1:] = np.mod(x[:, 1:], self.channel.box[1:])  # y (and z): periodic
         return x
 
     def velocities(self) -> np.ndarray:
@@ -154,7 +149,7 @@ class ChannelSystem:
 
 @dataclass
 class DrivenRun:
-    """What a driven run measured: per-particle DFT amplitudes and phases (N, 2) with the
+    """What a driven run measured: per-particle DFT amplitudes and phases (N, dim) with the
     completed cycles, the displacement at the last step, and the run's bookkeeping.
 
     ``arrival`` says how the run ended: ``front`` (the gated front reached the target),
@@ -195,7 +190,8 @@ def drive_channel(
     progress_seconds: float = 10.0,
 ) -> DrivenRun:
     """Drive the wall at omega_hat with displacement ``amplitude`` sin(omega t) along x
-    (compression) or y (shear) and accumulate the gated DFT (``jns.waves.dft``) until the wave has
+    (compression) or a transverse axis (``polarization``: :func:`jns.space.polarization_axis`)
+    and accumulate the gated DFT (``jns.waves.dft``) until the wave has
     reached the protocol's arrival fraction of the channel.
 
     The time step is the largest at most the protocol's dt that makes the drive period a whole
@@ -210,8 +206,7 @@ def drive_channel(
     velocity) would have arrived: coupling to faster waves can open the gates ahead of a slow
     shear wave. ``max_steps`` defaults to the time a front at speed 0.02 would need.
     """
-    check_dimension(channel.dim)
-    component = POLARIZATIONS[polarization]
+    component = polarization_axis(polarization, channel.dim)
     dt, stride, period_steps = drive_timing(omega_hat, protocol.dt, samples_per_period)
     target = protocol.arrival_fraction * channel.box[0]
     max_steps = math.ceil(target / (0.02 * dt)) if max_steps is None else max_steps
@@ -284,6 +279,7 @@ def _gated_dft(
         delay_periods=protocol.n_delay,
         stride=stride,
         gate_component=component,
+        dim=channel.dim,
     )
 
 
@@ -291,24 +287,26 @@ def _drive_wall(lmp, channel: Channel, component: int, amplitude: float, period:
     """The wall moved as ``amplitude`` sin(2 pi t / ``period``) along ``component``, the fixed end
     held, the free particles integrated by velocity Verlet."""
     for name, mask in (("wall", channel.wall), ("fixed", channel.fixed)):
-        lmp.command(f"group {name} id " + " ".join(str(k + 1) for k in np.flatnonzero(mask)))
+        ids = " ".join(str(k + 1) for k in np.flatnonzero(mask))
+        # a crystal's end can lie clear of the last plane: no particle held there
+        lmp.command(f"group {name} id {ids}" if ids else f"group {name} empty")
     lmp.command("group free subtract all wall fixed")
     lmp.command("fix integrate free nve")
-    wiggle = [0.0, 0.0]
+    wiggle = [0.0, 0.0, 0.0]
     wiggle[component] = amplitude
-    lmp.command(f"fix drive wall move wiggle {_num(wiggle[0])} {_num(wiggle[1])} 0 {_num(period)}")
+    lmp.command(f"fix drive wall move wiggle {' '.join(map(_num, wiggle))} {_num(period)}")
 
 
 class _Sampler:
     """The ``fix external`` callback of a driven run: each sample's displacements from the
-    initial positions (y unwrapped across the periodic side) into the gated DFT. ctypes prints
+    initial positions (unwrapped across the periodic sides, y and z) into the gated DFT. ctypes prints
     and drops what a callback raises, and LAMMPS would go on: an error is kept in ``stopped``
     and LAMMPS stopped, for the run to raise it (signals: stop_on_signal)."""
 
     def __init__(self, channel: Channel, dft: GatedDFT, lmp):
-        self.x0, self.side_y, self.dft, self.lmp = channel.position, channel.box[1], dft, lmp
+        self.x0, self.sides, self.dft, self.lmp = channel.position, channel.box[1:], dft, lmp
         self.in_order = np.arange(1, len(self.x0) + 1)
-        self.last: np.ndarray | None = None  # the latest displacements (N, 2)
+        self.last: np.ndarray | None = None  # the latest displacements (N, dim)
         self.stopped: list[BaseException] = []
 
     def sample(self, _caller, step, nlocal, tag, x, _force) -> None:
@@ -316,14 +314,15 @@ class _Sampler:
             if self.stopped:
                 return
             x0 = self.x0
+            dim = x0.shape[1]
             if nlocal == len(x0) and np.array_equal(
                 tag, self.in_order
             ):  # atoms in tag order (sorting is off)
-                u = x[:, :2] - x0
+                u = x[:, :dim] - x0
             else:
-                u = np.empty((nlocal, 2))
-                u[tag - 1] = x[:, :2] - x0[tag - 1]
-            u[:, 1] -= self.side_y * np.round(u[:, 1] / self.side_y)  # y is periodic
+                u = np.empty((nlocal, dim))
+                u[tag - 1] = x[:, :dim] - x0[tag - 1]
+            u[:, 1:] -= self.sides * np.round(u[:, 1:] / self.sides)  # y (and z) are periodic
             self.dft.add(int(step), u)
             self.last = u
         except BaseException as err:

@@ -321,7 +321,7 @@ def run_waves(
     cache: ChannelCache | None = None,
 ) -> dict[str, WaveResult]:
     """Drive channels tiled from ``packing`` along each of ``polarizations`` and fit their waves
-    (request already validated; a 3D packing needs the frequency solver).
+    (request already validated; either solver takes a 2D or a 3D packing).
 
     Each polarization gets the channel of its own plan (``--tiles auto``: shear waves are
     shorter than compression waves), the same for both solvers. The frequency solver factorises
@@ -329,7 +329,6 @@ def run_waves(
     fixed ``tiles``). ``cache`` (a sweep's) gives the channels; the results do not depend on it.
     The settings' ``protocol`` sets the gates, filters, channel sizing and the largest time step.
     """
-    check_solver_dimension(packing, settings.solver)
     start = time.perf_counter()
     cache = cache or ChannelCache(packing)
     drive = Drive(gamma_hat, omega_hat, drive_amplitude(cache.record["P_hat"]))
@@ -378,15 +377,6 @@ def run_waves(
             attrs,
         )
     return results
-
-
-def check_solver_dimension(packing: Packing, solver: str) -> None:
-    """Refuse a packing the ``solver`` cannot drive: LAMMPS' network is 2D
-    (:func:`jns.waves.lammps.check_dimension`); the frequency solver takes 2D and 3D."""
-    if solver == "lammps":
-        from jns.waves.lammps import check_dimension
-
-        check_dimension(len(packing.box))
 
 
 def run_record(packing: Packing, record: dict, drive: Drive, settings: Settings, dt_stable: float) -> dict:
@@ -535,7 +525,6 @@ def run_sweep(
     :class:`ChannelCache` (the same results as separate runs): (index in ``drives``, results),
     the lowest omega_hat (the longest channels) first, so that the first channels built serve
     the later ones. Every drive's stability is checked before the first run."""
-    check_solver_dimension(packing, settings.solver)
     cache = ChannelCache(packing)
     for gamma_hat, omega_hat in drives:
         cache.check_stability(gamma_hat, omega_hat, settings.dt, settings.springs)
