@@ -19,6 +19,17 @@ from jns.modes.spectrum import (
 )
 
 
+def _crystal_spectra(crystal, gamma_hat, polarizations, k_max, omegas):
+    """:func:`jns.modes.spectrum.measure_spectra` of ``crystal``'s unstressed springs and full dashpots."""
+    from jns.modes.spectrum import measure_spectra
+
+    contacts = crystal.contacts()
+    stiffness, damping = stiffness_matrix(contacts, crystal.n), damping_matrix(contacts, crystal.n)
+    return measure_spectra(
+        stiffness, damping, crystal.position, crystal.box, gamma_hat, polarizations, k_max, omegas
+    )
+
+
 @pytest.mark.parametrize("polarization", ["compression", "shear"])
 @pytest.mark.parametrize("gamma_hat", [0.05, 0.0])
 def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization, gamma_hat):
@@ -27,17 +38,9 @@ def test_crystal_lines_are_the_exact_damped_bloch_modes(polarization, gamma_hat)
     the broadening taken out exactly, and the damping part d beta / d gamma_hat = Gamma'(k) / 2."""
     spacing = 0.98
     crystal = triangular_crystal(rows=8, cols=8, spacing=spacing)
-    contacts = crystal.contacts()
-    found = measure_spectrum(
-        stiffness_matrix(contacts, crystal.n),
-        damping_matrix(contacts, crystal.n),
-        crystal.position,
-        crystal.box,
-        gamma_hat,
-        polarization,
-        k_max=3.0,
-        omegas=np.linspace(0.05, 2.5, 2000),
-    )
+    found = _crystal_spectra(crystal, gamma_hat, [polarization], 3.0, np.linspace(0.05, 2.5, 2000))[
+        polarization
+    ]
     k = found.k[0][np.isfinite(found.k[0])]
     near, far = 1 - np.cos(k * spacing), 1 - np.cos(k * spacing / 2)
     branch = 2 * near + far if polarization == "compression" else 3 * far
@@ -55,8 +58,7 @@ def test_3d_plane_waves_are_the_bloch_waves_of_a_simple_cubic_crystal(polarizati
     """Spheres on a simple cubic lattice (a = 1, diameter 1.45: 6 nearest and 12 next-nearest
     contacts) in a 3 x 4 x 5 box: a plane wave along an axis, polarized along it or along the
     next axis, is an exact eigenvector of K' (omega^2 = 6 or 2 (1 - cos k a)) and of the full
-    dashpots' Gamma' (10 (1 - cos k a)) in the 3 i + axis layout. The spectra themselves are
-    not measured in 3D yet: refused in one line."""
+    dashpots' Gamma' (10 (1 - cos k a)) in the 3 i + axis layout."""
     crystal = cubic_crystal((3, 4, 5), 3, 1.0, 1.45)
     contacts = crystal.contacts()
     stiffness, damping = stiffness_matrix(contacts, crystal.n), damping_matrix(contacts, crystal.n)
@@ -68,10 +70,57 @@ def test_3d_plane_waves_are_the_bloch_waves_of_a_simple_cubic_crystal(polarizati
         weight = 1 - np.cos(k)
         np.testing.assert_allclose(stiffness @ waves, branch * weight * waves, atol=1e-12)
         np.testing.assert_allclose(damping @ waves, 10 * weight * waves, atol=1e-12)
-    with pytest.raises(JnsError, match="2D packings only"):
-        measure_spectrum(stiffness, damping, crystal.position, crystal.box, 0.1, polarization, 2.0)
-    with pytest.raises(JnsError, match="2D packings only"):
-        check_spectrum_size(crystal.n, crystal.box, 2.0, 300)
+
+
+def _tetragonal_branch(direction: int, axis: int, c: float) -> float:
+    """D_bb(k) / (1 - cos k r_d) of a tetragonal crystal of spacings (1, 1, c) whose unit springs
+    join each sphere to its 6 nearest neighbours and to the 12 at (+-1, +-1, 0), (+-1, 0, +-c)
+    and (0, +-1, +-c), for k along ``direction`` and the displacement along ``axis``:
+    D(k) = sum_r (1 - cos k . r) n n^T. Along x, the bonds with r_x = +-1 count: the 2 nearest
+    (n_x^2 = 1), 4 in the xy plane (n_x^2 = n_y^2 = 1/2) and 4 in the xz plane (n_x^2 = 1 / l^2,
+    n_z^2 = c^2 / l^2, l^2 = 1 + c^2); y likewise; along z, those with r_z = +-c: 2 nearest and
+    the 8 of the xz and yz planes. The full dashpots' G(k) is 10 (1 - cos k . r) for all."""
+    l2 = 1 + c * c
+    if direction == 2:
+        return 2 + 8 * c * c / l2 if axis == 2 else 4 / l2
+    if axis == direction:
+        return 4 + 4 / l2
+    return 4 * c * c / l2 if axis == 2 else 2.0
+
+
+def test_3d_crystal_lines_are_the_exact_damped_bloch_modes_along_every_axis():
+    """3D: a tetragonal crystal (simple cubic stretched to c = 1.05 along z, diameter 1.5, so
+    that every branch differs: _tetragonal_branch) in a 3 x 4 x 5 cell box. For k along x, y
+    and z and each of the three polarizations (compression, shear and 2: the second shear, whose
+    axes turn with k: shear along y, z, x; 2 along z, x, y), Omega^2 = D_bb(k) and the half
+    width beta = gamma_hat G(k) / 2 of the line, and the damping part G(k) / 2, to 1e-8
+    (round-off measured); no average, the box is not a cube."""
+    from jns.packings.physics import Packing
+
+    c, gamma_hat = 1.05, 0.05
+    cubic = cubic_crystal((3, 4, 5), 3, 1.0, 1.5)
+    stretch = np.array([1.0, 1.0, c])
+    crystal = Packing(position=cubic.position * stretch, diameter=cubic.diameter, box=cubic.box * stretch)
+    assert len(crystal.contacts().i) == 9 * crystal.n  # 18 contacts each
+    polarizations = ["compression", "shear", 2]
+    found = _crystal_spectra(crystal, gamma_hat, polarizations, 4.5, np.linspace(0.05, 3.6, 500))
+    turns = {"compression": "xyz", "shear": "yzx", 2: "zxy"}
+    for polarization, spectrum in found.items():
+        assert (
+            spectrum.directions == ["x", "y", "z"] and "".join(spectrum.displacement) == turns[polarization]
+        )
+        for d in range(3):
+            k = spectrum.k[d][np.isfinite(spectrum.k[d])]
+            weight = 1 - np.cos(k * stretch[d])  # k . r of the nearest bond along d
+            axis = "xyz".index(spectrum.displacement[d])
+            assert len(k) == (2, 2, 3)[d]
+            lines = {name: spectrum.table(name)[d, : len(k)] for name in ("omega", "beta", "damping", "r2")}
+            np.testing.assert_allclose(
+                lines["omega"], np.sqrt(_tetragonal_branch(d, axis, c) * weight), rtol=1e-8
+            )
+            np.testing.assert_allclose(lines["beta"], gamma_hat * 10 * weight / 2, rtol=1e-8)
+            np.testing.assert_allclose(lines["damping"], 10 * weight / 2, rtol=1e-8)
+            assert (lines["r2"] > 1 - 1e-12).all()
 
 
 def test_both_polarizations_from_one_factorisation_are_each_ones_own():
@@ -219,6 +268,7 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
     with xr.open_dataset(out) as spectrum:
         expected = wavevectors(packing.box, 0.8)["x"]
         assert spectrum.direction.values.tolist() == ["x", "y", "average"]  # a square box
+        assert "displacement_axis" not in spectrum  # the 2D layout, as before 3D
         np.testing.assert_allclose(spectrum.k_hat.sel(direction="x").values, expected)
         assert spectrum.S.dims == ("direction", "n", "omega_hat") and (spectrum.S.values >= -1e-12).all()
         assert spectrum.attrs["broadening"] == 0.03 and spectrum.attrs["gamma_hat"] == 0
@@ -231,6 +281,49 @@ def test_spectrum_command_writes_lines_of_every_allowed_k(tmp_path, packings):
         ):
             assert {"long_name", "units"} <= set(spectrum[name].attrs)
         assert np.isfinite(spectrum.omega_spectral).all()
+
+
+def test_spectrum_command_in_3d_writes_every_axis_and_both_shears(tmp_path, packings, capsys):
+    """A 60-sphere packing in a cube: `jns spectrum --polarization compression shear 2` writes a
+    file each with k along x, y, z and their average, and each direction's displacement axis
+    (shear along y, z, x; 2 along z, x, y), its S >= 0 (a passive network absorbs); the spectra
+    cube reads them. The axis 2 of a 2D
+    packing is one line, exit status 2 and no file."""
+    from jns.analysis.cubes import spectra_cube
+    from jns.io import write_packing
+    from jns.packings.generator import generate_packing
+
+    source = tmp_path / "spheres.nc"
+    write_packing(generate_packing(60, 0.1, 1, dim=3), source, {})
+    outs = [tmp_path / f"{name}.nc" for name in ("c", "s", "2")]
+    omegas = [str(w) for w in np.geomspace(0.3, 2.5, 40)]
+    argv = ["spectrum", str(source), "--gamma-hat", "0.1", "--polarization", "compression", "shear", "2"]
+    assert main([*argv, "--k-max", "3.0", "--omega", *omegas, "--out", *map(str, outs)]) == 0
+    runs = [xr.load_dataset(out) for out in outs]
+    for run, axes in zip(runs, (["x", "y", "z", "xyz"], ["y", "z", "x", "yzx"], ["z", "x", "y", "zxy"])):
+        assert run.direction.values.tolist() == ["x", "y", "z", "average"]
+        assert run.displacement_axis.values.tolist() == axes
+        assert run.S.dims == ("direction", "n", "omega_hat") and (run.S.values >= -1e-12).all()  # passive
+    assert runs[2].attrs["polarization"] == 2
+    cube = spectra_cube(runs)
+    assert sorted(cube.polarization.values.tolist()) == ["2", "compression", "shear"]
+    flat = tmp_path / "disks.nc"
+    write_packing(packings[(0.1, 1)], flat, {})
+    capsys.readouterr()
+    request = ["spectrum", str(flat), "--gamma-hat", "0.1", "--polarization", "2"]
+    assert main([*request, "--omega", "0.5", "--out", str(tmp_path / "flat.nc")]) == 2
+    error = capsys.readouterr().err
+    assert "an axis 0 to 1, got 2" in error and len(error.strip().splitlines()) == 1, error
+    assert not (tmp_path / "flat.nc").exists()
+
+
+def test_a_3d_spectrum_is_sized_by_its_own_factorisation():
+    """jns.plan.spectrum_cost in 3D: the sparse factor fills in as N^1.6 (the model's measured
+    500 N^1.6 bytes), so 50000 spheres in a cube need more than half of 16 GiB at k_max = 1,
+    where 50000 disks in a square need under 1 GiB (2 kB per particle)."""
+    assert check_spectrum_size(50000, (261.0, 261.0), 1.0, 300, memory=16 * 2**30) > 0
+    with pytest.raises(JnsError, match="would need about .* GiB, more than half of 16 GiB"):
+        check_spectrum_size(50000, (42.3,) * 3, 1.0, 300, memory=16 * 2**30)
 
 
 @pytest.mark.parametrize(

@@ -156,6 +156,11 @@ def _tiles(value: str):
         raise argparse.ArgumentTypeError(f"tiles must be an integer >= 1 or 'auto', got {value!r}") from None
 
 
+def _polarization(value: str):
+    """A polarization as jns.space.polarization_axis takes it: a name, or an axis by its number."""
+    return int(value) if value.isascii() and value.isdigit() else value
+
+
 def _wave_drives(args) -> tuple[list, list]:
     """``jns wave``'s (gamma_hat, omega_hat) pairs and its runs (pair, polarization), in the
     order of ``--out``, each run checked as a request; JnsError on lists that do not pair up."""
@@ -303,7 +308,7 @@ def _cmd_spectrum(args) -> None:
 
     if len(args.out) != len(args.polarization) or len(set(args.polarization)) != len(args.polarization):
         raise JnsError(
-            f"give distinct polarizations and one --out for each: {' '.join(args.polarization)}, "
+            f"give distinct polarizations and one --out for each: {' '.join(map(str, args.polarization))}, "
             f"{len(args.out)} output(s)"
         )
     for polarization in args.polarization:
@@ -603,7 +608,9 @@ def _add_spectrum_command(sub) -> None:
         "--polarization",
         required=True,
         nargs="+",
-        help="compression (along k) | shear (across k), or both (one factorisation per frequency)",
+        type=_polarization,
+        help="compression (along k) | shear (across k) | 2 (3D: the second shear), or several "
+        "(one factorisation per frequency)",
     )
     s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
     s.add_argument(

@@ -553,8 +553,11 @@ def write_wave(path, *args, **kwargs) -> None:
 
 
 def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
-    """The spectrum file: dims ``direction`` (x, y, and average for a square box), ``n`` (the
-    harmonic, k = 2 pi n / L) and ``omega_hat``; the fitted lines per (direction, n)."""
+    """The spectrum file: dims ``direction`` (x, y[, z], and average for a square or cubic
+    box), ``n`` (the harmonic, k = 2 pi n / L) and ``omega_hat``; the fitted lines per
+    (direction, n). A 3D file also records ``displacement_axis(direction)``, the axis e_k moves
+    along for each direction (jns.modes.spectrum.displacement_axis; in 2D the layout of the
+    files before 3D, whose axes the polarization alone gives)."""
     dn = ("direction", "n")
     lines = {
         "omega_spectral": (result.table("omega"), "line centre Omega of the damped-oscillator fit", "1"),
@@ -598,11 +601,19 @@ def spectrum_dataset(result, attrs: dict, config: dict) -> xr.Dataset:
         "omega_hat": result.omegas,
         "k_hat": (dn, result.k, {"long_name": "wavenumber k d = 2 pi n / L", "units": "1"}),
     }
+    axes = [d for d in result.directions if d != "average"]
+    if len(axes) == 3:
+        data["displacement_axis"] = (
+            ("direction",),
+            result.displacement,
+            {"long_name": "axis of the plane wave's displacement (average: the axes averaged)", "units": "1"},
+        )
     dataset = xr.Dataset(data, coords=coords, attrs={**attrs, **provenance(config)})
     dataset["n"].attrs.update(long_name="harmonic of the box: k = 2 pi n / L", units="1")
     dataset["omega_hat"].attrs.update(long_name="drive angular frequency omega sqrt(m / kappa)", units="1")
+    box = "square" if len(axes) == 2 else "cubic"
     dataset["direction"].attrs.update(
-        long_name="direction of k: x, y, or their average (square boxes)", units="1"
+        long_name=f"direction of k: {', '.join(axes)}, or their average ({box} boxes)", units="1"
     )
     return dataset
 

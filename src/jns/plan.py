@@ -34,8 +34,15 @@ on the default study's measured run times (the ``benchmarks/`` files):
 * a spectrum (:func:`spectrum_cost`): per frequency (300 by default) a factorisation of
   (1e-3 + 1.5e-5 N) s (about 2 s in all at N = 400) and a solve of 1e-8 N s per wavevector, then
   0.045 s per fitted line (measured: 13 s for the 336 lines of k_max = 100 at N = 40), plus
-  start-up; its memory, the plane waves and their solutions (192 N bytes per wavevector), the
-  spectra (100 bytes per wavevector and frequency) and the factorisation (2 kB per particle);
+  start-up; its memory, the plane waves and their solutions (96 dim N bytes per wavevector), the
+  spectra (100 bytes per wavevector and frequency) and the factorisation (2 kB per particle).
+  In 3D the factorisation fills in faster: (1e-3 + 8e-9 N^2.5) s, a solve of 4e-8 N^1.6 s per
+  wavevector, the factor and its workspace 500 N^1.6 bytes (measured on one thread, sphere
+  packings of N = 126 to 2937 at P_hat 0.01, and N = 1000 at 0.1 and 0.001: 4 ms to 3.6 s per
+  factorisation, each within a factor of 2 of the model; the factor holds 16 N^1.6 complex
+  entries to 10%, 1.5 times more at P_hat 0.1; ``jns spectrum`` of three polarizations at 20
+  frequencies, k_max = 2: 38 s of CPU and 120 MB above the interpreter's at N = 1972, P_hat 0.01,
+  12 s at N = 997, P_hat 0.1, within 10% of the model);
 * an import (``jns import`` of a config's file, ``imported_packings``): 1 + 1e-5 N s (measured:
   1.1 s of CPU at N = 400); the imported packings' modes, waves and spectra cost as a
   generated packing's of their declared N and P_hat.
@@ -206,6 +213,15 @@ def tile_side(N: int, P_hat: float) -> float:
     """The side of a square tile of N disks at P_hat: the generator's first box
     (:func:`jns.laws.box_for` at its guess of phi)."""
     return float(laws.box_for(N * mean_disk_area(), phi_guess(P_hat), 1.0)[1])
+
+
+def tile_box(N: int, P_hat: float, dim: int = 2) -> tuple[float, ...]:
+    """The box of a square (2D: :func:`tile_side`) or cubic (3D) tile of N particles at P_hat:
+    the generator's first box."""
+    if dim == 2:
+        return (tile_side(N, P_hat),) * 2
+    mean_volume = laws.particle_measure(bidisperse_diameters(2), 3) / 2
+    return tuple(float(side) for side in laws.box_for(N * mean_volume, phi_guess(P_hat, 3), 1.0, 3))
 
 
 def long_aspect(N: int, P_hat: float, length: float) -> int:
@@ -529,26 +545,33 @@ def mode_run_cost(stage: str, run: dict, config: dict) -> tuple[float, float]:
     return modes_cost(n, method, share * 2 * n, stage == "mode_vectors")
 
 
-def spectrum_cost(n_particles: int, wavevectors: int, lines: int, frequencies: int) -> tuple[float, float]:
-    """(seconds on one core, peak bytes) of a spectrum of ``wavevectors`` k (both directions)
-    with ``lines`` fitted lines at ``frequencies`` frequencies (module docstring)."""
+def spectrum_cost(
+    n_particles: int, wavevectors: int, lines: int, frequencies: int, dim: int = 2
+) -> tuple[float, float]:
+    """(seconds on one core, peak bytes) of a spectrum of ``wavevectors`` k (every direction)
+    with ``lines`` fitted lines at ``frequencies`` frequencies, of a packing in ``dim``
+    dimensions (module docstring)."""
     n = n_particles
+    if dim == 3:
+        factor, solve, factor_bytes = 8e-9 * n**2.5, 4e-8 * n**1.6, 500.0 * n**1.6
+    else:
+        factor, solve, factor_bytes = 1.5e-5 * n, 1e-8 * n, 2e3 * n
     seconds = (
-        START_UP_SECONDS
-        + frequencies * (1e-3 + 1.5e-5 * n + 1e-8 * n * wavevectors)
-        + SPECTRUM_FIT_SECONDS * lines
+        START_UP_SECONDS + frequencies * (1e-3 + factor + solve * wavevectors) + SPECTRUM_FIT_SECONDS * lines
     )
-    return seconds, 192.0 * n * wavevectors + 100.0 * wavevectors * frequencies + 2e3 * n
+    return seconds, 96.0 * dim * n * wavevectors + 100.0 * wavevectors * frequencies + factor_bytes
 
 
 def spectrum_run_cost(run: dict, config: dict) -> tuple[float, float]:
     """:func:`spectrum_cost` of a spectrum job of a config (:func:`spectrum_jobs`: every
-    polarization; the default 300 frequencies; the box of a square tile, x, y and their
-    average fitted)."""
-    side = tile_side(run["N"], run["P_hat"])
-    wavevectors, lines = spectrum_size((side, side), config["spectra"]["k_max"])
+    polarization; the default 300 frequencies; the box of a square or cubic tile (a run's
+    ``dim``, 2 by default), every axis and their average fitted)."""
+    dim = run.get("dim", 2)
+    wavevectors, lines = spectrum_size(tile_box(run["N"], run["P_hat"], dim), config["spectra"]["k_max"])
     polarizations = len(config["spectra"]["polarizations"])
-    return spectrum_cost(run["N"], wavevectors * polarizations, lines * polarizations, SPECTRUM_FREQUENCIES)
+    return spectrum_cost(
+        run["N"], wavevectors * polarizations, lines * polarizations, SPECTRUM_FREQUENCIES, dim
+    )
 
 
 def runtime_minutes(stage: str, run: dict, config: dict, safety: float = 3.0) -> int:

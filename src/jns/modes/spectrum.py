@@ -2,7 +2,7 @@
 
 A periodic packing driven by the force F exp(-i omega t) e_k, e_k the plane wave
 p exp(i k . r_j) / sqrt(N) of polarization p (along k: longitudinal, ``compression``; across
-k: transverse, ``shear``), responds with u = (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k.
+k: transverse, ``shear``, and in 3D a second transverse one, :func:`plane_waves`), responds with u = (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k.
 Its spectrum
 
     S(k, omega) = Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k] >= 0
@@ -28,22 +28,22 @@ a Im[1 / (Omega^2 - omega^2 - 2 i (beta + epsilon omega) omega)], beta the width
 dS / d epsilon of the same solves (docs/methods.md, "Spectral line widths").
 
 Wavevectors are the allowed ones, k = 2 pi n / L, n = 1, 2, ..., along each axis of the box
-separately (a crystal or a long box is not isotropic); one sparse factorisation per omega
-serves every k and direction as right-hand sides. Displacements are laid out as in
-:mod:`jns.space`; spectra are measured in 2D only for now (:func:`check_spectrum_dimension`).
+separately (x, y and, in 3D, z: a crystal or a long box is not isotropic); one sparse
+factorisation per omega serves every k, direction and polarization as right-hand sides.
+Displacements are laid out as in :mod:`jns.space`, in 2D or 3D.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import scipy.sparse as sp
 
 from jns.errors import JnsError
-from jns.space import AXES, POLARIZATIONS, check_polarization
+from jns.space import AXES, DIMENSIONS, polarization_axis
 
 WINDOW_HALF_WIDTHS = 4.0  # the fit window around a peak, in units of its half width at half maximum
 BROADENING = 0.03  # default epsilon: every mode's line widened by epsilon omega (above the grid's 1.7% steps)
@@ -58,14 +58,16 @@ OMEGA_MIN_FRACTION = 1e-7
 
 def validate_spectrum_request(
     gamma_hat: float,
-    polarization: str,
+    polarization,
     k_max: float,
     omegas=None,
     springs: str = "unstressed",
     dashpots: str = "full",
     broadening: float = BROADENING,
 ) -> None:
-    """One-line errors for requests that cannot make a spectrum (the CLI's and the config's)."""
+    """One-line errors for requests that cannot make a spectrum (the CLI's and the config's);
+    ``polarization`` a name or an axis of :func:`jns.space.polarization_axis` in 3D (an axis
+    the packing lacks is refused with it: :func:`measure_spectra`)."""
     # here, not above: every jns command imports this module, most without the matrices
     from jns.matrices import check_dashpots, check_gamma_hat, check_springs
 
@@ -74,7 +76,7 @@ def validate_spectrum_request(
         raise JnsError(f"broadening must be in [0, {BROADENING_MAX:g}), got {broadening}")
     if gamma_hat == 0 and broadening == 0:
         raise JnsError("gamma_hat = 0 needs broadening > 0 (else the spectrum is a sum of delta peaks)")
-    check_polarization(polarization)
+    polarization_axis(polarization, max(DIMENSIONS))
     if not (math.isfinite(k_max) and 0 < k_max <= K_MAX):
         raise JnsError(f"k_max must be in (0, 2 pi] (no wave shorter than one disk diameter), got {k_max}")
     if omegas is not None and not all(math.isfinite(w) and w > 0 for w in omegas):
@@ -89,10 +91,9 @@ def directions(dim: int) -> tuple[str, ...]:
 
 
 def check_spectrum_dimension(dim: int) -> None:
-    """Refuse a spectrum of a packing that is not 2D (3D: two shear polarizations, a cost model
-    and a file measured on disks only)."""
-    if dim != 2:
-        raise JnsError(f"spectra are measured for 2D packings only, got a packing in {dim} dimensions")
+    """Refuse a spectrum of a packing in neither 2 nor 3 dimensions."""
+    if dim not in DIMENSIONS:
+        raise JnsError(f"spectra are measured for 2D and 3D packings, got a packing in {dim} dimensions")
 
 
 def wavevector_counts(box, k_max: float) -> list[int]:
@@ -122,12 +123,13 @@ def check_spectrum_size(
     from jns.plan import spectrum_cost
     from jns.waves.request import machine_memory
 
-    check_spectrum_dimension(len(box))
+    dim = len(box)
+    check_spectrum_dimension(dim)
     wavevectors, lines = spectrum_size(box, k_max)
     if wavevectors < 1:
         raise JnsError(f"no wavevector fits in the box below k_max {k_max:g}: raise it above 2 pi / L")
     wavevectors, lines = wavevectors * polarizations, lines * polarizations
-    seconds, needed = spectrum_cost(n_particles, wavevectors, lines, frequencies)
+    seconds, needed = spectrum_cost(n_particles, wavevectors, lines, frequencies, dim)
     where = "this machine's memory" if memory is None else f"{memory / 2**30:.0f} GiB of memory"
     limit = 0.5 * (machine_memory() if memory is None else memory)
     if not needed <= limit:
@@ -156,17 +158,25 @@ def wavevectors(box: np.ndarray, k_max: float) -> dict[str, np.ndarray]:
     return {d: 2 * np.pi * np.arange(1, counts[a] + 1) / box[a] for a, d in enumerate(directions(len(box)))}
 
 
-def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarization: str) -> np.ndarray:
+def plane_waves(position: np.ndarray, k: np.ndarray, direction: str, polarization) -> np.ndarray:
     """Unit plane waves e_k (dim N, len(k)) of particles at ``position`` (N, dim) along
-    ``direction``, polarized along k (``compression``) or across it (``shear``: the next axis,
-    cyclically; in 2D the other one), in the dof = dim i + axis layout of :mod:`jns.space`."""
+    ``direction``, polarized along :func:`displacement_axis`, in the dof = dim i + axis layout
+    of :mod:`jns.space`."""
     dim = position.shape[1]
     axis = AXES.index(direction)
-    along = (axis + POLARIZATIONS[polarization]) % dim
+    along = displacement_axis(axis, polarization, dim)
     phase = np.exp(1j * np.outer(position[:, axis], k)) / math.sqrt(len(position))
     waves = np.zeros((dim * len(position), len(k)), complex)
     waves[along::dim] = phase
     return waves
+
+
+def displacement_axis(direction: int, polarization, dim: int) -> int:
+    """The axis a plane wave along axis ``direction`` is polarized along: ``polarization`` names
+    it as for k along x (:func:`jns.space.polarization_axis`: compression 0, shear 1, the second
+    shear of 3D 2), and it turns with k, cyclically: shear is the axis after k's (in 2D the
+    other one), 2 the one after that (k along x, y, z: shear along y, z, x; 2 along z, x, y)."""
+    return (direction + polarization_axis(polarization, dim)) % dim
 
 
 def response(
@@ -317,7 +327,9 @@ def default_omegas(k: np.ndarray, omega_top: float, count: int = FREQUENCIES) ->
 @dataclass
 class Spectrum:
     """S(direction, n, omega) with its fitted lines; direction ``average`` (every axis averaged)
-    where the box is square, since a jammed packing is statistically isotropic."""
+    where the box is square or cubic, since a jammed packing is statistically isotropic.
+    ``displacement``: the axis of e_k's displacement by direction (:func:`displacement_axis`),
+    the average's the axes it averages."""
 
     directions: list[str]
     k: np.ndarray  # (direction, n); NaN where a direction has fewer allowed k
@@ -325,6 +337,7 @@ class Spectrum:
     spectrum: np.ndarray  # (direction, n, omega)
     lines: list[list[Line]]
     broadening: float = 0.0
+    displacement: list[str] = field(default_factory=list)
 
     def table(self, name: str) -> np.ndarray:
         """A Line attribute as a (direction, n) array (NaN where there is no k)."""
@@ -356,7 +369,7 @@ def measure_spectrum(
     position: np.ndarray,
     box: np.ndarray,
     gamma_hat: float,
-    polarization: str,
+    polarization,
     k_max: float,
     omegas: np.ndarray | None = None,
     omega_top: float = np.inf,
@@ -386,17 +399,19 @@ def measure_spectra(
     position: np.ndarray,
     box: np.ndarray,
     gamma_hat: float,
-    polarizations: list[str],
+    polarizations: list,
     k_max: float,
     omegas: np.ndarray | None = None,
     omega_top: float = np.inf,
     progress: Callable[[str], None] | None = None,
     broadening: float = BROADENING,
 ) -> dict[str, Spectrum]:
-    """:func:`measure_spectrum` of each of ``polarizations``, from one factorisation per frequency."""
-    check_spectrum_dimension(position.shape[1])
+    """:func:`measure_spectrum` of each of ``polarizations`` (names or axes: :func:`plane_waves`),
+    from one factorisation per frequency."""
+    dim = position.shape[1]
+    check_spectrum_dimension(dim)
     for polarization in polarizations:
-        check_polarization(polarization)
+        polarization_axis(polarization, dim)
     ks = wavevectors(box, k_max)
     every = np.concatenate(list(ks.values()))
     omegas = default_omegas(every, omega_top) if omegas is None else np.sort(np.asarray(omegas, float))
@@ -406,16 +421,19 @@ def measure_spectra(
     full = response(stiffness, damping, gamma_hat, omegas, forces, progress, broadening)
     columns = len(every)
     return {
-        pol: _spectrum(ks, box, omegas, full[:, :, i * columns : (i + 1) * columns], broadening)
+        pol: _spectrum(ks, box, omegas, full[:, :, i * columns : (i + 1) * columns], broadening, pol)
         for i, pol in enumerate(polarizations)
     }
 
 
-def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, broadening: float) -> Spectrum:
-    """The :class:`Spectrum` of one polarization's responses ``full`` (3, omegas, k along each
+def _spectrum(
+    ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, broadening: float, polarization
+) -> Spectrum:
+    """The :class:`Spectrum` of ``polarization``'s responses ``full`` (3, omegas, k along each
     direction of ``ks`` in turn)."""
     width = max(len(k) for k in ks.values())
     names = list(ks)
+    displacement = [AXES[displacement_axis(d, polarization, len(names))] for d in range(len(names))]
     k = np.full((len(names), width), np.nan)
     parts = np.full((3, len(names), width, len(omegas)), np.nan)  # S, dS / d gamma_hat, dS / d epsilon
     start = 0
@@ -426,6 +444,7 @@ def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, b
         start += count
     if _square(box):  # the same k every way
         names.append("average")
+        displacement.append("".join(displacement))
         k = np.vstack([k, k[:1]])
         parts = np.concatenate([parts, parts.mean(axis=1, keepdims=True)], axis=1)
     lines = [
@@ -437,4 +456,4 @@ def _spectrum(ks: dict, box: np.ndarray, omegas: np.ndarray, full: np.ndarray, b
         ]
         for d in range(len(names))
     ]
-    return Spectrum(names, k, omegas, parts[0], lines, broadening)
+    return Spectrum(names, k, omegas, parts[0], lines, broadening, displacement)
