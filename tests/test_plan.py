@@ -4,6 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from jns.plan import estimate_seconds, plan, tile_side, wave_channel, wave_runs, wave_sweeps
@@ -357,3 +358,17 @@ def test_an_imported_long_packing_runs_as_the_untiled_route_within_one_copy_of_i
             assert str(err).startswith("imported_packings.") and message in str(err), err
         else:
             raise AssertionError(f"{bad}: accepted")
+
+
+def test_a_3d_spectrum_job_is_planned_on_its_cube_with_the_3d_factorisation():
+    """A spectrum run with ``dim`` 3: its k counted in the cubic tile (jns.plan.tile_box: the
+    generator's box to 1.1% at N = 60 to 128, P_hat 0.1 to 0.001; within 2% here), its cost the
+    3D model's (jns.plan.spectrum_cost), far above a square tile's of as many disks at N = 2000."""
+    from jns.packings.generator import generate_packing
+    from jns.plan import spectrum_run_cost, tile_box
+
+    packing = generate_packing(60, 0.1, 1, dim=3)
+    assert np.allclose(tile_box(60, 0.1, 3), packing.box, rtol=0.02)
+    config = {"spectra": {"k_max": 2.5, "polarizations": ["compression", "shear", 2]}}
+    flat, spheres = (spectrum_run_cost({"N": 2000, "P_hat": 0.01, "dim": dim}, config) for dim in (2, 3))
+    assert spheres[0] > 10 * flat[0] and spheres[1] > 2 * flat[1]

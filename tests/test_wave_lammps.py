@@ -1,4 +1,6 @@
-"""LAMMPS springs of the wave channel against the modes' K'; energy conservation without damping."""
+"""LAMMPS springs of the wave channel against the modes' K'; energy conservation without damping;
+3D: a crystal's driven wave against the branch its integrator makes, and against the
+frequency-domain solver on a disordered tile."""
 
 from dataclasses import replace
 

@@ -2,8 +2,8 @@
 
 A periodic packing driven by the force F exp(-i omega t) e_k, e_k the plane wave
 p exp(i k . r_j) / sqrt(N) of polarization p (along k: longitudinal, ``compression``; across
-k: transverse, ``shear``, and in 3D a second transverse one, :func:`plane_waves`), responds with u = (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k.
-Its spectrum
+k: transverse, ``shear``, and in 3D a second transverse one: :func:`displacement_axis`),
+responds with u = (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k. Its spectrum
 
     S(k, omega) = Im[e_k^H (K' - omega^2 - i omega gamma_hat Gamma')^(-1) e_k] >= 0
 
