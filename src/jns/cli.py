@@ -152,6 +152,11 @@ def _tiles(value: str):
         raise argparse.ArgumentTypeError(f"tiles must be an integer >= 1 or 'auto', got {value!r}") from None
 
 
+def _polarization(value: str):
+    """A polarization as jns.space.polarization_axis takes it: a name, or an axis by its number."""
+    return int(value) if value.isascii() and value.isdigit() else value
+
+
 def _announce_wave_time(packing, request) -> None:
     """Print jns.plan's estimate of a ``jns wave`` call when it is over a minute."""
     from jns.packings.physics import packing_record
@@ -515,7 +520,9 @@ def _add_spectrum_command(sub) -> None:
         "--polarization",
         required=True,
         nargs="+",
-        help="compression (along k) | shear (across k), or both (one factorisation per frequency)",
+        type=_polarization,
+        help="compression (along k) | shear (across k) | 2 (3D: the second shear), or several "
+        "(one factorisation per frequency)",
     )
     s.add_argument("--k-max", type=float, default=1.0, help="largest wavenumber k d (default 1.0)")
     s.add_argument(

@@ -328,7 +328,7 @@ class SpectrumRequest:
     """
 
     gamma_hat: float
-    polarizations: tuple[str, ...]
+    polarizations: tuple[str | int, ...]
     k_max: float = 1.0
     omega: tuple[float, ...] | None = None
     springs: str = "unstressed"
@@ -338,7 +338,7 @@ class SpectrumRequest:
     def __post_init__(self):
         from jns.matrices import check_dashpots, check_gamma_hat, check_springs
         from jns.modes.spectrum import BROADENING_MAX, K_MAX
-        from jns.space import check_polarization
+        from jns.space import DIMENSIONS, polarization_axis
 
         _set(self, "polarizations", _tuple(self.polarizations))
         if self.omega is not None:
@@ -349,8 +349,8 @@ class SpectrumRequest:
             raise JnsError(f"broadening must be in [0, {BROADENING_MAX:g}), got {broadening}")
         if self.gamma_hat == 0 and broadening == 0:
             raise JnsError("gamma_hat = 0 needs broadening > 0 (else the spectrum is a sum of delta peaks)")
-        for polarization in self.polarizations:
-            check_polarization(polarization)
+        for polarization in self.polarizations:  # an axis the packing lacks: measure_spectra
+            polarization_axis(polarization, max(DIMENSIONS))
         if not (math.isfinite(k_max) and 0 < k_max <= K_MAX):
             raise JnsError(
                 f"k_max must be in (0, 2 pi] (no wave shorter than one disk diameter), got {k_max}"
@@ -366,7 +366,7 @@ class SpectrumRequest:
         polarizations = args.polarization
         if len(args.out) != len(polarizations) or len(set(polarizations)) != len(polarizations):
             raise JnsError(
-                f"give distinct polarizations and one --out for each: {' '.join(polarizations)}, "
+                f"give distinct polarizations and one --out for each: {' '.join(map(str, polarizations))}, "
                 f"{len(args.out)} output(s)"
             )
         return cls(
