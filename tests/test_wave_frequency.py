@@ -95,6 +95,53 @@ def test_tile_by_tile_solve_equals_the_whole_channel_lu(tile_100, springs, layer
         assert np.array_equal(auto[polarization].displacement, tiled[polarization].displacement)
 
 
+@pytest.mark.parametrize("layer_tiles, tail", [(0.0, 1), (1.5, 2), (4.0, 4), (8.5, 9)])
+def test_the_tail_eliminated_tile_by_tile_gives_the_whole_channel_lu(tile_100, layer_tiles, tail):
+    """Absorbers over the last 0 to 8.5 of 12 tiles: tails of 1 (the fixed end's tile alone,
+    coupled to the last bulk tile) to 9 tiles, eliminated tile by tile, give the displacement
+    and dU / d omega (a source in every tail tile) of one LU of the whole channel, for both
+    polarizations."""
+    channel = tile_channel(tile_100, 12)
+    gamma_hat, omega_hat, length = 0.05, 0.3, float(channel.box[0])
+    layer = layer_tiles * channel.tile_length
+    drag = np.repeat(wave_frequency.absorber_drag(channel.position[:, 0], length, layer, 2 * omega_hat), 2)
+    assert channel.tiles - wave_frequency.bulk_tiles(channel, 1j * omega_hat * drag - omega_hat**2) == tail
+    options = dict(amplitude=1e-3, layer=layer, derivative=True)
+    tiled, whole = (
+        steady_states(channel, ("compression", "shear"), gamma_hat, omega_hat, layout=layout, **options)
+        for layout in ("tiled", "global")
+    )
+    for polarization in ("compression", "shear"):
+        for name in ("displacement", "derivative"):
+            exact = getattr(whole[polarization], name)
+            assert np.linalg.norm(getattr(tiled[polarization], name) - exact) <= 1e-10 * np.linalg.norm(exact)
+
+
+def test_a_channel_whose_tiles_differ_in_their_contacts_is_solved_as_one_lu(tile_100):
+    """One contact of a bulk tile (inside it, or across to the next tile) traded for a second
+    copy of another of its own: as many contacts per tile as before, not the same pairs. The
+    channel has no bulk tiles (bulk_tiles 0, 11 before) and ``auto`` solves it as one LU."""
+    from dataclasses import replace
+
+    channel = tile_channel(tile_100, 12)
+    diagonal = np.full(2 * channel.n, -0.09)
+    assert wave_frequency.bulk_tiles(channel, diagonal) == 11
+    contacts = channel.contacts
+    tile_i, tile_j = contacts.i // tile_100.n, contacts.j // tile_100.n
+    for across in (0, 1):
+        own = np.flatnonzero((np.minimum(tile_i, tile_j) == 5) & (abs(tile_j - tile_i) == across))
+        keep = np.arange(len(contacts))
+        keep[own[0]] = own[1]
+        keep = keep[np.lexsort((contacts.j[keep], contacts.i[keep]))]  # in order, as a search gives them
+        changed = replace(channel, contacts=contacts.subset(keep))
+        assert wave_frequency.bulk_tiles(changed, diagonal) == 0
+        auto, whole = (
+            steady_state(changed, "compression", 0.05, 0.3, amplitude=1e-3, layout=layout).displacement
+            for layout in ("auto", "global")
+        )
+        assert np.array_equal(auto, whole)
+
+
 def test_a_tiled_solve_of_a_channel_without_bulk_tiles_is_refused(tile_100):
     with pytest.raises(JnsError, match="fewer than 3 bulk tiles"):
         steady_states(tile_channel(tile_100, 3), ("compression",), 0.05, 0.3, amplitude=1e-3, layout="tiled")
@@ -205,18 +252,21 @@ def test_the_frequency_derivative_is_the_finite_difference_of_the_steady_state(t
         assert np.all(state.derivative[channel.wall | channel.fixed] == 0)
 
 
-def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one_lu(tile_100):
+@pytest.mark.parametrize("layer_tiles, bulk", [(4.0, 8), (8.5, 3)])
+def test_a_right_hand_side_in_every_tile_solves_the_same_tile_by_tile_and_as_one_lu(
+    tile_100, layer_tiles, bulk
+):
+    """A random source on every degree of freedom (tails of 4 and 9 tiles)."""
     channel = tile_channel(tile_100, 12)
     omega_hat = 0.3
     stiffness, damping = wave_frequency.contact_matrices(channel, "unstressed", "full")
     contact_part = stiffness + 0.05j * omega_hat * damping
     x0, length = channel.position[:, 0], float(channel.box[0])
+    layer = layer_tiles * channel.tile_length
     diagonal = (
-        1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, length / 3, 0.6), 2)
-        - omega_hat**2
+        1j * omega_hat * np.repeat(wave_frequency.absorber_drag(x0, length, layer, 0.6), 2) - omega_hat**2
     )
-    bulk = wave_frequency.bulk_tiles(channel, diagonal)
-    assert bulk == 8
+    assert wave_frequency.bulk_tiles(channel, diagonal) == bulk
     rng = np.random.default_rng(1)
     source = rng.standard_normal((2 * channel.n, 2)) + 1j * rng.standard_normal((2 * channel.n, 2))
     prescribed = np.zeros_like(source)
@@ -408,7 +458,7 @@ def test_a_simple_cubic_channel_carries_the_damped_branches_of_its_crystal(simpl
     gamma_hat, omega, drive = 0.2, 0.5, 1e-3
     channel = tile_channel(simple_cubic, 100)
     polarizations = ("compression", "shear", 2)
-    states = steady_states(channel, polarizations, gamma_hat, omega, amplitude=drive)
+    states = steady_states(channel, polarizations, gamma_hat, omega, amplitude=drive, layout="tiled")
     whole = steady_states(channel, polarizations, gamma_hat, omega, amplitude=drive, layout="global")
     x0 = channel.position[:, 0]
     fits = {}

@@ -20,8 +20,9 @@ before the reflection.
 
 A tiled channel's bulk tiles (between the wall's tile and the absorber) are all the same, so
 :class:`TiledSolver` eliminates them one by one with a single shared factorisation and small
-dense matrices, and factorises only the tail (absorber and fixed end) as a whole; any other
-channel gets one sparse LU (:class:`GlobalSolver`). Both give the same U to round-off (tested).
+dense matrices; the tail (absorber and fixed end), whose tiles differ in their drag, is one
+sparse LU that goes on eliminating tile after tile in one tile's order; any other channel gets
+one sparse LU (:class:`GlobalSolver`). Both give the same U to round-off (tested).
 """
 
 from __future__ import annotations
@@ -209,16 +210,61 @@ def prescribed_identity(block: sp.csr_matrix, shift: np.ndarray, free: np.ndarra
     return (masked + sp.diags(np.where(free, shift, 1))).tocsr()
 
 
-def factorise(matrix: sp.spmatrix):
-    """The sparse LU of a complex symmetric dynamic matrix (SuperLU)."""
+def factorise(matrix: sp.spmatrix, ordering: str = "MMD_AT_PLUS_A"):
+    """The sparse LU of a complex symmetric dynamic matrix (SuperLU), its columns in SuperLU's
+    ``ordering`` (``NATURAL``: as given)."""
     # long thin channels: a symmetric minimum-degree ordering keeps the fill near banded
     return spla.splu(
         matrix.tocsc(),
-        permc_spec="MMD_AT_PLUS_A",
+        permc_spec=ordering,
         options={"SymmetricMode": True},
         diag_pivot_thresh=0.01,
         panel_size=4,
     )
+
+
+def elimination_sequence(lu) -> np.ndarray:
+    """The degrees of freedom of a SuperLU factorisation in the order it eliminated them."""
+    sequence = np.empty_like(lu.perm_c)
+    sequence[lu.perm_c] = np.arange(len(sequence))
+    return sequence
+
+
+class OrderedLU:
+    """The sparse LU of ``matrix`` eliminating its degrees of freedom in the sequence ``order``
+    (first eliminated first), not in an ordering of SuperLU's own."""
+
+    def __init__(self, matrix: sp.csr_matrix, order: np.ndarray):
+        self.order = order
+        self.lu = factorise(matrix[order][:, order], "NATURAL")
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        solution = np.empty_like(rhs, dtype=complex)
+        solution[self.order] = self.lu.solve(np.ascontiguousarray(rhs[self.order]))
+        return solution
+
+
+def tile_order(tile: sp.csr_matrix, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """A tile's degrees of freedom in the sequence that eliminates a chain of such tiles one
+    after the other with little fill: SuperLU's minimum degree on the tile's pattern with its
+    edges ``left`` and ``right`` made cliques (the dense Schur complements a chain leaves there),
+    the right edge last. Then eliminating tile t leaves only a dense update on the left edge
+    of tile t + 1, as the bulk tiles' recursion does."""
+    m = tile.shape[0]
+    pattern = tile.tocoo()
+    rows, cols = [pattern.row], [pattern.col]
+    for edge in (left, right):
+        edge_rows, edge_cols = np.meshgrid(edge, edge, indexing="ij")
+        rows.append(edge_rows.ravel())
+        cols.append(edge_cols.ravel())
+    rows, cols = np.concatenate(rows), np.concatenate(cols)
+    links = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), (m, m))
+    links = ((links + links.T) != 0).astype(float)
+    # the ordering depends on the pattern alone: any nonsingular values of it (diagonally dominant)
+    sequence = elimination_sequence(factorise(links + sp.diags(np.asarray(links.sum(axis=1)).ravel() + 1)))
+    on_right = np.zeros(m, dtype=bool)
+    on_right[right] = True
+    return np.concatenate([sequence[~on_right[sequence]], right])
 
 
 class GlobalSolver:
@@ -244,21 +290,17 @@ class GlobalSolver:
 
 def bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     """The number b of leading tiles 0..b-1 that the tile-by-tile solver can take: a channel of
-    T identical tiles, each coupled only to its neighbours, whose tiles 1..b-1 are bulk (no
-    absorber, no wall or fixed particle, the same shift on the diagonal); 0 if there are fewer
-    than 3 such tiles or the channel is not tiled that way."""
+    T copies of one tile (:func:`repeats_one_tile`) whose tiles 1..b-1 are bulk (no absorber,
+    no wall or fixed particle, the same shift on the diagonal) and whose wall and fixed
+    particles have no contact across tiles; 0 if there are fewer than 3 such tiles or the
+    channel is not tiled that way."""
     tiles = channel.tiles
     per_tile = channel.n // tiles
-    if tiles < 4 or per_tile * tiles != channel.n:
+    if tiles < 4 or per_tile * tiles != channel.n or not repeats_one_tile(channel.contacts, per_tile, tiles):
         return 0
-    tile_i, tile_j = channel.contacts.i // per_tile, channel.contacts.j // per_tile
-    low, high = np.minimum(tile_i, tile_j), np.maximum(tile_i, tile_j)
-    inside = np.bincount(low[low == high], minlength=tiles)
-    across = np.bincount(low[high > low], minlength=tiles)[:-1]
-    if np.any(high - low > 1) or np.any(inside != inside[0]) or np.any(across != across[0]) or across[0] == 0:
-        return 0
-    crossing = np.concatenate([channel.contacts.i[high > low], channel.contacts.j[high > low]])
-    if (channel.wall | channel.fixed)[crossing].any():
+    i, j = channel.contacts.i, channel.contacts.j
+    crossing = i // per_tile != j // per_tile
+    if (channel.wall | channel.fixed)[np.concatenate([i[crossing], j[crossing]])].any():
         return 0
     shift = diagonal.reshape(tiles, channel.dim * per_tile)
     same = np.all(shift == shift[1], axis=1) & ~(channel.wall | channel.fixed).reshape(tiles, per_tile).any(
@@ -268,6 +310,28 @@ def bulk_tiles(channel: Channel, diagonal: np.ndarray) -> int:
     while bulk < tiles - 1 and same[bulk]:
         bulk += 1
     return bulk if bulk >= 3 else 0
+
+
+def repeats_one_tile(contacts, per_tile: int, tiles: int) -> bool:
+    """Whether ``contacts``, in their order (by i, then j: jns.contacts.touching), are those of a
+    chain of ``tiles`` copies of one tile of ``per_tile`` particles (particle p of tile t
+    numbered t ``per_tile`` + p): each inside a tile or between neighbours, some between them,
+    and each tile's contacts inside it, to the next tile and to the previous one the same
+    sequence of pairs (by the particles' places in their tiles) as every other tile's."""
+    tile = contacts.i // per_tile
+    place, other = contacts.i - tile * per_tile, contacts.j - tile * per_tile  # other: j from tile's start
+    if np.any(np.diff(tile) < 0) or np.any(other < -per_tile) or np.any(other >= 2 * per_tile):
+        return False
+    # j in the same tile, the next one, the previous one: in tiles 0..T-1, 0..T-2, 1..T-1
+    for low, first, copies in ((0, 0, tiles), (per_tile, 0, tiles - 1), (-per_tile, 1, tiles - 1)):
+        chosen = (other >= low) & (other < low + per_tile)
+        counts = np.bincount(tile[chosen] - first, minlength=copies)
+        if len(counts) != copies or np.any(counts != counts[0]):
+            return False
+        pairs = (place[chosen] * per_tile + other[chosen] - low).reshape(copies, -1)
+        if np.any(pairs != pairs[0]):
+            return False
+    return bool(np.any((other < 0) | (other >= per_tile)))
 
 
 class TiledSolver:
@@ -281,8 +345,12 @@ class TiledSolver:
     onwards gives Schur complements S_t = A_t - P_L E_t P_L^T with E_t = C_RL^T (S_{t-1}^{-1})_RR
     C_RL, a dense update on L only; by the Woodbury identity every bulk tile then needs only
     one sparse factorisation of A, shared by all of them, and small dense matrices. The tail,
-    with its update, is one sparse LU. The elimination depends on the matrix alone: every
-    right-hand side reuses it.
+    with its update, is one sparse LU that continues the same recursion: it eliminates the
+    tail's tiles one after the other from the wall's side (:meth:`factorise_tail`), each tile's
+    right edge last, so its fill stays that of a tile and a dense edge block per tile (cheaper
+    than a minimum-degree ordering of the whole tail, and than an LU and a Z per tail tile:
+    bench/bench_tail.py). The elimination depends on the matrix alone: every right-hand side
+    reuses it.
     """
 
     def __init__(
@@ -317,7 +385,15 @@ class TiledSolver:
         tail_matrix = tail_matrix - sp.coo_matrix(
             (update.ravel(), (left_rows.ravel(), left_cols.ravel())), shape=(size, size)
         )
-        self.tail_lu = factorise(tail_matrix)
+        self.tail_lu = self.factorise_tail(tail_matrix, self.bulk_part.tile_order)
+
+    @staticmethod
+    def factorise_tail(tail_matrix: sp.spmatrix, order: np.ndarray) -> OrderedLU:
+        """The tail's LU, eliminated tile by tile from the wall's side, each tile in ``order``
+        (:func:`tile_order`)."""
+        m = len(order)
+        starts = m * np.arange(tail_matrix.shape[0] // m)
+        return OrderedLU(tail_matrix.tocsr(), (starts[:, None] + order).ravel())
 
     def solve(self, prescribed: np.ndarray, source: np.ndarray | None = None) -> np.ndarray:
         """U (dim N, k) of D U = ``source`` (default 0) on the free degrees of freedom, U =
@@ -374,8 +450,9 @@ class TiledSolver:
 
 class BulkElimination:
     """The part of :class:`TiledSolver`'s elimination that tiles 0..2 alone decide: the LUs of
-    A_0 and of the bulk A, Z = A^{-1} [P_L P_R], and the updates E_t and kernels of bulk tiles
-    t = 1, 2, ... (:meth:`extend`). Tiles 0..b-1 of any channel of the same tiling and drive
+    A_0 and of the bulk A, Z = A^{-1} [P_L P_R], the updates E_t and kernels of bulk tiles
+    t = 1, 2, ... (:meth:`extend`), and the order of a tile's elimination in the tail
+    (:func:`tile_order`). Tiles 0..b-1 of any channel of the same tiling and drive
     are eliminated exactly alike, so the channels of one drive (a run's trial and run channels)
     can share one (:class:`SharedEliminations`): the same numbers as eliminating each alone.
 
@@ -396,7 +473,9 @@ class BulkElimination:
         self.right, self.left = right, left = np.unique(pattern.row), np.unique(pattern.col)
         self.coupling_rl = coupling[right][:, left].toarray()
         self.first = factorise(diagonal_block(0, 1))
-        self.bulk_lu = factorise(diagonal_block(1, 2))
+        bulk_block = diagonal_block(1, 2)
+        self.bulk_lu = factorise(bulk_block)
+        self.tile_order = tile_order(bulk_block, left, right)  # the tail's tiles have this pattern
         edges = np.zeros((m, len(left) + len(right)), dtype=complex)
         edges[left, np.arange(len(left))] = 1
         edges[right, len(left) + np.arange(len(right))] = 1

@@ -1,0 +1,196 @@
+"""Benchmark: the frequency-domain solver's tail (absorber and fixed end) eliminated tile by
+tile against the former one LU of it in SuperLU's minimum-degree ordering of the whole tail.
+
+One N = 400 packing at P_hat = 0.001 (seed 1); drives at gamma_hat 0.001 and 0.01 and
+omega / omega_c = 0.1, 0.15 and 1.0; for each, the channels a sweep solves (jns.waves.run):
+the trial channel of the estimates (both polarizations, with dU / d omega) and the run
+channel of each polarization, planned from the estimates before the clock starts. Side by
+side in one process, on one core: ``steady_states`` with :class:`TiledSolver` as it is and
+with this script's copy of the former tail (:class:`OneLUTail`), alternating, each the
+fastest of ``REPEATS``, the drive's elimination of the first tiles shared and warm (as in a
+sweep) and the contact matrices assembled once (as in a sweep). Printed per channel: the two
+times (wall; CPU beside, the machine is shared), their ratio and max |U_new - U_old| / max |U|
+(dU / d omega too on the trial channels); then the totals. Last, on the longest channel, the
+tail's factorisation alone: the former LU, the tile-by-tile one, and the per-tile scheme of
+the bulk tiles carried into the tail (an LU of each tail tile and its Z = A_t^{-1} [P_L P_R],
+without the recursion's dense kernels: a lower bound of its cost).
+
+Usage: python bench/bench_tail.py
+"""
+
+import math
+import os
+import time
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np
+
+from jns import laws
+from jns.packings.generator import generate_packing
+from jns.waves import frequency
+from jns.waves.channel import plan_for_length
+from jns.waves.run import ChannelCache, Settings, estimate_waves, plan_for_wave
+
+P_HAT, N, SEED = 0.001, 400, 1
+GAMMA_HATS = (0.001, 0.01)
+RATIOS = (0.1, 0.15, 1.0)
+POLARIZATIONS = ("compression", "shear")
+REPEATS = 3
+NEW = frequency.TiledSolver  # the tile-by-tile tail
+
+
+class OneLUTail(frequency.TiledSolver):
+    """The former tail: one LU in SuperLU's minimum-degree ordering of the whole tail."""
+
+    @staticmethod
+    def factorise_tail(tail_matrix, order):
+        return frequency.factorise(tail_matrix)
+
+
+def solve(solver, channel, polarizations, drive, shared, derivative):
+    """(wall s, CPU s, states) of one ``steady_states`` with ``solver`` as the tiled solver."""
+    frequency.TiledSolver = solver
+    try:
+        start, cpu = time.perf_counter(), time.process_time()
+        states = frequency.steady_states(
+            channel, polarizations, *drive, amplitude=1.0, derivative=derivative, shared=shared
+        )
+        return time.perf_counter() - start, time.process_time() - cpu, states
+    finally:
+        frequency.TiledSolver = NEW
+
+
+def difference(new, old, name) -> float:
+    """max |new - old| / max |old| of the ``name`` arrays over the polarizations."""
+    return max(
+        np.abs(getattr(new[p], name) - getattr(old[p], name)).max() / np.abs(getattr(old[p], name)).max()
+        for p in old
+    )
+
+
+def channels_of_drive(packing, cache, drive):
+    """The (channel, polarizations, derivative) a sweep solves at ``drive`` (trial first)."""
+    gamma_hat, omega_hat = drive
+    trial = cache.channel(plan_for_length(packing, 10 * 2 * math.pi / omega_hat, min_tiles=4))
+    estimates = estimate_waves(
+        packing, POLARIZATIONS, gamma_hat, omega_hat, Settings(solver="frequency"), cache=cache
+    )
+    plans = {pol: plan_for_wave(packing, estimate) for pol, estimate in estimates.items()}
+    runs = [
+        (cache.channel(plan), tuple(p for p in plans if plans[p] == plan), False)
+        for plan in dict.fromkeys(plans.values())
+    ]
+    return [(trial, POLARIZATIONS, True), *runs]
+
+
+def drive_diagonal(channel, omega_hat) -> np.ndarray:
+    """The diagonal shift of ``steady_states``' default absorber at ``omega_hat``."""
+    length = float(channel.box[0])
+    drag = frequency.absorber_drag(channel.position[:, 0], length, length / 3, 2 * omega_hat)
+    return 1j * omega_hat * np.repeat(drag, channel.dim) - omega_hat**2
+
+
+def tail_factorisations(channel, drive) -> tuple[dict[str, float], int]:
+    """CPU seconds of ``channel``'s tail factorisations (module docstring), and its tail tiles."""
+    gamma_hat, omega_hat = drive
+    captured = {}
+
+    class Recorder(NEW):
+        @staticmethod
+        def factorise_tail(tail_matrix, order):
+            captured.update(matrix=tail_matrix.tocsr(), order=order)
+            return NEW.factorise_tail(tail_matrix, order)
+
+    frequency.TiledSolver = Recorder
+    try:
+        solver = frequency.channel_solver(
+            channel,
+            1j * omega_hat * gamma_hat,
+            drive_diagonal(channel, omega_hat),
+            "unstressed",
+            "full",
+            "tiled",
+            None,
+        )
+    finally:
+        frequency.TiledSolver = NEW
+    matrix, order = captured["matrix"], captured["order"]
+    left, right, m = solver.bulk_part.left, solver.bulk_part.right, len(order)
+    del solver
+    edges = np.zeros((m, len(left) + len(right)), dtype=complex)
+    edges[left, np.arange(len(left))] = 1
+    edges[right, len(left) + np.arange(len(right))] = 1
+
+    def per_tile():
+        for start in range(0, matrix.shape[0], m):
+            block = matrix[start : start + m][:, start : start + m]
+            frequency.factorise(block).solve(edges)
+
+    seconds = {}
+    for name, work in (
+        ("one LU, minimum degree over the whole tail", lambda: frequency.factorise(matrix)),
+        ("tile by tile (TiledSolver.factorise_tail)", lambda: NEW.factorise_tail(matrix, order)),
+        ("an LU and Z per tail tile (lower bound)", per_tile),
+    ):
+        times = []
+        for _ in range(REPEATS):
+            cpu = time.process_time()
+            work()
+            times.append(time.process_time() - cpu)
+        seconds[name] = min(times)
+    return seconds, matrix.shape[0] // m
+
+
+def main() -> None:
+    packing = generate_packing(N, P_HAT, SEED)
+    omega_c = float(laws.omega_c(P_HAT))
+    print(
+        f"N = {N}, P_hat = {P_HAT}, seed {SEED}: omega_c = {omega_c:.4f}; fastest of {REPEATS}, alternating"
+    )
+    print(
+        f"{'gamma':>6} {'w/w_c':>5} {'tiles':>5} {'tail':>4} {'old s':>7} {'new s':>7} {'old/new':>7} "
+        f"{'CPU old/new':>11} {'max dU/U':>9}"
+    )
+    totals = np.zeros(4)
+    longest = None
+    for gamma_hat in GAMMA_HATS:
+        cache = ChannelCache(packing)
+        for ratio in RATIOS:
+            drive = (gamma_hat, ratio * omega_c)
+            for channel, polarizations, derivative in channels_of_drive(packing, cache, drive):
+                best = {}
+                for _ in range(REPEATS):
+                    for name, solver in (("old", OneLUTail), ("new", NEW)):
+                        wall, cpu, states = solve(
+                            solver, channel, polarizations, drive, cache.eliminations, derivative
+                        )
+                        kept = best.get(name)
+                        best[name] = (
+                            (min(wall, kept[0]), min(cpu, kept[1]), states) if kept else (wall, cpu, states)
+                        )
+                (old_wall, old_cpu, old), (new_wall, new_cpu, new) = best["old"], best["new"]
+                error = difference(new, old, "displacement")
+                if derivative:
+                    error = max(error, difference(new, old, "derivative"))
+                bulk = frequency.bulk_tiles(channel, drive_diagonal(channel, drive[1]))
+                print(
+                    f"{gamma_hat:6g} {ratio:5g} {channel.tiles:5d} {channel.tiles - bulk:4d} {old_wall:7.3f} "
+                    f"{new_wall:7.3f} {old_wall / new_wall:7.2f} {old_cpu / new_cpu:11.2f} {error:9.1e}"
+                )
+                totals += (old_wall, new_wall, old_cpu, new_cpu)
+                if longest is None or channel.tiles > longest[0].tiles:
+                    longest = (channel, drive)
+    print(
+        f"total: old {totals[0]:.2f} s, new {totals[1]:.2f} s, old / new {totals[0] / totals[1]:.2f} "
+        f"(CPU {totals[2]:.2f} s / {totals[3]:.2f} s = {totals[2] / totals[3]:.2f})"
+    )
+    seconds, tail = tail_factorisations(*longest)
+    print(f"the tail's factorisation alone, {longest[0].tiles} tiles ({tail} in the tail), CPU seconds:")
+    for name, value in seconds.items():
+        print(f"  {name}: {value:.3f} s ({1e3 * value / tail:.2f} ms per tail tile)")
+
+
+if __name__ == "__main__":
+    main()
