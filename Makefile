@@ -30,6 +30,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_packings.py
 	$(BIN)/python bench/bench_modes.py
 	$(BIN)/python bench/bench_waves.py
+	$(BIN)/python bench/bench_tail.py
 	$(BIN)/python bench/bench_wave_sweep.py
 	$(BIN)/python bench/bench_frequency_grid.py
 

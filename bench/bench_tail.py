@@ -15,11 +15,18 @@ tail's factorisation alone: the former LU, the tile-by-tile one, and the per-til
 the bulk tiles carried into the tail (an LU of each tail tile and its Z = A_t^{-1} [P_L P_R],
 without the recursion's dense kernels: a lower bound of its cost).
 
-Usage: python bench/bench_tail.py
+With ``--sweep``, then the packing's whole sweep on the default config's grid (``GRID_*``, every
+drive below omega_hat_max), as the workflow's job runs it (jns.waves.run.run_sweep: estimates,
+channels, solves, fits), old and new drive by drive, alternating, each with its own
+ChannelCache: their CPU and wall seconds, and the largest relative difference of alpha_hat
+and k_hat.
+
+Usage: python bench/bench_tail.py [--sweep]
 """
 
 import math
 import os
+import sys
 import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -38,6 +45,9 @@ GAMMA_HATS = (0.001, 0.01)
 RATIOS = (0.1, 0.15, 1.0)
 POLARIZATIONS = ("compression", "shear")
 REPEATS = 3
+GRID_GAMMAS = (0.001, 0.003, 0.01, 0.03, 0.1, 0.25)
+GRID_RATIOS = (0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0)
+OMEGA_HAT_MAX = 2.0
 NEW = frequency.TiledSolver  # the tile-by-tile tail
 
 
@@ -143,6 +153,42 @@ def tail_factorisations(channel, drive) -> tuple[dict[str, float], int]:
     return seconds, matrix.shape[0] // m
 
 
+def sweep(packing, omega_c: float) -> None:
+    """The whole sweep, old and new drive by drive (module docstring)."""
+    from jns.waves.run import run_waves
+
+    drives = [(g, r * omega_c) for g in GRID_GAMMAS for r in GRID_RATIOS if r * omega_c <= OMEGA_HAT_MAX]
+    drives.sort(key=lambda drive: (drive[1], drive[0]))  # run_sweep's order
+    caches = {"old": ChannelCache(packing), "new": ChannelCache(packing)}
+    seconds = {name: np.zeros(2) for name in caches}
+    worst = 0.0
+    for gamma_hat, omega_hat in drives:
+        fits = {}
+        for name, solver in (("old", OneLUTail), ("new", NEW)):
+            frequency.TiledSolver = solver
+            try:
+                start, cpu = time.perf_counter(), time.process_time()
+                results = run_waves(
+                    packing,
+                    POLARIZATIONS,
+                    gamma_hat,
+                    omega_hat,
+                    Settings(solver="frequency"),
+                    cache=caches[name],
+                )
+                seconds[name] += (time.process_time() - cpu, time.perf_counter() - start)
+            finally:
+                frequency.TiledSolver = NEW
+            fits[name] = {(p, q): r.attrs[q] for p, r in results.items() for q in ("alpha_hat", "k_hat")}
+        worst = max(worst, *(abs(fits["new"][key] / fits["old"][key] - 1) for key in fits["old"]))
+    (old_cpu, old_wall), (new_cpu, new_wall) = seconds["old"], seconds["new"]
+    print(
+        f"the whole sweep, {len(drives)} drives: CPU old {old_cpu:.1f} s, new {new_cpu:.1f} s, "
+        f"old / new {old_cpu / new_cpu:.2f}; wall {old_wall:.1f} s and {new_wall:.1f} s; "
+        f"max relative difference of alpha_hat and k_hat {worst:.1e}"
+    )
+
+
 def main() -> None:
     packing = generate_packing(N, P_HAT, SEED)
     omega_c = float(laws.omega_c(P_HAT))
@@ -190,6 +236,8 @@ def main() -> None:
     print(f"the tail's factorisation alone, {longest[0].tiles} tiles ({tail} in the tail), CPU seconds:")
     for name, value in seconds.items():
         print(f"  {name}: {value:.3f} s ({1e3 * value / tail:.2f} ms per tail tile)")
+    if "--sweep" in sys.argv[1:]:
+        sweep(packing, omega_c)
 
 
 if __name__ == "__main__":
