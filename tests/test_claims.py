@@ -7,16 +7,13 @@ import pytest
 import xarray as xr
 
 from jns.analysis import waves as wa
-from jns.analysis.claims import (
+from jns.analysis.claims import claims_long, glance_table, summary_line, verdict
+from jns.analysis.claims.verdicts import (
     bound_verdict,
-    claims_long,
     exceeds_verdict,
     factor_verdict,
-    glance_table,
     interval_verdict,
-    summary_line,
     value_verdict,
-    verdict,
 )
 from jns.analysis.cubes import waves_cube
 from jns.paper_claims import BY_ID as CLAIMS_BY_ID
@@ -258,7 +255,7 @@ def test_tile_sizes_are_judged_against_the_seed_scatter():
     """Tiles of N = 400 attenuate 20% more than N = 100 on every seed, and seed 2 5% more than
     seed 1 at every N: across N 0.2 / 1.1, across seeds 0.05 / 1.025, judged against the floor
     0.1; at 40% between seeds the same tile-size spread is within the seed scatter."""
-    from jns.analysis.claims import _tiling_claims
+    from jns.analysis.claims.measure import _tiling_claims
 
     runs = synthetic_runs()
     layouts = [
@@ -329,7 +326,7 @@ def test_crossover_is_where_alpha_bends():
     """A bend at omega_c for every gamma_hat is found there (omega_x / omega_c = 1, no gamma_hat
     dependence, omega_x ~ P^(1/2)); a bend that moves as gamma^(b - 1), as the meeting point of
     A gamma omega^2 and B gamma^b omega does, is found where it is."""
-    from jns.analysis.claims import _crossover_claims
+    from jns.analysis.claims.measure import _crossover_claims
 
     p_hats, gammas = (0.1, 0.01, 0.001), (0.001, 0.01, 0.1)
     fixed = wa.wave_crossovers(bent_runs(p_hats, gammas, lambda p, g: np.sqrt(p)))
@@ -367,7 +364,8 @@ def test_matched_ratios_of_polarizations_and_dampings():
 def test_b_minus_a_is_seed_replicated():
     """Two seeds whose b - a differ (-0.4 and +0.4): the mean is 0, the seed scatter makes the
     claim b <~ a (b - a < 0.1) inconclusive, where one seed alone reproduces it."""
-    from jns.analysis.claims import Route, _wave_claims
+    from jns.analysis.claims import Route
+    from jns.analysis.claims.measure import _wave_claims
 
     route = Route("headline", "lammps", "paper")
     one = _wave_claims(synthetic_runs(a=0.5, b=0.1), route)["b_minus_a"]
@@ -489,7 +487,8 @@ def test_claims_table_reports_the_wave_claims_by_every_fit():
 def test_seed_to_seed_scatter_sets_the_uncertainty_of_an_exponent():
     """Two seeds whose gamma exponents above omega_c differ (0.4 and 0.6): the pooled fit
     gives their mean, and its uncertainty is at least the seed-to-seed standard error (0.1)."""
-    from jns.analysis.claims import Route, _wave_claims
+    from jns.analysis.claims import Route
+    from jns.analysis.claims.measure import _wave_claims
 
     runs = pd.concat([synthetic_runs(a=0.4).assign(seed=1), synthetic_runs(a=0.6).assign(seed=2)])
     found = _wave_claims(runs, Route("headline", "lammps", "paper"))["shear.alpha_gamma.above"]

@@ -1,10 +1,10 @@
 """The paper's quantitative claims as data: one record per claim, with a stable id.
 
 Each :class:`Claim` states what is claimed (``statement``; ``paper``: the paper's own words or
-value), where (``where``), and the rule that turns a measurement into a verdict (``rule``, read
-by :func:`jns.analysis.claims.verdict`). Tolerances are absolute, in the claim's own units, and
-fit the number: an exponent stated as a simple fraction is reproduced within 0.1 (nearer to it
-than to the next simple fraction), not within 10% of it.
+value), where (``where``), and the rule that turns a measurement into a verdict (``rule``,
+read by :func:`jns.analysis.claims.verdicts.verdict`). Tolerances are absolute, in the claim's own
+units, and fit the number: an exponent stated as a simple fraction is reproduced within 0.1
+(nearer to it than to the next simple fraction), not within 10% of it.
 
 * ``("value", v, reproduced_within, partly_within)``: a number v (an exponent, a modulus);
 * ``("interval", low, high)``: low < measured < high;
