@@ -20,12 +20,9 @@ from jns.cli import main
 from jns.errors import JnsError
 from jns.io import write_packing
 from jns.matrices import damping_matrix, stiffness_matrix
-from jns.modes.contour import (
-    ContourIncomplete,
-    _check_vectors_memory,
-    _merge_slices,
-    contour_modes,
-)
+from jns.modes.contour import ContourIncomplete, contour_modes
+from jns.modes.contour.checks import _check_vectors_memory
+from jns.modes.contour.window import _merge_slices
 from jns.modes.qep import dense_modes
 from jns.modes.solve import solve_modes
 from jns.packings.generator import generate_packing

@@ -15,20 +15,16 @@ import jns.modes.solve as modes_module
 from jns.errors import JnsError
 from jns.io import write_packing
 from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
-from jns.modes.contour import (
-    Ellipse,
-    Slice,
+from jns.modes.contour import contour_modes, default_slice_edges, stiffness_count
+from jns.modes.contour.filters import Ellipse, filter_values, filtered_band
+from jns.modes.contour.projection import (
     _extend_basis,
     _factorise_node,
     _inverse_iteration,
     _project,
     _ritz_pairs,
-    contour_modes,
-    default_slice_edges,
-    filter_values,
-    filtered_band,
-    stiffness_count,
 )
+from jns.modes.contour.slicing import Slice
 from jns.modes.qep import Modes, backward_errors, dense_modes, participation_ratio
 from jns.modes.solve import solve_modes
 from jns.packings.physics import Packing
