@@ -1,22 +1,29 @@
-"""Snakemake script: the attributes and slab fields of every wave file into the waves cube,
-written in parts (results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.cubes.split_waves);
-the imported packings' in one file (results/cubes/imported/waves.nc)."""
+"""Snakemake script: the attributes and slab fields of every wave file into the waves cube, each
+run in the cell of its jns.plan record (jns.plan.planned_waves), written in parts
+(results/cubes/waves/{solver}_{channel}_N{N}.nc: jns.analysis.cubes.split_waves); the imported
+packings' in one file (results/cubes/imported/waves.nc)."""
 
 import sys
 
 from jns.analysis.cubes import PART_DIMS, split_waves, waves_cube
 from jns.io import read_slabs, reduce_runs_or_exit, write_cube
-from jns.plan import scheme
+from jns.plan import planned_waves, scheme
 
 sys.stderr = open(snakemake.log[0], "w")
+planned = planned_waves(snakemake.config)
+records = iter([planned[path] for path in snakemake.input])  # read in the inputs' order
 
 
 def reduce(runs):
-    return waves_cube([attrs for attrs, _ in runs], [slabs for _, slabs in runs])
+    """The waves cube of each run's (jns.plan record, attributes, slab fields)."""
+    return waves_cube([p for p, _, _ in runs], [a for _, a, _ in runs], [s for _, _, s in runs])
 
 
 cube = reduce_runs_or_exit(
-    snakemake.input, reduce, "waves cube", extract=lambda run: (dict(run.attrs), read_slabs(run))
+    snakemake.input,
+    reduce,
+    "waves cube",
+    extract=lambda run: (next(records), dict(run.attrs), read_slabs(run)),
 )
 if snakemake.params.get("packings") == "imported":  # the imported packings' cube: one file
     title = "jns wave runs of the imported packings: fitted attenuation, wavenumber and speed of every run"

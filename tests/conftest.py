@@ -91,6 +91,31 @@ def simple_cubic_branch(axis: int, omega: float, gamma_hat: float, dt: float | N
     return complex(q)
 
 
+def planned_wave(attrs: dict) -> dict:
+    """The jns.plan record (as jns.plan.wave_runs makes it) of a test's synthetic wave run, whose
+    attributes carry the ratio it was made at (``omega_over_omega_c``): its solver,
+    polarization, N (a long packing's, aspect above 1: per square of its width), target P_hat,
+    seed, gamma_hat and aspect."""
+    aspect, n = float(attrs.get("aspect", 1.0)), int(attrs.get("N", attrs["N_tile"]))
+    return {
+        "solver": attrs["solver"],
+        "polarization": attrs["polarization"],
+        "N": n / aspect if aspect > 1 else n,
+        "P_hat": attrs.get("P_hat_target", attrs["P_hat"]),
+        "seed": attrs.get("packing_seed", -1),
+        "gamma_hat": attrs["gamma_hat"],
+        "ratio": attrs["omega_over_omega_c"],
+        "aspect": aspect,
+    }
+
+
+def waves_cube_of(runs: list[dict], slabs: list | None = None):
+    """jns.analysis.cubes.waves_cube of synthetic runs, each in the cell of its :func:`planned_wave`."""
+    from jns.analysis.cubes import waves_cube
+
+    return waves_cube([planned_wave(a) for a in runs], runs, slabs)
+
+
 ROOT = Path(__file__).resolve().parents[1]
 # a whole study in about 30 s on 2 cores: the workflow tests run it locally and through SLURM
 TINY_CONFIG = """

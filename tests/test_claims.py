@@ -5,6 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
+from conftest import waves_cube_of
 
 from jns.analysis import waves as wa
 from jns.analysis.claims import claims_long, glance_table, summary_line, verdict
@@ -15,7 +16,6 @@ from jns.analysis.claims.verdicts import (
     interval_verdict,
     value_verdict,
 )
-from jns.analysis.cubes import waves_cube
 from jns.paper_claims import BY_ID as CLAIMS_BY_ID
 from jns.paper_claims import CLAIMS
 
@@ -53,6 +53,7 @@ def synthetic_runs(a=0.5, b=0.1, g0=0.7, b1_g0=1.5, q=0.25):
                             "P_hat": p_hat,
                             "gamma_hat": gamma_hat,
                             "omega_hat": omega_hat,
+                            "omega_over_omega_c": ratio,
                             "alpha_hat": alpha,
                             "k_hat": omega_hat / c_hat,
                             "c_hat": c_hat,
@@ -65,7 +66,7 @@ def synthetic_runs(a=0.5, b=0.1, g0=0.7, b1_g0=1.5, q=0.25):
                             "number_density": density,
                         }
                     )
-    return wa.kept_runs(waves_cube(runs))
+    return wa.kept_runs(waves_cube_of(runs))
 
 
 def all_fits(records: pd.DataFrame, coherent_scale: float = 1.0) -> pd.DataFrame:
@@ -196,7 +197,7 @@ def test_claims_table_verdicts_follow_the_measurements():
 
 def runs_to_cube(runs: pd.DataFrame) -> xr.Dataset:
     records = runs.assign(solver="lammps", packing_seed=runs.seed, P_hat_target=runs.P_hat, N_tile=runs.N)
-    return waves_cube(all_fits(records).to_dict("records"))
+    return waves_cube_of(all_fits(records).to_dict("records"))
 
 
 def test_verdict_rules():
@@ -453,7 +454,7 @@ def test_claims_table_reports_the_wave_claims_by_every_fit():
         },
     )
     long = claims_long(
-        waves_cube(records.to_dict("records")),
+        waves_cube_of(records.to_dict("records")),
         modes,
         pd.DataFrame({"P_hat": [0.1, 0.02], "phi": [0.93, 0.86]}),
     )

@@ -3,7 +3,7 @@ pooling over seeds."""
 
 import numpy as np
 import pytest
-from conftest import triangular_crystal
+from conftest import triangular_crystal, waves_cube_of
 from scipy.optimize import newton
 
 from jns.space import POLARIZATIONS
@@ -178,7 +178,6 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
 def test_cube_pools_the_coherent_field_over_seeds():
     """Two seeds in one cell: the cube's ensemble entry is the fit of their pooled slab
     fields, and kept_runs reads it as one run (seed 0); one seed alone has none."""
-    from jns.analysis.cubes import waves_cube
     from jns.analysis.waves import ENSEMBLE, ENSEMBLE_SEED, kept_runs
 
     runs, fields = [], []
@@ -201,6 +200,7 @@ def test_cube_pools_the_coherent_field_over_seeds():
                 "P_hat": p_hat,
                 "gamma_hat": 0.05,
                 "omega_hat": OMEGA,
+                "omega_over_omega_c": OMEGA / p_hat**0.5,
                 "alpha_hat": 0.1,
                 "k_hat": 0.8,
                 "c_hat": OMEGA / 0.8,
@@ -214,7 +214,7 @@ def test_cube_pools_the_coherent_field_over_seeds():
             }
         )
         fields.append(slabs)
-    cube = waves_cube(runs, fields)
+    cube = waves_cube_of(runs, fields)
     pooled = measure_fields(
         pool_slabs(fields[:2]), POLARIZATIONS["shear"], OMEGA, floor=3e-4, fit_fraction=PROTOCOL.fit_fraction
     )

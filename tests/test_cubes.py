@@ -3,11 +3,13 @@
 import numpy as np
 import pytest
 import xarray as xr
+from conftest import waves_cube_of
 
-from jns.analysis.cubes import frequency_ratio, join_waves, split_waves, waves_cube
+from jns.analysis.cubes import join_waves, split_waves
 from jns.analysis.solvers import compare_solvers
 from jns.errors import JnsError
 from jns.io import reduce_runs
+from jns.waves.quality import bragg_index
 
 # the cell of run()'s defaults in a waves cube, but for its channel and frequency
 CELL = {"polarization": "compression", "solver": "lammps", "N": 100, "seed": 1, "P_hat": 0.1}
@@ -35,12 +37,13 @@ def run(
         "transverse_ratio": 0.05,
         "n_fit": 500,
         "tiles": 40,
+        "omega_over_omega_c": ratio(omega_hat, P_hat),  # the run's planned ratio
     }
     return {**attrs, **extra}
 
 
 def ratio(omega_hat, p_hat):
-    return frequency_ratio({"omega_hat": omega_hat, "P_hat": p_hat})
+    return omega_hat / p_hat**0.5
 
 
 def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
@@ -50,7 +53,7 @@ def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
         run(P_hat=0.02, omega_hat=0.05, n_fit=2),
         run(polarization="shear", arrival="step limit"),
     ]
-    cube = waves_cube(runs)
+    cube = waves_cube_of(runs)
     assert dict(cube.sizes) == {
         "polarization": 2,
         "solver": 1,
@@ -98,7 +101,7 @@ def test_waves_cube_fills_the_grid_and_records_why_runs_are_filtered():
 
 def test_two_runs_in_one_cell_are_refused():
     with pytest.raises(ValueError, match="share the cube cell"):
-        waves_cube([run(), run(alpha_hat=0.02)])
+        waves_cube_of([run(), run(alpha_hat=0.02)])
 
 
 def test_two_files_in_one_cell_are_one_line_naming_both(tmp_path):
@@ -106,7 +109,7 @@ def test_two_files_in_one_cell_are_one_line_naming_both(tmp_path):
     for path, attrs in zip(paths, [run(), run(omega_hat=0.2), run(alpha_hat=0.02)]):
         xr.Dataset(attrs=attrs).to_netcdf(path)
     with pytest.raises(JnsError) as refused:
-        reduce_runs(paths, waves_cube, extract=lambda ds: dict(ds.attrs))
+        reduce_runs(paths, waves_cube_of, extract=lambda ds: dict(ds.attrs))
     message = str(refused.value)
     assert message.startswith(f"{paths[0]} and {paths[2]}: two wave runs share the cube cell")
     assert "\n" not in message
@@ -125,7 +128,7 @@ def test_solver_comparison_judges_only_the_coherent_regime():
         run("frequency", omega_hat=0.05),  # poor fit
         run("lammps", omega_hat=0.07),
     ]  # one solver only: no row
-    table = compare_solvers(waves_cube(runs))
+    table = compare_solvers(waves_cube_of(runs))
     assert table.omega_hat.to_numpy() == pytest.approx([0.05, 0.1, 0.2, 2 * omega_c], rel=1e-9)
     table = table.set_index(np.round(table.omega_hat, 9))
     assert table.verdict.to_dict() == {
@@ -139,32 +142,32 @@ def test_solver_comparison_judges_only_the_coherent_regime():
     assert table.loc[round(2 * omega_c, 9), "regime"] == "scattering or poor fit"
 
 
-def test_bragg_index_and_flag_from_the_fitted_wavenumber():
-    import math
-
+def test_the_cube_keeps_each_runs_bragg_index_and_flags_it():
+    """The Bragg index is the run's own (k_hat L / pi, recorded by jns wave); the cube flags it
+    near a whole number m >= 1, and a run without one (no period along x) not at all."""
     tile = 23.0
+    indices = [1.05, 1.5, 0.05, np.nan]  # near m = 1, between 1 and 2, far below the first, none
     runs = [
-        run(omega_hat=0.1, k_hat=math.pi / tile * 1.05, tile_length=tile),  # near m = 1
-        run(omega_hat=0.2, k_hat=math.pi / tile * 1.5, tile_length=tile),  # between m = 1 and 2
-        run(omega_hat=0.3, k_hat=math.pi / tile * 0.05, tile_length=tile),
-    ]  # far below the first
-    cube = waves_cube(runs).sel(channel="tiled", **CELL)
-    assert cube.bragg_index.values.tolist() == pytest.approx([1.05, 1.5, 0.05])
-    assert cube.near_bragg.values.tolist() == [1, 0, 0]
+        run(omega_hat=0.1 * (j + 1), k_hat=np.pi / tile * index, tile_length=tile, bragg_index=index)
+        for j, index in enumerate(indices)
+    ]
+    cube = waves_cube_of(runs).sel(channel="tiled", **CELL)
+    assert cube.bragg_index.values.tolist() == pytest.approx(indices, nan_ok=True)
+    assert cube.near_bragg.values[:3].tolist() == [1, 0, 0] and np.isnan(cube.near_bragg.values[3])
 
 
 def test_long_channels_get_their_own_layout_and_no_bragg_index():
     """A run on one long packing (aspect 146, N = 14600 disks generated) sits in channel 'long'
     at the N of its width's square tile, beside the tiled run of that N; one tile has no period."""
     runs = [
-        run(tile_length=11.6),
-        run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0),
+        run(tile_length=11.6, bragg_index=bragg_index(0.1, 11.6, 40)),
+        run(N=14600, aspect=146.0, tiles=1, tile_length=1700.0, channel_length=1500.0, bragg_index=np.nan),
     ]
-    cube = waves_cube(runs)
+    cube = waves_cube_of(runs)
     assert cube.channel.values.tolist() == ["long", "tiled"] and cube.N.values.tolist() == [100]
     cell = CELL | {"omega_over_omega_c": ratio(0.1, 0.1)}
     long, tiled = cube.sel(channel="long", **cell), cube.sel(channel="tiled", **cell)
-    assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.bragg_index)
+    assert long.aspect == 146 and long.channel_length == 1500 and np.isnan(long.near_bragg)
     assert tiled.aspect == 1 and tiled.channel_length == pytest.approx(40 * 11.6)
     assert tiled.bragg_index == pytest.approx(0.1 * 11.6 / np.pi) and tiled.near_bragg == 0
 
@@ -180,7 +183,7 @@ def test_a_fit_past_the_first_copy_of_a_long_packing_is_filtered_as_tiled():
         run(omega_hat=0.3, fit_end=1750.0, **(long | {"tiles": 1})),  # cut: one copy, shorter
         run(omega_hat=0.4, fit_end=1750.0, tile_length=11.6),
     ]
-    cube = waves_cube(runs)
+    cube = waves_cube_of(runs)
     long_cell = CELL | {"channel": "long", "N": 100}
     filtered = cube.filtered.sel(long_cell)
     assert filtered.sel(omega_over_omega_c=ratio(0.1, 0.1)) == ""
@@ -195,14 +198,14 @@ def test_an_imported_tile_higher_than_wide_keeps_its_n_and_no_cube_mixes_origins
     """The authors' tiles are 20 d by 27.8 d: aspect 0.72, a tile of its own N, not a long
     packing; a cube of generated and imported runs is refused, naming one of each."""
     imported = run(aspect=20 / 27.8, N=400, packing_origin="imported", packing_seed=-1)
-    cube = waves_cube([imported])
+    cube = waves_cube_of([imported])
     assert cube.channel.values.tolist() == ["tiled"] and cube.N.values.tolist() == [400]
     assert cube.seed.values.tolist() == [-1]
     paths = [tmp_path / name for name in ("jns.nc", "mine.nc")]
     for path, attrs in zip(paths, [run(packing_origin="generated"), imported]):
         xr.Dataset(attrs=attrs).to_netcdf(path)
     with pytest.raises(JnsError) as refused:
-        reduce_runs(paths, waves_cube, extract=lambda ds: dict(ds.attrs))
+        reduce_runs(paths, waves_cube_of, extract=lambda ds: dict(ds.attrs))
     assert str(refused.value).startswith(
         f"{paths[0]} and {paths[1]}: a cube of generated packings and imported"
     )
@@ -215,7 +218,7 @@ def test_the_cube_splits_into_dense_routes_and_joins_back():
     grid = [run("frequency", P_hat=p, omega_hat=w * p**0.5) for p in (0.1, 0.02) for w in (0.5, 2.0)]
     lammps = [run(P_hat=0.02, omega_hat=0.5 * 0.02**0.5)]
     long = [run("frequency", omega_hat=0.7 * 0.1**0.5, aspect=146.0, N=14600, tiles=1, tile_length=1700.0)]
-    cube = waves_cube(grid + lammps + long)
+    cube = waves_cube_of(grid + lammps + long)
     assert (cube.filtered == "not run").mean() > 0.5
     parts = split_waves(cube)
     assert sorted(parts) == [
@@ -238,11 +241,12 @@ def test_a_long_packing_made_of_copies_of_a_block_repeats_at_the_block():
 
     block = {"aspect": 36.0, "N": 80000, "tiles": 1, "tile_length": 2000.0, "x_period": 100.0}
     block |= {"channel_length": 600.0}
+    k_hat = math.pi / 100 * 1.5
     runs = [
-        run(omega_hat=0.1, fit_end=90.0, k_hat=math.pi / 100 * 1.5, **block),
+        run(omega_hat=0.1, fit_end=90.0, k_hat=k_hat, bragg_index=bragg_index(k_hat, 100.0, 6.0), **block),
         run(omega_hat=0.2, fit_end=150.0, **block),
     ]
-    cube = waves_cube(runs)
+    cube = waves_cube_of(runs)
     cell = CELL | {"channel": "long", "N": round(80000 / 36)}
     filtered = cube.filtered.sel(cell)
     assert filtered.sel(omega_over_omega_c=ratio(0.1, 0.1)) == ""

@@ -372,3 +372,26 @@ def test_a_3d_spectrum_job_is_planned_on_its_cube_with_the_3d_factorisation():
     config = {"spectra": {"k_max": 2.5, "polarizations": ["compression", "shear", 2]}}
     flat, spheres = (spectrum_run_cost({"N": 2000, "P_hat": 0.01, "dim": dim}, config) for dim in (2, 3))
     assert spheres[0] > 10 * flat[0] and spheres[1] > 2 * flat[1]
+
+
+def test_a_wave_runs_cube_cell_is_its_planned_identity():
+    """The waves cube's cell of a run is the run as planned, never read back from its file: the
+    config's ratio as given (1/3: more digits than omega_hat / omega_c would keep), an imported
+    long packing's N per square of its width; every run's file names one planned run, and the
+    cube's parts are the cells' (solver, channel, N)."""
+    from jns.plan import planned_waves, run_path, wave_cell, wave_cube_parts
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config["waves"]["omega_over_omega_c"] = [1 / 3, 1.0, 10.0]
+    channel = {"label": "channel", "path": "c.mat", "sha256": "a" * 64, "N": 80000, "P_hat": 0.02}
+    channel |= {"aspect": 36.2, "x_period": 100.0}
+    config["imported_packings"] = {"stages": ["waves"], "files": [channel]}
+    planned = planned_waves(config)
+    assert all(run_path("wave", run) == path for path, run in planned.items())
+    cells = {path: wave_cell(run) for path, run in planned.items()}
+    assert {cell["omega_over_omega_c"] for cell in cells.values()} >= {1 / 3, 1.0}
+    imported = [cell for path, cell in cells.items() if "/imported/" in path]
+    assert imported and all(c["channel"] == "long" and c["N"] == 2210 and c["seed"] == -1 for c in imported)
+    generated = [cells[run_path("wave", run)] for run in wave_runs(config)]
+    routes = sorted({(c["solver"], c["channel"], c["N"]) for c in generated})
+    assert wave_cube_parts(config) == [dict(zip(("solver", "channel", "N"), route)) for route in routes]

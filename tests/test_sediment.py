@@ -9,11 +9,11 @@ import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
+from conftest import waves_cube_of
 
 from jns.analysis import sediment as sd
 from jns.analysis import sediment_data
 from jns.analysis.claims import claims_long
-from jns.analysis.cubes import waves_cube
 from jns.analysis.physical import DB_PER_NEPER, Sediment, crossover_frequency
 from jns.figures import plt
 from jns.figures.waves import physical_attenuation_figure
@@ -130,9 +130,9 @@ def test_claims_rows_measure_the_headline_runs():
         transverse_ratio=0.1,
         phi=0.85,
         number_density=0.9,
-    ).drop(columns=["omega_over_omega_c"])
+    )
     long = claims_long(
-        waves_cube(records.to_dict("records")),
+        waves_cube_of(records.to_dict("records")),
         xr.Dataset(),
         pd.DataFrame({"P_hat": [], "phi": []}),
         solvers=["lammps"],

@@ -331,10 +331,33 @@ def fits_untiled(run: dict) -> bool:
     return shortest <= run.get("x_period", aspect * tile_side(run["N"], run["P_hat"]))
 
 
+def wave_cell(run: dict) -> dict:
+    """A wave run's cell of the waves cube (jns.analysis.cubes.WAVE_DIMS), its identity as the
+    config plans it (:func:`wave_runs`, :func:`imported_wave_runs`): polarization, solver,
+    channel (``long`` on a long packing, aspect above 1, else ``tiled``), N (a long packing's:
+    per square of its width), seed, target P_hat, gamma_hat and the ratio omega / omega_c."""
+    return {
+        "polarization": str(run["polarization"]),
+        "solver": str(run["solver"]),
+        "channel": "long" if run.get("aspect", 1) > 1 else "tiled",
+        "N": round(run["N"]),
+        "seed": int(run["seed"]),
+        "P_hat": float(run["P_hat"]),
+        "gamma_hat": float(run["gamma_hat"]),
+        "omega_over_omega_c": float(run["ratio"]),
+    }
+
+
+def planned_waves(config: dict) -> dict[str, dict]:
+    """Every wave run of the config (:func:`wave_runs`, :func:`imported_wave_runs`) by its file."""
+    return {run_path("wave", run): run for run in wave_runs(config) + imported_wave_runs(config)}
+
+
 def wave_cube_parts(config: dict) -> list[dict]:
     """The parts of the waves cube: one per (solver, channel, N) of the config's wave runs
-    (channel: tiled, or long for a long packing), sorted."""
-    parts = {(r["solver"], "long" if r["aspect"] > 1 else "tiled", r["N"]) for r in wave_runs(config)}
+    (:func:`wave_cell`), sorted."""
+    cells = [wave_cell(run) for run in wave_runs(config)]
+    parts = {(cell["solver"], cell["channel"], cell["N"]) for cell in cells}
     return [dict(zip(("solver", "channel", "N"), part)) for part in sorted(parts)]
 
 

@@ -10,10 +10,11 @@ import xarray as xr
 
 from jns import laws
 from jns.errors import SharedCell
+from jns.plan import wave_cell
 from jns.space import POLARIZATIONS
 from jns.waves.coherent import measure_fields, pool_slabs
 from jns.waves.protocol import PROTOCOL
-from jns.waves.quality import METHOD_SUFFIX, METHODS, near_bragg, run_bragg_index, run_filter
+from jns.waves.quality import METHOD_SUFFIX, METHODS, near_bragg, run_filter
 
 MODE_VARIABLES = ("omega_hat", "beta_hat", "backward_error", "participation_ratio")
 
@@ -36,14 +37,6 @@ def one_origin(runs: list[dict]) -> None:
             "a cube of generated packings and imported ones: their N, P_hat and seed would share cells",
             (first, origins.index("imported")),
         )
-
-
-def wave_layout(a: dict) -> tuple[str, int]:
-    """(channel, N) of a wave run: a packing longer than wide is ``long``, its N per square of
-    its width (N x aspect disks in all); any other (a square tile, an imported tile narrower
-    than high) is ``tiled``, its N its own."""
-    aspect, n = float(a.get("aspect", 1.0)), int(a.get("N", a["N_tile"]))
-    return ("long", round(n / aspect)) if aspect > 1 else ("tiled", n)
 
 
 def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
@@ -86,8 +79,8 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     return cube
 
 
+# a run's cell: its identity as jns.plan plans it (jns.plan.wave_cell), never read back from its file
 WAVE_DIMS = ("polarization", "solver", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_over_omega_c")
-RATIO_DIGITS = 10  # omega_hat / P_hat^(1/2) rounded to this many significant digits: the config's ratio
 # the fits that every measurement method makes (jns.waves.quality.METHODS); NaN where a method has none
 METHOD_VARIABLES = ("alpha_hat", "k_hat", "c_hat", "r2_amplitude", "r2_phase")
 # the coherent field's other measurements, one per run (jns.waves.coherent)
@@ -191,11 +184,13 @@ WAVE_LABELS = {
 ENSEMBLE_DIMS = tuple(dim for dim in WAVE_DIMS if dim != "seed")
 
 
-def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
-    """The per-run attributes of wave files (``jns wave``) as one cube over ``WAVE_DIMS``, the
-    fits over ``method`` too (jns.waves.quality.METHODS), and, given each run's slab fields ``slabs``
-    (:func:`jns.io.read_slabs`, None for a run without), the coherent field pooled over seeds
-    and fitted (``*_ensemble``, over ``ENSEMBLE_DIMS``) where two seeds or more share a cell.
+def waves_cube(planned: list[dict], runs: list[dict], slabs: list | None = None) -> xr.Dataset:
+    """The per-run attributes of wave files (``jns wave``: ``runs``) as one cube over
+    ``WAVE_DIMS``, each run in the cell of its jns.plan record (``planned``, one per run:
+    :func:`jns.plan.wave_cell`), the fits over ``method`` too (jns.waves.quality.METHODS), and,
+    given each run's slab fields ``slabs`` (:func:`jns.io.read_slabs`, None for a run without),
+    the coherent field pooled over seeds and fitted (``*_ensemble``, over ``ENSEMBLE_DIMS``)
+    where two seeds or more share a cell.
 
     alpha_hat, k_hat and c_hat are NaN where a method's fit was filtered out (``filtered``
     says why); the R^2 values stay, to show why. Cells of the grid that were not run are NaN
@@ -203,20 +198,9 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
     frequency.
     """
     one_origin(runs)
+    cells = [wave_cell(run) for run in planned]
     records, fits = [], []
-    for a in runs:
-        aspect = float(a.get("aspect", 1.0))
-        channel, n = wave_layout(a)
-        cell = {
-            "polarization": str(a["polarization"]),
-            "solver": str(a["solver"]),
-            "channel": channel,
-            "N": n,
-            "seed": int(a.get("packing_seed", -1)),
-            "P_hat": float(a.get("P_hat_target", a["P_hat"])),
-            "gamma_hat": float(a["gamma_hat"]),
-            "omega_over_omega_c": frequency_ratio(a),
-        }
+    for cell, a in zip(cells, runs, strict=True):
         # the length along x after which the channel repeats (older files: its tile's)
         period = float(a.get("x_period", a.get("tile_length", np.nan)))
         channel_length = float(
@@ -227,19 +211,19 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
             "transverse_ratio": a["transverse_ratio"],
             "n_fit": float(a["n_fit"]),
             "tiles": float(a["tiles"]),
-            "aspect": aspect,
+            "aspect": float(a.get("aspect", 1.0)),
             "channel_length": channel_length,
             "P_hat_measured": float(a["P_hat"]),
             "phi": float(a.get("phi", np.nan)),
             "number_density": float(a.get("number_density", np.nan)),
             "tile_length": float(a.get("tile_length", np.nan)),
             "x_period": period,
-            "bragg_index": run_bragg_index(a),  # the run's own
+            "bragg_index": float(a.get("bragg_index", np.nan)),  # the run's own (jns.waves.run)
             **{name: float(a.get(name, np.nan)) for name in FIELD_VARIABLES},
         }
-        record["near_bragg"] = (
-            float(near_bragg(record["bragg_index"])) if np.isfinite(record["bragg_index"]) else np.nan
-        )
+        # flagged by the band of now (jns.waves.quality.BRAGG_BAND); none without a period along x
+        index = record["bragg_index"]
+        record["near_bragg"] = float(near_bragg(index)) if np.isfinite(index) else np.nan
         records.append(record)
         for method in METHODS:
             reason, suffix = run_filter(a, method), METHOD_SUFFIX[method]
@@ -260,7 +244,7 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
     by_method = pd.DataFrame.from_records(fits).set_index(["fit", *WAVE_DIMS])
     cube = xr.merge([cube, xr.Dataset.from_dataframe(by_method)], join="outer", compat="no_conflicts")
     if slabs is not None:
-        ensemble = ensemble_fits(runs, slabs)
+        ensemble = ensemble_fits(cells, runs, slabs)
         if ensemble is not None:
             cube = xr.merge([cube, ensemble], join="outer", compat="no_conflicts")
     return _finished(cube)
@@ -316,28 +300,15 @@ def open_waves(paths) -> xr.Dataset:
     return join_waves([xr.load_dataset(path) for path in paths])
 
 
-def frequency_ratio(attrs: dict) -> float:
-    """omega_hat / omega_c of a run, omega_c = P_hat^(1/2) of its target P_hat, rounded to
-    ``RATIO_DIGITS`` significant digits (the ratio the config asked for)."""
-    ratio = float(attrs["omega_hat"]) / laws.omega_c(float(attrs.get("P_hat_target", attrs["P_hat"])))
-    return float(f"{ratio:.{RATIO_DIGITS}g}")
-
-
-def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
+def ensemble_fits(cells: list[dict], runs: list[dict], slabs: list) -> xr.Dataset | None:
     """The coherent fit of the slab fields pooled over seeds (:func:`jns.waves.coherent.pool_slabs`)
-    per cell of ``ENSEMBLE_DIMS``; None when no run has slab fields."""
+    per cell of ``ENSEMBLE_DIMS`` (of each run's cell, ``cells``); None when no run has slab
+    fields."""
     groups: dict[tuple, list] = {}
-    for a, fields in zip(runs, slabs):
+    for cell, a, fields in zip(cells, runs, slabs):
         if fields is None:
             continue
-        key = (
-            str(a["polarization"]),
-            str(a["solver"]),
-            *wave_layout(a),
-            float(a.get("P_hat_target", a["P_hat"])),
-            float(a["gamma_hat"]),
-            frequency_ratio(a),
-        )
+        key = tuple(cell[dim] for dim in ENSEMBLE_DIMS)
         groups.setdefault(key, []).append((a, fields))
     if not groups:
         return None

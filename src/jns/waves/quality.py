@@ -70,20 +70,6 @@ def bragg_index(k_hat: float, period: float, copies: float) -> float:
     return float(k_hat * period / math.pi) if np.isfinite(k_hat) and copies > 1 else np.nan
 
 
-def run_bragg_index(attrs: dict) -> float:
-    """The :func:`bragg_index` of a run: the one it records, else (a record without one) from
-    its ``k_hat``, its period (``x_period``, else ``tile_length``, else NaN) and its
-    ``channel_length`` (older files: ``tiles`` tile lengths)."""
-    if "bragg_index" in attrs:
-        return float(attrs["bragg_index"])
-    period = float(attrs.get("x_period", attrs.get("tile_length", np.nan)))
-    if "channel_length" in attrs:
-        length = float(attrs["channel_length"])
-    else:
-        length = float(attrs["tiles"]) * float(attrs.get("tile_length", np.nan))
-    return bragg_index(float(attrs["k_hat"]), period, length / period)
-
-
 def near_bragg(index: float, band: float = BRAGG_BAND) -> bool:
     """Whether k L_tile / pi lies within ``band`` of a Bragg condition m >= 1."""
     return bool(np.isfinite(index) and index > 1 - band and abs(index - round(index)) < band)

@@ -23,7 +23,7 @@ from jns.waves.fits import measure, measured_k
 from jns.waves.frequency import SharedEliminations, SteadyState, steady_states
 from jns.waves.limits import check_stability, network_limits
 from jns.waves.protocol import MAX_PHASE_SPEED, PROTOCOL, Protocol, channel_length, drive_amplitude
-from jns.waves.quality import near_bragg, run_bragg_index
+from jns.waves.quality import bragg_index, near_bragg
 
 
 @dataclass(frozen=True)
@@ -486,8 +486,7 @@ def measure_response(
     # (jns.waves.quality.run_filter)
     fit["fit_end"] = float(x0[in_fit].max()) if in_fit.any() else math.nan
     # the channel's period: its tile, or the packing's own block (an imported tiling)
-    repeats = {"x_period": period, "channel_length": float(channel.box[0])}
-    fit["bragg_index"] = run_bragg_index({"k_hat": fit["k_hat"], **repeats})
+    fit["bragg_index"] = bragg_index(float(fit["k_hat"]), period, float(channel.box[0]) / period)
     fit["near_bragg"] = int(near_bragg(fit["bragg_index"]))
     slabs = coherent_slabs(x0, amplitude, phase, usable, (estimate.k_hat, fit["k_hat"]))
     along = space.polarization_axis(polarization, channel.dim)
