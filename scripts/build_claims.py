@@ -9,7 +9,7 @@ import xarray as xr
 
 from jns.analysis.claims import claims_long, claims_markdown
 from jns.analysis.cubes import open_waves
-from jns.io import atomic_output
+from jns.io.outputs import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output

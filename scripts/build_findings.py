@@ -7,7 +7,7 @@ import pandas as pd
 
 from jns.analysis.cubes import open_waves
 from jns.analysis.findings import findings_markdown
-from jns.io import atomic_output
+from jns.io.outputs import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 long = pd.read_csv(snakemake.input.claims, keep_default_na=False, na_values=[""])

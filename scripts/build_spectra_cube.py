@@ -3,7 +3,7 @@
 import sys
 
 from jns.analysis.cubes import spectra_cube
-from jns.io import cube_from_runs
+from jns.io.reduction import cube_from_runs
 
 sys.stderr = open(snakemake.log[0], "w")
 cube_from_runs(

@@ -6,7 +6,8 @@ packings' in one file (results/cubes/imported/waves.nc)."""
 import sys
 
 from jns.analysis.cubes import PART_DIMS, split_waves, waves_cube
-from jns.io import read_slabs, reduce_runs_or_exit, write_cube
+from jns.io import read_slabs, write_cube
+from jns.io.reduction import reduce_runs_or_exit
 from jns.plan import planned_waves, scheme
 
 sys.stderr = open(snakemake.log[0], "w")

@@ -4,7 +4,9 @@ import csv
 import sys
 
 from jns.errors import JnsError
-from jns.io import atomic_output, damaged_file, read_packing
+from jns.io import read_packing
+from jns.io.outputs import atomic_output
+from jns.io.reduction import damaged_file
 from jns.packings.physics import packing_record, phi_guess, summary
 
 sys.stderr = open(snakemake.log[0], "w")

@@ -7,7 +7,8 @@ import sys
 
 import pytest
 
-from jns.io import atomic_output, read_packing
+from jns.io import read_packing
+from jns.io.outputs import atomic_output
 
 JNS = [sys.executable, "-m", "jns"]
 

@@ -8,7 +8,7 @@ from conftest import waves_cube_of
 from jns.analysis.cubes import join_waves, split_waves
 from jns.analysis.solvers import compare_solvers
 from jns.errors import JnsError
-from jns.io import reduce_runs
+from jns.io.reduction import reduce_runs
 from jns.waves.quality import bragg_index
 
 # the cell of run()'s defaults in a waves cube, but for its channel and frequency

@@ -27,7 +27,7 @@ from conftest import TINY_CONFIG
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import jns.io
+import jns.io.netcdf
 from jns.cli import main
 from jns.config import validate_config
 from jns.errors import JnsError
@@ -700,7 +700,7 @@ def test_a_full_disk_ends_in_one_line_and_keeps_the_old_file(tile, tmp_path, mon
     def full_disk(*args):
         raise failure
 
-    monkeypatch.setattr(jns.io, "_write_flat", full_disk)
+    monkeypatch.setattr(jns.io.netcdf, "_write_flat", full_disk)
     status, lines, _ = invoke(["modes", tile, "--gamma-hat", 0.1, "--out", out], tmp_path)
     assert status == 2 and lines[0].startswith(f"jns modes: error: cannot write {out}: {message}")
     assert "MiB free there" in lines[0]

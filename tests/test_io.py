@@ -143,7 +143,9 @@ def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
     """Packing, wave (with slab fields) and modes (with vectors) files, written by netCDF4 itself,
     read back identical to xarray's own writing of the same dataset; a cube-like dataset (a
     non-dimension coordinate) goes through xarray and keeps its coordinate."""
-    from jns.io import _is_flat, _netcdf_attr, modes_dataset, packing_dataset, wave_dataset, write_dataset
+    from jns.io.netcdf import _is_flat, _netcdf_attr, write_dataset
+    from jns.io.packing_file import packing_dataset
+    from jns.io.run_files import modes_dataset, wave_dataset
     from jns.waves.coherent import Slabs
 
     packing = packings[(0.02, 1)]
@@ -243,7 +245,7 @@ def test_an_old_2d_packing_file_reads_and_2d_files_keep_its_layout(tmp_path, pac
 def test_3d_packing_round_trip_names_its_axes_xyz(tmp_path):
     from conftest import cubic_crystal
 
-    from jns.io import modes_dataset, wave_dataset
+    from jns.io.run_files import modes_dataset, wave_dataset
     from jns.waves.coherent import Slabs
 
     crystal = cubic_crystal(cells=3, dim=3, diameter=1.5)

@@ -49,7 +49,8 @@ def _progress(line: str) -> None:
 
 
 def _cmd_packing(args) -> None:
-    from jns.io import check_output_paths, write_packing
+    from jns.io import write_packing
+    from jns.io.outputs import check_output_paths
     from jns.packings.generator import generate_packing
     from jns.requests import PackingRequest
 
@@ -83,7 +84,8 @@ def _cmd_packing(args) -> None:
 
 
 def _cmd_modes(args) -> None:
-    from jns.io import atomic_outputs, check_output_paths, read_packing, write_modes
+    from jns.io import read_packing, write_modes
+    from jns.io.outputs import atomic_outputs, check_output_paths
     from jns.modes.solve import solve_modes
     from jns.packings.physics import packing_record
     from jns.requests import ModesRequest
@@ -215,7 +217,8 @@ def _write_wave_run(result, path, polarization, drive, request, packing_file) ->
 
 
 def _cmd_wave(args) -> None:
-    from jns.io import atomic_outputs, check_output_paths, read_packing
+    from jns.io import read_packing
+    from jns.io.outputs import atomic_outputs, check_output_paths
     from jns.requests import WaveRequest
     from jns.waves.run import run_sweep
 
@@ -245,7 +248,8 @@ def _cmd_wave(args) -> None:
 
 
 def _cmd_spectrum(args) -> None:
-    from jns.io import atomic_outputs, check_output_paths, read_packing, write_spectrum
+    from jns.io import read_packing, write_spectrum
+    from jns.io.outputs import atomic_outputs, check_output_paths
     from jns.matrices import damping_matrix, spectral_norm, stiffness_matrix
     from jns.modes.spectrum import measure_spectra
     from jns.packings.physics import packing_record
@@ -311,7 +315,8 @@ def _cmd_spectrum(args) -> None:
 
 
 def _cmd_import(args) -> None:
-    from jns.io import check_output_paths, write_packing
+    from jns.io import write_packing
+    from jns.io.outputs import check_output_paths
     from jns.packings.sources import check_sha256, import_packing, read_source
     from jns.requests import ImportRequest
 
@@ -351,7 +356,7 @@ def _cmd_import(args) -> None:
 
 
 def _cmd_fetch(args) -> None:
-    from jns.io import check_output_paths
+    from jns.io.outputs import check_output_paths
     from jns.packings.sources import LOCAL_COPIES, fetch, is_url
 
     if not is_url(args.url):
@@ -672,7 +677,7 @@ def main(argv: list[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, _terminate) if on_main_thread else None
     try:
         if getattr(args, "out", None):
-            from jns.io import remove_stale_temporaries
+            from jns.io.outputs import remove_stale_temporaries
 
             remove_stale_temporaries(args.out if isinstance(args.out, list) else [args.out])
         args.func(args)

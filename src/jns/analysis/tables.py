@@ -6,7 +6,7 @@ import os
 
 import pandas as pd
 
-from jns.io import atomic_output
+from jns.io.outputs import atomic_output
 
 
 def write_table(

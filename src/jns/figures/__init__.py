@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from jns.io import atomic_output
+from jns.io.outputs import atomic_output
 
 
 def _widen_collapsed(ax) -> None:

@@ -129,7 +129,7 @@ def fetch(url: str, expected: str, out, directory=None) -> str:
     """Download ``url`` (http, https or file) to ``out``, written only if its sha256 is
     ``expected``; with ``directory``, copy the file of the URL's name from there instead (no
     network). Where the bytes came from; JnsError (one line) when unreachable or different."""
-    from jns.io import atomic_output
+    from jns.io.outputs import atomic_output
 
     expected, name = pinned_sha256(expected), url_name(url)
     if directory:
