@@ -7,7 +7,7 @@ from jns.analysis.cubes import open_waves
 from jns.analysis.solvers import COHERENT_R2, SOLVER_AGREEMENT, compare_solvers
 from jns.analysis.tables import write_table
 from jns.figures import outputs, save
-from jns.figures.waves import solver_comparison_figure
+from jns.figures.wave_plots import solver_comparison_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 table = compare_solvers(open_waves(snakemake.input.cube))

@@ -5,7 +5,7 @@ import sys
 import xarray as xr
 
 from jns.figures import outputs, save
-from jns.figures.modes import PICTURES, choose_mode, mode_pictures_figure
+from jns.figures.mode_plots import PICTURES, choose_mode, mode_pictures_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs = snakemake.input

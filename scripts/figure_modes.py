@@ -5,7 +5,7 @@ import sys
 import xarray as xr
 
 from jns.figures import outputs, save
-from jns.figures.modes import gamma_panels_figure, spectrum_figure
+from jns.figures.mode_plots import gamma_panels_figure, spectrum_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 cube = xr.load_dataset(snakemake.input.cube)

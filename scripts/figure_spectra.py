@@ -6,11 +6,11 @@ import sys
 import xarray as xr
 
 from jns.analysis.cubes import open_waves
-from jns.analysis.spectra import damping_split, lines, link_table
+from jns.analysis.line_widths import damping_split, lines, link_table
 from jns.analysis.tables import write_table
-from jns.analysis.waves import kept_runs
+from jns.analysis.wave_scaling import kept_runs
 from jns.figures import outputs, save
-from jns.figures.spectra import spectral_attenuation_figure, spectrum_map_figure
+from jns.figures.spectrum_plots import spectral_attenuation_figure, spectrum_map_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, out, params = snakemake.input, snakemake.output, snakemake.params
@@ -30,6 +30,6 @@ write_table(
     "spectra (same N, seed, P_hat), runs near a Bragg condition of the tiling left out. alpha_spectral: "
     "beta / v_g of the spectral lines (full dashpots), log-log interpolated at omega. alpha_modes: the median "
     "beta of the packing's damped modes within 10% of omega over the spectral group velocity there "
-    "(jns.analysis.spectra).",
+    "(jns.analysis.line_widths).",
 )
 print(f"{len(table)} lines, {len(link)} wave cells", file=sys.stderr)

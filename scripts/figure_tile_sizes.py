@@ -5,9 +5,9 @@ import sys
 
 from jns.analysis.cubes import open_waves
 from jns.analysis.tables import write_table
-from jns.analysis.waves import kept_runs, layout_table
+from jns.analysis.wave_scaling import kept_runs, layout_table
 from jns.figures import outputs, save
-from jns.figures.waves import tile_size_figure
+from jns.figures.wave_plots import tile_size_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 params = snakemake.params

@@ -5,7 +5,7 @@ import sys
 import xarray as xr
 
 from jns.figures import outputs, plt, save
-from jns.figures.waves import particle_figure
+from jns.figures.wave_plots import particle_figure
 from jns.laws import omega_c
 
 sys.stderr = open(snakemake.log[0], "w")

@@ -5,9 +5,9 @@ import sys
 
 from jns.analysis.cubes import open_waves
 from jns.analysis.physical import Sediment
-from jns.analysis.waves import kept_runs, without_dampings
+from jns.analysis.wave_scaling import kept_runs, without_dampings
 from jns.figures import outputs, save
-from jns.figures.waves import (
+from jns.figures.wave_plots import (
     attenuation_collapse_figure,
     attenuation_vs_damping_figure,
     coherent_field_figure,

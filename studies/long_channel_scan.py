@@ -2,14 +2,14 @@
 gamma_hat = 0.05) on channels tiled from square packings of N = 100, 400 and 1600 disks and on
 channels cut from one long packing as wide as the N = 100 and N = 400 tiles (the default
 config's long-channel study; its packings are read from results/packings when the workflow
-made them), with each layout's crossover omega_x / omega_c (jns.analysis.waves.wave_crossovers)."""
+made them), with each layout's crossover omega_x / omega_c (jns.analysis.wave_scaling.wave_crossovers)."""
 
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from jns.analysis.waves import wave_crossovers
+from jns.analysis.wave_scaling import wave_crossovers
 from jns.io import read_packing
 from jns.packings.generator import generate_packing
 from jns.plan import long_aspect, packing_path

@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 from conftest import waves_cube_of
 
-from jns.analysis import waves as wa
+from jns.analysis import wave_scaling as wa
 from jns.analysis.claims import claims_long, glance_table, summary_line, verdict
 from jns.analysis.claims.verdicts import (
     bound_verdict,
@@ -521,7 +521,7 @@ def mode_table(p_hats, beta_over_gamma, participation):
 def test_modes_above_omega_c_collapse_and_localize():
     """beta / gamma = omega^(1/3) above omega_c at every P_hat: no spread between pressures; 30%
     more at the higher P_hat: a spread of 0.3 / 1.15. Participation 0.6 below omega_c, 0.2 above."""
-    from jns.analysis import modes as ma
+    from jns.analysis import mode_scaling as ma
 
     same = mode_table(
         [0.1, 0.01],
@@ -599,7 +599,7 @@ def test_zero_damping_separates_scattering_from_the_tiling_and_stays_out_of_the_
 
 
 def test_the_modes_of_two_sizes_are_compared_in_the_claims_table():
-    from jns.analysis import modes as ma
+    from jns.analysis import mode_scaling as ma
 
     one = mode_table([0.01], lambda w, p: w**2, lambda w, p: np.full(w.size, 0.5))
     two = xr.concat([one, one.assign(beta_hat=1.2 * one.beta_hat, N=one.N * 0 + 1600)], dim="mode")

@@ -178,7 +178,7 @@ def test_crystal_plane_waves_give_the_exact_attenuation_by_every_method(polariza
 def test_cube_pools_the_coherent_field_over_seeds():
     """Two seeds in one cell: the cube's ensemble entry is the fit of their pooled slab
     fields, and kept_runs reads it as one run (seed 0); one seed alone has none."""
-    from jns.analysis.waves import ENSEMBLE, ENSEMBLE_SEED, kept_runs
+    from jns.analysis.wave_scaling import ENSEMBLE, ENSEMBLE_SEED, kept_runs
 
     runs, fields = [], []
     for seed in (1, 2, 3):

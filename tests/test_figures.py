@@ -5,9 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from jns.analysis.waves import gamma_exponent
+from jns.analysis.wave_scaling import gamma_exponent
 from jns.figures import plt
-from jns.figures.waves import (
+from jns.figures.wave_plots import (
     CONTEXT,
     attenuation_collapse_figure,
     attenuation_vs_damping_figure,

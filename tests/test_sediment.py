@@ -16,7 +16,7 @@ from jns.analysis import sediment_data
 from jns.analysis.claims import claims_long
 from jns.analysis.physical import DB_PER_NEPER, Sediment, crossover_frequency
 from jns.figures import plt
-from jns.figures.waves import physical_attenuation_figure
+from jns.figures.wave_plots import physical_attenuation_figure
 
 SAND = Sediment()
 F_C = crossover_frequency(SAND)  # Hz

@@ -361,7 +361,7 @@ def test_damping_split_and_rayleigh_exponent_of_known_lines():
     beta_1 / (Omega^2 / 2) = 1; the link and the gamma ratios of the same packing follow."""
     import pandas as pd
 
-    from jns.analysis.spectra import damping_split, gamma_ratios, link_table, rayleigh_exponent
+    from jns.analysis.line_widths import damping_split, gamma_ratios, link_table, rayleigh_exponent
 
     rows = []
     omega = np.array([0.02, 0.04, 0.08, 0.16])  # below omega_c = 0.316 at P_hat = 0.1

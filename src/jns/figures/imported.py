@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.analysis.modes import UNDERDAMPED_OMEGA
+from jns.analysis.mode_scaling import UNDERDAMPED_OMEGA
 from jns.analysis.scaling import nearest_on_log_scale
 from jns.figures import plt
 
@@ -25,7 +25,7 @@ def cumulative_states(omega_hat: np.ndarray, n_particles: int) -> tuple[np.ndarr
     ----------
     omega_hat : ndarray
         The modes' frequencies (zero or overdamped modes, at or below
-        :data:`jns.analysis.modes.UNDERDAMPED_OMEGA`, are not drawn, but count in 2 N).
+        :data:`jns.analysis.mode_scaling.UNDERDAMPED_OMEGA`, are not drawn, but count in 2 N).
     n_particles : int
         The packing's particles (two degrees of freedom each).
 

@@ -15,8 +15,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.analysis import modes as ma
-from jns.analysis import waves as wa
+from jns.analysis import mode_scaling as ma
+from jns.analysis import wave_scaling as wa
 from jns.analysis.claims.routes import Route, claim_id, routes
 from jns.analysis.physical import Sediment, crossover_frequency
 from jns.analysis.scaling import ExponentFit, pooled_exponent
@@ -506,7 +506,7 @@ def _spectral_claims(
     width's Rayleigh exponent, its share below omega_c, and the normal-dashpot control."""
     if spectra is None or not spectra.sizes:
         return {}
-    from jns.analysis import spectra as sa
+    from jns.analysis import line_widths as sa
 
     table = sa.lines(spectra)
     link = sa.link_table(waves, table, modes)

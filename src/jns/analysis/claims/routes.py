@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from jns.analysis import waves as wa
+from jns.analysis import wave_scaling as wa
 from jns.paper_claims import BY_ID
 
 

@@ -7,7 +7,7 @@ import pandas as pd
 import xarray as xr
 
 from jns.figures import plt
-from jns.figures.waves import _pressure_colours
+from jns.figures.wave_plots import _pressure_colours
 from jns.laws import omega_c
 
 

@@ -8,7 +8,7 @@ from matplotlib.collections import EllipseCollection
 from matplotlib.colors import LogNorm
 from matplotlib.lines import Line2D
 
-from jns.analysis.modes import UNDERDAMPED_OMEGA
+from jns.analysis.mode_scaling import UNDERDAMPED_OMEGA
 from jns.figures import plt
 from jns.laws import omega_c
 

@@ -1,5 +1,5 @@
 """The wave figures: Figs. 5, 6, 9 and 10 and the physical-units picture from the waves cube
-(through :mod:`jns.analysis.waves`), Figs. 7 and 8 from per-run files, and the solver
+(through :mod:`jns.analysis.wave_scaling`), Figs. 7 and 8 from per-run files, and the solver
 cross-validation."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from matplotlib.ticker import NullFormatter
 
 from jns.analysis.scaling import nearest_on_log_scale
 from jns.analysis.solvers import QUANTITIES, SOLVER_AGREEMENT
-from jns.analysis.waves import (
+from jns.analysis.wave_scaling import (
     gamma_exponent,
     low_limit_speeds,
     moduli,
@@ -309,7 +309,7 @@ def attenuation_collapse_figure(
     """Figs. 9 (shear) and 10 (compression), the paper's two normalizations against
     omega / omega_c: top alpha_hat / gamma_hat, bottom alpha_hat / (gamma_hat^e
     P_hat^``pressure_power``), e the gamma_hat exponent fitted above omega_c
-    (:func:`jns.analysis.waves.gamma_exponent`: the paper's a for shear, b for compression),
+    (:func:`jns.analysis.wave_scaling.gamma_exponent`: the paper's a for shear, b for compression),
     printed with its standard error. One column per gamma_hat: the 42 curves of every (P_hat,
     gamma_hat) in one panel hide one another, and a normalization by gamma_hat is judged by
     comparing dampings, so each panel draws its gamma_hat in colour (P_hat, red high to blue

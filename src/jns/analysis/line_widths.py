@@ -139,7 +139,7 @@ def link_table(waves: pd.DataFrame, spectral: pd.DataFrame, modes: xr.Dataset | 
     (the spectral k = 2 pi n / L are exactly those of a channel tiled from the packing):
     alpha_wave, alpha_spectral (full dashpots) and alpha_modes = beta_modes / v_g, with their
     ratios to alpha_wave."""
-    from jns.analysis.waves import without_bragg
+    from jns.analysis.wave_scaling import without_bragg
 
     rows = []
     full = spectral[spectral.dashpots == "full"] if "dashpots" in spectral else spectral
@@ -202,7 +202,7 @@ def gamma_ratios(waves: pd.DataFrame, split: pd.DataFrame) -> pd.DataFrame:
     (beta_0 + beta_1 g_2) / (beta_0 + beta_1 g_1), beta_0 and beta_1 interpolated at omega
     (log-log). Linear damping alone predicts g_2 / g_1. The scattering width is a property of
     the pressure's packings, not of one packing, so the packings need not be the same."""
-    from jns.analysis.waves import without_bragg
+    from jns.analysis.wave_scaling import without_bragg
 
     rows = []
     full = split[split.dashpots == "full"]
