@@ -1,1 +1,1 @@
-"""Jammed disk packings: their static physics and their generation (FIRE in LAMMPS, Newton)."""
+"""Jammed packings of disks or spheres: their static physics and their generation (FIRE in LAMMPS, Newton)."""
