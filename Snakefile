@@ -44,7 +44,7 @@ wildcard_constraints:
     tile=r"N\d+(_A\d+)?",
     P_hat=r"[0-9.e+-]+",
     seed=r"\d+",
-    polarization="compression|shear",
+    polarization="compression|shear|2",
     dashpots="full|normal",
     ratio=r"[0-9.e+-]+",
     label=IMPORTED_LABELS,

@@ -277,3 +277,43 @@ def test_fc_command_prints_the_crossover_frequency_and_refuses_bad_input():
     assert result.returncode == 0 and "f_c = 2028 Hz" in result.stdout, result.stdout + result.stderr
     bad = run("fc", "--depth", "-1")
     assert bad.returncode == 2 and bad.stderr.strip() == "jns fc: error: depth must be > 0, got -1.0"
+
+
+def test_wave_along_the_second_shear_is_the_shear_of_the_packing_with_y_and_z_swapped(tmp_path):
+    """`jns wave --polarization 2` drives a 3D channel along z: on a sphere packing with its y
+    and z axes swapped (the same packing, turned), the shear along y is that run to round-off;
+    a 2D packing has no axis 2 (one line, status 2, no file)."""
+    import xarray as xr
+
+    from jns.io import write_packing
+    from jns.packings.physics import Packing
+
+    spheres, turned = tmp_path / "spheres.nc", tmp_path / "turned.nc"
+    made = run("packing", "--n", "64", "--p-hat", "0.1", "--seed", "3", "--dim", "3", "--out", str(spheres))
+    assert made.returncode == 0, made.stderr
+    packing = read_packing(spheres)
+    swap = [0, 2, 1]
+    write_packing(
+        Packing(packing.position[:, swap], packing.diameter, packing.box[swap], dict(packing.attrs)),
+        turned,
+        {},
+    )
+    request = "--solver frequency --gamma-hat 0.1 --omega-hat 1.0 --tiles 4".split()
+    fits = {}
+    for source, polarization in ((spheres, "2"), (turned, "shear")):
+        out = tmp_path / f"{source.stem}_{polarization}.nc"
+        result = run("wave", str(source), *request, "--polarization", polarization, "--out", str(out))
+        assert result.returncode == 0, result.stderr
+        with xr.open_dataset(out) as ds:
+            fits[polarization] = ds.attrs
+    along_z, along_y = fits["2"], fits["shear"]
+    assert along_z["polarization"] == 2 and along_y["polarization"] == "shear"
+    for name in ("alpha_hat", "k_hat", "c_hat", "transverse_ratio"):
+        assert along_z[name] == pytest.approx(along_y[name], rel=1e-6), name
+    assert along_z["transverse_ratio"] < 1  # the wave is along its drive: z
+
+    flat, out = tmp_path / "flat.nc", tmp_path / "w.nc"
+    assert run("packing", "--n", "60", "--p-hat", "0.05", "--seed", "2", "--out", str(flat)).returncode == 0
+    result = run("wave", str(flat), *request, "--polarization", "2", "--out", str(out))
+    assert result.returncode == 2 and "an axis 0 to 1, got 2" in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and not out.exists()

@@ -6,7 +6,7 @@ import xarray as xr
 
 from jns.analysis.cubes import frequency_ratio, join_waves, split_waves, waves_cube
 from jns.analysis.solvers import compare_solvers
-from jns.errors import JnsError
+from jns.errors import JnsError, SharedCell
 from jns.io import reduce_runs
 
 # the cell of run()'s defaults in a waves cube, but for its channel and frequency
@@ -251,3 +251,28 @@ def test_a_long_packing_made_of_copies_of_a_block_repeats_at_the_block():
     assert float(cube.bragg_index.sel(run_cell).sel(omega_over_omega_c=ratio(0.1, 0.1))) == pytest.approx(1.5)
     assert float(cube.x_period.sel(run_cell).sel(omega_over_omega_c=ratio(0.1, 0.1))) == 100.0
     assert {"long_name", "units"} <= set(cube.x_period.attrs)
+
+
+def test_a_cube_is_of_one_dimension_and_nothing_combines_2d_and_3d_silently(tmp_path):
+    """3D runs make a cube with ``dim`` 3 (a 2D cube has none: it is what it was before 3D);
+    2D and 3D runs in one cube are one line naming a file of each, and 2D and 3D cubes joined
+    or read together are refused."""
+    from jns.analysis.cubes import cube_dim, modes_cube, spectra_cube
+
+    flat, solid = waves_cube([run()]), waves_cube([run(dim=3, polarization=2)])
+    assert "dim" not in flat.attrs and solid.attrs["dim"] == 3
+    assert solid.polarization.values.tolist() == ["2"]  # the second shear, by its axis
+    assert cube_dim(flat, None) == 2 and cube_dim(solid, solid) == 3
+    with pytest.raises(JnsError, match="cubes of 2D and 3D studies combined"):
+        cube_dim(flat, solid)
+    with pytest.raises(JnsError, match="cubes of 2D and 3D studies combined"):
+        join_waves([flat, solid])
+    paths = [tmp_path / name for name in ("disks.nc", "spheres.nc")]
+    for path, attrs in zip(paths, [run(), run(dim=3, polarization="shear")]):
+        xr.Dataset(attrs=attrs).to_netcdf(path)
+    with pytest.raises(JnsError) as refused:
+        reduce_runs(paths, waves_cube, extract=lambda ds: dict(ds.attrs))
+    assert str(refused.value).startswith(f"{paths[0]} and {paths[1]}: a cube of 2D and 3D runs")
+    for reduce in (modes_cube, spectra_cube):  # the other cubes by the same rule
+        with pytest.raises(SharedCell, match="a cube of 2D and 3D runs"):
+            reduce([xr.Dataset(attrs={"N": 10}), xr.Dataset(attrs={"N": 10, "dim": 3})])

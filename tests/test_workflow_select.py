@@ -11,7 +11,7 @@ from jns import workflow_select as select
 from jns.analysis.scaling import nearest_on_log_scale as nearest
 from jns.config import validate_config
 from jns.errors import JnsError
-from jns.plan import run_path, wave_runs
+from jns.plan import picture_runs, run_path, wave_runs
 
 BASE = {
     "packings": {"N": [40], "P_hat": [0.1, 0.01], "seeds": [1, 2]},
@@ -287,3 +287,80 @@ def test_a_jobs_wildcards_are_its_run():
         "aspect": 1,
         "P_hat": 0.00121,
     }
+
+
+def study_3d(**changes) -> dict:
+    """BASE as a 3D study (spheres, the second shear too), with ``changes`` (:func:`study`)."""
+    three = {
+        "packings": {"dim": 3},
+        "waves": {"polarizations": ["compression", "shear", 2], "P_hat": [0.1], "seeds": [1]},
+    }
+    return study(
+        **{section: {**three.get(section, {}), **changes.get(section, {})} for section in three | changes}
+    )
+
+
+def test_a_3d_study_makes_spheres_below_results_3d_and_runs_both_shears_apart():
+    config = study_3d()
+    (sweep,) = select.sweep_jobs(config)
+    assert sweep["packing"] == "results/3d/packings/N40_P0.1_seed1.nc"
+    ratios, polarizations = [0.5, 0.9, 1.0, 1.2, 3.0], ("compression", "shear", "2")
+    # each drive's three polarizations, the second shear (axis 2) in a folder of its own
+    assert sweep["outputs"] == [
+        f"results/3d/waves/frequency/{pol}/N40_P0.1_seed1_gamma{g}_w{r}.nc"
+        for g in (0.03, 0.2)
+        for r in ratios
+        for pol in polarizations
+    ]
+    assert select.packing_options("N40", 3) == "--n 40 --aspect 1 --dim 3"
+    assert select.packing_options("N40") == "--n 40 --aspect 1"  # a 2D study's command as before
+    jobs = select.mode_jobs(config)
+    assert [job["packing"] for job in jobs[:2]] == [
+        "results/3d/packings/N40_P0.1_seed1.nc",
+        "results/3d/packings/N40_P0.01_seed1.nc",
+    ]
+    assert jobs[0]["outputs"][0] == "results/3d/modes/N40_P0.1_seed1_gamma0.01.nc"
+    assert select.wildcard_run({"tile": "N40", "P_hat": "0.1", "seed": "1"}, {}, 3) == {
+        "N": 40,
+        "aspect": 1,
+        "P_hat": 0.1,
+        "dim": 3,
+    }
+    # Figs. 3(a) and 4 as in 2D, without the disk pictures of Fig. 3(b-e)
+    assert select.mode_figure_choice(config) == select.mode_figure_choice(study())
+    assert picture_runs(config) == [] and len(picture_runs(study())) == 2
+
+
+def test_a_2d_and_a_3d_study_share_no_file():
+    flat, solid = study(), study_3d(waves={"P_hat": [0.1, 0.01], "seeds": [1, 2]})
+    paths = {}
+    for name, config in (("2d", flat), ("3d", solid)):
+        jobs = select.mode_jobs(config) + select.sweep_jobs(config)
+        paths[name] = {path for job in jobs for path in [job["packing"], *job["outputs"]]}
+    assert paths["2d"] and paths["3d"] and not paths["2d"] & paths["3d"]
+    assert all(path.startswith("results/3d/") for path in paths["3d"])
+
+
+@pytest.mark.parametrize(
+    "changes, message",
+    [
+        ({"packings": {"dim": 4}}, "packings.dim: 4 is not one of [2, 3]"),
+        ({"packings": {"dim": 3.0}}, "packings.dim: 3.0 is not of type 'integer'"),
+        (
+            {"waves": {"polarizations": ["shear", 2]}},
+            "waves.polarizations: 2 (the second shear) is an axis of 3D",
+        ),
+        ({"waves": {"polarizations": ["shear", 3]}}, "waves.polarizations.1: 3 is not one of"),
+        (
+            {
+                "packings": {"dim": 3},
+                "long_channels": {"N": [40], "length": 220, "P_hat": [0.1], "gamma_hat": [0.1], "seeds": [1]},
+            },
+            "long_channels: not in a 3D study (packings.dim 3): the untiled route's long packings are planned in 2D",
+        ),
+        ({"packings": {"dim": 3, "N": [24]}}, "N must be an even integer from 26 to 1e+06 in 3D, got 24"),
+    ],
+)
+def test_the_dimension_key_is_validated_in_one_line(changes, message):
+    with pytest.raises(JnsError, match=re.escape(message)):
+        study(**changes)

@@ -154,7 +154,9 @@ def _tiles(value: str):
 
 def _polarization(value: str):
     """A polarization as jns.space.polarization_axis takes it: a name, or an axis by its number."""
-    return int(value) if value.isascii() and value.isdigit() else value
+    from jns.space import parse_polarization
+
+    return parse_polarization(value)
 
 
 def _announce_wave_time(packing, request) -> None:
@@ -166,7 +168,14 @@ def _announce_wave_time(packing, request) -> None:
     p_hat = packing_record(packing)["P_hat"]
     if p_hat > 0:  # else no network: the stability check refuses it
         seconds = wave_command_seconds(
-            wide, p_hat, request.drives, request.polarizations, request.solver, request.dt
+            wide,
+            p_hat,
+            request.drives,
+            request.polarizations,
+            request.solver,
+            request.dt,
+            packing.dim,
+            request.tiles,
         )
         if seconds > 60:
             _progress(f"wave: about {seconds / 60:.0f} minutes (jns.plan's estimate)")
@@ -182,7 +191,7 @@ def _write_wave_run(result, path, polarization, drive, request, packing_file) ->
         "command": "wave",
         "packing": str(packing_file),
         "polarization": polarization,
-        "polarizations": " ".join(request.polarizations),
+        "polarizations": " ".join(map(str, request.polarizations)),
         "gamma_hat": gamma_hat,
         "omega_hat": omega_hat,
         "tiles": request.tiles,
@@ -217,11 +226,14 @@ def _write_wave_run(result, path, polarization, drive, request, packing_file) ->
 def _cmd_wave(args) -> None:
     from jns.io import atomic_outputs, check_output_paths, read_packing
     from jns.requests import WaveRequest
+    from jns.space import polarization_axis
     from jns.waves.run import run_sweep
 
     request = WaveRequest.from_args(args)
     check_output_paths(args.out, [args.packing])
     packing = read_packing(args.packing)
+    for polarization in request.polarizations:  # the axis 2 (the second shear) is 3D's
+        polarization_axis(polarization, packing.dim)
     request.check_size(packing.n, float(packing.box[0]))
     _announce_wave_time(packing, request)
     drives, outputs = request.drives, dict(zip(request.runs, args.out))
@@ -460,7 +472,9 @@ def _add_wave_command(sub) -> None:
         "--polarization",
         required=True,
         nargs="+",
-        help="compression | shear, or both (the frequency solver then shares one channel and factorisation)",
+        type=_polarization,
+        help="compression | shear | 2 (3D: the second shear, along z), or several (the frequency "
+        "solver then shares one channel and factorisation)",
     )
     w.add_argument(
         "--gamma-hat",

@@ -137,9 +137,33 @@ def validate_config(config: dict) -> dict:
     error = next(_validator().iter_errors(config), None)  # the first, in the schema's order
     if error is not None:
         raise JnsError(f"{_where(error.absolute_path)}: {error.message}")
+    _check_dim(config)
     _check_imported(config)
     _check_runs(config)
     return config
+
+
+# the sections a 3D study cannot run yet, and why
+NOT_IN_3D = {
+    "long_channels": "the untiled route's long packings are planned in 2D",
+    "imported_packings": "the imported files are 2D disk packings",
+}
+
+
+def _check_dim(config: dict) -> None:
+    """A config is of one dimension (``packings.dim``): the second shear (polarization 2) is
+    3D's, and a 3D study has no section that is 2D only (``NOT_IN_3D``)."""
+    from jns.plan import study_dim
+
+    dim = study_dim(config)
+    for section in ("waves", "spectra"):
+        if dim == 2 and 2 in (config.get(section) or {}).get("polarizations", []):
+            raise JnsError(
+                f"{section}.polarizations: 2 (the second shear) is an axis of 3D packings: packings.dim is 2"
+            )
+    for section, why in NOT_IN_3D.items():
+        if dim == 3 and config.get(section):
+            raise JnsError(f"{section}: not in a 3D study (packings.dim 3): {why}")
 
 
 def _check_imported(config: dict) -> None:
@@ -252,31 +276,31 @@ def _check_modes(config: dict, run: dict, pictures: bool = False) -> None:
     from jns.waves.limits import MAX_NODE_MEMORY
 
     request = ModesRequest.from_run(config, run, pictures)
-    request.check_size(run["N"], memory=MEMORY_FRACTION * MAX_NODE_MEMORY, planned=True)
+    request.check_size(run["N"], run.get("dim", 2), MEMORY_FRACTION * MAX_NODE_MEMORY, planned=True)
 
 
 def _check_wave(config: dict, run: dict) -> None:
     """A wave run's packing and request: its drive below every packing's highest frequency at a
     stable time step (its packing does not exist yet), its channel within the memory of any
     plausible node."""
-    from jns.plan import tile_side
+    from jns.plan import tile_box
     from jns.requests import WaveRequest
     from jns.waves.limits import MAX_NODE_MEMORY
 
     _check_packing(config, run)
     request = WaveRequest.from_run(config, run)
     request.check_drives()
-    aspect = run.get("aspect", 1)
-    request.check_size(run["N"] * aspect, aspect * tile_side(run["N"], run["P_hat"]), MAX_NODE_MEMORY)
+    aspect, length = run.get("aspect", 1), tile_box(run["N"], run["P_hat"], run.get("dim", 2))[0]
+    request.check_size(run["N"] * aspect, aspect * length, MAX_NODE_MEMORY)
 
 
 def _check_spectrum(config: dict, run: dict) -> None:
     """A spectrum run's packing and request, within the memory of any plausible node."""
-    from jns.plan import tile_side
+    from jns.plan import tile_box
     from jns.requests import SpectrumRequest
     from jns.waves.limits import MAX_NODE_MEMORY
 
     _check_packing(config, run)
     # the packing's side is within 1% of the guess: a k_max this close to 2 pi / L may miss
-    side = 0.98 * tile_side(run["N"], run["P_hat"])
-    SpectrumRequest.from_run(config, run).check_size(run["N"], (side, side), MAX_NODE_MEMORY)
+    box = tuple(0.98 * side for side in tile_box(run["N"], run["P_hat"], run.get("dim", 2)))
+    SpectrumRequest.from_run(config, run).check_size(run["N"], box, MAX_NODE_MEMORY)

@@ -6,6 +6,7 @@ properties:
     type: object
     description: the packings to generate, one per (N, P_hat, seed)
     properties:
+      dim: {type: integer, enum: [2, 3], description: "2 (disks, the default) or 3 (spheres in cubic tiles): the study's dimension, of every run; a 3D study writes below results/3d/"}
       N:
         type: array
         minItems: 1
@@ -90,7 +91,8 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [compression, shear]}
+        items: {enum: [compression, shear, 2]}
+        description: "compression (along x), shear (along y) and, in 3D, 2 (the second shear, along z)"
       gamma_hat:
         type: array
         minItems: 1
@@ -236,7 +238,8 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [compression, shear]}
+        items: {enum: [compression, shear, 2]}
+        description: "compression (along k), shear (across k) and, in 3D, 2 (the second shear)"
       k_max: {type: number, exclusiveMinimum: 0, description: "largest wavenumber k d"}
       broadening:
         type: number

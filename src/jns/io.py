@@ -258,9 +258,11 @@ def _write_flat(dataset: xr.Dataset, attrs: dict, path: Path) -> None:
 
 
 def write_cube(cube: xr.Dataset, path: str | os.PathLike, config: dict, title: str) -> None:
-    """Write a cube with the provenance of the workflow ``config`` that made it and ``title``."""
+    """Write a cube with the provenance of the workflow ``config`` that made it and ``title``,
+    and its ``dim`` attribute where it has one (a cube of 3D runs)."""
+    dim = {"dim": cube.attrs["dim"]} if "dim" in cube.attrs else {}
     cube = cube.copy()
-    cube.attrs = {**provenance(config), "title": title}
+    cube.attrs = {**provenance(config), "title": title, **dim}
     write_dataset(cube, path)
 
 

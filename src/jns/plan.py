@@ -18,7 +18,9 @@ on the default study's measured run times (the ``benchmarks/`` files):
   factor is the 2D one, unmeasured in 3D);
 * modes (:func:`modes_cost`): dense 1.5e-9 (2N)^3 s (2D; (dim N)^3 in dim dimensions); contour 7e-4 N s (band-limited, omega_max
   = 0.1) plus 2e-5 N s per mode in the window (measured: 1.2 s for 5 modes and 7.5 s for 187 at
-  N = 1600; 10.7 s for 38 modes and 37 s for 456 at N = 9000); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
+  N = 1600; 10.7 s for 38 modes and 37 s for 456 at N = 9000); in 3D 2.8e-4 N^1.7 s (measured
+  on one seed at P_hat 0.05 and 0.2, omega_max 0.5 and 0.6: 10.6 s of CPU for the 117 modes
+  of N = 500, 111 s for the 161 of N = 2000); their memory, the dense solver's (jns.modes.qep.dense_bytes), or the contour's
   factor (300 N log2 N bytes: measured 2.3 and 3.1 kB per particle at N = 400 and 1600) and its
   eigenvectors (jns.modes.qep.vector_bytes); per gamma_hat, plus start-up per job (one per
   packing: every gamma_hat of its modes);
@@ -31,6 +33,10 @@ on the default study's measured run times (the ``benchmarks/`` files):
   channel (solve, fits and file) and of the trial channel of the estimates (10 wavelengths at
   c = 1, at least 4 tiles), plus 3 s of start-up per job (measured: 124 to 134 s of CPU for
   the sweeps of N = 400 tiles at P_hat = 0.001, 97 to 101 s at 0.002, on the paper's grid);
+  in 3D 6e-5 s per particle (three components, twice the contacts; the channel's tail
+  factorised tile by tile: measured on one thread, N = 500 sphere tiles at P_hat 0.01 and
+  0.05, gamma_hat 0.1, three polarizations: 3.6 to 9.5 s of CPU per drive for 33000 to
+  142000 particles of channels and trial channels, within 20% of the model);
 * a spectrum (:func:`spectrum_cost`): per frequency (300 by default) a factorisation of
   (1e-3 + 1.5e-5 N) s (about 2 s in all at N = 400) and a solve of 1e-8 N s per wavevector, then
   0.045 s per fitted line (measured: 13 s for the 336 lines of k_max = 100 at N = 40), plus
@@ -61,6 +67,7 @@ from jns.modes.spectrum import FREQUENCIES as SPECTRUM_FREQUENCIES
 from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
+from jns.space import DIMENSIONS, polarization_axis
 from jns.waves.limits import BYTES_PER_CHANNEL_PARTICLE
 from jns.waves.protocol import PROTOCOL, channel_length
 
@@ -68,7 +75,9 @@ ATOM_STEPS_PER_SECOND = 2.3e7
 START_UP_SECONDS = 3.0
 SWEEP_SECONDS_PER_PARTICLE = 7e-6
 SPECTRUM_FIT_SECONDS = 0.045
+SWEEP_SECONDS_PER_PARTICLE_3D = 6e-5
 CONTOUR_SECONDS_PER_PARTICLE = 7e-4
+CONTOUR_3D_SECONDS = 2.8e-4  # times N^1.7
 
 
 # --- file names: one scheme per stage, for the workflow's rules, its inputs and studies/ ---
@@ -95,16 +104,39 @@ SCHEMES = {
 SUFFIXES = {"results": ".nc", "logs": ".log", "benchmarks": ".tsv"}
 
 
-def scheme(stage: str, root: str = "results", **fixed) -> str:
-    """The file pattern of ``stage`` below ``root`` (``results``, ``logs``, ``benchmarks``), with
-    the wildcards in ``fixed`` filled in (numbers as in file names, :func:`fmt`): every
-    wildcard filled gives one run's path."""
+def scheme(stage: str, root: str = "results", dim: int = 2, **fixed) -> str:
+    """The file pattern of ``stage`` below ``root`` (``results``, ``logs``, ``benchmarks``) of a
+    study in ``dim`` dimensions (:func:`study_path`), with the wildcards in ``fixed`` filled in
+    (numbers as in file names, :func:`fmt`): every wildcard filled gives one run's path."""
     # a downloaded source keeps its own name (its format may show in its suffix)
     suffix = "" if (stage, root) == ("imported_source", "results") else SUFFIXES[root]
-    pattern = f"{root}/{SCHEMES[stage]}{suffix}"
+    pattern = study_path(f"{root}/{SCHEMES[stage]}{suffix}", dim)
     for key, value in fixed.items():
         pattern = pattern.replace(f"{{{key}}}", fmt(value))
     return pattern
+
+
+def study_dim(config: dict) -> int:
+    """The dimension of a config's study: ``packings.dim``, 2 (disks) unless it says 3 (spheres)."""
+    return config["packings"].get("dim", 2)
+
+
+def study_path(path: str, dim: int = 2) -> str:
+    """A file of a study in ``dim`` dimensions: ``path`` (results/..., logs/..., benchmarks/...)
+    itself in 2D, below a folder 3d of its root in 3D (results/3d/...), so that a 2D and a 3D
+    study in one tree never write one file (a config is of one dimension:
+    :func:`jns.config.validate_config`)."""
+    if dim == 2:
+        return path
+    root, _, rest = path.partition("/")
+    return f"{root}/{dim}d/{rest}"
+
+
+def run_dim(config: dict) -> dict:
+    """The ``dim`` of a config's runs: none in 2D (a 2D run is what it was before 3D), else
+    {"dim": 3}."""
+    dim = study_dim(config)
+    return {} if dim == 2 else {"dim": dim}
 
 
 def fmt(value) -> str:
@@ -126,37 +158,41 @@ def parse_tile(tile: str) -> tuple[int, int]:
 
 def run_path(stage: str, run: dict, root: str = "results") -> str:
     """The file of one run (a dict of this module's run functions) of ``stage`` below ``root``:
-    its N and aspect make the {tile}, keys the scheme lacks are ignored; a run with a ``label``
-    (an imported packing's) is named by the stage's ``imported_`` scheme."""
+    its N and aspect make the {tile}, its ``dim`` (default 2) the study's folder
+    (:func:`study_path`), keys the scheme lacks are ignored; a run with a ``label`` (an imported
+    packing's) is named by the stage's ``imported_`` scheme."""
     fields = dict(run)
     if "label" in fields:
         stage = f"imported_{stage}"
-    aspect = fields.pop("aspect", 1)
+    aspect, dim = fields.pop("aspect", 1), fields.pop("dim", 2)
     if "{tile}" in SCHEMES[stage]:
         fields["tile"] = tile_name(fields.pop("N"), aspect)
-    return scheme(stage, root, **fields)
+    return scheme(stage, root, dim, **fields)
 
 
-def packing_path(N: int, P_hat: float, seed: int, aspect: int = 1) -> str:
-    return run_path("packing", {"N": N, "P_hat": P_hat, "seed": seed, "aspect": aspect})
+def packing_path(N: int, P_hat: float, seed: int, aspect: int = 1, dim: int = 2) -> str:
+    return run_path("packing", {"N": N, "P_hat": P_hat, "seed": seed, "aspect": aspect, "dim": dim})
 
 
 # --- the runs of a config ---
 
 
 def packing_runs(config: dict) -> list[dict]:
-    c = config["packings"]
+    c, dim = config["packings"], run_dim(config)
     return [
-        {"N": n, "P_hat": p, "seed": s, "aspect": 1} for n in c["N"] for p in c["P_hat"] for s in c["seeds"]
+        {"N": n, "P_hat": p, "seed": s, "aspect": 1, **dim}
+        for n in c["N"]
+        for p in c["P_hat"]
+        for s in c["seeds"]
     ]
 
 
 def mode_runs(config: dict) -> list[dict]:
     """Every (N, P_hat, seed, gamma_hat) of the modes: modes.N at every packings.P_hat, then
     the optional ``modes.large`` sizes at their own P_hat and gamma_hat (first seed)."""
-    c = config["modes"]
+    c, dim = config["modes"], run_dim(config)
     runs = [
-        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g}
+        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g, **dim}
         for n in c["N"]
         for p in config["packings"]["P_hat"]
         for s in c["seeds"]
@@ -165,7 +201,7 @@ def mode_runs(config: dict) -> list[dict]:
     large = c.get("large")
     if large:
         for n, p, g in product(large["N"], large["P_hat"], large["gamma_hat"]):
-            run = {"N": n, "P_hat": p, "seed": c["seeds"][0], "gamma_hat": g}
+            run = {"N": n, "P_hat": p, "seed": c["seeds"][0], "gamma_hat": g, **dim}
             if run not in runs:
                 runs.append(run)
     return runs
@@ -177,7 +213,7 @@ def mode_batches(runs: list[dict]) -> list[dict]:
     ``jns modes`` process solves every gamma_hat of a packing)."""
     batches: dict[tuple, dict] = {}
     for run in runs:
-        packing = {name: run[name] for name in ("N", "P_hat", "seed", "label") if name in run}
+        packing = {name: run[name] for name in ("N", "P_hat", "seed", "label", "dim") if name in run}
         batch = batches.setdefault(tuple(packing.values()), {**packing, "runs": []})
         batch["runs"].append(run)
     return list(batches.values())
@@ -185,7 +221,10 @@ def mode_batches(runs: list[dict]) -> list[dict]:
 
 def picture_runs(config: dict) -> list[dict]:
     """The dense runs with eigenvectors for the mode pictures (Fig. 3(b-e)): the smallest modes
-    N, its first seed and smallest gamma_hat, at the highest then the lowest packings P_hat."""
+    N, its first seed and smallest gamma_hat, at the highest then the lowest packings P_hat; none
+    in 3D (the pictures draw disks)."""
+    if study_dim(config) != 2:
+        return []
     c, pressures = config["modes"], config["packings"]["P_hat"]
     return [
         {"N": min(c["N"]), "P_hat": p, "seed": c["seeds"][0], "gamma_hat": min(c["gamma_hat"])}
@@ -198,15 +237,16 @@ def wave_omega_hat(P_hat: float, ratio: float) -> float:
     return float(ratio) * float(laws.omega_c(float(P_hat)))
 
 
-def mean_disk_area() -> float:
-    """The mean area of a bidisperse disk (half small, half large)."""
-    return laws.particle_measure(bidisperse_diameters(2), 2) / 2
+def mean_disk_area(dim: int = 2) -> float:
+    """The mean area of a bidisperse disk (half small, half large); ``dim`` 3: a sphere's volume."""
+    return laws.particle_measure(bidisperse_diameters(2), dim) / 2
 
 
-def number_density(P_hat: float) -> float:
-    """Disks per d^2 of a bidisperse packing at P_hat: jns.packings.generator's guess of phi over
-    the mean disk area (about 0.72 near jamming)."""
-    return laws.number_density(phi_guess(P_hat), mean_disk_area())
+def number_density(P_hat: float, dim: int = 2) -> float:
+    """Disks per d^2 (``dim`` 3: spheres per d^3) of a bidisperse packing at P_hat:
+    jns.packings.generator's guess of phi over the mean particle measure (about 0.72 disks per
+    d^2 near jamming)."""
+    return laws.number_density(phi_guess(P_hat, dim), mean_disk_area(dim))
 
 
 def tile_side(N: int, P_hat: float) -> float:
@@ -220,8 +260,12 @@ def tile_box(N: int, P_hat: float, dim: int = 2) -> tuple[float, ...]:
     the generator's first box."""
     if dim == 2:
         return (tile_side(N, P_hat),) * 2
-    mean_volume = laws.particle_measure(bidisperse_diameters(2), 3) / 2
-    return tuple(float(side) for side in laws.box_for(N * mean_volume, phi_guess(P_hat, 3), 1.0, 3))
+    return tuple(float(side) for side in laws.box_for(N * mean_disk_area(3), phi_guess(P_hat, 3), 1.0, 3))
+
+
+def cross_section(N: int, P_hat: float, dim: int = 2) -> float:
+    """The area (2D: the length) of a square or cubic tile's face across x (:func:`tile_box`)."""
+    return math.prod(tile_box(N, P_hat, dim)[1:])
 
 
 def long_aspect(N: int, P_hat: float, length: float) -> int:
@@ -295,7 +339,7 @@ def wave_runs(config: dict) -> list[dict]:
                 subset["omega_over_omega_c"],
             )
         )
-    runs = []
+    runs, dim = [], run_dim(config)
     for solvers, sizes, pressures, seeds, dampings, aspect, ratios in grids:
         for solver, pol, n, p, s, g, r in product(
             solvers, c["polarizations"], sizes, pressures, seeds, dampings, ratios
@@ -309,6 +353,7 @@ def wave_runs(config: dict) -> list[dict]:
                 "gamma_hat": g,
                 "ratio": r,
                 "aspect": aspect,
+                **dim,
             }
             if wave_omega_hat(p, r) <= limit and fits_untiled(run) and run not in runs:
                 runs.append(run)
@@ -353,9 +398,9 @@ def spectrum_runs(config: dict) -> list[dict]:
     c = config.get("spectra")
     if not c:
         return []
-    pressures = c.get("P_hat", config["packings"]["P_hat"])
+    pressures, dim = c.get("P_hat", config["packings"]["P_hat"]), run_dim(config)
     return [
-        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d}
+        {"N": n, "P_hat": p, "seed": s, "gamma_hat": g, "polarization": pol, "dashpots": d, **dim}
         for n, p, s, g, pol, d in product(
             c["N"], pressures, c["seeds"], c["gamma_hat"], c["polarizations"], c["dashpots"]
         )
@@ -468,7 +513,9 @@ def wave_sweeps(runs: list[dict], solver: str = "frequency") -> list[dict]:
     sweeps: dict[tuple, dict] = {}
     for run in runs:
         if run["solver"] == solver:
-            packing = {name: run[name] for name in ("N", "P_hat", "seed", "aspect", "label") if name in run}
+            packing = {
+                name: run[name] for name in ("N", "P_hat", "seed", "aspect", "label", "dim") if name in run
+            }
             key = tuple(packing.values()) + ((run["gamma_hat"],) if solver == "lammps" else ())
             sweep = sweeps.setdefault(key, {"solver": solver, **packing, "runs": [], "drives": []})
             sweep["runs"].append(run)
@@ -477,27 +524,31 @@ def wave_sweeps(runs: list[dict], solver: str = "frequency") -> list[dict]:
     return list(sweeps.values())
 
 
-def wave_speed_guess(polarization: str, P_hat: float) -> float:
-    """c = (M / rho)^(1/2) with the paper's moduli M and rho = :func:`number_density`."""
-    modulus = wave_modulus(polarization, P_hat, G0, B1_PLUS_G0, B0_ELLENBROEK)
-    return math.sqrt(modulus / number_density(P_hat))
+def wave_speed_guess(polarization, P_hat: float, dim: int = 2) -> float:
+    """c = (M / rho)^(1/2) with the paper's moduli M (a transverse axis: shear) and rho =
+    :func:`number_density` (in 3D the 2D moduli too: a guess for planning, no 3D value known)."""
+    kind = "shear" if polarization_axis(polarization, max(DIMENSIONS)) else "compression"
+    modulus = wave_modulus(kind, P_hat, G0, B1_PLUS_G0, B0_ELLENBROEK)
+    return math.sqrt(modulus / number_density(P_hat, dim))
 
 
 def wave_channel(run: dict) -> tuple[float, float, float]:
     """(length, particles, wave speed) of a wave run's channel at the 20-wavelength cap."""
-    speed = wave_speed_guess(run["polarization"], run["P_hat"])
+    dim = run.get("dim", 2)
+    speed = wave_speed_guess(run["polarization"], run["P_hat"], dim)
     wavelength = 2 * math.pi * speed / wave_omega_hat(run["P_hat"], run["ratio"])
     length = channel_length(wavelength, 0.0, 1.0)  # no decay known beforehand: the wavelength cap
-    width, density = tile_side(run["N"], run["P_hat"]), number_density(run["P_hat"])
-    return length, length * width * density, speed
+    density = number_density(run["P_hat"], dim)
+    return length, length * cross_section(run["N"], run["P_hat"], dim) * density, speed
 
 
 def trial_particles(run: dict) -> float:
     """The particles of a wave run's trial channel (jns.waves.run.estimate_waves: 10
     wavelengths at c = 1, at least 4 tiles)."""
-    tile_length = tile_side(run["N"], run["P_hat"])
+    dim = run.get("dim", 2)
+    tile_length = tile_box(run["N"], run["P_hat"], dim)[0]
     length = max(10 * 2 * math.pi / wave_omega_hat(run["P_hat"], run["ratio"]), 4 * tile_length)
-    return length * tile_length * number_density(run["P_hat"])
+    return length * cross_section(run["N"], run["P_hat"], dim) * number_density(run["P_hat"], dim)
 
 
 def memory_mb(stage: str, run: dict, config: dict | None = None) -> int:
@@ -530,7 +581,10 @@ def modes_cost(
     n, n_dof = n_particles, dim * n_particles
     if method == "dense":
         return 1.5e-9 * n_dof**3, float(dense_bytes(n_dof, dim))
-    seconds = CONTOUR_SECONDS_PER_PARTICLE * n + 2e-5 * n * n_modes
+    if dim == 3:  # the factorisations of a 3D packing fill in faster: measured as a whole
+        seconds = CONTOUR_3D_SECONDS * n**1.7
+    else:
+        seconds = CONTOUR_SECONDS_PER_PARTICLE * n + 2e-5 * n * n_modes
     return seconds, 300.0 * n * math.log2(n) + vector_bytes(n_dof, n_modes, keep_vectors)
 
 
@@ -539,10 +593,10 @@ def mode_run_cost(stage: str, run: dict, config: dict) -> tuple[float, float]:
     solve), at its window's estimated share of the modes (jns.modes.solve.window_share)."""
     from jns.modes.solve import resolved_method, window_share
 
-    n = run["N"]
-    method = "dense" if stage == "mode_vectors" else resolved_method(n, "auto")
+    n, dim = run["N"], run.get("dim", 2)
+    method = "dense" if stage == "mode_vectors" else resolved_method(n, "auto", dim)
     share = window_share(config["modes"]["omega_max"]) if method == "contour" else 1.0
-    return modes_cost(n, method, share * 2 * n, stage == "mode_vectors")
+    return modes_cost(n, method, share * dim * n, stage == "mode_vectors", dim)
 
 
 def spectrum_cost(
@@ -604,7 +658,11 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
         for wave in run["runs"]:
             trials[wave["gamma_hat"], wave["ratio"]] = trial_particles(wave)
         particles = sum(wave_channel(wave)[1] for wave in run["runs"]) + sum(trials.values())
-        return START_UP_SECONDS + SWEEP_SECONDS_PER_PARTICLE * particles
+        solid = any(wave.get("dim", 2) == 3 for wave in run["runs"])
+        return (
+            START_UP_SECONDS
+            + (SWEEP_SECONDS_PER_PARTICLE_3D if solid else SWEEP_SECONDS_PER_PARTICLE) * particles
+        )
     length, particles, speed = wave_channel(run)
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
     p = PROTOCOL
@@ -612,10 +670,20 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
 
 
-def wave_command_seconds(n_wide: float, P_hat: float, drives, polarizations, solver: str, dt: float) -> float:
-    """The estimated seconds of ``jns wave`` on a packing as wide as a square of ``n_wide``
-    disks at ``P_hat``: its (gamma_hat, omega_hat) ``drives`` along each of ``polarizations``,
-    one LAMMPS run each or one frequency sweep (:func:`estimate_seconds`)."""
+def wave_command_seconds(
+    n_wide: float,
+    P_hat: float,
+    drives,
+    polarizations,
+    solver: str,
+    dt: float,
+    dim: int = 2,
+    tiles="auto",
+) -> float:
+    """The estimated seconds of ``jns wave`` on a packing as wide as a square (``dim`` 3: a
+    cube) of ``n_wide`` particles at ``P_hat``: its (gamma_hat, omega_hat) ``drives`` along each
+    of ``polarizations``, one LAMMPS run each or one frequency sweep of channels of ``tiles``
+    (:func:`estimate_seconds`)."""
     ratio = {omega_hat: omega_hat / laws.omega_c(P_hat) for _, omega_hat in drives}
     runs = [
         {
@@ -625,6 +693,7 @@ def wave_command_seconds(n_wide: float, P_hat: float, drives, polarizations, sol
             "P_hat": P_hat,
             "gamma_hat": g,
             "ratio": ratio[w],
+            **({} if dim == 2 else {"dim": dim}),
         }
         for g, w in drives
         for pol in polarizations
@@ -632,7 +701,7 @@ def wave_command_seconds(n_wide: float, P_hat: float, drives, polarizations, sol
     if solver == "lammps":
         return sum(estimate_seconds("wave", run, {"waves": {"dt": dt}}) for run in runs)
     sweep = {"runs": runs, "drives": [(g, ratio[w]) for g, w in drives], "N": n_wide}
-    return estimate_seconds("wave_sweep", sweep, {})
+    return estimate_seconds("wave_sweep", sweep, {"waves": {"tiles": tiles}})
 
 
 def plan(config: dict) -> list[dict]:
@@ -645,8 +714,9 @@ def plan(config: dict) -> list[dict]:
         (r["N"], r["P_hat"], r["seed"], r.get("aspect", 1))
         for r in packing_runs(config) + mode_runs(config) + waves + spectra
     }
+    dim = run_dim(config)
     stages = {
-        "packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a} for n, p, s, a in sorted(needed)],
+        "packing": [{"N": n, "P_hat": p, "seed": s, "aspect": a, **dim} for n, p, s, a in sorted(needed)],
         "modes": mode_batches(mode_runs(config)),
         "modes (vectors)": picture_runs(config),
         "spectrum": spectrum_jobs(spectra),

@@ -105,9 +105,10 @@ class PackingRequest:
 
     @classmethod
     def from_run(cls, run: dict) -> PackingRequest:
-        """The packing of a config's run (:mod:`jns.plan`): N x aspect disks, of its aspect."""
+        """The packing of a config's run (:mod:`jns.plan`): N x aspect particles, of its aspect
+        and dimension (``dim``, default 2)."""
         aspect = run.get("aspect", 1)
-        return cls(run["N"] * aspect, run["P_hat"], run["seed"], float(aspect))
+        return cls(run["N"] * aspect, run["P_hat"], run["seed"], float(aspect), run.get("dim", 2))
 
 
 @dataclass(frozen=True)
@@ -179,14 +180,15 @@ class WaveRequest:
     the models ``springs`` and ``dashpots``, the largest time step ``dt``, the ``solver``
     (:data:`SOLVERS`) and the phase unwrapping ``unwrap`` (:data:`jns.waves.fits.UNWRAP_MODES`).
 
-    Refused: an unknown polarization, a gamma_hat outside [0, GAMMA_HAT_MAX], omega_hat not > 0
+    Refused: an unknown polarization (a name, or an axis of 3D: 2 is the second shear; an
+    axis the packing lacks, when it is read), a gamma_hat outside [0, GAMMA_HAT_MAX], omega_hat not > 0
     or at or above OMEGA_HAT_MAX (no disk network reaches it), tiles not an integer >= 1 or
     "auto", an unknown spring model, dt not > 0, a LAMMPS drive period of more than
     MAX_PERIOD_STEPS steps, an unknown unwrapping, solver or dashpot model, and dashpots other
     than full in LAMMPS (:mod:`jns.waves.limits`).
     """
 
-    polarizations: tuple[str, ...]
+    polarizations: tuple[str | int, ...]
     drives: tuple[tuple[float, float], ...]
     tiles: int | str = "auto"
     springs: str = "unstressed"
@@ -197,7 +199,7 @@ class WaveRequest:
 
     def __post_init__(self):
         from jns.matrices import check_dashpots, check_gamma_hat, check_springs
-        from jns.space import check_polarization
+        from jns.space import DIMENSIONS, polarization_axis
         from jns.waves.fits import UNWRAP_MODES
         from jns.waves.limits import MAX_PERIOD_STEPS, OMEGA_HAT_MAX
 
@@ -205,8 +207,8 @@ class WaveRequest:
         if not all(isinstance(drive, Iterable) and len(tuple(drive)) == 2 for drive in _tuple(self.drives)):
             raise JnsError(f"drives are (gamma_hat, omega_hat) pairs, got {self.drives!r}")
         _set(self, "drives", tuple(tuple(drive) for drive in self.drives))
-        for polarization in self.polarizations:
-            check_polarization(polarization)
+        for polarization in self.polarizations:  # an axis the packing lacks: jns wave, on reading it
+            polarization_axis(polarization, max(DIMENSIONS))
         for gamma_hat, omega_hat in self.drives:
             check_gamma_hat(gamma_hat)
             if not math.isfinite(omega_hat) or omega_hat <= 0:
@@ -253,7 +255,7 @@ class WaveRequest:
             raise JnsError(
                 f"give one --out per polarization for each (gamma_hat, omega_hat) pair: "
                 f"{len(drives)} pair(s) x {len(polarizations)} polarization(s) "
-                f"({' '.join(polarizations)}), {len(args.out)} output(s)"
+                f"({' '.join(map(str, polarizations))}), {len(args.out)} output(s)"
             )
         if len(set(drives)) != len(drives):
             raise JnsError("the (gamma_hat, omega_hat) pairs must be distinct")

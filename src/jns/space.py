@@ -109,6 +109,12 @@ def polarization_axis(polarization, dim: int) -> int:
     return int(polarization)
 
 
+def parse_polarization(value):
+    """A polarization as a command line or a cube writes it (``"2"``), as
+    :func:`polarization_axis` takes it: digits are an axis, anything else a name."""
+    return int(value) if isinstance(value, str) and value.isascii() and value.isdigit() else value
+
+
 def dof(particle, axis, dim: int):
     """``dim * particle + axis``: the layout of every displacement and matrix of the core."""
     return dim * particle + axis

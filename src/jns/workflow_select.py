@@ -33,8 +33,8 @@ from jns.plan import (
     mode_batches,
     mode_runs,
     parse_tile,
-    picture_runs,
     run_path,
+    run_dim,
     runtime_minutes,
     scheme,
     spectrum_runs,
@@ -51,6 +51,12 @@ def packing_shape(tile: str) -> tuple[int, int]:
     """(disks, aspect) that ``jns packing`` makes for a tile name (jns.plan.tile_name)."""
     n, aspect = parse_tile(tile)
     return n * aspect, aspect
+
+
+def packing_options(tile: str, dim: int = 2) -> str:
+    """``jns packing``'s shape options for a tile name: --n and --aspect, and --dim in 3D."""
+    n, aspect = packing_shape(tile)
+    return f"--n {n} --aspect {aspect}" + ("" if dim == 2 else f" --dim {dim}")
 
 
 def job_name(packing_job: dict) -> str:
@@ -208,15 +214,15 @@ def compares_solvers(config: dict) -> bool:
 
 
 def mode_figure_choice(config: dict) -> dict:
-    """Figs. 3 and 4's runs (jns.plan.picture_runs): the pictures' ``gamma_hat``, their
-    ``pressures`` (highest, lowest: one if they are one) and their packing's ``N`` and
-    ``seed``."""
-    runs = picture_runs(config)
+    """Figs. 3 and 4's runs (as jns.plan.picture_runs chooses them, in 3D too, which has no
+    pictures): the modes' smallest ``gamma_hat``, the ``pressures`` (highest, lowest: one if
+    they are one) and the pictured packing's ``N`` (the smallest) and ``seed`` (the first)."""
+    c, pressures = config["modes"], config["packings"]["P_hat"]
     return {
-        "gamma_hat": runs[0]["gamma_hat"],
-        "pressures": [runs[0]["P_hat"], runs[-1]["P_hat"]],
-        "N": runs[0]["N"],
-        "seed": runs[0]["seed"],
+        "gamma_hat": min(c["gamma_hat"]),
+        "pressures": [max(pressures), min(pressures)],
+        "N": min(c["N"]),
+        "seed": c["seeds"][0],
     }
 
 
@@ -236,6 +242,7 @@ def spectrum_map_runs(config: dict) -> list[dict]:
             "gamma_hat": min(c["gamma_hat"]),
             "polarization": c["polarizations"][0],
             "dashpots": c["dashpots"][0],
+            **run_dim(config),
         }
         for p in dict.fromkeys([max(pressures), min(pressures)])
     ]
@@ -278,10 +285,10 @@ def imported_cubes(config: dict) -> dict[str, str]:
     return {kind: scheme("imported_cube", kind=kind) for kind in runs if runs[kind]}
 
 
-def wildcard_run(wildcards: Mapping, imported: Mapping[str, dict]) -> dict:
+def wildcard_run(wildcards: Mapping, imported: Mapping[str, dict], dim: int = 2) -> dict:
     """A job's wildcards (a ``label``, a ``tile`` or an ``N``, and ``P_hat``) as a run of
     jns.plan, numbers parsed: N, aspect and P_hat (an imported file's, of ``imported`` by
-    label, as its config entry declares them)."""
+    label, as its config entry declares them), and the study's ``dim`` where it is 3."""
     if "label" in wildcards:
         f = imported[wildcards["label"]]
         return {"N": f["N"], "aspect": 1, "P_hat": f["P_hat"]}
@@ -289,4 +296,9 @@ def wildcard_run(wildcards: Mapping, imported: Mapping[str, dict]) -> dict:
         n, aspect = parse_tile(wildcards["tile"])
     else:
         n, aspect = int(wildcards["N"]), 1
-    return {"N": n, "aspect": aspect, "P_hat": float(wildcards["P_hat"])}
+    return {
+        "N": n,
+        "aspect": aspect,
+        "P_hat": float(wildcards["P_hat"]),
+        **({} if dim == 2 else {"dim": dim}),
+    }

@@ -21,11 +21,23 @@ from jns.plan import (
     runtime_minutes,
     scheme,
     spectrum_runs,
+    study_dim,
+    study_path,
     wave_cube_parts,
     wave_runs,
     wave_solvers,
 )
 from jns import workflow_select as select
+
+# the study's dimension (packings.dim): a 3D study's files are below results/3d, logs/3d and
+# benchmarks/3d (jns.plan.study_path), so that a 2D and a 3D study share a tree without sharing a file
+DIM = study_dim(config)
+
+
+def study(path):
+    """A fixed file of the study (results/..., logs/..., benchmarks/...): in 3D below 3d/."""
+    return study_path(path, DIM)
+
 
 PACKINGS = [packing_path(**packing) for packing in packing_runs(config)]
 
@@ -86,7 +98,7 @@ MODE_FIGURE = select.mode_figure_choice(config)
 WAVE_RUNS = wave_runs(config)
 WAVES = [run_path("wave", wave) for wave in WAVE_RUNS]
 # the waves cube, one file per route (solver, channel, N): jns.analysis.cubes.split_waves
-WAVES_CUBE = [scheme("waves_cube", **part) for part in wave_cube_parts(config)]
+WAVES_CUBE = [scheme("waves_cube", dim=DIM, **part) for part in wave_cube_parts(config)]
 WAVE_SWEEPS = select.sweep_jobs(config, WAVE_RUNS)
 
 WAVE_SOLVERS = wave_solvers(config)
@@ -111,12 +123,12 @@ def import_options(wildcards):
 def job_memory(stage):
     """The job's memory request (MB), from jns.plan's measured scalings."""
     return lambda wildcards: memory_mb(
-        stage, select.wildcard_run(dict(wildcards.items()), IMPORTED), config
+        stage, select.wildcard_run(dict(wildcards.items()), IMPORTED, DIM), config
     )
 
 
 def job_runtime(stage):
     """The job's time limit (minutes): three times jns.plan's estimate, at least 10."""
     return lambda wildcards: runtime_minutes(
-        stage, select.wildcard_run(dict(wildcards.items()), IMPORTED), config
+        stage, select.wildcard_run(dict(wildcards.items()), IMPORTED, DIM), config
     )

@@ -3,11 +3,11 @@ rule modes_cube:
     input:
         MODES,
     output:
-        "results/cubes/modes.nc",
+        study("results/cubes/modes.nc"),
     log:
-        "logs/cubes/modes.log",
+        study("logs/cubes/modes.log"),
     benchmark:
-        "benchmarks/cubes/modes.tsv"
+        study("benchmarks/cubes/modes.tsv")
     conda:
         ENV
     script:
@@ -22,9 +22,9 @@ rule waves_cube:
     output:
         WAVES_CUBE,
     log:
-        "logs/cubes/waves.log",
+        study("logs/cubes/waves.log"),
     benchmark:
-        "benchmarks/cubes/waves.tsv"
+        study("benchmarks/cubes/waves.tsv")
     # the figures and claims wait on it: as soon as the last wave run is done
     priority: 20
     conda:
@@ -38,11 +38,11 @@ rule spectra_cube:
     input:
         SPECTRA,
     output:
-        "results/cubes/spectra.nc",
+        study("results/cubes/spectra.nc"),
     log:
-        "logs/cubes/spectra.log",
+        study("logs/cubes/spectra.log"),
     benchmark:
-        "benchmarks/cubes/spectra.tsv"
+        study("benchmarks/cubes/spectra.tsv")
     conda:
         ENV
     script:

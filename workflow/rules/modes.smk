@@ -10,9 +10,9 @@ for batch in MODE_JOBS:
         output:
             batch["outputs"],
         log:
-            f"logs/modes/{batch['name']}.log",
+            study(f"logs/modes/{batch['name']}.log"),
         benchmark:
-            f"benchmarks/modes/{batch['name']}.tsv"
+            study(f"benchmarks/modes/{batch['name']}.tsv")
         # after the longest frequency sweeps (priorities 0-9 by their estimate), before the short jobs
         priority: 5
         conda:
@@ -35,13 +35,13 @@ for batch in MODE_JOBS:
 rule mode_vectors:
     """Dense modes with eigenvectors, for the mode pictures."""
     input:
-        scheme("packing", tile="N{N}"),
+        scheme("packing", dim=DIM, tile="N{N}"),
     output:
-        scheme("mode_vectors"),
+        scheme("mode_vectors", dim=DIM),
     log:
-        scheme("mode_vectors", "logs"),
+        scheme("mode_vectors", "logs", DIM),
     benchmark:
-        scheme("mode_vectors", "benchmarks")
+        scheme("mode_vectors", "benchmarks", DIM)
     conda:
         ENV
     threads: 1

@@ -2,11 +2,11 @@ rule packing:
     """A jammed packing at P_hat (LAMMPS, one core): {tile} = N{N}, N disks in a square box, or
     N{N}_A{aspect}, N x aspect disks in a box aspect times as long as it is wide."""
     output:
-        scheme("packing"),
+        scheme("packing", dim=DIM),
     log:
-        scheme("packing", "logs"),
+        scheme("packing", "logs", DIM),
     benchmark:
-        scheme("packing", "benchmarks")
+        scheme("packing", "benchmarks", DIM)
     # every later job waits on a packing, and the long ones take longest: start them first
     priority: 10
     conda:
@@ -16,9 +16,7 @@ rule packing:
         mem_mb=job_memory("packing"),
         runtime=job_runtime("packing"),
     params:
-        shape=lambda wildcards: "--n {} --aspect {}".format(
-            *select.packing_shape(wildcards.tile)
-        ),
+        shape=lambda wildcards: select.packing_options(wildcards.tile, DIM),
     shell:
         jns_shell(
             "packing {params.shape} --p-hat {wildcards.P_hat} --seed {wildcards.seed} --out {output}"
@@ -30,11 +28,11 @@ rule packing_summary:
     input:
         PACKINGS,
     output:
-        "results/packings/summary.csv",
+        study("results/packings/summary.csv"),
     log:
-        "logs/packings/summary.log",
+        study("logs/packings/summary.log"),
     benchmark:
-        "benchmarks/packings/summary.tsv"
+        study("benchmarks/packings/summary.tsv")
     conda:
         ENV
     script:

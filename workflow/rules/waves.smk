@@ -12,9 +12,9 @@ for sweep in WAVE_SWEEPS:
         output:
             sweep["outputs"],
         log:
-            f"logs/waves/{sweep['name']}.log",
+            study(f"logs/waves/{sweep['name']}.log"),
         benchmark:
-            f"benchmarks/waves/{sweep['name']}.tsv"
+            study(f"benchmarks/waves/{sweep['name']}.tsv")
         priority: sweep["priority"]
         conda:
             ENV
@@ -26,7 +26,7 @@ for sweep in WAVE_SWEEPS:
             solver=sweep["solver"],
             gamma_hat=sweep["gamma_hat"],
             omega_hat=sweep["omega_hat"],
-            polarizations=" ".join(config["waves"]["polarizations"]),
+            polarizations=" ".join(map(str, config["waves"]["polarizations"])),
             tiles=config["waves"]["tiles"],
             springs=config["waves"]["springs"],
             dt=config["waves"]["dt"],

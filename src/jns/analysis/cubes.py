@@ -9,8 +9,8 @@ import pandas as pd
 import xarray as xr
 
 from jns import laws
-from jns.errors import SharedCell
-from jns.space import POLARIZATIONS
+from jns.errors import JnsError, SharedCell
+from jns.space import parse_polarization, polarization_axis
 from jns.waves.coherent import measure_fields, pool_slabs
 from jns.waves.protocol import PROTOCOL
 from jns.waves.quality import METHOD_SUFFIX, METHODS, near_bragg, run_bragg_index, run_filter
@@ -38,6 +38,33 @@ def one_origin(runs: list[dict]) -> None:
         )
 
 
+def one_dim(runs: list[dict]) -> int:
+    """The dimension of runs (their attributes: ``dim``, 2 where missing), or SharedCell naming
+    a 2D and a 3D run: a cube is of one dimension (its N, P_hat and seed cells, its laws)."""
+    dims = [int(a.get("dim", 2)) for a in runs]
+    if len(set(dims)) > 1:
+        raise SharedCell(
+            "a cube of 2D and 3D runs: a cube is of one dimension", (dims.index(2), dims.index(3))
+        )
+    return dims[0] if dims else 2
+
+
+def with_dim(cube: xr.Dataset, dim: int) -> xr.Dataset:
+    """``cube`` with its ``dim`` attribute: none in 2D (a 2D cube is what it was before 3D)."""
+    if dim != 2:
+        cube.attrs["dim"] = dim
+    return cube
+
+
+def cube_dim(*cubes: xr.Dataset | None) -> int:
+    """The one dimension of ``cubes`` (their ``dim`` attribute, 2 where missing; None: absent),
+    or JnsError when they mix 2D and 3D: no result combines the two silently."""
+    dims = {int(cube.attrs.get("dim", 2)) for cube in cubes if cube is not None}
+    if len(dims) > 1:
+        raise JnsError("cubes of 2D and 3D studies combined: a 3D study's cubes are its own (results/3d/)")
+    return dims.pop() if dims else 2
+
+
 def wave_layout(a: dict) -> tuple[str, int]:
     """(channel, N) of a wave run: a packing longer than wide is ``long``, its N per square of
     its width (N x aspect disks in all); any other (a square tile, an imported tile narrower
@@ -55,6 +82,7 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     ``cube.isel(mode=(cube.P_hat == 0.005) & (cube.N == 400))``.
     """
     one_origin([run.attrs for run in runs])
+    dim = one_dim([run.attrs for run in runs])
     pieces = []
     for run in runs:
         n = run.sizes["mode"]
@@ -83,7 +111,7 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     for name in MODE_VARIABLES:
         if name in cube and runs:
             cube[name].attrs = dict(runs[0][name].attrs)
-    return cube
+    return with_dim(cube, dim)
 
 
 WAVE_DIMS = ("polarization", "solver", "channel", "N", "seed", "P_hat", "gamma_hat", "omega_over_omega_c")
@@ -203,6 +231,7 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
     frequency.
     """
     one_origin(runs)
+    dim = one_dim(runs)
     records, fits = [], []
     for a in runs:
         aspect = float(a.get("aspect", 1.0))
@@ -263,7 +292,7 @@ def waves_cube(runs: list[dict], slabs: list | None = None) -> xr.Dataset:
         ensemble = ensemble_fits(runs, slabs)
         if ensemble is not None:
             cube = xr.merge([cube, ensemble], join="outer", compat="no_conflicts")
-    return _finished(cube)
+    return with_dim(_finished(cube), dim)
 
 
 def _finished(cube: xr.Dataset) -> xr.Dataset:
@@ -308,7 +337,9 @@ def join_waves(parts) -> xr.Dataset:
     """The union cube of parts (:func:`split_waves`): every coordinate value of any part, NaN and
     'not run' where a part has no such cell."""
     parts = [part.drop_vars("omega_hat") for part in parts]
-    return _finished(xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts"))
+    dim = cube_dim(*parts)
+    joined = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts")
+    return with_dim(_finished(joined), dim)
 
 
 def open_waves(paths) -> xr.Dataset:
@@ -326,6 +357,7 @@ def frequency_ratio(attrs: dict) -> float:
 def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
     """The coherent fit of the slab fields pooled over seeds (:func:`jns.waves.coherent.pool_slabs`)
     per cell of ``ENSEMBLE_DIMS``; None when no run has slab fields."""
+    dim = one_dim(runs)
     groups: dict[tuple, list] = {}
     for a, fields in zip(runs, slabs):
         if fields is None:
@@ -353,7 +385,7 @@ def ensemble_fits(runs: list[dict], slabs: list) -> xr.Dataset | None:
             omega_hat = float(members[0][0]["omega_hat"])
             measured = measure_fields(
                 pool_slabs([fields for _, fields in members]),
-                POLARIZATIONS[key[0]],
+                polarization_axis(parse_polarization(key[0]), dim),
                 omega_hat,
                 PROTOCOL.floor * drive,
                 PROTOCOL.fit_fraction,
@@ -404,6 +436,7 @@ def spectra_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     """The fitted lines of spectrum files (``jns spectrum``) over ``SPECTRUM_DIMS`` and each
     file's own (direction, n), with ``omega_over_omega_c`` of every line."""
     one_origin([run.attrs for run in runs])
+    dim = one_dim([run.attrs for run in runs])
     pieces = []
     for run in runs:
         a = run.attrs
@@ -423,6 +456,7 @@ def spectra_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     cube["omega_over_omega_c"] = cube.omega_spectral / laws.omega_c(cube.P_hat)
     for name in SPECTRUM_VARIABLES:
         cube[name].attrs = dict(runs[0][name].attrs)
+    with_dim(cube, dim)
     _label(
         cube,
         {
