@@ -4,7 +4,7 @@ the imported packings' in one file (results/cubes/imported/waves.nc)."""
 
 import sys
 
-from jns.analysis.cubes import PART_DIMS, split_waves, waves_cube
+from jns.analysis.cubes import PART_DIMS, cube_dim, split_waves, waves_cube
 from jns.io import read_slabs, reduce_runs_or_exit, write_cube
 from jns.plan import scheme
 
@@ -23,8 +23,10 @@ if snakemake.params.get("packings") == "imported":  # the imported packings' cub
     write_cube(cube, snakemake.output[0], dict(snakemake.config), title)
     print(f"{len(snakemake.input)} runs of imported packings", file=sys.stderr)
 else:
+    dim = cube_dim(cube)  # a 3D study's parts are below results/3d
     parts = {
-        scheme("waves_cube", **dict(zip(PART_DIMS, key))): part for key, part in split_waves(cube).items()
+        scheme("waves_cube", dim=dim, **dict(zip(PART_DIMS, key))): part
+        for key, part in split_waves(cube).items()
     }
     if set(parts) != set(snakemake.output):  # the runs and jns.plan.wave_cube_parts disagree
         for stream in (sys.stderr, sys.__stderr__):  # the log, and the console

@@ -78,6 +78,17 @@ def kept_runs(
     return table.reset_index(drop=True)
 
 
+SHEARS = ("shear", "2")  # the shear polarizations of 3D: along y, and the axis 2 (z)
+
+
+def pooled_shears(runs: pd.DataFrame) -> pd.DataFrame:
+    """``runs`` with both shear polarizations of 3D (:data:`SHEARS`) as ``shear``: one
+    statistic of one transverse wave (2D runs unchanged)."""
+    if not (runs.polarization.astype(str) == SHEARS[1]).any():
+        return runs
+    return runs.assign(polarization=runs.polarization.astype(str).replace({SHEARS[1]: SHEARS[0]}))
+
+
 def regime(runs: pd.DataFrame, which: str) -> pd.DataFrame:
     """The runs below (``which`` = 'below') or above ('above') omega_c."""
     return runs[runs.omega_over_omega_c < 1] if which == "below" else runs[runs.omega_over_omega_c > 1]
