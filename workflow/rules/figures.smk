@@ -4,57 +4,61 @@ rule figure_modes:
     Fig. 3(b-e) labelled) and Fig. 4 (every P_hat, one column per gamma_hat, against omega and
     omega / omega_c)."""
     input:
-        cube="results/cubes/modes.nc",
+        cube=study("results/cubes/modes.nc"),
     output:
         spectrum_png=report(
-            "results/figures/fig3a_mode_spectrum.png",
+            study("results/figures/fig3a_mode_spectrum.png"),
             caption="../report/fig3a_mode_spectrum.rst",
             category="Damped modes",
         ),
-        spectrum_pdf="results/figures/fig3a_mode_spectrum.pdf",
+        spectrum_pdf=study("results/figures/fig3a_mode_spectrum.pdf"),
         gamma_panels_png=report(
-            "results/figures/fig4_modes_over_gamma.png",
+            study("results/figures/fig4_modes_over_gamma.png"),
             caption="../report/fig4_modes_over_gamma.rst",
             category="Damped modes",
         ),
-        gamma_panels_pdf="results/figures/fig4_modes_over_gamma.pdf",
+        gamma_panels_pdf=study("results/figures/fig4_modes_over_gamma.pdf"),
     log:
-        "logs/figures/modes.log",
+        study("logs/figures/modes.log"),
     benchmark:
-        "benchmarks/figures/modes.tsv"
+        study("benchmarks/figures/modes.tsv")
     conda:
         ENV
     params:
         gamma_hat=MODE_FIGURE["gamma_hat"],
         pressures=MODE_FIGURE["pressures"],
-        picture={key: MODE_FIGURE[key] for key in ("N", "seed")},
+        # the modes of Fig. 3(b-e) labelled (none in 3D: no pictures)
+        picture={key: MODE_FIGURE[key] for key in ("N", "seed")} if DIM == 2 else None,
     script:
         "../../scripts/figure_modes.py"
 
 
-rule figure_mode_pictures:
-    """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
-    scattering mode and a plane-wave-like one."""
-    input:
-        high_packing=run_path("packing", PICTURE_RUNS[0]),
-        low_packing=run_path("packing", PICTURE_RUNS[-1]),
-        high_modes=run_path("mode_vectors", PICTURE_RUNS[0]),
-        low_modes=run_path("mode_vectors", PICTURE_RUNS[-1]),
-    output:
-        png=report(
-            "results/figures/fig3be_mode_pictures.png",
-            caption="../report/fig3be_mode_pictures.rst",
-            category="Damped modes",
-        ),
-        pdf="results/figures/fig3be_mode_pictures.pdf",
-    log:
-        "logs/figures/mode_pictures.log",
-    benchmark:
-        "benchmarks/figures/mode_pictures.tsv"
-    conda:
-        ENV
-    script:
-        "../../scripts/figure_mode_pictures.py"
+# the pictures draw disks: a 2D study's (jns.plan.picture_runs: none in 3D)
+if PICTURE_RUNS:
+
+    rule figure_mode_pictures:
+        """Fig. 3(b-e): a plane-wave-like mode at high P_hat; at low P_hat a mode near omega_c, a
+        scattering mode and a plane-wave-like one."""
+        input:
+            high_packing=run_path("packing", PICTURE_RUNS[0]),
+            low_packing=run_path("packing", PICTURE_RUNS[-1]),
+            high_modes=run_path("mode_vectors", PICTURE_RUNS[0]),
+            low_modes=run_path("mode_vectors", PICTURE_RUNS[-1]),
+        output:
+            png=report(
+                study("results/figures/fig3be_mode_pictures.png"),
+                caption="../report/fig3be_mode_pictures.rst",
+                category="Damped modes",
+            ),
+            pdf=study("results/figures/fig3be_mode_pictures.pdf"),
+        log:
+            study("logs/figures/mode_pictures.log"),
+        benchmark:
+            study("benchmarks/figures/mode_pictures.tsv")
+        conda:
+            ENV
+        script:
+            "../../scripts/figure_mode_pictures.py"
 
 
 rule figure_waves:
@@ -69,45 +73,45 @@ rule figure_waves:
         cube=WAVES_CUBE,
     output:
         speed_png=report(
-            "results/figures/fig5_wave_speed.png",
+            study("results/figures/fig5_wave_speed.png"),
             caption="../report/fig5_wave_speed.rst",
             category="Waves",
         ),
-        speed_pdf="results/figures/fig5_wave_speed.pdf",
+        speed_pdf=study("results/figures/fig5_wave_speed.pdf"),
         damping_png=report(
-            "results/figures/fig6_attenuation_vs_damping.png",
+            study("results/figures/fig6_attenuation_vs_damping.png"),
             caption="../report/fig6_attenuation_vs_damping.rst",
             category="Waves",
         ),
-        damping_pdf="results/figures/fig6_attenuation_vs_damping.pdf",
+        damping_pdf=study("results/figures/fig6_attenuation_vs_damping.pdf"),
         shear_png=report(
-            "results/figures/fig9_shear_attenuation.png",
+            study("results/figures/fig9_shear_attenuation.png"),
             caption="../report/fig9_shear_attenuation.rst",
             category="Waves",
         ),
-        shear_pdf="results/figures/fig9_shear_attenuation.pdf",
+        shear_pdf=study("results/figures/fig9_shear_attenuation.pdf"),
         compression_png=report(
-            "results/figures/fig10_compression_attenuation.png",
+            study("results/figures/fig10_compression_attenuation.png"),
             caption="../report/fig10_compression_attenuation.rst",
             category="Waves",
         ),
-        compression_pdf="results/figures/fig10_compression_attenuation.pdf",
+        compression_pdf=study("results/figures/fig10_compression_attenuation.pdf"),
         sediment_png=report(
-            "results/figures/sediment_attenuation.png",
+            study("results/figures/sediment_attenuation.png"),
             caption="../report/sediment_attenuation.rst",
             category="Physical units",
         ),
-        sediment_pdf="results/figures/sediment_attenuation.pdf",
+        sediment_pdf=study("results/figures/sediment_attenuation.pdf"),
         coherent_png=report(
-            "results/figures/coherent_field.png",
+            study("results/figures/coherent_field.png"),
             caption="../report/coherent_field.rst",
             category="Waves",
         ),
-        coherent_pdf="results/figures/coherent_field.pdf",
+        coherent_pdf=study("results/figures/coherent_field.pdf"),
     log:
-        "logs/figures/waves.log",
+        study("logs/figures/waves.log"),
     benchmark:
-        "benchmarks/figures/waves.tsv"
+        study("benchmarks/figures/waves.tsv")
     conda:
         ENV
     params:
@@ -127,17 +131,17 @@ rule figure_tile_sizes:
         cube=WAVES_CUBE,
     output:
         figure_png=report(
-            "results/figures/tile_sizes.png",
+            study("results/figures/tile_sizes.png"),
             caption="../report/tile_sizes.rst",
             category="Waves",
         ),
-        figure_pdf="results/figures/tile_sizes.pdf",
-        markdown="results/tables/tile_sizes.md",
-        csv="results/tables/tile_sizes.csv",
+        figure_pdf=study("results/figures/tile_sizes.pdf"),
+        markdown=study("results/tables/tile_sizes.md"),
+        csv=study("results/tables/tile_sizes.csv"),
     log:
-        "logs/figures/tile_sizes.log",
+        study("logs/figures/tile_sizes.log"),
     benchmark:
-        "benchmarks/figures/tile_sizes.tsv"
+        study("benchmarks/figures/tile_sizes.tsv")
     conda:
         ENV
     params:
@@ -156,21 +160,21 @@ rule figure_wave_particles:
         shear=PARTICLE_RUNS.get("shear", []),
     output:
         compression_png=report(
-            "results/figures/fig7_compression_particles.png",
+            study("results/figures/fig7_compression_particles.png"),
             caption="../report/fig7_compression_particles.rst",
             category="Waves",
         ),
-        compression_pdf="results/figures/fig7_compression_particles.pdf",
+        compression_pdf=study("results/figures/fig7_compression_particles.pdf"),
         shear_png=report(
-            "results/figures/fig8_shear_particles.png",
+            study("results/figures/fig8_shear_particles.png"),
             caption="../report/fig8_shear_particles.rst",
             category="Waves",
         ),
-        shear_pdf="results/figures/fig8_shear_particles.pdf",
+        shear_pdf=study("results/figures/fig8_shear_particles.pdf"),
     log:
-        "logs/figures/wave_particles.log",
+        study("logs/figures/wave_particles.log"),
     benchmark:
-        "benchmarks/figures/wave_particles.tsv"
+        study("benchmarks/figures/wave_particles.tsv")
     conda:
         ENV
     script:
@@ -182,18 +186,18 @@ rule wave_solvers:
     input:
         cube=WAVES_CUBE,
     output:
-        markdown="results/tables/wave_solvers.md",
-        csv="results/tables/wave_solvers.csv",
+        markdown=study("results/tables/wave_solvers.md"),
+        csv=study("results/tables/wave_solvers.csv"),
         figure_png=report(
-            "results/figures/wave_solvers.png",
+            study("results/figures/wave_solvers.png"),
             caption="../report/wave_solvers.rst",
             category="Solver cross-validation",
         ),
-        figure_pdf="results/figures/wave_solvers.pdf",
+        figure_pdf=study("results/figures/wave_solvers.pdf"),
     log:
-        "logs/figures/wave_solvers.log",
+        study("logs/figures/wave_solvers.log"),
     benchmark:
-        "benchmarks/figures/wave_solvers.tsv"
+        study("benchmarks/figures/wave_solvers.tsv")
     conda:
         ENV
     script:
@@ -208,19 +212,21 @@ rule claims:
     per claim (results/claims.md) and one per claim and route (results/claims.csv)."""
     input:
         waves=WAVES_CUBE,
-        modes="results/cubes/modes.nc",
-        packings="results/packings/summary.csv",
+        modes=study("results/cubes/modes.nc"),
+        packings=study("results/packings/summary.csv"),
         spectra=SPECTRA_CUBE,
         imported=IMPORTED_WAVES_CUBE,
     output:
-        markdown="results/claims.md",
+        markdown=study("results/claims.md"),
         csv=report(
-            "results/claims.csv", caption="../report/claims.rst", category="Claims"
+            study("results/claims.csv"),
+            caption="../report/claims.rst",
+            category="Claims",
         ),
     log:
-        "logs/figures/claims.log",
+        study("logs/figures/claims.log"),
     benchmark:
-        "benchmarks/figures/claims.tsv"
+        study("benchmarks/figures/claims.tsv")
     conda:
         ENV
     params:
@@ -244,12 +250,14 @@ rule findings:
         waves=WAVES_CUBE,
     output:
         report(
-            "results/findings.md", caption="../report/findings.rst", category="Claims"
+            study("results/findings.md"),
+            caption="../report/findings.rst",
+            category="Claims",
         ),
     log:
-        "logs/figures/findings.log",
+        study("logs/figures/findings.log"),
     benchmark:
-        "benchmarks/figures/findings.tsv"
+        study("benchmarks/figures/findings.tsv")
     conda:
         ENV
     script:
@@ -260,29 +268,29 @@ rule figure_spectra:
     """S(k, omega) maps; the spectral attenuation beside the driven waves' and the damping share
     of the line widths; the table of attenuation three ways (waves, spectra, modes)."""
     input:
-        cube="results/cubes/spectra.nc",
+        cube=study("results/cubes/spectra.nc"),
         waves=WAVES_CUBE,
-        modes="results/cubes/modes.nc",
+        modes=study("results/cubes/modes.nc"),
         maps=SPECTRUM_MAPS,
     output:
         map_png=report(
-            "results/figures/spectrum_map.png",
+            study("results/figures/spectrum_map.png"),
             caption="../report/spectrum_map.rst",
             category="Spectra",
         ),
-        map_pdf="results/figures/spectrum_map.pdf",
+        map_pdf=study("results/figures/spectrum_map.pdf"),
         attenuation_png=report(
-            "results/figures/spectral_attenuation.png",
+            study("results/figures/spectral_attenuation.png"),
             caption="../report/spectral_attenuation.rst",
             category="Spectra",
         ),
-        attenuation_pdf="results/figures/spectral_attenuation.pdf",
-        markdown="results/tables/attenuation_three_ways.md",
-        csv="results/tables/attenuation_three_ways.csv",
+        attenuation_pdf=study("results/figures/spectral_attenuation.pdf"),
+        markdown=study("results/tables/attenuation_three_ways.md"),
+        csv=study("results/tables/attenuation_three_ways.csv"),
     log:
-        "logs/figures/spectra.log",
+        study("logs/figures/spectra.log"),
     benchmark:
-        "benchmarks/figures/spectra.tsv"
+        study("benchmarks/figures/spectra.tsv")
     conda:
         ENV
     params:
@@ -295,16 +303,55 @@ rule figure_spectra:
 SPECTRA_FIGURES = rules.figure_spectra.output if SPECTRA else []
 
 
+rule claims_3d:
+    """The 3D claims table: each 2D claim asked again in 3D where it applies, beside the 3D
+    jamming anchors and the 3D Rayleigh exponent (jns.analysis.claims_3d), one row per claim
+    (results/3d/claims_3d.md, .csv)."""
+    input:
+        waves=WAVES_CUBE,
+        modes=study("results/cubes/modes.nc"),
+        packings=study("results/packings/summary.csv"),
+        spectra=SPECTRA_CUBE,
+    output:
+        markdown=study("results/claims_3d.md"),
+        csv=report(
+            study("results/claims_3d.csv"),
+            caption="../report/claims_3d.rst",
+            category="Claims",
+        ),
+    log:
+        study("logs/figures/claims_3d.log"),
+    benchmark:
+        study("benchmarks/figures/claims_3d.tsv")
+    conda:
+        ENV
+    params:
+        solver=FIGURE.solver,
+    script:
+        "../../scripts/build_claims_3d.py"
+
+
+# a 3D study's figures are those that draw cubes (Figs. 3a, 4, 5, 6, 9, 10, the spectra, the
+# solvers' comparison, the tile sizes where that study runs), not the particle pictures (Figs.
+# 3b-e, 7, 8: drawings of disks); its claims are the 3D table, without the 2D table's findings
+FLAT = DIM == 2
+MODE_PICTURES = rules.figure_mode_pictures.output if FLAT else []
+WAVE_PARTICLES = rules.figure_wave_particles.output if FLAT else []
+TILE_SIZES = rules.figure_tile_sizes.output if FLAT or "tile_sizes" in config else []
+CLAIMS = (
+    [rules.claims.output, rules.findings.output] if FLAT else rules.claims_3d.output
+)
+
+
 rule figures:
     """Every figure, from the cubes (and per-run particle data) only."""
     input:
         rules.figure_modes.output,
-        rules.figure_mode_pictures.output,
+        MODE_PICTURES,
         SOLVER_COMPARISON,
         rules.figure_waves.output,
-        rules.figure_wave_particles.output,
-        rules.figure_tile_sizes.output,
-        rules.claims.output,
-        rules.findings.output,
+        WAVE_PARTICLES,
+        TILE_SIZES,
+        CLAIMS,
         SPECTRA_FIGURES,
         IMPORTED_FIGURE,
