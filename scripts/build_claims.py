@@ -8,16 +8,18 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis.claims import claims_long, claims_markdown
-from jns.analysis.cubes import open_waves
+from jns.analysis.cubes import cube_dim_or_exit, open_waves
 from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output
 spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
 imported = open_waves(inputs.imported) if inputs.imported else None
+waves, modes = open_waves(inputs.waves), xr.load_dataset(inputs.modes)
+cube_dim_or_exit("claims", waves, modes, spectra, imported)  # one study's cubes
 long = claims_long(
-    open_waves(inputs.waves),
-    xr.load_dataset(inputs.modes),
+    waves,
+    modes,
     pd.read_csv(inputs.packings),
     list(params.solvers),
     dict(params.tile_sizes),

@@ -7,21 +7,17 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis.claims_3d import claims_3d, claims_3d_markdown
-from jns.analysis.cubes import cube_dim, open_waves
+from jns.analysis.cubes import cube_dim_or_exit, open_waves
 from jns.analysis.waves import kept_runs
-from jns.errors import JnsError
 from jns.io import atomic_output
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, params, output = snakemake.input, snakemake.params, snakemake.output
 waves, modes = open_waves(inputs.waves), xr.load_dataset(inputs.modes)
 spectra = xr.load_dataset(inputs.spectra[0]) if inputs.spectra else None
-try:
-    if cube_dim(waves, modes, spectra) != 3:
-        raise JnsError("the 3D claims table reads a 3D study's cubes: these are 2D")
-except JnsError as err:
+if cube_dim_or_exit("claims 3D", waves, modes, spectra) != 3:
     for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
-        print(f"jns claims 3D: {err}", file=stream)
+        print("jns claims 3D: the 3D claims table reads a 3D study's cubes: these are 2D", file=stream)
     sys.exit(1)
 runs = kept_runs(waves, params.solver, method="paper")
 table = claims_3d(runs, modes, pd.read_csv(inputs.packings), spectra, f"{params.solver}, paper fit")

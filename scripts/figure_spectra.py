@@ -5,7 +5,7 @@ import sys
 
 import xarray as xr
 
-from jns.analysis.cubes import open_waves
+from jns.analysis.cubes import cube_dim_or_exit, open_waves
 from jns.analysis.spectra import damping_split, lines, link_table
 from jns.analysis.tables import write_table
 from jns.analysis.waves import kept_runs
@@ -14,10 +14,11 @@ from jns.figures.spectra import spectral_attenuation_figure, spectrum_map_figure
 
 sys.stderr = open(snakemake.log[0], "w")
 inputs, out, params = snakemake.input, snakemake.output, snakemake.params
-cube = xr.load_dataset(inputs.cube)
+cube, wave_cube, modes = xr.load_dataset(inputs.cube), open_waves(inputs.waves), xr.load_dataset(inputs.modes)
+cube_dim_or_exit("spectra figures", cube, wave_cube, modes)
 table = lines(cube)
-waves = kept_runs(open_waves(inputs.waves), params.solver, method=params.fit)
-link = link_table(waves, table, xr.load_dataset(inputs.modes))
+waves = kept_runs(wave_cube, params.solver, method=params.fit)
+link = link_table(waves, table, modes)
 split = damping_split(table)
 save(spectrum_map_figure([xr.load_dataset(path) for path in inputs.maps]), outputs(out, "map"))
 save(spectral_attenuation_figure(table, link, split), outputs(out, "attenuation"))

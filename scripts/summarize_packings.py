@@ -45,7 +45,8 @@ with atomic_output(snakemake.output[0]) as tmp, open(tmp, "w", newline="") as ou
             sys.exit(1)
         measured = summary(packing)  # recomputed from positions, not read from attributes
         phi = packing.attrs.get("phi", measured["phi_without_rattlers"])
-        fit = phi_guess(measured["P_hat"])  # the paper's phi(P_hat), as a reference only
+        # the paper's phi(P_hat), as a reference only (spheres: phi_J of 3D, jns.packings.physics)
+        fit = phi_guess(measured["P_hat"], packing.dim)
         writer.writerow(
             {
                 "file": path,

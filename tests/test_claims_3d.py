@@ -9,13 +9,12 @@ import xarray as xr
 from jns.analysis.claims import verdict
 from jns.analysis.claims_3d import (
     BY_ID_3D,
-    PHI_J_SPHERES,
     claims_3d,
     claims_3d_markdown,
-    isostatic_z,
     packing_measurements,
 )
 from jns.analysis.waves import pooled_shears
+from jns.packings.physics import PHI_J_SPHERES, isostatic_z
 
 PRESSURES = np.array([0.002, 0.005, 0.01, 0.02, 0.05, 0.1])
 
@@ -29,7 +28,7 @@ def packings(phi_j=PHI_J_SPHERES, z_exponent=0.5, noise=0.0, n=500) -> pd.DataFr
             "N": n,
             "P_hat": PRESSURES,
             "phi": phi_j + 0.6 * PRESSURES + noise * sign,
-            "z_mean": isostatic_z(n) + 4 * PRESSURES**z_exponent,
+            "z_mean": isostatic_z(n, 3) + 4 * PRESSURES**z_exponent,
         }
     )
 
@@ -43,7 +42,7 @@ def test_the_3d_jamming_anchors_reproduced_failed_and_inconclusive():
     a scatter of 0.03 on phi leaves phi_J within 2 sigma of 0.648 but too uncertain to tell."""
     found = packing_measurements(packings())
     assert found["packings.phi_J"].value == pytest.approx(PHI_J_SPHERES)
-    assert found["packings.z_c"].value == pytest.approx(isostatic_z(500), abs=1e-9)
+    assert found["packings.z_c"].value == pytest.approx(isostatic_z(500, 3), abs=1e-9)
     assert found["packings.delta_z"].value == pytest.approx(0.5)
     assert verdicts(found) == dict.fromkeys(found, "reproduced")
     failed = verdicts(packing_measurements(packings(phi_j=0.84, z_exponent=1.0)))

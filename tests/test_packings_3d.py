@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from jns.packings.generator import generate_packing, newton_balance
-from jns.packings.physics import checked_packing, summary
+from jns.packings.physics import checked_packing, isostatic_z, summary
 from jns.space import norm
 
 PRESSURES_3D = (1e-2, 1e-3)
@@ -62,7 +62,7 @@ def test_contacts_approach_isostaticity_as_the_pressure_falls(spheres):
         z = {p: spheres[(p, seed)].attrs["z_mean"] for p in PRESSURES_3D}
         for p in PRESSURES_3D:
             n = spheres[(p, seed)].n
-            assert z[p] > 6.0 and z[p] >= 2 * (3 * (n - 1) + 1) / n
+            assert z[p] > 6.0 and z[p] >= isostatic_z(n, 3)
         assert 0 < z[1e-3] - 6.0 < z[1e-2] - 6.0
 
 

@@ -181,6 +181,75 @@ def test_the_papers_packings_plan_what_the_workflow_makes(workflow_copy):
     )
 
 
+def test_the_3d_study_plans_what_jns_plan_counts_below_results_3d(workflow_copy):
+    """--configfile config/3d.yaml: the dry run makes the jobs `jns plan config/3d.yaml` counts
+    (the packings with --dim 3, the three polarizations of each sweep), every one of them below
+    results/3d, none of a 2D study's (the disk pictures, Figs. 7-8, the 2D claims table)."""
+    from jns.config import load_config, validate_config
+    from jns.plan import plan
+
+    printed = subprocess.run(
+        [sys.executable, "-m", "jns", "plan", "config/3d.yaml"], cwd=ROOT, capture_output=True, text=True
+    )
+    assert printed.returncode == 0 and "simulation jobs, about" in printed.stdout, printed.stderr
+    result = snakemake(workflow_copy, "-n", "-p", "--configfile", "config/3d.yaml", timeout=300)
+    assert result.returncode == 0, result.stderr
+    output = result.stdout + result.stderr
+    counts = job_counts(output)
+    planned = {
+        row["stage"]: row["jobs"] for row in plan(validate_config(load_config(ROOT / "config" / "3d.yaml")))
+    }
+    assert counts["packing"] == planned["packing"] and "mode_vectors" not in counts
+    assert sum(n for rule, n in counts.items() if rule.startswith("modes_of_")) == planned["modes"]
+    assert (
+        sum(n for rule, n in counts.items() if rule.startswith("wave_frequency_"))
+        == planned["wave (frequency)"]
+    )
+    assert counts["spectrum"] == planned["spectrum"] and counts["claims_3d"] == 1
+    assert not {"claims", "findings", "figure_mode_pictures", "figure_wave_particles"} & set(counts)
+    outputs = re.findall(r"^\s+output: (.+)$", output, re.M)
+    files = [f.strip() for line in outputs for f in line.split(",")]
+    assert files and all(f.startswith(("results/3d/", "logs/3d/", "benchmarks/3d/")) for f in files)
+    assert "results/3d/waves/frequency/2/N500_P0.002_seed1_gamma0.01_w0.3.nc" in files
+    assert output.count("--dim 3") == planned["packing"]
+
+
+TINY_3D = """
+packings: {dim: 3, N: [40], P_hat: [0.1, 0.02], seeds: [1]}
+modes: {N: [40], seeds: [1], gamma_hat: [0.01, 0.1], omega_max: 0.6, springs: unstressed}
+waves: {N: [40], P_hat: [0.1, 0.02], seeds: [1], polarizations: [compression, shear, 2], gamma_hat: [0.1],
+        omega_over_omega_c: [0.5, 2.0], tiles: auto, springs: unstressed, dt: 0.05, unwrap: slabs,
+        solvers: [frequency]}
+"""
+
+
+def test_a_tiny_3d_study_end_to_end_below_results_3d(workflow_copy):
+    """A 3D study of 40-sphere tiles through the whole workflow (about a minute): every file
+    below results/3d (logs/3d, benchmarks/3d), its cubes of dim 3 with the second shear apart,
+    Figs. 3(a), 4, 5, 6, 9 and 10 drawn, and the 3D claims table, every row judged."""
+    (workflow_copy / "config" / "config.yaml").write_text(TINY_3D)
+    result = snakemake(workflow_copy, "--cores", "2", timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    for root in ("results", "logs", "benchmarks"):
+        assert [p.name for p in (workflow_copy / root).iterdir()] == ["3d"]
+    results = workflow_copy / "results" / "3d"
+    waves = open_waves(sorted((results / "cubes" / "waves").glob("*.nc")))
+    assert waves.attrs["dim"] == 3 and waves.polarization.values.tolist() == ["2", "compression", "shear"]
+    assert xr.open_dataset(results / "cubes" / "modes.nc").attrs["dim"] == 3
+    for figure in (
+        "fig3a_mode_spectrum",
+        "fig4_modes_over_gamma",
+        "fig6_attenuation_vs_damping",
+        "fig9_shear_attenuation",
+    ):
+        assert (results / "figures" / f"{figure}.png").stat().st_size > 0
+    table = list(csv.DictReader((results / "claims_3d.csv").open()))
+    from jns.analysis.claims import VERDICTS
+
+    assert len(table) == 23 and all(row["verdict"] in VERDICTS for row in table)
+    assert "# The paper's claims in 3D" in (results / "claims_3d.md").read_text()
+
+
 def interrupted_snakemake(workdir, *args, ready="rule wave_lammps", delay=3.0):
     """Snakemake stopped by Ctrl-C (SIGINT to its whole process group, jobs too) ``delay``
     seconds after ``ready`` appears on its stderr; (exit status, stderr)."""

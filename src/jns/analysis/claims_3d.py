@@ -29,9 +29,9 @@ from jns.analysis import waves as wa
 from jns.analysis.claims import verdict
 from jns.analysis.scaling import ExponentFit, pooled_exponent, prefactor_fit
 from jns.analysis.waves import pooled_shears
+from jns.packings.physics import PHI_J_SPHERES, isostatic_z  # PHI_J_SPHERES: O'Hern et al. 2003
 from jns.paper_claims import BY_ID, EXPONENT, LOW_DAMPING, SCATTERING_TOP
 
-PHI_J_SPHERES = 0.648  # O'Hern et al. 2003, 1:1.4 bidisperse spheres, N -> infinity
 OHERN = "O'Hern, Silbert, Liu & Nagel, PRE 68, 011306 (2003)"
 SILBERT = "Silbert, Liu & Nagel, PRL 95, 098301 (2005)"
 RAYLEIGH_3D = "Rayleigh scattering, Gamma ~ Omega^(d+1): Mizuno, Shiba & Ikeda, PNAS 114, E9767 (2017)"
@@ -178,13 +178,6 @@ def _seeded(measure, runs: pd.DataFrame, basis: str) -> Found:
     return Found(pooled.exponent, stderr, f"{_fit(pooled, basis).basis}; {len(per_seed)} seeds")
 
 
-def isostatic_z(n) -> np.ndarray:
-    """z_iso = 2 (3 (N - 1) + 1) / N: the mean contact number of N spheres (rattlers removed) in
-    a periodic box with the fewest contacts of a rigid packing (3 (N - 1) + 1)."""
-    n = np.asarray(n, float)
-    return 2 * (3 * (n - 1) + 1) / n
-
-
 def packing_measurements(packings: pd.DataFrame) -> dict[str, Found]:
     """phi_J (phi against P_hat), z_c (z against P_hat^(1/2)) and the exponent of Delta z."""
     if len(packings) < 2:
@@ -200,7 +193,7 @@ def packing_measurements(packings: pd.DataFrame) -> dict[str, Found]:
         else:
             intercept, error = np.polyfit(x, y, 1)[1], np.nan
         found[f"packings.{name}"] = Found(float(intercept), error, basis)
-    excess = packings.z_mean.to_numpy(float) - isostatic_z(packings.N)
+    excess = packings.z_mean.to_numpy(float) - isostatic_z(packings.N.to_numpy(float), 3)
     found["packings.delta_z"] = _fit(pooled_exponent(p, excess, packings.N.to_numpy()), basis)
     return found
 

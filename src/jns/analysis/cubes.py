@@ -65,6 +65,19 @@ def cube_dim(*cubes: xr.Dataset | None) -> int:
     return dims.pop() if dims else 2
 
 
+def cube_dim_or_exit(label: str, *cubes: xr.Dataset | None) -> int:
+    """:func:`cube_dim` for the workflow's scripts: cubes of 2D and 3D studies together are one
+    line (``label``: the script's), in the rule's log and on the console, and exit 1."""
+    import sys
+
+    try:
+        return cube_dim(*cubes)
+    except JnsError as err:
+        for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
+            print(f"jns {label}: {err}", file=stream)
+        raise SystemExit(1) from None
+
+
 def wave_layout(a: dict) -> tuple[str, int]:
     """(channel, N) of a wave run: a packing longer than wide is ``long``, its N per square of
     its width (N x aspect disks in all); any other (a square tile, an imported tile narrower

@@ -92,6 +92,13 @@ def packing_fraction(diameter: np.ndarray, box: np.ndarray) -> float:
     return particle_measure(diameter, len(box)) / float(np.prod(box))
 
 
+def isostatic_z(n, dim: int):
+    """2 (dim (N - 1) + 1) / N: the mean contact number of N particles (rattlers removed) in a
+    periodic box with the fewest contacts of a rigid packing, dim (N - 1) + 1 (2 dim as N grows)."""
+    n = np.asarray(n, dtype=float)
+    return 2 * (dim * (n - 1) + 1) / n
+
+
 def fewest_contacts(dim: int) -> int:
     """dim + 1: the fewest contacts of a particle that is not a rattler (frictionless disks need 3
     to be held in place, spheres 4)."""
