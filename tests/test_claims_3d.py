@@ -19,10 +19,12 @@ from jns.packings.physics import PHI_J_SPHERES, isostatic_z
 PRESSURES = np.array([0.002, 0.005, 0.01, 0.02, 0.05, 0.1])
 
 
-def packings(phi_j=PHI_J_SPHERES, z_exponent=0.5, noise=0.0, n=500) -> pd.DataFrame:
-    """A packing summary: phi = phi_J + 0.6 P_hat, z = z_iso(N) + 4 P_hat^z_exponent, with an
-    alternating error ``noise`` on phi (a deterministic scatter: the fit's standard error)."""
+def packings(phi_j=PHI_J_SPHERES, z_exponent=0.5, noise=0.0) -> pd.DataFrame:
+    """A packing summary: phi = phi_J + 0.6 P_hat, z = z_iso(N) + 4 P_hat^z_exponent (N: each
+    packing's spheres without its rattlers, a few fewer than 500), with an alternating error
+    ``noise`` on phi (a deterministic scatter: the fit's standard error)."""
     sign = np.where(np.arange(len(PRESSURES)) % 2, 1.0, -1.0)
+    n = np.array([500, 498, 499, 497, 500, 496])
     return pd.DataFrame(
         {
             "N": n,
@@ -42,7 +44,7 @@ def test_the_3d_jamming_anchors_reproduced_failed_and_inconclusive():
     a scatter of 0.03 on phi leaves phi_J within 2 sigma of 0.648 but too uncertain to tell."""
     found = packing_measurements(packings())
     assert found["packings.phi_J"].value == pytest.approx(PHI_J_SPHERES)
-    assert found["packings.z_c"].value == pytest.approx(isostatic_z(500, 3), abs=1e-9)
+    assert found["packings.z_c"].value == pytest.approx(6.0, abs=0.01)  # 6 - 4 / N
     assert found["packings.delta_z"].value == pytest.approx(0.5)
     assert verdicts(found) == dict.fromkeys(found, "reproduced")
     failed = verdicts(packing_measurements(packings(phi_j=0.84, z_exponent=1.0)))

@@ -193,8 +193,9 @@ def packing_measurements(packings: pd.DataFrame) -> dict[str, Found]:
         else:
             intercept, error = np.polyfit(x, y, 1)[1], np.nan
         found[f"packings.{name}"] = Found(float(intercept), error, basis)
+    # each packing's own z_iso (its N without rattlers), one law for every size
     excess = packings.z_mean.to_numpy(float) - isostatic_z(packings.N.to_numpy(float), 3)
-    found["packings.delta_z"] = _fit(pooled_exponent(p, excess, packings.N.to_numpy()), basis)
+    found["packings.delta_z"] = _fit(pooled_exponent(p, excess), basis)
     return found
 
 
