@@ -9,9 +9,9 @@ import pandas as pd
 import xarray as xr
 
 from jns import laws
-from jns.errors import SharedCell
+from jns.errors import JnsError, SharedCell
 from jns.plan import wave_cell
-from jns.space import POLARIZATIONS
+from jns.space import parse_polarization, polarization_axis
 from jns.waves.coherent import measure_fields, pool_slabs
 from jns.waves.protocol import PROTOCOL
 from jns.waves.quality import METHOD_SUFFIX, METHODS, near_bragg, run_filter
@@ -39,6 +39,46 @@ def one_origin(runs: list[dict]) -> None:
         )
 
 
+def one_dim(runs: list[dict]) -> int:
+    """The dimension of runs (their attributes: ``dim``, 2 where missing), or SharedCell naming
+    a 2D and a 3D run: a cube is of one dimension (its N, P_hat and seed cells, its laws)."""
+    dims = [int(a.get("dim", 2)) for a in runs]
+    if len(set(dims)) > 1:
+        raise SharedCell(
+            "a cube of 2D and 3D runs: a cube is of one dimension", (dims.index(2), dims.index(3))
+        )
+    return dims[0] if dims else 2
+
+
+def with_dim(cube: xr.Dataset, dim: int) -> xr.Dataset:
+    """``cube`` with its ``dim`` attribute: none in 2D (a 2D cube is what it was before 3D)."""
+    if dim != 2:
+        cube.attrs["dim"] = dim
+    return cube
+
+
+def cube_dim(*cubes: xr.Dataset | None) -> int:
+    """The one dimension of ``cubes`` (their ``dim`` attribute, 2 where missing; None: absent),
+    or JnsError when they mix 2D and 3D: no result combines the two silently."""
+    dims = {int(cube.attrs.get("dim", 2)) for cube in cubes if cube is not None}
+    if len(dims) > 1:
+        raise JnsError("cubes of 2D and 3D studies combined: a 3D study's cubes are its own (results/3d/)")
+    return dims.pop() if dims else 2
+
+
+def cube_dim_or_exit(label: str, *cubes: xr.Dataset | None) -> int:
+    """:func:`cube_dim` for the workflow's scripts: cubes of 2D and 3D studies together are one
+    line (``label``: the script's), in the rule's log and on the console, and exit 1."""
+    import sys
+
+    try:
+        return cube_dim(*cubes)
+    except JnsError as err:
+        for stream in (sys.stderr, sys.__stderr__):  # the log, and the console
+            print(f"jns {label}: {err}", file=stream)
+        raise SystemExit(1) from None
+
+
 def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     """Every mode of every (packing, gamma_hat) run along one ``mode`` dimension.
 
@@ -48,6 +88,7 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     ``cube.isel(mode=(cube.P_hat == 0.005) & (cube.N == 400))``.
     """
     one_origin([run.attrs for run in runs])
+    dim = one_dim([run.attrs for run in runs])
     pieces = []
     for run in runs:
         n = run.sizes["mode"]
@@ -76,7 +117,7 @@ def modes_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     for name in MODE_VARIABLES:
         if name in cube and runs:
             cube[name].attrs = dict(runs[0][name].attrs)
-    return cube
+    return with_dim(cube, dim)
 
 
 # a run's cell: its identity as jns.plan plans it (jns.plan.wave_cell), never read back from its file
@@ -199,6 +240,7 @@ def waves_cube(planned: list[dict], runs: list[dict], slabs: list | None = None)
     """
     one_origin(runs)
     cells = [wave_cell(run) for run in planned]
+    dim = one_dim(runs)
     records, fits = [], []
     for cell, a in zip(cells, runs, strict=True):
         # the length along x after which the channel repeats (older files: its tile's)
@@ -247,7 +289,7 @@ def waves_cube(planned: list[dict], runs: list[dict], slabs: list | None = None)
         ensemble = ensemble_fits(cells, runs, slabs)
         if ensemble is not None:
             cube = xr.merge([cube, ensemble], join="outer", compat="no_conflicts")
-    return _finished(cube)
+    return with_dim(_finished(cube), dim)
 
 
 def _finished(cube: xr.Dataset) -> xr.Dataset:
@@ -292,7 +334,9 @@ def join_waves(parts) -> xr.Dataset:
     """The union cube of parts (:func:`split_waves`): every coordinate value of any part, NaN and
     'not run' where a part has no such cell."""
     parts = [part.drop_vars("omega_hat") for part in parts]
-    return _finished(xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts"))
+    dim = cube_dim(*parts)
+    joined = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="drop_conflicts")
+    return with_dim(_finished(joined), dim)
 
 
 def open_waves(paths) -> xr.Dataset:
@@ -304,11 +348,12 @@ def ensemble_fits(cells: list[dict], runs: list[dict], slabs: list) -> xr.Datase
     """The coherent fit of the slab fields pooled over seeds (:func:`jns.waves.coherent.pool_slabs`)
     per cell of ``ENSEMBLE_DIMS`` (of each run's cell, ``cells``); None when no run has slab
     fields."""
+    dim = one_dim(runs)
     groups: dict[tuple, list] = {}
     for cell, a, fields in zip(cells, runs, slabs):
         if fields is None:
             continue
-        key = tuple(cell[dim] for dim in ENSEMBLE_DIMS)
+        key = tuple(cell[name] for name in ENSEMBLE_DIMS)
         groups.setdefault(key, []).append((a, fields))
     if not groups:
         return None
@@ -324,7 +369,7 @@ def ensemble_fits(cells: list[dict], runs: list[dict], slabs: list) -> xr.Datase
             omega_hat = float(members[0][0]["omega_hat"])
             measured = measure_fields(
                 pool_slabs([fields for _, fields in members]),
-                POLARIZATIONS[key[0]],
+                polarization_axis(parse_polarization(key[0]), dim),
                 omega_hat,
                 PROTOCOL.floor * drive,
                 PROTOCOL.fit_fraction,
@@ -375,6 +420,7 @@ def spectra_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     """The fitted lines of spectrum files (``jns spectrum``) over ``SPECTRUM_DIMS`` and each
     file's own (direction, n), with ``omega_over_omega_c`` of every line."""
     one_origin([run.attrs for run in runs])
+    dim = one_dim([run.attrs for run in runs])
     pieces = []
     for run in runs:
         a = run.attrs
@@ -394,6 +440,7 @@ def spectra_cube(runs: list[xr.Dataset]) -> xr.Dataset:
     cube["omega_over_omega_c"] = cube.omega_spectral / laws.omega_c(cube.P_hat)
     for name in SPECTRUM_VARIABLES:
         cube[name].attrs = dict(runs[0][name].attrs)
+    with_dim(cube, dim)
     _label(
         cube,
         {
