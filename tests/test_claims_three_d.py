@@ -117,3 +117,38 @@ def test_the_rayleigh_exponent_of_3d_is_4_not_the_2d_3():
     assert verdict(rule, 4.02, 0.03) == "reproduced"
     assert verdict(rule, 3.0, 0.03) == "not reproduced"  # the 2D law, measured in 3D
     assert verdict(rule, 3.7, 0.3) == "inconclusive"
+
+
+def test_the_3d_table_measures_the_rayleigh_exponent_from_a_spectra_cube():
+    """A spectra cube of lines beta = 2 Omega^4 + gamma Omega^2 / 2 (the 3D Rayleigh law):
+    the table's row reads 4 from the cube, the whole path from cube to verdict."""
+    rows = []
+    for gamma_hat in (0.001, 0.01):
+        for n, omega in enumerate((0.02, 0.04, 0.08, 0.16), start=1):
+            for direction in ("x", "y", "z"):
+                rows.append(
+                    {
+                        "dashpots": "full",
+                        "polarization": "compression",
+                        "N": 500,
+                        "seed": 1,
+                        "P_hat": 0.1,
+                        "gamma_hat": gamma_hat,
+                        "direction": direction,
+                        "n": n,
+                        "k_hat": omega / 0.9,
+                        "omega_spectral": omega,
+                        "beta_spectral": 2 * omega**4 + gamma_hat * omega**2 / 2,
+                        "damping_spectral": omega**2 / 2,
+                        "alpha_spectral": (2 * omega**4 + gamma_hat * omega**2 / 2) / 0.9,
+                        "group_velocity": 0.9,
+                        "r2_spectral": 0.99,
+                        "resolved_spectral": 1.0,
+                        "omega_over_omega_c": omega / 0.1**0.5,
+                    }
+                )
+    keys = ["dashpots", "polarization", "N", "seed", "P_hat", "gamma_hat", "direction", "n"]
+    spectra = xr.Dataset.from_dataframe(pd.DataFrame(rows).set_index(keys))
+    table = claims_3d(waves(), xr.Dataset(coords={"mode": []}), packings(), spectra).set_index("id")
+    assert table.loc["spectral.rayleigh", "value"] == pytest.approx(4.0, abs=1e-9)
+    assert table.loc["spectral.rayleigh", "verdict"] == "reproduced"

@@ -43,14 +43,12 @@ class Measurement:
 NOT_MEASURED = Measurement(np.nan, np.nan, "not measured")
 
 
-def _fit(fit: ExponentFit, basis: str = "") -> Measurement:
+def fitted(fit: ExponentFit, basis: str = "") -> Measurement:
     counts = f"{fit.n_points} points, {fit.n_groups} groups"
     return Measurement(fit.exponent, fit.stderr, f"{basis}; {counts}" if basis else counts)
 
 
-def _replicated(
-    measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFrame, basis: str
-) -> Measurement:
+def replicated(measure: Callable[[pd.DataFrame], ExponentFit], runs: pd.DataFrame, basis: str) -> Measurement:
     """An exponent fitted to all ``runs`` (pooled over seeds), with seeds as replicates: its
     uncertainty is the larger of the pooled fit's standard error and the standard error of the
     mean of the per-seed exponents (their scatter / sqrt(seeds))."""
@@ -59,7 +57,7 @@ def _replicated(
     per_seed = [measure(runs[runs.seed == seed]).exponent for seed in seeds] if len(seeds) >= 2 else []
     per_seed = [e for e in per_seed if np.isfinite(e)]
     if len(per_seed) < 2:
-        return _fit(pooled, basis)
+        return fitted(pooled, basis)
     scatter = float(np.std(per_seed, ddof=1) / np.sqrt(len(per_seed)))
     stderr = max(pooled.stderr, scatter) if np.isfinite(pooled.stderr) else scatter
     return Measurement(
@@ -91,7 +89,7 @@ def measure_claims(
     solver's coherent route. The runs at the ``zero_damping`` study's gamma_hat enter its own rows only.
     ``imported``, the imported packings' waves cube: the headline's wave claims measured on it,
     the route ``imported_name``."""
-    fixed = {**_packing_claims(packings), **_mode_claims(modes), **_physical_claims()}
+    fixed = {**_packing_claims(packings), **mode_claims(modes), **_physical_claims()}
     measured: dict[str, dict[Route, Measurement]] = {}
     seeds = waves.sizes.get("seed", 1) if waves.sizes else 1
     kept: dict[tuple, pd.DataFrame] = {}  # routes of the same solver and fit share their runs
@@ -171,12 +169,12 @@ def _packing_claims(packings: pd.DataFrame) -> dict[str, Measurement]:
     }
 
 
-def _mode_claims(modes: xr.Dataset) -> dict[str, Measurement]:
+def mode_claims(modes: xr.Dataset) -> dict[str, Measurement]:
     if not modes.sizes.get("mode"):
         return {}
     basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()):g}"
     found = {
-        f"modes.beta_exponent.{band}": _fit(ma.mode_exponent(modes, band), basis)
+        f"modes.beta_exponent.{band}": fitted(ma.mode_exponent(modes, band), basis)
         for band in ("below", "between", "above")
     }
     crossovers = ma.mode_crossovers(modes)
@@ -188,7 +186,7 @@ def _mode_claims(modes: xr.Dataset) -> dict[str, Measurement]:
         f"beta/gamma falls 2x below its omega^2 law; {values}",
     )
     measured = crossovers[np.isfinite(crossovers.omega_x)]
-    found["modes.crossover_exponent"] = _fit(
+    found["modes.crossover_exponent"] = fitted(
         pooled_exponent(measured.P_hat, measured.omega_x), "omega_x of each P_hat"
     )
     largest = float(modes.gamma_hat.max())
@@ -248,12 +246,12 @@ def _crossover_claims(low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
             np.nan,
             f"{basis}; {spread}a bend in {len(sel)} of {tried} (N, seed, P_hat, gamma_hat)",
         )
-        found[f"{polarization}.crossover_gamma"] = _replicated(
+        found[f"{polarization}.crossover_gamma"] = replicated(
             lambda c: pooled_exponent(c.gamma_hat, c.ratio, wa.groups_of(c, ["N", "seed", "P_hat"])),
             sel,
             basis,
         )
-        found[f"{polarization}.crossover_exponent"] = _replicated(
+        found[f"{polarization}.crossover_exponent"] = replicated(
             lambda c: pooled_exponent(c.P_hat, c.omega_x, wa.groups_of(c, ["N", "seed", "gamma_hat"])),
             sel,
             basis,
@@ -276,7 +274,7 @@ def _wave_claims(runs: pd.DataFrame, route: Route) -> dict[str, Measurement]:
         found.update(_ioffe_regel_claims(runs, basis))
     if route.fit == "diffuse":
         for polarization in ("compression", "shear"):
-            found[f"{polarization}.diffuse_gamma"] = _replicated(
+            found[f"{polarization}.diffuse_gamma"] = replicated(
                 lambda r, p=polarization: wa.gamma_exponent(r, p, "above"), fits, basis
             )
     return found
@@ -297,11 +295,11 @@ def _speed_claims(runs: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str
         )
     fit = wa.moduli(runs)
     found["shear.G0"] = Measurement(fit["G0"], fit["G0_err"], f"{basis}; {fit['n_shear']} pressures")
-    found["shear.modulus_exponent"] = _fit(fit["shear_exponent"], basis)
+    found["shear.modulus_exponent"] = fitted(fit["shear_exponent"], basis)
     found["compression.B1_plus_G0"] = Measurement(
         fit["B1_plus_G0"], fit["B1_plus_G0_err"], f"{basis}; {fit['n_compression']} pressures"
     )
-    found["compression.modulus_exponent"] = _fit(
+    found["compression.modulus_exponent"] = fitted(
         fit["compression_exponent"], f"{basis}; B_0 = {B0_ELLENBROEK}"
     )
     found["compression.B1"] = Measurement(
@@ -316,37 +314,37 @@ def _attenuation_claims(fits: pd.DataFrame, low: pd.DataFrame, basis: str) -> di
     found = {}
     for polarization in ("compression", "shear"):
         for which in ("below", "above"):
-            found[f"{polarization}.alpha_gamma.{which}"] = _replicated(
+            found[f"{polarization}.alpha_gamma.{which}"] = replicated(
                 lambda r, p=polarization, w=which: wa.gamma_exponent(r, p, w), fits, basis
             )
-            found[f"{polarization}.alpha_omega.{which}"] = _replicated(
+            found[f"{polarization}.alpha_omega.{which}"] = replicated(
                 lambda r, p=polarization, w=which: wa.omega_exponent(r, p, w), fits, basis
             )
     found.update(_crossover_claims(low, basis))
     at_ratio = {"frequency": "omega_over_omega_c"}
-    found["compression.pressure_residual"] = _replicated(
+    found["compression.pressure_residual"] = replicated(
         lambda r: wa.pressure_residual(r, **at_ratio), fits, basis
     )
-    found["compression.pressure_residual.above"] = _replicated(
+    found["compression.pressure_residual.above"] = replicated(
         lambda r: wa.pressure_residual(r, which="above", **at_ratio), fits, basis
     )
-    found["shear.pressure_residual"] = _replicated(
+    found["shear.pressure_residual"] = replicated(
         lambda r: wa.pressure_residual(r, "shear", **at_ratio), fits, basis
     )
-    found["compression.pressure_residual_text"] = _replicated(wa.pressure_residual, fits, basis)
-    found["b_minus_a"] = _replicated(
+    found["compression.pressure_residual_text"] = replicated(wa.pressure_residual, fits, basis)
+    found["b_minus_a"] = replicated(
         lambda r: _difference(
             wa.gamma_exponent(r, "shear", "above"), wa.gamma_exponent(r, "compression", "above")
         ),
         fits,
         basis,
     )
-    found["shear_over_compression.below"] = _replicated(
+    found["shear_over_compression.below"] = replicated(
         lambda r: _median_fit(wa.polarization_ratio(wa.regime(r, "below")).ratio),
         fits,
         f"{basis}; matched runs",
     )
-    found["silicone.alpha_ratio"] = _replicated(
+    found["silicone.alpha_ratio"] = replicated(
         lambda r: _median_fit(wa.damping_ratio(wa.regime(r, "above"), SILICONE_VISCOSITY_RATIO).ratio),
         fits,
         f"{basis}; matched runs",
@@ -524,7 +522,7 @@ def _spectral_claims(
                 + (f"{ratios.min():.3g} to {ratios.max():.3g}" if len(ratios) else "none"),
             )
     split = sa.damping_split(table)
-    found["spectral.rayleigh"] = _fit(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")
+    found["spectral.rayleigh"] = fitted(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")
     full = table[(table.dashpots == "full") & (table.omega_over_omega_c < 1)]
     if len(full) and len(split):
         top = full.gamma_hat.max()

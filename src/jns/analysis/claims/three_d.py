@@ -24,10 +24,10 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from jns.analysis import mode_scaling as ma
 from jns.analysis import wave_scaling as wa
+from jns.analysis.claims.measure import NOT_MEASURED, Measurement, fitted, mode_claims, replicated
 from jns.analysis.claims.verdicts import verdict
-from jns.analysis.scaling import ExponentFit, pooled_exponent, prefactor_fit
+from jns.analysis.scaling import pooled_exponent, prefactor_fit
 from jns.analysis.wave_scaling import pooled_shears
 from jns.packings.physics import PHI_J_SPHERES, isostatic_z  # PHI_J_SPHERES: O'Hern et al. 2003
 from jns.paper_claims import BY_ID, EXPONENT, LOW_DAMPING, SCATTERING_TOP
@@ -150,35 +150,7 @@ CLAIMS_3D: tuple[Claim3D, ...] = (
 BY_ID_3D = {claim.id: claim for claim in CLAIMS_3D}
 
 
-@dataclass(frozen=True)
-class Found:
-    value: float
-    stderr: float = np.nan
-    basis: str = ""
-
-
-NOT_FOUND = Found(np.nan, np.nan, "not measured")
-
-
-def _fit(fit: ExponentFit, basis: str = "") -> Found:
-    counts = f"{fit.n_points} points, {fit.n_groups} groups"
-    return Found(fit.exponent, fit.stderr, f"{basis}; {counts}" if basis else counts)
-
-
-def _seeded(measure, runs: pd.DataFrame, basis: str) -> Found:
-    """``measure(runs)`` (an ExponentFit) pooled over seeds; its uncertainty the larger of the
-    pooled fit's standard error and the per-seed exponents' standard error of the mean."""
-    pooled = measure(runs)
-    per_seed = [measure(runs[runs.seed == s]).exponent for s in sorted(set(runs.seed))] if len(runs) else []
-    per_seed = [e for e in per_seed if np.isfinite(e)]
-    if len(per_seed) < 2:
-        return _fit(pooled, basis)
-    scatter = float(np.std(per_seed, ddof=1) / np.sqrt(len(per_seed)))
-    stderr = max(pooled.stderr, scatter) if np.isfinite(pooled.stderr) else scatter
-    return Found(pooled.exponent, stderr, f"{_fit(pooled, basis).basis}; {len(per_seed)} seeds")
-
-
-def packing_measurements(packings: pd.DataFrame) -> dict[str, Found]:
+def packing_measurements(packings: pd.DataFrame) -> dict[str, Measurement]:
     """phi_J (phi against P_hat), z_c (z against P_hat^(1/2)) and the exponent of Delta z."""
     if len(packings) < 2:
         return {}
@@ -192,34 +164,20 @@ def packing_measurements(packings: pd.DataFrame) -> dict[str, Found]:
             error = float(np.sqrt(covariance[1, 1]))
         else:
             intercept, error = np.polyfit(x, y, 1)[1], np.nan
-        found[f"packings.{name}"] = Found(float(intercept), error, basis)
+        found[f"packings.{name}"] = Measurement(float(intercept), error, basis)
     # each packing's own z_iso (its N without rattlers), one law for every size
     excess = packings.z_mean.to_numpy(float) - isostatic_z(packings.N.to_numpy(float), 3)
-    found["packings.delta_z"] = _fit(pooled_exponent(p, excess), basis)
+    found["packings.delta_z"] = fitted(pooled_exponent(p, excess), basis)
     return found
 
 
-def mode_measurements(modes: xr.Dataset) -> dict[str, Found]:
-    """The modes' exponents by band, their crossover over omega_c and its exponent in P_hat."""
-    if not modes.sizes.get("mode"):
-        return {}
-    basis = f"modes at gamma_hat = {float(modes.gamma_hat.min()):g}"
-    found = {
-        f"modes.beta_exponent.{band}": _fit(ma.mode_exponent(modes, band), basis)
-        for band in ("below", "between", "above")
-    }
-    crossovers = ma.mode_crossovers(modes)
-    ratios = crossovers.ratio.dropna()
-    values = ", ".join(f"P_hat = {c.P_hat:g}: {c.ratio:.3g}" for c in crossovers.itertuples())
-    found["modes.crossover"] = Found(
-        float(ratios.median()) if len(ratios) else np.nan, np.nan, f"{basis}; {values}"
-    )
-    measured = crossovers[np.isfinite(crossovers.omega_x)]
-    found["modes.crossover_exponent"] = _fit(pooled_exponent(measured.P_hat, measured.omega_x), basis)
-    return found
+def mode_measurements(modes: xr.Dataset) -> dict[str, Measurement]:
+    """The modes' exponents by band, their crossover over omega_c and its exponent in P_hat
+    (:func:`jns.analysis.claims.measure.mode_claims`, the 2D table's)."""
+    return {key: value for key, value in mode_claims(modes).items() if key in BY_ID_3D}
 
 
-def wave_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
+def wave_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Measurement]:
     """The attenuation laws (exponents below and above omega_c, the crossover) and the moduli
     and speed of the waves ``runs`` (jns.analysis.wave_scaling.kept_runs), the shears pooled."""
     if not len(runs):
@@ -229,17 +187,17 @@ def wave_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
     found = {}
     for p in ("compression", "shear"):
         for which in ("below", "above"):
-            found[f"{p}.alpha_omega.{which}"] = _seeded(
+            found[f"{p}.alpha_omega.{which}"] = replicated(
                 lambda r, p=p, w=which: wa.omega_exponent(r, p, w), fits, basis
             )
-            found[f"{p}.alpha_gamma.{which}"] = _seeded(
+            found[f"{p}.alpha_gamma.{which}"] = replicated(
                 lambda r, p=p, w=which: wa.gamma_exponent(r, p, w), fits, basis
             )
     crossovers = pooled_shears(wa.wave_crossovers(low))  # each shear's own curve, then pooled
     for p in ("compression", "shear"):
         sel = crossovers[(crossovers.polarization == p) & crossovers.omega_x.notna()]
         tried = int((crossovers.polarization == p).sum())
-        found[f"{p}.crossover"] = Found(
+        found[f"{p}.crossover"] = Measurement(
             float(sel.ratio.median()) if len(sel) else np.nan,
             np.nan,
             f"{basis}; a bend in {len(sel)} of {tried} (polarization, N, seed, P_hat, gamma_hat)",
@@ -248,7 +206,7 @@ def wave_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
     return found
 
 
-def speed_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
+def speed_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Measurement]:
     """G_0, the exponents of the shear modulus and speed in P_hat, and B_1 + G_0 with B_0 free,
     from the low-frequency, low-damping speeds (jns.analysis.wave_scaling.low_limit_speeds)."""
     shear, compression = (wa.low_limit_speeds(runs, p) for p in ("shear", "compression"))
@@ -257,9 +215,9 @@ def speed_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
     where = f"{basis}; {len(shear)} pressures"
     if enough:
         g0, g0_err = prefactor_fit(shear.P_hat, shear.modulus, 0.5)
-        found["shear.G0"] = Found(g0, g0_err, where)
-        found["shear.modulus_exponent"] = _fit(pooled_exponent(shear.P_hat, shear.modulus), where)
-        found["shear.speed_exponent"] = _fit(pooled_exponent(shear.P_hat, shear.c_hat), where)
+        found["shear.G0"] = Measurement(g0, g0_err, where)
+        found["shear.modulus_exponent"] = fitted(pooled_exponent(shear.P_hat, shear.modulus), where)
+        found["shear.speed_exponent"] = fitted(pooled_exponent(shear.P_hat, shear.c_hat), where)
     if len(compression) >= wa.MODULI_MIN_PRESSURES:
         x, y = np.sqrt(compression.P_hat.to_numpy(float)), compression.modulus.to_numpy(float)
         if len(x) > 3:
@@ -267,20 +225,20 @@ def speed_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Found]:
             error = float(np.sqrt(covariance[0, 0]))
         else:
             (slope, b0), error = np.polyfit(x, y, 1), np.nan
-        found["compression.B1_plus_G0"] = Found(
+        found["compression.B1_plus_G0"] = Measurement(
             float(slope), error, f"{basis}; {len(x)} pressures; B_0 fitted: {b0:.3g}"
         )
     return found
 
 
-def spectral_measurements(spectra: xr.Dataset | None) -> dict[str, Found]:
+def spectral_measurements(spectra: xr.Dataset | None) -> dict[str, Measurement]:
     """The Rayleigh exponent of the scattering width (every polarization pooled)."""
     if spectra is None or not spectra.sizes:
         return {}
-    from jns.analysis import spectra as sa
+    from jns.analysis import line_widths as sa
 
     split = sa.damping_split(sa.lines(spectra))
-    return {"spectral.rayleigh": _fit(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")}
+    return {"spectral.rayleigh": fitted(sa.rayleigh_exponent(split), "full dashpots, beta_0 of each line")}
 
 
 COLUMNS = ["id", "statement", "paper_2d", "expected_3d", "value", "uncertainty", "verdict", "basis"]
@@ -305,7 +263,7 @@ def claims_3d(
     }
     rows = []
     for claim in CLAIMS_3D:
-        f = found.get(claim.id, NOT_FOUND)
+        f = found.get(claim.id, NOT_MEASURED)
         rows.append(
             {
                 "id": claim.id,
