@@ -114,6 +114,29 @@ def test_a_packing_saved_in_the_authors_layout_imports_back_equal(tmp_path, orig
     assert a["source_sha256"] == hashlib.sha256(source.read_bytes()).hexdigest()
 
 
+def test_a_compressed_simple_cubic_crystal_in_the_authors_3d_layout_imports_as_spheres(tmp_path):
+    """Equal spheres (d = 1) on a simple cubic lattice of spacing a = 0.99, 4 x 4 x 4 cells,
+    saved as the authors' 3D tiles are (x, y, z, Lx, Ly, Lz, Dn): six contacts each of overlap
+    1 - a, balanced by symmetry, so P_hat = sqrt(2 * 3 (1 - a)^2) (three contacts per sphere),
+    z = 6 and phi = (pi / 6) / a^3, with nothing removed."""
+    a, cells = 0.99, 4
+    grid = np.stack(np.meshgrid(*[np.arange(cells) * a] * 3, indexing="ij"), axis=-1).reshape(-1, 3) + a / 2
+    n = len(grid)
+    source = tmp_path / "cubic.mat"
+    layout = {name: grid[:, k][None, :] for k, name in enumerate("xyz")}
+    scipy.io.savemat(
+        source, {**layout, "Dn": np.ones((1, n)), "Lx": cells * a, "Ly": cells * a, "Lz": cells * a}
+    )
+    out = tmp_path / "cubic.nc"
+    assert main(["import", str(source), "--out", str(out)]) == 0
+    packing = read_packing(out)
+    assert packing.position.shape == (n, 3) and packing.box.tolist() == [cells * a] * 3
+    assert packing.attrs["n_rattlers_removed"] == 0 and packing.attrs["z_mean"] == pytest.approx(6.0)
+    assert packing.attrs["P_hat"] == pytest.approx(np.sqrt(6) * (1 - a), rel=1e-12)
+    assert packing.attrs["phi"] == pytest.approx((np.pi / 6) / a**3, rel=1e-12)
+    assert packing.attrs["x_period"] == pytest.approx(a)  # one lattice spacing repeats along x
+
+
 def test_column_vectors_and_a_v4_file_read_alike(tmp_path, original):
     source = tmp_path / "column.mat"
     column = {name: original.position[:, k][:, None] for k, name in enumerate("xy")}
@@ -262,7 +285,12 @@ MALFORMED = {
     "mat infinite box": (".mat", _mat(lambda p: {"Ly": np.inf}), "at most 1e+06, got"),
     "mat coincident": (".mat", _mat(_coincident), "closer than 0.5 of their contact distance"),
     "mat box below a disk": (".mat", _mat(lambda p: {"Lx": 1.2}), "longer than the largest disk"),
-    "mat 3D": (".mat", _mat(lambda p: {"z": p.position[:, 0][None, :]}), "(a 3D packing)"),
+    "mat z without Lz": (".mat", _mat(lambda p: {"z": p.position[:, 0][None, :]}), "has z but not Lz"),
+    "mat z too short": (
+        ".mat",
+        _mat(lambda p: {"z": p.position[:-1, 0], "Lz": 9.0}),
+        "one value per particle",
+    ),
     "mat not a mat": (".mat", _text("x y diameter\n"), "cannot read"),
     "lammps triclinic": (".data", _lammps("", "", triclinic=True), "triclinic box"),
     "lammps atomic": (".data", _lammps("", "", style="atomic"), "atom style atomic"),

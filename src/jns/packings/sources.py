@@ -8,8 +8,9 @@ contract, with what it measured and where it came from in ``attrs``. Formats
 (:data:`FORMATS`; docs/methods.md):
 
 * ``matlab``: the paper's authors' layout, variables ``x``, ``y``, ``Dn`` (vectors), ``Lx``,
-  ``Ly`` (the periodic box) and optionally ``P`` (their P_hat), ``P_target``, ``N``, ``K``;
-  v4 to v7 through :func:`scipy.io.loadmat`, v7.3 (HDF5) through h5py when it is installed.
+  ``Ly`` (the periodic box), in 3D also ``z`` and ``Lz`` (their sphere tiles), and optionally
+  ``P`` (their P_hat), ``P_target``, ``N``, ``K``; v4 to v7 through :func:`scipy.io.loadmat`,
+  v7.3 (HDF5) through h5py when it is installed.
 * ``lammps``: a data file as LAMMPS' ``write_data`` writes it, orthogonal box, atom style
   ``sphere`` or ``bpm/sphere`` (those with a diameter column), all z equal; the box is taken
   periodic.
@@ -43,6 +44,7 @@ from jns.packings.physics import (
     Packing,
     check_packing,
     checked_packing,
+    fewest_contacts,
     net_forces,
     packing_fraction,
     pressure_hat,
@@ -55,6 +57,7 @@ FORMATS = ("matlab", "lammps", "table")
 # the authors' variables: required, then optional ones recorded as source attributes
 MATLAB_VECTORS = ("x", "y", "Dn")
 MATLAB_BOX = ("Lx", "Ly")
+MATLAB_3D = ("z", "Lz")  # the authors' 3D layout: a third coordinate and box side
 MATLAB_RECORDED = {"P": "source_pressure", "P_target": "source_P_target", "K": "source_spring_constant"}
 # Atoms columns of the LAMMPS atom styles that have a diameter (LAMMPS' read_data page)
 LAMMPS_COLUMNS = {
@@ -78,7 +81,7 @@ PERIOD_TOLERANCE = 1e-6
 
 @dataclass
 class Source:
-    """Disks as a file gives them: ``position`` (N, 2), ``diameter`` (N,), ``box`` (2,), in d.
+    """Particles as a file gives them: ``position`` (N, dim), ``diameter`` (N,), ``box`` (dim,), in d.
 
     ``ids`` names each particle in the source (1-based row, MATLAB index or LAMMPS atom ID);
     ``attrs`` is what the file says of itself (its pressure, ...), recorded in the packing.
@@ -217,14 +220,20 @@ def read_matlab(path: Path) -> Source:
     missing = [name for name in (*MATLAB_VECTORS, *MATLAB_BOX) if name not in variables]
     if missing:
         raise JnsError(f"{path} lacks the variable(s) {', '.join(missing)} (the layout: x, y, Dn, Lx, Ly)")
-    if "z" in variables or "Lz" in variables:  # the authors' 3D layout: x, y, z, Lx, Ly, Lz
-        raise JnsError(f"{path} has a variable z or Lz (a 3D packing): jns imports 2D packings only")
-    x, y, diameter = (_matlab_vector(variables, name, path) for name in MATLAB_VECTORS)
-    if not len(x) == len(y) == len(diameter):
+    third = [name for name in MATLAB_3D if name in variables]
+    if len(third) == 1:
+        raise JnsError(f"{path} has {third[0]} but not {({*MATLAB_3D} - {*third}).pop()}: 3D needs z and Lz")
+    axes, sides = ("x", "y", *third[:1]), (*MATLAB_BOX, *third[1:])
+    coordinates = [_matlab_vector(variables, name, path) for name in axes]
+    diameter = _matlab_vector(variables, "Dn", path)
+    counts = [len(values) for values in (*coordinates, diameter)]
+    if len(set(counts)) > 1:
         raise JnsError(
-            f"{path}: x, y and Dn must have one value per particle, got {len(x)}, {len(y)}, {len(diameter)}"
+            f"{path}: {', '.join(axes)} and Dn must have one value per particle, got "
+            f"{', '.join(str(count) for count in counts)}"
         )
-    box = np.array([_matlab_scalar(variables, name, path) for name in MATLAB_BOX])
+    x = coordinates[0]
+    box = np.array([_matlab_scalar(variables, name, path) for name in sides])
     attrs = {
         key: _matlab_scalar(variables, name, path)
         for name, key in MATLAB_RECORDED.items()
@@ -232,7 +241,9 @@ def read_matlab(path: Path) -> Source:
     }
     if "N" in variables and _matlab_scalar(variables, "N", path) != len(x):
         raise JnsError(f"{path}: N = {_matlab_scalar(variables, 'N', path):g}, but x has {len(x)} values")
-    return Source(np.column_stack([x, y]), diameter, box, "matlab", np.arange(1, len(x) + 1), attrs=attrs)
+    return Source(
+        np.column_stack(coordinates), diameter, box, "matlab", np.arange(1, len(x) + 1), attrs=attrs
+    )
 
 
 def _read_hdf5_mat(path: Path) -> dict:
@@ -431,7 +442,10 @@ def import_packing(source: Source) -> Packing:
     passes = rattler_passes(contacts, len(diameter))
     keep = passes == 0
     if not keep.any():
-        raise JnsError(f"{name}: every particle is a rattler (fewer than 3 contacts): no contact network")
+        fewest = fewest_contacts(len(box))
+        raise JnsError(
+            f"{name}: every particle is a rattler (fewer than {fewest} contacts): no contact network"
+        )
     packing = checked_packing(position[keep], diameter[keep], box, name)
     kept = packing.contacts()
     n = int(keep.sum())
@@ -498,7 +512,7 @@ def x_period(
     tree = cKDTree(position, boxsize=box)
 
     def repeats(copies: int, sample: slice = slice(None)) -> bool:
-        shifted = np.mod(position[sample] + [box[0] / copies, 0.0], box)
+        shifted = np.mod(position[sample] + np.eye(len(box))[0] * box[0] / copies, box)
         shifted[shifted >= box] = 0.0
         distance, index = tree.query(shifted, distance_upper_bound=tolerance)
         found = np.isfinite(distance)
