@@ -20,7 +20,16 @@ if cube_dim_or_exit("claims 3D", waves, modes, spectra) != 3:
         print("jns claims 3D: the 3D claims table reads a 3D study's cubes: these are 2D", file=stream)
     sys.exit(1)
 runs = kept_runs(waves, params.solver, method="paper")
-table = claims_3d(runs, modes, pd.read_csv(inputs.packings), spectra, f"{params.solver}, paper fit")
+long = kept_runs(waves, params.solver, channel="long", method="paper")  # the untiled route, if any
+table = claims_3d(
+    runs,
+    modes,
+    pd.read_csv(inputs.packings),
+    spectra,
+    f"{params.solver}, paper fit",
+    long,
+    snakemake.config.get("long_channels"),
+)
 with atomic_output(output.csv) as tmp:
     table.to_csv(tmp, index=False)
 with atomic_output(output.markdown) as tmp:

@@ -152,3 +152,24 @@ def test_the_3d_table_measures_the_rayleigh_exponent_from_a_spectra_cube():
     table = claims_3d(waves(), xr.Dataset(coords={"mode": []}), packings(), spectra).set_index("id")
     assert table.loc["spectral.rayleigh", "value"] == pytest.approx(4.0, abs=1e-9)
     assert table.loc["spectral.rayleigh", "verdict"] == "reproduced"
+
+
+def test_the_3d_tiles_against_an_untiled_channel_as_wide():
+    """Long-packing runs of alpha 5% above the tiles' at every drive: |1 / 1.05 - 1| = 0.048,
+    small (the tiling harmless); 50% above: 0.33, not; no long runs: not measured."""
+    runs, modes = waves(), xr.Dataset(coords={"mode": []})
+    section = {"N": [500], "P_hat": [0.01, 0.05, 0.2], "gamma_hat": [0.01, 0.1]}
+
+    def row(factor):
+        long = runs.assign(alpha_hat=runs.alpha_hat * factor)
+        return (
+            claims_3d(runs, modes, packings(), None, "frequency", long, section)
+            .set_index("id")
+            .loc["tiling.vs_long"]
+        )
+
+    assert row(1.05)["value"] == pytest.approx(1 - 1 / 1.05) and row(1.05)["verdict"] == "reproduced"
+    assert row(1.5)["verdict"] == "not reproduced"
+    assert (
+        claims_3d(runs, modes, packings()).set_index("id").loc["tiling.vs_long", "verdict"] == "not measured"
+    )

@@ -269,7 +269,7 @@ def test_a_tiny_3d_study_end_to_end_below_results_3d(workflow_copy):
     table = list(csv.DictReader((results / "claims_3d.csv").open()))
     from jns.analysis.claims import VERDICTS
 
-    assert len(table) == 23 and all(row["verdict"] in VERDICTS for row in table)
+    assert len(table) == 24 and all(row["verdict"] in VERDICTS for row in table)
     assert "# The paper's claims in 3D" in (results / "claims_3d.md").read_text()
 
 

@@ -145,7 +145,6 @@ def validate_config(config: dict) -> dict:
 
 # the sections a 3D study cannot run yet, and why
 NOT_IN_3D = {
-    "long_channels": "the untiled route's long packings are planned in 2D",
     "imported_packings": "the imported files are 2D disk packings",
 }
 

@@ -249,18 +249,15 @@ def number_density(P_hat: float, dim: int = 2) -> float:
     return laws.number_density(phi_guess(P_hat, dim), mean_disk_area(dim))
 
 
-def tile_side(N: int, P_hat: float) -> float:
-    """The side of a square tile of N disks at P_hat: the generator's first box
-    (:func:`jns.laws.box_for` at its guess of phi)."""
-    return float(laws.box_for(N * mean_disk_area(), phi_guess(P_hat), 1.0)[1])
+def tile_side(N: int, P_hat: float, dim: int = 2) -> float:
+    """The side of a square (cubic, ``dim`` 3) tile of N particles at P_hat: the generator's
+    first box (:func:`jns.laws.box_for` at its guess of phi)."""
+    return float(laws.box_for(N * mean_disk_area(dim), phi_guess(P_hat, dim), 1.0, dim)[1])
 
 
 def tile_box(N: int, P_hat: float, dim: int = 2) -> tuple[float, ...]:
-    """The box of a square (2D: :func:`tile_side`) or cubic (3D) tile of N particles at P_hat:
-    the generator's first box."""
-    if dim == 2:
-        return (tile_side(N, P_hat),) * 2
-    return tuple(float(side) for side in laws.box_for(N * mean_disk_area(3), phi_guess(P_hat, 3), 1.0, 3))
+    """The box of a square (2D) or cubic (3D) tile of N particles at P_hat (:func:`tile_side`)."""
+    return (tile_side(N, P_hat, dim),) * dim
 
 
 def cross_section(N: int, P_hat: float, dim: int = 2) -> float:
@@ -268,20 +265,20 @@ def cross_section(N: int, P_hat: float, dim: int = 2) -> float:
     return math.prod(tile_box(N, P_hat, dim)[1:])
 
 
-def long_aspect(N: int, P_hat: float, length: float) -> int:
-    """The aspect ratio L_x / L_y of a long packing as wide as a square tile of N disks at
-    P_hat and at least ``length`` long."""
-    return math.ceil(length / tile_side(N, P_hat))
+def long_aspect(N: int, P_hat: float, length: float, dim: int = 2) -> int:
+    """The aspect ratio L_x / L_y of a long packing as wide as a square (cubic) tile of N
+    particles at P_hat and at least ``length`` long."""
+    return math.ceil(length / tile_side(N, P_hat, dim))
 
 
 def long_packing_runs(config: dict) -> list[dict]:
     """The packings of the untiled route (``long_channels``): for each width N, P_hat and seed,
-    N x aspect disks in a periodic box ``aspect`` squares of N disks long."""
-    c = config.get("long_channels")
+    N x aspect particles in a periodic box ``aspect`` squares (cubes) of N particles long."""
+    c, dim = config.get("long_channels"), run_dim(config)
     if not c:
         return []
     return [
-        {"N": n, "P_hat": p, "seed": s, "aspect": long_aspect(n, p, c["length"])}
+        {"N": n, "P_hat": p, "seed": s, "aspect": long_aspect(n, p, c["length"], study_dim(config)), **dim}
         for n, p, s in product(c["N"], c["P_hat"], c["seeds"])
     ]
 
@@ -373,7 +370,7 @@ def fits_untiled(run: dict) -> bool:
     if aspect <= 1:
         return True
     shortest = min(wave_channel({**run, "polarization": pol})[0] for pol in ("compression", "shear"))
-    return shortest <= run.get("x_period", aspect * tile_side(run["N"], run["P_hat"]))
+    return shortest <= run.get("x_period", aspect * tile_side(run["N"], run["P_hat"], run.get("dim", 2)))
 
 
 def wave_cell(run: dict) -> dict:

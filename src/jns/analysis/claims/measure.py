@@ -449,24 +449,30 @@ def _tiling_claims(
             sel = crossovers[crossovers.polarization == polarization]
             add(f"{polarization}_crossover_spread", sel, ["polarization"], True, SPREAD_FLOOR)
     if long_channels:
-        medians = {}
-        for n in long_channels["N"]:
-            ratios = [
-                wa.layout_ratio(tiled, long, n, p_hat, gamma_hat).ratio
-                for p_hat in long_channels["P_hat"]
-                for gamma_hat in long_channels["gamma_hat"]
-            ]
-            ratio = pd.concat(ratios) if ratios else pd.Series(dtype=float)
-            medians[n] = float(np.median(np.abs(ratio - 1))) if len(ratio) else np.nan
-        finite = {n: m for n, m in medians.items() if np.isfinite(m)}
-        found["tiling.vs_long"] = Measurement(
-            max(finite.values()) if finite else np.nan,
-            np.nan,
-            ", ".join(f"N = {n}: {m:.3g}" for n, m in medians.items())
-            + f" over P_hat {', '.join(f'{p:g}' for p in long_channels['P_hat'])} and gamma_hat "
-            + ", ".join(f"{g:g}" for g in long_channels["gamma_hat"]),
-        )
+        found["tiling.vs_long"] = tiling_vs_long(tiled, long, long_channels)
     return found
+
+
+def tiling_vs_long(tiled: pd.DataFrame, long: pd.DataFrame, long_channels: dict) -> Measurement:
+    """Tiles against one long packing as wide (:func:`jns.analysis.wave_scaling.layout_ratio`):
+    the median |alpha_tiled / alpha_long - 1| of each width of ``long_channels``, the worst."""
+    medians = {}
+    for n in long_channels["N"]:
+        ratios = [
+            wa.layout_ratio(tiled, long, n, p_hat, gamma_hat).ratio
+            for p_hat in long_channels["P_hat"]
+            for gamma_hat in long_channels["gamma_hat"]
+        ]
+        ratio = pd.concat(ratios) if ratios else pd.Series(dtype=float)
+        medians[n] = float(np.median(np.abs(ratio - 1))) if len(ratio) else np.nan
+    finite = {n: m for n, m in medians.items() if np.isfinite(m)}
+    return Measurement(
+        max(finite.values()) if finite else np.nan,
+        np.nan,
+        ", ".join(f"N = {n}: {m:.3g}" for n, m in medians.items())
+        + f" over P_hat {', '.join(f'{p:g}' for p in long_channels['P_hat'])} and gamma_hat "
+        + ", ".join(f"{g:g}" for g in long_channels["gamma_hat"]),
+    )
 
 
 def _zero_damping_claims(

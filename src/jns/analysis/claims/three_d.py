@@ -25,7 +25,14 @@ import pandas as pd
 import xarray as xr
 
 from jns.analysis import wave_scaling as wa
-from jns.analysis.claims.measure import NOT_MEASURED, Measurement, fitted, mode_claims, replicated
+from jns.analysis.claims.measure import (
+    NOT_MEASURED,
+    Measurement,
+    fitted,
+    mode_claims,
+    replicated,
+    tiling_vs_long,
+)
 from jns.analysis.claims.verdicts import verdict
 from jns.analysis.scaling import pooled_exponent, prefactor_fit
 from jns.analysis.wave_scaling import pooled_shears
@@ -146,6 +153,13 @@ CLAIMS_3D: tuple[Claim3D, ...] = (
         f"4 = d + 1 ({RAYLEIGH_3D})",
         ("value", 4.0, *EXPONENT),
     ),
+    Claim3D(
+        "tiling.vs_long",
+        "tiles against one long packing as wide (median |alpha_tiled / alpha_long - 1|, worst width)",
+        f"{BY_ID['tiling.vs_long'].paper} [tiling.vs_long]",
+        "small if the tiling is harmless (the paper's channels are tiled); no 3D value known",
+        BY_ID["tiling.vs_long"].rule,
+    ),
 )
 BY_ID_3D = {claim.id: claim for claim in CLAIMS_3D}
 
@@ -250,17 +264,22 @@ def claims_3d(
     packings: pd.DataFrame,
     spectra: xr.Dataset | None = None,
     basis: str = "frequency, paper fit",
+    long: pd.DataFrame | None = None,
+    long_channels: dict | None = None,
 ) -> pd.DataFrame:
     """One row per claim of :data:`CLAIMS_3D`: the paper's 2D rule, the 3D expectation, the
     value jns measured (``runs``: the headline waves, jns.analysis.wave_scaling.kept_runs of the 3D
     waves cube; ``modes``, ``packings``: its modes cube and packing summary; ``spectra``: its
-    spectra cube) with its uncertainty, verdict and basis."""
+    spectra cube; ``long``: the same fits on the untiled route's long packings, ``long_channels``
+    its config section) with its uncertainty, verdict and basis."""
     found = {
         **packing_measurements(packings),
         **mode_measurements(modes),
         **wave_measurements(runs, basis),
         **spectral_measurements(spectra),
     }
+    if long is not None and len(long) and long_channels:
+        found["tiling.vs_long"] = tiling_vs_long(pooled_shears(runs), pooled_shears(long), long_channels)
     rows = []
     for claim in CLAIMS_3D:
         f = found.get(claim.id, NOT_MEASURED)
