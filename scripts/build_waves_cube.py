@@ -6,13 +6,13 @@ packings' in one file (results/cubes/imported/waves.nc)."""
 import sys
 
 from jns.analysis.cubes import PART_DIMS, split_waves, waves_cube
-from jns.io import read_slabs, write_cube
+from jns.io import write_cube
 from jns.io.reduction import reduce_runs_or_exit
+from jns.io.run_files import read_wave_summary
 from jns.plan import planned_waves, scheme
 
 sys.stderr = open(snakemake.log[0], "w")
 planned = planned_waves(snakemake.config)
-records = iter([planned[path] for path in snakemake.input])  # read in the inputs' order
 
 
 def reduce(runs):
@@ -20,12 +20,13 @@ def reduce(runs):
     return waves_cube([p for p, _, _ in runs], [a for _, a, _ in runs], [s for _, _, s in runs])
 
 
-cube = reduce_runs_or_exit(
-    snakemake.input,
-    reduce,
-    "waves cube",
-    extract=lambda run: (next(records), dict(run.attrs), read_slabs(run)),
-)
+def read(path):
+    """A run's (jns.plan record, attributes, slab fields)."""
+    return (planned[path], *read_wave_summary(path))
+
+
+# the rule's threads read the files (the cube's most time; nothing else runs beside it)
+cube = reduce_runs_or_exit(snakemake.input, reduce, "waves cube", read=read, workers=snakemake.threads)
 if snakemake.params.get("packings") == "imported":  # the imported packings' cube: one file
     title = "jns wave runs of the imported packings: fitted attenuation, wavenumber and speed of every run"
     write_cube(cube, snakemake.output[0], dict(snakemake.config), title)

@@ -115,6 +115,23 @@ def test_two_files_in_one_cell_are_one_line_naming_both(tmp_path):
     assert "\n" not in message
 
 
+def attributes(dataset):
+    return dict(dataset.attrs)
+
+
+def test_files_read_by_two_processes_give_the_cube_of_one_and_name_a_damaged_one(tmp_path):
+    paths = [tmp_path / f"{k}.nc" for k in range(6)]
+    for k, path in enumerate(paths):
+        xr.Dataset(attrs=run(omega_hat=0.1 * (k + 1))).to_netcdf(path)
+    alone = reduce_runs(paths, waves_cube_of, extract=attributes)
+    xr.testing.assert_identical(reduce_runs(paths, waves_cube_of, extract=attributes, workers=2), alone)
+    paths[3].write_bytes(paths[3].read_bytes()[:100])
+    with pytest.raises(JnsError) as refused:
+        reduce_runs(paths, waves_cube_of, extract=attributes, workers=2)
+    assert str(refused.value).startswith(f"damaged file {paths[3]} (unreadable: ")
+    assert "\n" not in str(refused.value)
+
+
 def test_solver_comparison_judges_only_the_coherent_regime():
     omega_c = 0.1**0.5
     runs = [

@@ -158,6 +158,7 @@ def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
         rng.random((7, 2)),
     )
     attrs = {"alpha_hat": 0.01, "near_bragg": True, "tiles": 3, "polarization": "shear", "k_hat": np.nan}
+    attrs["slab_width"] = slabs.width
     modes = SimpleNamespace(
         eigenvalue=rng.random(4) + 1j,
         omega_hat=rng.random(4),
@@ -204,6 +205,22 @@ def test_per_run_files_are_the_files_xarray_writes(tmp_path, packings):
             assert list(a.attrs) == list(b.attrs)
     with xr.open_dataset(tmp_path / "cube.nc") as cube:
         assert "omega_hat" in cube.coords
+    # the cube's direct read of a wave file: xarray's attributes and slab fields, to the type
+    from jns.io.run_files import read_slabs, read_wave_summary
+
+    for path in (tmp_path / "wave.nc", tmp_path / "wave_xarray.nc", tmp_path / "modes.nc"):
+        attrs, direct = read_wave_summary(path)
+        with xr.open_dataset(path) as run:
+            assert list(attrs) == list(run.attrs)
+            assert all(type(attrs[k]) is type(v) and str(attrs[k]) == str(v) for k, v in run.attrs.items())
+            via_xarray = read_slabs(run)
+        assert (direct is None) == (via_xarray is None) == (path.name == "modes.nc")
+        if direct is not None:
+            assert direct.width == via_xarray.width == slabs.width
+            for name in ("x", "count", "coherent", "diffuse_rms"):
+                ours, theirs = getattr(direct, name), getattr(via_xarray, name)
+                assert ours.dtype == theirs.dtype
+                np.testing.assert_array_equal(ours, theirs)
 
 
 def _legacy_packing_file(path, packing):

@@ -29,6 +29,8 @@ rule waves_cube:
     priority: 20
     conda:
         ENV
+    # its processes read the thousands of run files (the most of its time): it runs alone at the end
+    threads: 2
     script:
         "../../scripts/build_waves_cube.py"
 

@@ -3,6 +3,7 @@ and the slab fields a wave file carries."""
 
 from __future__ import annotations
 
+import netCDF4
 import numpy as np
 import xarray as xr
 
@@ -150,17 +151,33 @@ def slab_variables(slabs) -> dict:
 
 def read_slabs(dataset: xr.Dataset):
     """The :class:`jns.waves.coherent.Slabs` of a per-run wave file (None if it has none)."""
-    from jns.waves.coherent import Slabs
-
     if not all(name in dataset for name in SLAB_VARIABLES):
         return None
-    coherent = dataset["coherent_amplitude"].values * np.exp(1j * dataset["coherent_phase"].values)
+    return _slabs(dataset.attrs, {name: dataset[name].values for name in SLAB_VARIABLES})
+
+
+def read_wave_summary(path) -> tuple[dict, object]:
+    """A wave file's attributes and :func:`read_slabs`, read by netCDF4 itself: the values of
+    xarray's open (raw, as xarray reads a file without fill values), without building its
+    Dataset, the most of a cube's time over a study's thousands of files."""
+    with netCDF4.Dataset(path) as nc:
+        nc.set_auto_maskandscale(False)
+        attrs = {name: nc.getncattr(name) for name in nc.ncattrs()}
+        if not all(name in nc.variables for name in SLAB_VARIABLES):
+            return attrs, None
+        return attrs, _slabs(attrs, {name: nc.variables[name][...] for name in SLAB_VARIABLES})
+
+
+def _slabs(attrs, values: dict):
+    from jns.waves.coherent import Slabs
+
+    coherent = values["coherent_amplitude"] * np.exp(1j * values["coherent_phase"])
     return Slabs(
-        float(dataset.attrs["slab_width"]),
-        dataset["slab_x"].values,
-        dataset["slab_count"].values.astype(np.int64),
+        float(attrs["slab_width"]),
+        values["slab_x"],
+        values["slab_count"].astype(np.int64),
         coherent,
-        dataset["diffuse_rms"].values,
+        values["diffuse_rms"],
     )
 
 
