@@ -21,7 +21,13 @@ channels, solves, fits), old and new drive by drive, alternating, each with its 
 ChannelCache: their CPU and wall seconds, and the largest relative difference of alpha_hat
 and k_hat.
 
-Usage: python bench/bench_tail.py [--sweep]
+With ``--assembly``, instead: the contact matrices (K' and Gamma') of the near tiles and the
+tail of each channel of the drives, assembled from the channel's contacts (the former way:
+jns.waves.frequency.contact_matrices on their particles) and shifted from the rows of its
+first three tiles (tiled_contact_matrices), side by side, each the fastest of ``REPEATS``:
+their CPU seconds, the ratio, and whether they are the same to the bit.
+
+Usage: python bench/bench_tail.py [--sweep | --assembly]
 """
 
 import math
@@ -189,9 +195,53 @@ def sweep(packing, omega_c: float) -> None:
     )
 
 
+def assembly(packing, omega_c: float) -> None:
+    """The near and tail matrices assembled and shifted, channel by channel (module docstring)."""
+    ways = {
+        "assembled": lambda channel, tiles: frequency.contact_matrices(
+            channel, "unstressed", "full", tuple(t * (channel.n // channel.tiles) for t in tiles)
+        ),
+        "shifted": lambda channel, tiles: frequency.tiled_contact_matrices(
+            channel, "unstressed", "full", tiles
+        ),
+    }
+    print(f"{'gamma':>6} {'w/w_c':>5} {'tiles':>5} {'assembled s':>11} {'shifted s':>9} {'ratio':>6} bitwise")
+    totals = np.zeros(2)
+    for gamma_hat in GAMMA_HATS:
+        cache = ChannelCache(packing)
+        for ratio in RATIOS:
+            drive = (gamma_hat, ratio * omega_c)
+            for channel, _, _ in channels_of_drive(packing, cache, drive):
+                bulk = frequency.bulk_tiles(channel, drive_diagonal(channel, drive[1]))
+                best, matrices = {}, {}
+                for _ in range(REPEATS):
+                    for name, way in ways.items():
+                        channel.matrices.clear()  # nothing kept from the sweep or the other way
+                        cpu = time.process_time()
+                        matrices[name] = [way(channel, tiles) for tiles in ((0, 3), (bulk, channel.tiles))]
+                        best[name] = min(best.get(name, np.inf), time.process_time() - cpu)
+                same = all(
+                    np.array_equal(getattr(a, part), getattr(b, part))
+                    for pair_a, pair_b in zip(*matrices.values())
+                    for a, b in zip(pair_a, pair_b)
+                    for part in ("indptr", "indices", "data")
+                )
+                old, new = best["assembled"], best["shifted"]
+                print(
+                    f"{gamma_hat:6g} {ratio:5g} {channel.tiles:5d} {old:11.4f} {new:9.4f} {old / new:6.1f} {same}"
+                )
+                totals += (old, new)
+    print(
+        f"total CPU: assembled {totals[0]:.3f} s, shifted {totals[1]:.3f} s, ratio {totals[0] / totals[1]:.1f}"
+    )
+
+
 def main() -> None:
     packing = generate_packing(N, P_HAT, SEED)
     omega_c = float(laws.omega_c(P_HAT))
+    if "--assembly" in sys.argv[1:]:
+        assembly(packing, omega_c)
+        return
     print(
         f"N = {N}, P_hat = {P_HAT}, seed {SEED}: omega_c = {omega_c:.4f}; fastest of {REPEATS}, alternating"
     )

@@ -88,8 +88,9 @@ def test_channels_longer_than_the_packing_are_whole_tiles(packings, long_packing
 @pytest.mark.parametrize("tiles", [1, 2, 5])
 def test_tiled_contacts_are_exactly_those_of_a_search_over_the_channel(packings, tiles):
     """The channel's contacts come from the packing's own pairs repeated tile by tile; they are
-    the contacts a k-d tree search over the whole channel finds, bit for bit and in order,
-    also for small random boxes where a disk touches several images of another."""
+    the contacts a k-d tree search over the whole channel finds, in order (the pairs bit for
+    bit, their geometry to the round-off of the far tiles' positions), also for small random
+    boxes where a disk touches several images of another; every inner tile's the same."""
     from jns.contacts import find_contacts
     from jns.packings.physics import Packing
 
@@ -102,8 +103,23 @@ def test_tiled_contacts_are_exactly_those_of_a_search_over_the_channel(packings,
         channel = tile_channel(packing, tiles)
         searched = find_contacts(channel.position, channel.diameter, channel.box, periodic=(False, True))
         assert len(searched) > 0
-        for field in ("i", "j", "shift", "separation", "distance", "overlap"):
-            np.testing.assert_array_equal(getattr(channel.contacts, field), getattr(searched, field))
+        assert_the_searched_contacts_tile_by_tile(channel, searched)
+
+
+def assert_the_searched_contacts_tile_by_tile(channel, searched):
+    """The pairs of ``searched`` bit for bit, their geometry to round-off, and the geometry of
+    tiles 1 and 3 (inner tiles of five) the same to the bit: the tile's own."""
+    contacts = channel.contacts
+    for field in ("i", "j", "shift"):
+        np.testing.assert_array_equal(getattr(contacts, field), getattr(searched, field))
+    for field in ("separation", "distance", "overlap"):
+        np.testing.assert_allclose(getattr(contacts, field), getattr(searched, field), rtol=0, atol=1e-12)
+    if channel.tiles == 5:
+        tile = contacts.i // (channel.n // 5)
+        for field in ("separation", "distance", "overlap"):
+            np.testing.assert_array_equal(
+                getattr(contacts, field)[tile == 1], getattr(contacts, field)[tile == 3]
+            )
 
 
 @pytest.mark.parametrize("tiles", [1, 2, 5])
@@ -111,8 +127,8 @@ def test_tiled_contacts_of_spheres_are_exactly_those_of_a_search_over_the_channe
     """3D: a channel periodic along y and z, its contacts from the packing's pairs repeated
     tile by tile, are those of a search over the channel (images in both transverse
     directions; in the smallest box, sides below the largest diameter, a sphere touches its own
-    images and two images of another), bit for bit and in order; its first tiles are the
-    shorter channel."""
+    images and two images of another), in order (as in 2D); its first tiles are the shorter
+    channel."""
     from conftest import cubic_crystal
 
     from jns.contacts import find_contacts
@@ -130,8 +146,7 @@ def test_tiled_contacts_of_spheres_are_exactly_those_of_a_search_over_the_channe
         np.testing.assert_array_equal(channel.box, [tiles * packing.box[0], *packing.box[1:]])
         searched = find_contacts(channel.position, channel.diameter, channel.space)
         assert len(searched) > 0 and np.any(searched.shift[:, 2] != 0)
-        for field in ("i", "j", "shift", "separation", "distance", "overlap"):
-            np.testing.assert_array_equal(getattr(channel.contacts, field), getattr(searched, field))
+        assert_the_searched_contacts_tile_by_tile(channel, searched)
         x, r = channel.position[:, 0], 0.5 * channel.diameter
         np.testing.assert_array_equal(channel.wall, x < r)
         shorter = first_tiles(tile_channel(packing, tiles + 2), tiles)

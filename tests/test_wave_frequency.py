@@ -292,6 +292,26 @@ def test_a_range_of_particles_gets_the_rows_and_columns_of_the_whole_channels_ma
             assert block.nnz == reference.nnz
 
 
+@pytest.mark.parametrize("springs", ["unstressed", "stressed"])
+def test_a_tiled_channels_matrices_from_its_first_three_tiles_are_those_of_its_assembly(tile_100, springs):
+    """K' and Gamma' on the tiles start..stop-1 of a tiled channel, shifted from the rows of its
+    first three tiles, are those assembled from the channel's contacts, to the bit and in one
+    sparsity pattern (the tiled solver's near tiles and tails; a tail of the last tile alone)."""
+    for tiles in (4, 9):
+        channel = tile_channel(tile_100, tiles)
+        per_tile = channel.n // tiles
+        for dashpots in ("full", "normal"):
+            for start, stop in ((0, 3), (3, tiles), (tiles - 1, tiles), (1, tiles - 1), (0, tiles)):
+                shifted = wave_frequency.tiled_contact_matrices(channel, springs, dashpots, (start, stop))
+                assembled = wave_frequency.contact_matrices(
+                    channel, springs, dashpots, (start * per_tile, stop * per_tile)
+                )
+                for ours, theirs in zip(shifted, assembled):
+                    assert ours.shape == theirs.shape
+                    for part in ("indptr", "indices", "data"):
+                        assert np.array_equal(getattr(ours, part), getattr(theirs, part)), (start, stop, part)
+
+
 def test_a_sweep_gives_the_runs_of_separate_jobs(tile_100):
     """One ChannelCache for every drive (channels cut from the longest): the same arrays and
     attributes as separate runs, wall time apart; the lowest omega_hat first."""

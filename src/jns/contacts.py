@@ -96,11 +96,17 @@ def candidate_pairs(
 
 
 def touching(
-    position: np.ndarray, diameter: np.ndarray, i: np.ndarray, j: np.ndarray, shift: np.ndarray
+    position: np.ndarray,
+    diameter: np.ndarray,
+    i: np.ndarray,
+    j: np.ndarray,
+    shift: np.ndarray,
+    separation: np.ndarray | None = None,
 ) -> Contacts:
     """The :class:`Contacts` among candidate pairs (i, j, shift) (:func:`candidate_pairs`): those
-    that overlap, sorted by (i, j, shift)."""
-    separation = position[j] + shift - position[i]
+    that overlap, sorted by (i, j, shift). ``separation``: the pairs' x_j + shift - x_i when
+    known otherwise (default: from ``position``)."""
+    separation = position[j] + shift - position[i] if separation is None else separation
     distance = norm(separation)
     overlap = 0.5 * (diameter[i] + diameter[j]) - distance
     overlapping = overlap > 0

@@ -84,13 +84,14 @@ def tile_channel(packing: Packing, tiles: int, length: float | None = None) -> C
     return _with_ends(position, diameter, box, int(tiles), tile_length, contacts)
 
 
-def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, ...]:
     """The candidate pairs of the channel of ``tiles`` whole copies of ``packing`` in the form of
     :func:`jns.contacts.candidate_pairs` in :func:`jns.space.channel` (transverse image shifts
     lexicographically >= 0, i < j without a shift), from the packing's own pairs repeated tile
     by tile: no search over the channel. The reach has a margin over the channel's (the
-    largest diameter), so the contacts :func:`jns.contacts.touching` keeps are exactly those of
-    a search."""
+    largest diameter), so the contacts :func:`jns.contacts.touching` keeps are those of a
+    search. Last, each pair's separation: its pair's in the packing, the same in every tile
+    (from the channel's positions, far tiles would differ in the last bits: x + t L_x)."""
     n, side = packing.n, packing.box
     reach = float(packing.diameter.max()) * (1 + 1e-9)
     i, j, shift = candidate_pairs(packing.position, space.periodic(packing.box), reach)
@@ -101,13 +102,16 @@ def tiled_pairs(packing: Packing, tiles: int) -> tuple[np.ndarray, np.ndarray, n
     inside = (other >= 0) & (other < tiles)
     first, second = (i + n * tile)[inside], (j + n * other)[inside]
     transverse = np.broadcast_to(transverse, (*inside.shape, transverse.shape[1]))[inside]
+    own = packing.position[j] + shift - packing.position[i]
+    separation = np.broadcast_to(own, (*inside.shape, own.shape[1]))[inside]
     # the first nonzero transverse image (0 if none) decides the pair's orientation
     leading = np.take_along_axis(transverse, np.argmax(transverse != 0, axis=1)[:, None], axis=1)[:, 0]
     # x_i - s near x_j: the pair (j, i) with shift -s
     swap = (leading < 0) | ((leading == 0) & (first > second))
     first, second = np.where(swap, second, first), np.where(swap, first, second)
     transverse = np.where(swap[:, None], -transverse, transverse)
-    return first, second, np.concatenate([np.zeros((len(first), 1)), transverse * side[1:]], axis=1)
+    shifts = np.concatenate([np.zeros((len(first), 1)), transverse * side[1:]], axis=1)
+    return first, second, shifts, np.where(swap[:, None], -separation, separation)
 
 
 def first_tiles(channel: Channel, tiles: int) -> Channel:

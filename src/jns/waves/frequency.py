@@ -36,7 +36,7 @@ import scipy.sparse.linalg as spla
 from jns.errors import JnsError
 from jns.matrices import assemble, damping_blocks, damping_times, stiffness_blocks
 from jns.space import dof, polarization_axis
-from jns.waves.channel import Channel
+from jns.waves.channel import Channel, first_tiles
 
 
 @dataclass
@@ -158,10 +158,9 @@ def channel_solver(
         whole = contact_part(*contact_matrices(channel, springs, dashpots), contact_factor)
         return GlobalSolver(channel, whole, diagonal)
     # only the first three tiles and the tail enter: the rest is the first bulk tile's copies
-    per_tile = channel.n // channel.tiles
     near, tail = (
-        contact_part(*contact_matrices(channel, springs, dashpots, particles), contact_factor)
-        for particles in ((0, 3 * per_tile), (bulk * per_tile, channel.n))
+        contact_part(*tiled_contact_matrices(channel, springs, dashpots, tiles), contact_factor)
+        for tiles in ((0, 3), (bulk, channel.tiles))
     )
     return TiledSolver(channel, near, tail, diagonal, bulk, shared)
 
@@ -190,6 +189,56 @@ def contact_matrices(
             sp.csr_matrix((part, both.indices, both.indptr), shape=both.shape)
             for part in (both.data.real, both.data.imag)
         )
+    return channel.matrices[key]
+
+
+def tiled_contact_matrices(
+    channel: Channel, springs: str, dashpots: str, tiles: tuple[int, int]
+) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+    """:func:`contact_matrices` on the rows and columns of the tiles ``tiles`` = (start, stop)
+    of a channel of copies of one tile (:func:`repeats_one_tile`, at least 3 tiles), from the
+    rows of its first three tiles' (:func:`tile_rows`) shifted tile by tile: no contact list
+    or assembly of the channel. The same matrices, to the bit, when the tiles' contacts are
+    copies (jns.waves.channel.tile_channel: tested)."""
+    key = (springs, dashpots, "tiles", *tiles)
+    if key not in channel.matrices:
+        start, stop = tiles
+        m = channel.dim * (channel.n // channel.tiles)
+        rows, cols, data = [], [], []
+        for t in range(start, stop):
+            kind = 0 if t == 0 else 2 if t == channel.tiles - 1 else 1  # first, inner, last
+            row, col, values = tile_rows(channel, springs, dashpots)[kind]
+            rows.append(row + (t - start) * m)
+            cols.append(col + (t - kind - start) * m)  # tile kind of the three is tile t here
+            data.append(values)
+        rows, cols, data = (np.concatenate(part) for part in (rows, cols, data))
+        keep = (cols >= 0) & (cols < (stop - start) * m)  # the neighbours' columns outside
+        size = (stop - start) * m
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(rows[keep], minlength=size))])
+        indices = cols[keep].astype(np.int32)
+        channel.matrices[key] = tuple(
+            sp.csr_matrix((part, indices, indptr.astype(np.int32)), shape=(size, size))
+            for part in (data[keep].real, data[keep].imag)
+        )
+    return channel.matrices[key]
+
+
+def tile_rows(channel: Channel, springs: str, dashpots: str) -> list[tuple[np.ndarray, ...]]:
+    """The entries (row in the tile, column in the first three tiles, K' + i Gamma') of the
+    rows of the first tile, an inner one and the last of a channel of copies of one tile
+    (:func:`repeats_one_tile`): those of tiles 0, 1 and 2 of its first three tiles
+    (jns.waves.channel.first_tiles), in their order in the CSR rows of the general assembly."""
+    key = (springs, dashpots, "tile rows")
+    if key not in channel.matrices:
+        three = first_tiles(channel, 3)
+        stiffness, damping = contact_matrices(three, springs, dashpots)
+        both = sp.csr_matrix((stiffness.data + 1j * damping.data, stiffness.indices, stiffness.indptr))
+        m = channel.dim * (channel.n // channel.tiles)
+        parts = []
+        for kind in range(3):
+            block = both[kind * m : (kind + 1) * m]
+            parts.append((np.repeat(np.arange(m), np.diff(block.indptr)), block.indices, block.data))
+        channel.matrices[key] = parts
     return channel.matrices[key]
 
 
