@@ -25,7 +25,9 @@ With ``--assembly``, instead: the contact matrices (K' and Gamma') of the near t
 tail of each channel of the drives, assembled from the channel's contacts (the former way:
 jns.waves.frequency.contact_matrices on their particles) and shifted from the rows of its
 first three tiles (tiled_contact_matrices), side by side, each the fastest of ``REPEATS``:
-their CPU seconds, the ratio, and whether they are the same to the bit.
+their CPU seconds, the ratio, and whether they are the same to the bit; then the packing's
+whole sweep on the default grid (as ``--sweep``), drive by drive with the matrices assembled
+and shifted, alternating, each with its own ChannelCache: their CPU and wall seconds.
 
 Usage: python bench/bench_tail.py [--sweep | --assembly]
 """
@@ -159,19 +161,26 @@ def tail_factorisations(channel, drive) -> tuple[dict[str, float], int]:
     return seconds, matrix.shape[0] // m
 
 
-def sweep(packing, omega_c: float) -> None:
-    """The whole sweep, old and new drive by drive (module docstring)."""
+def sweep(packing, omega_c: float, ways=None) -> None:
+    """The whole sweep, old and new drive by drive (module docstring); ``ways``: instead of the
+    old and new tail, the matrices' ways (``--assembly``) by name, each a function giving
+    the tiled_contact_matrices to use."""
     from jns.waves.run import run_waves
 
     drives = [(g, r * omega_c) for g in GRID_GAMMAS for r in GRID_RATIOS if r * omega_c <= OMEGA_HAT_MAX]
     drives.sort(key=lambda drive: (drive[1], drive[0]))  # run_sweep's order
-    caches = {"old": ChannelCache(packing), "new": ChannelCache(packing)}
+    variants = ways or {"old": OneLUTail, "new": NEW}
+    caches = {name: ChannelCache(packing) for name in variants}
     seconds = {name: np.zeros(2) for name in caches}
     worst = 0.0
+    matrices = frequency.tiled_contact_matrices
     for gamma_hat, omega_hat in drives:
         fits = {}
-        for name, solver in (("old", OneLUTail), ("new", NEW)):
-            frequency.TiledSolver = solver
+        for name, variant in variants.items():
+            if ways:
+                frequency.tiled_contact_matrices = variant()
+            else:
+                frequency.TiledSolver = variant
             try:
                 start, cpu = time.perf_counter(), time.process_time()
                 results = run_waves(
@@ -184,27 +193,29 @@ def sweep(packing, omega_c: float) -> None:
                 )
                 seconds[name] += (time.process_time() - cpu, time.perf_counter() - start)
             finally:
-                frequency.TiledSolver = NEW
+                frequency.TiledSolver, frequency.tiled_contact_matrices = NEW, matrices
             fits[name] = {(p, q): r.attrs[q] for p, r in results.items() for q in ("alpha_hat", "k_hat")}
-        worst = max(worst, *(abs(fits["new"][key] / fits["old"][key] - 1) for key in fits["old"]))
-    (old_cpu, old_wall), (new_cpu, new_wall) = seconds["old"], seconds["new"]
+        old_fits, new_fits = fits.values()
+        worst = max(worst, *(abs(new_fits[key] / old_fits[key] - 1) for key in old_fits))
+    (old_cpu, old_wall), (new_cpu, new_wall) = seconds.values()
+    old, new = variants
     print(
-        f"the whole sweep, {len(drives)} drives: CPU old {old_cpu:.1f} s, new {new_cpu:.1f} s, "
-        f"old / new {old_cpu / new_cpu:.2f}; wall {old_wall:.1f} s and {new_wall:.1f} s; "
+        f"the whole sweep, {len(drives)} drives: CPU {old} {old_cpu:.1f} s, {new} {new_cpu:.1f} s, "
+        f"{old} / {new} {old_cpu / new_cpu:.2f}; wall {old_wall:.1f} s and {new_wall:.1f} s; "
         f"max relative difference of alpha_hat and k_hat {worst:.1e}"
     )
 
 
+def assembled(channel, springs, dashpots, tiles):
+    """The former tiled_contact_matrices: assembled from the contacts that touch the tiles."""
+    per_tile = channel.n // channel.tiles
+    return frequency.contact_matrices(channel, springs, dashpots, tuple(t * per_tile for t in tiles))
+
+
 def assembly(packing, omega_c: float) -> None:
     """The near and tail matrices assembled and shifted, channel by channel (module docstring)."""
-    ways = {
-        "assembled": lambda channel, tiles: frequency.contact_matrices(
-            channel, "unstressed", "full", tuple(t * (channel.n // channel.tiles) for t in tiles)
-        ),
-        "shifted": lambda channel, tiles: frequency.tiled_contact_matrices(
-            channel, "unstressed", "full", tiles
-        ),
-    }
+    shifted = frequency.tiled_contact_matrices
+    ways = {"assembled": assembled, "shifted": shifted}
     print(f"{'gamma':>6} {'w/w_c':>5} {'tiles':>5} {'assembled s':>11} {'shifted s':>9} {'ratio':>6} bitwise")
     totals = np.zeros(2)
     for gamma_hat in GAMMA_HATS:
@@ -218,7 +229,10 @@ def assembly(packing, omega_c: float) -> None:
                     for name, way in ways.items():
                         channel.matrices.clear()  # nothing kept from the sweep or the other way
                         cpu = time.process_time()
-                        matrices[name] = [way(channel, tiles) for tiles in ((0, 3), (bulk, channel.tiles))]
+                        matrices[name] = [
+                            way(channel, "unstressed", "full", tiles)
+                            for tiles in ((0, 3), (bulk, channel.tiles))
+                        ]
                         best[name] = min(best.get(name, np.inf), time.process_time() - cpu)
                 same = all(
                     np.array_equal(getattr(a, part), getattr(b, part))
@@ -234,6 +248,7 @@ def assembly(packing, omega_c: float) -> None:
     print(
         f"total CPU: assembled {totals[0]:.3f} s, shifted {totals[1]:.3f} s, ratio {totals[0] / totals[1]:.1f}"
     )
+    sweep(packing, omega_c, {"assembled": lambda: assembled, "shifted": lambda: shifted})
 
 
 def main() -> None:
