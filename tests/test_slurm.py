@@ -1,9 +1,10 @@
 """The workflow on a real SLURM cluster: a one-node cluster on loopback (tests/cluster/), part
 of the tiny study through the SLURM executor and the profile of profiles/slurm (every
-simulation stage: packings, modes and their cube, a wave run of each solver), against the same
-files of the study run locally (the session's clean run): both routes give identical files.
-Part, not all: each job through SLURM waits for a status check (the executor's interval grows
-by 10 s while none finishes), so the whole tiny study takes minutes of waiting.
+simulation stage on one packing: the packing, its modes, a wave run of each solver), against
+the same files of the study run locally (the session's clean run): both routes give identical
+files. Part, not all: each round of jobs through SLURM waits for a status check (the
+executor's interval grows by 10 s while none finishes), so the whole tiny study takes minutes
+of waiting.
 
 Needs root (the script installs Debian's slurm-wlm and munge when missing, and the cluster's
 config must be /etc/slurm/slurm.conf); skipped otherwise, or with JNS_SKIP_SLURM=1.
@@ -55,7 +56,7 @@ def slurm_cluster(tmp_path):
 
 
 TARGETS = [
-    "results/cubes/modes.nc",
+    *(f"results/modes/N40_P0.1_seed1_gamma{gamma_hat}.nc" for gamma_hat in ("0.01", "0.2")),
     *(
         f"results/waves/{solver}/{polarization}/N40_P0.1_seed1_gamma0.1_w1.0.nc"
         for solver in ("lammps", "frequency")
@@ -96,8 +97,8 @@ def test_tiny_study_through_slurm_equals_the_local_run(
     seconds = time.monotonic() - start
     assert slurm.returncode == 0, slurm.stdout[-3000:] + slurm.stderr[-3000:]
     jobs = completed_jobs(slurm_cluster) - before
-    # the modes' 4 packings and 4 jobs, their cube, one LAMMPS and one frequency-domain job
-    assert jobs >= 11, f"only {jobs} jobs ran through SLURM"
+    # the packing, its modes, one LAMMPS and one frequency-domain job
+    assert jobs >= 4, f"only {jobs} jobs ran through SLURM"
     for target in TARGETS:
         through_slurm = xr.load_dataset(routes["slurm"] / target)
         xr.testing.assert_identical(through_slurm, xr.load_dataset(routes["local"] / target))

@@ -341,6 +341,23 @@ def test_a_2d_and_a_3d_study_share_no_file():
     assert all(path.startswith("results/3d/") for path in paths["3d"])
 
 
+def test_a_3d_untiled_route_is_long_boxes_as_wide_as_a_cube_of_n_spheres():
+    """long_channels in 3D: N x aspect spheres in a box aspect cube sides long (aspect: the
+    length over the side of the N-sphere cube, rounded up), below results/3d."""
+    from jns.plan import long_packing_runs, packing_path, tile_side
+
+    config = study_3d(
+        long_channels={"N": [40], "length": 30, "P_hat": [0.1], "gamma_hat": [0.1], "seeds": [1]}
+    )
+    (run,) = long_packing_runs(config)
+    assert run["dim"] == 3 and run["aspect"] == math.ceil(30 / tile_side(40, 0.1, 3)) > 1
+    assert packing_path(**run) == f"results/3d/packings/N40_A{run['aspect']}_P0.1_seed1.nc"
+    assert (
+        select.packing_options(f"N40_A{run['aspect']}", 3)
+        == f"--n {40 * run['aspect']} --aspect {run['aspect']} --dim 3"
+    )
+
+
 @pytest.mark.parametrize(
     "changes, message",
     [
@@ -351,13 +368,6 @@ def test_a_2d_and_a_3d_study_share_no_file():
             "waves.polarizations: 2 (the second shear) is an axis of 3D",
         ),
         ({"waves": {"polarizations": ["shear", 3]}}, "waves.polarizations.1: 3 is not one of"),
-        (
-            {
-                "packings": {"dim": 3},
-                "long_channels": {"N": [40], "length": 220, "P_hat": [0.1], "gamma_hat": [0.1], "seeds": [1]},
-            },
-            "long_channels: not in a 3D study (packings.dim 3): the untiled route's long packings are planned in 2D",
-        ),
         ({"packings": {"dim": 3, "N": [24]}}, "N must be an even integer from 26 to 1e+06 in 3D, got 24"),
     ],
 )
