@@ -308,9 +308,9 @@ def _speed_claims(runs: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str
     return found
 
 
-def _attenuation_claims(fits: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
-    """The attenuation laws' claims: exponents in gamma_hat and omega_hat, the crossover, the
-    pressure residuals and the ratios, on the exponents' regimes ``fits`` (crossover: ``low``)."""
+def exponent_claims(fits: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """alpha's exponents in gamma_hat and omega_hat, below and above omega_c, of each
+    polarization of ``fits``, seeds as replicates (:func:`replicated`)."""
     found = {}
     for polarization in ("compression", "shear"):
         for which in ("below", "above"):
@@ -320,6 +320,13 @@ def _attenuation_claims(fits: pd.DataFrame, low: pd.DataFrame, basis: str) -> di
             found[f"{polarization}.alpha_omega.{which}"] = replicated(
                 lambda r, p=polarization, w=which: wa.omega_exponent(r, p, w), fits, basis
             )
+    return found
+
+
+def _attenuation_claims(fits: pd.DataFrame, low: pd.DataFrame, basis: str) -> dict[str, Measurement]:
+    """The attenuation laws' claims: exponents in gamma_hat and omega_hat, the crossover, the
+    pressure residuals and the ratios, on the exponents' regimes ``fits`` (crossover: ``low``)."""
+    found = exponent_claims(fits, basis)
     found.update(_crossover_claims(low, basis))
     at_ratio = {"frequency": "omega_over_omega_c"}
     found["compression.pressure_residual"] = replicated(

@@ -28,9 +28,9 @@ from jns.analysis import wave_scaling as wa
 from jns.analysis.claims.measure import (
     NOT_MEASURED,
     Measurement,
+    exponent_claims,
     fitted,
     mode_claims,
-    replicated,
     tiling_vs_long,
 )
 from jns.analysis.claims.verdicts import verdict
@@ -198,15 +198,7 @@ def wave_measurements(runs: pd.DataFrame, basis: str) -> dict[str, Measurement]:
         return {}
     low = runs[runs.gamma_hat <= LOW_DAMPING * (1 + 1e-9)]
     fits = pooled_shears(low[(low.omega_over_omega_c < 1) | (low.omega_hat < SCATTERING_TOP)])
-    found = {}
-    for p in ("compression", "shear"):
-        for which in ("below", "above"):
-            found[f"{p}.alpha_omega.{which}"] = replicated(
-                lambda r, p=p, w=which: wa.omega_exponent(r, p, w), fits, basis
-            )
-            found[f"{p}.alpha_gamma.{which}"] = replicated(
-                lambda r, p=p, w=which: wa.gamma_exponent(r, p, w), fits, basis
-            )
+    found = exponent_claims(fits, basis)
     crossovers = pooled_shears(wa.wave_crossovers(low))  # each shear's own curve, then pooled
     for p in ("compression", "shear"):
         sel = crossovers[(crossovers.polarization == p) & crossovers.omega_x.notna()]
