@@ -39,7 +39,8 @@ waves:
   # tiles along x: an integer >= 2, or auto (about 20 wavelengths, or the decay to the floor)
   tiles: auto
   springs: unstressed
-  # largest time step; the drive period is made a whole number of steps below it
+  # largest time step at omega_hat >= 0.3 (slower drives: longer steps of the same drive phase,
+  # config/README.md); the drive period is made a whole number of steps below it
   dt: 0.05
   # phase unwrapping before the k fit: slabs (mean phasor of 1 d slabs) or particles (literal)
   unwrap: slabs

@@ -1,4 +1,4 @@
-# The paper's full grid (thousands of core-hours: run it on a cluster; `jns plan config/paper.yaml`
+# The paper's full grid (hundreds of core-hours: run it on a cluster; `jns plan config/paper.yaml`
 # prints the job count and the estimate). Units: d = m = kappa = 1.
 packings:
   N: [400, 1000, 9000, 16000]

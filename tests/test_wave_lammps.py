@@ -12,6 +12,7 @@ from jns.errors import JnsError
 from jns.matrices import damping_matrix, stiffness_matrix
 from jns.waves.channel import tile_channel
 from jns.waves.lammps import ChannelSystem
+from jns.waves.limits import STABLE_SHARE, drive_time_step
 from jns.waves.protocol import PROTOCOL
 from jns.waves.run import estimate_waves, plan_for_wave, run_wave
 
@@ -85,13 +86,31 @@ def tile_100():
 def test_coherent_low_frequency_compression_wave(tile_100):
     """Compression at P_hat = 0.1, omega_hat = 0.07 (0.22 omega_c): both fits near R^2 = 1, and
     doubling gamma_hat doubles alpha_hat within 5% (closer to omega_c a gamma-independent part
-    appears: the ratio is 1.93 at omega_hat = 0.1, in both solvers)."""
+    appears: the ratio is 1.93 at omega_hat = 0.1, in both solvers). The drive is slow, so the
+    step is dt dt_omega / omega_hat, 4.3 times the default dt (jns.waves.limits.drive_time_step),
+    and the run still equals the frequency-domain steady state on its channel: alpha_hat and
+    k_hat within 0.5% (measured 0.08% and 0.01%; 0.03% and 0.002% at the default dt, four times
+    the steps)."""
     runs = [run_wave(tile_100, "compression", gamma_hat, 0.07).attrs for gamma_hat in (0.1, 0.2)]
     for attrs in runs:
         assert attrs["arrival"] == "front"
         assert attrs["r2_phase"] > 0.999 and attrs["r2_amplitude"] > 0.95
         assert 0.95 < attrs["c_hat"] < 1.1
+        assert attrs["dt"] > 4 * PROTOCOL.dt
     assert runs[1]["alpha_hat"] / runs[0]["alpha_hat"] == pytest.approx(2, rel=0.05)
+    steady = run_wave(tile_100, "compression", 0.1, 0.07, tiles=runs[0]["tiles"], solver="frequency").attrs
+    for name in ("alpha_hat", "k_hat"):
+        assert runs[0][name] == pytest.approx(steady[name], rel=0.005), name
+
+
+def test_a_slow_drive_takes_longer_steps_up_to_half_the_stability_limit():
+    dt, dt_omega = PROTOCOL.dt, PROTOCOL.dt_omega
+    assert drive_time_step(dt_omega, dt, dt_omega, 1.0) == dt
+    assert drive_time_step(2 * dt_omega, dt, dt_omega, 1.0) == dt  # fast drives: dt itself
+    assert drive_time_step(dt_omega / 3, dt, dt_omega, 1.0) == pytest.approx(3 * dt)
+    assert drive_time_step(1e-4, dt, dt_omega, 0.6) == pytest.approx(STABLE_SHARE * 0.6)
+    assert drive_time_step(1e-4, 0.4, dt_omega, 0.6) == 0.4  # never below the dt asked for
+    assert drive_time_step(1e-4, dt, 0.0, 0.6) == dt  # dt_omega = 0: dt at every frequency
 
 
 @pytest.fixture(scope="module")

@@ -511,7 +511,8 @@ def _add_wave_command(sub) -> None:
         "--dt",
         type=float,
         default=PROTOCOL.dt,
-        help=f"largest time step (default {PROTOCOL.dt}); the drive period is a whole number of steps",
+        help=f"largest time step (default {PROTOCOL.dt}) at omega_hat >= {PROTOCOL.dt_omega}, larger below it "
+        "(docs/methods.md, Time step); the drive period is a whole number of steps",
     )
     w.add_argument(
         "--solver", default="lammps", help="lammps (time domain, default) | frequency (steady state)"

@@ -25,7 +25,8 @@ on the default study's measured run times (the ``benchmarks/`` files):
   eigenvectors (jns.modes.qep.vector_bytes); per gamma_hat, plus start-up per job (one per
   packing: every gamma_hat of its modes);
 * a LAMMPS wave run: atom-steps / 2.3e7 per second (bench/bench_waves.py), the channel and
-  the run length from jns.waves.protocol.channel_length (the 20-wavelength cap) with the paper's moduli
+  the run length from jns.waves.protocol.channel_length (the 20-wavelength cap), at the step of
+  jns.waves.limits.drive_time_step (the planned stability limit), with the paper's moduli
   for the wave speed (c^2 rho = B_0 + (B_1 + G_0) P^(1/2) for compression, G_0 P^(1/2) for shear,
   the paper's moduli of jns.paper_claims);
 * a frequency-domain sweep (one job per packing, every (gamma_hat, omega_hat) of it, both
@@ -68,7 +69,7 @@ from jns.modes.spectrum import spectrum_size
 from jns.packings.physics import bidisperse_diameters, phi_guess
 from jns.paper_claims import B0_ELLENBROEK, B1_PLUS_G0, G0
 from jns.space import DIMENSIONS, polarization_axis
-from jns.waves.limits import BYTES_PER_CHANNEL_PARTICLE
+from jns.waves.limits import BYTES_PER_CHANNEL_PARTICLE, drive_time_step, planned_limits
 from jns.waves.protocol import PROTOCOL, channel_length
 
 ATOM_STEPS_PER_SECOND = 2.3e7
@@ -687,7 +688,8 @@ def estimate_seconds(stage: str, run: dict, config: dict) -> float:
     omega_hat = wave_omega_hat(run["P_hat"], run["ratio"])
     p = PROTOCOL
     duration = p.arrival_fraction * length / speed + (p.n_min + p.n_delay) * 2 * math.pi / omega_hat
-    return START_UP_SECONDS + particles * duration / config["waves"]["dt"] / ATOM_STEPS_PER_SECOND
+    dt = drive_time_step(omega_hat, config["waves"]["dt"], p.dt_omega, planned_limits(run["gamma_hat"])[1])
+    return START_UP_SECONDS + particles * duration / dt / ATOM_STEPS_PER_SECOND
 
 
 def wave_command_seconds(

@@ -71,6 +71,20 @@ def stable_time_step(omega_max: float, damping_rate: float) -> float:
     return 2 / omega_max / (math.hypot(1, xi) + xi)  # 1 / (sqrt(1 + xi^2) + xi): no overflow
 
 
+# the longest time step a low-frequency drive may take, as a share of the stability limit: the
+# network's fast modes (the start-up transient's) stay well inside it
+STABLE_SHARE = 0.5
+
+
+def drive_time_step(omega_hat: float, dt: float, dt_omega: float, dt_stable: float) -> float:
+    """The largest time step of a drive at ``omega_hat``: ``dt`` at ``dt_omega`` and above; below,
+    the step of the same drive phase per step, dt dt_omega / omega_hat, up to
+    :data:`STABLE_SHARE` of ``dt_stable`` (never below ``dt``). The time-stepped network differs
+    from the continuous one by O(omega_hat dt) (docs/methods.md, "What the integrator solves"),
+    so a slow drive is resolved as well with longer steps."""
+    return max(dt, min(dt * dt_omega / omega_hat, STABLE_SHARE * dt_stable))
+
+
 def network_limits(channel: Channel, gamma_hat: float, springs: str) -> tuple[float, float]:
     """(omega_max, dt_stable): the network's highest frequency sqrt(lambda_max(K')) and the
     :func:`stable_time_step` of its damping."""

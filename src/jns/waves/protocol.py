@@ -24,7 +24,11 @@ class Protocol:
     arrival_fraction : a run ends when the wave has reached this fraction of the channel.
     fit_fraction : the fits keep the first this fraction of the x0 range above the floor.
     fit_wavelengths : ``--tiles auto``: the fit region spans this many wavelengths.
-    dt : the largest time step (from the time-step convergence test, tests/test_wave_lammps.py).
+    dt : the largest time step at drive frequencies of ``dt_omega`` and above (from the time-step
+        convergence test at omega_hat = 0.3, tests/test_wave_lammps.py).
+    dt_omega : below this omega_hat the largest step grows as dt dt_omega / omega_hat (the drive's
+        phase per step, omega_hat dt, that the convergence test accepts), to at most half the
+        network's stability limit (:func:`jns.waves.limits.drive_time_step`); 0: dt everywhere.
     """
 
     trigger: float = 1e-3
@@ -35,6 +39,7 @@ class Protocol:
     fit_fraction: float = 0.5
     fit_wavelengths: float = 5
     dt: float = 0.05
+    dt_omega: float = 0.3
 
 
 PROTOCOL = Protocol()

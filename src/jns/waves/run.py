@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -21,7 +21,7 @@ from jns.waves.channel import Channel, first_tiles, packing_period, plan_for_len
 from jns.waves.coherent import Slabs, measure_fields, slab_fields, slab_width
 from jns.waves.fits import measure, measured_k
 from jns.waves.frequency import SharedEliminations, SteadyState, steady_states
-from jns.waves.limits import check_stability, network_limits
+from jns.waves.limits import check_stability, drive_time_step, network_limits
 from jns.waves.protocol import MAX_PHASE_SPEED, PROTOCOL, Protocol, channel_length, drive_amplitude
 from jns.waves.quality import bragg_index, near_bragg
 
@@ -344,7 +344,10 @@ def run_waves(
     base = run_record(packing, cache.record, drive, settings, dt_stable)
     if settings.solver == "lammps":
         by_polarization = {pol: channels[plan] for pol, plan in plans.items()}
-        responses = lammps_responses(by_polarization, drive, settings, estimates, progress)
+        protocol = settings.protocol
+        step = drive_time_step(omega_hat, protocol.dt, protocol.dt_omega, dt_stable)
+        timed = replace(settings, protocol=replace(protocol, dt=step))
+        responses = lammps_responses(by_polarization, drive, timed, estimates, progress)
     else:
         responses = steady_state_responses(channels, plans, drive, settings, cache, progress)
     results = {}
