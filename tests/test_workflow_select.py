@@ -211,7 +211,8 @@ def test_sweep_jobs_one_per_packing_in_the_frequency_domain_per_damping_in_lammp
     assert lammps["outputs"] == [wave_path("lammps", pol, 0.5) for pol in ("compression", "shear")]
     # the longest first (priority 9 at the longest): LAMMPS', then the softer packings' sweeps
     priority = {rule: job["priority"] for rule, job in jobs.items()}
-    assert max(priority.values()) == 9 == priority["wave_lammps_N40_P0p01_seed1_gamma0p03"]
+    longest = max(jobs, key=lambda rule: jobs[rule]["estimate"])
+    assert longest.startswith("wave_lammps") and max(priority.values()) == 9 == priority[longest]
     priority = {job["rule"]: job["priority"] for job in select.sweep_jobs(study())}
     assert priority["wave_frequency_N40_P0p01_seed1"] == 9 > priority["wave_frequency_N40_P0p1_seed1"] >= 0
 
