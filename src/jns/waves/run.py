@@ -42,7 +42,8 @@ class Settings:
 
     @property
     def dt(self) -> float | None:
-        """The time step of the run (None: the frequency solver takes none)."""
+        """The largest time step of the run at omega_hat >= the protocol's dt_omega (slower drives
+        step longer: :func:`jns.waves.limits.drive_time_step`); None: the frequency solver takes none."""
         return self.protocol.dt if self.solver == "lammps" else None
 
 
